@@ -1,0 +1,46 @@
+#pragma once
+// The ship's yaw model: the linear sway-yaw pair of eq. (8), whose transfer functions are the
+// second-order Nomoto model of eq. (9)-(10), plus the steering gear of eq. (13) and, optionally,
+// Kijima's second-order hull terms for course-unstable ships (DESIGN.md §5.7).
+#include "dqsd/motion/ship_state.hpp"
+#include "dqsd/ship/ship.hpp"
+#include "dqsd/ship/steering_gear.hpp"
+
+namespace dqsd::motion {
+
+/// Time derivative of the integrated part of ShipState.
+struct StateRate {
+  double x_W_mps = 0.0, y_W_mps = 0.0, psi_radps = 0.0;
+  double v_mps2 = 0.0, r_radps2 = 0.0, delta_radps = 0.0;
+};
+
+enum class YawTerms { linear, with_nonlinear };
+
+/// Immutable model at one surge speed. With v' = v/U, r' = r L/U:
+///   (m' + m'_y) v̇ = (U²/L) [Y'_v v' + (Y'_r - m' - m'_x) r' + Y'_δ δ + Y'_NL]     eq. (8)
+///   (I'_zz + J'_zz) ṙ = (U²/L²) [N'_v v' + N'_r r' + N'_δ δ + N'_NL]               eq. (8)
+///   δ̇ from eq. (13);  ẋ = u cos ψ - v sin ψ,  ẏ = u sin ψ + v cos ψ,  ψ̇ = r.
+/// Y'_NL, N'_NL are the Kijima terms of ship::NonlinearDerivatives (zero for YawTerms::linear).
+class SwayYawModel {
+ public:
+  SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms);
+
+  StateRate rate(const ShipState& s, double delta_order_rad) const;
+
+  /// The terms a ship needs: linear if its linear model is course-stable at this speed, else
+  /// with the nonlinear terms.
+  static YawTerms terms_for(const ship::Ship& ship, double speed_mps);
+
+  double speed_mps() const { return speed_; }
+  YawTerms terms() const { return terms_; }
+  const ship::SteeringGear& gear() const { return gear_; }
+
+ private:
+  double speed_, length_;
+  YawTerms terms_;
+  ship::SteeringGear gear_;
+  ship::Derivatives d_;
+  double sway_scale_, yaw_scale_;  // (U²/L)/(m'+m'_y), (U²/L²)/(I'+J')
+};
+
+}  // namespace dqsd::motion

@@ -1,0 +1,28 @@
+# One target per layer (DESIGN.md §3); dependencies point downward only.
+function(dqsd_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(dqsd_${name} STATIC ${L_SOURCES})
+  add_library(dqsd::${name} ALIAS dqsd_${name})
+  target_include_directories(dqsd_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(dqsd_${name} PUBLIC ${L_PUBLIC_DEPS} PRIVATE dqsd_warnings ${L_PRIVATE_DEPS})
+endfunction()
+
+dqsd_layer(domain
+  SOURCES domain/qsd.cpp domain/polygon.cpp domain/classic_domains.cpp domain/wang_qsd.cpp
+  PUBLIC_DEPS Eigen3::Eigen)
+dqsd_layer(ship
+  SOURCES ship/particulars.cpp ship/derivatives.cpp ship/nomoto.cpp ship/steering_gear.cpp ship/presets.cpp
+  PUBLIC_DEPS Eigen3::Eigen)
+dqsd_layer(motion
+  SOURCES motion/sway_yaw_model.cpp motion/propagate.cpp motion/turning.cpp motion/nomoto_model.cpp
+  PUBLIC_DEPS dqsd_ship)
+dqsd_layer(core
+  SOURCES core/ship_submodel.cpp core/human_submodel.cpp core/circumstance_submodel.cpp core/dqsd.cpp
+          core/signals.cpp
+  PUBLIC_DEPS dqsd_domain dqsd_ship dqsd_motion)
+dqsd_layer(io
+  SOURCES io/ship_file.cpp io/input_error.cpp
+  PUBLIC_DEPS dqsd_core
+  PRIVATE_DEPS yaml-cpp)
+
+add_subdirectory(cli)

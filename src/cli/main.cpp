@@ -1,0 +1,41 @@
+// dqsd: the command-line front of the library. The only code that catches exceptions.
+#include <iostream>
+
+#include "commands.hpp"
+#include "dqsd/io/input_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace dqsd::cli;
+  CLI::App app{"dqsd: ship route planning with Dynamic Quaternion Ship Domains", "dqsd"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "dqsd 0.1.0");
+  const Action domain = add_domain_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadInput;
+  }
+  try {
+    if (app.got_subcommand("domain")) return domain();
+    return kInternalError;
+  } catch (const UsageError& e) {
+    std::cerr << "dqsd: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const dqsd::io::InputError& e) {
+    std::cerr << "dqsd: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "dqsd: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "dqsd: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+}

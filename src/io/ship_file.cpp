@@ -1,0 +1,215 @@
+#include "dqsd/io/ship_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/ship/derivatives.hpp"
+
+namespace dqsd::io {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+/// Strict access to one YAML mapping: every key read is recorded, the rest are errors.
+class Mapping {
+ public:
+  Mapping(const YAML::Node& node, std::string file, std::string prefix)
+      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+    if (!node_.IsMap()) {
+      throw InputError(file_, line(node_), prefix_.empty() ? "(top level)" : prefix_, "",
+                       "expected a mapping of keys to values");
+    }
+  }
+
+  static int line(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+  std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+  bool has(const std::string& key) {
+    seen_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
+
+  YAML::Node get(const std::string& key) {
+    seen_.insert(key);
+    const YAML::Node n = node_[key];
+    if (!n) throw InputError(file_, line(node_), path(key), "", "required field is missing");
+    return n;
+  }
+
+  double number(const std::string& key) {
+    const YAML::Node n = get(key);
+    double value = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, value)) {
+      throw InputError(file_, line(n), path(key), n.IsScalar() ? n.Scalar() : "(not a scalar)",
+                       "expected a number");
+    }
+    if (!std::isfinite(value)) {
+      throw InputError(file_, line(n), path(key), n.Scalar(), "must be finite");
+    }
+    return value;
+  }
+
+  double positive(const std::string& key) {
+    const double value = number(key);
+    if (value <= 0.0) {
+      throw InputError(file_, line(node_[key]), path(key), node_[key].Scalar(), "must be > 0");
+    }
+    return value;
+  }
+
+  std::string text(const std::string& key) {
+    const YAML::Node n = get(key);
+    if (!n.IsScalar()) throw InputError(file_, line(n), path(key), "", "expected a string");
+    return n.Scalar();
+  }
+
+  Mapping child(const std::string& key) { return Mapping(get(key), file_, path(key)); }
+
+  /// Every key that was not read is an error.
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!seen_.count(key)) {
+        throw InputError(file_, line(kv.first), path(key), "", "unknown key");
+      }
+    }
+  }
+
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_, prefix_;
+  std::set<std::string> seen_;
+};
+
+ship::Derivatives read_explicit(Mapping& m) {
+  const std::string convention = m.text("convention");
+  if (convention != "mmg") {
+    throw InputError(m.file(), Mapping::line(m.node()["convention"]), m.path("convention"),
+                     convention, "only the 'mmg' convention is supported");
+  }
+  ship::Derivatives d;
+  d.m = m.number("m");
+  d.mx = m.number("mx");
+  d.my = m.number("my");
+  d.Izz = m.number("Izz");
+  d.Jzz = m.number("Jzz");
+  d.Yv = m.number("Yv");
+  d.Yr = m.number("Yr");
+  d.Nv = m.number("Nv");
+  d.Nr = m.number("Nr");
+  d.Ydelta = m.number("Ydelta");
+  d.Ndelta = m.number("Ndelta");
+  return d;
+}
+
+}  // namespace
+
+ship::Ship read_ship_file(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "ship file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
+                     "not valid YAML: " + e.msg);
+  }
+  Mapping top(root, path, "");
+  ship::Ship s;
+  ship::Particulars& p = s.particulars;
+  p.name = top.text("name");
+  p.length_m = top.positive("length_m");
+  p.beam_m = top.positive("beam_m");
+  p.draft_m = top.positive("draft_m");
+  p.displacement_m3 = top.positive("displacement_m3");
+  p.block_coefficient = top.positive("block_coefficient");
+  if (p.block_coefficient > 1.0) {
+    throw InputError(path, Mapping::line(root["block_coefficient"]), "block_coefficient",
+                     root["block_coefficient"].Scalar(), "must be <= 1");
+  }
+  p.design_speed_mps = top.positive("design_speed_kn") * kKnot;
+
+  Mapping rudder = top.child("rudder");
+  p.rudder.area_m2 = rudder.positive("area_m2");
+  if (rudder.has("height_m")) {
+    p.rudder.height_m = rudder.positive("height_m");
+  } else {
+    p.rudder.height_m = 0.76 * p.draft_m;
+    s.estimated.push_back("rudder.height_m = 0.76 d (KVLCC2 ratio)");
+  }
+  const double max_deg = rudder.positive("max_deg");
+  if (max_deg >= 90.0) {
+    throw InputError(path, Mapping::line(root["rudder"]["max_deg"]), "rudder.max_deg",
+                     root["rudder"]["max_deg"].Scalar(), "must be < 90");
+  }
+  p.rudder.max_rad = max_deg * kDeg;
+  p.rudder.rate_rad_s = rudder.positive("rate_deg_s") * kDeg;
+  p.rudder.time_constant_s = rudder.positive("time_constant_s");
+  rudder.finish();
+
+  Mapping deriv = top.child("derivatives");
+  if (deriv.has("method")) {
+    const std::string method = deriv.text("method");
+    deriv.finish();
+    if (method == "kijima1990") {
+      s.method = ship::DerivativeMethod::kijima1990;
+      s.derivatives = ship::kijima1990(p);
+    } else if (method == "clarke1983") {
+      s.method = ship::DerivativeMethod::clarke1983;
+      s.derivatives = ship::clarke1983(p);
+    } else {
+      throw InputError(path, Mapping::line(root["derivatives"]["method"]), "derivatives.method",
+                       method, "expected kijima1990 or clarke1983");
+    }
+  } else {
+    s.method = ship::DerivativeMethod::explicit_values;
+    s.derivatives = read_explicit(deriv);
+    if (deriv.has("nonlinear")) {
+      Mapping nl = deriv.child("nonlinear");
+      ship::NonlinearDerivatives& n = s.derivatives.nonlinear;
+      n.Y_bb = nl.number("Y_bb");
+      n.Y_rr = nl.number("Y_rr");
+      n.Y_bbr = nl.number("Y_bbr");
+      n.Y_brr = nl.number("Y_brr");
+      n.N_bb = nl.number("N_bb");
+      n.N_rr = nl.number("N_rr");
+      n.N_bbr = nl.number("N_bbr");
+      n.N_brr = nl.number("N_brr");
+      nl.finish();
+    } else {
+      s.derivatives.nonlinear = ship::kijima1990_nonlinear(p);
+    }
+    deriv.finish();
+  }
+  top.finish();
+  try {
+    ship::validate(p);
+    ship::validate(s.derivatives, p.name);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, 0, "", "", e.what());
+  }
+  return s;
+}
+
+ship::Ship load_ship(const std::string& preset_or_file) {
+  for (const auto& name : ship::preset_names()) {
+    if (name == preset_or_file) return ship::preset(name);
+  }
+  if (!std::filesystem::exists(preset_or_file)) {
+    std::string names;
+    for (const auto& n : ship::preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError("", 0, "--ship", preset_or_file,
+                     "neither a preset (" + names + ") nor an existing ship file");
+  }
+  return read_ship_file(preset_or_file);
+}
+
+}  // namespace dqsd::io
