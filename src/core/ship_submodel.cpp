@@ -29,9 +29,10 @@ ShipSubmodel::ShipSubmodel(ship::Ship ship, ShipSubmodelOptions options)
     const double v = options_.table_min_speed_mps +
                      (options_.table_max_speed_mps - options_.table_min_speed_mps) * i / (ns - 1);
     for (int j = 0; j < nd; ++j) {
-      const double d = options_.small_rudder_rad +
-                       (gear_.max_rad - options_.small_rudder_rad) * j / (nd - 1);
-      table_[static_cast<std::size_t>(i * nd + j)] = simulated_turn(v, d, true);
+      // Uniform in 1/δ: A_d and D go roughly as 1/δ (eq. 11-12), so they are nearly linear there.
+      const double inv = 1.0 / gear_.max_rad +
+                         (1.0 / options_.small_rudder_rad - 1.0 / gear_.max_rad) * j / (nd - 1);
+      table_[static_cast<std::size_t>(i * nd + j)] = simulated_turn(v, 1.0 / inv, true);
     }
   }
 }
@@ -78,7 +79,7 @@ ShipSubmodel::TurnGeometry ShipSubmodel::interpolate(double speed_mps, double ru
   int i = 0, j = 0;
   double wi = 0.0, wj = 0.0;
   locate(speed_mps, options_.table_min_speed_mps, options_.table_max_speed_mps, ns, i, wi);
-  locate(rudder_rad, options_.small_rudder_rad, gear_.max_rad, nd, j, wj);
+  locate(1.0 / rudder_rad, 1.0 / gear_.max_rad, 1.0 / options_.small_rudder_rad, nd, j, wj);
   const auto at = [&](int a, int b) { return table_[static_cast<std::size_t>(a * nd + b)]; };
   const TurnGeometry g00 = at(i, j), g01 = at(i, j + 1), g10 = at(i + 1, j), g11 = at(i + 1, j + 1);
   const auto mix = [&](double a, double b, double c, double d) {

@@ -40,8 +40,15 @@ TurningCircle simulate_turning_circle(const SwayYawModel& model, double delta0_r
     }
     s = next;
     if (out.completed) {
-      const double accel = std::abs(model.rate(s, delta0_rad).r_radps2);
-      if (accel < options.steady_yaw_accel_radps2 || side * s.psi_rad >= 4.0 * M_PI) break;
+      // The steady turn from Newton's method, started from the state at 180°; if it does not
+      // converge to a turn to the rudder's side, the simulation goes on to 720°.
+      const SteadyTurn steady = solve_steady_turn(model, s.delta_rad, s.v_mps, s.r_radps);
+      if (steady.converged && steady.r_radps * side > 0.0) {
+        s.v_mps = steady.v_mps;
+        s.r_radps = steady.r_radps;
+        break;
+      }
+      if (side * s.psi_rad >= 4.0 * M_PI) break;
     }
   }
   out.steady_yaw_rate_radps = s.r_radps;

@@ -34,14 +34,14 @@ struct ShipSubmodelOptions {
   double table_min_speed_mps = 2.0 * 1852.0 / 3600.0;
   double table_max_speed_mps = 32.0 * 1852.0 / 3600.0;
   int table_speed_count = 16;
-  int table_rudder_count = 13;   ///< from Δ to the rudder limit
+  int table_rudder_count = 13;   ///< from the rudder limit to Δ, uniform in 1/|δ₀|
   double simulation_step_s = 0.5;
 };
 
 /// Q(Θ(t)) for one ship. Course-stable at a speed: eq. (11)-(12) in closed form. Course-unstable:
 /// A_d is the advance at 90° of a simulated turn (yaw model with Kijima's second-order terms,
 /// steering gear of eq. 13), D the diameter 2V/|r| of its steady turn; both are tabulated on a
-/// (speed, |δ₀|) grid when the submodel is built and interpolated bilinearly, so that an update
+/// (speed, 1/|δ₀|) grid when the submodel is built and interpolated bilinearly, so that an update
 /// costs no simulation. Speeds outside the grid use its nearest edge.
 class ShipSubmodel {
  public:

@@ -9,7 +9,7 @@ struct TurningCircle {
   double advance_m = 0.0;            ///< distance along the approach course at 90° heading change
   double transfer_m = 0.0;           ///< distance across it at 90° heading change
   double tactical_diameter_m = 0.0;  ///< distance across at 180° heading change
-  double steady_diameter_m = 0.0;    ///< 2 V / |r| once the turn is steady
+  double steady_diameter_m = 0.0;    ///< 2 V / |r| of the steady turn (solve_steady_turn)
   double time_to_90_s = 0.0;
   double steady_yaw_rate_radps = 0.0;
   bool completed = false;            ///< false if 180° was not reached within max_time_s
@@ -18,8 +18,6 @@ struct TurningCircle {
 struct TurningOptions {
   double step_s = 0.25;
   double max_time_s = 7200.0;
-  /// After 180°, the turn is steady when |ṙ| < this (rad/s²) (or at 720° heading change).
-  double steady_yaw_accel_radps2 = 1e-8;
   /// Stop at 90° heading change (advance and transfer only; the rest stays 0).
   bool stop_at_90 = false;
 };
