@@ -2,6 +2,8 @@
 // The ship's yaw model: the linear sway-yaw pair of eq. (8), whose transfer functions are the
 // second-order Nomoto model of eq. (9)-(10), plus the steering gear of eq. (13) and, optionally,
 // Kijima's second-order hull terms for course-unstable ships (DESIGN.md §5.7).
+#include <cmath>
+
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/ship/ship.hpp"
 #include "dqsd/ship/steering_gear.hpp"
@@ -25,7 +27,11 @@ class SwayYawModel {
  public:
   SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms);
 
-  StateRate rate(const ShipState& s, double delta_order_rad) const;
+  StateRate rate(const ShipState& s, double delta_order_rad) const {
+    return rate(s, delta_order_rad, std::cos(s.psi_rad), std::sin(s.psi_rad));
+  }
+  /// The same with cos ψ and sin ψ given (the propagator computes them once per step).
+  StateRate rate(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
 
   /// The terms a ship needs: linear if its linear model is course-stable at this speed, else
   /// with the nonlinear terms.
@@ -41,6 +47,7 @@ class SwayYawModel {
   ship::SteeringGear gear_;
   ship::Derivatives d_;
   double sway_scale_, yaw_scale_;  // (U²/L)/(m'+m'_y), (U²/L²)/(I'+J')
+  double inv_speed_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
 };
 
 }  // namespace dqsd::motion

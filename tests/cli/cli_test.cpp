@@ -1,0 +1,111 @@
+// The dqsd executable: golden keys, exit codes and messages.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run_dqsd(const std::string& args) {
+  const std::string cmd = std::string(DQSD_BINARY) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(CliDomain, JsonHasExactlyTheDocumentedKeys) {
+  const CliRun r = run_dqsd("domain --speed-kn 16 --rudder-deg 35 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const std::vector<std::string> keys = {"R_fore_m", "R_aft_m", "R_starb_m", "R_port_m", "C", "k",
+                                         "K_per_s", "T1_s", "T2_s", "T3_s", "course_stable",
+                                         "advance_m", "turning_diameter_m", "t1_s", "method"};
+  EXPECT_EQ(j.size(), keys.size());
+  for (const auto& k : keys) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_FALSE(j["course_stable"].get<bool>());  // the Table 1 tanker (DESIGN.md §5.7)
+  EXPECT_NEAR(j["t1_s"].get<double>(), 12.20, 0.005);
+  EXPECT_NEAR(j["C"].get<double>(), 0.614389, 1e-6);  // default Ω = (1, 0, 0, 0)
+  EXPECT_NEAR(j["k"].get<double>(), 1.0, 1e-12);      // default Ξ = (0, 0, 0)
+  EXPECT_NEAR(j["R_fore_m"].get<double>(), 304.8 + j["advance_m"].get<double>(), 1e-9);
+}
+
+TEST(CliDomain, HumanAndEnvironmentOptionsReachTheModel) {
+  const CliRun r = run_dqsd("domain --speed-kn 15 --rudder-deg 20 --human -0.2,-0.2,-0.2 --env 0,1,1,1 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["k"].get<double>(), 1.198738, 1e-6);
+  EXPECT_NEAR(j["C"].get<double>(), 1.385611, 1e-6);
+}
+
+TEST(CliDomain, ReadableTableByDefault) {
+  const CliRun r = run_dqsd("domain --speed-kn 16 --rudder-deg 10");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("esso-osaka"), std::string::npos);
+  EXPECT_NE(r.out.find("fore"), std::string::npos);
+}
+
+TEST(CliDomain, BadInputExitsWith2AndNamesTheOptionAndValue) {
+  struct Case {
+    const char* args;
+    std::vector<const char*> fragments;
+  };
+  const Case cases[] = {
+      {"domain --speed-kn -3 --rudder-deg 10", {"--speed-kn", "-3"}},
+      {"domain --speed-kn nan --rudder-deg 10", {"--speed-kn"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --human 0.5,0,0", {"--human", "skill", "0.5"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --env 1,0,2,0", {"--env", "wave", "2"}},
+      {"domain --speed-kn 10 --rudder-deg 50", {"--rudder-deg", "50"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --alpha 0", {"--alpha", "0"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --ship nosuchship", {"--ship", "nosuchship"}},
+      {"domain --speed-kn 10", {"--rudder-deg"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --human 1,2", {"--human"}},
+      {"domain --speed-kn 10 --rudder-deg 10 --bogus", {"--bogus"}},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run_dqsd(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    for (const char* f : c.fragments) EXPECT_NE(r.out.find(f), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
+TEST(CliDomain, ShipFileWithANegativeFieldExitsWith2) {
+  const std::string path = "/tmp/dqsd_cli_bad_ship.yaml";
+  FILE* f = fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs("name: bad\nlength_m: -175\nbeam_m: 25\ndraft_m: 9\ndisplacement_m3: 20000\n"
+        "block_coefficient: 0.6\ndesign_speed_kn: 20\nrudder: {area_m2: 30, max_deg: 35, "
+        "rate_deg_s: 3, time_constant_s: 2.5}\nderivatives: {method: clarke1983}\n", f);
+  fclose(f);
+  const CliRun r = run_dqsd("domain --speed-kn 10 --rudder-deg 10 --ship " + path);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("length_m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("-175"), std::string::npos) << r.out;
+}
+
+TEST(CliHelp, DocumentsEveryOption) {
+  const CliRun top = run_dqsd("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.out.find("domain"), std::string::npos);
+  const CliRun r = run_dqsd("domain --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--ship", "--speed-kn", "--rudder-deg", "--human", "--env", "--alpha", "--json"}) {
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  }
+}
+
+}  // namespace
