@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Installs what a fresh Debian 12 machine lacks, builds dqsd (Release) and runs the main job.
-# Usage: ./setup.sh            install + build + run the main job
-#        ./setup.sh --deps     install only
+# dqsd set-up for a fresh Debian 12 machine.
+#   ./setup.sh          install the Debian packages, build (Release) and run the main job
+#   ./setup.sh test     install, build with warnings as errors, and run the test suite (CTest)
+#   ./setup.sh deps     install the Debian packages only
 set -euo pipefail
 cd "$(dirname "$0")"
+mode="${1:-run}"
 
 PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config git
   libeigen3-dev libompl-dev libfcl-dev coinor-libipopt-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev libcairo2-dev
@@ -18,11 +20,25 @@ for p in "${PACKAGES[@]}"; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "setup: installing ${missing[*]}"
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-[ "${1:-}" = "--deps" ] && exit 0
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=ON -DDQSD_BUILD_BENCHMARKS=ON
-cmake --build build -j"$(nproc)"
-./build/dqsd domain --speed-kn 16 --rudder-deg 35   # the main job until planning exists (issue "planning")
+jobs="$(nproc)"
+case "$mode" in
+  deps) ;;
+  run)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=OFF
+    cmake --build build -j"$jobs"
+    # The main job until route planning lands: the DQSD of the default ship (esso-osaka).
+    ./build/dqsd domain --speed-kn 16 --rudder-deg 35
+    ;;
+  test)
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=ON -DDQSD_BUILD_BENCHMARKS=ON \
+      -DDQSD_WERROR=ON
+    cmake --build build -j"$jobs"
+    ctest --test-dir build --output-on-failure -j"$jobs"
+    ;;
+  *) echo "usage: $0 [run|test|deps]" >&2; exit 2 ;;
+esac
