@@ -20,9 +20,17 @@ dqsd_layer(core
   SOURCES core/ship_submodel.cpp core/human_submodel.cpp core/circumstance_submodel.cpp core/dqsd.cpp
           core/signals.cpp
   PUBLIC_DEPS dqsd_domain dqsd_ship dqsd_motion)
-dqsd_layer(io
-  SOURCES io/ship_file.cpp io/input_error.cpp
+find_package(fcl REQUIRED)
+find_package(GEOS 3.10 REQUIRED)
+find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
+dqsd_layer(world
+  SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
+          world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp
   PUBLIC_DEPS dqsd_core
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
+dqsd_layer(io
+  SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp
+  PUBLIC_DEPS dqsd_world
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)

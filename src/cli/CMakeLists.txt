@@ -1,3 +1,3 @@
-add_executable(dqsd main.cpp domain_command.cpp)
+add_executable(dqsd main.cpp domain_command.cpp inspect_command.cpp)
 set_target_properties(dqsd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(dqsd PRIVATE dqsd_io dqsd_core dqsd_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -16,5 +16,6 @@ struct UsageError : std::runtime_error {
 using Action = std::function<int()>;
 
 Action add_domain_command(CLI::App& app);
+Action add_inspect_command(CLI::App& app);
 
 }  // namespace dqsd::cli

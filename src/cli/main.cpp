@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "dqsd 0.1.0");
   const Action domain = add_domain_command(app);
+  const Action inspect = add_inspect_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("domain")) return domain();
+    if (app.got_subcommand("inspect")) return inspect();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

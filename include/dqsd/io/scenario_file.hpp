@@ -1,0 +1,14 @@
+#pragma once
+// Scenario files (YAML, DESIGN.md §6 and the world issue): strict, projected to local metres.
+#include <string>
+
+#include "dqsd/world/scenario.hpp"
+
+namespace dqsd::io {
+
+/// Reads a scenario and its map (relative to the scenario file). Unknown keys, wrong types,
+/// out-of-range or non-finite values, a missing map, a start whose hull touches land, shoal or a
+/// restricted area, or a goal inside one, throw InputError naming the file, line, key and value.
+world::Scenario read_scenario(const std::string& path);
+
+}  // namespace dqsd::io

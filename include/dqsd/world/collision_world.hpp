@@ -1,0 +1,41 @@
+#pragma once
+// The static chart as collision geometry (FCL in src/world/collision_world.cpp only).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dqsd/domain/polygon.hpp"
+#include "dqsd/world/map.hpp"
+
+namespace dqsd::world {
+
+/// Convex pieces of every map area (convex_decomposition) as FCL convex prisms in a dynamic AABB
+/// tree (broad phase), queried with the own hull and the own domain. Not thread-safe: queries reuse
+/// one hull object; give each thread its own CollisionWorld (World does).
+class CollisionWorld {
+ public:
+  /// hull_B: the own hull in its body frame (convex, counter-clockwise).
+  CollisionWorld(const Map& map, const domain::Polygon& hull_B);
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Index of an area the hull at (p_W, psi) overlaps, or -1.
+  int hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const;
+
+  /// Distance from the hull to the nearest area (0 in contact; +inf for an empty map).
+  double clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const;
+
+  /// The convex pieces that overlap a convex region (W frame), by FCL's GJK.
+  std::vector<std::size_t> pieces_overlapping(const domain::Polygon& convex_W) const;
+
+  std::size_t piece_count() const;
+  const domain::Polygon& piece(std::size_t i) const;
+  std::size_t area_of_piece(std::size_t i) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dqsd::world

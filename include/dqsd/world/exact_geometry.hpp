@@ -1,0 +1,25 @@
+#pragma once
+// Exact, brute-force planar geometry: the reference the FCL collision world is tested against, and
+// the re-check of planned routes. O(n·m); no acceleration structures.
+#include "dqsd/domain/polygon.hpp"
+#include "dqsd/world/map.hpp"
+
+namespace dqsd::world {
+
+/// Distance between segments [a0, a1] and [b0, b1] (0 if they cross or touch).
+double segment_distance(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
+                        const Eigen::Vector2d& b0, const Eigen::Vector2d& b1);
+
+/// True if the closed polygons (rings) share a point: an edge crossing or one inside the other.
+bool rings_overlap(const domain::Polygon& a, const domain::Polygon& b);
+
+/// True if the polygon overlaps the area (its outer ring minus its holes).
+bool overlaps(const domain::Polygon& hull_W, const MapPolygon& area);
+
+/// Distance from the polygon to the area: 0 if they overlap, else the least edge-to-edge distance.
+double distance(const domain::Polygon& hull_W, const MapPolygon& area);
+
+/// Distance between two closed polygons (0 if they overlap).
+double distance(const domain::Polygon& a, const domain::Polygon& b);
+
+}  // namespace dqsd::world

@@ -1,0 +1,60 @@
+#pragma once
+// A planning problem in local metres, as read from a scenario file (io/) or built in memory.
+#include <string>
+#include <vector>
+
+#include "dqsd/ship/ship.hpp"
+#include "dqsd/world/conditions.hpp"
+#include "dqsd/world/geo.hpp"
+#include "dqsd/world/map.hpp"
+#include "dqsd/world/traffic.hpp"
+
+namespace dqsd::world {
+
+struct OwnShip {
+  ship::Ship ship;
+  Eigen::Vector2d start_W = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  NavigatorSchedule navigator;
+};
+
+struct Goal {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;
+};
+
+/// Weights of the planner's objective (per second of the route): cost = ∫ (w_time + w_domain ·
+/// Σ intrusion degrees + w_rudder · (δ/δ_max)²) dt. Defaults: a second of full intrusion (degree 1,
+/// the other ship at the own ship's position) costs as much as 10 minutes of sailing; a second at
+/// full rudder as much as 0.1 s of sailing.
+struct PlannerOptions {
+  std::string name = "sst";
+  double time_s = 5.0;
+  unsigned seed = 1;
+  bool seed_given = false;
+  double w_time = 1.0;
+  double w_domain = 600.0;
+  double w_rudder = 0.1;
+  bool domain_hard = false;   ///< any domain intrusion makes a state invalid
+  int iterations = 0;         ///< > 0: an iteration budget instead of the wall-clock limit
+};
+
+struct SmoothingOptions {
+  bool enabled = true;
+};
+
+struct Scenario {
+  std::string name;
+  std::string source;  ///< the scenario file, for messages
+  LocalProjection projection{GeoPoint{}};
+  Map map;
+  OwnShip own;
+  Goal goal;
+  ConditionField conditions;
+  std::vector<TargetShip> targets;
+  PlannerOptions planner;
+  SmoothingOptions smoothing;
+};
+
+}  // namespace dqsd::world

@@ -1,0 +1,92 @@
+#pragma once
+// The world of one scenario: is the own ship at this pose and time clear, and by how much does it
+// intrude on anyone's domain?
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dqsd/core/dqsd.hpp"
+#include "dqsd/world/collision_world.hpp"
+#include "dqsd/world/scenario.hpp"
+
+namespace dqsd::world {
+
+/// The own ship at one instant.
+struct OwnPose {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+  double psi_rad = 0.0;
+  double speed_mps = 0.0;
+  double rudder_order_rad = 0.0;
+  double t_s = 0.0;
+};
+
+enum class IntrusionKind {
+  area_in_own_domain,    ///< land, shoal or restricted area inside the own domain
+  target_in_own_domain,  ///< a target's hull inside the own domain
+  own_in_target_domain,  ///< the own hull inside a target's domain
+};
+const char* to_string(IntrusionKind kind);
+
+struct Intrusion {
+  IntrusionKind kind = IntrusionKind::area_in_own_domain;
+  std::string id;       ///< area or target id
+  double degree = 0.0;  ///< intrusion degree in (0, 1]: 1 - the smallest gauge over the intruder
+};
+
+struct ClearanceReport {
+  bool hull_contact = false;
+  std::string contact_id;        ///< what the hull touches (area or target id)
+  double min_clearance_m = 0.0;  ///< hull to nearest area or target hull (0 in contact)
+  double area_clearance_m = 0.0; ///< hull to nearest area
+  std::vector<Intrusion> intrusions;
+
+  double max_degree() const;
+  double sum_of_degrees() const;
+};
+
+/// Built once per scenario; queries are const but reuse scratch FCL objects, so one World per
+/// thread (construction is cheap next to planning).
+class World {
+ public:
+  explicit World(Scenario scenario);
+  ~World();
+
+  const Scenario& scenario() const { return scenario_; }
+  const DqsdModel& own_model() const { return *own_model_; }
+  const CollisionWorld& collision() const { return *collision_; }
+
+  /// The own hull (rectangle L x B about midships) at a pose, W frame.
+  domain::Polygon own_hull_W(const Eigen::Vector2d& p_W, double psi_rad) const;
+  domain::Polygon target_hull_W(std::size_t i, const TargetPose& pose) const;
+
+  /// Ω at a point and time (zones, schedule, automatic congestion).
+  Circumstances conditions_at(const Eigen::Vector2d& p_W, double t_s) const;
+
+  DqsdParameters own_domain(const OwnPose& pose) const;
+  domain::Qsd target_domain(std::size_t i, double t_s) const;
+
+  /// Hull contact with areas or target hulls only (the planner's validity test).
+  bool hull_clear(const OwnPose& pose, std::string* contact_id = nullptr) const;
+
+  /// The full report: contact, clearances and every domain intrusion.
+  ClearanceReport query(const OwnPose& pose) const;
+
+ private:
+  Scenario scenario_;
+  std::unique_ptr<DqsdModel> own_model_;
+  std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
+  std::unique_ptr<CollisionWorld> collision_;
+  HumanSubmodel human_;
+  CircumstanceSubmodel circumstance_;
+};
+
+/// Smallest value of f_k (eq. 2) of the QSD over a convex polygon given in the domain's body frame;
+/// 0 if the polygon contains the ship's reference point. f_k is convex along each edge, so each
+/// edge is minimised by golden-section search.
+double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& polygon_B);
+
+/// Intrusion degree of a convex polygon (W frame) into a domain at (p_W, psi): 1 - min gauge.
+double intrusion_degree(const domain::Qsd& qsd, const Eigen::Vector2d& p_W, double psi_rad,
+                        const domain::Polygon& polygon_W);
+
+}  // namespace dqsd::world

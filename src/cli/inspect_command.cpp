@@ -1,0 +1,133 @@
+// `dqsd inspect`: what a scenario contains, and the clearance report for one pose.
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::cli {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+struct InspectOptions {
+  std::string scenario;
+  double at_time_s = NAN;
+  std::vector<double> pose;  // lat, lon, heading_deg
+  double speed_kn = NAN;
+  double rudder_deg = 0.0;
+  bool json = false;
+};
+
+nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
+  nlohmann::ordered_json j;
+  j["hull_contact"] = r.hull_contact;
+  if (r.hull_contact) j["contact_id"] = r.contact_id;
+  j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m) : nlohmann::json();
+  j["intrusions"] = nlohmann::json::array();
+  for (const auto& i : r.intrusions) {
+    j["intrusions"].push_back({{"kind", world::to_string(i.kind)}, {"id", i.id}, {"degree", i.degree}});
+  }
+  return j;
+}
+
+int run(const InspectOptions& o) {
+  world::Scenario sc = io::read_scenario(o.scenario);
+  const world::World w(std::move(sc));
+  const world::Scenario& s = w.scenario();
+  if (!o.pose.empty() || std::isfinite(o.at_time_s)) {
+    if (o.pose.size() != 3) throw UsageError("--pose needs LAT,LON,HEADING_DEG");
+    if (!std::isfinite(o.at_time_s) || o.at_time_s < 0.0) throw UsageError("--at-time must be a time >= 0 s");
+    if (std::abs(o.pose[0]) > 90.0 || std::abs(o.pose[1]) > 180.0 || !std::isfinite(o.pose[2])) {
+      throw UsageError("--pose " + std::to_string(o.pose[0]) + "," + std::to_string(o.pose[1]) +
+                       ": latitude must be in [-90, 90], longitude in [-180, 180]");
+    }
+    world::OwnPose pose;
+    pose.p_W = s.projection.to_local({o.pose[0], o.pose[1]});
+    pose.psi_rad = o.pose[2] * kDeg;
+    pose.t_s = o.at_time_s;
+    pose.speed_mps = std::isfinite(o.speed_kn) ? o.speed_kn * kKnot : s.own.speed_mps;
+    if (!(pose.speed_mps > 0.0)) throw UsageError("--speed-kn must be > 0");
+    pose.rudder_order_rad = o.rudder_deg * kDeg;
+    const world::ClearanceReport r = w.query(pose);
+    if (o.json) {
+      std::cout << report_json(r).dump(2) << "\n";
+    } else {
+      std::cout << "hull contact: " << (r.hull_contact ? "yes (" + r.contact_id + ")" : "no") << "\n";
+      std::cout << "min clearance: " << r.min_clearance_m << " m\n";
+      for (const auto& i : r.intrusions) {
+        std::cout << "intrusion: " << world::to_string(i.kind) << " " << i.id << " degree " << i.degree << "\n";
+      }
+    }
+    return kDone;
+  }
+  // Summary.
+  int land = 0, shoal = 0, restricted = 0;
+  double min_n = INFINITY, max_n = -INFINITY, min_e = INFINITY, max_e = -INFINITY;
+  for (const auto& a : s.map.polygons) {
+    (a.kind == world::AreaKind::land ? land : a.kind == world::AreaKind::shoal ? shoal : restricted)++;
+    for (const auto& p : a.outer) {
+      min_n = std::min(min_n, p.x()); max_n = std::max(max_n, p.x());
+      min_e = std::min(min_e, p.y()); max_e = std::max(max_e, p.y());
+    }
+  }
+  world::OwnPose start;
+  start.p_W = s.own.start_W;
+  start.psi_rad = s.own.heading_rad;
+  start.speed_mps = s.own.speed_mps;
+  const world::ClearanceReport at_start = w.query(start);
+  const bool goal_clear = [&] {
+    for (const auto& a : s.map.polygons) if (world::contains(a, s.goal.p_W)) return false;
+    return true;
+  }();
+  nlohmann::ordered_json j;
+  j["name"] = s.name;
+  j["polygons"] = {{"land", land}, {"shoal", shoal}, {"restricted", restricted},
+                   {"convex_pieces", w.collision().piece_count()}};
+  j["targets"] = s.targets.size();
+  j["condition_zones"] = s.conditions.zones.size();
+  if (!s.map.polygons.empty()) {
+    j["extent_m"] = {{"north_min", min_n}, {"north_max", max_n}, {"east_min", min_e}, {"east_max", max_e},
+                     {"width_east_m", max_e - min_e}, {"height_north_m", max_n - min_n}};
+  }
+  j["start_clear"] = !at_start.hull_contact;
+  j["goal_clear"] = goal_clear;
+  j["start_to_goal_m"] = (s.goal.p_W - s.own.start_W).norm();
+  j["start_report"] = report_json(at_start);
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "scenario '" << s.name << "': " << land << " land, " << shoal << " shoal, " << restricted
+              << " restricted polygons (" << w.collision().piece_count() << " convex pieces), "
+              << s.targets.size() << " targets, " << s.conditions.zones.size() << " condition zones\n";
+    if (!s.map.polygons.empty()) {
+      std::cout << "extent: " << (max_n - min_n) << " m north-south x " << (max_e - min_e) << " m east-west\n";
+    }
+    std::cout << "start " << (at_start.hull_contact ? "NOT clear" : "clear") << ", goal "
+              << (goal_clear ? "clear" : "NOT clear") << ", " << j["start_to_goal_m"].get<double>()
+              << " m apart\n";
+  }
+  return kDone;
+}
+
+}  // namespace
+
+Action add_inspect_command(CLI::App& app) {
+  auto o = std::make_shared<InspectOptions>();
+  CLI::App* cmd = app.add_subcommand("inspect", "Summarise a scenario, or report the clearance of one pose");
+  cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
+  cmd->add_option("--at-time", o->at_time_s, "Time of the pose, s from the scenario start");
+  cmd->add_option("--pose", o->pose, "Own pose LAT,LON,HEADING_DEG")->delimiter(',')->expected(3);
+  cmd->add_option("--speed-kn", o->speed_kn, "Own speed for the domain (default: the scenario's)");
+  cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder order for the domain (default 0)");
+  cmd->add_flag("--json", o->json, "Print JSON");
+  return [o] { return run(*o); };
+}
+
+}  // namespace dqsd::cli

@@ -1,0 +1,143 @@
+#include "dqsd/io/geojson.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/world/polygon_ops.hpp"
+
+namespace dqsd::io {
+namespace {
+
+using nlohmann::json;
+
+struct Reader {
+  const std::string& file;
+  const world::LocalProjection& projection;
+
+  [[noreturn]] void fail(const std::string& where, const std::string& value,
+                         const std::string& problem) const {
+    throw InputError(file, 0, where, value, problem);
+  }
+
+  domain::Polygon ring(const json& positions, const std::string& where) const {
+    if (!positions.is_array()) fail(where, "", "a ring must be an array of [lon, lat] positions");
+    domain::Polygon out;
+    std::vector<world::GeoPoint> geo;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      const json& p = positions[i];
+      const std::string at = where + "[" + std::to_string(i) + "]";
+      if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number()) {
+        fail(at, p.dump(), "a position must be [lon, lat] numbers");
+      }
+      const double lon = p[0].get<double>(), lat = p[1].get<double>();
+      if (!std::isfinite(lon) || std::abs(lon) > 180.0) fail(at, p.dump(), "longitude outside [-180, 180]");
+      if (!std::isfinite(lat) || std::abs(lat) > 90.0) fail(at, p.dump(), "latitude outside [-90, 90]");
+      if (!geo.empty() && geo.back().lat_deg == lat && geo.back().lon_deg == lon) {
+        fail(at, p.dump(), "repeats the previous position");
+      }
+      geo.push_back({lat, lon});
+    }
+    if (geo.size() < 4) fail(where, "", "a ring needs at least 4 positions (3 distinct, closed)");
+    if (geo.front().lat_deg != geo.back().lat_deg || geo.front().lon_deg != geo.back().lon_deg) {
+      fail(where, "", "the ring is not closed (its last position must equal its first)");
+    }
+    geo.pop_back();
+    for (const auto& g : geo) out.push_back(projection.to_local(g));
+    return out;
+  }
+
+  world::MapPolygon polygon(const json& rings, const std::string& id, world::AreaKind kind,
+                            const std::string& where) const {
+    if (!rings.is_array() || rings.empty()) fail(where, "", "a Polygon needs at least one ring");
+    world::MapPolygon area;
+    area.id = id;
+    area.kind = kind;
+    area.outer = ring(rings[0], where + ".coordinates[0]");
+    if (domain::signed_area(area.outer) < 0.0) std::reverse(area.outer.begin(), area.outer.end());
+    for (std::size_t h = 1; h < rings.size(); ++h) {
+      domain::Polygon hole = ring(rings[h], where + ".coordinates[" + std::to_string(h) + "]");
+      if (domain::signed_area(hole) > 0.0) std::reverse(hole.begin(), hole.end());
+      area.holes.push_back(std::move(hole));
+    }
+    const std::string reason = world::invalid_reason(area);
+    if (!reason.empty()) fail(where, id, "invalid polygon: " + reason);
+    return area;
+  }
+};
+
+world::AreaKind kind_of(const json& props, const Reader& r, const std::string& where) {
+  if (!props.is_object() || !props.contains("kind") || !props["kind"].is_string()) {
+    r.fail(where + ".properties.kind", "", "required: land, shoal or restricted");
+  }
+  const std::string k = props["kind"].get<std::string>();
+  if (k == "land") return world::AreaKind::land;
+  if (k == "shoal") return world::AreaKind::shoal;
+  if (k == "restricted") return world::AreaKind::restricted;
+  r.fail(where + ".properties.kind", k, "expected land, shoal or restricted");
+}
+
+void read_feature(const json& f, std::size_t index, const Reader& r, world::Map& map) {
+  const std::string where = "features[" + std::to_string(index) + "]";
+  if (!f.is_object() || f.value("type", "") != "Feature") r.fail(where + ".type", "", "expected a Feature");
+  const json props = f.contains("properties") ? f["properties"] : json::object();
+  std::string id = "feature-" + std::to_string(index);
+  if (f.contains("id") && (f["id"].is_string() || f["id"].is_number())) {
+    id = f["id"].is_string() ? f["id"].get<std::string>() : f["id"].dump();
+  } else if (props.is_object() && props.contains("name") && props["name"].is_string()) {
+    id = props["name"].get<std::string>();
+  }
+  const world::AreaKind kind = kind_of(props, r, where);
+  if (!f.contains("geometry") || !f["geometry"].is_object()) r.fail(where + ".geometry", "", "required");
+  const json& g = f["geometry"];
+  const std::string type = g.value("type", "");
+  if (!g.contains("coordinates")) r.fail(where + ".geometry.coordinates", "", "required");
+  if (type == "Polygon") {
+    map.polygons.push_back(r.polygon(g["coordinates"], id, kind, where + ".geometry"));
+  } else if (type == "MultiPolygon") {
+    const json& parts = g["coordinates"];
+    if (!parts.is_array()) r.fail(where + ".geometry.coordinates", "", "expected an array of polygons");
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      map.polygons.push_back(r.polygon(parts[p], id + "#" + std::to_string(p), kind,
+                                       where + ".geometry.coordinates[" + std::to_string(p) + "]"));
+    }
+  } else {
+    r.fail(where + ".geometry.type", type, "expected Polygon or MultiPolygon");
+  }
+}
+
+}  // namespace
+
+world::Map parse_geojson_map(const std::string& text, const std::string& file,
+                             const world::LocalProjection& projection) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(file, 0, "", "", std::string("not valid JSON: ") + e.what());
+  }
+  const Reader r{file, projection};
+  world::Map map;
+  const std::string type = root.is_object() ? root.value("type", "") : "";
+  if (type == "FeatureCollection") {
+    if (!root.contains("features") || !root["features"].is_array()) r.fail("features", "", "required array");
+    for (std::size_t i = 0; i < root["features"].size(); ++i) read_feature(root["features"][i], i, r, map);
+  } else if (type == "Feature") {
+    read_feature(root, 0, r, map);
+  } else {
+    r.fail("type", type, "not GeoJSON: expected a FeatureCollection or a Feature");
+  }
+  return map;
+}
+
+world::Map read_geojson_map(const std::string& path, const world::LocalProjection& projection) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "", "map file not found or not readable");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_geojson_map(ss.str(), path, projection);
+}
+
+}  // namespace dqsd::io

@@ -1,0 +1,290 @@
+#include "dqsd/io/scenario_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "dqsd/io/geojson.hpp"
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/io/ship_file.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+#include "dqsd/world/polygon_ops.hpp"
+#include "yaml_mapping.hpp"
+
+namespace dqsd::io {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+world::GeoPoint geo_point(Mapping& m) {
+  return {m.in_range("lat", -90.0, 90.0), m.in_range("lon", -180.0, 180.0)};
+}
+
+NavigatorState navigator_values(Mapping& m) {
+  return {m.in_range("skill", -1.0, 0.0), m.in_range("physical", -1.0, 0.0),
+          m.in_range("mental", -1.0, 0.0)};
+}
+
+world::NavigatorSchedule navigator(const YAML::Node& node, const std::string& file,
+                                   const std::string& path) {
+  world::NavigatorSchedule s;
+  if (node.IsSequence()) {
+    double last = -INFINITY;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      Mapping e(node[i], file, path + "[" + std::to_string(i) + "]");
+      const double t = e.number("t_s");
+      if (t < last) e.fail("t_s", "schedule times must not decrease");
+      last = t;
+      s.entries.push_back({t, navigator_values(e)});
+      e.finish();
+    }
+    if (s.entries.empty()) throw InputError(file, Mapping::line(node), path, "", "empty schedule");
+  } else {
+    Mapping m(node, file, path);
+    s.entries.push_back({0.0, navigator_values(m)});
+    m.finish();
+  }
+  return s;
+}
+
+void read_override(Mapping& m, world::CircumstanceOverride& o) {
+  if (m.has("visibility")) o.visibility = m.in_range("visibility", 0.0, 1.0);
+  if (m.has("wind")) o.wind = m.in_range("wind", 0.0, 1.0);
+  if (m.has("wave")) o.wave = m.in_range("wave", 0.0, 1.0);
+  if (m.has("congestion")) o.congestion = m.in_range("congestion", 0.0, 1.0);
+}
+
+domain::Polygon lonlat_polygon(const YAML::Node& node, const std::string& file,
+                               const std::string& path, const world::LocalProjection& proj) {
+  if (!node.IsSequence() || node.size() < 3) {
+    throw InputError(file, Mapping::line(node), path, "", "a polygon needs at least 3 [lon, lat] points");
+  }
+  domain::Polygon poly;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node p = node[i];
+    double lon = 0.0, lat = 0.0;
+    if (!p.IsSequence() || p.size() != 2 || !YAML::convert<double>::decode(p[0], lon) ||
+        !YAML::convert<double>::decode(p[1], lat) || !std::isfinite(lon) || !std::isfinite(lat) ||
+        std::abs(lon) > 180.0 || std::abs(lat) > 90.0) {
+      throw InputError(file, Mapping::line(p), path + "[" + std::to_string(i) + "]", "",
+                       "expected [lon, lat] with |lon| <= 180 and |lat| <= 90");
+    }
+    poly.push_back(proj.to_local({lat, lon}));
+  }
+  if (poly.size() > 3 && poly.front() == poly.back()) poly.pop_back();  // closed or not: both fine
+  if (domain::signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
+  world::MapPolygon check{path, world::AreaKind::restricted, poly, {}};
+  const std::string reason = world::invalid_reason(check);
+  if (!reason.empty()) throw InputError(file, Mapping::line(node), path, "", "invalid polygon: " + reason);
+  return poly;
+}
+
+ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir, const std::string& default_preset) {
+  const bool has_preset = m.has("preset"), has_file = m.has("ship_file");
+  if (has_preset && has_file) m.fail("ship_file", "give either preset or ship_file, not both");
+  if (has_file) return read_ship_file((dir / m.text("ship_file")).string());
+  const std::string name = has_preset ? m.text("preset") : default_preset;
+  try {
+    return ship::preset(name);
+  } catch (const std::invalid_argument& e) {
+    m.fail("preset", e.what());
+  }
+}
+
+}  // namespace
+
+world::Scenario read_scenario(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "not valid YAML: " + e.msg);
+  }
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  Mapping top(root, path, "");
+  world::Scenario sc;
+  sc.source = path;
+  sc.name = top.text("name");
+
+  // Own ship first: the default origin is its start.
+  Mapping own = top.child("own_ship");
+  sc.own.ship = ship_from(own, dir, ship::default_preset_name());
+  Mapping start = own.child("start");
+  const world::GeoPoint start_geo = geo_point(start);
+  const double heading_deg = start.number("heading_deg");
+  const double speed_kn = start.number("speed_kn");
+  if (speed_kn <= 0.0 || speed_kn > 50.0) start.fail("speed_kn", "must be in (0, 50] kn");
+  start.finish();
+  if (own.has("navigator")) {
+    sc.own.navigator = navigator(own.get("navigator"), path, "own_ship.navigator");
+  } else {
+    sc.own.navigator.entries.push_back({0.0, NavigatorState{}});
+  }
+  own.finish();
+
+  world::GeoPoint origin = start_geo;
+  if (top.has("origin")) {
+    Mapping o = top.child("origin");
+    origin = geo_point(o);
+    o.finish();
+  }
+  sc.projection = world::LocalProjection(origin);
+  sc.own.start_W = sc.projection.to_local(start_geo);
+  sc.own.heading_rad = heading_deg * kDeg;
+  sc.own.speed_mps = speed_kn * kKnot;
+
+  if (top.has("map")) {
+    const std::string map_path = (dir / top.text("map")).string();
+    if (!std::filesystem::exists(map_path)) {
+      top.fail("map", "map file not found: " + map_path);
+    }
+    sc.map = read_geojson_map(map_path, sc.projection);
+  }
+
+  Mapping goal = top.child("goal");
+  sc.goal.p_W = sc.projection.to_local(geo_point(goal));
+  sc.goal.radius_m = goal.positive("radius_m");
+  goal.finish();
+
+  if (top.has("conditions")) {
+    Mapping c = top.child("conditions");
+    world::ConditionField& f = sc.conditions;
+    if (c.has("visibility")) f.base.visibility = c.in_range("visibility", 0.0, 1.0);
+    if (c.has("wind")) f.base.wind = c.in_range("wind", 0.0, 1.0);
+    if (c.has("wave")) f.base.wave = c.in_range("wave", 0.0, 1.0);
+    if (c.has("congestion")) {
+      const YAML::Node n = c.get("congestion");
+      if (n.IsScalar() && n.Scalar() == "auto") {
+        f.congestion_auto = true;
+      } else {
+        f.base.congestion = c.in_range("congestion", 0.0, 1.0);
+      }
+    }
+    if (c.has("schedule")) {
+      const YAML::Node list = c.sequence("schedule");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        Mapping e(list[i], path, "conditions.schedule[" + std::to_string(i) + "]");
+        world::ConditionChange change;
+        change.t_s = e.number("t_s");
+        read_override(e, change.values);
+        e.finish();
+        f.schedule.push_back(change);
+      }
+    }
+    if (c.has("zones")) {
+      const YAML::Node list = c.sequence("zones");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string at = "conditions.zones[" + std::to_string(i) + "]";
+        Mapping z(list[i], path, at);
+        world::ConditionZone zone;
+        zone.name = z.text("name");
+        zone.polygon_W = lonlat_polygon(z.get("polygon"), path, at + ".polygon", sc.projection);
+        read_override(z, zone.values);
+        z.finish();
+        f.zones.push_back(zone);
+      }
+    }
+    c.finish();
+  }
+
+  if (top.has("targets")) {
+    const YAML::Node list = top.sequence("targets");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "targets[" + std::to_string(i) + "]";
+      Mapping t(list[i], path, at);
+      world::TargetShip target;
+      target.id = t.text("id");
+      for (const auto& other : sc.targets) {
+        if (other.id == target.id) t.fail("id", "duplicate target id");
+      }
+      if (t.has("preset") || t.has("ship_file")) target.ship = ship_from(t, dir, "");
+      Mapping pos = t.child("position");
+      target.start_W = sc.projection.to_local(geo_point(pos));
+      pos.finish();
+      target.speed_mps = t.in_range("speed_kn", 0.0, 50.0) * kKnot;
+      const bool has_course = t.has("course_deg"), has_waypoints = t.has("waypoints");
+      if (has_course == has_waypoints) t.fail("course_deg", "give exactly one of course_deg and waypoints");
+      if (has_course) target.course_rad = t.number("course_deg") * kDeg;
+      if (has_waypoints) {
+        const YAML::Node wps = t.sequence("waypoints");
+        target.waypoints_W.push_back(target.start_W);
+        for (std::size_t w = 0; w < wps.size(); ++w) {
+          Mapping wp(wps[w], path, at + ".waypoints[" + std::to_string(w) + "]");
+          target.waypoints_W.push_back(sc.projection.to_local(geo_point(wp)));
+          wp.finish();
+        }
+        if (wps.size() == 0) t.fail("waypoints", "needs at least one waypoint");
+      }
+      if (target.ship) {
+        target.length_m = target.ship->particulars.length_m;
+        target.beam_m = target.ship->particulars.beam_m;
+        if (t.has("length_m")) target.length_m = t.positive("length_m");
+        if (t.has("beam_m")) target.beam_m = t.positive("beam_m");
+      } else {
+        target.length_m = t.positive("length_m");
+        target.beam_m = t.positive("beam_m");
+      }
+      if (t.has("navigator")) {
+        Mapping n = t.child("navigator");
+        target.navigator = navigator_values(n);
+        n.finish();
+      }
+      t.finish();
+      sc.targets.push_back(target);
+    }
+  }
+
+  if (top.has("planner")) {
+    Mapping p = top.child("planner");
+    world::PlannerOptions& o = sc.planner;
+    if (p.has("name")) o.name = p.text("name");
+    if (p.has("time_s")) o.time_s = p.positive("time_s");
+    if (p.has("seed")) {
+      const double seed = p.in_range("seed", 0.0, 4294967295.0);
+      if (seed != std::floor(seed)) p.fail("seed", "must be a whole number");
+      o.seed = static_cast<unsigned>(seed);
+      o.seed_given = true;
+    }
+    if (p.has("iterations")) o.iterations = static_cast<int>(p.in_range("iterations", 1.0, 1e9));
+    if (p.has("w_time")) o.w_time = p.in_range("w_time", 0.0, 1e9);
+    if (p.has("w_domain")) o.w_domain = p.in_range("w_domain", 0.0, 1e9);
+    if (p.has("w_rudder")) o.w_rudder = p.in_range("w_rudder", 0.0, 1e9);
+    if (p.has("domain")) {
+      const std::string d = p.text("domain");
+      if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
+      o.domain_hard = d == "hard";
+    }
+    p.finish();
+  }
+  if (top.has("smoothing")) {
+    Mapping s = top.child("smoothing");
+    if (s.has("enabled")) sc.smoothing.enabled = s.boolean("enabled");
+    s.finish();
+  }
+  top.finish();
+
+  // Start and goal must be in open water.
+  const auto& part = sc.own.ship.particulars;
+  domain::Polygon hull;
+  const double c = std::cos(sc.own.heading_rad), s = std::sin(sc.own.heading_rad);
+  for (const auto& q : domain::hull_rectangle(part.length_m, part.beam_m)) {
+    hull.emplace_back(sc.own.start_W.x() + c * q.x() - s * q.y(), sc.own.start_W.y() + s * q.x() + c * q.y());
+  }
+  for (const auto& area : sc.map.polygons) {
+    if (world::overlaps(hull, area)) {
+      throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
+                       std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg),
+                       std::string("the own hull at the start touches ") + world::to_string(area.kind) +
+                           " '" + area.id + "'");
+    }
+    if (world::contains(area, sc.goal.p_W)) {
+      throw InputError(path, Mapping::line(root["goal"]), "goal", "",
+                       std::string("the goal lies inside ") + world::to_string(area.kind) + " '" +
+                           area.id + "'");
+    }
+  }
+  return sc;
+}
+
+}  // namespace dqsd::io

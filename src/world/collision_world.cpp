@@ -1,0 +1,130 @@
+#include "dqsd/world/collision_world.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <limits>
+
+#include "dqsd/world/polygon_ops.hpp"
+
+namespace dqsd::world {
+namespace {
+
+// Every prism spans the same z-range (DESIGN.md §8), so only the planar geometry decides.
+constexpr double kHalfHeight = 1.0;
+
+/// A planar convex polygon (counter-clockwise) as an FCL convex prism; faces wound outwards.
+std::shared_ptr<fcl::Convexd> prism(const domain::Polygon& poly) {
+  const int n = static_cast<int>(poly.size());
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+  for (const auto& p : poly) vertices->emplace_back(p.x(), p.y(), -kHalfHeight);
+  for (const auto& p : poly) vertices->emplace_back(p.x(), p.y(), kHalfHeight);
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->push_back(n);  // bottom, clockwise seen from above (normal -z)
+  for (int i = n - 1; i >= 0; --i) faces->push_back(i);
+  faces->push_back(n);  // top
+  for (int i = 0; i < n; ++i) faces->push_back(n + i);
+  for (int i = 0; i < n; ++i) {  // sides
+    const int j = (i + 1) % n;
+    faces->insert(faces->end(), {4, i, j, n + j, n + i});
+  }
+  return std::make_shared<fcl::Convexd>(vertices, n + 2, faces);
+}
+
+fcl::Transform3d pose(const Eigen::Vector2d& p_W, double psi_rad) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = fcl::Vector3d(p_W.x(), p_W.y(), 0.0);
+  tf.linear() = Eigen::AngleAxisd(psi_rad, fcl::Vector3d::UnitZ()).toRotationMatrix();
+  return tf;
+}
+
+struct Piece {
+  domain::Polygon polygon;
+  std::size_t area;
+};
+
+struct OverlapData {
+  std::vector<std::size_t> hits;
+  bool first_only = false;
+};
+
+bool collect_overlaps(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* d = static_cast<OverlapData*>(data);
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  fcl::CollisionResultd result;
+  if (fcl::collide(a, b, request, result) > 0) {
+    // The piece is whichever object carries a piece index (the query object carries none).
+    auto* index = static_cast<std::size_t*>(a->getUserData() ? a->getUserData() : b->getUserData());
+    d->hits.push_back(*index);
+    return d->first_only;  // true stops the broad phase
+  }
+  return false;
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  std::vector<Piece> pieces;
+  std::vector<std::size_t> indices;  // user data of each piece object
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd manager;
+  std::unique_ptr<fcl::CollisionObjectd> hull;
+};
+
+CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
+    : impl_(std::make_unique<Impl>()) {
+  for (std::size_t a = 0; a < map.polygons.size(); ++a) {
+    for (auto& piece : convex_decomposition(map.polygons[a])) impl_->pieces.push_back({piece, a});
+  }
+  impl_->indices.resize(impl_->pieces.size());
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (std::size_t i = 0; i < impl_->pieces.size(); ++i) {
+    impl_->indices[i] = i;
+    auto obj = std::make_unique<fcl::CollisionObjectd>(prism(impl_->pieces[i].polygon));
+    obj->setUserData(&impl_->indices[i]);
+    obj->computeAABB();
+    raw.push_back(obj.get());
+    impl_->objects.push_back(std::move(obj));
+  }
+  impl_->manager.registerObjects(raw);
+  impl_->manager.setup();
+  impl_->hull = std::make_unique<fcl::CollisionObjectd>(prism(hull_B));
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+int CollisionWorld::hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const {
+  impl_->hull->setTransform(pose(p_W, psi_rad));
+  impl_->hull->computeAABB();
+  OverlapData data;
+  data.first_only = true;
+  impl_->manager.collide(impl_->hull.get(), &data, collect_overlaps);
+  return data.hits.empty() ? -1 : static_cast<int>(impl_->pieces[data.hits.front()].area);
+}
+
+double CollisionWorld::clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const {
+  if (impl_->pieces.empty()) return std::numeric_limits<double>::infinity();
+  impl_->hull->setTransform(pose(p_W, psi_rad));
+  impl_->hull->computeAABB();
+  fcl::DefaultDistanceData<double> data;
+  data.request.gjk_solver_type = fcl::GST_INDEP;
+  impl_->manager.distance(impl_->hull.get(), &data, fcl::DefaultDistanceFunction<double>);
+  return std::max(0.0, data.result.min_distance);
+}
+
+std::vector<std::size_t> CollisionWorld::pieces_overlapping(const domain::Polygon& convex_W) const {
+  fcl::CollisionObjectd query(prism(convex_W));
+  query.computeAABB();
+  OverlapData data;
+  impl_->manager.collide(&query, &data, collect_overlaps);
+  return data.hits;
+}
+
+std::size_t CollisionWorld::piece_count() const { return impl_->pieces.size(); }
+const domain::Polygon& CollisionWorld::piece(std::size_t i) const { return impl_->pieces[i].polygon; }
+std::size_t CollisionWorld::area_of_piece(std::size_t i) const { return impl_->pieces[i].area; }
+
+}  // namespace dqsd::world
