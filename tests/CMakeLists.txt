@@ -1,7 +1,7 @@
 include(GoogleTest)
 function(dqsd_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE dqsd_io dqsd_core GTest::gtest_main dqsd_warnings)
+  target_link_libraries(${name} PRIVATE dqsd_io GTest::gtest_main dqsd_warnings)
   target_compile_definitions(${name} PRIVATE DQSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              DQSD_BINARY="$<TARGET_FILE:dqsd>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -12,7 +12,10 @@ dqsd_test(ship_tests ship/nomoto_test.cpp ship/steering_gear_test.cpp ship/deriv
 dqsd_test(motion_tests motion/turning_test.cpp)
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
-dqsd_test(io_tests io/ship_file_test.cpp)
+dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp)
 dqsd_test(cli_tests cli/cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests dqsd)
+dqsd_test(world_tests world/geo_test.cpp world/polygon_ops_test.cpp world/collision_world_test.cpp
+          world/world_test.cpp)
+target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

@@ -45,6 +45,15 @@ struct Reader {
       fail(where, "", "the ring is not closed (its last position must equal its first)");
     }
     geo.pop_back();
+    // Zero area in the file's own coordinates (exactly collinear positions stay exactly so there;
+    // after projection they are off by the curvature of parallels).
+    domain::Polygon lonlat;
+    double perimeter = 0.0;
+    for (const auto& g : geo) lonlat.emplace_back(g.lon_deg, g.lat_deg);
+    for (std::size_t i = 0; i < lonlat.size(); ++i) perimeter += (lonlat[(i + 1) % lonlat.size()] - lonlat[i]).norm();
+    if (std::abs(domain::signed_area(lonlat)) <= 1e-10 * perimeter * perimeter) {
+      fail(where, "", "the ring has zero area");
+    }
     for (const auto& g : geo) out.push_back(projection.to_local(g));
     return out;
   }

@@ -88,7 +88,12 @@ std::string invalid_reason(const MapPolygon& area) {
   for (const auto& h : area.holes) {
     if (h.size() < 3) return "a hole with fewer than 3 distinct vertices";
   }
-  if (std::abs(domain::signed_area(area.outer)) <= 0.0) return "zero area";
+  // Zero area, relative to the ring's size (projected collinear points are off by rounding).
+  double perimeter = 0.0;
+  for (std::size_t i = 0; i < area.outer.size(); ++i) {
+    perimeter += (area.outer[(i + 1) % area.outer.size()] - area.outer[i]).norm();
+  }
+  if (std::abs(domain::signed_area(area.outer)) <= 1e-8 * perimeter * perimeter) return "zero area";
   Geos geos;
   const GeomPtr poly = make_polygon(geos.get(), area);
   if (GEOSisValid_r(geos.get(), poly.get()) == 1) return "";

@@ -1,0 +1,161 @@
+// Scenario and GeoJSON readers: what is accepted, and what is rejected with which message.
+#include "dqsd/io/scenario_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "dqsd/io/geojson.hpp"
+#include "dqsd/io/input_error.hpp"
+
+namespace dqsd::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / "dqsd_scenario_test";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const fs::path p = temp_dir() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// An island 0.01° (about 1.1 km) square east of the start.
+const char* kIsland = R"({"type": "FeatureCollection", "features": [
+ {"type": "Feature", "id": "rock", "properties": {"kind": "land"},
+  "geometry": {"type": "Polygon", "coordinates": [[[103.82, 1.19], [103.83, 1.19], [103.83, 1.21], [103.82, 1.21], [103.82, 1.19]]]}}]})";
+
+const char* kScenario = R"(name: test
+map: island.geojson
+own_ship:
+  preset: esso-osaka
+  start: {lat: 1.20, lon: 103.80, heading_deg: 90, speed_kn: 12}
+  navigator: {skill: -0.2, physical: -0.1, mental: -0.3}
+goal: {lat: 1.20, lon: 103.86, radius_m: 500}
+conditions:
+  visibility: 1.0
+  wind: 0.2
+  wave: 0.1
+  congestion: 0.3
+  schedule: [{t_s: 600, visibility: 0.4}]
+  zones: [{name: fog, polygon: [[103.84, 1.18], [103.85, 1.18], [103.85, 1.22], [103.84, 1.22]], visibility: 0.1}]
+targets:
+  - {id: ferry-1, position: {lat: 1.25, lon: 103.84}, course_deg: 180, speed_kn: 14, length_m: 120, beam_m: 20}
+  - {id: tanker, position: {lat: 1.15, lon: 103.84}, waypoints: [{lat: 1.18, lon: 103.85}], speed_kn: 10, preset: esso-osaka}
+planner: {name: sst, time_s: 5, seed: 3}
+smoothing: {enabled: false}
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("test bug: '" + from + "' not in text");
+  return text.replace(at, from.size(), to);
+}
+
+void expect_rejected(const std::string& scenario, std::initializer_list<const char*> fragments,
+                     const std::string& map = kIsland) {
+  write("island.geojson", map);
+  const std::string path = write("bad.yaml", scenario);
+  try {
+    read_scenario(path);
+    ADD_FAILURE() << "accepted:\n" << scenario;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const char* f : fragments) EXPECT_NE(what.find(f), std::string::npos) << what;
+  }
+}
+
+TEST(Scenario, ReadsEveryDocumentedKey) {
+  write("island.geojson", kIsland);
+  const world::Scenario s = read_scenario(write("ok.yaml", kScenario));
+  EXPECT_EQ(s.name, "test");
+  EXPECT_EQ(s.map.polygons.size(), 1u);
+  EXPECT_NEAR(s.own.start_W.norm(), 0.0, 1e-9);  // origin defaults to the start
+  EXPECT_NEAR(s.own.heading_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.goal.p_W.y(), 0.06 * 111320 * std::cos(1.2 * M_PI / 180), 30.0);
+  EXPECT_NEAR(s.own.navigator.at(0).mental, -0.3, 1e-12);
+  EXPECT_NEAR(s.conditions.at({0, 0}, 0).visibility, 1.0, 1e-12);
+  EXPECT_NEAR(s.conditions.at({0, 0}, 700).visibility, 0.4, 1e-12);  // schedule
+  const Eigen::Vector2d in_fog = s.projection.to_local({1.20, 103.845});
+  EXPECT_NEAR(s.conditions.at(in_fog, 0).visibility, 0.1, 1e-12);  // zone
+  ASSERT_EQ(s.targets.size(), 2u);
+  EXPECT_FALSE(s.targets[0].ship.has_value());
+  EXPECT_TRUE(s.targets[1].ship.has_value());
+  EXPECT_EQ(s.targets[1].waypoints_W.size(), 2u);
+  EXPECT_EQ(s.planner.seed, 3u);
+  EXPECT_FALSE(s.smoothing.enabled);
+}
+
+TEST(Scenario, UnknownKeysNameTheKeyAndLine) {
+  expect_rejected(replace(kScenario, "name: test", "name: test\nplaner: {name: sst}"),
+                  {"planer", "unknown key", ":2"});
+  expect_rejected(replace(kScenario, "radius_m: 500", "radius_m: 500, radius_nm: 1"),
+                  {"goal.radius_nm", "unknown key"});
+}
+
+TEST(Scenario, BadValuesNameTheKeyAndValue) {
+  expect_rejected(replace(kScenario, "speed_kn: 12", "speed_kn: -3"), {"own_ship.start.speed_kn", "-3"});
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 91, lon: 103.86"), {"goal.lat", "91"});
+  expect_rejected(replace(kScenario, "wind: 0.2", "wind: .nan"), {"conditions.wind", "finite"});
+  expect_rejected(replace(kScenario, "skill: -0.2", "skill: 0.5"), {"own_ship.navigator.skill", "0.5"});
+  expect_rejected(replace(kScenario, "length_m: 120", "length_m: 0"), {"targets[0].length_m", "0"});
+  expect_rejected(replace(kScenario, "radius_m: 500", "radius_m: abc"), {"goal.radius_m", "abc"});
+  expect_rejected(replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{domain: squishy}"),
+                  {"planner.domain", "squishy"});
+}
+
+TEST(Scenario, StartOnLandGoalOnLandAndMissingMap) {
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.80, heading_deg", "lat: 1.20, lon: 103.825, heading_deg"),
+                  {"own_ship.start", "rock"});
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 1.20, lon: 103.825"), {"goal", "rock"});
+  expect_rejected(replace(kScenario, "map: island.geojson", "map: nowhere.geojson"), {"map", "nowhere.geojson"});
+}
+
+TEST(GeoJson, RejectsDegenerateGeometryWithTheFeatureNamed) {
+  const world::LocalProjection proj({1.2, 103.8});
+  const auto rejected = [&](const std::string& text, const char* fragment) {
+    try {
+      parse_geojson_map(text, "m.geojson", proj);
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("m.geojson"), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": "Polygon", "coordinates": [)";
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.8, 1.2]]]}})", "at least 4");
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.21]]]}})", "not closed");
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.21], [103.81, 1.2], [103.8, 1.215], [103.8, 1.2]]]}})", "Self-intersection");
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.2]]]}})", "repeats");
+  rejected(head + R"([[103.8, 1.2], [193.81, 1.2], [103.81, 1.21], [103.8, 1.2]]]}})", "longitude");
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.82, 1.2], [103.8, 1.2]]]}})", "zero area");
+  rejected(R"({"type": "Feature", "properties": {"kind": "lava"}, "geometry": {"type": "Point", "coordinates": [1, 2]}})", "lava");
+  rejected(R"({"hello": "world"})", "not GeoJSON");
+  rejected("{not json", "not valid JSON");
+}
+
+TEST(GeoJson, EmptyMapIsOpenSeaAndMultiPolygonsWithHolesAreRead) {
+  const world::LocalProjection proj({1.2, 103.8});
+  EXPECT_TRUE(parse_geojson_map(R"({"type": "FeatureCollection", "features": []})", "e", proj).polygons.empty());
+  const world::Map m = parse_geojson_map(R"({"type": "Feature", "id": "pair", "properties": {"kind": "shoal"},
+    "geometry": {"type": "MultiPolygon", "coordinates": [
+      [[[103.80, 1.20], [103.82, 1.20], [103.82, 1.22], [103.80, 1.22], [103.80, 1.20]],
+       [[103.805, 1.205], [103.805, 1.215], [103.815, 1.215], [103.815, 1.205], [103.805, 1.205]]],
+      [[[103.90, 1.20], [103.91, 1.20], [103.91, 1.21], [103.90, 1.20]]]]}})", "mp", proj);
+  ASSERT_EQ(m.polygons.size(), 2u);
+  EXPECT_EQ(m.polygons[0].id, "pair#0");
+  EXPECT_EQ(m.polygons[0].holes.size(), 1u);
+  EXPECT_EQ(m.polygons[1].kind, world::AreaKind::shoal);
+  EXPECT_GT(domain::signed_area(m.polygons[0].outer), 0.0);     // outer counter-clockwise
+  EXPECT_LT(domain::signed_area(m.polygons[0].holes[0]), 0.0);  // holes clockwise
+}
+
+}  // namespace
+}  // namespace dqsd::io

@@ -1,0 +1,133 @@
+// World queries: intrusion degrees against closed forms, conditions, traffic.
+#include "dqsd/world/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace dqsd::world {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+
+Scenario open_sea_with(std::vector<TargetShip> targets) {
+  Scenario s;
+  s.name = "unit";
+  s.own.ship = ship::preset("esso-osaka");
+  s.own.speed_mps = 12 * kKnot;
+  s.own.navigator.entries.push_back({0.0, NavigatorState{}});
+  s.goal = {{10000, 0}, 500};
+  s.targets = std::move(targets);
+  return s;
+}
+
+TargetShip small_target(const std::string& id, Eigen::Vector2d p, double course) {
+  TargetShip t;
+  t.id = id;
+  t.start_W = p;
+  t.course_rad = course;
+  t.speed_mps = 0.0;
+  t.length_m = 10.0;
+  t.beam_m = 2.0;
+  return t;
+}
+
+TEST(World, TargetDeadAheadAtHalfTheForeRadiusHasDegreeOneHalf) {
+  // A target hull whose nearest point is at x = R_fore / 2 on the own ship's centre line: the
+  // gauge there is 1/2 (eq. 2 on the x axis), so its intrusion degree is 1/2.
+  const World probe(open_sea_with({}));
+  OwnPose pose;
+  pose.speed_mps = 12 * kKnot;
+  const double R = probe.own_domain(pose).radii().fore_m;
+  const World w(open_sea_with({small_target("ahead", {0.5 * R + 5.0, 0.0}, 0.0)}));
+  const ClearanceReport r = w.query(pose);
+  double degree = -1.0;
+  for (const auto& i : r.intrusions) {
+    if (i.kind == IntrusionKind::target_in_own_domain) degree = i.degree;
+  }
+  EXPECT_NEAR(degree, 0.5, 1e-6);
+  EXPECT_FALSE(r.hull_contact);
+  EXPECT_NEAR(r.min_clearance_m, 0.5 * R - 152.4, 1e-6);  // hull bow at x = L/2
+}
+
+TEST(World, TargetAbeamToPortUsesThePortRadius) {
+  const World probe(open_sea_with({}));
+  OwnPose pose;
+  pose.speed_mps = 12 * kKnot;
+  const double R = probe.own_domain(pose).radii().port_m;
+  // The target's hull is 10 m x 2 m, heading north: its starboard side is at y = -(0.8 R - 1).
+  const World w(open_sea_with({small_target("port", {0.0, -0.8 * R - 1.0}, 0.0)}));
+  for (const auto& i : w.query(pose).intrusions) {
+    if (i.kind == IntrusionKind::target_in_own_domain) {
+      EXPECT_NEAR(i.degree, 0.2, 1e-6);
+    }
+  }
+}
+
+TEST(World, HullContactWithATarget) {
+  const World w(open_sea_with({small_target("touch", {150.0, 0.0}, 0.0)}));
+  OwnPose pose;
+  pose.speed_mps = 5.0;
+  std::string id;
+  EXPECT_FALSE(w.hull_clear(pose, &id));
+  EXPECT_EQ(id, "touch");
+  EXPECT_TRUE(w.query(pose).hull_contact);
+}
+
+TEST(World, OwnHullInTheTargetsDomain) {
+  TargetShip t = small_target("big", {3000.0, 0.0}, M_PI);  // head-on, 3 km ahead
+  t.length_m = 200;
+  t.beam_m = 30;
+  t.speed_mps = 12 * kKnot;
+  const World w(open_sea_with({t}));
+  const domain::Qsd theirs = w.target_domain(0, 0.0);
+  OwnPose pose;
+  pose.speed_mps = 12 * kKnot;
+  // Our bow is at 3000 - 152.4 m from them, on their centre line ahead: degree 1 - d / R_fore.
+  const double expected = 1.0 - (3000.0 - 152.4) / theirs.radii().fore_m;
+  for (const auto& i : w.query(pose).intrusions) {
+    if (i.kind == IntrusionKind::own_in_target_domain) {
+      EXPECT_NEAR(i.degree, std::max(0.0, expected), 1e-6);
+    }
+  }
+}
+
+TEST(World, TrafficAlongWaypointsAndOnAConstantCourse) {
+  TargetShip t = small_target("wp", {0, 0}, 0.0);
+  t.speed_mps = 10.0;
+  t.waypoints_W = {{0, 0}, {1000, 0}, {1000, 1000}};
+  EXPECT_NEAR(t.at(50).p_W.x(), 500.0, 1e-9);
+  EXPECT_NEAR(t.at(150).p_W.y(), 500.0, 1e-9);
+  EXPECT_NEAR(t.at(150).psi_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(t.at(300).p_W.y(), 2000.0, 1e-9);  // keeps the last leg's course
+  TargetShip c = small_target("c", {0, 0}, M_PI / 2);
+  c.speed_mps = 2.0;
+  EXPECT_NEAR(c.at(100).p_W.y(), 200.0, 1e-9);
+}
+
+TEST(World, ConditionsScaleTheOwnDomain) {
+  Scenario s = open_sea_with({});
+  s.conditions.zones.push_back({"fog", {{-1000, -1000}, {1000, -1000}, {1000, 1000}, {-1000, 1000}}, {}});
+  s.conditions.zones.back().values.visibility = 0.0;
+  const World w(s);
+  OwnPose in, out;
+  in.speed_mps = out.speed_mps = 12 * kKnot;
+  out.p_W = {5000, 0};
+  EXPECT_GT(w.own_domain(in).C, w.own_domain(out).C);
+  EXPECT_NEAR(w.own_domain(out).C, 0.614389, 1e-6);  // Ω = (1, 0, 0, 0)
+}
+
+TEST(World, MinFOverPolygonMatchesDenseSampling) {
+  const domain::Qsd q({900, 500, 400, 300}, 1.6);
+  const domain::Polygon tri{{600, 100}, {1000, 500}, {700, 600}};
+  double dense = INFINITY;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (int k = 0; k <= 100000; ++k) {
+      dense = std::min(dense, q.f(tri[i] + (k / 100000.0) * (tri[(i + 1) % 3] - tri[i])));
+    }
+  }
+  EXPECT_NEAR(min_f_over_polygon(q, tri), dense, 1e-8);
+}
+
+}  // namespace
+}  // namespace dqsd::world
