@@ -2,6 +2,7 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -66,12 +67,22 @@ bool collect_overlaps(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* 
 
 }  // namespace
 
+/// Broad phase only: every piece whose AABB overlaps the query's AABB.
+bool collect_candidates(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* d = static_cast<OverlapData*>(data);
+  auto* index = static_cast<std::size_t*>(a->getUserData() ? a->getUserData() : b->getUserData());
+  d->hits.push_back(*index);
+  return false;
+}
+
 struct CollisionWorld::Impl {
   std::vector<Piece> pieces;
   std::vector<std::size_t> indices;  // user data of each piece object
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::unique_ptr<fcl::CollisionObjectd> hull;
+  std::shared_ptr<fcl::Boxd> box = std::make_shared<fcl::Boxd>(1.0, 1.0, 2.0 * kHalfHeight);
+  std::unique_ptr<fcl::CollisionObjectd> box_object;
 };
 
 CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
@@ -92,6 +103,7 @@ CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
   impl_->manager.registerObjects(raw);
   impl_->manager.setup();
   impl_->hull = std::make_unique<fcl::CollisionObjectd>(prism(hull_B));
+  impl_->box_object = std::make_unique<fcl::CollisionObjectd>(impl_->box);
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -120,6 +132,19 @@ std::vector<std::size_t> CollisionWorld::pieces_overlapping(const domain::Polygo
   query.computeAABB();
   OverlapData data;
   impl_->manager.collide(&query, &data, collect_overlaps);
+  return data.hits;
+}
+
+std::vector<std::size_t> CollisionWorld::pieces_near(const Eigen::Vector2d& lo_W,
+                                                     const Eigen::Vector2d& hi_W) const {
+  impl_->box->side = fcl::Vector3d(hi_W.x() - lo_W.x(), hi_W.y() - lo_W.y(), 2.0 * kHalfHeight);
+  impl_->box->computeLocalAABB();
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = fcl::Vector3d(0.5 * (lo_W.x() + hi_W.x()), 0.5 * (lo_W.y() + hi_W.y()), 0.0);
+  impl_->box_object->setTransform(tf);
+  impl_->box_object->computeAABB();
+  OverlapData data;
+  impl_->manager.collide(impl_->box_object.get(), &data, collect_candidates);
   return data.hits;
 }
 

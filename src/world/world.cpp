@@ -17,7 +17,8 @@ constexpr double kCongestionRadius_m = 3.0 * 1852.0;
 constexpr double kCongestionSaturation = 10.0;
 // Lowest speed at which a domain is evaluated: eq. (5) and eq. (11) are singular at V = 0.
 constexpr double kMinDomainSpeed_mps = 1.0 * kKnot;
-constexpr int kDomainPolygonVertices = 32;
+// The largest zoom C of the default rule base (B_5 = 1.4, §3.3): bounds a domain's reach.
+constexpr double kMaxZoom = 1.4;
 
 Eigen::Vector2d to_body(const Eigen::Vector2d& p_W, double psi, const Eigen::Vector2d& q_W) {
   const double c = std::cos(psi), s = std::sin(psi);
@@ -60,23 +61,65 @@ double ClearanceReport::sum_of_degrees() const {
 
 double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B) {
   if (domain::contains(poly_B, Eigen::Vector2d::Zero())) return 0.0;
-  constexpr double kGolden = 0.6180339887498949;
-  constexpr int kIterations = 40;  // bracket shrinks to 0.618^40 ≈ 4e-9 of the edge
+  // The root of the derivative is bracketed to 1e-9 of the clipped edge (a micrometre on a
+  // kilometre edge); Illinois converges superlinearly, so the cap is rarely reached.
+  constexpr double kRootTolerance = 1e-9;
+  constexpr int kMaxRootIterations = 60;
+  const domain::Radii& R = qsd.radii();
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0, n = poly_B.size(); i < n; ++i) {
-    const Eigen::Vector2d a = poly_B[i], b = poly_B[(i + 1) % n];
-    const auto f = [&](double t) { return qsd.f(a + t * (b - a)); };
-    double lo = 0.0, hi = 1.0;
-    double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
-    double f1 = f(x1), f2 = f(x2);
-    for (int k = 0; k < kIterations; ++k) {
-      if (f1 < f2) {
-        hi = x2; x2 = x1; f2 = f1; x1 = hi - kGolden * (hi - lo); f1 = f(x1);
+    const Eigen::Vector2d a = poly_B[i], d = poly_B[(i + 1) % n] - a;
+    // Clip the edge to the domain's bounding box [-R_aft, R_fore] x [-R_port, R_starb]
+    // (Liang-Barsky): outside it f > 1, so only the clipped part can intrude.
+    double t0 = 0.0, t1 = 1.0;
+    const auto clip = [&](double p, double q) {  // p t <= q
+      if (p == 0.0) return q >= 0.0;
+      const double r = q / p;
+      if (p < 0.0) {
+        if (r > t1) return false;
+        t0 = std::max(t0, r);
       } else {
-        lo = x1; x1 = x2; f1 = f2; x2 = lo + kGolden * (hi - lo); f2 = f(x2);
+        if (r < t0) return false;
+        t1 = std::min(t1, r);
+      }
+      return true;
+    };
+    if (!clip(-d.x(), a.x() + R.aft_m) || !clip(d.x(), R.fore_m - a.x()) ||
+        !clip(-d.y(), a.y() + R.port_m) || !clip(d.y(), R.starb_m - a.y())) {
+      continue;
+    }
+    // f_k is convex and C¹ along the edge (a convex gauge raised to k >= 1), so its minimum is
+    // at an end or where its derivative changes sign: regula falsi (Illinois) on the derivative.
+    const double k = qsd.k();
+    const auto slope = [&](double t) {
+      const Eigen::Vector2d p = a + t * d;
+      const double rx = p.x() >= 0.0 ? R.fore_m : -R.aft_m;   // signed radius: |x|/R = x/rx
+      const double ry = p.y() >= 0.0 ? R.starb_m : -R.port_m;
+      const double u = p.x() / rx, v = p.y() / ry;
+      return k * (std::pow(u, k - 1.0) * d.x() / rx + std::pow(v, k - 1.0) * d.y() / ry);
+    };
+    double lo = t0, hi = t1, s_lo = slope(t0), s_hi = slope(t1);
+    double t_min = s_lo >= 0.0 ? t0 : s_hi <= 0.0 ? t1 : 0.5 * (t0 + t1);
+    if (s_lo < 0.0 && s_hi > 0.0) {
+      int side = 0;
+      for (int it = 0; it < kMaxRootIterations && hi - lo > kRootTolerance * (t1 - t0); ++it) {
+        const double t = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
+        const double st = slope(t);
+        t_min = t;
+        if (st > 0.0) {
+          hi = t; s_hi = st;
+          if (side == -1) s_lo *= 0.5;
+          side = -1;
+        } else if (st < 0.0) {
+          lo = t; s_lo = st;
+          if (side == 1) s_hi *= 0.5;
+          side = 1;
+        } else {
+          break;
+        }
       }
     }
-    best = std::min({best, f1, f2, f(0.0), f(1.0)});
+    best = std::min(best, qsd.f(a + t_min * d));
   }
   return best;
 }
@@ -101,6 +144,18 @@ World::World(Scenario scenario) : scenario_(std::move(scenario)) {
     auto& model = by_ship[t.ship->particulars.name];
     if (!model) model = std::make_shared<DqsdModel>(ShipSubmodel(*t.ship));
     target_models_.push_back(model);
+  }
+  // Targets keep their speed and navigator: Q before the zoom, k and the reach bound are fixed.
+  for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
+    const TargetShip& t = scenario_.targets[i];
+    const double speed = std::max(t.speed_mps, kMinDomainSpeed_mps);
+    // A target's rudder is unknown: δ₀ = 0, i.e. Δ of §5.5, its widest domain.
+    TargetDomainParts parts;
+    parts.Q = target_models_[i] ? target_models_[i]->ship_submodel().evaluate(speed, 0.0).Q
+                                : domain::wang_radii(t.length_m, speed / kKnot);  // eq. (4)-(5)
+    parts.k = human_.k(t.navigator);
+    parts.reach_bound_m = kMaxZoom * std::max({parts.Q.fore_m, parts.Q.aft_m, parts.Q.starb_m, parts.Q.port_m});
+    target_parts_.push_back(parts);
   }
   const auto& p = scenario_.own.ship.particulars;
   collision_ = std::make_unique<CollisionWorld>(scenario_.map, rectangle(p.length_m, p.beam_m));
@@ -140,19 +195,9 @@ DqsdParameters World::own_domain(const OwnPose& pose) const {
 }
 
 domain::Qsd World::target_domain(std::size_t i, double t_s) const {
-  const TargetShip& t = scenario_.targets[i];
-  const TargetPose pose = t.at(t_s);
-  const double speed = std::max(pose.speed_mps, kMinDomainSpeed_mps);
+  const TargetPose pose = scenario_.targets[i].at(t_s);
   const double C = circumstance_.C(conditions_at(pose.p_W, t_s));
-  const double k = human_.k(t.navigator);
-  if (target_models_[i]) {
-    DqsdInputs in;
-    in.speed_mps = speed;
-    in.rudder_order_rad = 0.0;  // a target's rudder is unknown: Δ of §5.5, its widest domain
-    in.navigator = t.navigator;
-    return domain::Qsd(target_models_[i]->ship_submodel().evaluate(speed, 0.0).Q.scaled(C), k);
-  }
-  return domain::Qsd(domain::wang_radii(t.length_m, speed / kKnot).scaled(C), k);  // eq. (4)-(5)
+  return domain::Qsd(target_parts_[i].Q.scaled(C), target_parts_[i].k);
 }
 
 bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
@@ -178,51 +223,71 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
 }
 
 ClearanceReport World::query(const OwnPose& pose) const {
-  ClearanceReport r;
-  r.hull_contact = !hull_clear(pose, &r.contact_id);
+  ClearanceReport r = intrusions(pose);
   r.area_clearance_m = collision_->clearance_m(pose.p_W, pose.psi_rad);
   r.min_clearance_m = r.area_clearance_m;
   const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
+  const double own_half = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
+                                           scenario_.own.ship.particulars.beam_m);
+  for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
+    const TargetShip& t = scenario_.targets[i];
+    const TargetPose tp = t.at(pose.t_s);
+    // Bounding circles give a lower bound; the exact distance only where it could be smaller.
+    const double lower = (tp.p_W - pose.p_W).norm() - own_half - 0.5 * std::hypot(t.length_m, t.beam_m);
+    if (lower < r.min_clearance_m) {
+      r.min_clearance_m = std::min(r.min_clearance_m, distance(hull, target_hull_W(i, tp)));
+    }
+  }
+  if (r.hull_contact) r.min_clearance_m = 0.0;
+  return r;
+}
 
+ClearanceReport World::intrusions(const OwnPose& pose) const {
+  ClearanceReport r;
+  r.hull_contact = !hull_clear(pose, &r.contact_id);
+  r.min_clearance_m = r.area_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
   const domain::Qsd own = own_domain(pose).domain();
   const domain::Radii& R = own.radii();
   const double own_reach = std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m});
-  // Areas in the own domain: FCL finds the convex pieces overlapping the domain polygon (an
-  // inscribed polygon, refined by the exact gauge minimisation below).
-  const domain::Polygon domain_W =
-      to_world(own.boundary_polygon(kDomainPolygonVertices), pose.p_W, pose.psi_rad);
+  const double own_half = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
+                                           scenario_.own.ship.particulars.beam_m);
+
+  // Areas in the own domain: FCL's broad phase finds the convex pieces near the domain's bounding
+  // box (W-aligned box around the rotated body box); the exact gauge minimisation decides.
+  const domain::Polygon box_B{{R.fore_m, R.starb_m}, {-R.aft_m, R.starb_m}, {-R.aft_m, -R.port_m}, {R.fore_m, -R.port_m}};
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const auto& c : to_world(box_B, pose.p_W, pose.psi_rad)) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
   std::map<std::size_t, double> area_degree;
-  for (std::size_t piece : collision_->pieces_overlapping(domain_W)) {
+  for (std::size_t piece : collision_->pieces_near(lo, hi)) {
     const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, collision_->piece(piece));
-    double& best = area_degree[collision_->area_of_piece(piece)];
-    best = std::max(best, d);
+    if (d > 0.0) {
+      double& best = area_degree[collision_->area_of_piece(piece)];
+      best = std::max(best, d);
+    }
   }
   for (const auto& [area, degree] : area_degree) {
-    if (degree > 0.0) r.intrusions.push_back({IntrusionKind::area_in_own_domain, scenario_.map.polygons[area].id, degree});
+    r.intrusions.push_back({IntrusionKind::area_in_own_domain, scenario_.map.polygons[area].id, degree});
   }
   // Targets: bounding-circle culling, then exact tests.
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const TargetShip& t = scenario_.targets[i];
     const TargetPose tp = t.at(pose.t_s);
-    const domain::Polygon target_hull = target_hull_W(i, tp);
-    r.min_clearance_m = std::min(r.min_clearance_m, distance(hull, target_hull));
     const double gap = (tp.p_W - pose.p_W).norm();
     const double target_half = 0.5 * std::hypot(t.length_m, t.beam_m);
     if (gap <= own_reach + target_half) {
-      const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, target_hull);
+      const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, target_hull_W(i, tp));
       if (d > 0.0) r.intrusions.push_back({IntrusionKind::target_in_own_domain, t.id, d});
     }
-    const domain::Qsd theirs = target_domain(i, pose.t_s);
-    const domain::Radii& Q = theirs.radii();
-    const double their_reach = std::max({Q.fore_m, Q.aft_m, Q.starb_m, Q.port_m});
-    const double own_half = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
-                                             scenario_.own.ship.particulars.beam_m);
-    if (gap <= their_reach + own_half) {
+    if (gap <= target_parts_[i].reach_bound_m + own_half) {
+      const domain::Qsd theirs = target_domain(i, pose.t_s);
       const double d = intrusion_degree(theirs, tp.p_W, tp.psi_rad, hull);
       if (d > 0.0) r.intrusions.push_back({IntrusionKind::own_in_target_domain, t.id, d});
     }
   }
-  if (r.hull_contact) r.min_clearance_m = 0.0;
   return r;
 }
 

@@ -15,8 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: CTest runs the tests of this file in parallel processes.
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / "dqsd_scenario_test";
+  const fs::path d = fs::temp_directory_path() / "dqsd_scenario_test" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }

@@ -29,6 +29,10 @@ class CollisionWorld {
   /// The convex pieces that overlap a convex region (W frame), by FCL's GJK.
   std::vector<std::size_t> pieces_overlapping(const domain::Polygon& convex_W) const;
 
+  /// The convex pieces whose bounding boxes overlap the box [lo_W, hi_W] (FCL's broad phase only;
+  /// no allocation of shapes per query).
+  std::vector<std::size_t> pieces_near(const Eigen::Vector2d& lo_W, const Eigen::Vector2d& hi_W) const;
+
   std::size_t piece_count() const;
   const domain::Polygon& piece(std::size_t i) const;
   std::size_t area_of_piece(std::size_t i) const;

@@ -71,18 +71,28 @@ class World {
   /// The full report: contact, clearances and every domain intrusion.
   ClearanceReport query(const OwnPose& pose) const;
 
+  /// Contact and intrusions only (the clearances are NaN): what the planner's cost needs.
+  ClearanceReport intrusions(const OwnPose& pose) const;
+
  private:
   Scenario scenario_;
   std::unique_ptr<DqsdModel> own_model_;
   std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
   std::unique_ptr<CollisionWorld> collision_;
+  struct TargetDomainParts {
+    domain::Radii Q;             ///< before the zoom C
+    double k = 1.0;
+    double reach_bound_m = 0.0;  ///< max radius times the largest C: no intrusion beyond it
+  };
+  std::vector<TargetDomainParts> target_parts_;
   HumanSubmodel human_;
   CircumstanceSubmodel circumstance_;
 };
 
 /// Smallest value of f_k (eq. 2) of the QSD over a convex polygon given in the domain's body frame;
-/// 0 if the polygon contains the ship's reference point. f_k is convex along each edge, so each
-/// edge is minimised by golden-section search.
+/// 0 if the polygon contains the ship's reference point, and some value > 1 (or +inf) if the
+/// polygon misses the domain's bounding box. f_k is convex along each edge, so each edge (clipped
+/// to the bounding box) is minimised by golden-section search.
 double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& polygon_B);
 
 /// Intrusion degree of a convex polygon (W frame) into a domain at (p_W, psi): 1 - min gauge.
