@@ -28,9 +28,16 @@ dqsd_layer(world
           world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
-dqsd_layer(io
-  SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+dqsd_layer(plan
+  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp
   PUBLIC_DEPS dqsd_world
+  PRIVATE_DEPS ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
+target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+dqsd_layer(io
+  SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/route_writer.cpp
+  PUBLIC_DEPS dqsd_world dqsd_plan
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)

@@ -17,5 +17,6 @@ using Action = std::function<int()>;
 
 Action add_domain_command(CLI::App& app);
 Action add_inspect_command(CLI::App& app);
+Action add_plan_command(CLI::App& app);
 
 }  // namespace dqsd::cli

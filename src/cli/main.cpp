@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "dqsd 0.1.0");
   const Action domain = add_domain_command(app);
   const Action inspect = add_inspect_command(app);
+  const Action plan = add_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("domain")) return domain();
     if (app.got_subcommand("inspect")) return inspect();
+    if (app.got_subcommand("plan")) return plan();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

@@ -1,0 +1,69 @@
+#pragma once
+// Kinodynamic route planning: the library API for route planners and autopilots. No OMPL, FCL or
+// Ipopt types here; OMPL lives in src/plan only.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dqsd/plan/trajectory.hpp"
+#include "dqsd/world/scenario.hpp"
+
+namespace dqsd::plan {
+
+enum class PlanStatus {
+  exact,        ///< reaches the goal region, verified
+  approximate,  ///< the closest the planner came, verified clear, but outside the goal region
+  no_solution,  ///< nothing clear was found in the time
+  failed_check, ///< the planner's path failed the dense re-check (never reported as a route)
+};
+const char* to_string(PlanStatus s);
+
+/// What was planned and how it measures up. Costs use the scenario's weights (PlannerOptions).
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_solution;
+  std::string planner;
+  unsigned seed = 0;
+  double planning_time_s = 0.0;
+  double first_solution_time_s = -1.0;  ///< -1: none
+  double planner_cost = 0.0;            ///< the planner's own estimate (states at segment ends)
+  double cost = 0.0;                    ///< the same objective integrated on the dense re-check
+  double duration_s = 0.0;
+  double length_m = 0.0;
+  double min_clearance_m = 0.0;         ///< hull to land, shoal, restricted areas and target hulls
+  double max_intrusion_degree = 0.0;
+  double goal_distance_m = 0.0;         ///< from the last state to the goal region (0 inside)
+  Trajectory trajectory;                ///< knots at every propagation step
+  std::vector<std::string> diagnostics;
+
+  bool has_route() const { return status == PlanStatus::exact; }
+};
+
+/// One planning problem and its state between calls. Not thread-safe itself; separate instances
+/// may plan concurrently from separate threads (each has its own world and OMPL objects).
+class Planner {
+ public:
+  explicit Planner(world::Scenario scenario);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// Plans from the scenario's start within deadline_s of wall-clock time (or the scenario's
+  /// iteration budget when it sets one). Anytime: the best solution by the deadline is returned.
+  PlanResult plan(double deadline_s);
+
+  /// Plans again from a new own state with updated traffic; the previous route's remaining part is
+  /// re-checked first and kept if it is still clear and no worse (within the deadline).
+  PlanResult replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
+                    double deadline_s);
+
+  const world::Scenario& scenario() const;
+
+  /// The names accepted in PlannerOptions::name.
+  static std::vector<std::string> planner_names();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dqsd::plan

@@ -1,0 +1,49 @@
+#pragma once
+// The dense re-check of a control sequence: re-propagate from the start and test every stretch of
+// at most check_spacing_m with the exact (brute-force) geometry, never the planner's own checks.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dqsd/plan/trajectory.hpp"
+#include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::plan {
+
+/// A rudder order held for a duration.
+struct ControlSegment {
+  double rudder_order_rad = 0.0;
+  double duration_s = 0.0;
+};
+
+struct VerifyOptions {
+  double check_spacing_m = 0.0;  ///< at most this far between checks (default L/4 when 0)
+  double knot_spacing_s = 0.0;   ///< knots written to the trajectory (default: every check)
+  double max_rk4_step_s = 1.0;   ///< the propagator's integration step
+};
+
+struct VerifyResult {
+  bool clear = true;           ///< no hull contact with an area or a target anywhere
+  std::string contact_id;      ///< first contact, if any
+  double contact_time_s = -1.0;
+  double min_clearance_m = 0.0;
+  double max_intrusion_degree = 0.0;
+  double cost = 0.0;           ///< ∫ (w_time + w_domain Σ degrees + w_rudder (δ/δ_max)²) dt, trapezoid
+  double goal_distance_m = 0.0;
+  Trajectory trajectory;
+};
+
+/// The own ship's yaw model for a scenario (linear or with the nonlinear terms, DESIGN.md §5.7).
+motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
+
+VerifyResult verify(const world::World& world, const motion::ShipState& start,
+                    const std::vector<ControlSegment>& controls, const VerifyOptions& options = {});
+
+/// Exact hull contact with the map areas and target hulls at a pose (brute force).
+bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id);
+
+/// Exact clearance from the hull to areas and target hulls (brute force).
+double exact_clearance_m(const world::World& world, const world::OwnPose& pose);
+
+}  // namespace dqsd::plan

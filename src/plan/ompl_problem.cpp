@@ -1,0 +1,166 @@
+#include "ompl_problem.hpp"
+
+#include <ompl/base/spaces/RealVectorBounds.h>
+
+#include <cmath>
+
+namespace dqsd::plan::detail {
+namespace {
+
+// Subspace indices and the layout of the real vector (v, r, δ, t).
+constexpr unsigned kPosition = 0, kHeading = 1, kRest = 2;
+constexpr unsigned kV = 0, kR = 1, kDelta = 2, kT = 3;
+
+/// Projection onto the position, for KPIECE1, EST and PDST (cells of a ship length).
+class PositionProjection : public ob::ProjectionEvaluator {
+ public:
+  PositionProjection(const ob::StateSpace* space, double cell_m)
+      : ob::ProjectionEvaluator(space), cell_m_(cell_m) {}
+  unsigned int getDimension() const override { return 2; }
+  void defaultCellSizes() override { cellSizes_ = {cell_m_, cell_m_}; }
+  void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    const auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+    projection(0) = p->values[0];
+    projection(1) = p->values[1];
+  }
+
+ private:
+  double cell_m_;
+};
+
+}  // namespace
+
+motion::ShipState to_ship_state(const ob::State* s, double surge_mps) {
+  const auto* c = s->as<ob::CompoundState>();
+  const auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const auto* h = c->as<ob::SO2StateSpace::StateType>(kHeading);
+  const auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
+  motion::ShipState ship;
+  ship.x_W_m = p->values[0];
+  ship.y_W_m = p->values[1];
+  ship.psi_rad = h->value;
+  ship.u_mps = surge_mps;
+  ship.v_mps = r->values[kV];
+  ship.r_radps = r->values[kR];
+  ship.delta_rad = r->values[kDelta];
+  ship.t_s = r->values[kT];
+  return ship;
+}
+
+void from_ship_state(const motion::ShipState& ship, ob::State* s) {
+  auto* c = s->as<ob::CompoundState>();
+  auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  auto* h = c->as<ob::SO2StateSpace::StateType>(kHeading);
+  auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
+  p->values[0] = ship.x_W_m;
+  p->values[1] = ship.y_W_m;
+  h->value = std::remainder(ship.psi_rad, 2.0 * M_PI);  // SO(2) keeps (-π, π]
+  r->values[kV] = ship.v_mps;
+  r->values[kR] = ship.r_radps;
+  r->values[kDelta] = ship.delta_rad;
+  r->values[kT] = ship.t_s;
+}
+
+ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
+  auto position = std::make_shared<ob::RealVectorStateSpace>(2);
+  ob::RealVectorBounds pb(2);
+  pb.setLow(0, b.lo_W.x());
+  pb.setLow(1, b.lo_W.y());
+  pb.setHigh(0, b.hi_W.x());
+  pb.setHigh(1, b.hi_W.y());
+  position->setBounds(pb);
+  auto rest = std::make_shared<ob::RealVectorStateSpace>(4);
+  ob::RealVectorBounds rb(4);
+  rb.setLow(kV, -20.0);  // sway and yaw rate: generous physical bounds, never binding
+  rb.setHigh(kV, 20.0);
+  rb.setLow(kR, -0.5);
+  rb.setHigh(kR, 0.5);
+  rb.setLow(kDelta, -b.max_rudder_rad);
+  rb.setHigh(kDelta, b.max_rudder_rad);
+  rb.setLow(kT, 0.0);
+  rb.setHigh(kT, b.max_time_s);
+  rest->setBounds(rb);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  // Distance: metres of position, plus a ship length per radian of heading; the rest hardly counts.
+  space->addSubspace(position, 1.0);
+  space->addSubspace(std::make_shared<ob::SO2StateSpace>(), length_m);
+  space->addSubspace(rest, 1e-3);
+  space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), length_m));
+  return space;
+}
+
+ShipValidityChecker::ShipValidityChecker(const oc::SpaceInformationPtr& si, const world::World& w,
+                                         bool domain_hard)
+    : ob::StateValidityChecker(si.get()), world_(w), domain_hard_(domain_hard) {}
+
+bool ShipValidityChecker::isValid(const ob::State* s) const {
+  if (!si_->satisfiesBounds(s)) return false;
+  const motion::ShipState ship = to_ship_state(s, world_.scenario().own.speed_mps);
+  world::OwnPose pose{{ship.x_W_m, ship.y_W_m}, ship.psi_rad, ship.u_mps, ship.delta_rad, ship.t_s};
+  if (!world_.hull_clear(pose)) return false;
+  return !domain_hard_ || world_.intrusions(pose).intrusions.empty();
+}
+
+DomainObjective::DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w)
+    : ob::OptimizationObjective(si), world_(w) {
+  description_ = "time + domain intrusion + rudder effort";
+}
+
+double DomainObjective::rate(const ob::State* s) const {
+  const world::Scenario& sc = world_.scenario();
+  const motion::ShipState ship = to_ship_state(s, sc.own.speed_mps);
+  const auto& w = sc.planner;
+  double r = w.w_time;
+  if (w.w_domain > 0.0) {
+    world::OwnPose pose{{ship.x_W_m, ship.y_W_m}, ship.psi_rad, ship.u_mps, ship.delta_rad, ship.t_s};
+    r += w.w_domain * world_.intrusions(pose).sum_of_degrees();
+  }
+  const double d = ship.delta_rad / sc.own.ship.particulars.rudder.max_rad;
+  return r + w.w_rudder * d * d;
+}
+
+ob::Cost DomainObjective::stateCost(const ob::State*) const { return identityCost(); }
+
+ob::Cost DomainObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const double t1 = s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
+  const double t2 = s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
+  return ob::Cost(0.5 * (rate(s1) + rate(s2)) * std::abs(t2 - t1));
+}
+
+ob::Cost DomainObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
+  // Admissible: the straight line at the own speed, with nothing but the time weight.
+  const auto* a = s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const auto* b = s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const double d = std::hypot(a->values[0] - b->values[0], a->values[1] - b->values[1]);
+  return ob::Cost(world_.scenario().planner.w_time * d / world_.scenario().own.speed_mps);
+}
+
+GoalDisk::GoalDisk(const ob::SpaceInformationPtr& si, const world::Goal& goal)
+    : ob::GoalSampleableRegion(si), goal_(goal) {
+  // OMPL's GoalRegion tests distance < threshold (strictly); distanceGoal is 0 inside the disk.
+  setThreshold(1e-6);
+}
+
+double GoalDisk::distanceGoal(const ob::State* s) const {
+  const auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  return std::max(0.0, std::hypot(p->values[0] - goal_.p_W.x(), p->values[1] - goal_.p_W.y()) - goal_.radius_m);
+}
+
+bool GoalDisk::isSatisfied(const ob::State* s, double* distance) const {
+  const bool ok = ob::GoalRegion::isSatisfied(s, distance);
+  if (ok && first_s_ < 0.0) {
+    first_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  return ok;
+}
+
+void GoalDisk::sampleGoal(ob::State* s) const {
+  if (!sampler_) sampler_ = si_->allocStateSampler();
+  sampler_->sampleUniform(s);
+  auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const double a = rng_.uniformReal(-M_PI, M_PI), r = goal_.radius_m * std::sqrt(rng_.uniform01());
+  p->values[0] = goal_.p_W.x() + r * std::cos(a);
+  p->values[1] = goal_.p_W.y() + r * std::sin(a);
+}
+
+}  // namespace dqsd::plan::detail

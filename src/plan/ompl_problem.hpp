@@ -1,0 +1,80 @@
+#pragma once
+// The OMPL adapter (internal to src/plan): state space, propagator, validity, objective, goal.
+// State: position (R², m), heading (SO(2)), and (v, r, δ, t) in one real vector; control: the
+// rudder order. One conversion pair, to_ship_state / from_ship_state.
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <chrono>
+
+#include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::plan::detail {
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+motion::ShipState to_ship_state(const ob::State* s, double surge_mps);
+void from_ship_state(const motion::ShipState& ship, ob::State* s);
+
+/// Bounds of the state space: the box around the map, start and goal, and the time horizon.
+struct SpaceBounds {
+  Eigen::Vector2d lo_W, hi_W;
+  double max_time_s = 0.0;
+  double max_rudder_rad = 0.0;
+};
+
+ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m);
+
+/// Hull contact (and, with domain_hard, any intrusion) makes a state invalid.
+class ShipValidityChecker : public ob::StateValidityChecker {
+ public:
+  ShipValidityChecker(const oc::SpaceInformationPtr& si, const world::World& w, bool domain_hard);
+  bool isValid(const ob::State* s) const override;
+
+ private:
+  const world::World& world_;
+  bool domain_hard_;
+};
+
+/// ∫ (w_time + w_domain Σ intrusion degrees + w_rudder (δ/δ_max)²) dt, trapezoid over the two
+/// states of a motion (SST's cost sees states only, so time is in the state).
+class DomainObjective : public ob::OptimizationObjective {
+ public:
+  DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w);
+  ob::Cost stateCost(const ob::State* s) const override;
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
+  ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override;
+
+ private:
+  double rate(const ob::State* s) const;
+  const world::World& world_;
+};
+
+/// The goal disk; remembers when it was first reached (time to first solution).
+class GoalDisk : public ob::GoalSampleableRegion {
+ public:
+  GoalDisk(const ob::SpaceInformationPtr& si, const world::Goal& goal);
+  double distanceGoal(const ob::State* s) const override;
+  bool isSatisfied(const ob::State* s, double* distance) const override;
+  bool isSatisfied(const ob::State* s) const override { return isSatisfied(s, nullptr); }
+  void sampleGoal(ob::State* s) const override;
+  unsigned int maxSampleCount() const override { return 1u << 30; }
+
+  void start_clock() { start_ = std::chrono::steady_clock::now(); first_s_ = -1.0; }
+  double first_reached_s() const { return first_s_; }
+
+ private:
+  world::Goal goal_;
+  mutable ompl::RNG rng_;
+  mutable ob::StateSamplerPtr sampler_;
+  std::chrono::steady_clock::time_point start_;
+  mutable double first_s_ = -1.0;
+};
+
+}  // namespace dqsd::plan::detail

@@ -1,0 +1,136 @@
+#include "dqsd/plan/verify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dqsd/motion/propagate.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+
+namespace dqsd::plan {
+namespace {
+
+struct Box {
+  Eigen::Vector2d lo, hi;
+};
+
+Box box_of(const domain::Polygon& p) {
+  Box b{Eigen::Vector2d(INFINITY, INFINITY), Eigen::Vector2d(-INFINITY, -INFINITY)};
+  for (const auto& q : p) {
+    b.lo = b.lo.cwiseMin(q);
+    b.hi = b.hi.cwiseMax(q);
+  }
+  return b;
+}
+
+double box_gap(const Box& a, const Box& b) {
+  const double dx = std::max({0.0, a.lo.x() - b.hi.x(), b.lo.x() - a.hi.x()});
+  const double dy = std::max({0.0, a.lo.y() - b.hi.y(), b.lo.y() - a.hi.y()});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps) {
+  return motion::SwayYawModel(s.own.ship, speed_mps, motion::SwayYawModel::terms_for(s.own.ship, speed_mps));
+}
+
+bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id) {
+  const domain::Polygon hull = world.own_hull_W(pose.p_W, pose.psi_rad);
+  const Box hb = box_of(hull);
+  for (const auto& area : world.scenario().map.polygons) {
+    if (box_gap(hb, box_of(area.outer)) > 0.0) continue;
+    if (world::overlaps(hull, area)) {
+      if (id) *id = area.id;
+      return true;
+    }
+  }
+  for (std::size_t i = 0; i < world.scenario().targets.size(); ++i) {
+    const auto& t = world.scenario().targets[i];
+    if (world::rings_overlap(hull, world.target_hull_W(i, t.at(pose.t_s)))) {
+      if (id) *id = t.id;
+      return true;
+    }
+  }
+  return false;
+}
+
+double exact_clearance_m(const world::World& world, const world::OwnPose& pose) {
+  const domain::Polygon hull = world.own_hull_W(pose.p_W, pose.psi_rad);
+  const Box hb = box_of(hull);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& area : world.scenario().map.polygons) {
+    if (box_gap(hb, box_of(area.outer)) >= best) continue;  // a lower bound
+    best = std::min(best, world::distance(hull, area));
+  }
+  for (std::size_t i = 0; i < world.scenario().targets.size(); ++i) {
+    const auto& t = world.scenario().targets[i];
+    best = std::min(best, world::distance(hull, world.target_hull_W(i, t.at(pose.t_s))));
+  }
+  return best;
+}
+
+VerifyResult verify(const world::World& world, const motion::ShipState& start,
+                    const std::vector<ControlSegment>& controls, const VerifyOptions& options) {
+  const world::Scenario& sc = world.scenario();
+  const auto& part = sc.own.ship.particulars;
+  const double speed = start.u_mps;
+  const motion::SwayYawModel model = own_model(sc, speed);
+  const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
+  const double check_dt = std::min(options.max_rk4_step_s * 8.0, spacing / speed);
+  const auto& w = sc.planner;
+  const double dmax = part.rudder.max_rad;
+
+  VerifyResult r;
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  motion::ShipState s = start;
+  double last_rate = -1.0;
+  double last_knot_t = -INFINITY;
+  const auto visit = [&](const motion::ShipState& st, double order) {
+    world::OwnPose pose{{st.x_W_m, st.y_W_m}, st.psi_rad, st.u_mps, order, st.t_s};
+    std::string id;
+    if (r.clear && exact_contact(world, pose, &id)) {
+      r.clear = false;
+      r.contact_id = id;
+      r.contact_time_s = st.t_s;
+    }
+    r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
+    const world::ClearanceReport rep = world.intrusions(pose);
+    r.max_intrusion_degree = std::max(r.max_intrusion_degree, rep.max_degree());
+    return w.w_time + w.w_domain * rep.sum_of_degrees() +
+           w.w_rudder * (st.delta_rad / dmax) * (st.delta_rad / dmax);
+  };
+  const auto add_knot = [&](const motion::ShipState& st, double order) {
+    r.trajectory.push_back({st, order});
+    last_knot_t = st.t_s;
+  };
+  double prev_t = s.t_s;
+  for (const ControlSegment& c : controls) {
+    const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / check_dt - 1e-9)));
+    const double h = c.duration_s / n;
+    if (last_rate < 0.0) {
+      last_rate = visit(s, c.rudder_order_rad);
+      add_knot(s, c.rudder_order_rad);
+    } else if (!r.trajectory.empty()) {
+      r.trajectory.back().rudder_order_rad = c.rudder_order_rad;  // the order changes at this knot
+    }
+    for (int i = 0; i < n; ++i) {
+      s = motion::propagate(model, s, c.rudder_order_rad, h, options.max_rk4_step_s);
+      const double rate = visit(s, c.rudder_order_rad);
+      r.cost += 0.5 * (rate + last_rate) * (s.t_s - prev_t);
+      last_rate = rate;
+      prev_t = s.t_s;
+      if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 || i + 1 == n) {
+        add_knot(s, c.rudder_order_rad);
+      }
+    }
+  }
+  if (controls.empty()) {
+    visit(s, 0.0);
+    add_knot(s, 0.0);
+  }
+  r.goal_distance_m = std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
+  return r;
+}
+
+}  // namespace dqsd::plan
