@@ -31,8 +31,9 @@ case "$mode" in
   run)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=OFF
     cmake --build build -j"$jobs"
-    # The main job until route planning lands: the DQSD of the default ship (esso-osaka).
-    ./build/dqsd domain --speed-kn 16 --rudder-deg 35
+    # The main job: plan a route on the shipped default scenario (maps/strait-crossing.yaml).
+    # Each run writes into a new folder dqsd-out/strait-crossing-seed1[-N]/.
+    ./build/dqsd plan
     ;;
   test)
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=ON -DDQSD_BUILD_BENCHMARKS=ON \

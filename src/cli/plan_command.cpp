@@ -24,6 +24,7 @@ struct PlanOptions {
   bool no_smooth = false;
   bool json = false;
   bool force = false;
+  bool first_solution = false;
 };
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
@@ -50,6 +51,7 @@ int run(const PlanOptions& o) {
     sc.planner.iterations = static_cast<int>(o.iterations);
   }
   if (o.no_smooth) sc.smoothing.enabled = false;
+  if (o.first_solution) sc.planner.stop_at_first_solution = true;
   const std::string name = sc.name;
   const double deadline = sc.planner.time_s;
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
@@ -109,6 +111,7 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory (default: a new dqsd-out/NAME-seedN)");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   cmd->add_flag("--no-smooth", o->no_smooth, "Skip trajectory smoothing");
+  cmd->add_flag("--first-solution", o->first_solution, "Stop at the first exact solution (not anytime)");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   return [o] { return run(*o); };
 }

@@ -246,6 +246,7 @@ world::Scenario read_scenario(const std::string& path) {
       o.seed = static_cast<unsigned>(seed);
       o.seed_given = true;
     }
+    if (p.has("stop_at_first_solution")) o.stop_at_first_solution = p.boolean("stop_at_first_solution");
     if (p.has("iterations")) o.iterations = static_cast<int>(p.in_range("iterations", 1.0, 1e9));
     if (p.has("w_time")) o.w_time = p.in_range("w_time", 0.0, 1e9);
     if (p.has("w_domain")) o.w_domain = p.in_range("w_domain", 0.0, 1e9);

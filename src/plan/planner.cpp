@@ -52,6 +52,9 @@ unsigned seed_ompl_once(unsigned seed) {
   return used;
 }
 
+// The planner's validity checks are at most this many ship lengths of travel apart.
+constexpr double kCheckSpacingOverL = 0.25;
+
 detail::SpaceBounds bounds_of(const world::Scenario& sc) {
   detail::SpaceBounds b;
   b.lo_W = sc.own.start_W.cwiseMin(sc.goal.p_W);
@@ -88,7 +91,14 @@ struct Planner::Impl {
                                   "' is not one of sst, rrt, kpiece, est, pdst");
     }
     seed = seed_ompl_once(scenario.planner.seed);
-    world = std::make_unique<world::World>(scenario);
+    world = make_world(scenario);
+  }
+
+  /// The planner checks states a quarter ship length apart; it plans with the hull inflated by
+  /// half that on every side, so that the motion between its checks is clear as well. The dense
+  /// re-check then uses the true hull, twice as densely.
+  static std::unique_ptr<world::World> make_world(const world::Scenario& s) {
+    return std::make_unique<world::World>(s, kCheckSpacingOverL * s.own.ship.particulars.length_m / 2.0);
   }
 
   PlanResult solve(const motion::ShipState& start, double deadline_s);
@@ -113,7 +123,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   const double speed = sc.own.speed_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
   // Validity is checked at every propagation step: a quarter of a ship length of travel.
-  const double step_s = 0.25 * part.length_m / speed;
+  const double step_s = 0.9 * kCheckSpacingOverL * part.length_m / speed;  // 0.9: drift up to 25°
   si->setPropagationStepSize(step_s);
   si->setMinMaxControlDuration(1, 8);
   si->setStatePropagator([&model, speed](const ob::State* from, const oc::Control* c, double duration,
@@ -163,9 +173,13 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   goal->start_clock();
   const int budget = sc.planner.iterations;
   int count = 0;
-  const ob::PlannerTerminationCondition ptc(
+  const ob::PlannerTerminationCondition limit(
       budget > 0 ? ob::PlannerTerminationCondition([&count, budget] { return ++count > budget; })
                  : ob::timedPlannerTerminationCondition(deadline_s));
+  const bool first_only = sc.planner.stop_at_first_solution;
+  const ob::PlannerTerminationCondition ptc([&limit, &goal, first_only] {
+    return limit() || (first_only && goal->first_reached_s() >= 0.0);
+  });
   // SST and RRT stop at the first exact solution unless asked to optimise; SST keeps improving
   // until the condition ends (anytime).
   const ob::PlannerStatus status = planner->solve(ptc);
@@ -185,7 +199,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
                         path->getControlDuration(i)});
   }
   VerifyOptions vo;
-  vo.knot_spacing_s = step_s;
+  vo.check_spacing_m = 0.5 * kCheckSpacingOverL * part.length_m;
   const VerifyResult check = verify(*world, start, controls, vo);
   out.cost = check.cost;
   out.min_clearance_m = check.min_clearance_m;
@@ -237,10 +251,12 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   sc.targets = std::move(traffic);
   sc.own.start_W = {own.x_W_m, own.y_W_m};
   sc.own.heading_rad = own.psi_rad;
-  impl_->world = std::make_unique<world::World>(sc);
+  impl_->world = Impl::make_world(sc);
   PlanResult fresh = impl_->solve(own, deadline_s);
   if (!remaining.empty()) {
-    const VerifyResult kept = verify(*impl_->world, own, remaining);
+    VerifyOptions vo;
+    vo.check_spacing_m = 0.5 * kCheckSpacingOverL * sc.own.ship.particulars.length_m;
+    const VerifyResult kept = verify(*impl_->world, own, remaining, vo);
     if (kept.clear && kept.goal_distance_m <= 0.0 && (!fresh.has_route() || kept.cost < fresh.cost)) {
       fresh.status = PlanStatus::exact;
       fresh.cost = kept.cost;

@@ -77,7 +77,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const double speed = start.u_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
   const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
-  const double check_dt = std::min(options.max_rk4_step_s * 8.0, spacing / speed);
+  // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
+  const double check_dt = spacing / (speed / 0.9);
   const auto& w = sc.planner;
   const double dmax = part.rudder.max_rad;
 

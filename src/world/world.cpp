@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "dqsd/domain/wang_qsd.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -133,7 +134,11 @@ double intrusion_degree(const domain::Qsd& qsd, const Eigen::Vector2d& p_W, doub
   return std::max(0.0, 1.0 - std::pow(f, 1.0 / qsd.k()));
 }
 
-World::World(Scenario scenario) : scenario_(std::move(scenario)) {
+World::World(Scenario scenario, double hull_margin_m)
+    : scenario_(std::move(scenario)), hull_margin_m_(hull_margin_m) {
+  if (!(hull_margin_m >= 0.0) || !std::isfinite(hull_margin_m)) {
+    throw std::invalid_argument("hull margin must be finite and >= 0, got " + std::to_string(hull_margin_m));
+  }
   own_model_ = std::make_unique<DqsdModel>(ShipSubmodel(scenario_.own.ship));
   std::map<std::string, std::shared_ptr<const DqsdModel>> by_ship;  // share a model per ship name
   for (const TargetShip& t : scenario_.targets) {
@@ -158,7 +163,8 @@ World::World(Scenario scenario) : scenario_(std::move(scenario)) {
     target_parts_.push_back(parts);
   }
   const auto& p = scenario_.own.ship.particulars;
-  collision_ = std::make_unique<CollisionWorld>(scenario_.map, rectangle(p.length_m, p.beam_m));
+  collision_ = std::make_unique<CollisionWorld>(
+      scenario_.map, rectangle(p.length_m + 2.0 * hull_margin_m_, p.beam_m + 2.0 * hull_margin_m_));
 }
 
 World::~World() = default;
@@ -207,9 +213,10 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
     return false;
   }
   if (scenario_.targets.empty()) return true;
-  const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
-  const double own_reach = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
-                                            scenario_.own.ship.particulars.beam_m);
+  const auto& part = scenario_.own.ship.particulars;
+  const domain::Polygon hull = to_world(rectangle(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_),
+                                        pose.p_W, pose.psi_rad);
+  const double own_reach = 0.5 * std::hypot(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_);
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const TargetShip& t = scenario_.targets[i];
     const TargetPose tp = t.at(pose.t_s);

@@ -3,6 +3,9 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -106,6 +109,93 @@ TEST(CliHelp, DocumentsEveryOption) {
   for (const char* opt : {"--ship", "--speed-kn", "--rudder-deg", "--human", "--env", "--alpha", "--json"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   }
+}
+
+}  // namespace
+
+namespace {
+
+std::string fresh_dir(const std::string& name) {
+  const std::string d = "/tmp/dqsd_cli_" + name;
+  std::system(("rm -rf " + d).c_str());
+  return d;
+}
+
+TEST(CliPlan, WritesTheRouteFilesAndAJsonSummary) {
+  const std::string out = fresh_dir("plan_ok");
+  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 30000 --first-solution --json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"status", "planner", "seed", "planning_time_s", "cost", "duration_s", "length_m",
+                        "min_clearance_m", "max_intrusion_degree", "output_dir"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_EQ(j["output_dir"], out);
+  const auto geo = nlohmann::json::parse(std::ifstream(out + "/route.geojson"));
+  const auto& route = geo["features"][0];
+  EXPECT_EQ(route["geometry"]["type"], "LineString");
+  const std::size_t n = route["geometry"]["coordinates"].size();
+  for (const char* k : {"t_s", "speed_kn", "rudder_deg", "heading_deg", "R_fore_m", "C", "k"}) {
+    EXPECT_EQ(route["properties"][k].size(), n) << k;
+  }
+  EXPECT_GT(geo["features"].size(), 1u);  // domain polygons
+  std::ifstream gpx(out + "/route.gpx");
+  const std::string g((std::istreambuf_iterator<char>(gpx)), std::istreambuf_iterator<char>());
+  EXPECT_NE(g.find("<gpx version=\"1.1\""), std::string::npos);
+  EXPECT_NE(g.find("<rtept"), std::string::npos);
+  std::ifstream csv(out + "/trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,lat_deg,lon_deg", 0), 0u);
+}
+
+TEST(CliPlan, NeverWritesIntoANonEmptyDirectoryWithoutForce) {
+  const std::string out = fresh_dir("plan_exists");
+  std::system(("mkdir -p " + out + " && echo mine > " + out + "/notes.txt").c_str());
+  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 100 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--force"), std::string::npos) << r.out;
+  std::ifstream notes(out + "/notes.txt");
+  std::string line;
+  std::getline(notes, line);
+  EXPECT_EQ(line, "mine");
+}
+
+TEST(CliPlan, StartOnLandGoalOnLandAndUnreachableGoal) {
+  const std::string dir = fresh_dir("plan_bad");
+  std::system(("mkdir -p " + dir + " && cp " DQSD_TEST_DATA "/closed-bay.* " + dir).c_str());
+  const std::string base = dir + "/closed-bay.yaml";
+  // Start on the ring of land (4.5 km south of its centre) and goal on it.
+  std::system(("sed 's/^  start: {lat: [0-9.]*/  start: {lat: 1.2593/' " + base + " > " + dir + "/start-on-land.yaml").c_str());
+  std::system(("sed 's/^goal: {lat: [0-9.]*/goal: {lat: 1.2593/' " + base + " > " + dir + "/goal-on-land.yaml").c_str());
+  CliRun r = run_dqsd("plan " + dir + "/start-on-land.yaml --out " + dir + "/o1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("own_ship.start"), std::string::npos) << r.out;
+  r = run_dqsd("plan " + dir + "/goal-on-land.yaml --out " + dir + "/o2");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("goal"), std::string::npos) << r.out;
+  r = run_dqsd("plan " + base + " --iterations 3000 --json --out " + dir + "/o3");
+  EXPECT_EQ(r.code, 1) << r.out;
+}
+
+TEST(CliInspect, CountsAndAPoseReport) {
+  CliRun r = run_dqsd("inspect " + std::string(DQSD_MAPS) + "/archipelago.yaml --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j["polygons"]["land"].get<int>() + j["polygons"]["shoal"].get<int>(), 30);
+  EXPECT_TRUE(j["start_clear"].get<bool>());
+  EXPECT_TRUE(j["goal_clear"].get<bool>());
+  r = run_dqsd("inspect " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --at-time 600 --pose 1.2,103.84,90 --speed-kn 12 --rudder-deg 10 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.contains("hull_contact"));
+  EXPECT_TRUE(j.contains("min_clearance_m"));
+  EXPECT_TRUE(j["intrusions"].is_array());
+  r = run_dqsd("inspect " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --at-time 0 --pose 95,103.84,90");
+  EXPECT_EQ(r.code, 2) << r.out;
+  r = run_dqsd("inspect /nonexistent.yaml");
+  EXPECT_EQ(r.code, 2) << r.out;
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ struct PlannerOptions {
   double w_rudder = 0.1;
   bool domain_hard = false;   ///< any domain intrusion makes a state invalid
   int iterations = 0;         ///< > 0: an iteration budget instead of the wall-clock limit
+  bool stop_at_first_solution = false;  ///< stop when the goal is first reached (not anytime)
 };
 
 struct SmoothingOptions {

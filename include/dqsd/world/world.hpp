@@ -48,15 +48,18 @@ struct ClearanceReport {
 /// thread (construction is cheap next to planning).
 class World {
  public:
-  explicit World(Scenario scenario);
+  /// hull_margin_m inflates the own hull in hull_clear() on every side: a planner that checks
+  /// states a distance d apart plans with d/2, so that the motion between checks stays clear.
+  explicit World(Scenario scenario, double hull_margin_m = 0.0);
   ~World();
 
   const Scenario& scenario() const { return scenario_; }
   const DqsdModel& own_model() const { return *own_model_; }
   const CollisionWorld& collision() const { return *collision_; }
 
-  /// The own hull (rectangle L x B about midships) at a pose, W frame.
+  /// The own hull (rectangle L x B about midships) at a pose, W frame (no margin).
   domain::Polygon own_hull_W(const Eigen::Vector2d& p_W, double psi_rad) const;
+  double hull_margin_m() const { return hull_margin_m_; }
   domain::Polygon target_hull_W(std::size_t i, const TargetPose& pose) const;
 
   /// Ω at a point and time (zones, schedule, automatic congestion).
@@ -76,6 +79,7 @@ class World {
 
  private:
   Scenario scenario_;
+  double hull_margin_m_ = 0.0;
   std::unique_ptr<DqsdModel> own_model_;
   std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
   std::unique_ptr<CollisionWorld> collision_;

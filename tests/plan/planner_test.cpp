@@ -1,0 +1,173 @@
+// Route planning on the shipped maps: found, clear by the brute-force geometry, within the rudder's
+// limits, and domain-aware.
+#include "dqsd/plan/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+
+namespace dqsd::plan {
+namespace {
+
+world::Scenario load(const std::string& name, int iterations) {
+  world::Scenario s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
+  s.planner.iterations = iterations;
+  return s;
+}
+
+// Every knot against every area and target hull with the exact polygon tests (no FCL).
+void expect_clear_by_brute_force(const world::World& w, const Trajectory& t) {
+  const auto& sc = w.scenario();
+  for (const auto& k : t) {
+    const domain::Polygon hull = w.own_hull_W({k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad);
+    for (const auto& area : sc.map.polygons) {
+      ASSERT_FALSE(world::overlaps(hull, area)) << "touches " << area.id << " at t = " << k.state.t_s;
+    }
+    for (std::size_t i = 0; i < sc.targets.size(); ++i) {
+      ASSERT_FALSE(world::rings_overlap(hull, w.target_hull_W(i, sc.targets[i].at(k.state.t_s))))
+          << "touches " << sc.targets[i].id << " at t = " << k.state.t_s;
+    }
+  }
+}
+
+void expect_within_rudder_limits(const world::Scenario& sc, const Trajectory& t) {
+  const auto& r = sc.own.ship.particulars.rudder;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_LE(std::abs(t[i].state.delta_rad), r.max_rad + 1e-12);
+    EXPECT_LE(std::abs(t[i].rudder_order_rad), r.max_rad + 1e-12);
+    if (i > 0) {
+      const double dt = t[i].state.t_s - t[i - 1].state.t_s;
+      EXPECT_LE(std::abs(t[i].state.delta_rad - t[i - 1].state.delta_rad), r.rate_rad_s * dt + 1e-9);
+    }
+  }
+}
+
+// Knot spacing: validity is checked at least every L/4 of travel.
+void expect_dense_knots(const world::Scenario& sc, const Trajectory& t) {
+  const double L = sc.own.ship.particulars.length_m;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double d = std::hypot(t[i].state.x_W_m - t[i - 1].state.x_W_m, t[i].state.y_W_m - t[i - 1].state.y_W_m);
+    EXPECT_LE(d, 0.25 * L + 1e-6);
+  }
+}
+
+class ShippedMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShippedMap, RouteIsFoundClearAndWithinTheRuddersLimits) {
+  world::Scenario sc = load(GetParam(), 60000);
+  sc.planner.stop_at_first_solution = true;
+  Planner planner(sc);
+  const PlanResult r = planner.plan(60.0);
+  ASSERT_EQ(r.status, PlanStatus::exact) << GetParam() << ": " << to_string(r.status);
+  ASSERT_FALSE(r.trajectory.empty());
+  const world::World w(planner.scenario());
+  expect_clear_by_brute_force(w, r.trajectory);
+  expect_within_rudder_limits(planner.scenario(), r.trajectory);
+  expect_dense_knots(planner.scenario(), r.trajectory);
+  EXPECT_LE(r.goal_distance_m, 0.0);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  EXPECT_NEAR(r.trajectory.front().state.x_W_m, sc.own.start_W.x(), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
+                         ::testing::Values("open-sea-head-on.yaml", "open-sea-crossing-starboard.yaml",
+                                           "open-sea-multi-ship.yaml", "strait-crossing.yaml",
+                                           "archipelago.yaml"));
+
+// ∫ Σ intrusion degrees dt along a trajectory (trapezoid over the knots).
+double domain_exposure(const world::World& w, const Trajectory& t) {
+  double e = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto& k = t[i];
+    const double now = w.intrusions({{k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad, k.state.u_mps,
+                                     k.rudder_order_rad, k.state.t_s}).sum_of_degrees();
+    if (i > 0) e += 0.5 * (now + last) * (k.state.t_s - t[i - 1].state.t_s);
+    last = now;
+  }
+  return e;
+}
+
+TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
+  // The same problem, budget and objective, with and without the domain weight, in the strait
+  // (coasts, a shoal, an anchorage and three ships). Measured by the time-integrated intrusion
+  // degree of the dense trajectory (0 = nobody's domain is entered) and the least clearance.
+  // Measured when written: exposure 41 s vs 95 s, clearance 385 m vs 172 m.
+  world::Scenario on = load("strait-crossing.yaml", 40000);
+  world::Scenario off = on;
+  off.planner.w_domain = 0.0;
+  Planner p_on(on), p_off(off);
+  const PlanResult r_on = p_on.plan(60.0), r_off = p_off.plan(60.0);
+  ASSERT_TRUE(r_on.has_route());
+  ASSERT_TRUE(r_off.has_route());
+  const world::World w(on);
+  const double e_on = domain_exposure(w, r_on.trajectory), e_off = domain_exposure(w, r_off.trajectory);
+  RecordProperty("exposure_on", std::to_string(e_on));
+  RecordProperty("exposure_off", std::to_string(e_off));
+  EXPECT_LT(e_on, 0.7 * e_off) << "on " << e_on << " s, off " << e_off << " s";
+  EXPECT_GT(r_on.min_clearance_m, r_off.min_clearance_m);
+}
+
+TEST(Planner, UnreachableGoalGivesNoRouteWithinTheBudget) {
+  world::Scenario sc = io::read_scenario(DQSD_TEST_DATA "/closed-bay.yaml");
+  sc.planner.iterations = 5000;
+  Planner planner(sc);
+  const PlanResult r = planner.plan(60.0);
+  EXPECT_FALSE(r.has_route());
+  EXPECT_NE(r.status, PlanStatus::exact);
+}
+
+TEST(Planner, UnknownPlannerNameIsRejected) {
+  world::Scenario sc = load("open-sea-head-on.yaml", 10);
+  sc.planner.name = "astar";
+  EXPECT_THROW(Planner{sc}, std::invalid_argument);
+}
+
+TEST(Planner, EveryNamedPlannerRuns) {
+  for (const auto& name : Planner::planner_names()) {
+    world::Scenario sc = load("open-sea-crossing-port.yaml", 3000);
+    sc.planner.name = name;
+    Planner planner(sc);
+    const PlanResult r = planner.plan(30.0);
+    EXPECT_EQ(r.planner, name);
+    if (!r.trajectory.empty()) {
+      const world::World w(planner.scenario());
+      expect_clear_by_brute_force(w, r.trajectory);
+    }
+  }
+}
+
+TEST(Planner, ReplanFromAStateAlongTheRoute) {
+  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 40000);
+  sc.planner.stop_at_first_solution = true;
+  Planner planner(sc);
+  const PlanResult first = planner.plan(60.0);
+  ASSERT_TRUE(first.has_route());
+  const motion::ShipState mid = first.trajectory[first.trajectory.size() / 3].state;
+  std::vector<world::TargetShip> traffic = sc.targets;
+  const PlanResult again = planner.replan(mid, traffic, 60.0);
+  ASSERT_TRUE(again.has_route());
+  EXPECT_NEAR(again.trajectory.front().state.x_W_m, mid.x_W_m, 1e-9);
+  EXPECT_NEAR(again.trajectory.front().state.t_s, mid.t_s, 1e-9);
+  const world::World w(planner.scenario());
+  expect_clear_by_brute_force(w, again.trajectory);
+}
+
+TEST(Planner, SeparateInstancesPlanFromSeparateThreads) {
+  world::Scenario a = load("open-sea-head-on.yaml", 20000), b = load("open-sea-crossing-port.yaml", 20000);
+  a.planner.stop_at_first_solution = b.planner.stop_at_first_solution = true;
+  PlanResult ra, rb;
+  std::thread ta([&] { Planner p(a); ra = p.plan(60.0); });
+  std::thread tb([&] { Planner p(b); rb = p.plan(60.0); });
+  ta.join();
+  tb.join();
+  EXPECT_TRUE(ra.has_route());
+  EXPECT_TRUE(rb.has_route());
+}
+
+}  // namespace
+}  // namespace dqsd::plan
