@@ -148,75 +148,94 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, *world));
 
-  ob::PlannerPtr planner;
   const std::string& name = sc.planner.name;
-  if (name == "sst") {
-    auto sst = std::make_shared<oc::SST>(si);
-    sst->setSelectionRadius(2.0 * part.length_m);
-    sst->setPruningRadius(0.5 * part.length_m);
-    sst->setGoalBias(0.1);
-    planner = sst;
-  } else if (name == "rrt") {
-    auto rrt = std::make_shared<oc::RRT>(si);
-    rrt->setGoalBias(0.1);
-    planner = rrt;
-  } else if (name == "kpiece") {
-    planner = std::make_shared<oc::KPIECE1>(si);
-  } else if (name == "est") {
-    planner = std::make_shared<oc::EST>(si);
-  } else {
-    planner = std::make_shared<oc::PDST>(si);
-  }
-  planner->setProblemDefinition(pdef);
-  planner->setup();
+  const auto make_planner = [&]() -> ob::PlannerPtr {
+    if (name == "sst") {
+      auto sst = std::make_shared<oc::SST>(si);
+      sst->setSelectionRadius(2.0 * part.length_m);
+      sst->setPruningRadius(0.5 * part.length_m);
+      sst->setGoalBias(0.1);
+      return sst;
+    }
+    if (name == "rrt") {
+      auto rrt = std::make_shared<oc::RRT>(si);
+      rrt->setGoalBias(0.1);
+      return rrt;
+    }
+    if (name == "kpiece") return std::make_shared<oc::KPIECE1>(si);
+    if (name == "est") return std::make_shared<oc::EST>(si);
+    return std::make_shared<oc::PDST>(si);
+  };
 
-  goal->start_clock();
+  // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the
+  // limit), the dense re-check measures it with the true objective, and the cheapest clear route
+  // is kept. The passes explore different homotopy classes (sides of islands and ships), which one
+  // tree of the control planners refines only slowly. With stop_at_first_solution, one pass.
   const int budget = sc.planner.iterations;
   int count = 0;
   const ob::PlannerTerminationCondition limit(
       budget > 0 ? ob::PlannerTerminationCondition([&count, budget] { return ++count > budget; })
                  : ob::timedPlannerTerminationCondition(deadline_s));
   const bool first_only = sc.planner.stop_at_first_solution;
-  const ob::PlannerTerminationCondition ptc([&limit, &goal, first_only] {
-    return limit() || (first_only && goal->first_reached_s() >= 0.0);
-  });
-  // SST and RRT stop at the first exact solution unless asked to optimise; SST keeps improving
-  // until the condition ends (anytime).
-  const ob::PlannerStatus status = planner->solve(ptc);
-  out.first_solution_time_s = goal->first_reached_s();
-  out.diagnostics.push_back(std::string("OMPL ") + planner->getName() + ": " + status.asString());
-
-  if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
-    out.status = PlanStatus::no_solution;
-    out.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return out;
-  }
-  auto path = pdef->getSolutionPath()->as<oc::PathControl>();
-  out.planner_cost = path->asGeometric().cost(pdef->getOptimizationObjective()).value();
-  std::vector<ControlSegment> controls;
-  for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
-    controls.push_back({path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values[0],
-                        path->getControlDuration(i)});
-  }
   VerifyOptions vo;
   vo.check_spacing_m = 0.5 * kCheckSpacingOverL * part.length_m;
-  const VerifyResult check = verify(*world, start, controls, vo);
-  out.cost = check.cost;
-  out.min_clearance_m = check.min_clearance_m;
-  out.max_intrusion_degree = check.max_intrusion_degree;
-  out.goal_distance_m = check.goal_distance_m;
-  if (!check.clear) {
-    out.status = PlanStatus::failed_check;
-    out.diagnostics.push_back("the planner's path touches '" + check.contact_id + "' at t = " +
-                              std::to_string(check.contact_time_s) + " s in the dense re-check");
-  } else {
-    out.status = check.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
-    out.trajectory = check.trajectory;
-    out.duration_s = duration_s(out.trajectory);
-    out.length_m = path_length_m(out.trajectory);
-    last_controls = controls;
-    last_start_t = start.t_s;
+  int passes = 0, failed_checks = 0;
+  goal->start_clock();
+  const auto since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  while (!limit()) {
+    const double pass_start = since_start();
+    goal->start_clock();
+    const ob::PlannerTerminationCondition ptc([&limit, &goal] { return limit() || goal->first_reached_s() >= 0.0; });
+    pdef->clearSolutionPaths();
+    ob::PlannerPtr planner = make_planner();
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const ob::PlannerStatus status = planner->solve(ptc);
+    ++passes;
+    if (goal->first_reached_s() >= 0.0 && out.first_solution_time_s < 0.0) {
+      out.first_solution_time_s = pass_start + goal->first_reached_s();
+    }
+    if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION) continue;
+    auto path = pdef->getSolutionPath()->as<oc::PathControl>();
+    std::vector<ControlSegment> controls;
+    for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
+      controls.push_back({path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values[0],
+                          path->getControlDuration(i)});
+    }
+    const VerifyResult check = verify(*world, start, controls, vo);
+    if (!check.clear) {
+      ++failed_checks;
+      if (out.status == PlanStatus::no_solution) {
+        out.status = PlanStatus::failed_check;
+        out.diagnostics.push_back("a planner's path touches '" + check.contact_id + "' at t = " +
+                                  std::to_string(check.contact_time_s) + " s in the dense re-check");
+      }
+      continue;
+    }
+    const PlanStatus st = check.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
+    const bool better = out.trajectory.empty() ||
+                        (st == PlanStatus::exact && out.status != PlanStatus::exact) ||
+                        (st == out.status && (st == PlanStatus::exact ? check.cost < out.cost
+                                                                      : check.goal_distance_m < out.goal_distance_m));
+    if (better) {
+      out.status = st;
+      out.planner_cost = path->asGeometric().cost(pdef->getOptimizationObjective()).value();
+      out.cost = check.cost;
+      out.min_clearance_m = check.min_clearance_m;
+      out.max_intrusion_degree = check.max_intrusion_degree;
+      out.goal_distance_m = check.goal_distance_m;
+      out.trajectory = check.trajectory;
+      out.duration_s = duration_s(out.trajectory);
+      out.length_m = path_length_m(out.trajectory);
+      last_controls = controls;
+      last_start_t = start.t_s;
+    }
+    if (first_only && out.status == PlanStatus::exact) break;
   }
+  out.diagnostics.push_back(std::to_string(passes) + " planner passes (" + sc.planner.name + "), " +
+                            std::to_string(failed_checks) + " failed the dense re-check");
   out.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

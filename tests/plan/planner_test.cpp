@@ -96,8 +96,10 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   // The same problem, budget and objective, with and without the domain weight, in the strait
   // (coasts, a shoal, an anchorage and three ships). Measured by the time-integrated intrusion
   // degree of the dense trajectory (0 = nobody's domain is entered) and the least clearance.
-  // Measured when written: exposure 41 s vs 95 s, clearance 385 m vs 172 m.
-  world::Scenario on = load("strait-crossing.yaml", 40000);
+  // The budget allows about 25 restarts of SST. Measured when written (this process's seed
+  // stream): exposure 16.5 s vs 299 s, least clearance 407 m vs 73 m; over 8 other seeds with a
+  // 5 s deadline, 0-27 s vs 57-816 s.
+  world::Scenario on = load("strait-crossing.yaml", 200000);
   world::Scenario off = on;
   off.planner.w_domain = 0.0;
   Planner p_on(on), p_off(off);
@@ -108,8 +110,9 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   const double e_on = domain_exposure(w, r_on.trajectory), e_off = domain_exposure(w, r_off.trajectory);
   RecordProperty("exposure_on", std::to_string(e_on));
   RecordProperty("exposure_off", std::to_string(e_off));
-  EXPECT_LT(e_on, 0.7 * e_off) << "on " << e_on << " s, off " << e_off << " s";
+  EXPECT_LT(e_on, 0.5 * e_off) << "on " << e_on << " s, off " << e_off << " s";
   EXPECT_GT(r_on.min_clearance_m, r_off.min_clearance_m);
+  EXPECT_LT(r_off.duration_s, r_on.duration_s);  // the price: a longer passage
 }
 
 TEST(Planner, UnreachableGoalGivesNoRouteWithinTheBudget) {
