@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "dqsd/io/route_picture.hpp"
+#include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/world/world.hpp"
 
@@ -23,6 +25,8 @@ struct InspectOptions {
   double speed_kn = NAN;
   double rudder_deg = 0.0;
   bool json = false;
+  std::string out;
+  bool force = false;
 };
 
 nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
@@ -66,6 +70,10 @@ int run(const InspectOptions& o) {
       }
     }
     return kDone;
+  }
+  if (!o.out.empty()) {
+    io::prepare_output_dir(o.out, o.force);
+    io::write_route_picture(w, {}, o.out, "route", s.name + ": scenario");
   }
   // Summary.
   int land = 0, shoal = 0, restricted = 0;
@@ -127,6 +135,8 @@ Action add_inspect_command(CLI::App& app) {
   cmd->add_option("--speed-kn", o->speed_kn, "Own speed for the domain (default: the scenario's)");
   cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder order for the domain (default 0)");
   cmd->add_flag("--json", o->json, "Print JSON");
+  cmd->add_option("--out", o->out, "Also draw the scenario into DIR/route.png and DIR/route.svg");
+  cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   return [o] { return run(*o); };
 }
 

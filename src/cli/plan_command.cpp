@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "dqsd/io/route_picture.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
@@ -65,6 +66,9 @@ int run(const PlanOptions& o) {
     io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, r.trajectory, name));
     io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, r.trajectory, name));
     io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, r.trajectory));
+    io::write_route_picture(world, r.trajectory, out_dir, "route",
+                            name + ": " + plan::to_string(r.status) + " route (" + r.planner + ", seed " +
+                                std::to_string(r.seed) + ")");
   }
   nlohmann::ordered_json j;
   j["status"] = plan::to_string(r.status);

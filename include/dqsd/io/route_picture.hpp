@@ -1,0 +1,23 @@
+#pragma once
+// Pictures of a scenario and its route (Cairo in src/io/route_picture.cpp only): PNG and SVG.
+#include <string>
+
+#include "dqsd/plan/trajectory.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::io {
+
+struct PictureOptions {
+  int width_px = 1400;                  ///< the height follows the scene's aspect ratio
+  double domain_interval_s = 600.0;     ///< own and target domains drawn every this many seconds
+};
+
+/// Draws land, shoals, restricted areas, condition zones, target ships with their predicted tracks
+/// and domains, the route (may be empty) with the own DQSD at regular intervals, start and goal, a
+/// scale bar in nautical miles, a north arrow, a legend and a title. Writes `path_stem`.png and
+/// `path_stem`.svg, each through a temporary file.
+void write_route_picture(const world::World& w, const plan::Trajectory& route,
+                         const std::string& dir, const std::string& stem, const std::string& title,
+                         const PictureOptions& options = {});
+
+}  // namespace dqsd::io

@@ -1,0 +1,270 @@
+#include "dqsd/io/route_picture.hpp"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+#include "dqsd/io/input_error.hpp"
+
+namespace dqsd::io {
+namespace {
+
+constexpr double kNm = 1852.0;
+
+struct Rgb {
+  double r, g, b;
+};
+const Rgb kWater{0.86, 0.93, 0.98}, kLand{0.87, 0.80, 0.62}, kShoal{0.70, 0.85, 0.90},
+    kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10},
+    kOwnDomain{0.10, 0.30, 0.80}, kTarget{0.15, 0.15, 0.15}, kTargetDomain{0.95, 0.55, 0.05},
+    kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20};
+
+/// World (x north, y east) to picture pixels (u right = east, v down = south).
+struct View {
+  Eigen::Vector2d lo, hi;  // W-frame extent
+  double scale = 1.0;      // px per m
+  double margin_px = 40.0, header_px = 40.0;
+  double u(const Eigen::Vector2d& p) const { return margin_px + (p.y() - lo.y()) * scale; }
+  double v(const Eigen::Vector2d& p) const { return header_px + (hi.x() - p.x()) * scale; }
+};
+
+void set(cairo_t* cr, const Rgb& c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+void ring_path(cairo_t* cr, const View& view, const domain::Polygon& ring) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (i == 0) {
+      cairo_move_to(cr, view.u(ring[i]), view.v(ring[i]));
+    } else {
+      cairo_line_to(cr, view.u(ring[i]), view.v(ring[i]));
+    }
+  }
+  cairo_close_path(cr);
+}
+
+domain::Polygon placed(const domain::Polygon& poly_B, const Eigen::Vector2d& p_W, double psi) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  domain::Polygon out;
+  for (const auto& q : poly_B) out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
+  return out;
+}
+
+void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool bold = false) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+void draw(cairo_t* cr, const View& view, double width, double height, const world::World& w,
+          const plan::Trajectory& route, const std::string& title, const PictureOptions& o) {
+  const world::Scenario& sc = w.scenario();
+  set(cr, {1, 1, 1});
+  cairo_paint(cr);
+  set(cr, kWater);
+  cairo_rectangle(cr, view.margin_px, view.header_px, width - 2 * view.margin_px, height - view.header_px - view.margin_px);
+  cairo_fill_preserve(cr);
+  cairo_save(cr);
+  cairo_clip(cr);  // everything of the chart stays inside its frame
+
+  // Chart areas: holes cut out with the even-odd rule.
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  for (const auto& a : sc.map.polygons) {
+    ring_path(cr, view, a.outer);
+    for (const auto& h : a.holes) ring_path(cr, view, h);
+    if (a.kind == world::AreaKind::restricted) {
+      set(cr, kRestricted, 0.12);
+      cairo_fill_preserve(cr);
+      set(cr, kRestricted);
+      const double dash[] = {6.0, 4.0};
+      cairo_set_dash(cr, dash, 2, 0.0);
+      cairo_set_line_width(cr, 1.5);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    } else {
+      set(cr, a.kind == world::AreaKind::land ? kLand : kShoal);
+      cairo_fill_preserve(cr);
+      set(cr, {0.35, 0.30, 0.20});
+      cairo_set_line_width(cr, 0.8);
+      cairo_stroke(cr);
+    }
+  }
+  for (const auto& z : sc.conditions.zones) {
+    ring_path(cr, view, z.polygon_W);
+    set(cr, kFog, 0.25);
+    cairo_fill_preserve(cr);
+    set(cr, kFog);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+  }
+
+  const double t_end = route.empty() ? 3600.0 : route.back().state.t_s;
+  const auto& part = sc.own.ship.particulars;
+  // Targets: predicted tracks over the passage, hulls and domains at the domain instants.
+  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
+    const auto& t = sc.targets[i];
+    set(cr, kTarget, 0.6);
+    const double dash[] = {3.0, 3.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_set_line_width(cr, 1.0);
+    for (double s = 0.0; s <= t_end; s += std::max(10.0, t_end / 200.0)) {
+      const Eigen::Vector2d p = t.at(s).p_W;
+      if (s == 0.0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    for (double s = 0.0; s <= t_end + 1e-9; s += o.domain_interval_s) {
+      const world::TargetPose pose = t.at(s);
+      ring_path(cr, view, placed(w.target_domain(i, s).boundary_polygon(48), pose.p_W, pose.psi_rad));
+      set(cr, kTargetDomain, 0.9);
+      cairo_set_line_width(cr, 1.0);
+      cairo_stroke(cr);
+      ring_path(cr, view, w.target_hull_W(i, pose));
+      set(cr, kTarget);
+      cairo_fill(cr);
+    }
+    const Eigen::Vector2d p0 = t.at(0.0).p_W;
+    set(cr, kTarget);
+    text(cr, view.u(p0) + 6, view.v(p0) - 6, t.id, 11.0);
+  }
+
+  // Own DQSD along the route, then the route.
+  if (!route.empty()) {
+    double next = 0.0;
+    for (const auto& k : route) {
+      if (k.state.t_s + 1e-9 < next) continue;
+      next = k.state.t_s + o.domain_interval_s;
+      const world::OwnPose pose{{k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad, k.state.u_mps, k.rudder_order_rad, k.state.t_s};
+      ring_path(cr, view, placed(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W, pose.psi_rad));
+      set(cr, kOwnDomain, 0.08);
+      cairo_fill_preserve(cr);
+      set(cr, kOwnDomain, 0.9);
+      cairo_set_line_width(cr, 1.2);
+      cairo_stroke(cr);
+      ring_path(cr, view, w.own_hull_W(pose.p_W, pose.psi_rad));
+      set(cr, kRoute);
+      cairo_fill(cr);
+    }
+    set(cr, kRoute);
+    cairo_set_line_width(cr, 2.0);
+    for (std::size_t i = 0; i < route.size(); ++i) {
+      const Eigen::Vector2d p(route[i].state.x_W_m, route[i].state.y_W_m);
+      if (i == 0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+    }
+    cairo_stroke(cr);
+  }
+  // Start and goal.
+  set(cr, kStart);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, view.u(sc.own.start_W), view.v(sc.own.start_W), 6.0, 0, 2 * M_PI);
+  cairo_fill(cr);
+  text(cr, view.u(sc.own.start_W) + 8, view.v(sc.own.start_W) + 16, "start", 12.0, true);
+  set(cr, kGoal);
+  cairo_set_line_width(cr, 2.0);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, view.u(sc.goal.p_W), view.v(sc.goal.p_W), std::max(4.0, sc.goal.radius_m * view.scale), 0, 2 * M_PI);
+  cairo_stroke(cr);
+  text(cr, view.u(sc.goal.p_W) + 8, view.v(sc.goal.p_W) - 8, "goal", 12.0, true);
+  cairo_new_path(cr);
+  cairo_restore(cr);  // end of the chart's clip
+
+  // Title, scale bar (nautical miles), north arrow, legend.
+  set(cr, {0, 0, 0});
+  text(cr, view.margin_px, 26, title + " — own ship " + part.name + " (L " +
+                                   std::to_string(static_cast<int>(std::lround(part.length_m))) + " m)", 16.0, true);
+  const double span_nm = (view.hi.y() - view.lo.y()) / kNm;
+  const double bar_nm = span_nm > 40 ? 10 : span_nm > 16 ? 5 : span_nm > 6 ? 2 : span_nm > 3 ? 1 : 0.5;
+  const double bar_px = bar_nm * kNm * view.scale;
+  const double bx = view.margin_px + 20, by = height - view.margin_px - 20;
+  cairo_set_line_width(cr, 3.0);
+  cairo_move_to(cr, bx, by);
+  cairo_line_to(cr, bx + bar_px, by);
+  cairo_stroke(cr);
+  char label[32];
+  std::snprintf(label, sizeof label, "%g nm", bar_nm);
+  text(cr, bx, by - 8, label, 12.0);
+  const double nx = view.margin_px + 30, ny = view.header_px + 60;
+  cairo_new_path(cr);
+  cairo_move_to(cr, nx, ny - 40);
+  cairo_line_to(cr, nx - 10, ny);
+  cairo_line_to(cr, nx + 10, ny);
+  cairo_close_path(cr);
+  cairo_fill(cr);
+  text(cr, nx - 5, ny + 16, "N", 14.0, true);
+  struct Entry { Rgb c; const char* name; bool line; };
+  const Entry entries[] = {{kLand, "land", false}, {kShoal, "shoal", false}, {kRestricted, "restricted area", false},
+                           {kFog, "condition zone (fog)", false}, {kRoute, "planned route", true},
+                           {kOwnDomain, "own DQSD", true}, {kTargetDomain, "target domain", true},
+                           {kTarget, "target track", true}};
+  double ly = view.header_px + 20;
+  const double lx = width - view.margin_px - 190;
+  set(cr, {1, 1, 1}, 0.85);
+  cairo_rectangle(cr, lx - 10, ly - 14, 180, 8 * 20 + 8);
+  cairo_fill(cr);
+  for (const auto& e : entries) {
+    set(cr, e.c);
+    if (e.line) {
+      cairo_set_line_width(cr, 2.0);
+      cairo_move_to(cr, lx, ly - 4);
+      cairo_line_to(cr, lx + 24, ly - 4);
+      cairo_stroke(cr);
+    } else {
+      cairo_rectangle(cr, lx, ly - 10, 24, 12);
+      cairo_fill(cr);
+    }
+    set(cr, {0, 0, 0});
+    text(cr, lx + 32, ly, e.name, 12.0);
+    ly += 20;
+  }
+}
+
+}  // namespace
+
+void write_route_picture(const world::World& w, const plan::Trajectory& route, const std::string& dir,
+                         const std::string& stem, const std::string& title, const PictureOptions& o) {
+  const world::Scenario& sc = w.scenario();
+  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W), hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
+  const auto grow = [&](const Eigen::Vector2d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); };
+  for (const auto& a : sc.map.polygons) for (const auto& p : a.outer) grow(p);
+  for (const auto& k : route) grow({k.state.x_W_m, k.state.y_W_m});
+  const Eigen::Vector2d pad = 0.05 * (hi - lo) + Eigen::Vector2d::Constant(2000.0);
+  lo -= pad;
+  hi += pad;
+  View view;
+  view.lo = lo;
+  view.hi = hi;
+  view.scale = (o.width_px - 2 * view.margin_px) / (hi.y() - lo.y());
+  const double height = view.header_px + view.margin_px + (hi.x() - lo.x()) * view.scale;
+  const double width = o.width_px;
+  namespace fs = std::filesystem;
+  const std::string png_tmp = (fs::path(dir) / ("." + stem + ".png.tmp")).string();
+  const std::string svg_tmp = (fs::path(dir) / ("." + stem + ".svg.tmp")).string();
+  {
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
+    cairo_t* cr = cairo_create(s);
+    draw(cr, view, width, height, w, route, title, o);
+    cairo_destroy(cr);
+    const cairo_status_t st = cairo_surface_write_to_png(s, png_tmp.c_str());
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw InputError(png_tmp, 0, "", "", "could not write the PNG picture");
+  }
+  {
+    cairo_surface_t* s = cairo_svg_surface_create(svg_tmp.c_str(), width, height);
+    cairo_t* cr = cairo_create(s);
+    draw(cr, view, width, height, w, route, title, o);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    const cairo_status_t st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw InputError(svg_tmp, 0, "", "", "could not write the SVG picture");
+  }
+  fs::rename(png_tmp, fs::path(dir) / (stem + ".png"));
+  fs::rename(svg_tmp, fs::path(dir) / (stem + ".svg"));
+}
+
+}  // namespace dqsd::io

@@ -1,0 +1,62 @@
+// Route pictures: both files are produced, valid and not blank.
+#include "dqsd/io/route_picture.hpp"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/motion/propagate.hpp"
+#include "dqsd/plan/verify.hpp"
+
+namespace dqsd::io {
+namespace {
+
+TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
+  const world::World w(read_scenario(std::string(DQSD_MAPS) + "/strait-crossing.yaml"));
+  // A short straight trajectory from the start (the picture does not judge it).
+  plan::Trajectory route;
+  motion::ShipState s;
+  s.x_W_m = w.scenario().own.start_W.x();
+  s.y_W_m = w.scenario().own.start_W.y();
+  s.psi_rad = w.scenario().own.heading_rad;
+  s.u_mps = w.scenario().own.speed_mps;
+  const motion::SwayYawModel model = plan::own_model(w.scenario(), s.u_mps);
+  for (int i = 0; i < 100; ++i) {
+    route.push_back({s, 0.0});
+    s = motion::propagate(model, s, 0.0, 20.0, 1.0);
+  }
+  const auto dir = std::filesystem::temp_directory_path() / "dqsd_picture_test";
+  std::filesystem::create_directories(dir);
+  write_route_picture(w, route, dir.string(), "route", "test", PictureOptions{600, 600.0});
+
+  cairo_surface_t* png = cairo_image_surface_create_from_png((dir / "route.png").c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(png), 600);
+  const int h = cairo_image_surface_get_height(png), stride = cairo_image_surface_get_stride(png);
+  EXPECT_GT(h, 100);
+  const unsigned char* data = cairo_image_surface_get_data(png);
+  std::set<uint32_t> colours;
+  for (int y = 0; y < h; y += 3) {
+    for (int x = 0; x < 600; x += 3) colours.insert(*reinterpret_cast<const uint32_t*>(data + y * stride + 4 * x));
+  }
+  cairo_surface_destroy(png);
+  EXPECT_GT(colours.size(), 20u) << "a blank or nearly blank picture";
+
+  std::ifstream svg(dir / "route.svg");
+  std::stringstream ss;
+  ss << svg.rdbuf();
+  const std::string text = ss.str();
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  std::size_t paths = 0;
+  for (std::size_t at = text.find("<path"); at != std::string::npos; at = text.find("<path", at + 1)) ++paths;
+  EXPECT_GT(paths, 30u);  // coasts, shoal, anchorage, fog zone, tracks, domains, route, legend
+  EXPECT_FALSE(std::filesystem::exists(dir / ".route.png.tmp"));
+}
+
+}  // namespace
+}  // namespace dqsd::io
