@@ -37,7 +37,7 @@ dqsd_layer(plan
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/route_writer.cpp
-          io/route_picture.cpp
+          io/route_picture.cpp io/plot.cpp io/figures.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 

@@ -12,7 +12,8 @@ dqsd_test(ship_tests ship/nomoto_test.cpp ship/steering_gear_test.cpp ship/deriv
 dqsd_test(motion_tests motion/turning_test.cpp)
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
-dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp)
+dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp
+          io/figures_test.cpp)
 target_link_libraries(io_tests PRIVATE PkgConfig::CAIRO)
 target_compile_definitions(io_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(cli_tests cli/cli_test.cpp)

@@ -18,5 +18,6 @@ using Action = std::function<int()>;
 Action add_domain_command(CLI::App& app);
 Action add_inspect_command(CLI::App& app);
 Action add_plan_command(CLI::App& app);
+Action add_figures_command(CLI::App& app);
 
 }  // namespace dqsd::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   const Action domain = add_domain_command(app);
   const Action inspect = add_inspect_command(app);
   const Action plan = add_plan_command(app);
+  const Action figures = add_figures_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("domain")) return domain();
     if (app.got_subcommand("inspect")) return inspect();
     if (app.got_subcommand("plan")) return plan();
+    if (app.got_subcommand("figures")) return figures();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";
