@@ -19,5 +19,6 @@ Action add_domain_command(CLI::App& app);
 Action add_inspect_command(CLI::App& app);
 Action add_plan_command(CLI::App& app);
 Action add_figures_command(CLI::App& app);
+Action add_maneuver_command(CLI::App& app);
 
 }  // namespace dqsd::cli

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const Action inspect = add_inspect_command(app);
   const Action plan = add_plan_command(app);
   const Action figures = add_figures_command(app);
+  const Action maneuver = add_maneuver_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("inspect")) return inspect();
     if (app.got_subcommand("plan")) return plan();
     if (app.got_subcommand("figures")) return figures();
+    if (app.got_subcommand("maneuver")) return maneuver();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

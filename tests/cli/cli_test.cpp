@@ -199,3 +199,27 @@ TEST(CliInspect, CountsAndAPoseReport) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliManeuver, TurnAndZigZagJsonKeys) {
+  CliRun r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"advance_m", "transfer_m", "tactical_diameter_m", "steady_diameter_m"}) EXPECT_TRUE(j.contains(k)) << k;
+  // IMO MSC.137(76) for the default tanker at 16 kn and 35°.
+  EXPECT_LE(j["advance_m"].get<double>(), 4.5 * 304.8);
+  EXPECT_LE(j["tactical_diameter_m"].get<double>(), 5.0 * 304.8);
+  r = run_dqsd("maneuver zigzag --speed-kn 16 --rudder-deg 10 --json --csv /tmp/dqsd_cli_zigzag.csv");
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  for (const char* k : {"overshoot1_deg", "overshoot2_deg", "initial_turning_time_s"}) EXPECT_TRUE(j.contains(k)) << k;
+  std::ifstream csv("/tmp/dqsd_cli_zigzag.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,heading_deg", 0), 0u);
+  EXPECT_EQ(run_dqsd("maneuver spin --speed-kn 16 --rudder-deg 10").code, 2);
+  EXPECT_EQ(run_dqsd("maneuver turn --speed-kn 0 --rudder-deg 10").code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,109 @@
+// `dqsd maneuver turn|zigzag`: standard manoeuvres (IMO MSC.137(76)) of the ship's yaw model.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "dqsd/io/ship_file.hpp"
+#include "dqsd/motion/propagate.hpp"
+#include "dqsd/motion/turning.hpp"
+#include "dqsd/motion/zigzag.hpp"
+
+namespace dqsd::cli {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+struct ManeuverOptions {
+  std::string kind;
+  std::string ship = ship::default_preset_name();
+  double speed_kn = NAN;
+  double rudder_deg = NAN;
+  bool json = false;
+  std::string csv;
+};
+
+int run(const ManeuverOptions& o) {
+  if (!(o.speed_kn > 0.0 && o.speed_kn <= 50.0)) throw UsageError("--speed-kn = " + std::to_string(o.speed_kn) + ": must be in (0, 50] kn");
+  const ship::Ship ship = io::load_ship(o.ship);
+  const double max_deg = ship.particulars.rudder.max_rad / kDeg;
+  if (!(std::abs(o.rudder_deg) > 0.0 && std::abs(o.rudder_deg) <= max_deg + 1e-9)) {
+    throw UsageError("--rudder-deg = " + std::to_string(o.rudder_deg) + ": must be non-zero and within +-" + std::to_string(max_deg));
+  }
+  const double V = o.speed_kn * kKnot;
+  const motion::SwayYawModel model(ship, V, motion::SwayYawModel::terms_for(ship, V));
+  const double L = ship.particulars.length_m;
+  nlohmann::ordered_json j;
+  std::vector<motion::ShipState> track;
+  std::vector<double> orders;
+  if (o.kind == "turn") {
+    motion::TurningOptions opt;
+    const motion::TurningCircle t = motion::simulate_turning_circle(model, o.rudder_deg * kDeg, opt);
+    j["advance_m"] = t.advance_m;
+    j["transfer_m"] = t.transfer_m;
+    j["tactical_diameter_m"] = t.tactical_diameter_m;
+    j["steady_diameter_m"] = t.steady_diameter_m;
+    if (!o.json) {
+      std::cout << "turning circle of '" << ship.particulars.name << "' at " << o.speed_kn << " kn, rudder "
+                << o.rudder_deg << " deg:\n  advance " << t.advance_m << " m (" << t.advance_m / L
+                << " L), transfer " << t.transfer_m << " m, tactical diameter " << t.tactical_diameter_m
+                << " m (" << t.tactical_diameter_m / L << " L), steady diameter " << t.steady_diameter_m << " m\n"
+                << "  IMO MSC.137(76): advance <= 4.5 L " << (t.advance_m <= 4.5 * L ? "met" : "NOT met")
+                << ", tactical diameter <= 5 L " << (t.tactical_diameter_m <= 5.0 * L ? "met" : "NOT met") << "\n";
+    }
+    if (!o.csv.empty()) {
+      motion::ShipState s;
+      s.u_mps = V;
+      for (double time = 0.0; time <= t.time_to_90_s * 4.0; time += 1.0) {
+        track.push_back(s);
+        orders.push_back(o.rudder_deg * kDeg);
+        s = motion::propagate(model, s, o.rudder_deg * kDeg, 1.0, 0.25);
+      }
+    }
+  } else {
+    const motion::ZigZag z = motion::simulate_zigzag(model, o.rudder_deg * kDeg, o.rudder_deg * kDeg);
+    if (!z.completed) throw std::runtime_error("the zig-zag did not complete within an hour");
+    j["overshoot1_deg"] = z.overshoot1_rad / kDeg;
+    j["overshoot2_deg"] = z.overshoot2_rad / kDeg;
+    j["initial_turning_time_s"] = z.initial_turning_time_s;
+    if (!o.json) {
+      std::cout << "zig-zag " << std::abs(o.rudder_deg) << "/" << std::abs(o.rudder_deg) << " of '" << ship.particulars.name
+                << "' at " << o.speed_kn << " kn: first overshoot " << j["overshoot1_deg"].get<double>()
+                << " deg, second " << j["overshoot2_deg"].get<double>() << " deg, initial turning time "
+                << z.initial_turning_time_s << " s\n";
+    }
+    track = z.track;
+    orders = z.orders_rad;
+  }
+  if (o.json) std::cout << j.dump(2) << "\n";
+  if (!o.csv.empty()) {
+    std::ofstream out(o.csv);
+    if (!out) throw UsageError("--csv " + o.csv + ": cannot write");
+    out << "t_s,x_m,y_m,heading_deg,yaw_rate_deg_s,sway_mps,rudder_deg,rudder_order_deg\n";
+    for (std::size_t i = 0; i < track.size(); ++i) {
+      const auto& s = track[i];
+      out << s.t_s << ',' << s.x_W_m << ',' << s.y_W_m << ',' << s.psi_rad / kDeg << ',' << s.r_radps / kDeg << ','
+          << s.v_mps << ',' << s.delta_rad / kDeg << ',' << orders[i] / kDeg << '\n';
+    }
+  }
+  return kDone;
+}
+
+}  // namespace
+
+Action add_maneuver_command(CLI::App& app) {
+  auto o = std::make_shared<ManeuverOptions>();
+  CLI::App* cmd = app.add_subcommand("maneuver", "Standard manoeuvres of the ship's yaw model: turn or zigzag");
+  cmd->add_option("kind", o->kind, "turn or zigzag")->required()->check(CLI::IsMember({"turn", "zigzag"}));
+  cmd->add_option("--ship", o->ship, "Preset name or ship file (YAML)")->capture_default_str();
+  cmd->add_option("--speed-kn", o->speed_kn, "Approach speed, kn")->required();
+  cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder angle (turn) or rudder and switching heading (zigzag), deg")->required();
+  cmd->add_flag("--json", o->json, "Print JSON");
+  cmd->add_option("--csv", o->csv, "Write the time series to this CSV file");
+  return [o] { return run(*o); };
+}
+
+}  // namespace dqsd::cli
