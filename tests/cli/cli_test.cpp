@@ -223,3 +223,24 @@ TEST(CliManeuver, TurnAndZigZagJsonKeys) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
+  const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  const std::string args = "plan " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --seed 7 --iterations 20000 --out ";
+  ASSERT_EQ(run_dqsd(args + a).code, 0);
+  ASSERT_EQ(run_dqsd(args + b).code, 0);
+  for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg"}) {
+    const std::string x = slurp(a + "/" + f), y = slurp(b + "/" + f);
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_TRUE(x == y) << f << " differs between two runs";
+  }
+}
+
+}  // namespace
