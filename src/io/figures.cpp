@@ -74,7 +74,7 @@ void figure3(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
 }
 
 void figure4(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
-  plot::title(cr, s, 20, 26, "Figure 4 - stationary DQSD shapes (delta0 = 35 deg)");
+  plot::title(cr, s, 20, 26, "Figure 4 - stationary DQSD shapes of " + m.ship_submodel().ship().particulars.name + " (delta0 = 35 deg)");
   const double speeds[3] = {15, 20, 25};
   const Circumstances om[2] = {{1, 0, 0, 0}, {0, 1, 1, 1}};
   const double xis[3] = {0.0, -0.2, -1.0};
@@ -105,7 +105,7 @@ void figure4(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
 }
 
 void figure5(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
-  plot::title(cr, s, 20, 26, "Figure 5 - Q(t) and k(t) under the time-varying signals of Section 4");
+  plot::title(cr, s, 20, 26, "Figure 5 - Q(t) and k(t) of " + m.ship_submodel().ship().particulars.name + " under the time-varying signals of Section 4");
   const InputSignal sig = paper_section4_signal();
   std::vector<double> t, rf, ra, rs, rp, k;
   for (double x = 0.0; x <= 20.0 + 1e-9; x += 0.05) {
@@ -132,7 +132,7 @@ void figure5(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
 }
 
 void figure6(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
-  plot::title(cr, s, 20, 26, "Figure 6 - ten DQSD shapes along the time axis (Section 4 signals, t = 0, 2, ..., 18 s)");
+  plot::title(cr, s, 20, 26, "Figure 6 - ten DQSD shapes of " + m.ship_submodel().ship().particulars.name + " along the time axis (Section 4 signals, t = 0, 2, ..., 18 s)");
   const InputSignal sig = paper_section4_signal();
   double reach = 0.0;
   std::vector<domain::Qsd> shapes;
