@@ -1,0 +1,6 @@
+# libFuzzer targets (clang only): configure with CXX=clang++ -DDQSD_BUILD_FUZZERS=ON.
+foreach(target fuzz_scenario fuzz_ship_file fuzz_geojson)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE dqsd_io)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
