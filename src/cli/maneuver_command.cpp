@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/motion/turning.hpp"
 #include "dqsd/motion/zigzag.hpp"
@@ -26,7 +27,47 @@ struct ManeuverOptions {
   std::string csv;
 };
 
+/// Nomoto (the project's propagator, with derivatives linearised from the MMG model) against the
+/// MMG reference itself, for KVLCC2: a Markdown table.
+int compare(const ManeuverOptions& o) {
+  const double V = (std::isnan(o.speed_kn) ? 15.5 : o.speed_kn) * kKnot;
+  const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
+  const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, V));
+  const ship::Ship lin = mmg.linearised_ship(V);
+  const motion::SwayYawModel nomoto(lin, V, motion::SwayYawModel::terms_for(lin, V));
+  const motion::StepFunction ref = [&mmg](const motion::ShipState& s, double d, double dt) { return mmg.rk4_step(s, d, dt); };
+  const motion::StepFunction nom = [&nomoto](const motion::ShipState& s, double d, double dt) { return motion::rk4_step(nomoto, s, d, dt); };
+  motion::ShipState start;
+  start.u_mps = V;
+  const double L = p.L;
+  std::cout << "KVLCC2 at " << V / kKnot << " kn: Nomoto propagator (eq. 8-10, derivatives linearised from the MMG model"
+            << (nomoto.terms() == motion::YawTerms::with_nonlinear ? ", Kijima's nonlinear terms" : "") << ") vs MMG reference\n\n";
+  std::cout << "| manoeuvre | quantity | Nomoto | MMG reference | Nomoto error |\n|---|---|---|---|---|\n";
+  const auto row = [](const std::string& m, const std::string& q, double a, double b, const std::string& unit) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "| %s | %s | %.2f %s | %.2f %s | %+.0f %% |\n", m.c_str(), q.c_str(), a, unit.c_str(), b,
+                  unit.c_str(), 100.0 * (a - b) / b);
+    std::cout << buf;
+  };
+  for (double deg : {10.0, 20.0, 35.0}) {
+    const auto a = motion::simulate_turn(nom, start, deg * kDeg), b = motion::simulate_turn(ref, start, deg * kDeg);
+    const std::string m = "turn " + std::to_string(static_cast<int>(deg)) + " deg";
+    row(m, "advance", a.advance_m / L, b.advance_m / L, "L");
+    row(m, "tactical diameter", a.tactical_diameter_m / L, b.tactical_diameter_m / L, "L");
+  }
+  for (double deg : {10.0, 20.0}) {
+    const auto a = motion::simulate_zigzag(nom, start, deg * kDeg, deg * kDeg), b = motion::simulate_zigzag(ref, start, deg * kDeg, deg * kDeg);
+    const std::string m = "zig-zag " + std::to_string(static_cast<int>(deg)) + "/" + std::to_string(static_cast<int>(deg));
+    row(m, "1st overshoot", a.overshoot1_rad / kDeg, b.overshoot1_rad / kDeg, "deg");
+    row(m, "2nd overshoot", a.overshoot2_rad / kDeg, b.overshoot2_rad / kDeg, "deg");
+    row(m, "initial turning time", a.initial_turning_time_s, b.initial_turning_time_s, "s");
+  }
+  return kDone;
+}
+
 int run(const ManeuverOptions& o) {
+  if (o.kind == "compare") return compare(o);
+  if (std::isnan(o.rudder_deg)) throw UsageError("--rudder-deg is required for turn and zigzag");
   if (!(o.speed_kn > 0.0 && o.speed_kn <= 50.0)) throw UsageError("--speed-kn = " + std::to_string(o.speed_kn) + ": must be in (0, 50] kn");
   const ship::Ship ship = io::load_ship(o.ship);
   const double max_deg = ship.particulars.rudder.max_rad / kDeg;
@@ -97,10 +138,12 @@ int run(const ManeuverOptions& o) {
 Action add_maneuver_command(CLI::App& app) {
   auto o = std::make_shared<ManeuverOptions>();
   CLI::App* cmd = app.add_subcommand("maneuver", "Standard manoeuvres of the ship's yaw model: turn or zigzag");
-  cmd->add_option("kind", o->kind, "turn or zigzag")->required()->check(CLI::IsMember({"turn", "zigzag"}));
+  cmd->add_option("kind", o->kind, "turn, zigzag, or compare (Nomoto vs the MMG KVLCC2 reference, a table)")
+      ->required()
+      ->check(CLI::IsMember({"turn", "zigzag", "compare"}));
   cmd->add_option("--ship", o->ship, "Preset name or ship file (YAML)")->capture_default_str();
-  cmd->add_option("--speed-kn", o->speed_kn, "Approach speed, kn")->required();
-  cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder angle (turn) or rudder and switching heading (zigzag), deg")->required();
+  cmd->add_option("--speed-kn", o->speed_kn, "Approach speed, kn (required for turn and zigzag)");
+  cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder angle (turn) or rudder and switching heading (zigzag), deg");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->add_option("--csv", o->csv, "Write the time series to this CSV file");
   return [o] { return run(*o); };
