@@ -14,7 +14,7 @@ dqsd_layer(ship
   SOURCES ship/particulars.cpp ship/derivatives.cpp ship/nomoto.cpp ship/steering_gear.cpp ship/presets.cpp
   PUBLIC_DEPS Eigen3::Eigen)
 dqsd_layer(motion
-  SOURCES motion/sway_yaw_model.cpp motion/propagate.cpp motion/turning.cpp motion/nomoto_model.cpp motion/zigzag.cpp motion/mmg_model.cpp
+  SOURCES motion/sway_yaw_model.cpp motion/propagate.cpp motion/turning.cpp motion/nomoto_model.cpp motion/zigzag.cpp motion/mmg_model.cpp motion/track_keeping.cpp
   PUBLIC_DEPS dqsd_ship)
 dqsd_layer(core
   SOURCES core/ship_submodel.cpp core/human_submodel.cpp core/circumstance_submodel.cpp core/dqsd.cpp

@@ -20,5 +20,6 @@ Action add_inspect_command(CLI::App& app);
 Action add_plan_command(CLI::App& app);
 Action add_figures_command(CLI::App& app);
 Action add_maneuver_command(CLI::App& app);
+Action add_track_command(CLI::App& app);
 
 }  // namespace dqsd::cli

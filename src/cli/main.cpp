@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   const Action plan = add_plan_command(app);
   const Action figures = add_figures_command(app);
   const Action maneuver = add_maneuver_command(app);
+  const Action track = add_track_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("plan")) return plan();
     if (app.got_subcommand("figures")) return figures();
     if (app.got_subcommand("maneuver")) return maneuver();
+    if (app.got_subcommand("track")) return track();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

@@ -244,3 +244,25 @@ TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliTrack, SailsAPlannedRouteOnBothModels) {
+  const std::string out = fresh_dir("track");
+  ASSERT_EQ(run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 20000 --first-solution --out " + out).code, 0);
+  for (const char* model : {"nomoto", "reference"}) {
+    const CliRun r = run_dqsd("track " + out + "/route.geojson --model " + model + " --scenario " +
+                              std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* k : {"max_cross_track_m", "rms_cross_track_m", "time_error_s", "mean_abs_rudder_deg",
+                          "rudder_reversals", "stayed_clear", "completed"}) {
+      EXPECT_TRUE(j.contains(k)) << k;
+    }
+    EXPECT_TRUE(j["stayed_clear"].get<bool>());
+    EXPECT_LT(j["max_cross_track_m"].get<double>(), 2000.0) << model;
+  }
+  EXPECT_EQ(run_dqsd("track /nonexistent/route.geojson").code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// `dqsd track`: sail a planned route with the LOS autopilot on the Nomoto model or the reference.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/io/ship_file.hpp"
+#include "dqsd/motion/mmg_model.hpp"
+#include "dqsd/motion/propagate.hpp"
+#include "dqsd/motion/track_keeping.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+
+namespace dqsd::cli {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = M_PI / 180.0;
+
+struct TrackOptions {
+  std::string route;
+  std::string model = "nomoto";
+  std::string ship = ship::default_preset_name();
+  std::string scenario;
+  double speed_kn = NAN;
+  bool json = false;
+};
+
+int run(const TrackOptions& o) {
+  std::ifstream in(o.route);
+  if (!in) throw io::InputError(o.route, 0, "", "", "route file not found");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(o.route, 0, "", "", std::string("not valid JSON: ") + e.what());
+  }
+  const nlohmann::json* line = nullptr;
+  if (!j.is_object() || !j.contains("features") || !j["features"].is_array()) {
+    throw io::InputError(o.route, 0, "features", "", "not a GeoJSON FeatureCollection");
+  }
+  for (const auto& f : j["features"]) {
+    if (f.contains("geometry") && f["geometry"].value("type", "") == "LineString") {
+      line = &f;
+      break;
+    }
+  }
+  if (!line) throw io::InputError(o.route, 0, "features", "", "no LineString feature (a route.geojson of dqsd plan)");
+  const auto& coords = (*line)["geometry"]["coordinates"];
+  if (!coords.is_array() || coords.size() < 2) throw io::InputError(o.route, 0, "coordinates", "", "needs at least 2 positions");
+  std::unique_ptr<world::Scenario> sc;
+  if (!o.scenario.empty()) sc = std::make_unique<world::Scenario>(io::read_scenario(o.scenario));
+  const world::LocalProjection proj = sc ? sc->projection
+                                         : world::LocalProjection({coords[0][1].get<double>(), coords[0][0].get<double>()});
+  std::vector<Eigen::Vector2d> wp;
+  for (const auto& c : coords) wp.push_back(proj.to_local({c[1].get<double>(), c[0].get<double>()}));
+  const auto& props = (*line)["properties"];
+  const double planned_s = props.contains("t_s") ? props["t_s"].back().get<double>() - props["t_s"][0].get<double>() : NAN;
+  double speed_kn = o.speed_kn;
+  if (std::isnan(speed_kn) && props.contains("speed_kn")) speed_kn = props["speed_kn"][0].get<double>();
+  if (!(speed_kn > 0.0 && speed_kn <= 50.0)) throw UsageError("--speed-kn: give a speed in (0, 50] kn (the route has none)");
+  const double V = speed_kn * kKnot;
+
+  motion::ShipState start;
+  start.x_W_m = wp[0].x();
+  start.y_W_m = wp[0].y();
+  start.psi_rad = std::atan2(wp[1].y() - wp[0].y(), wp[1].x() - wp[0].x());
+  start.u_mps = V;
+  motion::TrackKeepingOptions opt;
+  motion::StepFunction step;
+  std::unique_ptr<motion::SwayYawModel> nomoto;
+  std::unique_ptr<motion::MmgModel> mmg;
+  double L = 0.0, B = 0.0;
+  if (o.model == "nomoto") {
+    const ship::Ship s = io::load_ship(o.ship);
+    L = s.particulars.length_m;
+    B = s.particulars.beam_m;
+    opt.max_rudder_rad = s.particulars.rudder.max_rad;
+    nomoto = std::make_unique<motion::SwayYawModel>(s, V, motion::SwayYawModel::terms_for(s, V));
+    step = [m = nomoto.get()](const motion::ShipState& s0, double d, double dt) { return motion::rk4_step(*m, s0, d, dt); };
+  } else {
+    const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
+    L = p.L;
+    B = p.B;
+    mmg = std::make_unique<motion::MmgModel>(p, motion::MmgModel::propeller_for_speed(p, V));
+    step = [m = mmg.get()](const motion::ShipState& s0, double d, double dt) { return m->rk4_step(s0, d, dt); };
+  }
+  opt.ship_length_m = L;
+  const motion::TrackKeepingResult r = motion::keep_track(step, start, wp, opt);
+  nlohmann::ordered_json out;
+  out["model"] = o.model == "nomoto" ? "nomoto (" + o.ship + ")" : "reference (MMG KVLCC2)";
+  out["completed"] = r.completed;
+  out["max_cross_track_m"] = r.max_cross_track_m;
+  out["rms_cross_track_m"] = r.rms_cross_track_m;
+  out["duration_s"] = r.duration_s;
+  out["time_error_s"] = std::isnan(planned_s) ? nlohmann::json() : nlohmann::json(r.duration_s - planned_s);
+  out["mean_abs_rudder_deg"] = r.mean_abs_rudder_rad / kDeg;
+  out["rudder_reversals"] = r.rudder_reversals;
+  if (sc) {
+    bool clear = true;
+    for (std::size_t i = 0; i < r.track.size() && clear; i += 4) {
+      const auto& s = r.track[i];
+      domain::Polygon hull;
+      for (const auto& q : domain::hull_rectangle(L, B)) {
+        hull.emplace_back(s.x_W_m + std::cos(s.psi_rad) * q.x() - std::sin(s.psi_rad) * q.y(),
+                          s.y_W_m + std::sin(s.psi_rad) * q.x() + std::cos(s.psi_rad) * q.y());
+      }
+      for (const auto& a : sc->map.polygons) if (world::overlaps(hull, a)) clear = false;
+    }
+    out["stayed_clear"] = clear;
+  } else {
+    out["stayed_clear"] = nullptr;
+  }
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << "sailed " << o.route << " with " << out["model"].get<std::string>() << ": max cross-track "
+              << r.max_cross_track_m << " m, rms " << r.rms_cross_track_m << " m, " << r.duration_s << " s"
+              << (std::isnan(planned_s) ? "" : " (planned " + std::to_string(planned_s) + " s)") << ", mean |rudder| "
+              << r.mean_abs_rudder_rad / kDeg << " deg, " << r.rudder_reversals << " rudder reversals"
+              << (sc ? (out["stayed_clear"].get<bool>() ? ", clear of the chart's areas" : ", TOUCHED an area") : "") << "\n";
+  }
+  return r.completed ? kDone : kNoRoute;
+}
+
+}  // namespace
+
+Action add_track_command(CLI::App& app) {
+  auto o = std::make_shared<TrackOptions>();
+  CLI::App* cmd = app.add_subcommand("track", "Sail a route (route.geojson) with a LOS autopilot and report how well it follows");
+  cmd->add_option("route", o->route, "route.geojson written by dqsd plan")->required();
+  cmd->add_option("--model", o->model, "nomoto (the planner's model) or reference (MMG KVLCC2)")
+      ->check(CLI::IsMember({"nomoto", "reference"}))->capture_default_str();
+  cmd->add_option("--ship", o->ship, "Ship for the nomoto model")->capture_default_str();
+  cmd->add_option("--scenario", o->scenario, "Scenario of the route: also check the hull against its chart");
+  cmd->add_option("--speed-kn", o->speed_kn, "Speed (default: the route's first speed_kn)");
+  cmd->add_flag("--json", o->json, "Print JSON");
+  return [o] { return run(*o); };
+}
+
+}  // namespace dqsd::cli

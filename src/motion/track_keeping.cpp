@@ -1,0 +1,65 @@
+#include "dqsd/motion/track_keeping.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dqsd::motion {
+
+TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
+                              const std::vector<Eigen::Vector2d>& wp, const TrackKeepingOptions& o) {
+  TrackKeepingResult out;
+  if (wp.size() < 2) return out;
+  const double L = o.ship_length_m > 0.0 ? o.ship_length_m : 100.0;
+  const double delta = o.lookahead_m > 0.0 ? o.lookahead_m : 2.0 * L;
+  const double kd = o.kd_s > 0.0 ? o.kd_s : 1.6 * L / std::max(0.5, start.u_mps);
+  ShipState s = start;
+  std::size_t leg = 0;
+  double sum_e2 = 0.0, sum_rudder = 0.0;
+  int n = 0, side = 0;
+  while (s.t_s < o.max_time_s) {
+    const Eigen::Vector2d a = wp[leg], b = wp[leg + 1], d = b - a;
+    const double len = d.norm();
+    const Eigen::Vector2d t = d / len;
+    const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
+    const double along = (p - a).dot(t);
+    const double e = t.x() * (p - a).y() - t.y() * (p - a).x();  // + to the right (east of a northward leg)
+    const bool last = leg + 2 >= wp.size();
+    // Switch to the next leg within the circle of acceptance (two ship lengths) of the waypoint;
+    // the last leg ends at its waypoint's normal.
+    if (along >= len - (last ? 0.0 : std::min(2.0 * L, 0.5 * len))) {
+      if (!last) {
+        ++leg;
+        continue;
+      }
+      out.completed = true;
+      break;
+    }
+    out.max_cross_track_m = std::max(out.max_cross_track_m, std::abs(e));
+    sum_e2 += e * e;
+    ++n;
+    const double leg_course = std::atan2(t.y(), t.x());
+    const double course = leg_course + std::atan(-e / delta);  // LOS (Fossen 2011)
+    // Feed-forward of the path's turn rate: the next leg's course change over this leg's time.
+    double r_path = 0.0;
+    if (!last) {
+      const Eigen::Vector2d dn = wp[leg + 2] - wp[leg + 1];
+      r_path = std::remainder(std::atan2(dn.y(), dn.x()) - leg_course, 2.0 * M_PI) * s.u_mps / len;
+    }
+    const double err = std::remainder(course - s.psi_rad, 2.0 * M_PI);
+    const double order = std::clamp(o.kp * err - kd * (s.r_radps - r_path), -o.max_rudder_rad, o.max_rudder_rad);
+    sum_rudder += std::abs(s.delta_rad);
+    const int sd = order > M_PI / 180.0 ? 1 : order < -M_PI / 180.0 ? -1 : 0;
+    if (sd != 0) {
+      if (side != 0 && sd != side) ++out.rudder_reversals;
+      side = sd;
+    }
+    out.track.push_back(s);
+    s = step(s, order, o.step_s);
+  }
+  out.duration_s = s.t_s - start.t_s;
+  out.rms_cross_track_m = n > 0 ? std::sqrt(sum_e2 / n) : 0.0;
+  out.mean_abs_rudder_rad = n > 0 ? sum_rudder / n : 0.0;
+  return out;
+}
+
+}  // namespace dqsd::motion

@@ -1,0 +1,88 @@
+// Track-keeping: a straight line from an offset start, and a circle of feasible radius.
+#include "dqsd/motion/track_keeping.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dqsd/io/ship_file.hpp"
+#include "dqsd/motion/mmg_model.hpp"
+#include "dqsd/motion/propagate.hpp"
+
+namespace dqsd::motion {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+
+struct Case {
+  ship::Ship ship;
+  double speed_mps;
+};
+
+std::vector<Case> ships() {
+  return {{ship::preset("esso-osaka"), 12 * kKnot}, {io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"), 16 * kKnot}};
+}
+
+TEST(TrackKeeping, ConvergesToAStraightLineFromAnOffset) {
+  for (const Case& c : ships()) {
+    const SwayYawModel m(c.ship, c.speed_mps, SwayYawModel::terms_for(c.ship, c.speed_mps));
+    const StepFunction step = [&m](const ShipState& s, double d, double dt) { return rk4_step(m, s, d, dt); };
+    ShipState s;
+    s.u_mps = c.speed_mps;
+    s.y_W_m = 300.0;  // 300 m east of a northbound line
+    TrackKeepingOptions o;
+    o.ship_length_m = c.ship.particulars.length_m;
+    const TrackKeepingResult r = keep_track(step, s, {{0, 0}, {20000, 0}}, o);
+    ASSERT_TRUE(r.completed) << c.ship.particulars.name;
+    EXPECT_LE(r.max_cross_track_m, 1.05 * 300.0);  // the first sway is outwards, then it converges
+    // In the second half of the line the ship sits on it.
+    double late = 0.0;
+    for (const auto& st : r.track) {
+      if (st.x_W_m > 10000.0) late = std::max(late, std::abs(st.y_W_m));
+    }
+    EXPECT_LT(late, 5.0) << c.ship.particulars.name;
+  }
+}
+
+TEST(TrackKeeping, FollowsACircleOfFeasibleRadius) {
+  for (const Case& c : ships()) {
+    const SwayYawModel m(c.ship, c.speed_mps, SwayYawModel::terms_for(c.ship, c.speed_mps));
+    const StepFunction step = [&m](const ShipState& s, double d, double dt) { return rk4_step(m, s, d, dt); };
+    const double R = 6.0 * c.ship.particulars.length_m;  // well above the ~1.9 L steady radius at 35°
+    std::vector<Eigen::Vector2d> wp;
+    for (int i = 0; i <= 72; ++i) {
+      const double a = M_PI * i / 72.0;  // a half circle, starboard turn, from (0, 0) heading north
+      wp.emplace_back(R * std::sin(a), R * (1.0 - std::cos(a)));
+    }
+    ShipState s;
+    s.u_mps = c.speed_mps;
+    TrackKeepingOptions o;
+    o.ship_length_m = c.ship.particulars.length_m;
+    const TrackKeepingResult r = keep_track(step, s, wp, o);
+    ASSERT_TRUE(r.completed) << c.ship.particulars.name;
+    // Entering the circle from a straight approach costs a transient; afterwards it stays close.
+    EXPECT_LT(r.max_cross_track_m, 1.0 * c.ship.particulars.length_m) << c.ship.particulars.name;
+    double late = 0.0;
+    for (const auto& st : r.track) {
+      if (st.y_W_m > R) late = std::max(late, std::abs(std::hypot(st.x_W_m, st.y_W_m - R) - R));
+    }
+    EXPECT_LT(late, 0.25 * c.ship.particulars.length_m) << c.ship.particulars.name;
+  }
+}
+
+TEST(TrackKeeping, TheMmgReferenceCanBeSailedToo) {
+  const MmgParameters p = MmgParameters::kvlcc2();
+  const double V = 15.5 * kKnot;
+  const MmgModel m(p, MmgModel::propeller_for_speed(p, V));
+  const StepFunction step = [&m](const ShipState& s, double d, double dt) { return m.rk4_step(s, d, dt); };
+  ShipState s;
+  s.u_mps = V;
+  TrackKeepingOptions o;
+  o.ship_length_m = p.L;
+  const TrackKeepingResult r = keep_track(step, s, {{0, 0}, {8000, 0}, {8000, 8000}}, o);
+  ASSERT_TRUE(r.completed);
+  EXPECT_LT(r.max_cross_track_m, 3.0 * p.L);  // at the 90° corner; the tanker turns on ~1.5 L
+}
+
+}  // namespace
+}  // namespace dqsd::motion
