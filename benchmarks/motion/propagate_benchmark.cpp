@@ -21,6 +21,7 @@ void BM_Rk4Step(benchmark::State& state) {
   double order = 0.3;
   for (auto _ : state) {
     benchmark::DoNotOptimize(order);
+    benchmark::DoNotOptimize(s);
     benchmark::DoNotOptimize(dqsd::motion::rk4_step(model, s, order, 0.5));
   }
   state.SetItemsProcessed(state.iterations());
