@@ -20,8 +20,8 @@ ship::Ship stable_ship() { return io::read_ship_file(DQSD_TEST_DATA "/s175_clark
 // model keeps the sway:
 //  - its steady diameter is 2√(u² + v²)/r, i.e. eq. (11) times the path-speed factor
 //    √(1 + (K_v δ₀ / V)²) exactly (1.006 at 10°, 1.070 at 35° for this ship);
-//  - its advance differs from eq. (12) because the transient is not a delayed step: within 3 % for
-//    rudder orders of 12° to 22°, up to 4 % at 8°-10° and 10 % at 35° (README, "Ship submodel").
+//  - its advance differs from eq. (12) because the transient is not a delayed step: within 2 % for
+//    rudder orders of 15° to 20°, 3 % for 12° to 22°, up to 4 % at 8°-10° and 10 % at 35° (README).
 TEST(ShipSubmodel, Eq11And12AgreeWithASimulatedTurnOnACourseStableShip) {
   const ShipSubmodel sub(stable_ship());
   const ship::Ship& s = sub.ship();
@@ -36,8 +36,11 @@ TEST(ShipSubmodel, Eq11And12AgreeWithASimulatedTurnOnACourseStableShip) {
                   1.0, 1e-6) << kn << " kn " << deg << " deg";
       EXPECT_NEAR(simulated.turning_diameter_m / analytic.turning_diameter_m, 1.0,
                   deg <= 22.0 ? 0.03 : 0.075) << kn << " kn " << deg << " deg";
-      EXPECT_NEAR(simulated.advance_m / analytic.advance_m, 1.0,
-                  (deg >= 12.0 && deg <= 22.0) ? 0.03 : 0.105) << kn << " kn " << deg << " deg";
+      const double advance_tolerance = (deg >= 15.0 && deg <= 20.0)   ? 0.02
+                                       : (deg >= 12.0 && deg <= 22.0) ? 0.03
+                                                                      : 0.105;
+      EXPECT_NEAR(simulated.advance_m / analytic.advance_m, 1.0, advance_tolerance)
+          << kn << " kn " << deg << " deg";
     }
   }
 }
