@@ -103,11 +103,7 @@ int run(const TrackOptions& o) {
     bool clear = true;
     for (std::size_t i = 0; i < r.track.size() && clear; i += 4) {
       const auto& s = r.track[i];
-      domain::Polygon hull;
-      for (const auto& q : domain::hull_rectangle(L, B)) {
-        hull.emplace_back(s.x_W_m + std::cos(s.psi_rad) * q.x() - std::sin(s.psi_rad) * q.y(),
-                          s.y_W_m + std::sin(s.psi_rad) * q.x() + std::cos(s.psi_rad) * q.y());
-      }
+      const domain::Polygon hull = domain::to_world(domain::hull_rectangle(L, B), {s.x_W_m, s.y_W_m}, s.psi_rad);
       for (const auto& a : sc->map.polygons) if (world::overlaps(hull, a)) clear = false;
     }
     out["stayed_clear"] = clear;

@@ -50,6 +50,14 @@ bool contains(const Polygon& polygon, const Eigen::Vector2d& p) {
   return inside;
 }
 
+Polygon to_world(const Polygon& polygon_B, const Eigen::Vector2d& p_W, double psi_rad) {
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
+  Polygon out;
+  out.reserve(polygon_B.size());
+  for (const auto& q : polygon_B) out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
+  return out;
+}
+
 Polygon hull_rectangle(double length_m, double beam_m) {
   const double a = 0.5 * length_m;
   const double b = 0.5 * beam_m;

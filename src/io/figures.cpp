@@ -95,9 +95,8 @@ void figure4(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
         const domain::Qsd q = m.evaluate(inputs(speeds[col], 35, {xis[i], xis[i], xis[i]}, om[row])).domain();
         plot::shape(cr, p, for_plot(q.boundary_polygon(180)), plot::palette(i));
       }
-      char t[96];
-      std::snprintf(t, sizeof t, "V = %g kn, Omega = (%g,%g,%g,%g)", speeds[col], om[row].visibility, om[row].wind,
-                    om[row].wave, om[row].congestion);
+      const std::string t = "V = " + plot::fmt(speeds[col]) + " kn, Omega = (" + plot::fmt(om[row].visibility) + "," +
+                            plot::fmt(om[row].wind) + "," + plot::fmt(om[row].wave) + "," + plot::fmt(om[row].congestion) + ")";
       plot::axes(cr, s, p, "starboard (m)", "ahead (m)", t);
     }
   }

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <sstream>
 #include <filesystem>
 #include <limits>
 
@@ -26,12 +26,6 @@ void text_at(cairo_t* cr, double x, double y, const std::string& t, double size,
   cairo_show_text(cr, t.c_str());
 }
 
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return b;
-}
-
 /// "Nice" tick positions over [a, b]: about five, at 1, 2 or 5 times a power of ten.
 std::vector<double> ticks(double a, double b) {
   const double raw = (b - a) / 5.0;
@@ -43,6 +37,12 @@ std::vector<double> ticks(double a, double b) {
 }
 
 }  // namespace
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << (std::abs(v) < 1e-12 ? 0.0 : v);
+  return o.str();
+}
 
 Rgb viridis(double t) {
   static const Rgb k[9] = {{0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},

@@ -11,6 +11,9 @@
 
 namespace dqsd::io::plot {
 
+/// A number as the shortest of %g's forms (ostream default precision 6), "0" for |v| < 1e-12.
+std::string fmt(double v);
+
 struct Rgb {
   double r = 0, g = 0, b = 0;
 };

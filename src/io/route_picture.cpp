@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 #include "dqsd/io/input_error.hpp"
@@ -44,13 +45,6 @@ void ring_path(cairo_t* cr, const View& view, const domain::Polygon& ring) {
     }
   }
   cairo_close_path(cr);
-}
-
-domain::Polygon placed(const domain::Polygon& poly_B, const Eigen::Vector2d& p_W, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  domain::Polygon out;
-  for (const auto& q : poly_B) out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
-  return out;
 }
 
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool bold = false) {
@@ -120,7 +114,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     cairo_set_dash(cr, nullptr, 0, 0.0);
     for (double s = 0.0; s <= t_end + 1e-9; s += o.domain_interval_s) {
       const world::TargetPose pose = t.at(s);
-      ring_path(cr, view, placed(w.target_domain(i, s).boundary_polygon(48), pose.p_W, pose.psi_rad));
+      ring_path(cr, view, domain::to_world(w.target_domain(i, s).boundary_polygon(48), pose.p_W, pose.psi_rad));
       set(cr, kTargetDomain, 0.9);
       cairo_set_line_width(cr, 1.0);
       cairo_stroke(cr);
@@ -140,7 +134,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
       if (k.state.t_s + 1e-9 < next) continue;
       next = k.state.t_s + o.domain_interval_s;
       const world::OwnPose pose{{k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad, k.state.u_mps, k.rudder_order_rad, k.state.t_s};
-      ring_path(cr, view, placed(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W, pose.psi_rad));
+      ring_path(cr, view, domain::to_world(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W, pose.psi_rad));
       set(cr, kOwnDomain, 0.08);
       cairo_fill_preserve(cr);
       set(cr, kOwnDomain, 0.9);
@@ -185,9 +179,9 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   cairo_move_to(cr, bx, by);
   cairo_line_to(cr, bx + bar_px, by);
   cairo_stroke(cr);
-  char label[32];
-  std::snprintf(label, sizeof label, "%g nm", bar_nm);
-  text(cr, bx, by - 8, label, 12.0);
+  std::ostringstream label;
+  label << bar_nm << " nm";
+  text(cr, bx, by - 8, label.str(), 12.0);
   const double nx = view.margin_px + 30, ny = view.header_px + 60;
   cairo_new_path(cr);
   cairo_move_to(cr, nx, ny - 40);

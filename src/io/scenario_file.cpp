@@ -267,11 +267,8 @@ world::Scenario read_scenario(const std::string& path) {
 
   // Start and goal must be in open water.
   const auto& part = sc.own.ship.particulars;
-  domain::Polygon hull;
-  const double c = std::cos(sc.own.heading_rad), s = std::sin(sc.own.heading_rad);
-  for (const auto& q : domain::hull_rectangle(part.length_m, part.beam_m)) {
-    hull.emplace_back(sc.own.start_W.x() + c * q.x() - s * q.y(), sc.own.start_W.y() + s * q.x() + c * q.y());
-  }
+  const domain::Polygon hull =
+      domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m), sc.own.start_W, sc.own.heading_rad);
   for (const auto& area : sc.map.polygons) {
     if (world::overlaps(hull, area)) {
       throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",

@@ -27,13 +27,7 @@ Eigen::Vector2d to_body(const Eigen::Vector2d& p_W, double psi, const Eigen::Vec
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
-domain::Polygon to_world(const domain::Polygon& poly_B, const Eigen::Vector2d& p_W, double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  domain::Polygon out;
-  out.reserve(poly_B.size());
-  for (const auto& q : poly_B) out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
-  return out;
-}
+using domain::to_world;
 
 domain::Polygon rectangle(double length, double beam) { return domain::hull_rectangle(length, beam); }
 

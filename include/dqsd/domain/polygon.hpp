@@ -19,6 +19,10 @@ bool is_convex(const Polygon& polygon);
 /// Point-in-polygon by the crossing-number rule; points on an edge may count either way.
 bool contains(const Polygon& polygon, const Eigen::Vector2d& p);
 
+/// A body-frame polygon (x forward, y starboard) placed at p_W with heading psi_rad in the world
+/// frame (x north, y east, heading clockwise from north).
+Polygon to_world(const Polygon& polygon_B, const Eigen::Vector2d& p_W, double psi_rad);
+
 /// The rectangle of a hull of length_m x beam_m centred on the origin, x forward, y to starboard.
 Polygon hull_rectangle(double length_m, double beam_m);
 
