@@ -29,7 +29,17 @@ struct TrackOptions {
   bool json = false;
 };
 
+int run_checked(const TrackOptions& o);
+
 int run(const TrackOptions& o) {
+  try {
+    return run_checked(o);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(o.route, 0, "", "", std::string("not a route.geojson of dqsd plan: ") + e.what());
+  }
+}
+
+int run_checked(const TrackOptions& o) {
   std::ifstream in(o.route);
   if (!in) throw io::InputError(o.route, 0, "", "", "route file not found");
   nlohmann::json j;

@@ -119,12 +119,14 @@ void read_feature(const json& f, std::size_t index, const Reader& r, world::Map&
 
 }  // namespace
 
-world::Map parse_geojson_map(const std::string& text, const std::string& file,
-                             const world::LocalProjection& projection) {
+namespace {
+
+world::Map parse_checked(const std::string& text, const std::string& file,
+                         const world::LocalProjection& projection) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers out of range (406)
     throw InputError(file, 0, "", "", std::string("not valid JSON: ") + e.what());
   }
   const Reader r{file, projection};
@@ -139,6 +141,18 @@ world::Map parse_geojson_map(const std::string& text, const std::string& file,
     r.fail("type", type, "not GeoJSON: expected a FeatureCollection or a Feature");
   }
   return map;
+}
+
+}  // namespace
+
+world::Map parse_geojson_map(const std::string& text, const std::string& file,
+                             const world::LocalProjection& projection) {
+  try {
+    return parse_checked(text, file, projection);
+  } catch (const json::exception& e) {
+    // A member of an unexpected JSON type somewhere the reader did not test for it first.
+    throw InputError(file, 0, "", "", std::string("unexpected GeoJSON content: ") + e.what());
+  }
 }
 
 world::Map read_geojson_map(const std::string& path, const world::LocalProjection& projection) {

@@ -93,7 +93,21 @@ ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir, const std::st
 
 }  // namespace
 
+namespace {
+world::Scenario read_scenario_unchecked(const std::string& path);
+}  // namespace
+
 world::Scenario read_scenario(const std::string& path) {
+  try {
+    return read_scenario_unchecked(path);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "unexpected YAML content: " + e.msg);
+  }
+}
+
+namespace {
+world::Scenario read_scenario_unchecked(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
   YAML::Node root;
   try {
@@ -284,5 +298,7 @@ world::Scenario read_scenario(const std::string& path) {
   }
   return sc;
 }
+
+}  // namespace
 
 }  // namespace dqsd::io

@@ -38,7 +38,21 @@ ship::Derivatives read_explicit(Mapping& m) {
 
 }  // namespace
 
+namespace {
+ship::Ship read_ship_file_unchecked(const std::string& path);
+}  // namespace
+
 ship::Ship read_ship_file(const std::string& path) {
+  try {
+    return read_ship_file_unchecked(path);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "unexpected YAML content: " + e.msg);
+  }
+}
+
+namespace {
+ship::Ship read_ship_file_unchecked(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "ship file not found");
   YAML::Node root;
   try {
@@ -123,6 +137,8 @@ ship::Ship read_ship_file(const std::string& path) {
   }
   return s;
 }
+
+}  // namespace
 
 ship::Ship load_ship(const std::string& preset_or_file) {
   for (const auto& name : ship::preset_names()) {

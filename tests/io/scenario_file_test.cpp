@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
@@ -157,6 +158,34 @@ TEST(GeoJson, EmptyMapIsOpenSeaAndMultiPolygonsWithHolesAreRead) {
   EXPECT_EQ(m.polygons[1].kind, world::AreaKind::shoal);
   EXPECT_GT(domain::signed_area(m.polygons[0].outer), 0.0);     // outer counter-clockwise
   EXPECT_LT(domain::signed_area(m.polygons[0].holes[0]), 0.0);  // holes clockwise
+}
+
+}  // namespace
+}  // namespace dqsd::io
+
+namespace dqsd::io {
+namespace {
+
+// Regression tests for inputs the fuzzers found (tests/data/fuzz/).
+TEST(FuzzRegression, GeoJsonNumberOverflowIsAnInputError) {
+  // A coordinate "103.83e60383": nlohmann throws out_of_range (406), not parse_error.
+  std::ifstream in(DQSD_TEST_DATA "/fuzz/geojson-number-overflow.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_THROW(parse_geojson_map(ss.str(), "f.geojson", world::LocalProjection({1.2, 103.8})), InputError);
+}
+
+TEST(FuzzRegression, UnexpectedJsonTypesAreInputErrors) {
+  const world::LocalProjection p({1.2, 103.8});
+  EXPECT_THROW(parse_geojson_map(R"({"type": 5})", "f", p), InputError);
+  EXPECT_THROW(parse_geojson_map(R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": ["Polygon"], "coordinates": []}})", "f", p), InputError);
+  EXPECT_THROW(parse_geojson_map(R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": 3, "geometry": {}}]})", "f", p), InputError);
+}
+
+TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
+  write("island.geojson", kIsland);
+  const std::string path = write("mapkey.yaml", std::string(kScenario) + "? [a, b]\n: 1\n");
+  EXPECT_THROW(read_scenario(path), InputError);
 }
 
 }  // namespace
