@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang and runs each for a bounded time on a corpus seeded from the
-# shipped files. Usage: tests/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET]
+# shipped files, with a fixed seed (the inputs come in the same order each run; how many fit in
+# the time depends on the machine).
+# Usage: tests/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds="${1:-60}"
@@ -16,7 +18,7 @@ export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp
 for t in scenario ship geojson; do
   exe=build-fuzz/tests/fuzz/fuzz_${t/ship/ship_file}
   echo "== fuzzing ${t} for ${seconds} s"
-  "$exe" -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
+  "$exe" -seed=1 -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="$work/crash-$t-" "$work/$t" 2>&1 | tail -n 12
 done
 rm -rf "$work"
