@@ -97,8 +97,8 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   // (coasts, a shoal, an anchorage and three ships). Measured by the time-integrated intrusion
   // degree of the dense trajectory (0 = nobody's domain is entered) and the least clearance.
   // The budget allows about 25 restarts of SST. Measured when written (this process's seed
-  // stream): exposure 16.5 s vs 299 s, least clearance 407 m vs 73 m; over 8 other seeds with a
-  // 5 s deadline, 0-27 s vs 57-816 s.
+  // stream): exposure 16.5 s vs 299 s, least clearance 407 m vs 73 m; in four paired runs with a
+  // 5 s deadline, 0-27 s vs 127-816 s.
   world::Scenario on = load("strait-crossing.yaml", 200000);
   world::Scenario off = on;
   off.planner.w_domain = 0.0;
