@@ -31,10 +31,15 @@ dqsd_layer(world
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 dqsd_layer(plan
-  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp
+  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp plan/sail.cpp
   PUBLIC_DEPS dqsd_world
   PRIVATE_DEPS ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+dqsd_layer(smooth
+  SOURCES smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
+  PUBLIC_DEPS dqsd_plan
+  PRIVATE_DEPS PkgConfig::IPOPT)
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/route_writer.cpp
           io/route_picture.cpp io/plot.cpp io/figures.cpp

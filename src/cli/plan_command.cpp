@@ -11,6 +11,8 @@
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/sail.hpp"
+#include "dqsd/smooth/smoother.hpp"
 
 namespace dqsd::cli {
 namespace {
@@ -23,6 +25,7 @@ struct PlanOptions {
   long long iterations = -1;
   std::string out;
   bool no_smooth = false;
+  bool no_track = false;
   bool json = false;
   bool force = false;
   bool first_solution = false;
@@ -61,14 +64,32 @@ int run(const PlanOptions& o) {
   plan::Planner planner(std::move(sc));
   const plan::PlanResult r = planner.plan(deadline);
   const world::World world(planner.scenario());
-  const bool written = !r.trajectory.empty();
+  // Smoothing (on by default) starts from an exact route; it returns the planner's route unless
+  // its own passes every check and costs less.
+  smooth::SmoothResult sm;
+  if (r.has_route() && planner.scenario().smoothing.enabled) {
+    sm = smooth::smooth(world, r.trajectory);
+  } else {
+    sm.trajectory = r.trajectory;
+    sm.cost_before = sm.cost_after = r.cost;
+    sm.rudder_reversals_before = sm.rudder_reversals_after = plan::rudder_reversals(r.trajectory);
+  }
+  const bool smoothed = sm.status == smooth::SmoothStatus::smoothed;
+  const plan::Trajectory& route = smoothed ? sm.trajectory : r.trajectory;
+  const bool written = !route.empty();
   if (written) {
-    io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, r.trajectory, name));
-    io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, r.trajectory, name));
-    io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, r.trajectory));
-    io::write_route_picture(world, r.trajectory, out_dir, "route",
-                            name + ": " + plan::to_string(r.status) + " route (" + r.planner + ", seed " +
-                                std::to_string(r.seed) + ")");
+    io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
+    io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
+    io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
+    if (smoothed) {  // the planner's route as well, for comparison
+      io::write_file_atomically(out_dir, "route-planned.geojson", io::route_geojson(world, r.trajectory, name + " (planner)"));
+      io::write_file_atomically(out_dir, "trajectory-planned.csv", io::trajectory_csv(world, r.trajectory));
+    }
+    io::PictureOptions po;
+    if (smoothed) po.before_smoothing = r.trajectory;
+    io::write_route_picture(world, route, out_dir, "route",
+                            name + ": " + plan::to_string(r.status) + (smoothed ? " smoothed" : "") + " route (" +
+                                r.planner + ", seed " + std::to_string(r.seed) + ")", po);
   }
   nlohmann::ordered_json j;
   j["status"] = plan::to_string(r.status);
@@ -76,15 +97,33 @@ int run(const PlanOptions& o) {
   j["seed"] = r.seed;
   j["planning_time_s"] = r.planning_time_s;
   j["first_solution_time_s"] = r.first_solution_time_s;
-  j["cost"] = r.cost;
+  j["cost"] = sm.cost_after;
   j["planner_cost"] = r.planner_cost;
-  j["duration_s"] = r.duration_s;
-  j["length_m"] = r.length_m;
-  j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m) : nlohmann::json();
-  j["max_intrusion_degree"] = r.max_intrusion_degree;
+  j["duration_s"] = plan::duration_s(route);
+  j["length_m"] = plan::path_length_m(route);
+  const double clearance = smoothed ? sm.min_clearance_m : r.min_clearance_m;
+  j["min_clearance_m"] = std::isfinite(clearance) ? nlohmann::json(clearance) : nlohmann::json();
+  j["max_intrusion_degree"] = smoothed ? sm.max_intrusion_degree : r.max_intrusion_degree;
   j["goal_distance_m"] = r.goal_distance_m;
-  j["rudder_reversals"] = plan::rudder_reversals(r.trajectory);
-  j["smoothing_status"] = planner.scenario().smoothing.enabled ? "not_implemented" : "skipped";
+  j["rudder_reversals"] = plan::rudder_reversals(route);
+  j["smoothing_status"] = !planner.scenario().smoothing.enabled ? "skipped" : r.has_route() ? smooth::to_string(sm.status) : "skipped";
+  j["smoothing_time_s"] = sm.time_s;
+  j["cost_before"] = sm.cost_before;
+  j["cost_after"] = sm.cost_after;
+  j["max_resim_deviation_m"] = smoothed ? nlohmann::json(sm.max_resim_deviation_m) : nlohmann::json();
+  j["rudder_reversals_before"] = sm.rudder_reversals_before;
+  j["rudder_reversals_after"] = sm.rudder_reversals_after;
+  j["smoothing_knots"] = sm.knots;
+  j["smoothing_solver_status"] = sm.solver_status;
+  if (written && !o.no_track) {
+    nlohmann::ordered_json tr;
+    for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {
+      const motion::TrackKeepingResult t = plan::sail(planner.scenario(), route, m);
+      tr[plan::to_string(m)] = {{"completed", t.completed}, {"max_cross_track_m", t.max_cross_track_m},
+                                {"rms_cross_track_m", t.rms_cross_track_m}, {"rudder_reversals", t.rudder_reversals}};
+    }
+    j["tracking"] = tr;
+  }
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
   j["diagnostics"] = r.diagnostics;
   if (o.json) {
@@ -93,11 +132,17 @@ int run(const PlanOptions& o) {
     std::cout << "scenario '" << name << "': " << plan::to_string(r.status) << " (" << r.planner
               << ", seed " << r.seed << ", " << r.planning_time_s << " s)\n";
     if (written) {
-      std::cout << "  " << r.length_m << " m in " << r.duration_s << " s, cost " << r.cost
-                << ", min clearance " << r.min_clearance_m << " m, max intrusion degree "
-                << r.max_intrusion_degree << "\n  written to " << out_dir << "/\n";
+      std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>() << " s, cost " << sm.cost_after
+                << ", min clearance " << clearance << " m, max intrusion degree "
+                << j["max_intrusion_degree"].get<double>() << "\n  written to " << out_dir << "/\n";
+    }
+    if (written) {
+      std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost " << sm.cost_before << " -> "
+                << sm.cost_after << ", rudder reversals " << sm.rudder_reversals_before << " -> "
+                << sm.rudder_reversals_after << ", " << sm.time_s << " s)\n";
     }
     for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
+    for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
   }
   return r.has_route() ? kDone : kNoRoute;
 }
@@ -115,6 +160,7 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output directory (default: a new dqsd-out/NAME-seedN)");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   cmd->add_flag("--no-smooth", o->no_smooth, "Skip trajectory smoothing");
+  cmd->add_flag("--no-track", o->no_track, "Skip sailing the route with the autopilot (tracking in the JSON)");
   cmd->add_flag("--first-solution", o->first_solution, "Stop at the first exact solution (not anytime)");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   return [o] { return run(*o); };

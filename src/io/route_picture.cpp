@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "dqsd/io/input_error.hpp"
 
@@ -21,7 +22,7 @@ struct Rgb {
   double r, g, b;
 };
 const Rgb kWater{0.86, 0.93, 0.98}, kLand{0.87, 0.80, 0.62}, kShoal{0.70, 0.85, 0.90},
-    kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10},
+    kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10}, kUnsmoothed{0.35, 0.35, 0.35},
     kOwnDomain{0.10, 0.30, 0.80}, kTarget{0.15, 0.15, 0.15}, kTargetDomain{0.95, 0.55, 0.05},
     kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20};
 
@@ -127,7 +128,19 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     text(cr, view.u(p0) + 6, view.v(p0) - 6, t.id, 11.0);
   }
 
-  // Own DQSD along the route, then the route.
+  // The planner's route before smoothing (dashed), the own DQSD along the route, then the route.
+  if (!o.before_smoothing.empty()) {
+    set(cr, kUnsmoothed);
+    cairo_set_line_width(cr, 1.5);
+    const double dash[] = {6.0, 4.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    for (std::size_t i = 0; i < o.before_smoothing.size(); ++i) {
+      const Eigen::Vector2d p(o.before_smoothing[i].state.x_W_m, o.before_smoothing[i].state.y_W_m);
+      if (i == 0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
   if (!route.empty()) {
     double next = 0.0;
     for (const auto& k : route) {
@@ -191,14 +204,16 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   cairo_fill(cr);
   text(cr, nx - 5, ny + 16, "N", 14.0, true);
   struct Entry { Rgb c; const char* name; bool line; };
-  const Entry entries[] = {{kLand, "land", false}, {kShoal, "shoal", false}, {kRestricted, "restricted area", false},
-                           {kFog, "condition zone (fog)", false}, {kRoute, "planned route", true},
-                           {kOwnDomain, "own DQSD", true}, {kTargetDomain, "target domain", true},
-                           {kTarget, "target track", true}};
+  std::vector<Entry> entries = {{kLand, "land", false}, {kShoal, "shoal", false}, {kRestricted, "restricted area", false},
+                                {kFog, "condition zone (fog)", false},
+                                {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true}};
+  if (!o.before_smoothing.empty()) entries.push_back({kUnsmoothed, "planner's route (dashed)", true});
+  entries.insert(entries.end(), {{kOwnDomain, "own DQSD", true}, {kTargetDomain, "target domain", true},
+                                 {kTarget, "target track", true}});
   double ly = view.header_px + 20;
   const double lx = width - view.margin_px - 190;
   set(cr, {1, 1, 1}, 0.85);
-  cairo_rectangle(cr, lx - 10, ly - 14, 180, 8 * 20 + 8);
+  cairo_rectangle(cr, lx - 10, ly - 14, 180, static_cast<double>(entries.size()) * 20 + 8);
   cairo_fill(cr);
   for (const auto& e : entries) {
     set(cr, e.c);
@@ -226,6 +241,7 @@ void write_route_picture(const world::World& w, const plan::Trajectory& route, c
   const auto grow = [&](const Eigen::Vector2d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); };
   for (const auto& a : sc.map.polygons) for (const auto& p : a.outer) grow(p);
   for (const auto& k : route) grow({k.state.x_W_m, k.state.y_W_m});
+  for (const auto& k : o.before_smoothing) grow({k.state.x_W_m, k.state.y_W_m});
   const Eigen::Vector2d pad = 0.05 * (hi - lo) + Eigen::Vector2d::Constant(2000.0);
   lo -= pad;
   hi += pad;

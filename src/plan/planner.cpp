@@ -178,7 +178,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
                  : ob::timedPlannerTerminationCondition(deadline_s));
   const bool first_only = sc.planner.stop_at_first_solution;
   VerifyOptions vo;
-  vo.check_spacing_m = 0.5 * kCheckSpacingOverL * part.length_m;
+  vo.check_spacing_m = kDenseCheckSpacingOverL * part.length_m;
   int passes = 0, failed_checks = 0;
   goal->start_clock();
   const auto since_start = [&] {
@@ -274,7 +274,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   PlanResult fresh = impl_->solve(own, deadline_s);
   if (!remaining.empty()) {
     VerifyOptions vo;
-    vo.check_spacing_m = 0.5 * kCheckSpacingOverL * sc.own.ship.particulars.length_m;
+    vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
     const VerifyResult kept = verify(*impl_->world, own, remaining, vo);
     if (kept.clear && kept.goal_distance_m <= 0.0 && (!fresh.has_route() || kept.cost < fresh.cost)) {
       fresh.status = PlanStatus::exact;

@@ -54,8 +54,11 @@ double ClearanceReport::sum_of_degrees() const {
   return s;
 }
 
-double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B) {
-  if (domain::contains(poly_B, Eigen::Vector2d::Zero())) return 0.0;
+double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B, Eigen::Vector2d* argmin_B) {
+  if (domain::contains(poly_B, Eigen::Vector2d::Zero())) {
+    if (argmin_B) *argmin_B = Eigen::Vector2d::Zero();
+    return 0.0;
+  }
   // The root of the derivative is bracketed to 1e-9 of the clipped edge (a micrometre on a
   // kilometre edge); Illinois converges superlinearly, so the cap is rarely reached.
   constexpr double kRootTolerance = 1e-9;
@@ -114,7 +117,11 @@ double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B)
         }
       }
     }
-    best = std::min(best, qsd.f(a + t_min * d));
+    const double f = qsd.f(a + t_min * d);
+    if (f < best) {
+      best = f;
+      if (argmin_B) *argmin_B = a + t_min * d;
+    }
   }
   return best;
 }

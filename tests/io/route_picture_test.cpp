@@ -32,7 +32,9 @@ TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
   }
   const auto dir = std::filesystem::temp_directory_path() / "dqsd_picture_test";
   std::filesystem::create_directories(dir);
-  write_route_picture(w, route, dir.string(), "route", "test", PictureOptions{600, 600.0});
+  PictureOptions po;
+  po.width_px = 600;
+  write_route_picture(w, route, dir.string(), "route", "test", po);
 
   cairo_surface_t* png = cairo_image_surface_create_from_png((dir / "route.png").c_str());
   ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);

@@ -42,6 +42,11 @@ class SwayYawModel {
   YawTerms terms() const { return terms_; }
   const ship::SteeringGear& gear() const { return gear_; }
 
+  /// The sway and yaw accelerations of eq. (8) (with the Kijima terms if selected), written once
+  /// for any scalar: double here, the smoother's derivative scalar in src/smooth.
+  template <class T>
+  void accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2) const;
+
  private:
   double speed_, length_;
   YawTerms terms_;
@@ -51,26 +56,33 @@ class SwayYawModel {
   double inv_speed_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
 };
 
+template <class T>
+void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2,
+                                 T* r_radps2) const {
+  using std::abs;
+  const T vp = v_mps * inv_speed_;              // v'
+  const T rp = r_radps * length_over_speed_;    // r'
+  T Y = d_.Yv * vp + (d_.Yr - d_.m - d_.mx) * rp + d_.Ydelta * delta_rad;
+  T N = d_.Nv * vp + d_.Nr * rp + d_.Ndelta * delta_rad;
+  if (terms_ == YawTerms::with_nonlinear) {
+    const ship::NonlinearDerivatives& n = d_.nonlinear;
+    const T b = -1.0 * vp;  // drift angle β = -v' (Kijima's form)
+    const T bb = b * abs(b), rr = rp * abs(rp);
+    Y = Y + n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
+    N = N + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
+  }
+  *v_mps2 = sway_scale_ * Y;
+  *r_radps2 = yaw_scale_ * N;
+}
+
 // Inline: the propagator's inner loop (benchmarks/motion).
 inline StateRate SwayYawModel::rate(const ShipState& s, double delta_order_rad, double c,
                              double sn) const {
-  const double vp = s.v_mps * inv_speed_;              // v'
-  const double rp = s.r_radps * length_over_speed_;    // r'
-  double Y = d_.Yv * vp + (d_.Yr - d_.m - d_.mx) * rp + d_.Ydelta * s.delta_rad;
-  double N = d_.Nv * vp + d_.Nr * rp + d_.Ndelta * s.delta_rad;
-  if (terms_ == YawTerms::with_nonlinear) {
-    const ship::NonlinearDerivatives& n = d_.nonlinear;
-    const double b = -vp;  // drift angle β = -v' (Kijima's form)
-    const double bb = b * std::abs(b), rr = rp * std::abs(rp);
-    Y += n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
-    N += n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
-  }
   StateRate out;
   out.x_W_mps = s.u_mps * c - s.v_mps * sn;
   out.y_W_mps = s.u_mps * sn + s.v_mps * c;
   out.psi_radps = s.r_radps;
-  out.v_mps2 = sway_scale_ * Y;
-  out.r_radps2 = yaw_scale_ * N;
+  accelerations(s.v_mps, s.r_radps, s.delta_rad, &out.v_mps2, &out.r_radps2);
   // Eq. (13) as in SteeringGear::rudder_rate, with the division by T_E precomputed.
   const double order = std::clamp(delta_order_rad, -gear_.max_rad, gear_.max_rad);
   out.delta_radps =

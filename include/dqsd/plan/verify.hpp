@@ -11,6 +11,10 @@
 
 namespace dqsd::plan {
 
+/// The dense re-check tests states at most this many ship lengths of travel apart (planning and
+/// smoothing alike).
+inline constexpr double kDenseCheckSpacingOverL = 0.125;
+
 /// A rudder order held for a duration.
 struct ControlSegment {
   double rudder_order_rad = 0.0;

@@ -1,0 +1,390 @@
+#include "dqsd/smooth/smoother.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+#include "ipopt_adapter.hpp"
+#include "nlp_evaluator.hpp"
+
+namespace dqsd::smooth {
+
+const char* to_string(SmoothStatus s) {
+  switch (s) {
+    case SmoothStatus::smoothed: return "smoothed";
+    case SmoothStatus::not_better: return "not_better";
+    case SmoothStatus::solver_failed: return "solver_failed";
+    case SmoothStatus::check_failed: return "check_failed";
+    case SmoothStatus::skipped: return "skipped";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using State6 = std::array<double, kStateSize>;
+
+/// Where a round starts: knots t0 + k h, orders held over each interval.
+struct Reference {
+  std::vector<State6> knots;
+  std::vector<double> orders;
+  double h_s = 0.0;
+};
+
+State6 pack(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m, s.psi_rad, s.v_mps, s.r_radps, s.delta_rad}; }
+
+std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
+  std::vector<plan::ControlSegment> c;
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s});
+  }
+  return c;
+}
+
+/// The planner's route resampled at N + 1 equally spaced times (linear interpolation, heading
+/// unwrapped), each interval's order the time average of the planner's orders over it.
+Reference resample(const plan::Trajectory& route, int N) {
+  std::vector<motion::ShipState> s;
+  for (const auto& p : route) s.push_back(p.state);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    s[i].psi_rad = s[i - 1].psi_rad + std::remainder(s[i].psi_rad - s[i - 1].psi_rad, 2.0 * M_PI);
+  }
+  const double t0 = s.front().t_s, T = s.back().t_s - t0;
+  Reference ref;
+  ref.h_s = T / N;
+  std::size_t j = 0;
+  for (int k = 0; k <= N; ++k) {
+    const double t = t0 + k * ref.h_s;
+    while (j + 2 < s.size() && s[j + 1].t_s < t) ++j;
+    const double a = std::clamp((t - s[j].t_s) / std::max(1e-9, s[j + 1].t_s - s[j].t_s), 0.0, 1.0);
+    State6 x0 = pack(s[j]), x1 = pack(s[j + 1]), x;
+    for (std::size_t q = 0; q < x.size(); ++q) x[q] = (1.0 - a) * x0[q] + a * x1[q];
+    ref.knots.push_back(x);
+  }
+  ref.knots.front() = pack(s.front());
+  for (int k = 0; k < N; ++k) {
+    const double ta = t0 + k * ref.h_s, tb = ta + ref.h_s;
+    double sum = 0.0;
+    for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+      const double lo = std::max(ta, route[i].state.t_s), hi = std::min(tb, route[i + 1].state.t_s);
+      if (hi > lo) sum += route[i].rudder_order_rad * (hi - lo);
+    }
+    ref.orders.push_back(sum / ref.h_s);
+  }
+  return ref;
+}
+
+Eigen::Vector2d to_body(const Eigen::Vector2d& origin_W, double psi, const Eigen::Vector2d& q_W) {
+  const Eigen::Vector2d d = q_W - origin_W;
+  const double c = std::cos(psi), s = std::sin(psi);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+Eigen::Vector2d to_world_point(const Eigen::Vector2d& origin_W, double psi, const Eigen::Vector2d& q_B) {
+  const double c = std::cos(psi), s = std::sin(psi);
+  return origin_W + Eigen::Vector2d(c * q_B.x() - s * q_B.y(), s * q_B.x() + c * q_B.y());
+}
+
+/// Closest points of two disjoint convex polygons (vertex-edge pairs both ways); distance 0 if
+/// they overlap.
+struct Closest {
+  Eigen::Vector2d on_a, on_b;
+  double distance_m = 0.0;
+};
+Closest closest_points(const domain::Polygon& a, const domain::Polygon& b) {
+  Closest best{a.front(), b.front(), std::numeric_limits<double>::infinity()};
+  const auto scan = [&best](const domain::Polygon& p, const domain::Polygon& q, bool p_is_a) {
+    for (const auto& v : p) {
+      for (std::size_t i = 0, n = q.size(); i < n; ++i) {
+        const Eigen::Vector2d e0 = q[i], e = q[(i + 1) % n] - e0;
+        const double t = std::clamp((v - e0).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
+        const Eigen::Vector2d w = e0 + t * e;
+        const double d = (v - w).norm();
+        if (d < best.distance_m) best = p_is_a ? Closest{v, w, d} : Closest{w, v, d};
+      }
+    }
+  };
+  scan(a, b, true);
+  scan(b, a, false);
+  if (world::rings_overlap(a, b)) best.distance_m = 0.0;
+  return best;
+}
+
+Eigen::Vector2d centroid(const domain::Polygon& p) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& q : p) c += q;
+  return c / static_cast<double>(p.size());
+}
+
+/// The half-plane keeping the hull (at the reference) away from an obstacle polygon.
+HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
+  const Closest c = closest_points(hull_W, obstacle_W);
+  HalfPlane hp;
+  Eigen::Vector2d n = c.distance_m > 1e-6 ? Eigen::Vector2d(c.on_a - c.on_b) : Eigen::Vector2d(centroid(hull_W) - centroid(obstacle_W));
+  hp.n_W = n.normalized();
+  hp.b_m = -std::numeric_limits<double>::infinity();
+  for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
+  hp.t_ref_s = t_ref;
+  return hp;
+}
+
+DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
+  DomainTerm d;
+  d.kind = kind;
+  d.fore_m = q.radii().fore_m;
+  d.aft_m = q.radii().aft_m;
+  d.starb_m = q.radii().starb_m;
+  d.port_m = q.radii().port_m;
+  d.k = q.k();
+  return d;
+}
+
+/// Terms with a gauge below this at the reference are modelled (the rest stay far from intruding).
+constexpr double kTermGauge = 1.5;
+
+struct Settings {
+  double trust_m = 0.0, margin_m = 0.0, substep_s = 4.0;
+};
+
+SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
+                               const motion::ShipState& start, const Reference& ref, const Settings& st) {
+  const world::Scenario& sc = world.scenario();
+  const auto& part = sc.own.ship.particulars;
+  SmoothingProblem P;
+  P.model = &model;
+  P.speed_mps = start.u_mps;
+  P.length_m = part.length_m;
+  P.beam_m = part.beam_m;
+  P.max_rudder_rad = part.rudder.max_rad;
+  P.max_rate_radps = part.rudder.rate_rad_s;
+  P.gear_time_constant_s = part.rudder.time_constant_s;
+  P.t0_s = start.t_s;
+  P.intervals = static_cast<int>(ref.orders.size());
+  P.substeps = std::max(1, static_cast<int>(std::ceil(ref.h_s / st.substep_s - 1e-9)));
+  P.margin_m = st.margin_m;
+  P.goal_W = sc.goal.p_W;
+  P.goal_radius_m = 0.95 * sc.goal.radius_m;
+  P.w = {sc.planner.w_time, sc.planner.w_domain, sc.planner.w_rudder, sc.smoothing.w_rate};
+  P.h0_s = ref.h_s;
+  P.h_lo_s = 0.5 * ref.h_s;
+  P.h_hi_s = 1.5 * ref.h_s;
+  P.knots = ref.knots;
+  P.knots.front() = pack(start);
+  P.orders = ref.orders;
+  for (const auto& k : P.knots) {
+    P.box_lo_W.emplace_back(k[0] - st.trust_m, k[1] - st.trust_m);
+    P.box_hi_W.emplace_back(k[0] + st.trust_m, k[1] + st.trust_m);
+  }
+  P.sub.assign(static_cast<std::size_t>(P.intervals), std::vector<SubPoint>(static_cast<std::size_t>(P.substeps)));
+
+  const auto& coll = world.collision();
+  const double own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
+  const double reach = st.trust_m + 0.5 * part.length_m;  // obstacles farther than this cannot be met
+  for (int k = 0; k < P.intervals; ++k) {
+    // The reference's sub-points: the reference knot propagated with its order.
+    double z[kIntervalInputs], end[kStateSize], cost = 0.0;
+    for (int j = 0; j < kStateSize; ++j) z[j] = P.knots[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)];
+    z[6] = P.orders[static_cast<std::size_t>(k)];
+    z[7] = P.h0_s;
+    std::vector<State6> states;
+    evaluate_interval(P, k, z, end, &cost, static_cast<double*>(nullptr), &states);
+    for (int i = 0; i < P.substeps; ++i) {
+      const State6& s = states[static_cast<std::size_t>(i)];
+      const Eigen::Vector2d p(s[0], s[1]);
+      const double psi = s[2], t = P.t0_s + (k + (i + 1.0) / P.substeps) * P.h0_s;
+      SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+      const domain::Polygon hull = world.own_hull_W(p, psi);
+      const Eigen::Vector2d box(reach + own_half, reach + own_half);
+      for (std::size_t piece : coll.pieces_near(p - box, p + box)) {
+        const domain::Polygon& poly = coll.piece(piece);
+        if (closest_points(hull, poly).distance_m > reach) continue;
+        sp.planes.push_back(separate(hull, poly, t));
+      }
+      for (std::size_t ti = 0; ti < sc.targets.size(); ++ti) {
+        const world::TargetShip& tg = sc.targets[ti];
+        const world::TargetPose tp = tg.at(t);
+        const Eigen::Vector2d v_T = 0.5 * (tg.at(t + 1.0).p_W - tg.at(t - 1.0).p_W);
+        const domain::Polygon th = world.target_hull_W(ti, tp);
+        const double gap = (tp.p_W - p).norm() - own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
+        if (gap <= reach + v_T.norm() * P.h0_s) {
+          HalfPlane hp = separate(hull, th, t);
+          hp.b_rate_mps = hp.n_W.dot(v_T);
+          sp.planes.push_back(hp);
+        }
+        if (P.w.domain <= 0.0) continue;
+        // Own hull in the target's domain, and the target's hull in the own domain.
+        const domain::Qsd theirs = world.target_domain(ti, t);
+        const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, z[6], t}).domain();
+        const double far = std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
+                                     theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
+                                     own.radii().starb_m, own.radii().port_m});
+        if (gap > kTermGauge * far + st.trust_m) continue;
+        const auto add_term = [&](TermKind kind, const domain::Qsd& q, const domain::Polygon& poly_W,
+                                  const Eigen::Vector2d& frame_p, double frame_psi) {
+          domain::Polygon poly_B;
+          for (const auto& c : poly_W) poly_B.push_back(to_body(frame_p, frame_psi, c));
+          Eigen::Vector2d arg = Eigen::Vector2d::Zero();
+          const double f = world::min_f_over_polygon(q, poly_B, &arg);
+          if (!(std::pow(f, 1.0 / q.k()) < kTermGauge)) return;
+          DomainTerm d = domain_term(kind, q);
+          const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
+          // Freeze the intruding point on its own body: the own hull's, or the target's.
+          d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W) : to_body(tp.p_W, tp.psi_rad, arg_W);
+          d.target_p_W = tp.p_W;
+          d.target_v_W = v_T;
+          d.target_psi_rad = tp.psi_rad;
+          d.t_ref_s = t;
+          sp.terms.push_back(d);
+        };
+        add_term(TermKind::own_in_target, theirs, hull, tp.p_W, tp.psi_rad);
+        add_term(TermKind::target_in_own, own, th, p, psi);
+      }
+      if (P.w.domain <= 0.0) continue;
+      // Areas in the own domain: per area, the piece nearest in the gauge.
+      const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, z[6], t}).domain();
+      const auto& R = own.radii();
+      const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
+      std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
+      for (std::size_t piece : coll.pieces_near(p - Eigen::Vector2d(far, far), p + Eigen::Vector2d(far, far))) {
+        domain::Polygon poly_B;
+        for (const auto& c : coll.piece(piece)) poly_B.push_back(to_body(p, psi, c));
+        Eigen::Vector2d arg = Eigen::Vector2d::Zero();
+        const double g = std::pow(world::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
+        if (!(g < kTermGauge)) continue;
+        auto it = nearest.find(coll.area_of_piece(piece));
+        if (it == nearest.end() || g < it->second.first) nearest[coll.area_of_piece(piece)] = {g, to_world_point(p, psi, arg)};
+      }
+      for (const auto& [area, gp] : nearest) {
+        DomainTerm d = domain_term(TermKind::area_in_own, own);
+        d.point = gp.second;
+        d.t_ref_s = t;
+        sp.terms.push_back(d);
+      }
+    }
+  }
+  return P;
+}
+
+}  // namespace
+
+SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
+  const auto t_start = Clock::now();
+  const world::Scenario& sc = world.scenario();
+  const world::SmoothingOptions& o = sc.smoothing;
+  const auto& part = sc.own.ship.particulars;
+  SmoothResult r;
+  r.trajectory = route;
+  r.rudder_reversals_before = r.rudder_reversals_after = plan::rudder_reversals(route);
+  const auto finish = [&] {
+    r.time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    return r;
+  };
+  if (!o.enabled) {
+    r.diagnostics.push_back("smoothing disabled");
+    return finish();
+  }
+  if (route.size() < 2 || plan::duration_s(route) <= 0.0) {
+    r.diagnostics.push_back("no route to smooth");
+    return finish();
+  }
+  const motion::ShipState start = route.front().state;
+  const motion::SwayYawModel model = plan::own_model(sc, start.u_mps);
+  plan::VerifyOptions vo;
+  vo.check_spacing_m = plan::kDenseCheckSpacingOverL * part.length_m;
+  const plan::VerifyResult before = plan::verify(world, start, controls_of(route), vo);
+  r.cost_before = r.cost_after = before.cost;
+  r.min_clearance_m = before.min_clearance_m;
+  r.max_intrusion_degree = before.max_intrusion_degree;
+  if (!before.clear || before.goal_distance_m > 0.0) {
+    r.diagnostics.push_back("the route to smooth is not a clear route to the goal");
+    return finish();
+  }
+
+  const double T = plan::duration_s(route);
+  const double h_pref = o.knot_spacing_s > 0.0 ? o.knot_spacing_s : 0.5 * part.length_m / start.u_mps;
+  const int N = std::clamp(static_cast<int>(std::ceil(T / h_pref)), 4, o.max_knots);
+  Reference ref = resample(route, N);
+  Settings st;
+  st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : 2.0 * part.length_m;
+  st.margin_m = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * part.length_m);
+  st.substep_s = o.substep_s;
+  const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
+  IpoptSettings ipopt;
+  ipopt.max_iterations = o.max_iterations;
+  ipopt.tolerance = o.tolerance;
+  ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_s));
+
+  double best_cost = before.cost;
+  bool any_accepted = false;
+  SmoothStatus failure = SmoothStatus::solver_failed;
+  for (int round = 0; round < o.rounds && Clock::now() < ipopt.deadline; ++round) {
+    const SmoothingProblem P = build_problem(world, model, start, ref, st);
+    const NlpEvaluator nlp(P);
+    const IpoptOutcome out = solve_nlp(nlp, ipopt);
+    ++r.rounds;
+    r.knots = P.intervals;
+    r.solver_iterations += out.iterations;
+    r.solver_status = out.status;
+    if (out.x.empty()) {
+      failure = SmoothStatus::solver_failed;
+      break;
+    }
+    Reference sol;
+    nlp.unpack(out.x.data(), &sol.knots, &sol.orders, &sol.h_s);
+    std::vector<plan::ControlSegment> controls;
+    for (double d : sol.orders) controls.push_back({d, sol.h_s});
+    const plan::VerifyResult check = plan::verify(world, start, controls, vo);
+    // The re-simulated state at each interval's end against the NLP's knot.
+    double dev = 0.0;
+    std::size_t k = 1;
+    for (const auto& p : check.trajectory) {
+      if (k < sol.knots.size() && std::abs(p.state.t_s - (start.t_s + static_cast<double>(k) * sol.h_s)) < 1e-6) {
+        dev = std::max(dev, std::hypot(p.state.x_W_m - sol.knots[k][0], p.state.y_W_m - sol.knots[k][1]));
+        ++k;
+      }
+    }
+    const std::string round_text = "round " + std::to_string(round + 1) + ": Ipopt " + out.status + " after " +
+                                   std::to_string(out.iterations) + " iterations, " + std::to_string(P.intervals) +
+                                   " knots";
+    if (!out.converged && out.status != "stopped_at_deadline" && out.status != "maximum_iterations_exceeded") {
+      r.diagnostics.push_back(round_text);
+      failure = SmoothStatus::solver_failed;
+      st.trust_m *= 0.5;
+      continue;
+    }
+    if (!check.clear || check.goal_distance_m > 0.0 || dev > max_dev) {
+      r.diagnostics.push_back(round_text + "; re-check failed (" +
+                              (!check.clear ? "touches '" + check.contact_id + "'"
+                                            : check.goal_distance_m > 0.0 ? "misses the goal by " + std::to_string(check.goal_distance_m) + " m"
+                                                                          : "deviates " + std::to_string(dev) + " m") + ")");
+      if (!any_accepted) failure = SmoothStatus::check_failed;
+      st.trust_m *= 0.5;
+      st.margin_m *= 2.0;
+      continue;
+    }
+    r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " + std::to_string(dev) + " m");
+    if (check.cost >= best_cost) {
+      if (!any_accepted) failure = SmoothStatus::not_better;
+      break;
+    }
+    const bool small_gain = check.cost > best_cost * (1.0 - 1e-3);
+    any_accepted = true;
+    best_cost = check.cost;
+    r.cost_after = check.cost;
+    r.max_resim_deviation_m = dev;
+    r.min_clearance_m = check.min_clearance_m;
+    r.max_intrusion_degree = check.max_intrusion_degree;
+    r.trajectory = check.trajectory;  // knots at every dense check, as the planner's
+    r.rudder_reversals_after = plan::rudder_reversals(r.trajectory);
+    ref = sol;
+    if (small_gain) break;
+  }
+  r.status = any_accepted ? SmoothStatus::smoothed : failure;
+  return finish();
+}
+
+}  // namespace dqsd::smooth

@@ -1,0 +1,216 @@
+#pragma once
+// The smoothing NLP as plain data plus one templated evaluation (no Ipopt here; the adapter is
+// ipopt_adapter.cpp). Direct multiple shooting (Bock & Plitt 1984): knots 0..N with the ship state
+// s_k = (x, y, ψ, v, r, δ) and a rudder order δc_k held over interval k; one common interval
+// length h (free final time T = N h). Interval k maps z_k = (s_k, δc_k, h) through m RK4 steps of
+// the propagator's equations (eq. 8 and eq. 13, sway_yaw_model.hpp) to the state at its end.
+//
+// Constraints, per interval: the 6 defects end(z_k) - s_{k+1} = 0; the rudder rate of eq. (13),
+// |δc_k - δ_k| <= δ̇_max T_E (then the gear's rate clamp is never active inside the interval,
+// because δ approaches δc monotonically, so the propagator sees the same model); and, at each RK4
+// sub-point, one separating half-plane per nearby obstacle or target hull, linearised around the
+// route the round starts from:
+//   n·p - (L/2)|n·e_fore(ψ)| - (B/2)|n·e_starb(ψ)| >= b + ḃ (t - t_ref) + margin,
+// i.e. the whole hull rectangle lies on the far side of a line that has the obstacle (moving with
+// the target's velocity) on its near side. Finally |p_N - goal| <= goal radius.
+// Objective: Σ over sub-points of Δt (w_time + w_rudder (δ/δmax)² + w_rate (δ̇/δ̇max)²
+// + w_domain Σ intrusion degrees), the planner's objective (scenario.hpp) plus the rate term. The
+// intrusion degrees are 1 - gauge at the point of each intruder that was nearest in the gauge at
+// the reference (its argmin); by the envelope theorem this has the exact gradient there.
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "dqsd/motion/sway_yaw_model.hpp"
+#include "jet.hpp"
+
+namespace dqsd::smooth {
+
+constexpr int kStateSize = 6;    // x, y, ψ, v, r, δ
+constexpr int kIntervalInputs = 8;  // s_k, δc_k, h
+
+/// |a| made smooth: sqrt(a² + ε²), never below |a| (so the hull support stays conservative).
+constexpr double kSmoothAbsEpsilon = 1e-3;
+/// The hinge max(0, a) made smooth: (a + sqrt(a² + ε²)) / 2; below 1e-4 for a < -0.5.
+constexpr double kSmoothHingeEpsilon = 0.02;
+
+/// One half-plane constraint at a sub-point.
+struct HalfPlane {
+  Eigen::Vector2d n_W = Eigen::Vector2d::UnitX();  ///< unit normal, pointing away from the obstacle
+  double b_m = 0.0;        ///< support of the obstacle along n at t_ref
+  double b_rate_mps = 0.0; ///< n · the target's velocity (0 for land)
+  double t_ref_s = 0.0;
+};
+
+enum class TermKind { area_in_own, target_in_own, own_in_target };
+
+/// One intrusion-degree term at a sub-point, with everything but the own pose frozen.
+struct DomainTerm {
+  TermKind kind = TermKind::area_in_own;
+  double fore_m = 1.0, aft_m = 1.0, starb_m = 1.0, port_m = 1.0, k = 2.0;  ///< the domain
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< W (area), target body, or own body frame
+  Eigen::Vector2d target_p_W = Eigen::Vector2d::Zero();  ///< target position at t_ref
+  Eigen::Vector2d target_v_W = Eigen::Vector2d::Zero();  ///< and its velocity
+  double target_psi_rad = 0.0;
+  double t_ref_s = 0.0;
+};
+
+struct SubPoint {
+  std::vector<HalfPlane> planes;
+  std::vector<DomainTerm> terms;
+};
+
+struct Weights {
+  double time = 1.0, domain = 0.0, rudder = 0.0, rate = 0.0;
+};
+
+struct SmoothingProblem {
+  const motion::SwayYawModel* model = nullptr;
+  double speed_mps = 0.0, length_m = 0.0, beam_m = 0.0;
+  double max_rudder_rad = 0.0, max_rate_radps = 0.0, gear_time_constant_s = 1.0;
+  double t0_s = 0.0;
+  int intervals = 0;  ///< N
+  int substeps = 1;   ///< m RK4 steps per interval
+  double margin_m = 0.0;
+  Eigen::Vector2d goal_W = Eigen::Vector2d::Zero();
+  double goal_radius_m = 0.0;
+  Weights w;
+  /// Bounds of h and the trust box of each knot's position (knot 0 is the fixed start).
+  double h_lo_s = 0.0, h_hi_s = 0.0;
+  std::vector<Eigen::Vector2d> box_lo_W, box_hi_W;  ///< N + 1
+  std::vector<std::vector<SubPoint>> sub;           ///< [interval][substep 0..m-1] (sub-points 1..m)
+  /// The starting point: knots and orders.
+  std::vector<std::array<double, kStateSize>> knots;  ///< N + 1
+  std::vector<double> orders;                         ///< N
+  double h0_s = 0.0;
+
+  int plane_count(int k) const {
+    int c = 0;
+    for (const auto& sp : sub[static_cast<std::size_t>(k)]) c += static_cast<int>(sp.planes.size());
+    return c;
+  }
+};
+
+// --- the templated model ---------------------------------------------------------------------
+
+template <class T>
+T smooth_abs(const T& a) {
+  using std::sqrt;
+  return sqrt(a * a + kSmoothAbsEpsilon * kSmoothAbsEpsilon);
+}
+
+template <class T>
+T smooth_hinge(const T& a) {
+  using std::sqrt;
+  return 0.5 * (a + sqrt(a * a + kSmoothHingeEpsilon * kSmoothHingeEpsilon));
+}
+
+/// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed.
+template <class T>
+T gauge(const DomainTerm& d, const T& x_B, const T& y_B) {
+  using std::pow;
+  const double rx = value_of(x_B) >= 0.0 ? d.fore_m : d.aft_m;
+  const double ry = value_of(y_B) >= 0.0 ? d.starb_m : d.port_m;
+  const T f = pow(smooth_abs(x_B) / rx, d.k) + pow(smooth_abs(y_B) / ry, d.k);
+  return pow(f, 1.0 / d.k);
+}
+
+/// Eq. (8) and (13) without the clamps (the NLP's constraints keep them inactive), ẋ = f(s, δc).
+template <class T>
+void state_rate(const SmoothingProblem& P, const T* s, const T& order, T* ds) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(s[2]), sn = sin(s[2]);
+  ds[0] = P.speed_mps * c - s[3] * sn;
+  ds[1] = P.speed_mps * sn + s[3] * c;
+  ds[2] = s[4];
+  P.model->accelerations(s[3], s[4], s[5], &ds[3], &ds[4]);
+  ds[5] = (order - s[5]) * (1.0 / P.gear_time_constant_s);
+}
+
+/// The intrusion degree of one term for the own ship at (x, y, ψ) and time t.
+template <class T>
+T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& sn, const T& t) {
+  using std::cos;
+  using std::sin;
+  const T dt = t - d.t_ref_s;
+  const T tx = d.target_p_W.x() + d.target_v_W.x() * dt, ty = d.target_p_W.y() + d.target_v_W.y() * dt;
+  const double tc = std::cos(d.target_psi_rad), ts = std::sin(d.target_psi_rad);
+  T bx, by;  // the intruding point in the domain's body frame
+  if (d.kind == TermKind::own_in_target) {
+    // own body point -> W -> target body
+    const T px = x + c * d.point.x() - sn * d.point.y(), py = y + sn * d.point.x() + c * d.point.y();
+    const T ex = px - tx, ey = py - ty;
+    bx = tc * ex + ts * ey;
+    by = -ts * ex + tc * ey;
+  } else {
+    T qx, qy;  // the intruder's point in W
+    if (d.kind == TermKind::area_in_own) {
+      qx = T(d.point.x());
+      qy = T(d.point.y());
+    } else {
+      qx = tx + tc * d.point.x() - ts * d.point.y();
+      qy = ty + ts * d.point.x() + tc * d.point.y();
+    }
+    const T ex = qx - x, ey = qy - y;
+    bx = c * ex + sn * ey;
+    by = -1.0 * sn * ex + c * ey;
+  }
+  return smooth_hinge(1.0 - gauge(d, bx, by));
+}
+
+/// One interval: z = (s_k[6], δc_k, h). Writes the end state, the running cost and the half-plane
+/// values (>= 0 is feasible) in the order of sub[k][i].planes; sub_states (optional) gets the m
+/// sub-point states.
+template <class T>
+void evaluate_interval(const SmoothingProblem& P, int k, const T* z, T* end, T* cost, T* planes,
+                       std::vector<std::array<T, kStateSize>>* sub_states = nullptr) {
+  using std::cos;
+  using std::sin;
+  const int m = P.substeps;
+  const T dt = z[7] * (1.0 / m);
+  const T& order = z[6];
+  T s[kStateSize], k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
+  for (int j = 0; j < kStateSize; ++j) s[j] = z[j];
+  *cost = T(0.0);
+  int plane = 0;
+  const double L2 = 0.5 * P.length_m, B2 = 0.5 * P.beam_m;
+  for (int i = 0; i < m; ++i) {
+    // Classical RK4 (motion/propagate.cpp does the same with the clamps).
+    state_rate(P, s, order, k1);
+    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + 0.5 * dt * k1[j];
+    state_rate(P, tmp, order, k2);
+    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + 0.5 * dt * k2[j];
+    state_rate(P, tmp, order, k3);
+    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + dt * k3[j];
+    state_rate(P, tmp, order, k4);
+    for (int j = 0; j < kStateSize; ++j) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    if (sub_states) {
+      std::array<T, kStateSize> a;
+      for (int j = 0; j < kStateSize; ++j) a[static_cast<std::size_t>(j)] = s[j];
+      sub_states->push_back(a);
+    }
+    // The sub-point at time t0 + (k + (i+1)/m) h.
+    const T t = P.t0_s + z[7] * (k + (i + 1.0) / m);
+    const T c = cos(s[2]), sn = sin(s[2]);
+    const SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+    for (const HalfPlane& hp : sp.planes) {
+      const T along = hp.n_W.x() * c + hp.n_W.y() * sn;        // n · e_fore
+      const T across = -1.0 * hp.n_W.x() * sn + hp.n_W.y() * c;  // n · e_starb
+      planes[plane++] = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - L2 * smooth_abs(along) -
+                        B2 * smooth_abs(across) - (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
+    }
+    const T rud = s[5] * (1.0 / P.max_rudder_rad);
+    const T rate = (order - s[5]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
+    T running = P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate;
+    if (P.w.domain > 0.0) {
+      for (const DomainTerm& d : sp.terms) running = running + P.w.domain * term_degree(d, s[0], s[1], c, sn, t);
+    }
+    *cost = *cost + dt * running;
+  }
+  for (int j = 0; j < kStateSize; ++j) end[j] = s[j];
+}
+
+}  // namespace dqsd::smooth
