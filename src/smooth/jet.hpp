@@ -139,6 +139,11 @@ Jet2<N> cos(const Jet2<N>& a) {
   return detail::chain(a, c, -std::sin(a.v), -c);
 }
 template <int N>
+Jet2<N> exp(const Jet2<N>& a) {
+  const double e = std::exp(a.v);
+  return detail::chain(a, e, e, e);
+}
+template <int N>
 Jet2<N> sqrt(const Jet2<N>& a) {
   const double s = std::sqrt(a.v);
   return detail::chain(a, s, 0.5 / s, -0.25 / (s * a.v));

@@ -29,13 +29,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using State6 = std::array<double, kStateSize>;
 
-/// Where a round starts: knots t0 + k h, orders held over each interval.
-struct Reference {
-  std::vector<State6> knots;
-  std::vector<double> orders;
-  double h_s = 0.0;
-};
-
 State6 pack(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m, s.psi_rad, s.v_mps, s.r_radps, s.delta_rad}; }
 
 std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
@@ -46,27 +39,47 @@ std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
   return c;
 }
 
-/// The planner's route resampled at N + 1 equally spaced times (linear interpolation, heading
-/// unwrapped), each interval's order the time average of the planner's orders over it.
-Reference resample(const plan::Trajectory& route, int N) {
+/// Where a round starts: knots t0 + k h, orders held over each interval, and the clear route
+/// (dense, heading unwrapped) they came from, whose poses the linearisation uses.
+struct Reference {
+  std::vector<State6> knots;
+  std::vector<double> orders;
+  double h_s = 0.0;
+  std::vector<motion::ShipState> path;
+};
+
+std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route) {
   std::vector<motion::ShipState> s;
   for (const auto& p : route) s.push_back(p.state);
   for (std::size_t i = 1; i < s.size(); ++i) {
     s[i].psi_rad = s[i - 1].psi_rad + std::remainder(s[i].psi_rad - s[i - 1].psi_rad, 2.0 * M_PI);
   }
-  const double t0 = s.front().t_s, T = s.back().t_s - t0;
+  return s;
+}
+
+/// The state at time t by linear interpolation (clamped to the ends).
+State6 state_at(const std::vector<motion::ShipState>& s, double t) {
+  const auto it = std::lower_bound(s.begin(), s.end(), t, [](const motion::ShipState& a, double x) { return a.t_s < x; });
+  if (it == s.begin()) return pack(s.front());
+  if (it == s.end()) return pack(s.back());
+  const motion::ShipState& a = *(it - 1);
+  const motion::ShipState& b = *it;
+  const double w = std::clamp((t - a.t_s) / std::max(1e-9, b.t_s - a.t_s), 0.0, 1.0);
+  const State6 x0 = pack(a), x1 = pack(b);
+  State6 x;
+  for (std::size_t q = 0; q < x.size(); ++q) x[q] = (1.0 - w) * x0[q] + w * x1[q];
+  return x;
+}
+
+/// The planner's route resampled at N + 1 equally spaced times, each interval's order the time
+/// average of the planner's orders over it.
+Reference resample(const plan::Trajectory& route, int N) {
   Reference ref;
+  ref.path = unwrapped_states(route);
+  const double t0 = ref.path.front().t_s, T = ref.path.back().t_s - t0;
   ref.h_s = T / N;
-  std::size_t j = 0;
-  for (int k = 0; k <= N; ++k) {
-    const double t = t0 + k * ref.h_s;
-    while (j + 2 < s.size() && s[j + 1].t_s < t) ++j;
-    const double a = std::clamp((t - s[j].t_s) / std::max(1e-9, s[j + 1].t_s - s[j].t_s), 0.0, 1.0);
-    State6 x0 = pack(s[j]), x1 = pack(s[j + 1]), x;
-    for (std::size_t q = 0; q < x.size(); ++q) x[q] = (1.0 - a) * x0[q] + a * x1[q];
-    ref.knots.push_back(x);
-  }
-  ref.knots.front() = pack(s.front());
+  for (int k = 0; k <= N; ++k) ref.knots.push_back(state_at(ref.path, t0 + k * ref.h_s));
+  ref.knots.front() = pack(ref.path.front());
   for (int k = 0; k < N; ++k) {
     const double ta = t0 + k * ref.h_s, tb = ta + ref.h_s;
     double sum = 0.0;
@@ -143,11 +156,21 @@ DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
   return d;
 }
 
-/// Terms with a gauge below this at the reference are modelled (the rest stay far from intruding).
+/// Intruders within this many domain radii (plus the trust radius) of the reference are modelled.
 constexpr double kTermGauge = 1.5;
+/// Rounds stop when the trust radius falls below this many ship lengths.
+constexpr double kMinTrustOverL = 0.1;
+/// h may change by this fraction either way: knot k's time moves by at most this times k h.
+constexpr double kTimeShift = 0.3;
+
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d e = b - a;
+  const double t = std::clamp((p - a).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
+  return (p - (a + t * e)).norm();
+}
 
 struct Settings {
-  double trust_m = 0.0, margin_m = 0.0, substep_s = 4.0;
+  double trust_m = 0.0, margin_m = 0.0, substep_s = 3.0;
 };
 
 SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
@@ -170,8 +193,8 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
   P.goal_radius_m = 0.95 * sc.goal.radius_m;
   P.w = {sc.planner.w_time, sc.planner.w_domain, sc.planner.w_rudder, sc.smoothing.w_rate};
   P.h0_s = ref.h_s;
-  P.h_lo_s = 0.5 * ref.h_s;
-  P.h_hi_s = 1.5 * ref.h_s;
+  P.h_lo_s = (1.0 - kTimeShift) * ref.h_s;
+  P.h_hi_s = (1.0 + kTimeShift) * ref.h_s;
   P.knots = ref.knots;
   P.knots.front() = pack(start);
   P.orders = ref.orders;
@@ -185,17 +208,13 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
   const double own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
   const double reach = st.trust_m + 0.5 * part.length_m;  // obstacles farther than this cannot be met
   for (int k = 0; k < P.intervals; ++k) {
-    // The reference's sub-points: the reference knot propagated with its order.
-    double z[kIntervalInputs], end[kStateSize], cost = 0.0;
-    for (int j = 0; j < kStateSize; ++j) z[j] = P.knots[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)];
-    z[6] = P.orders[static_cast<std::size_t>(k)];
-    z[7] = P.h0_s;
-    std::vector<State6> states;
-    evaluate_interval(P, k, z, end, &cost, static_cast<double*>(nullptr), &states);
+    // The reference's sub-points: poses of the clear route the round starts from.
+    const double order = P.orders[static_cast<std::size_t>(k)];
     for (int i = 0; i < P.substeps; ++i) {
-      const State6& s = states[static_cast<std::size_t>(i)];
+      const double t = P.t0_s + (k + (i + 1.0) / P.substeps) * P.h0_s;
+      const State6 s = state_at(ref.path, t);
       const Eigen::Vector2d p(s[0], s[1]);
-      const double psi = s[2], t = P.t0_s + (k + (i + 1.0) / P.substeps) * P.h0_s;
+      const double psi = s[2];
       SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
       const domain::Polygon hull = world.own_hull_W(p, psi);
       const Eigen::Vector2d box(reach + own_half, reach + own_half);
@@ -204,13 +223,17 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         if (closest_points(hull, poly).distance_m > reach) continue;
         sp.planes.push_back(separate(hull, poly, t));
       }
+      // Targets: with h free, the own ship may pass here up to `shift` earlier or later, so a
+      // target counts if it comes near at any time in that window.
+      const double shift = kTimeShift * (t - P.t0_s) + P.h0_s;
       for (std::size_t ti = 0; ti < sc.targets.size(); ++ti) {
         const world::TargetShip& tg = sc.targets[ti];
         const world::TargetPose tp = tg.at(t);
         const Eigen::Vector2d v_T = 0.5 * (tg.at(t + 1.0).p_W - tg.at(t - 1.0).p_W);
         const domain::Polygon th = world.target_hull_W(ti, tp);
-        const double gap = (tp.p_W - p).norm() - own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
-        if (gap <= reach + v_T.norm() * P.h0_s) {
+        const double gap = distance_to_segment(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) - own_half -
+                           0.5 * std::hypot(tg.length_m, tg.beam_m);
+        if (gap <= reach) {
           HalfPlane hp = separate(hull, th, t);
           hp.b_rate_mps = hp.n_W.dot(v_T);
           sp.planes.push_back(hp);
@@ -218,22 +241,24 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         if (P.w.domain <= 0.0) continue;
         // Own hull in the target's domain, and the target's hull in the own domain.
         const domain::Qsd theirs = world.target_domain(ti, t);
-        const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, z[6], t}).domain();
+        const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, order, t}).domain();
         const double far = std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
                                      theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
                                      own.radii().starb_m, own.radii().port_m});
         if (gap > kTermGauge * far + st.trust_m) continue;
+        // The intruding point is frozen on its own body at the reference's argmin (the intruder's
+        // centre if the reference is outside the domain's bounding box).
         const auto add_term = [&](TermKind kind, const domain::Qsd& q, const domain::Polygon& poly_W,
                                   const Eigen::Vector2d& frame_p, double frame_psi) {
           domain::Polygon poly_B;
           for (const auto& c : poly_W) poly_B.push_back(to_body(frame_p, frame_psi, c));
           Eigen::Vector2d arg = Eigen::Vector2d::Zero();
           const double f = world::min_f_over_polygon(q, poly_B, &arg);
-          if (!(std::pow(f, 1.0 / q.k()) < kTermGauge)) return;
           DomainTerm d = domain_term(kind, q);
-          const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
-          // Freeze the intruding point on its own body: the own hull's, or the target's.
-          d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W) : to_body(tp.p_W, tp.psi_rad, arg_W);
+          if (std::isfinite(f)) {
+            const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
+            d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W) : to_body(tp.p_W, tp.psi_rad, arg_W);
+          }
           d.target_p_W = tp.p_W;
           d.target_v_W = v_T;
           d.target_psi_rad = tp.psi_rad;
@@ -245,7 +270,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       }
       if (P.w.domain <= 0.0) continue;
       // Areas in the own domain: per area, the piece nearest in the gauge.
-      const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, z[6], t}).domain();
+      const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, order, t}).domain();
       const auto& R = own.radii();
       const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
       std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
@@ -309,14 +334,18 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   const int N = std::clamp(static_cast<int>(std::ceil(T / h_pref)), 4, o.max_knots);
   Reference ref = resample(route, N);
   Settings st;
-  st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : 2.0 * part.length_m;
+  st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : part.length_m;
   st.margin_m = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * part.length_m);
   st.substep_s = o.substep_s;
   const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
   IpoptSettings ipopt;
   ipopt.max_iterations = o.max_iterations;
   ipopt.tolerance = o.tolerance;
-  ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_s));
+  // With an iteration budget for the planner, smoothing too stops on its own counts only, so that
+  // the same seed and budget give the same route on any machine (DESIGN.md, determinism).
+  if (sc.planner.iterations <= 0) {
+    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_s));
+  }
 
   double best_cost = before.cost;
   bool any_accepted = false;
@@ -368,8 +397,11 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     }
     r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " + std::to_string(dev) + " m");
     if (check.cost >= best_cost) {
+      // The linearisation did not hold this far from the reference: try closer to it.
       if (!any_accepted) failure = SmoothStatus::not_better;
-      break;
+      st.trust_m *= 0.5;
+      if (st.trust_m < kMinTrustOverL * part.length_m) break;
+      continue;
     }
     const bool small_gain = check.cost > best_cost * (1.0 - 1e-3);
     any_accepted = true;
@@ -380,6 +412,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     r.max_intrusion_degree = check.max_intrusion_degree;
     r.trajectory = check.trajectory;  // knots at every dense check, as the planner's
     r.rudder_reversals_after = plan::rudder_reversals(r.trajectory);
+    sol.path = unwrapped_states(check.trajectory);
     ref = sol;
     if (small_gain) break;
   }

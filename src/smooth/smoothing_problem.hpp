@@ -3,7 +3,8 @@
 // ipopt_adapter.cpp). Direct multiple shooting (Bock & Plitt 1984): knots 0..N with the ship state
 // s_k = (x, y, ψ, v, r, δ) and a rudder order δc_k held over interval k; one common interval
 // length h (free final time T = N h). Interval k maps z_k = (s_k, δc_k, h) through m RK4 steps of
-// the propagator's equations (eq. 8 and eq. 13, sway_yaw_model.hpp) to the state at its end.
+// the propagator's equations (eq. 8 and eq. 13, sway_yaw_model.hpp) to the state at its end
+// (the gear integrated exactly, see evaluate_interval).
 //
 // Constraints, per interval: the 6 defects end(z_k) - s_{k+1} = 0; the rudder rate of eq. (13),
 // |δc_k - δ_k| <= δ̇_max T_E (then the gear's rate clamp is never active inside the interval,
@@ -117,9 +118,9 @@ T gauge(const DomainTerm& d, const T& x_B, const T& y_B) {
   return pow(f, 1.0 / d.k);
 }
 
-/// Eq. (8) and (13) without the clamps (the NLP's constraints keep them inactive), ẋ = f(s, δc).
+/// Eq. (8) for the states x, y, ψ, v, r (ds[0..4]) at the rudder angle s[5].
 template <class T>
-void state_rate(const SmoothingProblem& P, const T* s, const T& order, T* ds) {
+void state_rate(const SmoothingProblem& P, const T* s, T* ds) {
   using std::cos;
   using std::sin;
   const T c = cos(s[2]), sn = sin(s[2]);
@@ -127,7 +128,6 @@ void state_rate(const SmoothingProblem& P, const T* s, const T& order, T* ds) {
   ds[1] = P.speed_mps * sn + s[3] * c;
   ds[2] = s[4];
   P.model->accelerations(s[3], s[4], s[5], &ds[3], &ds[4]);
-  ds[5] = (order - s[5]) * (1.0 / P.gear_time_constant_s);
 }
 
 /// The intrusion degree of one term for the own ship at (x, y, ψ) and time t.
@@ -177,16 +177,27 @@ void evaluate_interval(const SmoothingProblem& P, int k, const T* z, T* end, T* 
   *cost = T(0.0);
   int plane = 0;
   const double L2 = 0.5 * P.length_m, B2 = 0.5 * P.beam_m;
+  // The steering gear, eq. (13) without its clamps (the rate constraint keeps them inactive), is
+  // linear with the order held: δ(τ) = δc + (δ_0 - δc) exp(-τ/T_E), used exactly at the stage
+  // times; the other five states take classical RK4 steps (motion/propagate.cpp) on it. The gear's
+  // time constant (2.5 s) would otherwise limit the step: RK4's error at dt/T_E = 1.6 is 35 %.
+  using std::exp;
+  const T e_half = exp(dt * (-0.5 / P.gear_time_constant_s)), e_full = e_half * e_half;
+  constexpr int kHull = kStateSize - 1;  // x, y, ψ, v, r
   for (int i = 0; i < m; ++i) {
-    // Classical RK4 (motion/propagate.cpp does the same with the clamps).
-    state_rate(P, s, order, k1);
-    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + 0.5 * dt * k1[j];
-    state_rate(P, tmp, order, k2);
-    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + 0.5 * dt * k2[j];
-    state_rate(P, tmp, order, k3);
-    for (int j = 0; j < kStateSize; ++j) tmp[j] = s[j] + dt * k3[j];
-    state_rate(P, tmp, order, k4);
-    for (int j = 0; j < kStateSize; ++j) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    const T d0 = s[5] - order;
+    const T d_half = order + d0 * e_half, d_full = order + d0 * e_full;
+    state_rate(P, s, k1);
+    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + 0.5 * dt * k1[j];
+    tmp[5] = d_half;
+    state_rate(P, tmp, k2);
+    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + 0.5 * dt * k2[j];
+    state_rate(P, tmp, k3);
+    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + dt * k3[j];
+    tmp[5] = d_full;
+    state_rate(P, tmp, k4);
+    for (int j = 0; j < kHull; ++j) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    s[5] = d_full;
     if (sub_states) {
       std::array<T, kStateSize> a;
       for (int j = 0; j < kStateSize; ++j) a[static_cast<std::size_t>(j)] = s[j];

@@ -45,14 +45,14 @@ struct PlannerOptions {
 /// route, then a re-simulation and the dense re-check. Zeros mean "derived from the ship".
 struct SmoothingOptions {
   bool enabled = true;
-  double time_s = 3.0;             ///< wall-clock limit for smoothing, s
-  int max_knots = 200;             ///< shooting intervals at most
+  double time_s = 5.0;             ///< wall-clock limit (not used with a planner iteration budget), s
+  int max_knots = 2000;            ///< shooting intervals at most
   double knot_spacing_s = 0.0;     ///< wanted interval; 0: the time to sail half a ship length
-  double substep_s = 4.0;          ///< RK4 step inside an interval, at most
+  double substep_s = 3.0;          ///< RK4 step inside an interval, at most
   double w_rate = 0.1;             ///< cost of a second at the full rudder rate (as w_rudder)
-  double trust_radius_m = 0.0;     ///< knots stay this close to the route they start from; 0: 2 L
+  double trust_radius_m = 0.0;     ///< knots stay this close to the route they start from; 0: L
   double clearance_margin_m = 0.0; ///< extra clearance asked of the NLP; 0: max(2 m, L/100)
-  int rounds = 3;                  ///< linearise, solve, re-check: at most this many times
+  int rounds = 4;                  ///< linearise, solve, re-check: at most this many times
   int max_iterations = 300;        ///< Ipopt iterations per round
   double tolerance = 1e-6;         ///< Ipopt's tol
   double max_deviation_m = 0.0;    ///< largest accepted re-simulation deviation; 0: L/10

@@ -1,0 +1,99 @@
+// Smoothing on every shipped map (fixed seeds, iteration budgets): cheaper, fewer rudder
+// reversals, re-simulation within L/10 of the NLP's knots, clear by the brute-force geometry; and
+// when it cannot do better, the planner's route comes back unchanged.
+#include "dqsd/smooth/smoother.hpp"
+
+#include <gtest/gtest.h>
+
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "route_checks.hpp"
+
+namespace dqsd::smooth {
+namespace {
+
+world::Scenario load(const std::string& name) {
+  world::Scenario s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
+  s.planner.iterations = 60000;
+  s.planner.seed = 1;
+  // No wall-clock limit in tests: Ipopt stops on its own criteria, so results do not depend on
+  // the machine's speed (or a sanitizer's slowdown).
+  s.smoothing.time_s = 1e6;
+  return s;
+}
+
+class SmoothedMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SmoothedMap, CheaperSmootherAndClear) {
+  plan::Planner planner(load(GetParam()));
+  const plan::PlanResult planned = planner.plan(1e6);
+  ASSERT_TRUE(planned.has_route()) << GetParam();
+  const world::World world(planner.scenario());
+  const SmoothResult r = smooth(world, planned.trajectory);
+  for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
+  ASSERT_EQ(r.status, SmoothStatus::smoothed) << r.solver_status;
+  EXPECT_LE(r.cost_after, r.cost_before);
+  EXPECT_LT(r.rudder_reversals_after, r.rudder_reversals_before);
+  const double L = world.scenario().own.ship.particulars.length_m;
+  EXPECT_LT(r.max_resim_deviation_m, 0.1 * L);
+  // Independently of the smoother's own check: the returned knots by the exact polygon tests,
+  // and the rudder within its limits.
+  plan::testing::expect_clear_by_brute_force(world, r.trajectory);
+  plan::testing::expect_within_rudder_limits(world.scenario(), r.trajectory);
+  // Its cost as the planner's dense re-check computes it from its orders.
+  std::vector<plan::ControlSegment> controls;
+  for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
+    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s});
+  }
+  plan::VerifyOptions vo;
+  vo.check_spacing_m = plan::kDenseCheckSpacingOverL * L;
+  const plan::VerifyResult again = plan::verify(world, r.trajectory.front().state, controls, vo);
+  EXPECT_TRUE(again.clear);
+  EXPECT_EQ(again.goal_distance_m, 0.0);
+  EXPECT_NEAR(again.cost, r.cost_after, 1e-6 * r.cost_after);
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedMaps, SmoothedMap,
+                         ::testing::Values("strait-crossing.yaml", "archipelago.yaml", "large.yaml",
+                                           "open-sea-crossing-port.yaml", "open-sea-crossing-starboard.yaml",
+                                           "open-sea-head-on.yaml", "open-sea-overtaking.yaml",
+                                           "open-sea-multi-ship.yaml"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           n = n.substr(0, n.find('.'));
+                           for (auto& c : n) if (c == '-') c = '_';
+                           return n;
+                         });
+
+// One Ipopt iteration cannot give a converged, verified route: the planner's route must come back
+// exactly, with a status that says why.
+TEST(Smoother, FailureReturnsThePlannersRoute) {
+  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  sc.smoothing.max_iterations = 1;
+  sc.smoothing.rounds = 1;
+  plan::Planner planner(sc);
+  const plan::PlanResult planned = planner.plan(1e6);
+  ASSERT_TRUE(planned.has_route());
+  const SmoothResult r = smooth(world::World(planner.scenario()), planned.trajectory);
+  EXPECT_NE(r.status, SmoothStatus::smoothed);
+  ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
+  for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    EXPECT_EQ(r.trajectory[i].state.x_W_m, planned.trajectory[i].state.x_W_m);
+    EXPECT_EQ(r.trajectory[i].rudder_order_rad, planned.trajectory[i].rudder_order_rad);
+  }
+  EXPECT_EQ(r.cost_after, r.cost_before);
+}
+
+TEST(Smoother, DisabledOrEmptyIsSkipped) {
+  world::Scenario sc = load("open-sea-head-on.yaml");
+  sc.smoothing.enabled = false;
+  const world::World w(sc);
+  EXPECT_EQ(smooth(w, {}).status, SmoothStatus::skipped);
+  sc.smoothing.enabled = true;
+  const world::World w2(sc);
+  EXPECT_EQ(smooth(w2, {}).status, SmoothStatus::skipped);
+}
+
+}  // namespace
+}  // namespace dqsd::smooth
