@@ -1,6 +1,7 @@
 #include "dqsd/io/geojson.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,9 +14,18 @@ namespace {
 
 using nlohmann::json;
 
+/// Limits that keep a huge or far-flung map a clear error rather than an out-of-memory or a
+/// distorted chart: the azimuthal-equidistant projection (world/geo.hpp) is exact in range and
+/// bearing from its origin only, and its scale across grows as ρ/sin ρ (0.4 % at 1000 km), so
+/// every vertex must lie within kMaxRange_m of the origin.
+constexpr double kMaxRange_m = 1000e3;
+constexpr std::size_t kMaxVertices = 2000000;
+constexpr std::uintmax_t kMaxFileBytes = 256u << 20;
+
 struct Reader {
   const std::string& file;
   const world::LocalProjection& projection;
+  std::size_t* vertices;
 
   [[noreturn]] void fail(const std::string& where, const std::string& value,
                          const std::string& problem) const {
@@ -38,6 +48,13 @@ struct Reader {
       if (!geo.empty() && geo.back().lat_deg == lat && geo.back().lon_deg == lon) {
         fail(at, p.dump(), "repeats the previous position");
       }
+      if (!geo.empty() && std::abs(lon - geo.back().lon_deg) > 180.0) {
+        fail(at, p.dump(), "the ring crosses the antimeridian (a longitude jump of more than 180°): split it at "
+                           "±180° into a MultiPolygon (RFC 7946 §3.1.9)");
+      }
+      if (++*vertices > kMaxVertices) {
+        fail(at, p.dump(), "the map has more than " + std::to_string(kMaxVertices) + " positions (the limit)");
+      }
       geo.push_back({lat, lon});
     }
     if (geo.size() < 4) fail(where, "", "a ring needs at least 4 positions (3 distinct, closed)");
@@ -54,7 +71,15 @@ struct Reader {
     if (std::abs(domain::signed_area(lonlat)) <= 1e-10 * perimeter * perimeter) {
       fail(where, "", "the ring has zero area");
     }
-    for (const auto& g : geo) out.push_back(projection.to_local(g));
+    for (const auto& g : geo) {
+      out.push_back(projection.to_local(g));
+      if (out.back().norm() > kMaxRange_m) {
+        fail(where, "[" + std::to_string(g.lon_deg) + ", " + std::to_string(g.lat_deg) + "]",
+             "a position " + std::to_string(static_cast<long>(out.back().norm() / 1000.0)) +
+                 " km from the scenario's origin: a map must lie within " +
+                 std::to_string(static_cast<long>(kMaxRange_m / 1000.0)) + " km of it");
+      }
+    }
     return out;
   }
 
@@ -129,7 +154,8 @@ world::Map parse_checked(const std::string& text, const std::string& file,
   } catch (const json::exception& e) {  // parse errors, and numbers out of range (406)
     throw InputError(file, 0, "", "", std::string("not valid JSON: ") + e.what());
   }
-  const Reader r{file, projection};
+  std::size_t vertices = 0;
+  const Reader r{file, projection, &vertices};
   world::Map map;
   const std::string type = root.is_object() ? root.value("type", "") : "";
   if (type == "FeatureCollection") {
@@ -158,6 +184,12 @@ world::Map parse_geojson_map(const std::string& text, const std::string& file,
 world::Map read_geojson_map(const std::string& path, const world::LocalProjection& projection) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "", "map file not found or not readable");
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxFileBytes) {
+    throw InputError(path, 0, "", std::to_string(bytes) + " bytes",
+                     "the map file is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB (the limit)");
+  }
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_geojson_map(ss.str(), path, projection);

@@ -308,6 +308,21 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
                            area.id + "'");
     }
   }
+  // Nor inside a target ship at t = 0.
+  for (const auto& t : sc.targets) {
+    const world::TargetPose tp = t.at(0.0);
+    const domain::Polygon target_hull =
+        domain::to_world(domain::hull_rectangle(t.length_m, t.beam_m), tp.p_W, tp.psi_rad);
+    if (world::rings_overlap(hull, target_hull)) {
+      throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
+                       std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg),
+                       "the own hull at the start touches target '" + t.id + "' (at t = 0)");
+    }
+    if (domain::contains(target_hull, sc.goal.p_W)) {
+      throw InputError(path, Mapping::line(root["goal"]), "goal", "",
+                       "the goal lies inside target '" + t.id + "' (at t = 0)");
+    }
+  }
   return sc;
 }
 
