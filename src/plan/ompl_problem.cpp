@@ -89,6 +89,65 @@ ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
   return space;
 }
 
+ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m)
+    : ob::StateSampler(space), length_m_(length_m) {
+  rng_.setLocalSeed(seed);
+}
+
+void ShipStateSampler::sampleUniform(ob::State* s) {
+  const auto* cs = space_->as<ob::CompoundStateSpace>();
+  auto* c = s->as<ob::CompoundState>();
+  const auto& pb = cs->getSubspace(kPosition)->as<ob::RealVectorStateSpace>()->getBounds();
+  const auto& rb = cs->getSubspace(kRest)->as<ob::RealVectorStateSpace>()->getBounds();
+  auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  for (unsigned i = 0; i < 2; ++i) p->values[i] = rng_.uniformReal(pb.low[i], pb.high[i]);
+  c->as<ob::SO2StateSpace::StateType>(kHeading)->value = rng_.uniformReal(-M_PI, M_PI);
+  auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
+  for (unsigned i = 0; i < 4; ++i) r->values[i] = rng_.uniformReal(rb.low[i], rb.high[i]);
+}
+
+void ShipStateSampler::clamp_rest(ob::State* s) const {
+  const auto* cs = space_->as<ob::CompoundStateSpace>();
+  cs->getSubspace(kPosition)->enforceBounds(s->as<ob::CompoundState>()->components[kPosition]);
+  cs->getSubspace(kHeading)->enforceBounds(s->as<ob::CompoundState>()->components[kHeading]);
+  cs->getSubspace(kRest)->enforceBounds(s->as<ob::CompoundState>()->components[kRest]);
+}
+
+// Near and Gaussian sampling move the position by the distance, the heading by distance / L (the
+// heading's weight in the distance), and resample the rest (its weight is tiny).
+void ShipStateSampler::sampleUniformNear(ob::State* s, const ob::State* near, double distance) {
+  sampleUniform(s);
+  const auto* n = near->as<ob::CompoundState>();
+  auto* c = s->as<ob::CompoundState>();
+  auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const auto* q = n->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  for (unsigned i = 0; i < 2; ++i) p->values[i] = q->values[i] + rng_.uniformReal(-distance, distance);
+  c->as<ob::SO2StateSpace::StateType>(kHeading)->value =
+      n->as<ob::SO2StateSpace::StateType>(kHeading)->value + rng_.uniformReal(-distance, distance) / length_m_;
+  clamp_rest(s);
+}
+
+void ShipStateSampler::sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) {
+  sampleUniform(s);
+  const auto* n = mean->as<ob::CompoundState>();
+  auto* c = s->as<ob::CompoundState>();
+  auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const auto* q = n->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  for (unsigned i = 0; i < 2; ++i) p->values[i] = rng_.gaussian(q->values[i], std_dev);
+  c->as<ob::SO2StateSpace::StateType>(kHeading)->value =
+      rng_.gaussian(n->as<ob::SO2StateSpace::StateType>(kHeading)->value, std_dev / length_m_);
+  clamp_rest(s);
+}
+
+RudderSampler::RudderSampler(const oc::ControlSpace* space, std::uint_fast32_t seed) : oc::ControlSampler(space) {
+  rng_.setLocalSeed(seed);
+}
+
+void RudderSampler::sample(oc::Control* c) {
+  const auto& b = space_->as<oc::RealVectorControlSpace>()->getBounds();
+  c->as<oc::RealVectorControlSpace::ControlType>()->values[0] = rng_.uniformReal(b.low[0], b.high[0]);
+}
+
 ShipValidityChecker::ShipValidityChecker(const oc::SpaceInformationPtr& si, const world::World& w,
                                          bool domain_hard)
     : ob::StateValidityChecker(si.get()), world_(w), domain_hard_(domain_hard) {}

@@ -4,12 +4,16 @@
 // rudder order. One conversion pair, to_ship_state / from_ship_state.
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <chrono>
+#include <random>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/world/world.hpp"
@@ -56,6 +60,46 @@ class DomainObjective : public ob::OptimizationObjective {
   const world::World& world_;
 };
 
+/// Seeds for one planning call's OMPL random number generators, drawn in order from its own
+/// stream: planners in different threads then never share OMPL's process-wide seed sequence, and
+/// the same seed gives the same route in any thread (DESIGN.md §8).
+class SeedStream {
+ public:
+  explicit SeedStream(unsigned seed) : gen_(seed) {}
+  std::uint_fast32_t next() { return static_cast<std::uint_fast32_t>(gen_() | 1u); }
+
+ private:
+  std::mt19937 gen_;
+};
+
+/// Uniform and local sampling of the compound ship state (position, heading, v/r/δ/t) from a
+/// locally seeded generator.
+class ShipStateSampler : public ob::StateSampler {
+ public:
+  ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m);
+  void sampleUniform(ob::State* s) override;
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override;
+  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override;
+
+ private:
+  double length_m_;
+  void clamp_rest(ob::State* s) const;
+};
+
+/// Uniform rudder orders from a locally seeded generator.
+class RudderSampler : public oc::ControlSampler {
+ public:
+  RudderSampler(const oc::ControlSpace* space, std::uint_fast32_t seed);
+  void sample(oc::Control* c) override;
+};
+
+/// An OMPL control planner whose own generator is seeded locally.
+template <class P>
+class Seeded : public P {
+ public:
+  Seeded(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+};
+
 /// The goal disk; remembers when it was first reached (time to first solution).
 class GoalDisk : public ob::GoalSampleableRegion {
  public:
@@ -66,6 +110,7 @@ class GoalDisk : public ob::GoalSampleableRegion {
   void sampleGoal(ob::State* s) const override;
   unsigned int maxSampleCount() const override { return 1u << 30; }
 
+  void seed(std::uint_fast32_t s) { rng_.setLocalSeed(s); }
   void start_clock() { start_ = std::chrono::steady_clock::now(); first_s_ = -1.0; }
   double first_reached_s() const { return first_s_; }
 

@@ -39,17 +39,16 @@ namespace {
 
 using namespace detail;
 
-/// OMPL's random numbers come from one process-wide seed that must be set before any OMPL object
-/// exists (DESIGN.md §8): the first Planner in a process sets it; later ones continue its stream.
-unsigned seed_ompl_once(unsigned seed) {
+/// OMPL's own generators draw from a process-wide seed sequence; every generator that decides a
+/// route is re-seeded from the Planner's seed (SeedStream), so the global seed is fixed once only
+/// for the rest (GNAT's pivots, which do not change exact nearest neighbours), and the library
+/// never prints (DESIGN.md §4).
+void configure_ompl_once() {
   static std::once_flag once;
-  static unsigned used = seed;
-  std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // the library never prints (DESIGN.md §4)
-    ompl::RNG::setSeed(seed == 0 ? 1 : seed);
-    used = seed == 0 ? 1 : seed;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
   });
-  return used;
 }
 
 // The planner's validity checks are at most this many ship lengths of travel apart.
@@ -90,7 +89,8 @@ struct Planner::Impl {
       throw std::invalid_argument(scenario.source + ": planner.name = '" + scenario.planner.name +
                                   "' is not one of sst, rrt, kpiece, est, pdst");
     }
-    seed = seed_ompl_once(scenario.planner.seed);
+    configure_ompl_once();
+    seed = scenario.planner.seed == 0 ? 1 : scenario.planner.seed;
     world = make_world(scenario);
   }
 
@@ -119,6 +119,15 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   cb.setLow(-part.rudder.max_rad);
   cb.setHigh(part.rudder.max_rad);
   cspace->setBounds(cb);
+  // Every OMPL generator of this call is seeded from its own stream (thread-independent results).
+  auto seeds = std::make_shared<SeedStream>(seed);
+  const double length = part.length_m;
+  space->setStateSamplerAllocator([seeds, length](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<ShipStateSampler>(s, seeds->next(), length);
+  });
+  cspace->setControlSamplerAllocator([seeds](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
+    return std::make_shared<RudderSampler>(c, seeds->next());
+  });
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   const double speed = sc.own.speed_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
@@ -145,26 +154,27 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   }
   pdef->addStartState(start_state);
   auto goal = std::make_shared<GoalDisk>(si, sc.goal);
+  goal->seed(seeds->next());
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, *world));
 
   const std::string& name = sc.planner.name;
   const auto make_planner = [&]() -> ob::PlannerPtr {
     if (name == "sst") {
-      auto sst = std::make_shared<oc::SST>(si);
+      auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds->next());
       sst->setSelectionRadius(2.0 * part.length_m);
       sst->setPruningRadius(0.5 * part.length_m);
       sst->setGoalBias(0.1);
       return sst;
     }
     if (name == "rrt") {
-      auto rrt = std::make_shared<oc::RRT>(si);
+      auto rrt = std::make_shared<Seeded<oc::RRT>>(si, seeds->next());
       rrt->setGoalBias(0.1);
       return rrt;
     }
-    if (name == "kpiece") return std::make_shared<oc::KPIECE1>(si);
-    if (name == "est") return std::make_shared<oc::EST>(si);
-    return std::make_shared<oc::PDST>(si);
+    if (name == "kpiece") return std::make_shared<Seeded<oc::KPIECE1>>(si, seeds->next());
+    if (name == "est") return std::make_shared<Seeded<oc::EST>>(si, seeds->next());
+    return std::make_shared<Seeded<oc::PDST>>(si, seeds->next());
   };
 
   // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the

@@ -137,16 +137,38 @@ TEST(Planner, ReplanFromAStateAlongTheRoute) {
   expect_clear_by_brute_force(w, again.trajectory);
 }
 
-TEST(Planner, SeparateInstancesPlanFromSeparateThreads) {
-  world::Scenario a = load("open-sea-head-on.yaml", 20000), b = load("open-sea-crossing-port.yaml", 20000);
-  a.planner.stop_at_first_solution = b.planner.stop_at_first_solution = true;
-  PlanResult ra, rb;
-  std::thread ta([&] { Planner p(a); ra = p.plan(60.0); });
-  std::thread tb([&] { Planner p(b); rb = p.plan(60.0); });
-  ta.join();
-  tb.join();
-  EXPECT_TRUE(ra.has_route());
-  EXPECT_TRUE(rb.has_route());
+void expect_same_route(const PlanResult& a, const PlanResult& b) {
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].state.x_W_m, b.trajectory[i].state.x_W_m) << i;
+    EXPECT_EQ(a.trajectory[i].state.y_W_m, b.trajectory[i].state.y_W_m) << i;
+    EXPECT_EQ(a.trajectory[i].rudder_order_rad, b.trajectory[i].rudder_order_rad) << i;
+  }
+  EXPECT_EQ(a.cost, b.cost);
+}
+
+// Planners in several threads at once give what they give one after another, and two instances
+// with the same seed agree (every OMPL generator is seeded per Planner, not per process). Run
+// under ThreadSanitizer in CI as well.
+TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
+  std::vector<world::Scenario> sc = {load("open-sea-head-on.yaml", 8000), load("open-sea-crossing-port.yaml", 8000),
+                                     load("open-sea-head-on.yaml", 8000)};
+  sc[2].planner.seed = 7;
+  std::vector<PlanResult> sequential, parallel(sc.size()), again(sc.size());
+  for (const auto& s : sc) sequential.push_back(Planner(s).plan(60.0));
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < sc.size(); ++i) threads.emplace_back([&, i] { parallel[i] = Planner(sc[i]).plan(60.0); });
+  for (auto& t : threads) t.join();
+  threads.clear();
+  for (std::size_t i = 0; i < sc.size(); ++i) threads.emplace_back([&, i] { again[i] = Planner(sc[i]).plan(60.0); });
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    ASSERT_TRUE(sequential[i].has_route()) << i;
+    expect_same_route(sequential[i], parallel[i]);
+    expect_same_route(sequential[i], again[i]);
+  }
+  // A different seed is a different route (the seed reaches the generators).
+  EXPECT_NE(sequential[0].cost, sequential[2].cost);
 }
 
 }  // namespace

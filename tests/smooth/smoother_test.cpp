@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/verify.hpp"
@@ -83,6 +85,30 @@ TEST(Smoother, FailureReturnsThePlannersRoute) {
     EXPECT_EQ(r.trajectory[i].rudder_order_rad, planned.trajectory[i].rudder_order_rad);
   }
   EXPECT_EQ(r.cost_after, r.cost_before);
+}
+
+// Smoothers in two threads give what one gives alone: their Ipopt solves are serialised (MUMPS is
+// not thread-safe), everything else is per call.
+TEST(Smoother, ThreadsGiveTheSameResultAsOneAfterAnother) {
+  const world::Scenario sc = load("open-sea-crossing-port.yaml");
+  plan::Planner planner(sc);
+  const plan::PlanResult planned = planner.plan(1e6);
+  ASSERT_TRUE(planned.has_route());
+  const world::World w(planner.scenario());
+  const SmoothResult alone = smooth(w, planned.trajectory);
+  SmoothResult a, b;
+  std::thread ta([&] { a = smooth(world::World(planner.scenario()), planned.trajectory); });
+  std::thread tb([&] { b = smooth(world::World(planner.scenario()), planned.trajectory); });
+  ta.join();
+  tb.join();
+  for (const SmoothResult* r : {&a, &b}) {
+    EXPECT_EQ(r->status, alone.status);
+    EXPECT_EQ(r->cost_after, alone.cost_after);
+    ASSERT_EQ(r->trajectory.size(), alone.trajectory.size());
+    for (std::size_t i = 0; i < alone.trajectory.size(); ++i) {
+      EXPECT_EQ(r->trajectory[i].state.x_W_m, alone.trajectory[i].state.x_W_m);
+    }
+  }
 }
 
 TEST(Smoother, DisabledOrEmptyIsSkipped) {
