@@ -160,6 +160,49 @@ Jet2<N> pow(const Jet2<N>& a, double p) {
   return detail::chain(a, f, p * f / a.v, p * (p - 1.0) * f / (a.v * a.v));
 }
 
+/// A jet over inputs 0..M-1 as a jet over inputs Offset..Offset+M-1 of N (the others constant).
+template <int N, int Offset, int M>
+Jet2<N> embed(const Jet2<M>& a) {
+  static_assert(Offset + M <= N, "embedding out of range");
+  Jet2<N> o(a.v);
+  for (int i = 0; i < M; ++i) o.g[static_cast<std::size_t>(i + Offset)] = a.g[static_cast<std::size_t>(i)];
+  std::size_t k = 0;
+  for (int i = 0; i < M; ++i) {
+    const int I = i + Offset;
+    for (int j = 0; j <= i; ++j, ++k) o.h[static_cast<std::size_t>(I * (I + 1) / 2 + j + Offset)] = a.h[k];
+  }
+  return o;
+}
+
+/// f(u(z)) from f's jet over M inner variables (at u's values) and u's jets over N inputs:
+///   ∇f = Σ_a f_a ∇u_a,   ∇²f = Σ_a f_a ∇²u_a + Σ_ab f_ab ∇u_a ∇u_bᵀ   (the chain rule).
+template <int N, int M>
+Jet2<N> compose(const Jet2<M>& f, const Jet2<N>* u) {
+  Jet2<N> o(f.v);
+  for (int a = 0; a < M; ++a) {
+    const double fa = f.g[static_cast<std::size_t>(a)];
+    for (int i = 0; i < N; ++i) o.g[static_cast<std::size_t>(i)] += fa * u[a].g[static_cast<std::size_t>(i)];
+    for (int k = 0; k < Jet2<N>::kTri; ++k) o.h[static_cast<std::size_t>(k)] += fa * u[a].h[static_cast<std::size_t>(k)];
+  }
+  for (int a = 0; a < M; ++a) {
+    for (int b = 0; b < M; ++b) {
+      const double fab = f.hessian(a, b);
+      if (fab == 0.0) continue;
+      std::size_t k = 0;
+      for (int i = 0; i < N; ++i) {
+        for (int j = 0; j <= i; ++j, ++k) {
+          o.h[k] += fab * u[a].g[static_cast<std::size_t>(i)] * u[b].g[static_cast<std::size_t>(j)];
+        }
+      }
+    }
+  }
+  return o;
+}
+
+/// The smoother's lift: dynamics jets over (ψ, v, r, δ, δc, h) into jets over (x, y, ψ, ..., h).
+inline Jet2<8> lift(const Jet2<6>& a) { return embed<8, 2>(a); }
+inline double lift(double a) { return a; }
+
 template <int N>
 double value_of(const Jet2<N>& a) {
   return a.v;

@@ -123,24 +123,26 @@ std::vector<double> NlpEvaluator::starting_point() const {
   return x;
 }
 
-template <class T>
-void NlpEvaluator::load(int k, const double* x, T* z) const {
-  for (int i = 0; i < kIntervalInputs; ++i) z[i] = T(x[global_of_local(k, i)]);
+void NlpEvaluator::load(int k, const double* x, double* x0, double* y0, double* q) const {
+  *x0 = x[global_of_local(k, 0)];
+  *y0 = x[global_of_local(k, 1)];
+  for (int i = 0; i < kDynamicInputs; ++i) q[i] = x[global_of_local(k, i + 2)];
 }
 
-template <>
-void NlpEvaluator::load<NlpEvaluator::J>(int k, const double* x, J* z) const {
-  for (int i = 0; i < kIntervalInputs; ++i) z[i] = J::variable(x[global_of_local(k, i)], i);
+void NlpEvaluator::load(int k, const double* x, J* x0, J* y0, JD* q) const {
+  *x0 = J::variable(x[global_of_local(k, 0)], 0);
+  *y0 = J::variable(x[global_of_local(k, 1)], 1);
+  for (int i = 0; i < kDynamicInputs; ++i) q[i] = JD::variable(x[global_of_local(k, i + 2)], i);
 }
 
 double NlpEvaluator::objective(const double* x) const {
   double f = 0.0;
   std::vector<double> planes;
   for (int k = 0; k < P_.intervals; ++k) {
-    double z[kIntervalInputs], end[kStateSize], cost = 0.0;
-    load(k, x, z);
+    double x0 = 0.0, y0 = 0.0, q[kDynamicInputs], end[kStateSize], cost = 0.0;
+    load(k, x, &x0, &y0, q);
     planes.resize(static_cast<std::size_t>(P_.plane_count(k)));
-    evaluate_interval(P_, k, z, end, &cost, planes.data());
+    evaluate_interval(P_, k, x0, y0, q, end, &cost, planes.data());
     f += cost;
   }
   return f;
@@ -150,9 +152,9 @@ void NlpEvaluator::constraint_values(const double* x, double* g) const {
   const int N = P_.intervals;
   for (int k = 0; k < N; ++k) {
     const int r = row_of_interval_[static_cast<std::size_t>(k)];
-    double z[kIntervalInputs], end[kStateSize], cost = 0.0;
-    load(k, x, z);
-    evaluate_interval(P_, k, z, end, &cost, g + r + kStateSize + 1);
+    double x0 = 0.0, y0 = 0.0, q[kDynamicInputs], end[kStateSize], cost = 0.0;
+    load(k, x, &x0, &y0, q);
+    evaluate_interval(P_, k, x0, y0, q, end, &cost, g + r + kStateSize + 1);
     for (int j = 0; j < kStateSize; ++j) g[r + j] = end[j] - x[state_index(k + 1, j)];
     g[r + kStateSize] = x[order_index(k)] - x[state_index(k, 5)];
   }
@@ -165,10 +167,11 @@ const std::vector<NlpEvaluator::J>& NlpEvaluator::jets(const double* x) const {
   jet_x_.assign(x, x + n_);
   jets_.resize(static_cast<std::size_t>(jet_offset_.back()));
   for (int k = 0; k < P_.intervals; ++k) {
-    J z[kIntervalInputs];
-    load(k, x, z);
+    J x0, y0;
+    JD q[kDynamicInputs];
+    load(k, x, &x0, &y0, q);
     J* out = jets_.data() + jet_offset_[static_cast<std::size_t>(k)];
-    evaluate_interval(P_, k, z, out, out + kStateSize, out + kStateSize + 1);
+    evaluate_interval(P_, k, x0, y0, q, out, out + kStateSize, out + kStateSize + 1);
   }
   return jets_;
 }

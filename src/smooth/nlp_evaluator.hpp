@@ -47,7 +47,8 @@ class NlpEvaluator {
               std::vector<double>* orders, double* h) const;
 
  private:
-  using J = Jet2<kIntervalInputs>;
+  using J = Jet2<kIntervalInputs>;   // outputs: over (x, y, ψ, v, r, δ, δc, h) of the interval
+  using JD = Jet2<kDynamicInputs>;   // the dynamics: over (ψ, v, r, δ, δc, h)
   const SmoothingProblem& P_;
   int n_ = 0, m_ = 0;
   std::vector<int> row_of_interval_;  // first constraint row of interval k
@@ -57,8 +58,8 @@ class NlpEvaluator {
   int goal_slot_x_ = 0, goal_slot_y_ = 0;
 
   int global_of_local(int k, int i) const { return i < 7 ? 1 + 7 * k + i : 0; }
-  template <class T>
-  void load(int k, const double* x, T* z) const;
+  void load(int k, const double* x, double* x0, double* y0, double* q) const;
+  void load(int k, const double* x, J* x0, J* y0, JD* q) const;
   /// Every interval in jets (cached by x: Ipopt asks for the Jacobian and Hessian at one x).
   const std::vector<J>& jets(const double* x) const;
   mutable std::vector<double> jet_x_;

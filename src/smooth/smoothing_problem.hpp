@@ -31,6 +31,7 @@ namespace dqsd::smooth {
 
 constexpr int kStateSize = 6;    // x, y, ψ, v, r, δ
 constexpr int kIntervalInputs = 8;  // s_k, δc_k, h
+constexpr int kDynamicInputs = 6;   // ψ_k, v_k, r_k, δ_k, δc_k, h (not x_k, y_k)
 
 /// |a| made smooth: sqrt(a² + ε²), never below |a| (so the hull support stays conservative).
 constexpr double kSmoothAbsEpsilon = 1e-3;
@@ -161,20 +162,48 @@ T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& 
   return smooth_hinge(1.0 - gauge(d, bx, by));
 }
 
-/// One interval: z = (s_k[6], δc_k, h). Writes the end state, the running cost and the half-plane
-/// values (>= 0 is feasible) in the order of sub[k][i].planes; sub_states (optional) gets the m
-/// sub-point states.
-template <class T>
-void evaluate_interval(const SmoothingProblem& P, int k, const T* z, T* end, T* cost, T* planes,
-                       std::vector<std::array<T, kStateSize>>* sub_states = nullptr) {
+/// Σ of the sub-point's intrusion degrees for the own ship at (x, y, ψ) and time t.
+inline double domain_degrees(const SubPoint& sp, double x, double y, double psi, double t) {
+  const double c = std::cos(psi), sn = std::sin(psi);
+  double sum = 0.0;
+  for (const DomainTerm& d : sp.terms) sum += term_degree(d, x, y, c, sn, t);
+  return sum;
+}
+/// The same for jets: the degrees depend on four quantities only, so they are summed in a jet over
+/// those four and composed once with the four's jets over the interval's inputs.
+template <int N>
+Jet2<N> domain_degrees(const SubPoint& sp, const Jet2<N>& x, const Jet2<N>& y, const Jet2<N>& psi, const Jet2<N>& t) {
+  using J4 = Jet2<4>;
+  const J4 X = J4::variable(x.v, 0), Y = J4::variable(y.v, 1), P = J4::variable(psi.v, 2), Tt = J4::variable(t.v, 3);
+  const J4 c = cos(P), sn = sin(P);
+  J4 sum(0.0);
+  for (const DomainTerm& d : sp.terms) sum = sum + term_degree(d, X, Y, c, sn, Tt);
+  const Jet2<N> inner[4] = {x, y, psi, t};
+  return compose(sum, inner);
+}
+
+/// One interval. The position (x0, y0) of knot k enters linearly (the dynamics do not depend on
+/// it), so it is kept apart: q = (ψ, v, r, δ, δc, h) are the inputs the dynamics see, in scalar T,
+/// and the outputs are in scalar U, the same as T for values, or a jet over all eight inputs
+/// (x, y, q) into which T's jets are lifted (lift(), jet.hpp): second derivatives then cost a
+/// 6-input jet along the RK4 steps instead of an 8-input one. Writes the end state, the running
+/// cost and the half-plane values (>= 0 is feasible) in the order of sub[k][i].planes.
+template <class T, class U>
+void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y0, const T* q, U* end, U* cost,
+                       U* planes) {
   using std::cos;
   using std::sin;
   const int m = P.substeps;
-  const T dt = z[7] * (1.0 / m);
-  const T& order = z[6];
+  const T& order = q[4];
+  const T& h = q[5];
+  const T dt = h * (1.0 / m);
+  // s = (Δx, Δy, ψ, v, r, δ): the position as the offset from (x0, y0).
   T s[kStateSize], k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
-  for (int j = 0; j < kStateSize; ++j) s[j] = z[j];
-  *cost = T(0.0);
+  s[0] = T(0.0);
+  s[1] = T(0.0);
+  for (int j = 2; j < kStateSize; ++j) s[j] = q[j - 2];
+  T cost_dyn(0.0);  // the running cost without the domain terms
+  U cost_domain(0.0);
   int plane = 0;
   const double L2 = 0.5 * P.length_m, B2 = 0.5 * P.beam_m;
   // The steering gear, eq. (13) without its clamps (the rate constraint keeps them inactive), is
@@ -198,30 +227,29 @@ void evaluate_interval(const SmoothingProblem& P, int k, const T* z, T* end, T* 
     state_rate(P, tmp, k4);
     for (int j = 0; j < kHull; ++j) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
     s[5] = d_full;
-    if (sub_states) {
-      std::array<T, kStateSize> a;
-      for (int j = 0; j < kStateSize; ++j) a[static_cast<std::size_t>(j)] = s[j];
-      sub_states->push_back(a);
-    }
     // The sub-point at time t0 + (k + (i+1)/m) h.
-    const T t = P.t0_s + z[7] * (k + (i + 1.0) / m);
+    const T t = P.t0_s + h * (k + (i + 1.0) / m);
     const T c = cos(s[2]), sn = sin(s[2]);
     const SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
     for (const HalfPlane& hp : sp.planes) {
       const T along = hp.n_W.x() * c + hp.n_W.y() * sn;        // n · e_fore
       const T across = -1.0 * hp.n_W.x() * sn + hp.n_W.y() * c;  // n · e_starb
-      planes[plane++] = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - L2 * smooth_abs(along) -
-                        B2 * smooth_abs(across) - (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
+      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - L2 * smooth_abs(along) - B2 * smooth_abs(across) -
+                     (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
+      planes[plane++] = lift(rest) + hp.n_W.x() * x0 + hp.n_W.y() * y0;
     }
     const T rud = s[5] * (1.0 / P.max_rudder_rad);
     const T rate = (order - s[5]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
-    T running = P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate;
-    if (P.w.domain > 0.0) {
-      for (const DomainTerm& d : sp.terms) running = running + P.w.domain * term_degree(d, s[0], s[1], c, sn, t);
+    cost_dyn = cost_dyn + dt * (P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate);
+    if (P.w.domain > 0.0 && !sp.terms.empty()) {
+      const U degrees = domain_degrees(sp, x0 + lift(s[0]), y0 + lift(s[1]), lift(s[2]), lift(t));
+      cost_domain = cost_domain + lift(dt) * (P.w.domain * degrees);
     }
-    *cost = *cost + dt * running;
   }
-  for (int j = 0; j < kStateSize; ++j) end[j] = s[j];
+  end[0] = x0 + lift(s[0]);
+  end[1] = y0 + lift(s[1]);
+  for (int j = 2; j < kStateSize; ++j) end[j] = lift(s[j]);
+  *cost = lift(cost_dyn) + cost_domain;
 }
 
 }  // namespace dqsd::smooth
