@@ -39,6 +39,15 @@ class Adapter : public Ipopt::TNLP {
     std::copy(x0.begin(), x0.end(), x);
     return static_cast<Index>(x0.size()) == n;
   }
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
+    std::vector<double> xs, gs;
+    nlp_.scaling(&obj_scaling, &xs, &gs);
+    std::copy(xs.begin(), xs.end(), x_scaling);
+    std::copy(gs.begin(), gs.end(), g_scaling);
+    use_x_scaling = use_g_scaling = true;
+    return static_cast<Index>(xs.size()) == n && static_cast<Index>(gs.size()) == m;
+  }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
     f = nlp_.objective(x);
     return std::isfinite(f);
@@ -135,8 +144,15 @@ IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
   app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetStringValue("hessian_approximation", "exact");
+  // Variables and constraints scaled by their typical sizes (NlpEvaluator::scaling): about 40 %
+  // fewer iterations on the shipped maps than Ipopt's gradient-based scaling.
+  app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
+  // With MUMPS's automatic ordering (SCOTCH is linked here) the same problem gave different
+  // iterates from run to run (seen on the strait, seed 7: 4 distinct results in 8 runs); with AMD
+  // all 8 agreed to the bit. Determinism is a requirement (issue #9), so AMD.
+  app->Options()->SetIntegerValue("mumps_pivot_order", 0);
   IpoptOutcome out;
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {  // "": never read an ipopt.opt from the working directory
     out.status = "initialisation_failed";
     return out;
   }

@@ -226,6 +226,24 @@ void NlpEvaluator::hessian_values(const double* x, double sigma, const double* l
   values[goal_slot_y_] += 2.0 * lambda[m_ - 1];
 }
 
+void NlpEvaluator::scaling(double* objective, std::vector<double>* x_scale, std::vector<double>* g_scale) const {
+  const double L = P_.length_m, U = P_.speed_mps;
+  const double state[kStateSize] = {1.0 / L, 1.0 / L, 1.0, 1.0 / U, L / U, 1.0};
+  x_scale->assign(static_cast<std::size_t>(n_), 1.0);
+  (*x_scale)[0] = 1.0 / P_.h0_s;
+  for (int k = 0; k <= P_.intervals; ++k) {
+    for (int j = 0; j < kStateSize; ++j) (*x_scale)[static_cast<std::size_t>(state_index(k, j))] = state[j];
+  }
+  g_scale->assign(static_cast<std::size_t>(m_), 1.0 / L);  // half-planes, in metres
+  for (int k = 0; k < P_.intervals; ++k) {
+    const int r = row_of_interval_[static_cast<std::size_t>(k)];
+    for (int j = 0; j < kStateSize; ++j) (*g_scale)[static_cast<std::size_t>(r + j)] = state[j];
+    (*g_scale)[static_cast<std::size_t>(r + kStateSize)] = 1.0;
+  }
+  (*g_scale)[static_cast<std::size_t>(m_ - 1)] = 1.0 / (P_.goal_radius_m * P_.goal_radius_m);
+  *objective = 1.0 / std::max(1.0, P_.h0_s * P_.intervals * std::max(P_.w.time, 1e-3));
+}
+
 void NlpEvaluator::unpack(const double* x, std::vector<std::array<double, kStateSize>>* knots,
                           std::vector<double>* orders, double* h) const {
   knots->assign(static_cast<std::size_t>(P_.intervals + 1), {});

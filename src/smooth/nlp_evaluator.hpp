@@ -42,6 +42,10 @@ class NlpEvaluator {
   const std::vector<int>& hessian_cols() const { return hess_col_; }
   void hessian_values(const double* x, double sigma, const double* lambda, double* values) const;
 
+  /// Typical magnitudes, for the solver's scaling: x and y in ship lengths, v and r in their
+  /// non-dimensional forms (v/U, r L/U), h in its starting value; constraints alike.
+  void scaling(double* objective, std::vector<double>* x_scale, std::vector<double>* g_scale) const;
+
   /// The knots, orders and h held in x.
   void unpack(const double* x, std::vector<std::array<double, kStateSize>>* knots,
               std::vector<double>* orders, double* h) const;

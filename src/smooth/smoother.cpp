@@ -145,6 +145,40 @@ HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacl
   return hp;
 }
 
+/// The own domain's radii as base + slope / δ_eff (smoothing_problem.hpp): fitted through the
+/// world's own domain at the pose with the order at Δ and at the rudder limit.
+struct RudderFit {
+  domain::Radii base, slope;
+};
+RudderFit fit_rudder(const world::World& w, const world::OwnPose& pose, double small_rudder, double max_rudder) {
+  world::OwnPose lo = pose, hi = pose;
+  lo.rudder_order_rad = small_rudder;
+  hi.rudder_order_rad = max_rudder;
+  const domain::Radii a = w.own_domain(lo).radii(), b = w.own_domain(hi).radii();
+  const double du = 1.0 / small_rudder - 1.0 / max_rudder;
+  const auto one = [&](double ra, double rb, double* base, double* slope) {
+    *slope = (ra - rb) / du;
+    *base = ra - *slope / small_rudder;
+  };
+  RudderFit f;
+  one(a.fore_m, b.fore_m, &f.base.fore_m, &f.slope.fore_m);
+  one(a.aft_m, b.aft_m, &f.base.aft_m, &f.slope.aft_m);
+  one(a.starb_m, b.starb_m, &f.base.starb_m, &f.slope.starb_m);
+  one(a.port_m, b.port_m, &f.base.port_m, &f.slope.port_m);
+  return f;
+}
+
+void set_rudder_radii(DomainTerm* d, const RudderFit& f) {
+  d->fore_m = f.base.fore_m;
+  d->aft_m = f.base.aft_m;
+  d->starb_m = f.base.starb_m;
+  d->port_m = f.base.port_m;
+  d->fore_slope = f.slope.fore_m;
+  d->aft_slope = f.slope.aft_m;
+  d->starb_slope = f.slope.starb_m;
+  d->port_slope = f.slope.port_m;
+}
+
 DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
   DomainTerm d;
   d.kind = kind;
@@ -189,6 +223,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
   P.intervals = static_cast<int>(ref.orders.size());
   P.substeps = std::max(1, static_cast<int>(std::ceil(ref.h_s / st.substep_s - 1e-9)));
   P.margin_m = st.margin_m;
+  P.small_rudder_rad = world.own_model().ship_submodel().options().small_rudder_rad;
   P.goal_W = sc.goal.p_W;
   P.goal_radius_m = 0.95 * sc.goal.radius_m;
   P.w = {sc.planner.w_time, sc.planner.w_domain, sc.planner.w_rudder, sc.smoothing.w_rate};
@@ -223,6 +258,8 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         if (closest_points(hull, poly).distance_m > reach) continue;
         sp.planes.push_back(separate(hull, poly, t));
       }
+      const RudderFit own_fit =
+          fit_rudder(world, {p, psi, P.speed_mps, order, t}, P.small_rudder_rad, P.max_rudder_rad);
       // Targets: with h free, the own ship may pass here up to `shift` earlier or later, so a
       // target counts if it comes near at any time in that window.
       const double shift = kTimeShift * (t - P.t0_s) + P.h0_s;
@@ -255,6 +292,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
           Eigen::Vector2d arg = Eigen::Vector2d::Zero();
           const double f = world::min_f_over_polygon(q, poly_B, &arg);
           DomainTerm d = domain_term(kind, q);
+          if (kind == TermKind::target_in_own) set_rudder_radii(&d, own_fit);
           if (std::isfinite(f)) {
             const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
             d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W) : to_body(tp.p_W, tp.psi_rad, arg_W);
@@ -285,6 +323,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       }
       for (const auto& [area, gp] : nearest) {
         DomainTerm d = domain_term(TermKind::area_in_own, own);
+        set_rudder_radii(&d, own_fit);
         d.point = gp.second;
         d.t_ref_s = t;
         sp.terms.push_back(d);

@@ -52,6 +52,10 @@ enum class TermKind { area_in_own, target_in_own, own_in_target };
 struct DomainTerm {
   TermKind kind = TermKind::area_in_own;
   double fore_m = 1.0, aft_m = 1.0, starb_m = 1.0, port_m = 1.0, k = 2.0;  ///< the domain
+  /// The own domain's radii grow as the rudder order shrinks (Q(Θ) of eq. 11-12 at δ₀, which is
+  /// the turning circle's, ∝ 1/δ₀ plus the delays): radius = base + slope_per_inv_rad / δ_eff,
+  /// δ_eff = max(|δc|, Δ) smoothed. Zero slopes for the target domains (their rudder is unknown).
+  double fore_slope = 0.0, aft_slope = 0.0, starb_slope = 0.0, port_slope = 0.0;
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< W (area), target body, or own body frame
   Eigen::Vector2d target_p_W = Eigen::Vector2d::Zero();  ///< target position at t_ref
   Eigen::Vector2d target_v_W = Eigen::Vector2d::Zero();  ///< and its velocity
@@ -76,6 +80,7 @@ struct SmoothingProblem {
   int intervals = 0;  ///< N
   int substeps = 1;   ///< m RK4 steps per interval
   double margin_m = 0.0;
+  double small_rudder_rad = 5.0 * M_PI / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
   Eigen::Vector2d goal_W = Eigen::Vector2d::Zero();
   double goal_radius_m = 0.0;
   Weights w;
@@ -109,14 +114,25 @@ T smooth_hinge(const T& a) {
   return 0.5 * (a + sqrt(a * a + kSmoothHingeEpsilon * kSmoothHingeEpsilon));
 }
 
-/// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed.
+/// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed; inv_rudder is
+/// 1/δ_eff for the rudder-dependent radii (DomainTerm).
 template <class T>
-T gauge(const DomainTerm& d, const T& x_B, const T& y_B) {
+T gauge(const DomainTerm& d, const T& x_B, const T& y_B, const T& inv_rudder) {
   using std::pow;
-  const double rx = value_of(x_B) >= 0.0 ? d.fore_m : d.aft_m;
-  const double ry = value_of(y_B) >= 0.0 ? d.starb_m : d.port_m;
+  const bool ahead = value_of(x_B) >= 0.0, starb = value_of(y_B) >= 0.0;
+  const T rx = (ahead ? d.fore_slope : d.aft_slope) * inv_rudder + (ahead ? d.fore_m : d.aft_m);
+  const T ry = (starb ? d.starb_slope : d.port_slope) * inv_rudder + (starb ? d.starb_m : d.port_m);
   const T f = pow(smooth_abs(x_B) / rx, d.k) + pow(smooth_abs(y_B) / ry, d.k);
   return pow(f, 1.0 / d.k);
+}
+
+/// 1/δ_eff with δ_eff = max(|δc|, Δ) made smooth (Δ the ship submodel's small rudder, §3.1).
+template <class T>
+T inverse_effective_rudder(const T& order, double small_rudder_rad) {
+  using std::sqrt;
+  const T a = smooth_abs(order);
+  const T eff = 0.5 * (a + small_rudder_rad + sqrt((a - small_rudder_rad) * (a - small_rudder_rad) + 1e-6));
+  return 1.0 / eff;
 }
 
 /// Eq. (8) for the states x, y, ψ, v, r (ds[0..4]) at the rudder angle s[5].
@@ -133,7 +149,7 @@ void state_rate(const SmoothingProblem& P, const T* s, T* ds) {
 
 /// The intrusion degree of one term for the own ship at (x, y, ψ) and time t.
 template <class T>
-T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& sn, const T& t) {
+T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& sn, const T& t, const T& inv_rudder) {
   using std::cos;
   using std::sin;
   const T dt = t - d.t_ref_s;
@@ -159,26 +175,28 @@ T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& 
     bx = c * ex + sn * ey;
     by = -1.0 * sn * ex + c * ey;
   }
-  return smooth_hinge(1.0 - gauge(d, bx, by));
+  return smooth_hinge(1.0 - gauge(d, bx, by, inv_rudder));
 }
 
-/// Σ of the sub-point's intrusion degrees for the own ship at (x, y, ψ) and time t.
-inline double domain_degrees(const SubPoint& sp, double x, double y, double psi, double t) {
-  const double c = std::cos(psi), sn = std::sin(psi);
+/// Σ of the sub-point's intrusion degrees for the own ship at (x, y, ψ), time t, rudder order.
+inline double domain_degrees(const SubPoint& sp, double small_rudder_rad, double x, double y, double psi, double t,
+                             double order) {
+  const double c = std::cos(psi), sn = std::sin(psi), inv = inverse_effective_rudder(order, small_rudder_rad);
   double sum = 0.0;
-  for (const DomainTerm& d : sp.terms) sum += term_degree(d, x, y, c, sn, t);
+  for (const DomainTerm& d : sp.terms) sum += term_degree(d, x, y, c, sn, t, inv);
   return sum;
 }
-/// The same for jets: the degrees depend on four quantities only, so they are summed in a jet over
-/// those four and composed once with the four's jets over the interval's inputs.
+/// The same for jets: the degrees depend on five quantities only, so they are summed in a jet over
+/// those five and composed once with the five's jets over the interval's inputs.
 template <int N>
-Jet2<N> domain_degrees(const SubPoint& sp, const Jet2<N>& x, const Jet2<N>& y, const Jet2<N>& psi, const Jet2<N>& t) {
-  using J4 = Jet2<4>;
-  const J4 X = J4::variable(x.v, 0), Y = J4::variable(y.v, 1), P = J4::variable(psi.v, 2), Tt = J4::variable(t.v, 3);
-  const J4 c = cos(P), sn = sin(P);
-  J4 sum(0.0);
-  for (const DomainTerm& d : sp.terms) sum = sum + term_degree(d, X, Y, c, sn, Tt);
-  const Jet2<N> inner[4] = {x, y, psi, t};
+Jet2<N> domain_degrees(const SubPoint& sp, double small_rudder_rad, const Jet2<N>& x, const Jet2<N>& y,
+                       const Jet2<N>& psi, const Jet2<N>& t, const Jet2<N>& order) {
+  using J5 = Jet2<5>;
+  const J5 X = J5::variable(x.v, 0), Y = J5::variable(y.v, 1), P = J5::variable(psi.v, 2), Tt = J5::variable(t.v, 3);
+  const J5 c = cos(P), sn = sin(P), inv = inverse_effective_rudder(J5::variable(order.v, 4), small_rudder_rad);
+  J5 sum(0.0);
+  for (const DomainTerm& d : sp.terms) sum = sum + term_degree(d, X, Y, c, sn, Tt, inv);
+  const Jet2<N> inner[5] = {x, y, psi, t, order};
   return compose(sum, inner);
 }
 
@@ -242,7 +260,8 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     const T rate = (order - s[5]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
     cost_dyn = cost_dyn + dt * (P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate);
     if (P.w.domain > 0.0 && !sp.terms.empty()) {
-      const U degrees = domain_degrees(sp, x0 + lift(s[0]), y0 + lift(s[1]), lift(s[2]), lift(t));
+      const U degrees = domain_degrees(sp, P.small_rudder_rad, x0 + lift(s[0]), y0 + lift(s[1]), lift(s[2]), lift(t),
+                                       lift(order));
       cost_domain = cost_domain + lift(dt) * (P.w.domain * degrees);
     }
   }

@@ -1,5 +1,7 @@
 #include "dqsd/world/collision_world.hpp"
 
+#include <algorithm>
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
@@ -132,6 +134,7 @@ std::vector<std::size_t> CollisionWorld::pieces_overlapping(const domain::Polygo
   query.computeAABB();
   OverlapData data;
   impl_->manager.collide(&query, &data, collect_overlaps);
+  std::sort(data.hits.begin(), data.hits.end());  // FCL's order follows memory addresses
   return data.hits;
 }
 
@@ -145,6 +148,7 @@ std::vector<std::size_t> CollisionWorld::pieces_near(const Eigen::Vector2d& lo_W
   impl_->box_object->computeAABB();
   OverlapData data;
   impl_->manager.collide(impl_->box_object.get(), &data, collect_candidates);
+  std::sort(data.hits.begin(), data.hits.end());  // FCL's order follows memory addresses
   return data.hits;
 }
 

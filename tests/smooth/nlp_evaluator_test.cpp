@@ -55,7 +55,8 @@ std::vector<double> random_point(const NlpEvaluator& nlp, std::mt19937& rng) {
 
 class NlpDerivatives : public ::testing::TestWithParam<motion::YawTerms> {};
 
-// Kijima's second-order terms use β|β| and r'|r'|, whose second derivatives jump at 0. Finite
+// Kijima's second-order terms use β|β| and r'|r'|, whose second derivatives jump at 0, and the
+// QSD switches radii at its body axes (eq. 3), where (|x|/R)^k's second derivative jumps. Finite
 // differences of the gradient are meaningless where the stencil straddles such a kink; this is the
 // change of the exact Hessian entry across the stencil (a jump shows up as a large change).
 double hessian_jumps(const NlpEvaluator& nlp, std::vector<double> x, double sigma, const std::vector<double>& lambda,
@@ -141,7 +142,7 @@ TEST_P(NlpDerivatives, MatchFiniteDifferences) {
           ++hessian_entries;
           if (std::abs(exact - fd) > kRelTol * std::max(1.0, std::abs(fd)) &&
               hessian_jumps(nlp, x, sigma, lambda, a, b, col) > std::abs(exact - fd)) {
-            ++kinks;  // the stencil straddles |β| = 0 or |r'| = 0 of Kijima's terms: FD invalid there
+            ++kinks;  // the stencil straddles one of those kinks: FD invalid there
             continue;
           }
           expect_close(exact, fd, 0.0, "H(" + std::to_string(a) + "," + std::to_string(b) + ")");
@@ -151,9 +152,6 @@ TEST_P(NlpDerivatives, MatchFiniteDifferences) {
   }
   // Kinks are rare: almost every entry is compared.
   EXPECT_LE(kinks, hessian_entries / 100) << kinks << " of " << hessian_entries << " Hessian entries at a kink";
-  if (GetParam() == motion::YawTerms::linear) {
-    EXPECT_EQ(kinks, 0);
-  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, NlpDerivatives,

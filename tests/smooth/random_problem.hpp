@@ -58,10 +58,19 @@ inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const 
         d.starb_m = 700.0 + 200.0 * u(rng);
         d.port_m = 500.0 + 100.0 * u(rng);
         d.k = 2.0 + u(rng);
-        d.target_p_W = Eigen::Vector2d(x + 300.0 * u(rng), 300.0 * u(rng));
+        if (kind != TermKind::own_in_target) {  // the own domain's radii depend on the rudder
+          d.fore_slope = 40.0 + 10.0 * u(rng);
+          d.aft_slope = 10.0 + 2.0 * u(rng);
+          d.starb_slope = 20.0 + 5.0 * u(rng);
+          d.port_slope = 15.0 + 5.0 * u(rng);
+        }
+        // Intruders beside the path, never at a domain's centre (there the gauge is a cone, not
+        // differentiable; in a real problem that would be a collision, which the constraints exclude).
+        const auto beside = [&]() { const double a = u(rng); return (a >= 0.0 ? 1.0 : -1.0) * (400.0 + 300.0 * std::abs(a)); };
+        d.target_p_W = Eigen::Vector2d(x + 300.0 * u(rng), beside());
         d.target_v_W = Eigen::Vector2d(4.0 * u(rng), 4.0 * u(rng));
         d.target_psi_rad = 3.0 * u(rng);
-        d.point = kind == TermKind::area_in_own ? Eigen::Vector2d(x + 400.0 * u(rng), 400.0 * u(rng))
+        d.point = kind == TermKind::area_in_own ? Eigen::Vector2d(x + 400.0 * u(rng), beside())
                                                 : Eigen::Vector2d(100.0 * u(rng), 20.0 * u(rng));
         d.t_ref_s = t;
         sp.terms.push_back(d);

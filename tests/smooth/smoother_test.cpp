@@ -22,6 +22,7 @@ world::Scenario load(const std::string& name) {
   // No wall-clock limit in tests: Ipopt stops on its own criteria, so results do not depend on
   // the machine's speed (or a sanitizer's slowdown).
   s.smoothing.time_s = 1e6;
+  s.smoothing.rounds = 2;  // the default 4 would double the time (most under the sanitizers)
   return s;
 }
 

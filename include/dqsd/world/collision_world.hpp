@@ -26,7 +26,8 @@ class CollisionWorld {
   /// Distance from the hull to the nearest area (0 in contact; +inf for an empty map).
   double clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const;
 
-  /// The convex pieces that overlap a convex region (W frame), by FCL's GJK.
+  /// The convex pieces that overlap a convex region (W frame), by FCL's GJK; in index order (so
+  /// that results never depend on where FCL's objects sit in memory).
   std::vector<std::size_t> pieces_overlapping(const domain::Polygon& convex_W) const;
 
   /// The convex pieces whose bounding boxes overlap the box [lo_W, hi_W] (FCL's broad phase only;
