@@ -31,7 +31,7 @@ dqsd_layer(world
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 dqsd_layer(plan
-  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp plan/sail.cpp
+  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp plan/sail.cpp plan/baselines.cpp plan/dubins.cpp
   PUBLIC_DEPS dqsd_world
   PRIVATE_DEPS ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
@@ -45,5 +45,9 @@ dqsd_layer(io
           io/route_picture.cpp io/plot.cpp io/figures.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+dqsd_layer(bench
+  SOURCES bench/bench.cpp bench/report.cpp
+  PUBLIC_DEPS dqsd_io dqsd_smooth
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)

@@ -21,5 +21,6 @@ Action add_plan_command(CLI::App& app);
 Action add_figures_command(CLI::App& app);
 Action add_maneuver_command(CLI::App& app);
 Action add_track_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
 
 }  // namespace dqsd::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const Action figures = add_figures_command(app);
   const Action maneuver = add_maneuver_command(app);
   const Action track = add_track_command(app);
+  const Action bench = add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("figures")) return figures();
     if (app.got_subcommand("maneuver")) return maneuver();
     if (app.got_subcommand("track")) return track();
+    if (app.got_subcommand("bench")) return bench();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

@@ -54,6 +54,7 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
       side = sd;
     }
     out.track.push_back(s);
+    out.orders.push_back(order);
     s = step(s, order, o.step_s);
   }
   out.duration_s = s.t_s - start.t_s;

@@ -1,5 +1,10 @@
 #include "ompl_problem.hpp"
 
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <mutex>
+
 #include <ompl/base/spaces/RealVectorBounds.h>
 
 #include <cmath>
@@ -87,6 +92,18 @@ ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
   space->addSubspace(rest, 1e-3);
   space->registerDefaultProjection(std::make_shared<PositionProjection>(space.get(), length_m));
   return space;
+}
+
+/// OMPL's own generators draw from a process-wide seed sequence; every generator that decides a
+/// route is re-seeded from the Planner's seed (SeedStream), so the global seed is fixed once only
+/// for the rest (GNAT's pivots, which do not change exact nearest neighbours), and the library
+/// never prints (DESIGN.md §4).
+void configure_ompl_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
+  });
 }
 
 ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m)

@@ -23,6 +23,9 @@ namespace dqsd::plan::detail {
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 
+/// OMPL's log level (none: the library never prints) and its global seed, once per process.
+void configure_ompl_once();
+
 motion::ShipState to_ship_state(const ob::State* s, double surge_mps);
 void from_ship_state(const motion::ShipState& ship, ob::State* s);
 

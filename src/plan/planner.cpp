@@ -39,18 +39,6 @@ namespace {
 
 using namespace detail;
 
-/// OMPL's own generators draw from a process-wide seed sequence; every generator that decides a
-/// route is re-seeded from the Planner's seed (SeedStream), so the global seed is fixed once only
-/// for the rest (GNAT's pivots, which do not change exact nearest neighbours), and the library
-/// never prints (DESIGN.md §4).
-void configure_ompl_once() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(1);
-  });
-}
-
 // The planner's validity checks are at most this many ship lengths of travel apart.
 constexpr double kCheckSpacingOverL = 0.25;
 

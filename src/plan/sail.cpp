@@ -26,12 +26,16 @@ std::vector<Eigen::Vector2d> route_waypoints(const Trajectory& route, double min
 }
 
 motion::TrackKeepingResult sail(const world::Scenario& sc, const Trajectory& route, SailModel which) {
-  motion::TrackKeepingResult none;
-  if (route.size() < 2) return none;
+  if (route.size() < 2) return {};
+  const std::vector<Eigen::Vector2d> wp = route_waypoints(route, sc.own.ship.particulars.length_m);
+  if (wp.size() < 2) return {};
+  return sail_waypoints(sc, route.front().state, wp, which);
+}
+
+motion::TrackKeepingResult sail_waypoints(const world::Scenario& sc, motion::ShipState start,
+                                          const std::vector<Eigen::Vector2d>& wp, SailModel which) {
+  if (wp.size() < 2) return {};
   const auto& part = sc.own.ship.particulars;
-  const std::vector<Eigen::Vector2d> wp = route_waypoints(route, part.length_m);
-  if (wp.size() < 2) return none;
-  motion::ShipState start = route.front().state;
   motion::TrackKeepingOptions opt;
   opt.ship_length_m = part.length_m;
   opt.max_rudder_rad = part.rudder.max_rad;
@@ -48,6 +52,14 @@ motion::TrackKeepingResult sail(const world::Scenario& sc, const Trajectory& rou
   opt.ship_length_m = p.L;
   const motion::StepFunction step = [&mmg](const motion::ShipState& s, double d, double dt) { return mmg.rk4_step(s, d, dt); };
   return motion::keep_track(step, start, wp, opt);
+}
+
+Trajectory to_trajectory(const motion::TrackKeepingResult& sailed) {
+  Trajectory t;
+  for (std::size_t i = 0; i < sailed.track.size(); ++i) {
+    t.push_back({sailed.track[i], i < sailed.orders.size() ? sailed.orders[i] : 0.0});
+  }
+  return t;
 }
 
 }  // namespace dqsd::plan

@@ -134,4 +134,40 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   return r;
 }
 
+VerifyResult measure(const world::World& world, const Trajectory& states, double check_spacing_m) {
+  const world::Scenario& sc = world.scenario();
+  const auto& w = sc.planner;
+  const double dmax = sc.own.ship.particulars.rudder.max_rad;
+  VerifyResult r;
+  r.min_clearance_m = std::numeric_limits<double>::infinity();
+  r.trajectory = states;
+  double last_rate = 0.0, last_t = 0.0;
+  Eigen::Vector2d last_p(INFINITY, INFINITY);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const motion::ShipState& st = states[i].state;
+    const world::OwnPose pose{{st.x_W_m, st.y_W_m}, st.psi_rad, st.u_mps, states[i].rudder_order_rad, st.t_s};
+    std::string id;
+    if (r.clear && exact_contact(world, pose, &id)) {
+      r.clear = false;
+      r.contact_id = id;
+      r.contact_time_s = st.t_s;
+    }
+    if (i + 1 < states.size() && i > 0 && (pose.p_W - last_p).norm() < check_spacing_m) continue;
+    r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
+    const world::ClearanceReport rep = world.intrusions(pose);
+    r.max_intrusion_degree = std::max(r.max_intrusion_degree, rep.max_degree());
+    const double rate = w.w_time + w.w_domain * rep.sum_of_degrees() +
+                        w.w_rudder * (st.delta_rad / dmax) * (st.delta_rad / dmax);
+    if (std::isfinite(last_p.x())) r.cost += 0.5 * (rate + last_rate) * (st.t_s - last_t);
+    last_rate = rate;
+    last_t = st.t_s;
+    last_p = pose.p_W;
+  }
+  if (!states.empty()) {
+    const motion::ShipState& s = states.back().state;
+    r.goal_distance_m = std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
+  }
+  return r;
+}
+
 }  // namespace dqsd::plan

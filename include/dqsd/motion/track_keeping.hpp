@@ -26,6 +26,7 @@ struct TrackKeepingResult {
   int rudder_reversals = 0;
   bool completed = false;
   std::vector<ShipState> track;
+  std::vector<double> orders;         ///< the autopilot's rudder order at each state of the track
 };
 
 /// Sails from `start` along waypoints_W (x north, y east): the desired course is the leg's course

@@ -44,6 +44,11 @@ motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
 VerifyResult verify(const world::World& world, const motion::ShipState& start,
                     const std::vector<ControlSegment>& controls, const VerifyOptions& options = {});
 
+/// The same measures for given states (no propagation), e.g. a track sailed by an autopilot:
+/// every knot closer than check_spacing_m of travel to the last measured one is skipped, but the
+/// contact test runs at every knot. The cost integrates between measured knots (trapezoid).
+VerifyResult measure(const world::World& world, const Trajectory& states, double check_spacing_m);
+
 /// Exact hull contact with the map areas and target hulls at a pose (brute force).
 bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id);
 

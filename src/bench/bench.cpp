@@ -1,0 +1,313 @@
+#include "dqsd/bench/bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/io/route_writer.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/baselines.hpp"
+#include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/sail.hpp"
+#include "dqsd/smooth/smoother.hpp"
+
+namespace dqsd::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
+
+bool is_baseline(const std::string& p) {
+  const auto b = plan::baseline_names();
+  return std::find(b.begin(), b.end(), p) != b.end();
+}
+
+/// Tracking metrics of a route on both models.
+void track(const world::Scenario& sc, const plan::Trajectory& route, RunRecord* r) {
+  const motion::TrackKeepingResult own = plan::sail(sc, route, plan::SailModel::own_model);
+  const motion::TrackKeepingResult mmg = plan::sail(sc, route, plan::SailModel::mmg_reference);
+  r->cross_track_max_m = own.track.empty() ? kNaN : own.max_cross_track_m;
+  r->cross_track_rms_m = own.track.empty() ? kNaN : own.rms_cross_track_m;
+  r->cross_track_mmg_max_m = mmg.track.empty() ? kNaN : mmg.max_cross_track_m;
+}
+
+RunRecord run_one(const world::Scenario& base, const std::string& planner, int run, const BenchConfig& c) {
+  world::Scenario sc = base;
+  sc.planner.seed = c.seed_base + static_cast<unsigned>(run);
+  sc.planner.seed_given = true;
+  sc.planner.iterations = c.iterations;
+  sc.planner.time_s = c.time_s;
+  sc.planner.stop_at_first_solution = false;
+  RunRecord r;
+  r.scenario = sc.name;
+  r.planner = planner;
+  r.run = run;
+  r.seed = sc.planner.seed;
+  const auto t0 = Clock::now();
+  if (is_baseline(planner)) {
+    const plan::BaselineResult b = planner == "grid-astar" ? plan::plan_grid_astar(sc) : plan::plan_dubins_rrtstar(sc, c.time_s);
+    const plan::PlanResult& p = b.plan;
+    r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.status = plan::to_string(p.status);
+    r.first_solution_s = p.first_solution_time_s >= 0.0 ? p.first_solution_time_s : kNaN;
+    const bool have = !p.trajectory.empty();
+    r.cost = have ? p.cost : kNaN;
+    r.duration_s = have ? p.duration_s : kNaN;
+    r.length_m = have ? p.length_m : kNaN;
+    r.min_clearance_m = have ? finite_or_nan(p.min_clearance_m) : kNaN;
+    r.max_intrusion_degree = have ? p.max_intrusion_degree : kNaN;
+    r.smoothing_status = "not_applicable";
+    r.smoothing_time_s = r.smoothing_gain = kNaN;
+    r.cross_track_max_m = have ? b.max_cross_track_m : kNaN;
+    r.cross_track_rms_m = have ? b.rms_cross_track_m : kNaN;
+    if (have) {
+      motion::ShipState start = p.trajectory.front().state;
+      const motion::TrackKeepingResult mmg = plan::sail_waypoints(sc, start, b.waypoints_W, plan::SailModel::mmg_reference);
+      r.cross_track_mmg_max_m = mmg.max_cross_track_m;
+    } else {
+      r.cross_track_mmg_max_m = kNaN;
+    }
+    r.rudder_reversals = plan::rudder_reversals(p.trajectory);
+    return r;
+  }
+  sc.planner.name = planner;
+  sc.smoothing.enabled = c.smooth;
+  plan::Planner pl(sc);
+  const plan::PlanResult p = pl.plan(c.time_s);
+  r.status = plan::to_string(p.status);
+  r.first_solution_s = p.first_solution_time_s >= 0.0 ? p.first_solution_time_s : kNaN;
+  plan::Trajectory route = p.trajectory;
+  double cost = p.cost, clearance = p.min_clearance_m, intrusion = p.max_intrusion_degree;
+  r.smoothing_status = "skipped";
+  r.smoothing_time_s = r.smoothing_gain = kNaN;
+  if (p.has_route() && c.smooth) {
+    const world::World w(pl.scenario());
+    const smooth::SmoothResult s = smooth::smooth(w, p.trajectory);
+    r.smoothing_status = smooth::to_string(s.status);
+    r.smoothing_time_s = s.time_s;
+    r.smoothing_gain = s.cost_before > 0.0 ? 1.0 - s.cost_after / s.cost_before : kNaN;
+    if (s.status == smooth::SmoothStatus::smoothed) {
+      route = s.trajectory;
+      cost = s.cost_after;
+      clearance = s.min_clearance_m;
+      intrusion = s.max_intrusion_degree;
+    }
+  }
+  r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const bool have = !route.empty();
+  r.cost = have ? cost : kNaN;
+  r.duration_s = have ? plan::duration_s(route) : kNaN;
+  r.length_m = have ? plan::path_length_m(route) : kNaN;
+  r.min_clearance_m = have ? finite_or_nan(clearance) : kNaN;
+  r.max_intrusion_degree = have ? intrusion : kNaN;
+  r.rudder_reversals = plan::rudder_reversals(route);
+  if (have) {
+    track(pl.scenario(), route, &r);
+  } else {
+    r.cross_track_max_m = r.cross_track_rms_m = r.cross_track_mmg_max_m = kNaN;
+  }
+  return r;
+}
+
+// --- CSV --------------------------------------------------------------------------------------
+
+const char* const kColumns[] = {"index", "scenario", "planner", "run", "seed", "status", "time_s", "first_solution_s",
+                                "cost", "duration_s", "length_m", "min_clearance_m", "max_intrusion_degree",
+                                "smoothing_status", "smoothing_time_s", "smoothing_gain", "cross_track_max_m",
+                                "cross_track_rms_m", "cross_track_mmg_max_m", "rudder_reversals"};
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+std::string csv(const std::vector<RunRecord>& records) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < std::size(kColumns); ++i) o << (i ? "," : "") << kColumns[i];
+  o << "\n";
+  for (const RunRecord& r : records) {
+    o << r.index << "," << r.scenario << "," << r.planner << "," << r.run << "," << r.seed << "," << r.status << ","
+      << num(r.time_s) << "," << num(r.first_solution_s) << "," << num(r.cost) << "," << num(r.duration_s) << ","
+      << num(r.length_m) << "," << num(r.min_clearance_m) << "," << num(r.max_intrusion_degree) << ","
+      << r.smoothing_status << "," << num(r.smoothing_time_s) << "," << num(r.smoothing_gain) << ","
+      << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
+      << r.rudder_reversals << "\n";
+  }
+  return o.str();
+}
+
+nlohmann::json manifest(const BenchConfig& c) {
+  return {{"scenarios", c.scenarios}, {"planners", c.planners}, {"runs", c.runs}, {"time_s", c.time_s},
+          {"iterations", c.iterations}, {"seed_base", c.seed_base}, {"smooth", c.smooth},
+          {"shard_index", c.shard_index}, {"shard_count", c.shard_count}};
+}
+
+}  // namespace
+
+std::size_t run_count(const BenchConfig& c) {
+  return c.scenarios.size() * c.planners.size() * static_cast<std::size_t>(std::max(0, c.runs));
+}
+
+bool in_shard(const BenchConfig& c, std::size_t index) {
+  return index % static_cast<std::size_t>(c.shard_count) == static_cast<std::size_t>(c.shard_index - 1);
+}
+
+std::vector<RunRecord> run_benchmark(const BenchConfig& c,
+                                     const std::function<void(std::size_t, std::size_t, const RunRecord&)>& progress) {
+  if (c.shard_count < 1 || c.shard_index < 1 || c.shard_index > c.shard_count) {
+    throw std::invalid_argument("--shard " + std::to_string(c.shard_index) + "/" + std::to_string(c.shard_count) +
+                                ": expected I/N with 1 <= I <= N");
+  }
+  const auto names = plan::Planner::planner_names();
+  for (const auto& p : c.planners) {
+    if (std::find(names.begin(), names.end(), p) == names.end() && !is_baseline(p)) {
+      throw std::invalid_argument("--planners: '" + p + "' is not a planner (sst, rrt, kpiece, est, pdst, rrtstar-dubins, grid-astar)");
+    }
+  }
+  std::vector<world::Scenario> scenarios;
+  for (const auto& f : c.scenarios) scenarios.push_back(io::read_scenario(f));  // bad files fail before any run
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < run_count(c); ++i) total += in_shard(c, i) ? 1 : 0;
+  std::vector<RunRecord> out;
+  std::size_t index = 0;
+  for (const auto& sc : scenarios) {
+    for (const auto& p : c.planners) {
+      for (int run = 0; run < c.runs; ++run, ++index) {
+        if (!in_shard(c, index)) continue;
+        RunRecord r = run_one(sc, p, run, c);
+        r.index = index;
+        out.push_back(r);
+        if (progress) progress(out.size(), total, out.back());
+      }
+    }
+  }
+  return out;
+}
+
+void write_results(const std::string& dir, const BenchConfig& c, const std::vector<RunRecord>& records) {
+  io::write_file_atomically(dir, "runs.csv", csv(records));
+  io::write_file_atomically(dir, "summary.md", summary_markdown(c, records));
+  std::vector<std::string> names;
+  for (const auto& r : records) {
+    if (std::find(names.begin(), names.end(), r.scenario) == names.end()) names.push_back(r.scenario);
+  }
+  for (const auto& n : names) io::write_file_atomically(dir, n + ".log", ompl_log(c, n, records));
+  io::write_file_atomically(dir, "manifest.json", manifest(c).dump(2) + "\n");
+}
+
+BenchConfig read_manifest(const std::string& dir) {
+  const std::string path = dir + "/manifest.json";
+  std::ifstream in(path);
+  if (!in) throw io::InputError(path, 0, "", "", "not found: is this a dqsd bench output directory?");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    BenchConfig c;
+    c.scenarios = j.at("scenarios").get<std::vector<std::string>>();
+    c.planners = j.at("planners").get<std::vector<std::string>>();
+    c.runs = j.at("runs").get<int>();
+    c.time_s = j.at("time_s").get<double>();
+    c.iterations = j.at("iterations").get<int>();
+    c.seed_base = j.at("seed_base").get<unsigned>();
+    c.smooth = j.at("smooth").get<bool>();
+    c.shard_index = j.at("shard_index").get<int>();
+    c.shard_count = j.at("shard_count").get<int>();
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(path, 0, "", "", std::string("malformed manifest: ") + e.what());
+  }
+}
+
+std::vector<RunRecord> read_runs(const std::string& dir) {
+  const std::string path = dir + "/runs.csv";
+  std::ifstream in(path);
+  if (!in) throw io::InputError(path, 0, "", "", "not found");
+  std::string line;
+  std::getline(in, line);
+  std::vector<RunRecord> out;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() != std::size(kColumns)) {
+      throw io::InputError(path, line_no, "", line, "expected " + std::to_string(std::size(kColumns)) + " fields");
+    }
+    try {
+      const auto d = [&](std::size_t i) { return f[i] == "nan" ? kNaN : std::stod(f[i]); };
+      RunRecord r;
+      r.index = std::stoul(f[0]);
+      r.scenario = f[1];
+      r.planner = f[2];
+      r.run = std::stoi(f[3]);
+      r.seed = static_cast<unsigned>(std::stoul(f[4]));
+      r.status = f[5];
+      r.time_s = d(6);
+      r.first_solution_s = d(7);
+      r.cost = d(8);
+      r.duration_s = d(9);
+      r.length_m = d(10);
+      r.min_clearance_m = d(11);
+      r.max_intrusion_degree = d(12);
+      r.smoothing_status = f[13];
+      r.smoothing_time_s = d(14);
+      r.smoothing_gain = d(15);
+      r.cross_track_max_m = d(16);
+      r.cross_track_rms_m = d(17);
+      r.cross_track_mmg_max_m = d(18);
+      r.rudder_reversals = std::stoi(f[19]);
+      out.push_back(r);
+    } catch (const std::logic_error&) {
+      throw io::InputError(path, line_no, "", line, "a number field is not a number");
+    }
+  }
+  return out;
+}
+
+void merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  if (dirs.empty()) throw std::invalid_argument("bench merge: give at least one shard directory");
+  BenchConfig first = read_manifest(dirs.front());
+  std::vector<RunRecord> all;
+  std::set<int> shards;
+  for (const auto& d : dirs) {
+    BenchConfig c = read_manifest(d);
+    const auto same = [](BenchConfig a, BenchConfig b) {
+      a.shard_index = b.shard_index = 1;
+      return manifest(a) == manifest(b);
+    };
+    if (!same(c, first)) throw io::InputError(d + "/manifest.json", 0, "", "", "a different benchmark than " + dirs.front());
+    if (!shards.insert(c.shard_index).second) {
+      throw io::InputError(d + "/manifest.json", 0, "shard_index", std::to_string(c.shard_index), "given twice");
+    }
+    for (auto& r : read_runs(d)) {
+      if (!in_shard(c, r.index)) throw io::InputError(d + "/runs.csv", 0, "index", std::to_string(r.index), "not in this shard");
+      all.push_back(r);
+    }
+  }
+  if (static_cast<int>(shards.size()) != first.shard_count) {
+    throw std::invalid_argument("bench merge: " + std::to_string(shards.size()) + " of " +
+                                std::to_string(first.shard_count) + " shards given");
+  }
+  std::sort(all.begin(), all.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  if (all.size() != run_count(first)) {
+    throw std::invalid_argument("bench merge: " + std::to_string(all.size()) + " runs, expected " + std::to_string(run_count(first)));
+  }
+  first.shard_index = first.shard_count = 1;
+  write_results(out_dir, first, all);
+}
+
+}  // namespace dqsd::bench

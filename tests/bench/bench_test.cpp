@@ -1,0 +1,200 @@
+// `dqsd bench` end to end (issue #7): a tiny benchmark (2 planners x 2 scenarios x 2 runs, iteration
+// budgets), every output file checked: the OMPL logs parse with ompl_benchmark_statistics (from
+// the ompl-demos package) into the database Planner Arena reads, the CSV has the runs, the summary
+// agrees with the CSV; and two shards merged equal the single run.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dqsd/bench/bench.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+Result sh(const std::string& cmd) {
+  Result r;
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kArgs = " bench --scenarios open-sea-head-on,open-sea-crossing-port --planners sst,grid-astar --runs 2 "
+                          "--iterations 3000 --seed-base 5";
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("dqsd_bench_test_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<std::vector<std::string>> csv_rows(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) f.push_back(c);
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+// The columns that are wall-clock times differ between any two runs; everything else must not.
+std::vector<std::vector<std::string>> without_times(std::vector<std::vector<std::string>> rows) {
+  const auto& header = rows.front();
+  std::vector<std::size_t> drop;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == "time_s" || header[i] == "first_solution_s" || header[i] == "smoothing_time_s") drop.push_back(i);
+  }
+  for (auto& r : rows) {
+    for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + static_cast<long>(*it));
+  }
+  return rows;
+}
+
+void csv_has_one_row_per_run(const fs::path& dir_) {
+  const auto rows = csv_rows(dir_ / "runs.csv");
+  ASSERT_EQ(rows.size(), 1u + 8u);
+  const auto& h = rows.front();
+  const auto col = [&h](const std::string& n) { return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin()); };
+  std::map<std::string, int> per_pair;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), h.size());
+    EXPECT_EQ(rows[i][col("index")], std::to_string(i - 1));
+    ++per_pair[rows[i][col("scenario")] + "/" + rows[i][col("planner")]];
+    const int run = std::stoi(rows[i][col("run")]);
+    EXPECT_EQ(rows[i][col("seed")], std::to_string(5 + run));
+  }
+  EXPECT_EQ(per_pair.size(), 4u);
+  for (const auto& [k, n] : per_pair) EXPECT_EQ(n, 2) << k;
+}
+
+void summary_agrees_with_the_csv(const fs::path& dir_) {
+  const auto records = dqsd::bench::read_runs(dir_.string());
+  std::ifstream in(dir_ / "summary.md");
+  const std::string summary((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* scenario : {"open-sea-head-on", "open-sea-crossing-port"}) {
+    for (const char* planner : {"sst", "grid-astar"}) {
+      std::vector<double> costs;
+      int ok = 0, n = 0;
+      for (const auto& r : records) {
+        if (r.scenario != scenario || r.planner != planner) continue;
+        ++n;
+        if (r.status == "exact") {
+          ++ok;
+          costs.push_back(r.cost);
+        }
+      }
+      ASSERT_EQ(n, 2);
+      // The row of this planner in this scenario's table: success and the median cost.
+      const std::size_t table = summary.find(std::string("## ") + scenario);
+      ASSERT_NE(table, std::string::npos);
+      const std::size_t row = summary.find(std::string("| ") + planner + " | ", table);
+      ASSERT_NE(row, std::string::npos);
+      const std::string line = summary.substr(row, summary.find('\n', row) - row);
+      EXPECT_NE(line.find("| " + std::to_string(ok) + "/2 |"), std::string::npos) << line;
+      if (!costs.empty()) {
+        std::sort(costs.begin(), costs.end());
+        const double median = costs.size() == 2 ? 0.5 * (costs[0] + costs[1]) : costs[0];
+        char b[32];
+        std::snprintf(b, sizeof b, "%.4g", median);
+        EXPECT_NE(line.find(std::string("| ") + b + " ["), std::string::npos) << line << " lacks median cost " << b;
+      }
+    }
+  }
+}
+
+void ompl_logs_parse_into_the_planner_arena_database(const fs::path& dir_) {
+  const fs::path db = fs::temp_directory_path() / "dqsd_bench_test.db";
+  fs::remove(db);
+  const Result r = sh("ompl_benchmark_statistics -d " + db.string() + " " + (dir_ / "open-sea-head-on.log").string() + " " +
+                      (dir_ / "open-sea-crossing-port.log").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const Result q = sh("python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+                      "'); print(c.execute('select count(*) from runs').fetchone()[0], "
+                      "c.execute('select count(*) from experiments').fetchone()[0], "
+                      "c.execute('select count(*) from plannerConfigs').fetchone()[0], "
+                      "c.execute('select count(*) from runs where best_cost is not null').fetchone()[0])\"");
+  ASSERT_EQ(q.code, 0) << q.out;
+  std::istringstream s(q.out);
+  int runs = 0, experiments = 0, planners = 0, with_cost = 0;
+  s >> runs >> experiments >> planners >> with_cost;
+  EXPECT_EQ(runs, 8);
+  EXPECT_EQ(experiments, 2);
+  EXPECT_EQ(planners, 2);
+  const auto records = dqsd::bench::read_runs(dir_.string());
+  int finite_cost = 0;
+  for (const auto& rec : records) finite_cost += std::isnan(rec.cost) ? 0 : 1;
+  EXPECT_EQ(with_cost, finite_cost);
+}
+
+void two_shards_merged_equal_the_single_run(const fs::path& dir_) {
+  const fs::path a = fresh("shard1"), b = fresh("shard2"), m = fresh("merged");
+  ASSERT_EQ(sh(std::string(DQSD_BINARY) + kArgs + " --shard 1/2 --out " + a.string()).code, 0);
+  ASSERT_EQ(sh(std::string(DQSD_BINARY) + kArgs + " --shard 2/2 --out " + b.string()).code, 0);
+  EXPECT_EQ(csv_rows(a / "runs.csv").size() + csv_rows(b / "runs.csv").size(), 2u + 8u);  // disjoint halves
+  const Result r = sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + b.string() + " --out " + m.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(without_times(csv_rows(m / "runs.csv")), without_times(csv_rows(dir_ / "runs.csv")));
+  std::ifstream ma(m / "manifest.json"), mb(dir_ / "manifest.json");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(ma)), std::istreambuf_iterator<char>()),
+            std::string((std::istreambuf_iterator<char>(mb)), std::istreambuf_iterator<char>()));
+  // A shard missing, or given twice, is an error.
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " --out " + fresh("m2").string()).code, 2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + a.string() + " --out " + fresh("m3").string()).code, 2);
+}
+
+// One benchmark run feeds every check (under CTest each test is its own process: one run, not four).
+TEST(Bench, TinyBenchmarkEndToEnd) {
+  const fs::path dir = fresh("full");
+  const Result r = sh(std::string(DQSD_BINARY) + kArgs + " --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  {
+    SCOPED_TRACE("the CSV");
+    csv_has_one_row_per_run(dir);
+  }
+  {
+    SCOPED_TRACE("the summary");
+    summary_agrees_with_the_csv(dir);
+  }
+  {
+    SCOPED_TRACE("the OMPL logs");
+    ompl_logs_parse_into_the_planner_arena_database(dir);
+  }
+  {
+    SCOPED_TRACE("the shards");
+    two_shards_merged_equal_the_single_run(dir);
+  }
+}
+
+TEST(Bench, BadOptionsExitWith2) {
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --all --scenarios x --out " + fresh("bad1").string()).code, 2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios no-such-map --out " + fresh("bad2").string()).code, 2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --planners sst,warp --out " + fresh("bad3").string()).code, 2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --shard 3/2 --out " + fresh("bad4").string()).code, 2);
+}
+
+}  // namespace
