@@ -389,7 +389,17 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   double best_cost = before.cost;
   bool any_accepted = false;
   SmoothStatus failure = SmoothStatus::solver_failed;
-  for (int round = 0; round < o.rounds && Clock::now() < ipopt.deadline; ++round) {
+  // A round is not started unless the last one's duration still fits before the deadline: the
+  // overrun is then at most one round's linearisation and re-check (deadline_benchmark).
+  Clock::duration last_round{0};
+  for (int round = 0; round < o.rounds && Clock::now() + (round > 0 ? last_round : Clock::duration{0}) < ipopt.deadline;
+       ++round) {
+    const auto round_start = Clock::now();
+    struct RoundClock {
+      Clock::time_point t0;
+      Clock::duration* out;
+      ~RoundClock() { *out = Clock::now() - t0; }
+    } round_clock{round_start, &last_round};
     const SmoothingProblem P = build_problem(world, model, start, ref, st);
     const NlpEvaluator nlp(P);
     const IpoptOutcome out = solve_nlp(nlp, ipopt);
