@@ -275,16 +275,21 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
   if (top.has("smoothing")) {
     Mapping s = top.child("smoothing");
     world::SmoothingOptions& o = sc.smoothing;
+    const auto whole = [&s](const std::string& key, double lo, double hi) {
+      const double v = s.in_range(key, lo, hi);
+      if (v != std::floor(v)) s.fail(key, "must be a whole number");
+      return static_cast<int>(v);
+    };
     if (s.has("enabled")) o.enabled = s.boolean("enabled");
     if (s.has("time_s")) o.time_s = s.positive("time_s");
-    if (s.has("max_knots")) o.max_knots = static_cast<int>(s.in_range("max_knots", 4.0, 5000.0));
+    if (s.has("max_knots")) o.max_knots = whole("max_knots", 4.0, 5000.0);
     if (s.has("knot_spacing_s")) o.knot_spacing_s = s.positive("knot_spacing_s");
     if (s.has("substep_s")) o.substep_s = s.positive("substep_s");
     if (s.has("w_rate")) o.w_rate = s.in_range("w_rate", 0.0, 1e9);
     if (s.has("trust_radius_m")) o.trust_radius_m = s.positive("trust_radius_m");
     if (s.has("clearance_margin_m")) o.clearance_margin_m = s.in_range("clearance_margin_m", 0.0, 1e5);
-    if (s.has("rounds")) o.rounds = static_cast<int>(s.in_range("rounds", 1.0, 100.0));
-    if (s.has("max_iterations")) o.max_iterations = static_cast<int>(s.in_range("max_iterations", 1.0, 1e6));
+    if (s.has("rounds")) o.rounds = whole("rounds", 1.0, 100.0);
+    if (s.has("max_iterations")) o.max_iterations = whole("max_iterations", 1.0, 1e6);
     if (s.has("tolerance")) o.tolerance = s.in_range("tolerance", 1e-12, 1.0);
     if (s.has("max_deviation_m")) o.max_deviation_m = s.positive("max_deviation_m");
     s.finish();

@@ -96,6 +96,31 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
   EXPECT_FALSE(s.smoothing.enabled);
 }
 
+TEST(Scenario, ReadsTheSmoothingOptions) {
+  write("island.geojson", kIsland);
+  const world::Scenario s = read_scenario(write(
+      "smooth.yaml", replace(kScenario, "smoothing: {enabled: false}",
+                             "smoothing: {enabled: true, time_s: 2, max_knots: 50, knot_spacing_s: 15, substep_s: 2, "
+                             "w_rate: 0.5, trust_radius_m: 200, clearance_margin_m: 5, rounds: 2, max_iterations: 80, "
+                             "tolerance: 1e-5, max_deviation_m: 20}")));
+  const world::SmoothingOptions& o = s.smoothing;
+  EXPECT_TRUE(o.enabled);
+  EXPECT_EQ(o.time_s, 2.0);
+  EXPECT_EQ(o.max_knots, 50);
+  EXPECT_EQ(o.knot_spacing_s, 15.0);
+  EXPECT_EQ(o.substep_s, 2.0);
+  EXPECT_EQ(o.w_rate, 0.5);
+  EXPECT_EQ(o.trust_radius_m, 200.0);
+  EXPECT_EQ(o.clearance_margin_m, 5.0);
+  EXPECT_EQ(o.rounds, 2);
+  EXPECT_EQ(o.max_iterations, 80);
+  EXPECT_EQ(o.tolerance, 1e-5);
+  EXPECT_EQ(o.max_deviation_m, 20.0);
+  expect_rejected(replace(kScenario, "smoothing: {enabled: false}", "smoothing: {substep_s: -1}"),
+                  {"smoothing.substep_s", "-1"});
+  expect_rejected(replace(kScenario, "smoothing: {enabled: false}", "smoothing: {rounds: 0}"), {"smoothing.rounds", "0"});
+}
+
 TEST(Scenario, UnknownKeysNameTheKeyAndLine) {
   expect_rejected(replace(kScenario, "name: test", "name: test\nplaner: {name: sst}"),
                   {"planer", "unknown key", ":2"});
