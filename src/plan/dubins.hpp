@@ -2,8 +2,9 @@
 // Dubins curves (Dubins 1957): the shortest paths of bounded curvature between two poses, as one
 // of six words of arcs (L, R) and a straight (S), with the closed forms of Shkel & Lumelsky (2001),
 // "Classification of the Dubins set", Robotics and Autonomous Systems 34. Written here because
-// OMPL 1.5.2's DubinsStateSpace aborts on an internal assertion for some pose pairs (a heading
-// exactly along the line between the poses). Poses (x, y, θ) with θ measured from +x towards +y.
+// OMPL 1.5.2's DubinsStateSpace (built with assertions in Debian) aborts on an internal assertion
+// of its LSL word for some pose pairs, seen in RRT*'s nearest-neighbour queries. Poses (x, y, θ)
+// with θ measured from +x towards +y.
 #include <array>
 
 namespace dqsd::plan::detail {
