@@ -24,7 +24,8 @@ target_compile_definitions(cli_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/ma
 dqsd_test(world_tests world/geo_test.cpp world/polygon_ops_test.cpp world/collision_world_test.cpp
           world/world_test.cpp)
 target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
-dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp)
+dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp)
+target_include_directories(plan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 target_compile_definitions(plan_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 set_tests_properties(${plan_tests_TESTS} PROPERTIES TIMEOUT 600)
 add_executable(autopilot_example plan/autopilot_example.cpp)
