@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -28,9 +27,10 @@ std::vector<const RunRecord*> select(const std::vector<RunRecord>& records, cons
 /// Four significant digits; "–" for no value.
 std::string g4(double v) {
   if (std::isnan(v)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+  std::ostringstream o;
+  o.precision(4);  // %g-style: four significant digits, as the test recomputes them
+  o << v;
+  return o.str();
 }
 
 std::string cell(const std::vector<const RunRecord*>& runs, double RunRecord::*field, bool exact_only, double scale = 1.0) {
