@@ -25,13 +25,15 @@ find_package(GEOS 3.10 REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 dqsd_layer(world
   SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
-          world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp
+          world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp world/scenario.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 dqsd_layer(plan
-  SOURCES plan/trajectory.cpp plan/verify.cpp plan/ompl_problem.cpp plan/planner.cpp plan/sail.cpp plan/baselines.cpp plan/dubins.cpp
+  SOURCES plan/trajectory.cpp plan/objective.cpp plan/closed_loop.cpp plan/verify.cpp plan/guide.cpp
+          plan/route_quality.cpp plan/ompl_problem.cpp plan/planner.cpp plan/sail.cpp plan/baselines.cpp
+          plan/dubins.cpp
   PUBLIC_DEPS dqsd_world
   PRIVATE_DEPS ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -2,6 +2,7 @@ include(GoogleTest)
 function(dqsd_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE dqsd_io GTest::gtest_main dqsd_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   target_compile_definitions(${name} PRIVATE DQSD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              DQSD_BINARY="$<TARGET_FILE:dqsd>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -24,7 +25,8 @@ target_compile_definitions(cli_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/ma
 dqsd_test(world_tests world/geo_test.cpp world/polygon_ops_test.cpp world/collision_world_test.cpp
           world/world_test.cpp)
 target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
-dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp)
+dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp plan/guide_test.cpp
+          plan/route_quality_test.cpp plan/closed_loop_test.cpp)
 target_include_directories(plan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 target_compile_definitions(plan_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 set_tests_properties(${plan_tests_TESTS} PROPERTIES TIMEOUT 600)

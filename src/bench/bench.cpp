@@ -58,7 +58,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
     const plan::PlanResult& p = b.plan;
     r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     r.status = plan::to_string(p.status);
-    r.first_solution_s = p.first_solution_time_s >= 0.0 ? p.first_solution_time_s : kNaN;
+    r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
     const bool have = !p.trajectory.empty();
     r.cost = have ? p.cost : kNaN;
     r.duration_s = have ? p.duration_s : kNaN;
@@ -84,7 +84,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   plan::Planner pl(sc);
   const plan::PlanResult p = pl.plan(c.time_s);
   r.status = plan::to_string(p.status);
-  r.first_solution_s = p.first_solution_time_s >= 0.0 ? p.first_solution_time_s : kNaN;
+  r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
   plan::Trajectory route = p.trajectory;
   double cost = p.cost, clearance = p.min_clearance_m, intrusion = p.max_intrusion_degree;
   r.smoothing_status = "skipped";

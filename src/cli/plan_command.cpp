@@ -29,6 +29,8 @@ struct PlanOptions {
   bool json = false;
   bool force = false;
   bool first_solution = false;
+  std::string control;
+  bool no_guide = false;
 };
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
@@ -54,6 +56,11 @@ int run(const PlanOptions& o) {
     if (o.iterations == 0 || o.iterations > 1000000000LL) throw UsageError("--iterations must be in [1, 1e9]");
     sc.planner.iterations = static_cast<int>(o.iterations);
   }
+  if (!o.control.empty()) {
+    if (o.control != "course" && o.control != "rudder") throw UsageError("--control = '" + o.control + "': must be course or rudder");
+    sc.planner.control = o.control == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+  }
+  if (o.no_guide) sc.planner.guide = false;
   if (o.no_smooth) sc.smoothing.enabled = false;
   if (o.first_solution) sc.planner.stop_at_first_solution = true;
   const std::string name = sc.name;
@@ -96,7 +103,8 @@ int run(const PlanOptions& o) {
   j["planner"] = r.planner;
   j["seed"] = r.seed;
   j["planning_time_s"] = r.planning_time_s;
-  j["first_solution_time_s"] = r.first_solution_time_s;
+  j["control"] = world::to_string(planner.scenario().planner.control);
+  j["first_solution_time_s"] = r.first_solution_time_s ? nlohmann::json(*r.first_solution_time_s) : nlohmann::json();
   j["cost"] = sm.cost_after;
   j["planner_cost"] = r.planner_cost;
   j["duration_s"] = plan::duration_s(route);
@@ -106,6 +114,20 @@ int run(const PlanOptions& o) {
   j["max_intrusion_degree"] = smoothed ? sm.max_intrusion_degree : r.max_intrusion_degree;
   j["goal_distance_m"] = r.goal_distance_m;
   j["rudder_reversals"] = plan::rudder_reversals(route);
+  {
+    const plan::RouteQuality q = plan::route_quality(route, planner.scenario().own.ship.particulars.length_m,
+                                                     plan::reference_length_m(r.guide, planner.scenario().goal));
+    j["length_ratio"] = q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json();
+    j["course_reversals"] = q.course_reversals;
+    j["self_intersections"] = q.self_intersections;
+    j["legs"] = q.legs;
+    j["straight_fraction"] = q.straight_fraction;
+    j["total_turn_deg"] = q.total_turn_deg;
+    j["guide_length_m"] = r.guide.found ? nlohmann::json(r.guide.length_m) : nlohmann::json();
+    j["guide_clearance_m"] = r.guide.found ? nlohmann::json(r.guide.clearance_m) : nlohmann::json();
+    j["waypoints"] = r.waypoints_W.size();
+    j["shortcuts"] = r.shortcuts;
+  }
   j["smoothing_status"] = !planner.scenario().smoothing.enabled ? "skipped" : r.has_route() ? smooth::to_string(sm.status) : "skipped";
   j["smoothing_time_s"] = sm.time_s;
   j["cost_before"] = sm.cost_before;
@@ -144,6 +166,12 @@ int run(const PlanOptions& o) {
     for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
     for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
   }
+  if (!r.has_route()) {
+    // Every exit 1 says why on stderr.
+    std::cerr << "dqsd plan: no route (" << plan::to_string(r.status) << ")";
+    for (const auto& d : r.diagnostics) std::cerr << "; " << d;
+    std::cerr << "\n";
+  }
   return r.has_route() ? kDone : kNoRoute;
 }
 
@@ -153,7 +181,9 @@ Action add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan a route for a scenario (default: the shipped default)");
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->capture_default_str();
-  cmd->add_option("--planner", o->planner, "sst (default), rrt, kpiece, est or pdst");
+  cmd->add_option("--planner", o->planner, "rrt (default), sst, kpiece, est or pdst");
+  cmd->add_option("--control", o->control, "course (default: course orders held by the autopilot) or rudder");
+  cmd->add_flag("--no-guide", o->no_guide, "Plan without the chart-wide guide (no seed, no sampling bias)");
   cmd->add_option("--time", o->time_s, "Planning deadline, s (default: the scenario's)");
   cmd->add_option("--seed", o->seed, "Random seed (default: the scenario's; echoed in the output)");
   cmd->add_option("--iterations", o->iterations, "Iteration budget instead of the deadline (repeatable)");

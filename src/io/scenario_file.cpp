@@ -270,6 +270,14 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
       if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
       o.domain_hard = d == "hard";
     }
+    if (p.has("control")) {
+      const std::string c = p.text("control");
+      if (c != "course" && c != "rudder") p.fail("control", "expected course or rudder");
+      o.control = c == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+    }
+    if (p.has("guide")) o.guide = p.boolean("guide");
+    if (p.has("evasive_rudder_deg")) o.evasive_rudder_rad = p.in_range("evasive_rudder_deg", 5.0, 45.0) * kDeg;
+    if (p.has("autopilot_rudder_deg")) o.autopilot_rudder_rad = p.in_range("autopilot_rudder_deg", 5.0, 45.0) * kDeg;
     p.finish();
   }
   if (top.has("smoothing")) {

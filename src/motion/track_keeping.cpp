@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dqsd/motion/heading_autopilot.hpp"
+
 namespace dqsd::motion {
 
 TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
@@ -11,7 +13,9 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
   if (wp.size() < 2) return out;
   const double L = o.ship_length_m > 0.0 ? o.ship_length_m : 100.0;
   const double delta = o.lookahead_m > 0.0 ? o.lookahead_m : 2.0 * L;
-  const double kd = o.kd_s > 0.0 ? o.kd_s : 1.6 * L / std::max(0.5, start.u_mps);
+  HeadingAutopilot pilot = HeadingAutopilot::for_ship(L, start.u_mps, o.max_rudder_rad);
+  pilot.kp = o.kp;
+  if (o.kd_s > 0.0) pilot.kd_s = o.kd_s;
   ShipState s = start;
   std::size_t leg = 0;
   double sum_e2 = 0.0, sum_rudder = 0.0;
@@ -43,12 +47,11 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
     double r_path = 0.0;
     if (!last) {
       const Eigen::Vector2d dn = wp[leg + 2] - wp[leg + 1];
-      r_path = std::remainder(std::atan2(dn.y(), dn.x()) - leg_course, 2.0 * M_PI) * s.u_mps / len;
+      r_path = std::remainder(std::atan2(dn.y(), dn.x()) - leg_course, 2.0 * units::kPi) * s.u_mps / len;
     }
-    const double err = std::remainder(course - s.psi_rad, 2.0 * M_PI);
-    const double order = std::clamp(o.kp * err - kd * (s.r_radps - r_path), -o.max_rudder_rad, o.max_rudder_rad);
+    const double order = pilot.order(s, course, r_path);
     sum_rudder += std::abs(s.delta_rad);
-    const int sd = order > M_PI / 180.0 ? 1 : order < -M_PI / 180.0 ? -1 : 0;
+    const int sd = order > units::kDegree_rad ? 1 : order < -units::kDegree_rad ? -1 : 0;
     if (sd != 0) {
       if (side != 0 && sd != side) ++out.rudder_reversals;
       side = sd;

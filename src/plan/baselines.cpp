@@ -98,7 +98,7 @@ void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>&
   out->length_m = path_length_m(out->trajectory);
   if (!m.clear) {
     out->status = PlanStatus::failed_check;
-    out->diagnostics.push_back("the sailed track touches '" + m.contact_id + "' at t = " + std::to_string(m.contact_time_s) + " s");
+    out->diagnostics.push_back("the sailed track touches '" + m.contact_id + "' at t = " + std::to_string(m.contact_time_s.value_or(0.0)) + " s");
   } else {
     out->status = sailed.completed && m.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
   }
@@ -229,7 +229,7 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
   pdef->setGoal(std::make_shared<PlaneGoal>(si, sc.goal));
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   pdef->setIntermediateSolutionCallback([&out, t0](const ob::Planner*, const std::vector<const ob::State*>&, ob::Cost) {
-    if (out.first_solution_time_s < 0.0) out.first_solution_time_s = seconds_since(t0);
+    if (!out.first_solution_time_s) out.first_solution_time_s = seconds_since(t0);
   });
   auto planner = std::make_shared<SeededGeometric<og::RRTstar>>(si, seeds->next());
   planner->setProblemDefinition(pdef);
@@ -363,7 +363,8 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
     wp.push_back(cells[next]);
     at = next;
   }
-  out.planning_time_s = out.first_solution_time_s = seconds_since(t0);
+  out.planning_time_s = seconds_since(t0);
+  out.first_solution_time_s = out.planning_time_s;
   double planned = 0.0;
   for (std::size_t k = 1; k < wp.size(); ++k) planned += (wp[k] - wp[k - 1]).norm();
   out.diagnostics.push_back("planned path " + std::to_string(planned) + " m, " + std::to_string(wp.size()) + " waypoints");

@@ -7,7 +7,11 @@
 
 #include <ompl/base/spaces/RealVectorBounds.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "dqsd/plan/objective.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::plan::detail {
 namespace {
@@ -59,7 +63,7 @@ void from_ship_state(const motion::ShipState& ship, ob::State* s) {
   auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
   p->values[0] = ship.x_W_m;
   p->values[1] = ship.y_W_m;
-  h->value = std::remainder(ship.psi_rad, 2.0 * M_PI);  // SO(2) keeps (-π, π]
+  h->value = std::remainder(ship.psi_rad, 2.0 * units::kPi);  // SO(2) keeps (-π, π]
   r->values[kV] = ship.v_mps;
   r->values[kR] = ship.r_radps;
   r->values[kDelta] = ship.delta_rad;
@@ -106,9 +110,15 @@ void configure_ompl_once() {
   });
 }
 
-ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m)
-    : ob::StateSampler(space), length_m_(length_m) {
+ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m,
+                                   Corridor corridor)
+    : ob::StateSampler(space), length_m_(length_m), corridor_(std::move(corridor)) {
   rng_.setLocalSeed(seed);
+  double along = 0.0;
+  for (std::size_t i = 0; i < corridor_.polyline_W.size(); ++i) {
+    if (i > 0) along += (corridor_.polyline_W[i] - corridor_.polyline_W[i - 1]).norm();
+    cumulative_m_.push_back(along);
+  }
 }
 
 void ShipStateSampler::sampleUniform(ob::State* s) {
@@ -118,9 +128,22 @@ void ShipStateSampler::sampleUniform(ob::State* s) {
   const auto& rb = cs->getSubspace(kRest)->as<ob::RealVectorStateSpace>()->getBounds();
   auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
   for (unsigned i = 0; i < 2; ++i) p->values[i] = rng_.uniformReal(pb.low[i], pb.high[i]);
-  c->as<ob::SO2StateSpace::StateType>(kHeading)->value = rng_.uniformReal(-M_PI, M_PI);
+  c->as<ob::SO2StateSpace::StateType>(kHeading)->value = rng_.uniformReal(-units::kPi, units::kPi);
   auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
   for (unsigned i = 0; i < 4; ++i) r->values[i] = rng_.uniformReal(rb.low[i], rb.high[i]);
+  if (cumulative_m_.size() >= 2 && cumulative_m_.back() > 0.0 && rng_.uniform01() < corridor_.share) {
+    // A point along the corridor, then a normal spread about it.
+    const double at = rng_.uniformReal(0.0, cumulative_m_.back());
+    const std::size_t i = static_cast<std::size_t>(
+        std::upper_bound(cumulative_m_.begin(), cumulative_m_.end(), at) - cumulative_m_.begin());
+    const std::size_t k = std::clamp<std::size_t>(i, 1, cumulative_m_.size() - 1);
+    const double seg = cumulative_m_[k] - cumulative_m_[k - 1];
+    const double f = seg > 0.0 ? (at - cumulative_m_[k - 1]) / seg : 0.0;
+    const Eigen::Vector2d q = corridor_.polyline_W[k - 1] + f * (corridor_.polyline_W[k] - corridor_.polyline_W[k - 1]);
+    for (unsigned j = 0; j < 2; ++j) {
+      p->values[j] = std::clamp(rng_.gaussian(q[j], corridor_.sigma_m), pb.low[j], pb.high[j]);
+    }
+  }
 }
 
 void ShipStateSampler::clamp_rest(ob::State* s) const {
@@ -165,6 +188,34 @@ void RudderSampler::sample(oc::Control* c) {
   c->as<oc::RealVectorControlSpace::ControlType>()->values[0] = rng_.uniformReal(b.low[0], b.high[0]);
 }
 
+CourseSampler::CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed) : oc::ControlSampler(space) {
+  rng_.setLocalSeed(seed);
+}
+
+void CourseSampler::sample(oc::Control* c) {
+  c->as<oc::RealVectorControlSpace::ControlType>()->values[0] = rng_.uniformReal(-units::kPi, units::kPi);
+}
+
+CourseDirectedSampler::CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps)
+    : oc::DirectedControlSampler(si), speed_mps_(speed_mps) {}
+
+unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const ob::State* source, ob::State* dest) {
+  const auto* a = source->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const auto* b = dest->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+  const double dx = b->values[0] - a->values[0], dy = b->values[1] - a->values[1];
+  control->as<oc::RealVectorControlSpace::ControlType>()->values[0] = std::atan2(dy, dx);
+  // The distance in propagation steps at the surge speed (the speed is constant in this model).
+  const double step_m = std::max(0.1, speed_mps_) * si_->getPropagationStepSize();
+  const unsigned lo = si_->getMinControlDuration(), hi = si_->getMaxControlDuration();
+  const unsigned steps = std::clamp(static_cast<unsigned>(std::ceil(std::hypot(dx, dy) / step_m)), lo, hi);
+  return si_->propagateWhileValid(source, control, steps, dest);
+}
+
+unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const oc::Control*, const ob::State* source,
+                                             ob::State* dest) {
+  return sampleTo(control, source, dest);
+}
+
 ShipValidityChecker::ShipValidityChecker(const oc::SpaceInformationPtr& si, const world::World& w,
                                          bool domain_hard)
     : ob::StateValidityChecker(si.get()), world_(w), domain_hard_(domain_hard) {}
@@ -183,16 +234,7 @@ DomainObjective::DomainObjective(const ob::SpaceInformationPtr& si, const world:
 }
 
 double DomainObjective::rate(const ob::State* s) const {
-  const world::Scenario& sc = world_.scenario();
-  const motion::ShipState ship = to_ship_state(s, sc.own.speed_mps);
-  const auto& w = sc.planner;
-  double r = w.w_time;
-  if (w.w_domain > 0.0) {
-    world::OwnPose pose{{ship.x_W_m, ship.y_W_m}, ship.psi_rad, ship.u_mps, ship.delta_rad, ship.t_s};
-    r += w.w_domain * world_.intrusions(pose).sum_of_degrees();
-  }
-  const double d = ship.delta_rad / sc.own.ship.particulars.rudder.max_rad;
-  return r + w.w_rudder * d * d;
+  return cost_rate(world_, to_ship_state(s, world_.scenario().own.speed_mps)).rate;
 }
 
 ob::Cost DomainObjective::stateCost(const ob::State*) const { return identityCost(); }
@@ -234,7 +276,7 @@ void GoalDisk::sampleGoal(ob::State* s) const {
   if (!sampler_) sampler_ = si_->allocStateSampler();
   sampler_->sampleUniform(s);
   auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
-  const double a = rng_.uniformReal(-M_PI, M_PI), r = goal_.radius_m * std::sqrt(rng_.uniform01());
+  const double a = rng_.uniformReal(-units::kPi, units::kPi), r = goal_.radius_m * std::sqrt(rng_.uniform01());
   p->values[0] = goal_.p_W.x() + r * std::cos(a);
   p->values[1] = goal_.p_W.y() + r * std::sin(a);
 }

@@ -7,6 +7,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/ControlSampler.h>
+#include <ompl/control/DirectedControlSampler.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/control/SpaceInformation.h>
@@ -75,17 +76,28 @@ class SeedStream {
   std::mt19937 gen_;
 };
 
+/// A corridor to bias sampling toward (the guide): with probability `share`, the position is
+/// drawn about a point taken uniformly along the polyline, with a normal spread of sigma_m.
+struct Corridor {
+  std::vector<Eigen::Vector2d> polyline_W;
+  double sigma_m = 0.0;
+  double share = 0.0;
+};
+
 /// Uniform and local sampling of the compound ship state (position, heading, v/r/δ/t) from a
-/// locally seeded generator.
+/// locally seeded generator; uniform samples are biased toward the corridor, if one is given.
 class ShipStateSampler : public ob::StateSampler {
  public:
-  ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m);
+  ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m,
+                   Corridor corridor = {});
   void sampleUniform(ob::State* s) override;
   void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override;
   void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override;
 
  private:
   double length_m_;
+  Corridor corridor_;
+  std::vector<double> cumulative_m_;  // along the corridor
   void clamp_rest(ob::State* s) const;
 };
 
@@ -94,6 +106,28 @@ class RudderSampler : public oc::ControlSampler {
  public:
   RudderSampler(const oc::ControlSpace* space, std::uint_fast32_t seed);
   void sample(oc::Control* c) override;
+};
+
+/// Uniform course orders (course control; what SST, KPIECE1 and PDST draw).
+class CourseSampler : public oc::ControlSampler {
+ public:
+  CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed);
+  void sample(oc::Control* c) override;
+};
+
+/// Directed expansion for course control (closed-loop RRT, Kuwata et al. 2009): the course order
+/// toward the target state's position, held until the ship has sailed the distance to it (in
+/// whole propagation steps, within the control-duration limits) or the motion turns invalid.
+/// RRT, EST and PDST call it (DESIGN.md §9). The target state is overwritten with the state reached.
+class CourseDirectedSampler : public oc::DirectedControlSampler {
+ public:
+  CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps);
+  unsigned int sampleTo(oc::Control* control, const ob::State* source, ob::State* dest) override;
+  unsigned int sampleTo(oc::Control* control, const oc::Control* previous, const ob::State* source,
+                        ob::State* dest) override;
+
+ private:
+  double speed_mps_;
 };
 
 /// An OMPL control planner whose own generator is seeded locally.

@@ -13,11 +13,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
 
 #include "dqsd/motion/propagate.hpp"
+#include "dqsd/plan/closed_loop.hpp"
+#include "dqsd/plan/objective.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "ompl_problem.hpp"
 
@@ -28,6 +32,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::exact: return "exact";
     case PlanStatus::approximate: return "approximate";
     case PlanStatus::no_solution: return "no_solution";
+    case PlanStatus::unreachable: return "unreachable";
     case PlanStatus::failed_check: return "failed_check";
   }
   return "unknown";
@@ -64,6 +69,16 @@ detail::SpaceBounds bounds_of(const world::Scenario& sc) {
 
 }  // namespace
 
+/// A route as the planner holds it: its controls, the waypoints they sail (course control), and
+/// the dense re-check.
+struct Route {
+  std::vector<ControlSegment> controls;
+  std::vector<Eigen::Vector2d> waypoints_W;
+  VerifyResult check;
+  PlanStatus status = PlanStatus::no_solution;
+  int shortcuts = 0;  // waypoints removed from the route it came from
+};
+
 struct Planner::Impl {
   world::Scenario scenario;
   std::unique_ptr<world::World> world;
@@ -92,44 +107,274 @@ struct Planner::Impl {
   PlanResult solve(const motion::ShipState& start, double deadline_s);
 };
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// The clearances the guide tries, widest first: the own domain's widest side radius (passing
+/// land abeam keeps it out of the domain), half of it, two beams, and half a beam, the least any
+/// hull needs: its reference point is the centre of a disk of radius B/2 inside the hull, so if
+/// no path keeps B/2 the hull cannot pass at all.
+std::vector<double> guide_clearances(const world::World& w, const motion::ShipState& start) {
+  const auto& part = w.scenario().own.ship.particulars;
+  const domain::Radii q = w.own_domain(objective_pose(w.scenario(), start)).radii();
+  const double side = std::max(q.starb_m, q.port_m);
+  std::vector<double> out;
+  for (double c : {side, 0.5 * side, 2.0 * part.beam_m}) {
+    if (c > 0.5 * part.beam_m && (out.empty() || c < out.back())) out.push_back(c);
+  }
+  out.push_back(0.5 * part.beam_m * (1.0 - 1e-6));
+  return out;
+}
+
+GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
+  const world::Scenario& sc = w.scenario();
+  GuideResult g;
+  for (double c : guide_clearances(w, start)) {
+    g = shortest_clear_path(sc.map, {start.x_W_m, start.y_W_m}, sc.goal.p_W, c);
+    if (g.found) return g;
+    if (g.corner_nodes == 0 && g.edges_tested == 0 && !g.reason.empty() && g.reason.find("inside") != std::string::npos) break;
+  }
+  return g;
+}
+
+/// Douglas-Peucker simplification (Douglas & Peucker 1973) of a planner's waypoints: its tree
+/// edges are a ship length or more each, and kinks below the tolerance are not worth a turn.
+std::vector<Eigen::Vector2d> simplified(const std::vector<Eigen::Vector2d>& p, double tolerance_m) {
+  if (p.size() < 3) return p;
+  std::vector<char> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, p.size() - 1}};
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const Eigen::Vector2d d = p[b] - p[a];
+    double worst = 0.0;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Eigen::Vector2d q = p[i] - p[a];
+      const double n = d.norm();
+      const double dist = n > 0.0 ? std::abs(d.x() * q.y() - d.y() * q.x()) / n : q.norm();
+      if (dist > worst) {
+        worst = dist;
+        at = i;
+      }
+    }
+    if (worst > tolerance_m) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (keep[i]) out.push_back(p[i]);
+  }
+  return out;
+}
+
+PlanStatus status_of(const VerifyResult& v) {
+  if (!v.clear) return PlanStatus::failed_check;
+  return v.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
+}
+
+bool better(const Route& a, const Route& b) {  // a better than b
+  if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate) return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
+  if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
+  if (a.status != b.status) return false;
+  return a.status == PlanStatus::exact ? a.check.cost < b.check.cost : a.check.goal_distance_m < b.check.goal_distance_m;
+}
+
+/// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
+/// status says how it went (failed_check: a contact, at the end of the screened trajectory).
+Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                   std::vector<Eigen::Vector2d> waypoints) {
+  const world::Scenario& sc = w.scenario();
+  Route r;
+  const auto controls = course_orders_along(loop, start, waypoints, sc.goal, sc.own.ship.particulars.length_m);
+  if (!controls) return r;
+  VerifyOptions screen;
+  screen.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
+  screen.exact = false;
+  r.check = verify(w, start, *controls, screen);
+  r.status = status_of(r.check);
+  r.controls = *controls;
+  r.waypoints_W = std::move(waypoints);
+  return r;
+}
+
+std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                                std::vector<Eigen::Vector2d> waypoints) {
+  Route r = screen_route(w, loop, start, std::move(waypoints));
+  if (r.status != PlanStatus::exact) return std::nullopt;
+  return r;
+}
+
+/// Repairs a route that meets traffic: a detour waypoint abeam of the first contact, on either
+/// side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's side
+/// radius out; the cheapest clear one is kept, else the one whose first contact comes latest is
+/// repaired again (at most four detours).
+std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                              std::vector<Eigen::Vector2d> waypoints, double side_m) {
+  Route r = screen_route(w, loop, start, waypoints);
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (r.status == PlanStatus::exact) return r;
+    if (r.status != PlanStatus::failed_check || r.check.trajectory.empty()) return std::nullopt;
+    const auto& c = r.check.trajectory.back().state;
+    const Eigen::Vector2d p(c.x_W_m, c.y_W_m);
+    std::size_t leg = 0;
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i + 1 < r.waypoints_W.size(); ++i) {
+      const Eigen::Vector2d a = r.waypoints_W[i], d = r.waypoints_W[i + 1] - a;
+      const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
+      const double dist = (a + t * d - p).norm();
+      if (dist < nearest) {
+        nearest = dist;
+        leg = i;
+      }
+    }
+    const Eigen::Vector2d d = (r.waypoints_W[leg + 1] - r.waypoints_W[leg]).normalized();
+    const Eigen::Vector2d normal(-d.y(), d.x());
+    std::optional<Route> best_clear;
+    Route furthest = r;
+    for (double k : {2.0, 4.0, 8.0}) {
+      for (double side : {1.0, -1.0}) {
+        std::vector<Eigen::Vector2d> wp = r.waypoints_W;
+        wp.insert(wp.begin() + static_cast<long>(leg) + 1, p + side * k * side_m * normal);
+        Route cand = screen_route(w, loop, start, wp);
+        if (cand.status == PlanStatus::exact) {
+          if (!best_clear || cand.check.cost < best_clear->check.cost) best_clear = cand;
+        } else if (cand.status == PlanStatus::failed_check && cand.check.contact_time_s.value_or(0.0) >
+                                                                   furthest.check.contact_time_s.value_or(0.0)) {
+          furthest = cand;
+        }
+      }
+      if (best_clear) return best_clear;
+    }
+    if (furthest.waypoints_W.size() == r.waypoints_W.size()) return std::nullopt;  // no progress
+    r = furthest;
+  }
+  return r.status == PlanStatus::exact ? std::optional<Route>(r) : std::nullopt;
+}
+
+/// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
+/// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
+/// single waypoints, until nothing improves or the time is up.
+int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start, Route* best,
+             const ChartClearance& chart, const std::function<bool()>& stop) {
+  // A direct leg must keep at least the beam from the chart before it is worth sailing.
+  const double need = w.scenario().own.ship.particulars.beam_m;
+  int removed = 0;
+  bool improved = true;
+  while (improved && !stop()) {
+    improved = false;
+    const std::size_t n = best->waypoints_W.size();
+    // Runs (i, j): waypoints i+1 .. j-1 removed; longest first.
+    for (std::size_t span = n - 1; span >= 2 && !improved && !stop(); --span) {
+      for (std::size_t i = 0; i + span < n && !improved && !stop(); ++i) {
+        if (!chart.segment_clear(best->waypoints_W[i], best->waypoints_W[i + span], need)) continue;
+        std::vector<Eigen::Vector2d> wp(best->waypoints_W.begin(), best->waypoints_W.begin() + static_cast<long>(i) + 1);
+        wp.insert(wp.end(), best->waypoints_W.begin() + static_cast<long>(i + span), best->waypoints_W.end());
+        auto r = sail_route(w, loop, start, wp);
+        if (r && r->check.cost < best->check.cost) {
+          removed += static_cast<int>(span) - 1;
+          r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
+          *best = std::move(*r);
+          improved = true;
+        }
+      }
+    }
+  }
+  return removed;
+}
+
+/// The waypoints of an OMPL course-control path: the start, every control's end, the goal's centre.
+std::vector<Eigen::Vector2d> waypoints_of(const oc::PathControl& path, const world::Goal& goal) {
+  std::vector<Eigen::Vector2d> wp;
+  for (unsigned i = 0; i < static_cast<unsigned>(path.getStateCount()); ++i) {
+    const auto* p = path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+    const Eigen::Vector2d q(p->values[0], p->values[1]);
+    if (wp.empty() || (q - wp.back()).norm() > 1.0) wp.push_back(q);
+  }
+  if (wp.size() >= 2 && (wp.back() - goal.p_W).norm() <= goal.radius_m) wp.back() = goal.p_W;
+  else wp.push_back(goal.p_W);
+  return wp;
+}
+
+}  // namespace
+
 PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const world::Scenario& sc = world->scenario();
   const auto& part = sc.own.ship.particulars;
+  const bool course = sc.planner.control == world::ControlMode::course;
   PlanResult out;
   out.planner = sc.planner.name;
   out.seed = seed;
+
+  // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
+  out.guide = find_guide(*world, start);
+  if (!out.guide.found) {
+    out.status = PlanStatus::unreachable;
+    out.diagnostics.push_back("the goal cannot be reached on the chart: " + out.guide.reason);
+    out.planning_time_s = seconds_since(t0);
+    return out;
+  }
+  const bool use_guide = sc.planner.guide;
+  const ChartClearance chart(sc.map, part.beam_m);
 
   const SpaceBounds b = bounds_of(sc);
   auto space = make_state_space(b, part.length_m);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 1);
   ob::RealVectorBounds cb(1);
-  cb.setLow(-part.rudder.max_rad);
-  cb.setHigh(part.rudder.max_rad);
+  cb.setLow(course ? -units::kPi : -part.rudder.max_rad);
+  cb.setHigh(course ? units::kPi : part.rudder.max_rad);
   cspace->setBounds(cb);
   // Every OMPL generator of this call is seeded from its own stream (thread-independent results).
   auto seeds = std::make_shared<SeedStream>(seed);
   const double length = part.length_m;
-  space->setStateSamplerAllocator([seeds, length](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<ShipStateSampler>(s, seeds->next(), length);
+  Corridor corridor;
+  if (use_guide) corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * length), 0.5};
+  space->setStateSamplerAllocator([seeds, length, corridor](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<ShipStateSampler>(s, seeds->next(), length, corridor);
   });
-  cspace->setControlSamplerAllocator([seeds](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
+  cspace->setControlSamplerAllocator([seeds, course](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
+    if (course) return std::make_shared<CourseSampler>(c, seeds->next());
     return std::make_shared<RudderSampler>(c, seeds->next());
   });
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   const double speed = sc.own.speed_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
-  // Validity is checked at every propagation step: a quarter of a ship length of travel.
-  const double step_s = 0.9 * kCheckSpacingOverL * part.length_m / speed;  // 0.9: drift up to 25°
+  const ClosedLoop loop = closed_loop_for(sc, speed);
+  // Validity is checked at every propagation step: a quarter of a ship length of travel, two
+  // autopilot periods (closed_loop.hpp).
+  const double step_s = 2.0 * loop.period_s;
   si->setPropagationStepSize(step_s);
-  si->setMinMaxControlDuration(1, 8);
-  si->setStatePropagator([&model, speed](const ob::State* from, const oc::Control* c, double duration,
-                                         ob::State* to) {
-    motion::ShipState s = to_ship_state(from, speed);
-    const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
-    s = motion::propagate(model, s, order, duration, 1.0);
-    from_ship_state(s, to);
-  });
+  if (course) {
+    // Legs from a ship length to 20 (6 km for a VLCC).
+    si->setMinMaxControlDuration(4, 80);
+    si->setDirectedControlSamplerAllocator([speed](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
+      return std::make_shared<CourseDirectedSampler>(s, speed);
+    });
+    si->setStatePropagator([&loop](const ob::State* from, const oc::Control* c, double duration, ob::State* to) {
+      motion::ShipState s = to_ship_state(from, loop.model.speed_mps());
+      const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
+      const int n = std::max(1, static_cast<int>(std::lround(duration / loop.period_s)));
+      for (int i = 0; i < n; ++i) s = loop.step(s, order);
+      from_ship_state(s, to);
+    });
+  } else {
+    si->setMinMaxControlDuration(1, 8);
+    si->setStatePropagator([&model, speed](const ob::State* from, const oc::Control* c, double duration,
+                                           ob::State* to) {
+      motion::ShipState s = to_ship_state(from, speed);
+      const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
+      s = motion::propagate(model, s, order, duration, 1.0);
+      from_ship_state(s, to);
+    });
+  }
   si->setStateValidityChecker(std::make_shared<ShipValidityChecker>(si, *world, sc.planner.domain_hard));
   si->setup();
 
@@ -138,6 +383,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   from_ship_state(start, start_state.get());
   if (!si->isValid(start_state.get())) {
     out.diagnostics.push_back("the start state is not valid (hull contact, or out of the map's bounds)");
+    out.planning_time_s = seconds_since(t0);
     return out;
   }
   pdef->addStartState(start_state);
@@ -166,24 +412,67 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   };
 
   // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the
-  // limit), the dense re-check measures it with the true objective, and the cheapest clear route
-  // is kept. The passes explore different homotopy classes (sides of islands and ships), which one
-  // tree of the control planners refines only slowly. With stop_at_first_solution, one pass.
+  // limit); its route is shortened (course control) and measured with the true objective, and
+  // the cheapest clear route is kept. With stop_at_first_solution, the first route found.
   const int budget = sc.planner.iterations;
   int count = 0;
   const ob::PlannerTerminationCondition limit(
       budget > 0 ? ob::PlannerTerminationCondition([&count, budget] { return ++count > budget; })
                  : ob::timedPlannerTerminationCondition(deadline_s));
+  // Shortcut searches count against the same budget: one screening counts as 200 iterations.
+  const std::function<bool()> stop_shortcuts = [&] {
+    if (budget > 0) {
+      count += 200;
+      return count > budget;
+    }
+    return seconds_since(t0) > deadline_s;
+  };
   const bool first_only = sc.planner.stop_at_first_solution;
   VerifyOptions vo;
   vo.check_spacing_m = kDenseCheckSpacingOverL * part.length_m;
   int passes = 0, failed_checks = 0;
-  goal->start_clock();
-  const auto since_start = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  Route best;
+  const auto consider = [&](Route r) {
+    r.check = verify(*world, start, r.controls, vo);  // the exact re-check of what is reported
+    r.status = status_of(r.check);
+    if (r.status == PlanStatus::failed_check) {
+      ++failed_checks;
+      if (best.status == PlanStatus::no_solution) {
+        best.status = PlanStatus::failed_check;
+        out.diagnostics.push_back("a planner's path touches '" + r.check.contact_id + "' at t = " +
+                                  std::to_string(r.check.contact_time_s.value_or(0.0)) + " s in the dense re-check");
+      }
+      return;
+    }
+    if (!out.first_solution_time_s && r.status == PlanStatus::exact) out.first_solution_time_s = seconds_since(t0);
+    if (better(r, best)) best = std::move(r);
   };
-  while (!limit()) {
-    const double pass_start = since_start();
+
+  // The seed: the guide sailed with the autopilot.
+  if (course && use_guide) {
+    const domain::Radii q = world->own_domain(objective_pose(sc, start)).radii();
+    const double side = std::max({part.length_m, q.starb_m, q.port_m});
+    if (auto seeded = repaired(*world, loop, start, out.guide.waypoints_W, side)) {
+      const bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
+      consider(*seeded);  // the first solution
+      out.diagnostics.push_back(best.status != PlanStatus::exact ? "the guide, sailed by the autopilot, failed the dense re-check"
+                                : detoured ? "the guide, sailed by the autopilot with detours for traffic, is clear: the first route"
+                                           : "the guide, sailed by the autopilot, is clear: the first route");
+      // Shortened within half the time (or budget), leaving the rest for other routes.
+      const std::function<bool()> half = [&] {
+        if (budget > 0) {
+          count += 200;
+          return count > budget / 2;
+        }
+        return seconds_since(t0) > 0.5 * deadline_s;
+      };
+      if (!first_only && shortcut(*world, loop, start, &*seeded, chart, half) > 0) consider(std::move(*seeded));
+    } else {
+      out.diagnostics.push_back("the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): searching");
+    }
+  }
+  goal->start_clock();
+  while (!limit() && !(first_only && best.status == PlanStatus::exact)) {
     goal->start_clock();
     const ob::PlannerTerminationCondition ptc([&limit, &goal] { return limit() || goal->first_reached_s() >= 0.0; });
     pdef->clearSolutionPaths();
@@ -192,49 +481,57 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     planner->setup();
     const ob::PlannerStatus status = planner->solve(ptc);
     ++passes;
-    if (goal->first_reached_s() >= 0.0 && out.first_solution_time_s < 0.0) {
-      out.first_solution_time_s = pass_start + goal->first_reached_s();
-    }
     if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION) continue;
     auto path = pdef->getSolutionPath()->as<oc::PathControl>();
-    std::vector<ControlSegment> controls;
-    for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
-      controls.push_back({path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values[0],
-                          path->getControlDuration(i)});
-    }
-    const VerifyResult check = verify(*world, start, controls, vo);
-    if (!check.clear) {
-      ++failed_checks;
-      if (out.status == PlanStatus::no_solution) {
-        out.status = PlanStatus::failed_check;
-        out.diagnostics.push_back("a planner's path touches '" + check.contact_id + "' at t = " +
-                                  std::to_string(check.contact_time_s) + " s in the dense re-check");
+    Route r;
+    if (course && status == ob::PlannerStatus::EXACT_SOLUTION) {
+      // Re-sailed along its waypoints (the leg ends), then shortened.
+      const std::vector<Eigen::Vector2d> wp = waypoints_of(*path, sc.goal);
+      auto sailed = sail_route(*world, loop, start, simplified(wp, part.length_m));
+      if (!sailed) sailed = sail_route(*world, loop, start, wp);
+      if (sailed) {
+        if (!first_only) shortcut(*world, loop, start, &*sailed, chart, stop_shortcuts);
+        r = std::move(*sailed);
       }
-      continue;
     }
-    const PlanStatus st = check.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
-    const bool better = out.trajectory.empty() ||
-                        (st == PlanStatus::exact && out.status != PlanStatus::exact) ||
-                        (st == out.status && (st == PlanStatus::exact ? check.cost < out.cost
-                                                                      : check.goal_distance_m < out.goal_distance_m));
-    if (better) {
-      out.status = st;
-      out.planner_cost = path->asGeometric().cost(pdef->getOptimizationObjective()).value();
-      out.cost = check.cost;
-      out.min_clearance_m = check.min_clearance_m;
-      out.max_intrusion_degree = check.max_intrusion_degree;
-      out.goal_distance_m = check.goal_distance_m;
-      out.trajectory = check.trajectory;
-      out.duration_s = duration_s(out.trajectory);
-      out.length_m = path_length_m(out.trajectory);
-      last_controls = controls;
-      last_start_t = start.t_s;
+    if (r.controls.empty()) {
+      for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
+        const double v = path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values[0];
+        if (course) r.controls.push_back({0.0, path->getControlDuration(i), v});
+        else r.controls.push_back({v, path->getControlDuration(i), std::nullopt});
+      }
     }
-    if (first_only && out.status == PlanStatus::exact) break;
+    consider(std::move(r));
   }
-  out.diagnostics.push_back(std::to_string(passes) + " planner passes (" + sc.planner.name + "), " +
-                            std::to_string(failed_checks) + " failed the dense re-check");
-  out.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
+    out.status = best.status;
+    out.cost = best.check.cost;
+    out.min_clearance_m = best.check.min_clearance_m;
+    out.max_intrusion_degree = best.check.max_intrusion_degree;
+    out.goal_distance_m = best.check.goal_distance_m;
+    out.trajectory = best.check.trajectory;
+    out.waypoints_W = best.waypoints_W;
+    out.shortcuts = best.shortcuts;
+    out.duration_s = duration_s(out.trajectory);
+    out.length_m = path_length_m(out.trajectory);
+    out.planner_cost = out.cost;
+    last_controls = best.controls;
+    last_start_t = start.t_s;
+  } else {
+    out.status = best.status;
+  }
+  out.quality = route_quality(out.trajectory, part.length_m, reference_length_m(out.guide, sc.goal));
+  out.diagnostics.push_back(std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
+                            world::to_string(sc.planner.control) + " control), " + std::to_string(failed_checks) +
+                            " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
+                            " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
+  if (out.status != PlanStatus::exact) {
+    out.diagnostics.push_back(out.status == PlanStatus::approximate
+                                  ? "no route reaches the goal disk in the time; the closest ends " +
+                                        std::to_string(static_cast<long>(out.goal_distance_m)) + " m from it"
+                                  : "no clear route was found in the time (traffic or narrow water); try a longer time");
+  }
+  out.planning_time_s = seconds_since(t0);
   return out;
 }
 
@@ -261,7 +558,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   double t = impl_->last_start_t;
   for (const ControlSegment& c : impl_->last_controls) {
     const double end = t + c.duration_s;
-    if (end > own.t_s + 1e-9) remaining.push_back({c.rudder_order_rad, end - std::max(t, own.t_s)});
+    if (end > own.t_s + 1e-9) remaining.push_back({c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad});
     t = end;
   }
   world::Scenario sc = impl_->world->scenario();

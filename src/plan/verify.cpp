@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "dqsd/motion/propagate.hpp"
+#include "dqsd/plan/closed_loop.hpp"
+#include "dqsd/plan/objective.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 
 namespace dqsd::plan {
@@ -76,59 +78,63 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const auto& part = sc.own.ship.particulars;
   const double speed = start.u_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
+  const ClosedLoop loop = closed_loop_for(sc, speed);
   const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
   const double check_dt = spacing / (speed / 0.9);
-  const auto& w = sc.planner;
-  const double dmax = part.rudder.max_rad;
 
   VerifyResult r;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   motion::ShipState s = start;
-  double last_rate = -1.0;
-  double last_knot_t = -INFINITY;
-  const auto visit = [&](const motion::ShipState& st, double order) {
-    world::OwnPose pose{{st.x_W_m, st.y_W_m}, st.psi_rad, st.u_mps, order, st.t_s};
+  double last_rate = 0.0, last_knot_t = -INFINITY;
+  bool first = true;
+  // Checks a state: contact, clearance, intrusions; returns the objective's rate there.
+  const auto visit = [&](const motion::ShipState& st) {
+    const world::OwnPose pose = objective_pose(sc, st);
     std::string id;
-    if (r.clear && exact_contact(world, pose, &id)) {
+    if (r.clear && (options.exact ? exact_contact(world, pose, &id) : !world.hull_clear(pose, &id))) {
       r.clear = false;
       r.contact_id = id;
       r.contact_time_s = st.t_s;
     }
-    r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
-    const world::ClearanceReport rep = world.intrusions(pose);
-    r.max_intrusion_degree = std::max(r.max_intrusion_degree, rep.max_degree());
-    return w.w_time + w.w_domain * rep.sum_of_degrees() +
-           w.w_rudder * (st.delta_rad / dmax) * (st.delta_rad / dmax);
+    if (options.exact) r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
+    const CostRate c = cost_rate(world, st);
+    r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
+    return c.rate;
   };
-  const auto add_knot = [&](const motion::ShipState& st, double order) {
-    r.trajectory.push_back({st, order});
-    last_knot_t = st.t_s;
+  // A step of h under `order` from the current state, which is a knot holding that order.
+  const auto advance = [&](double order, double h, bool last_of_segment) {
+    if (first) {
+      last_rate = visit(s);
+      r.trajectory.push_back({s, order});
+      last_knot_t = s.t_s;
+      first = false;
+    } else if (!r.trajectory.empty() && r.trajectory.back().state.t_s == s.t_s) {
+      r.trajectory.back().rudder_order_rad = order;  // the order changes at this knot
+    }
+    const double t0 = s.t_s;
+    s = motion::propagate(model, s, order, h, options.max_rk4_step_s);
+    const double rate = visit(s);
+    r.cost += 0.5 * (rate + last_rate) * (s.t_s - t0);
+    last_rate = rate;
+    if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 || last_of_segment) {
+      r.trajectory.push_back({s, order});
+      last_knot_t = s.t_s;
+    }
   };
-  double prev_t = s.t_s;
   for (const ControlSegment& c : controls) {
+    if (!options.exact && !r.clear) break;
+    if (c.course_order_rad) {
+      const int n = std::max(1, static_cast<int>(std::lround(c.duration_s / loop.period_s)));
+      for (int i = 0; i < n; ++i) advance(loop.pilot.order(s, *c.course_order_rad), loop.period_s, i + 1 == n);
+      continue;
+    }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / check_dt - 1e-9)));
-    const double h = c.duration_s / n;
-    if (last_rate < 0.0) {
-      last_rate = visit(s, c.rudder_order_rad);
-      add_knot(s, c.rudder_order_rad);
-    } else if (!r.trajectory.empty()) {
-      r.trajectory.back().rudder_order_rad = c.rudder_order_rad;  // the order changes at this knot
-    }
-    for (int i = 0; i < n; ++i) {
-      s = motion::propagate(model, s, c.rudder_order_rad, h, options.max_rk4_step_s);
-      const double rate = visit(s, c.rudder_order_rad);
-      r.cost += 0.5 * (rate + last_rate) * (s.t_s - prev_t);
-      last_rate = rate;
-      prev_t = s.t_s;
-      if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 || i + 1 == n) {
-        add_knot(s, c.rudder_order_rad);
-      }
-    }
+    for (int i = 0; i < n; ++i) advance(c.rudder_order_rad, c.duration_s / n, i + 1 == n);
   }
   if (controls.empty()) {
-    visit(s, 0.0);
-    add_knot(s, 0.0);
+    visit(s);
+    r.trajectory.push_back({s, 0.0});
   }
   r.goal_distance_m = std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
   return r;
@@ -136,8 +142,6 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
 
 VerifyResult measure(const world::World& world, const Trajectory& states, double check_spacing_m) {
   const world::Scenario& sc = world.scenario();
-  const auto& w = sc.planner;
-  const double dmax = sc.own.ship.particulars.rudder.max_rad;
   VerifyResult r;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   r.trajectory = states;
@@ -145,7 +149,7 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
   Eigen::Vector2d last_p(INFINITY, INFINITY);
   for (std::size_t i = 0; i < states.size(); ++i) {
     const motion::ShipState& st = states[i].state;
-    const world::OwnPose pose{{st.x_W_m, st.y_W_m}, st.psi_rad, st.u_mps, states[i].rudder_order_rad, st.t_s};
+    const world::OwnPose pose = objective_pose(sc, st);
     std::string id;
     if (r.clear && exact_contact(world, pose, &id)) {
       r.clear = false;
@@ -154,10 +158,9 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
     }
     if (i + 1 < states.size() && i > 0 && (pose.p_W - last_p).norm() < check_spacing_m) continue;
     r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
-    const world::ClearanceReport rep = world.intrusions(pose);
-    r.max_intrusion_degree = std::max(r.max_intrusion_degree, rep.max_degree());
-    const double rate = w.w_time + w.w_domain * rep.sum_of_degrees() +
-                        w.w_rudder * (st.delta_rad / dmax) * (st.delta_rad / dmax);
+    const CostRate c = cost_rate(world, st);
+    r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
+    const double rate = c.rate;
     if (std::isfinite(last_p.x())) r.cost += 0.5 * (rate + last_rate) * (st.t_s - last_t);
     last_rate = rate;
     last_t = st.t_s;

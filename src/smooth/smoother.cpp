@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "ipopt_adapter.hpp"
@@ -34,7 +35,7 @@ State6 pack(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m, s.psi_rad, s
 std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
   std::vector<plan::ControlSegment> c;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s});
+    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s, std::nullopt});
   }
   return c;
 }
@@ -151,9 +152,11 @@ struct RudderFit {
   domain::Radii base, slope;
 };
 RudderFit fit_rudder(const world::World& w, const world::OwnPose& pose, double small_rudder, double max_rudder) {
+  // The objective's δ₀ is the navigator's evasive rudder (plan/objective.hpp, DESIGN.md §5.5),
+  // not the order of the moment: both ends of the fit take it, so the slopes come out zero and
+  // the NLP's domains are the re-check's. (The fit stays for a δ₀ schedule that may vary.)
   world::OwnPose lo = pose, hi = pose;
-  lo.rudder_order_rad = small_rudder;
-  hi.rudder_order_rad = max_rudder;
+  lo.rudder_order_rad = hi.rudder_order_rad = w.scenario().planner.evasive_rudder_rad;
   const domain::Radii a = w.own_domain(lo).radii(), b = w.own_domain(hi).radii();
   const double du = 1.0 / small_rudder - 1.0 / max_rudder;
   const auto one = [&](double ra, double rb, double* base, double* slope) {
@@ -361,6 +364,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * part.length_m;
   const plan::VerifyResult before = plan::verify(world, start, controls_of(route), vo);
   r.cost_before = r.cost_after = before.cost;
+  const int input_reversals = plan::route_quality(route, part.length_m).course_reversals;
   r.min_clearance_m = before.min_clearance_m;
   r.max_intrusion_degree = before.max_intrusion_degree;
   if (!before.clear || before.goal_distance_m > 0.0) {
@@ -414,7 +418,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     Reference sol;
     nlp.unpack(out.x.data(), &sol.knots, &sol.orders, &sol.h_s);
     std::vector<plan::ControlSegment> controls;
-    for (double d : sol.orders) controls.push_back({d, sol.h_s});
+    for (double d : sol.orders) controls.push_back({d, sol.h_s, std::nullopt});
     const plan::VerifyResult check = plan::verify(world, start, controls, vo);
     // The re-simulated state at each interval's end against the NLP's knot.
     double dev = 0.0;
@@ -445,6 +449,17 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       continue;
     }
     r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " + std::to_string(dev) + " m");
+    // A navigator would not trade seconds for weaving: a round that adds course reversals to the
+    // route it started from (plan/route_quality) is not accepted, however cheap.
+    const int reversals = plan::route_quality(check.trajectory, part.length_m).course_reversals;
+    if (reversals > input_reversals) {
+      r.diagnostics.back() += "; not kept: " + std::to_string(reversals) + " course reversals, the route had " +
+                              std::to_string(input_reversals);
+      if (!any_accepted) failure = SmoothStatus::not_better;
+      st.trust_m *= 0.5;
+      if (st.trust_m < kMinTrustOverL * part.length_m) break;
+      continue;
+    }
     if (check.cost >= best_cost) {
       // The linearisation did not hold this far from the reference: try closer to it.
       if (!any_accepted) failure = SmoothStatus::not_better;

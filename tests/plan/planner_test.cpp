@@ -11,6 +11,7 @@
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "route_checks.hpp"
+#include "test_tier.hpp"
 
 namespace dqsd::plan {
 namespace {
@@ -92,13 +93,44 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   EXPECT_LT(r_off.duration_s, r_on.duration_s);  // the price: a longer passage
 }
 
-TEST(Planner, UnreachableGoalGivesNoRouteWithinTheBudget) {
-  world::Scenario sc = io::read_scenario(DQSD_TEST_DATA "/closed-bay.yaml");
-  sc.planner.iterations = 5000;
+// The goal lies in a lake inside a ring of land: the guide finds no water path even at half a
+// beam of clearance, and the planner says so at once (no sampling), in both control modes.
+TEST(Planner, UnreachableGoalIsReportedAsUnreachable) {
+  for (auto mode : {world::ControlMode::course, world::ControlMode::rudder}) {
+    world::Scenario sc = io::read_scenario(DQSD_TEST_DATA "/closed-bay.yaml");
+    sc.planner.iterations = 5000;
+    sc.planner.control = mode;
+    Planner planner(sc);
+    const PlanResult r = planner.plan(60.0);
+    EXPECT_FALSE(r.has_route());
+    EXPECT_EQ(r.status, PlanStatus::unreachable);
+    EXPECT_FALSE(r.guide.found);
+    ASSERT_FALSE(r.diagnostics.empty());
+    EXPECT_NE(r.diagnostics.front().find("cannot be reached"), std::string::npos) << r.diagnostics.front();
+  }
+}
+
+// Course control: the route is the guide's legs, sailed by the autopilot; its figures are a
+// navigator's (no loops, mostly straight), and re-checking its orders gives the same route.
+TEST(Planner, CourseControlRoutesAreLegs) {
+  world::Scenario sc = load("strait-crossing.yaml", dqsd::testing::tier_iterations(20000, 5000));
+  sc.planner.control = world::ControlMode::course;
   Planner planner(sc);
   const PlanResult r = planner.plan(60.0);
-  EXPECT_FALSE(r.has_route());
-  EXPECT_NE(r.status, PlanStatus::exact);
+  ASSERT_EQ(r.status, PlanStatus::exact);
+  ASSERT_TRUE(r.guide.found);
+  EXPECT_GE(r.waypoints_W.size(), 2u);
+  EXPECT_EQ(r.quality.self_intersections, 0);
+  EXPECT_GE(r.quality.legs, 1);
+  EXPECT_LE(r.quality.course_reversals, 2 * r.quality.legs);
+  EXPECT_GE(r.quality.straight_fraction, 0.6);
+  ASSERT_TRUE(r.quality.length_ratio.has_value());
+  EXPECT_LT(*r.quality.length_ratio, 1.15);
+  EXPECT_GT(*r.quality.length_ratio, 0.95);  // the guide is the shortest clear path: a route can't beat it by much
+  const world::World w(planner.scenario());
+  expect_clear_by_brute_force(w, r.trajectory);
+  expect_within_rudder_limits(planner.scenario(), r.trajectory);
+  expect_dense_knots(planner.scenario(), r.trajectory);
 }
 
 TEST(Planner, UnknownPlannerNameIsRejected) {

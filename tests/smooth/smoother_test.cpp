@@ -10,14 +10,16 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/plan/route_quality.hpp"
 #include "route_checks.hpp"
+#include "test_tier.hpp"
 
 namespace dqsd::smooth {
 namespace {
 
 world::Scenario load(const std::string& name) {
   world::Scenario s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
-  s.planner.iterations = 60000;
+  s.planner.iterations = dqsd::testing::tier_iterations(60000, 15000);
   s.planner.seed = 1;
   // No wall-clock limit in tests: Ipopt stops on its own criteria, so results do not depend on
   // the machine's speed (or a sanitizer's slowdown).
@@ -28,17 +30,28 @@ world::Scenario load(const std::string& name) {
 
 class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 
+// The planner's routes are legs sailed by the autopilot (course control), often near the cheapest
+// already; the smoother then may find nothing better (not_better), and must then hand back the
+// planner's route unchanged. When it smooths, the route is cheaper, no more weaving, and clear.
 TEST_P(SmoothedMap, CheaperSmootherAndClear) {
+  DQSD_SKIP_IN_FAST_TIER_IF(std::string(GetParam()) == "large.yaml", "the large map runs in the Release stage");
   plan::Planner planner(load(GetParam()));
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route()) << GetParam();
   const world::World world(planner.scenario());
   const SmoothResult r = smooth(world, planned.trajectory);
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
+  const double L = world.scenario().own.ship.particulars.length_m;
+  if (r.status == SmoothStatus::not_better) {
+    ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
+    EXPECT_EQ(r.cost_after, r.cost_before);
+    return;
+  }
   ASSERT_EQ(r.status, SmoothStatus::smoothed) << r.solver_status;
   EXPECT_LE(r.cost_after, r.cost_before);
-  EXPECT_LT(r.rudder_reversals_after, r.rudder_reversals_before);
-  const double L = world.scenario().own.ship.particulars.length_m;
+  EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals,
+            plan::route_quality(planned.trajectory, L).course_reversals);
+  EXPECT_EQ(plan::route_quality(r.trajectory, L).self_intersections, 0);
   EXPECT_LT(r.max_resim_deviation_m, 0.1 * L);
   // Independently of the smoother's own check: the returned knots by the exact polygon tests,
   // and the rudder within its limits.
@@ -47,7 +60,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   // Its cost as the planner's dense re-check computes it from its orders.
   std::vector<plan::ControlSegment> controls;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
-    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s});
+    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt});
   }
   plan::VerifyOptions vo;
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * L;
@@ -69,11 +82,11 @@ INSTANTIATE_TEST_SUITE_P(ShippedMaps, SmoothedMap,
                            return n;
                          });
 
-// One Ipopt iteration cannot give a converged, verified route: the planner's route must come back
-// exactly, with a status that says why.
+// A re-simulation can never match the NLP's knots to a nanometre: every round fails the re-check,
+// and the planner's route must come back exactly, with a status that says why.
 TEST(Smoother, FailureReturnsThePlannersRoute) {
   world::Scenario sc = load("open-sea-crossing-port.yaml");
-  sc.smoothing.max_iterations = 1;
+  sc.smoothing.max_deviation_m = 1e-9;
   sc.smoothing.rounds = 1;
   plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);

@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "dqsd/plan/guide.hpp"
+#include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/scenario.hpp"
 
@@ -14,6 +18,7 @@ enum class PlanStatus {
   exact,        ///< reaches the goal region, verified
   approximate,  ///< the closest the planner came, verified clear, but outside the goal region
   no_solution,  ///< nothing clear was found in the time
+  unreachable,  ///< the goal cannot be reached from the start on the static chart (see diagnostics)
   failed_check, ///< the planner's path failed the dense re-check (never reported as a route)
 };
 const char* to_string(PlanStatus s);
@@ -24,7 +29,7 @@ struct PlanResult {
   std::string planner;
   unsigned seed = 0;
   double planning_time_s = 0.0;
-  double first_solution_time_s = -1.0;  ///< -1: none
+  std::optional<double> first_solution_time_s;
   double planner_cost = 0.0;            ///< the planner's own estimate (states at segment ends)
   double cost = 0.0;                    ///< the same objective integrated on the dense re-check
   double duration_s = 0.0;
@@ -33,6 +38,12 @@ struct PlanResult {
   double max_intrusion_degree = 0.0;
   double goal_distance_m = 0.0;         ///< from the last state to the goal region (0 inside)
   Trajectory trajectory;                ///< knots at every propagation step
+  /// The waypoints the route was sailed along (course control): the start, the turning points and
+  /// the end; empty for rudder control.
+  std::vector<Eigen::Vector2d> waypoints_W;
+  GuideResult guide;                    ///< the chart-wide guide (found = false if not used)
+  RouteQuality quality;                 ///< the route's shape, length_ratio against the guide
+  int shortcuts = 0;                    ///< waypoints removed by the shortcut search
   std::vector<std::string> diagnostics;
 
   bool has_route() const { return status == PlanStatus::exact; }
@@ -49,6 +60,8 @@ class Planner {
 
   /// Plans from the scenario's start within deadline_s of wall-clock time (or the scenario's
   /// iteration budget when it sets one). Anytime: the best solution by the deadline is returned.
+  /// With course control: the guide is sailed first (the seed), then OMPL passes look for other
+  /// routes (around traffic), and every route found is shortened by removing waypoints.
   PlanResult plan(double deadline_s);
 
   /// Plans again from a new own state with updated traffic; the previous route's remaining part is

@@ -1,6 +1,7 @@
 #pragma once
 // The dense re-check of a control sequence: re-propagate from the start and test every stretch of
 // at most check_spacing_m with the exact (brute-force) geometry, never the planner's own checks.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,25 +16,32 @@ namespace dqsd::plan {
 /// smoothing alike).
 inline constexpr double kDenseCheckSpacingOverL = 0.125;
 
-/// A rudder order held for a duration.
+/// One control of a route: a rudder order held for a duration (open loop) or, when
+/// course_order_rad is set, a course order held by the autopilot (plan/closed_loop) for a
+/// duration that is a whole number of its periods.
 struct ControlSegment {
   double rudder_order_rad = 0.0;
   double duration_s = 0.0;
+  std::optional<double> course_order_rad;
 };
 
 struct VerifyOptions {
   double check_spacing_m = 0.0;  ///< at most this far between checks (default L/4 when 0)
   double knot_spacing_s = 0.0;   ///< knots written to the trajectory (default: every check)
   double max_rk4_step_s = 1.0;   ///< the propagator's integration step
+  /// false: screening only, as the planner screens candidates (shortcuts): the world's FCL hull
+  /// test (with its hull margin) instead of the exact polygons, no clearances, and a stop at the
+  /// first contact. The cost is the same objective.
+  bool exact = true;
 };
 
 struct VerifyResult {
   bool clear = true;           ///< no hull contact with an area or a target anywhere
   std::string contact_id;      ///< first contact, if any
-  double contact_time_s = -1.0;
+  std::optional<double> contact_time_s;
   double min_clearance_m = 0.0;
   double max_intrusion_degree = 0.0;
-  double cost = 0.0;           ///< ∫ (w_time + w_domain Σ degrees + w_rudder (δ/δ_max)²) dt, trapezoid
+  double cost = 0.0;           ///< the objective (plan/objective.hpp), trapezoid over the checks
   double goal_distance_m = 0.0;
   Trajectory trajectory;
 };
@@ -41,6 +49,7 @@ struct VerifyResult {
 /// The own ship's yaw model for a scenario (linear or with the nonlinear terms, DESIGN.md §5.7).
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
 
+/// Course segments are checked at every autopilot period (the closed loop's knots).
 VerifyResult verify(const world::World& world, const motion::ShipState& start,
                     const std::vector<ControlSegment>& controls, const VerifyOptions& options = {});
 

@@ -28,8 +28,14 @@ struct Goal {
 /// Σ intrusion degrees + w_rudder · (δ/δ_max)²) dt. Defaults: a second of full intrusion (degree 1,
 /// the other ship at the own ship's position) costs as much as 10 minutes of sailing; a second at
 /// full rudder as much as 0.1 s of sailing.
+/// What one planner control is (DESIGN.md §9): a course order that the heading autopilot holds
+/// for a leg (closed loop, Kuwata et al. 2009), or a rudder order held for a time (open loop).
+enum class ControlMode { course, rudder };
+const char* to_string(ControlMode m);
+
 struct PlannerOptions {
-  std::string name = "sst";
+  std::string name = "rrt";
+  ControlMode control = ControlMode::course;
   double time_s = 5.0;
   unsigned seed = 1;
   bool seed_given = false;
@@ -39,6 +45,13 @@ struct PlannerOptions {
   bool domain_hard = false;   ///< any domain intrusion makes a state invalid
   int iterations = 0;         ///< > 0: an iteration budget instead of the wall-clock limit
   bool stop_at_first_solution = false;  ///< stop when the goal is first reached (not anytime)
+  /// δ₀ of the own DQSD when planning (DESIGN.md §5.5): the rudder the navigator would put on to
+  /// avoid, independent of the rudder of the moment, so that the objective never rewards turning.
+  double evasive_rudder_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  /// The autopilot's rudder limit for course changes (course control); a navigator turns a
+  /// laden ship with 10-20° of rudder and keeps hard over for emergencies.
+  double autopilot_rudder_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  bool guide = true;  ///< seed, bias and reference length from the chart-wide guide (plan/guide)
 };
 
 /// The trajectory smoother (src/smooth, DESIGN.md §3): an Ipopt NLP over knots of the planner's
@@ -48,7 +61,7 @@ struct SmoothingOptions {
   double time_s = 5.0;             ///< wall-clock limit (not used with a planner iteration budget), s
   int max_knots = 2000;            ///< shooting intervals at most
   double knot_spacing_s = 0.0;     ///< wanted interval; 0: the time to sail half a ship length
-  double substep_s = 3.0;          ///< RK4 step inside an interval, at most
+  double substep_s = 1.0;          ///< RK4 step inside an interval, at most (the propagator's: the NLP integrates what the re-check re-simulates)
   double w_rate = 0.1;             ///< cost of a second at the full rudder rate (as w_rudder)
   double trust_radius_m = 0.0;     ///< knots stay this close to the route they start from; 0: L
   double clearance_margin_m = 0.0; ///< extra clearance asked of the NLP; 0: max(2 m, L/100)

@@ -1,0 +1,44 @@
+#pragma once
+// Course orders with the autopilot in the loop (DESIGN.md §9; Kuwata et al., IEEE TCST 17(5),
+// 2009, "closed-loop RRT"): a leg is "turn to this course and hold it". The heading autopilot
+// (motion/heading_autopilot) samples the state every period_s and holds its rudder order
+// until the next sample (zero-order hold, as a digital autopilot does); the steering gear
+// (eq. 13) and the yaw model (eq. 8) follow. The planner's propagator, the dense re-check and the
+// guide's sailing all run this one loop, so the route the planner believes is the route re-checked.
+#include "dqsd/motion/heading_autopilot.hpp"
+#include <optional>
+#include <vector>
+
+#include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/world/scenario.hpp"
+
+namespace dqsd::plan {
+
+struct ClosedLoop {
+  motion::SwayYawModel model;
+  motion::HeadingAutopilot pilot;
+  double period_s = 1.0;     ///< autopilot sampling period (= the dense re-check's spacing in time)
+  double max_rk4_step_s = 1.0;
+  double turn_radius_m = 0.0;  ///< steady turn at the autopilot's rudder limit (for wheel-over points)
+
+  /// One autopilot period from s under a course order; *order gets the rudder order it held.
+  motion::ShipState step(const motion::ShipState& s, double course_order_rad, double* order = nullptr) const;
+};
+
+/// The loop for a scenario at its speed: the period is the time to sail the dense re-check's
+/// spacing (kDenseCheckSpacingOverL · L at 0.9 V, i.e. drift angles up to 25°), which is about a
+/// tenth of the yaw time constant; the autopilot's rudder limit is PlannerOptions::autopilot_rudder_rad.
+ClosedLoop closed_loop_for(const world::Scenario& scenario, double speed_mps);
+
+/// Course orders that sail from `start` along the legs between waypoints_W (the first is the
+/// start's position, the last the goal's centre): on each leg, the line-of-sight course
+/// (Fossen 2011, §10.3.2; lookahead 2 L) in steps of at most 0.5°, and the turn to the next leg
+/// at its wheel-over point, R tan(Δχ/2) + L before the waypoint (R: turn_radius_m). Stops inside
+/// the goal disk, within half its radius of the centre or past the last leg's end. None when the
+/// ship cannot follow them (a waypoint inside the turning circle, say) within twice the time.
+std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop& loop, const motion::ShipState& start,
+                                                               const std::vector<Eigen::Vector2d>& waypoints_W,
+                                                               const world::Goal& goal, double ship_length_m);
+
+}  // namespace dqsd::plan

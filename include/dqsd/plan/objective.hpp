@@ -1,0 +1,27 @@
+#pragma once
+// The planner's objective, written once (DESIGN.md §9): the cost rate at a state, which the OMPL
+// objective, the dense re-check (verify, measure), the smoother and the benchmark all call.
+//
+//   cost = ∫ (w_time + w_domain · Σ intrusion degrees + w_rudder · (δ/δ_max)²) dt
+//
+// δ is the actual rudder angle (the state's). The own DQSD is evaluated with δ₀ = the navigator's
+// evasive rudder (PlannerOptions::evasive_rudder_rad, DESIGN.md §5.5), never the rudder of the
+// moment: a domain that shrank as 1/δ whenever the ship turned would make snakes cheap.
+#include "dqsd/motion/ship_state.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::plan {
+
+/// The pose at which the objective evaluates the domains: δ₀ is the evasive rudder.
+world::OwnPose objective_pose(const world::Scenario& scenario, const motion::ShipState& s);
+
+struct CostRate {
+  double rate = 0.0;          ///< cost per second
+  double sum_of_degrees = 0.0;
+  double max_degree = 0.0;
+};
+
+/// The cost rate at a state (per second of the route).
+CostRate cost_rate(const world::World& world, const motion::ShipState& s);
+
+}  // namespace dqsd::plan

@@ -1,0 +1,80 @@
+#include "dqsd/plan/closed_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dqsd/motion/propagate.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
+
+namespace dqsd::plan {
+
+motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_order_rad, double* order) const {
+  const double o = pilot.order(s, course_order_rad);
+  if (order) *order = o;
+  return motion::propagate(model, s, o, period_s, max_rk4_step_s);
+}
+
+ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
+  const auto& part = sc.own.ship.particulars;
+  const double max_rudder = std::min(sc.planner.autopilot_rudder_rad, part.rudder.max_rad);
+  ClosedLoop loop{own_model(sc, speed_mps), motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
+                  kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9), 1.0, 0.0};
+  // The steady turn: the rudder limit held for 40 minutes (far beyond the yaw time constant).
+  motion::ShipState s;
+  s.u_mps = speed_mps;
+  s = motion::propagate(loop.model, s, max_rudder, 2400.0, 1.0);
+  loop.turn_radius_m = std::hypot(s.u_mps, s.v_mps) / std::max(1e-6, std::abs(s.r_radps));
+  return loop;
+}
+
+std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop& loop, const motion::ShipState& start,
+                                                               const std::vector<Eigen::Vector2d>& wp,
+                                                               const world::Goal& goal, double L) {
+  using Vec = Eigen::Vector2d;
+  constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
+  std::vector<ControlSegment> out;
+  if (wp.size() < 2) return out;
+  motion::ShipState s = start;
+  const double speed = std::max(0.1, start.u_mps);
+  const double lookahead = 2.0 * L;
+  for (std::size_t leg = 0; leg + 1 < wp.size(); ++leg) {
+    const Vec a = wp[leg], b = wp[leg + 1], d = b - a;
+    const double len = d.norm();
+    if (len < 1e-6) continue;
+    const Vec t = d / len;
+    const double chi = std::atan2(t.y(), t.x());
+    const bool last = leg + 2 == wp.size();
+    double wheel_over = 0.0;
+    if (!last) {
+      const Vec dn = wp[leg + 2] - b;
+      const double turn = std::abs(std::remainder(std::atan2(dn.y(), dn.x()) - chi, 2.0 * units::kPi));
+      const double cap = 0.5 * std::min(len, dn.norm());
+      wheel_over = turn < 0.5 * units::kPi ? std::min(cap, loop.turn_radius_m * std::tan(0.5 * turn) + L) : cap;
+    }
+    const Vec p0(s.x_W_m, s.y_W_m);
+    int budget = static_cast<int>(2.0 * ((b - p0).norm() + 2.0 * loop.turn_radius_m) / speed / loop.period_s) + 50;
+    while (true) {
+      const Vec p(s.x_W_m, s.y_W_m);
+      const double along = (p - a).dot(t);
+      if (last) {
+        const double to_goal = (p - goal.p_W).norm();
+        if (to_goal <= 0.5 * goal.radius_m || (along >= len && to_goal <= goal.radius_m)) break;
+      } else if (along >= len - wheel_over) {
+        break;
+      }
+      if (--budget < 0) return std::nullopt;
+      const double e = t.x() * (p - a).y() - t.y() * (p - a).x();  // + to starboard of the leg
+      const double los = chi + std::atan(-e / lookahead);
+      if (out.empty() || !out.back().course_order_rad ||
+          std::abs(std::remainder(los - *out.back().course_order_rad, 2.0 * units::kPi)) > kOrderStep_rad) {
+        out.push_back({0.0, 0.0, std::remainder(los, 2.0 * units::kPi)});
+      }
+      s = loop.step(s, *out.back().course_order_rad);
+      out.back().duration_s += loop.period_s;
+    }
+  }
+  return out;
+}
+
+}  // namespace dqsd::plan

@@ -1,0 +1,95 @@
+// Route-quality figures on hand-made routes: a straight line, a zig-zag, a loop.
+#include "dqsd/plan/route_quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace dqsd::plan {
+namespace {
+
+using Vec = Eigen::Vector2d;
+constexpr double L = 100.0;
+
+std::vector<Vec> line(Vec a, Vec b, int n) {
+  std::vector<Vec> p;
+  for (int i = 0; i <= n; ++i) p.push_back(a + (static_cast<double>(i) / n) * (b - a));
+  return p;
+}
+
+TEST(RouteQuality, StraightLineIsOneLegAndNoTurn) {
+  const RouteQuality q = route_quality(line({0, 0}, {5000, 0}, 100), L, 4000.0);
+  EXPECT_NEAR(q.length_m, 5000.0, 1e-9);
+  ASSERT_TRUE(q.length_ratio.has_value());
+  EXPECT_NEAR(*q.length_ratio, 1.25, 1e-12);
+  EXPECT_EQ(q.course_reversals, 0);
+  EXPECT_EQ(q.self_intersections, 0);
+  EXPECT_EQ(q.legs, 1);
+  EXPECT_NEAR(q.straight_fraction, 1.0, 1e-12);
+  EXPECT_NEAR(q.total_turn_deg, 0.0, 1e-9);
+  EXPECT_FALSE(route_quality(line({0, 0}, {5000, 0}, 10), L).length_ratio.has_value());
+}
+
+// Six legs of 1000 m at ±30° off north: five turns of 60° alternating, so four reversals.
+TEST(RouteQuality, ZigZagCountsLegsReversalsAndTurns) {
+  std::vector<Vec> p{{0, 0}};
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  for (int k = 0; k < 6; ++k) {
+    const Vec d = 1000.0 * Vec(c, k % 2 == 0 ? s : -s);
+    const std::vector<Vec> seg = line(p.back(), p.back() + d, 20);
+    p.insert(p.end(), seg.begin() + 1, seg.end());
+  }
+  const RouteQuality q = route_quality(p, L);
+  EXPECT_EQ(q.legs, 6);
+  EXPECT_EQ(q.course_reversals, 4);
+  EXPECT_NEAR(q.total_turn_deg, 5 * 60.0, 1e-6);
+  EXPECT_NEAR(q.straight_fraction, 1.0, 1e-12);
+  EXPECT_EQ(q.self_intersections, 0);
+}
+
+// A loop: east 1000 m, then three left turns of 90° (north, west 500 m, then south 2000 m),
+// whose last leg crosses the first once at (500, 0) in x-y.
+TEST(RouteQuality, LoopTurnsOneWayAndCrossesItselfOnce) {
+  std::vector<Vec> p;
+  const std::vector<Vec> corners = {{0, 0}, {1000, 0}, {1000, 1000}, {500, 1000}, {500, -1000}};
+  for (std::size_t i = 1; i < corners.size(); ++i) {
+    const std::vector<Vec> seg = line(corners[i - 1], corners[i], 25);
+    p.insert(p.end(), seg.begin() + (i == 1 ? 0 : 1), seg.end());
+  }
+  const RouteQuality q = route_quality(p, L);
+  EXPECT_EQ(q.course_reversals, 0);
+  EXPECT_EQ(q.legs, 4);
+  EXPECT_NEAR(q.total_turn_deg, 270.0, 1e-9);
+  EXPECT_EQ(q.self_intersections, 1);
+}
+
+// A full circle of radius 500 m in 400 chords: one turn direction, no leg, 360° of turning, and no
+// crossing (its ends meet but do not cross).
+TEST(RouteQuality, CircleIsAllTurn) {
+  std::vector<Vec> p;
+  for (int i = 0; i <= 400; ++i) {
+    const double a = 2.0 * M_PI * i / 400.0;
+    p.emplace_back(500.0 * std::sin(a), 500.0 * (1.0 - std::cos(a)));
+  }
+  const RouteQuality q = route_quality(p, L);
+  EXPECT_EQ(q.course_reversals, 0);
+  EXPECT_EQ(q.legs, 0);
+  EXPECT_NEAR(q.straight_fraction, 0.0, 1e-12);
+  EXPECT_NEAR(q.total_turn_deg, 360.0 - 360.0 / 400.0, 1e-6);
+  EXPECT_EQ(q.self_intersections, 0);
+}
+
+// A 4° wobble stays one leg (within ±2°); a 3° swing back and forth is below the 5° dead band.
+TEST(RouteQuality, SmallWobblesAreNeitherTurnsNorReversals) {
+  std::vector<Vec> p{{0, 0}};
+  for (int k = 0; k < 40; ++k) {
+    const double a = (k % 2 == 0 ? 1.5 : -1.5) * M_PI / 180.0;
+    p.push_back(p.back() + 100.0 * Vec(std::cos(a), std::sin(a)));
+  }
+  const RouteQuality q = route_quality(p, L);
+  EXPECT_EQ(q.legs, 1);
+  EXPECT_EQ(q.course_reversals, 0);
+}
+
+}  // namespace
+}  // namespace dqsd::plan
