@@ -26,6 +26,21 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
 
+/// The route-quality figures of a run (plan/route_quality.hpp); length_ratio against the guide.
+void set_quality(const plan::Trajectory& route, const world::Scenario& sc, const plan::GuideResult& guide, RunRecord* r) {
+  if (route.empty()) {
+    r->length_ratio = r->straight_fraction = r->total_turn_deg = kNaN;
+    return;
+  }
+  const plan::RouteQuality q = plan::route_quality(route, sc.own.ship.particulars.length_m, plan::reference_length_m(guide, sc.goal));
+  r->length_ratio = q.length_ratio.value_or(kNaN);
+  r->course_reversals = q.course_reversals;
+  r->self_intersections = q.self_intersections;
+  r->legs = q.legs;
+  r->straight_fraction = q.straight_fraction;
+  r->total_turn_deg = q.total_turn_deg;
+}
+
 bool is_baseline(const std::string& p) {
   const auto b = plan::baseline_names();
   return std::find(b.begin(), b.end(), p) != b.end();
@@ -77,9 +92,14 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
       r.cross_track_mmg_max_m = kNaN;
     }
     r.rudder_reversals = plan::rudder_reversals(p.trajectory);
+    set_quality(p.trajectory, sc, plan::chart_guide(sc), &r);  // the planner's reference length
     return r;
   }
-  sc.planner.name = planner;
+  // "NAME-rudder": the same planner with open-loop rudder orders (the first design), to compare.
+  const std::string suffix = "-rudder";
+  const bool rudder = planner.size() > suffix.size() && planner.compare(planner.size() - suffix.size(), suffix.size(), suffix) == 0;
+  sc.planner.name = rudder ? planner.substr(0, planner.size() - suffix.size()) : planner;
+  sc.planner.control = rudder ? world::ControlMode::rudder : world::ControlMode::course;
   sc.smoothing.enabled = c.smooth;
   plan::Planner pl(sc);
   const plan::PlanResult p = pl.plan(c.time_s);
@@ -110,6 +130,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   r.min_clearance_m = have ? finite_or_nan(clearance) : kNaN;
   r.max_intrusion_degree = have ? intrusion : kNaN;
   r.rudder_reversals = plan::rudder_reversals(route);
+  set_quality(route, pl.scenario(), p.guide, &r);
   if (have) {
     track(pl.scenario(), route, &r);
   } else {
@@ -123,7 +144,9 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
 const char* const kColumns[] = {"index", "scenario", "planner", "run", "seed", "status", "time_s", "first_solution_s",
                                 "cost", "duration_s", "length_m", "min_clearance_m", "max_intrusion_degree",
                                 "smoothing_status", "smoothing_time_s", "smoothing_gain", "cross_track_max_m",
-                                "cross_track_rms_m", "cross_track_mmg_max_m", "rudder_reversals"};
+                                "cross_track_rms_m", "cross_track_mmg_max_m", "rudder_reversals", "length_ratio",
+                                "course_reversals", "self_intersections", "legs", "straight_fraction",
+                                "total_turn_deg"};
 
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
@@ -143,7 +166,8 @@ std::string csv(const std::vector<RunRecord>& records) {
       << num(r.length_m) << "," << num(r.min_clearance_m) << "," << num(r.max_intrusion_degree) << ","
       << r.smoothing_status << "," << num(r.smoothing_time_s) << "," << num(r.smoothing_gain) << ","
       << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
-      << r.rudder_reversals << "\n";
+      << r.rudder_reversals << "," << num(r.length_ratio) << "," << r.course_reversals << "," << r.self_intersections
+      << "," << r.legs << "," << num(r.straight_fraction) << "," << num(r.total_turn_deg) << "\n";
   }
   return o.str();
 }
@@ -172,8 +196,9 @@ std::vector<RunRecord> run_benchmark(const BenchConfig& c,
   }
   const auto names = plan::Planner::planner_names();
   for (const auto& p : c.planners) {
-    if (std::find(names.begin(), names.end(), p) == names.end() && !is_baseline(p)) {
-      throw std::invalid_argument("--planners: '" + p + "' is not a planner (sst, rrt, kpiece, est, pdst, rrtstar-dubins, grid-astar)");
+    const std::string base = p.size() > 7 && p.compare(p.size() - 7, 7, "-rudder") == 0 ? p.substr(0, p.size() - 7) : p;
+    if (std::find(names.begin(), names.end(), base) == names.end() && !is_baseline(p)) {
+      throw std::invalid_argument("--planners: '" + p + "' is not a planner (sst, rrt, kpiece, est, pdst, each also as NAME-rudder, rrtstar-dubins, grid-astar)");
     }
   }
   std::vector<world::Scenario> scenarios;
@@ -270,6 +295,12 @@ std::vector<RunRecord> read_runs(const std::string& dir) {
       r.cross_track_rms_m = d(17);
       r.cross_track_mmg_max_m = d(18);
       r.rudder_reversals = std::stoi(f[19]);
+      r.length_ratio = d(20);
+      r.course_reversals = std::stoi(f[21]);
+      r.self_intersections = std::stoi(f[22]);
+      r.legs = std::stoi(f[23]);
+      r.straight_fraction = d(24);
+      r.total_turn_deg = d(25);
       out.push_back(r);
     } catch (const std::logic_error&) {
       throw io::InputError(path, line_no, "", line, "a number field is not a number");

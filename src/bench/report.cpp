@@ -112,8 +112,8 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
   for (const auto& s : scenario_names(records)) {
     o << "\n## " << s << "\n\n"
       << "| planner | success | first solution (s) | time (s) | cost | duration (s) | length (km) | min clearance (m) | "
-         "max intrusion | smoothing gain (%) | cross-track max (m) | cross-track MMG (m) |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "max intrusion | smoothing gain (%) | cross-track max (m) | cross-track MMG (m) | length ratio | straight fraction |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : c.planners) {
       const auto runs = select(records, s, p);
       if (runs.empty()) continue;
@@ -124,6 +124,7 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
         << cell(runs, &RunRecord::min_clearance_m, true) << " | " << cell(runs, &RunRecord::max_intrusion_degree, true)
         << " | " << cell(runs, &RunRecord::smoothing_gain, true, 100.0) << " | "
         << cell(runs, &RunRecord::cross_track_max_m, true) << " | " << cell(runs, &RunRecord::cross_track_mmg_max_m, true)
+        << " | " << cell(runs, &RunRecord::length_ratio, true) << " | " << cell(runs, &RunRecord::straight_fraction, true)
         << " |\n";
     }
   }

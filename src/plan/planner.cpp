@@ -305,6 +305,16 @@ std::vector<Eigen::Vector2d> waypoints_of(const oc::PathControl& path, const wor
 
 }  // namespace
 
+GuideResult chart_guide(const world::Scenario& sc) {
+  const world::World w(sc);
+  motion::ShipState start;
+  start.x_W_m = sc.own.start_W.x();
+  start.y_W_m = sc.own.start_W.y();
+  start.psi_rad = sc.own.heading_rad;
+  start.u_mps = sc.own.speed_mps;
+  return find_guide(w, start);
+}
+
 PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
   const auto t0 = Clock::now();
   const world::Scenario& sc = world->scenario();

@@ -37,7 +37,7 @@ void expect_dense_knots(const world::Scenario& sc, const Trajectory& t) {
 class ShippedMap : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShippedMap, RouteIsFoundClearAndWithinTheRuddersLimits) {
-  world::Scenario sc = load(GetParam(), 60000);
+  world::Scenario sc = load(GetParam(), dqsd::testing::tier_iterations(60000, 15000));
   sc.planner.stop_at_first_solution = true;
   Planner planner(sc);
   const PlanResult r = planner.plan(60.0);

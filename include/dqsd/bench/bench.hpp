@@ -11,7 +11,7 @@ namespace dqsd::bench {
 
 struct BenchConfig {
   std::vector<std::string> scenarios;  ///< scenario files
-  std::vector<std::string> planners;   ///< Planner::planner_names() and plan::baseline_names()
+  std::vector<std::string> planners;   ///< Planner::planner_names() (NAME-rudder: open-loop rudder control) and plan::baseline_names()
   int runs = 10;                       ///< seeds seed_base .. seed_base + runs - 1
   double time_s = 5.0;                 ///< per run, when iterations == 0
   int iterations = 0;                  ///< > 0: an iteration budget per run instead (deterministic)
@@ -39,6 +39,10 @@ struct RunRecord {
   double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;  ///< autopilot on the own model
   double cross_track_mmg_max_m = 0.0;                        ///< autopilot on the MMG reference
   int rudder_reversals = 0;
+  // Route-quality figures (plan/route_quality.hpp); length_ratio against the planner's guide.
+  double length_ratio = 0.0;
+  int course_reversals = 0, self_intersections = 0, legs = 0;
+  double straight_fraction = 0.0, total_turn_deg = 0.0;
 };
 
 /// The full run list's size, and whether run `index` belongs to the configured shard.

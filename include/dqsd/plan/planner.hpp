@@ -51,6 +51,11 @@ struct PlanResult {
 
 /// One planning problem and its state between calls. Not thread-safe itself; separate instances
 /// may plan concurrently from separate threads (each has its own world and OMPL objects).
+/// The chart-wide guide the planner uses for a scenario's start: the shortest clear path at the
+/// widest of its clearances (own domain's side radius, half of it, two beams, half a beam) that
+/// connects. Not found: the goal cannot be reached on the chart.
+GuideResult chart_guide(const world::Scenario& scenario);
+
 class Planner {
  public:
   explicit Planner(world::Scenario scenario);
