@@ -1,3 +1,4 @@
+#include "dqsd/plan/objective.hpp"
 #include "dqsd/io/route_picture.hpp"
 
 #include <cairo-svg.h>
@@ -146,7 +147,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     for (const auto& k : route) {
       if (k.state.t_s + 1e-9 < next) continue;
       next = k.state.t_s + o.domain_interval_s;
-      const world::OwnPose pose{{k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad, k.state.u_mps, k.rudder_order_rad, k.state.t_s};
+      const world::OwnPose pose = plan::objective_pose(w.scenario(), k.state);  // the domain planned with
       ring_path(cr, view, domain::to_world(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W, pose.psi_rad));
       set(cr, kOwnDomain, 0.08);
       cairo_fill_preserve(cr);

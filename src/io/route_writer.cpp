@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/plan/objective.hpp"
+#include "dqsd/plan/route_quality.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -15,8 +17,9 @@ namespace {
 constexpr double kKnot = 1852.0 / 3600.0;
 constexpr double kDeg = M_PI / 180.0;
 
-world::OwnPose pose_of(const plan::TrajectoryPoint& p) {
-  return {{p.state.x_W_m, p.state.y_W_m}, p.state.psi_rad, p.state.u_mps, p.rudder_order_rad, p.state.t_s};
+/// The pose of the objective (δ₀ = the evasive rudder): the domains written are the ones planned with.
+world::OwnPose pose_of(const world::World& w, const plan::TrajectoryPoint& p) {
+  return plan::objective_pose(w.scenario(), p.state);
 }
 
 double heading_deg(double psi) {
@@ -44,7 +47,7 @@ std::string route_geojson(const world::World& w, const plan::Trajectory& t, cons
     kn.push_back(round_to(std::hypot(p.state.u_mps, p.state.v_mps) / kKnot, 1e-3));
     rud.push_back(round_to(p.rudder_order_rad / kDeg, 1e-3));
     hdg.push_back(round_to(heading_deg(p.state.psi_rad), 1e-3));
-    const DqsdParameters d = w.own_domain(pose_of(p));
+    const DqsdParameters d = w.own_domain(pose_of(w, p));
     const domain::Radii r = d.radii();
     rf.push_back(round_to(r.fore_m, 1e-2));
     ra.push_back(round_to(r.aft_m, 1e-2));
@@ -73,6 +76,17 @@ std::string route_geojson(const world::World& w, const plan::Trajectory& t, cons
                                 {"R_aft_m", ra}, {"R_starb_m", rs}, {"R_port_m", rp}, {"C", cc}, {"k", kk}}},
                 {"geometry", {{"type", "LineString"}, {"coordinates", coords}}}};
   features.insert(features.begin(), route);
+  // The waypoints a navigator would enter, from the sailed track (plan::leg_waypoints).
+  const auto wps = plan::leg_waypoints(t, w.scenario().own.ship.particulars.length_m);
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    const world::GeoPoint g = proj.to_geo(wps[i].p_W);
+    features.push_back({{"type", "Feature"},
+                        {"properties", {{"kind", "waypoint"}, {"index", i}, {"t_s", round_to(wps[i].t_s, 1e-3)},
+                                        {"course_deg", round_to(heading_deg(wps[i].course_rad), 1e-3)},
+                                        {"speed_kn", round_to(wps[i].speed_mps / kKnot, 1e-3)},
+                                        {"turn_radius_m", round_to(wps[i].turn_radius_m, 1e-1)}}},
+                        {"geometry", {{"type", "Point"}, {"coordinates", {round_to(g.lon_deg, 1e-7), round_to(g.lat_deg, 1e-7)}}}}});
+  }
   return json({{"type", "FeatureCollection"}, {"features", features}}).dump(1) + "\n";
 }
 
@@ -109,7 +123,7 @@ std::string trajectory_csv(const world::World& w, const plan::Trajectory& t) {
   o << std::fixed;
   for (const auto& p : t) {
     const world::GeoPoint g = proj.to_geo({p.state.x_W_m, p.state.y_W_m});
-    const DqsdParameters d = w.own_domain(pose_of(p));
+    const DqsdParameters d = w.own_domain(pose_of(w, p));
     const domain::Radii r = d.radii();
     o << std::setprecision(3) << p.state.t_s << ',' << std::setprecision(7) << g.lat_deg << ',' << g.lon_deg
       << ',' << std::setprecision(2) << p.state.x_W_m << ',' << p.state.y_W_m << ',' << std::setprecision(3)

@@ -39,25 +39,68 @@ int count_self_intersections(const std::vector<Vec>& p) {
   return count;
 }
 
+struct Polyline {
+  std::vector<Vec> p;                 // positions, repeated ones (< 1 m) dropped
+  std::vector<std::size_t> source;    // index of each kept position in the input
+  std::vector<double> course, length;  // per segment; course unwrapped
+};
+
+Polyline polyline_of(const std::vector<Vec>& path_W) {
+  Polyline l;
+  // Segments shorter than a metre carry no course (a ship standing still, repeated knots).
+  for (std::size_t i = 0; i < path_W.size(); ++i) {
+    if (l.p.empty() || (path_W[i] - l.p.back()).norm() >= 1.0) {
+      l.p.push_back(path_W[i]);
+      l.source.push_back(i);
+    }
+  }
+  if (l.p.size() >= 2 && (path_W.back() - l.p.back()).norm() > 0.0) {
+    l.p.back() = path_W.back();
+    l.source.back() = path_W.size() - 1;
+  }
+  for (std::size_t i = 1; i < l.p.size(); ++i) {
+    const Vec d = l.p[i] - l.p[i - 1];
+    double c = std::atan2(d.y(), d.x());
+    if (!l.course.empty()) c = l.course.back() + std::remainder(c - l.course.back(), 2.0 * units::kPi);
+    l.course.push_back(c);
+    l.length.push_back(d.norm());
+  }
+  return l;
+}
+
+/// A leg: segments [first, last) of a polyline, and its length-weighted mean course.
+struct Run {
+  std::size_t first = 0, last = 0;
+  double length_m = 0.0, course_rad = 0.0;
+};
+
+/// Legs: maximal runs, left to right, whose courses span at most twice the band, ≥ 3 L long.
+std::vector<Run> legs_of(const Polyline& l, double L) {
+  const double band = 2.0 * units::deg(kLegCourseBandDeg);
+  std::vector<Run> legs;
+  for (std::size_t i = 0; i < l.course.size();) {
+    double lo = l.course[i], hi = l.course[i], run = 0.0, sum = 0.0;
+    std::size_t j = i;
+    while (j < l.course.size() && std::max(hi, l.course[j]) - std::min(lo, l.course[j]) <= band) {
+      lo = std::min(lo, l.course[j]);
+      hi = std::max(hi, l.course[j]);
+      run += l.length[j];
+      sum += l.course[j] * l.length[j];
+      ++j;
+    }
+    if (run >= kLegMinLengthOverL * L) legs.push_back({i, j, run, sum / run});
+    i = j;
+  }
+  return legs;
+}
+
 }  // namespace
 
 RouteQuality route_quality(const std::vector<Vec>& path_W, double L, std::optional<double> shortest_m) {
   RouteQuality q;
-  // Segments shorter than a metre carry no course (a ship standing still, repeated knots).
-  std::vector<Vec> p;
-  for (const Vec& v : path_W) {
-    if (p.empty() || (v - p.back()).norm() >= 1.0) p.push_back(v);
-  }
-  if (p.size() >= 2 && (path_W.back() - p.back()).norm() > 0.0) p.back() = path_W.back();
-  std::vector<double> course, length;  // per segment; course unwrapped
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    const Vec d = p[i] - p[i - 1];
-    double c = std::atan2(d.y(), d.x());
-    if (!course.empty()) c = course.back() + std::remainder(c - course.back(), 2.0 * units::kPi);
-    course.push_back(c);
-    length.push_back(d.norm());
-    q.length_m += d.norm();
-  }
+  const Polyline l = polyline_of(path_W);
+  const std::vector<double>& course = l.course;
+  for (double d : l.length) q.length_m += d;
   if (shortest_m && *shortest_m > 0.0) q.length_ratio = q.length_m / *shortest_m;
   const double swing = units::deg(kReversalSwingDeg);
   // Turn direction with a dead band: the course must swing back by `swing` from its last extreme.
@@ -79,27 +122,61 @@ RouteQuality route_quality(const std::vector<Vec>& path_W, double L, std::option
       extreme = c;
     }
   }
-  // Legs: maximal runs, left to right, whose courses span at most twice the band.
-  const double band = 2.0 * units::deg(kLegCourseBandDeg);
   double straight = 0.0;
-  for (std::size_t i = 0; i < course.size();) {
-    double lo = course[i], hi = course[i], run = 0.0;
-    std::size_t j = i;
-    while (j < course.size() && std::max(hi, course[j]) - std::min(lo, course[j]) <= band) {
-      lo = std::min(lo, course[j]);
-      hi = std::max(hi, course[j]);
-      run += length[j];
-      ++j;
-    }
-    if (run >= kLegMinLengthOverL * L) {
-      ++q.legs;
-      straight += run;
-    }
-    i = j;
+  for (const Run& r : legs_of(l, L)) {
+    ++q.legs;
+    straight += r.length_m;
   }
   q.straight_fraction = q.length_m > 0.0 ? straight / q.length_m : 0.0;
-  q.self_intersections = count_self_intersections(p);
+  q.self_intersections = count_self_intersections(l.p);
   return q;
+}
+
+std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
+  std::vector<LegWaypoint> out;
+  if (route.size() < 2) return out;
+  std::vector<Vec> pts;
+  for (const auto& k : route) pts.emplace_back(k.state.x_W_m, k.state.y_W_m);
+  const Polyline l = polyline_of(pts);
+  const std::vector<Run> legs = legs_of(l, L);
+  const auto state_at = [&](std::size_t vertex) { return route[l.source[vertex]].state; };
+  const auto mean_speed = [&](std::size_t a, std::size_t b) {  // over polyline vertices a..b
+    const double dt = state_at(b).t_s - state_at(a).t_s;
+    double len = 0.0;
+    for (std::size_t i = a; i < b; ++i) len += l.length[i];
+    return dt > 0.0 ? len / dt : 0.0;
+  };
+  const std::size_t last_vertex = l.p.size() - 1;
+  // The start: the course and speed of the first stretch (a leg if it starts there).
+  const std::size_t first_end = legs.empty() ? last_vertex : std::max<std::size_t>(legs.front().last, 1);
+  const Vec d0 = l.p[std::min(first_end, last_vertex)] - l.p[0];
+  out.push_back({l.p[0], state_at(0).t_s, std::atan2(d0.y(), d0.x()), mean_speed(0, std::min(first_end, last_vertex)), 0.0});
+  for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
+    const Run& a = legs[k];
+    const Run& b = legs[k + 1];
+    const double turn = b.course_rad - a.course_rad;
+    if (std::abs(turn) < units::deg(1.0)) continue;  // the same course: no waypoint between them
+    // The waypoint a navigator enters: where the two legs' lines meet.
+    const Vec pa = l.p[a.last], ta(std::cos(a.course_rad), std::sin(a.course_rad));
+    const Vec pb = l.p[b.first], tb(std::cos(b.course_rad), std::sin(b.course_rad));
+    const double den = cross(ta, tb);
+    Vec wp = 0.5 * (pa + pb);
+    if (std::abs(den) > 1e-9) {
+      const Vec meet = pa + (cross(pb - pa, tb) / den) * ta;
+      if ((meet - wp).norm() < 5.0 * (pb - pa).norm() + L) wp = meet;
+    }
+    // The sailed turn: the stretch between the legs, its length over its course change.
+    double arc = 0.0;
+    for (std::size_t i = a.last; i < b.first; ++i) arc += l.length[i];
+    const double radius = arc > 0.0 ? arc / std::abs(turn) : 0.0;
+    const std::size_t mid = (a.last + b.first) / 2;
+    out.push_back({wp, state_at(mid).t_s, std::remainder(b.course_rad, 2.0 * units::kPi), mean_speed(b.first, b.last), radius});
+  }
+  const Vec dn = l.p[last_vertex] - l.p[last_vertex > 0 ? last_vertex - 1 : 0];
+  out.push_back({l.p[last_vertex], state_at(last_vertex).t_s, std::atan2(dn.y(), dn.x()),
+                 last_vertex > 0 ? mean_speed(last_vertex - 1, last_vertex) : 0.0, 0.0});
+  for (auto& w : out) w.course_rad = std::remainder(w.course_rad, 2.0 * units::kPi);
+  return out;
 }
 
 RouteQuality route_quality(const Trajectory& route, double L, std::optional<double> shortest_m) {

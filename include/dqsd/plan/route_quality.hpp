@@ -31,6 +31,21 @@ struct RouteQuality {
 RouteQuality route_quality(const std::vector<Eigen::Vector2d>& path_W, double ship_length_m,
                            std::optional<double> shortest_m = std::nullopt);
 
+/// A waypoint as a navigator enters it (route.geojson, and the RTZ export to come): where two
+/// legs' lines meet, with the course and mean speed of the leg that follows and the radius of the
+/// turn sailed there (its length over its course change). The first is the start, the last the
+/// route's end (turn radius 0 at both).
+struct LegWaypoint {
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+  double t_s = 0.0;           ///< when the sailed track passes the turn's middle
+  double course_rad = 0.0;    ///< course over ground of the leg that follows (the last: arriving)
+  double speed_mps = 0.0;
+  double turn_radius_m = 0.0;
+};
+
+/// The waypoints of a sailed route: one per course change between consecutive legs (≥ 1°).
+std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double ship_length_m);
+
 /// The figures of a trajectory's positions.
 RouteQuality route_quality(const Trajectory& route, double ship_length_m,
                            std::optional<double> shortest_m = std::nullopt);
