@@ -68,10 +68,12 @@ Polyline polyline_of(const std::vector<Vec>& path_W) {
   return l;
 }
 
-/// A leg: segments [first, last) of a polyline, and its length-weighted mean course.
+/// A leg: segments [first, last) of a polyline, its median course, and its core: the segments
+/// from the first to the last within 0.25° of that course (a leg's ends may lie in the turns).
 struct Run {
   std::size_t first = 0, last = 0;
   double length_m = 0.0, course_rad = 0.0;
+  std::size_t core_first = 0, core_last = 0;
 };
 
 /// Legs: maximal runs, left to right, whose courses span at most twice the band, ≥ 3 L long.
@@ -88,7 +90,16 @@ std::vector<Run> legs_of(const Polyline& l, double L) {
       sum += l.course[j] * l.length[j];
       ++j;
     }
-    if (run >= kLegMinLengthOverL * L) legs.push_back({i, j, run, sum / run});
+    if (run >= kLegMinLengthOverL * L) {
+      std::vector<double> c(l.course.begin() + static_cast<long>(i), l.course.begin() + static_cast<long>(j));
+      std::nth_element(c.begin(), c.begin() + static_cast<long>(c.size() / 2), c.end());
+      Run r{i, j, run, c[c.size() / 2], i, j};
+      const double tol = units::deg(0.25);
+      while (r.core_first + 1 < j && std::abs(l.course[r.core_first] - r.course_rad) > tol) ++r.core_first;
+      while (r.core_last > r.core_first + 1 && std::abs(l.course[r.core_last - 1] - r.course_rad) > tol) --r.core_last;
+      legs.push_back(r);
+    }
+    (void)sum;
     i = j;
   }
   return legs;
@@ -150,15 +161,16 @@ std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
   // The start: the course and speed of the first stretch (a leg if it starts there).
   const std::size_t first_end = legs.empty() ? last_vertex : std::max<std::size_t>(legs.front().last, 1);
   const Vec d0 = l.p[std::min(first_end, last_vertex)] - l.p[0];
-  out.push_back({l.p[0], state_at(0).t_s, std::atan2(d0.y(), d0.x()), mean_speed(0, std::min(first_end, last_vertex)), 0.0});
+  const double c0 = legs.empty() || legs.front().first > 0 ? std::atan2(d0.y(), d0.x()) : legs.front().course_rad;
+  out.push_back({l.p[0], state_at(0).t_s, c0, mean_speed(0, std::min(first_end, last_vertex)), 0.0});
   for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
     const Run& a = legs[k];
     const Run& b = legs[k + 1];
     const double turn = b.course_rad - a.course_rad;
     if (std::abs(turn) < units::deg(1.0)) continue;  // the same course: no waypoint between them
     // The waypoint a navigator enters: where the two legs' lines meet.
-    const Vec pa = l.p[a.last], ta(std::cos(a.course_rad), std::sin(a.course_rad));
-    const Vec pb = l.p[b.first], tb(std::cos(b.course_rad), std::sin(b.course_rad));
+    const Vec pa = l.p[a.core_last], ta(std::cos(a.course_rad), std::sin(a.course_rad));
+    const Vec pb = l.p[b.core_first], tb(std::cos(b.course_rad), std::sin(b.course_rad));
     const double den = cross(ta, tb);
     Vec wp = 0.5 * (pa + pb);
     if (std::abs(den) > 1e-9) {
@@ -167,9 +179,9 @@ std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
     }
     // The sailed turn: the stretch between the legs, its length over its course change.
     double arc = 0.0;
-    for (std::size_t i = a.last; i < b.first; ++i) arc += l.length[i];
+    for (std::size_t i = a.core_last; i < b.core_first; ++i) arc += l.length[i];
     const double radius = arc > 0.0 ? arc / std::abs(turn) : 0.0;
-    const std::size_t mid = (a.last + b.first) / 2;
+    const std::size_t mid = (a.core_last + b.core_first) / 2;
     out.push_back({wp, state_at(mid).t_s, std::remainder(b.course_rad, 2.0 * units::kPi), mean_speed(b.first, b.last), radius});
   }
   const Vec dn = l.p[last_vertex] - l.p[last_vertex > 0 ? last_vertex - 1 : 0];

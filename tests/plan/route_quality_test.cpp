@@ -91,5 +91,43 @@ TEST(RouteQuality, SmallWobblesAreNeitherTurnsNorReversals) {
   EXPECT_EQ(q.course_reversals, 0);
 }
 
+// Two legs joined by a 90° arc of radius 800 m, sailed at 5 m/s: north from (0, 0) to (2000, 0),
+// the arc about (2000, 800), then east from (2800, 800) to (2800, 4000). The waypoint a navigator
+// enters is where the legs' lines meet, (2800, 0) in x-y, with the turn radius 800 m.
+TEST(RouteQuality, LegWaypointsAreWhereTheLegsMeetWithTheSailedRadius) {
+  std::vector<Vec> p = line({0, 0}, {2000, 0}, 40);
+  for (int i = 1; i <= 90; ++i) {
+    const double a = (M_PI / 2.0) * i / 90.0;
+    p.emplace_back(2000.0 + 800.0 * std::sin(a), 800.0 - 800.0 * std::cos(a));
+  }
+  const std::vector<Vec> east = line({2800, 800}, {2800, 4000}, 64);
+  p.insert(p.end(), east.begin() + 1, east.end());
+  Trajectory t;
+  double time = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (i > 0) time += (p[i] - p[i - 1]).norm() / 5.0;
+    TrajectoryPoint k;
+    k.state.x_W_m = p[i].x();
+    k.state.y_W_m = p[i].y();
+    k.state.t_s = time;
+    k.state.u_mps = 5.0;
+    t.push_back(k);
+  }
+  const auto w = leg_waypoints(t, L);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NEAR(w[0].p_W.x(), 0.0, 1e-9);
+  EXPECT_NEAR(w[0].course_rad, 0.0, 1e-9);
+  EXPECT_NEAR(w[0].speed_mps, 5.0, 1e-9);
+  EXPECT_NEAR(w[1].p_W.x(), 2800.0, 1.0);
+  EXPECT_NEAR(w[1].p_W.y(), 0.0, 1.0);
+  EXPECT_NEAR(w[1].course_rad, M_PI / 2.0, 1e-6);
+  // The turn is the stretch between the legs' cores (courses within 0.25° of the leg's): the 90
+  // chords of the arc, 2 R sin(0.5°) each, so the radius within 0.01 %.
+  EXPECT_NEAR(w[1].turn_radius_m, 800.0, 800.0 * 1e-4);
+  EXPECT_NEAR(w[1].speed_mps, 5.0, 1e-9);
+  EXPECT_NEAR(w[2].p_W.y(), 4000.0, 1e-9);
+  EXPECT_EQ(w[2].turn_radius_m, 0.0);
+}
+
 }  // namespace
 }  // namespace dqsd::plan
