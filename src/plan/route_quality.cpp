@@ -177,10 +177,19 @@ std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
       const Vec meet = pa + (cross(pb - pa, tb) / den) * ta;
       if ((meet - wp).norm() < 5.0 * (pb - pa).norm() + L) wp = meet;
     }
-    // The sailed turn: the stretch between the legs, its length over its course change.
-    double arc = 0.0;
-    for (std::size_t i = a.core_last; i < b.core_first; ++i) arc += l.length[i];
-    const double radius = arc > 0.0 ? arc / std::abs(turn) : 0.0;
+    // The sailed turn's radius: the least, between the legs' cores, of a ship length of track over
+    // its course change (a window of L keeps single short segments from counting as turns).
+    double radius = INFINITY;
+    for (std::size_t i = a.core_last; i < b.core_first; ++i) {
+      double len = 0.0;
+      std::size_t j = i;
+      while (j < b.core_first && len < L) len += l.length[j++];
+      // Course change between the first and the last segment, over the track between their middles.
+      const double change = std::abs(l.course[j - 1] - l.course[i]);
+      const double between = len - 0.5 * (l.length[i] + l.length[j - 1]);
+      if (j > i + 1 && change > 0.0) radius = std::min(radius, between / change);
+    }
+    if (!std::isfinite(radius)) radius = 0.0;
     const std::size_t mid = (a.core_last + b.core_first) / 2;
     out.push_back({wp, state_at(mid).t_s, std::remainder(b.course_rad, 2.0 * units::kPi), mean_speed(b.first, b.last), radius});
   }

@@ -121,9 +121,8 @@ TEST(RouteQuality, LegWaypointsAreWhereTheLegsMeetWithTheSailedRadius) {
   EXPECT_NEAR(w[1].p_W.x(), 2800.0, 1.0);
   EXPECT_NEAR(w[1].p_W.y(), 0.0, 1.0);
   EXPECT_NEAR(w[1].course_rad, M_PI / 2.0, 1e-6);
-  // The turn is the stretch between the legs' cores (courses within 0.25° of the leg's): the 90
-  // chords of the arc, 2 R sin(0.5°) each, so the radius within 0.01 %.
-  EXPECT_NEAR(w[1].turn_radius_m, 800.0, 800.0 * 1e-4);
+  // A ship length of chords (2 R sin(0.5°) each, 1° apart) over its course change: R within 0.1 %.
+  EXPECT_NEAR(w[1].turn_radius_m, 800.0, 800.0 * 1e-3);
   EXPECT_NEAR(w[1].speed_mps, 5.0, 1e-9);
   EXPECT_NEAR(w[2].p_W.y(), 4000.0, 1e-9);
   EXPECT_EQ(w[2].turn_radius_m, 0.0);

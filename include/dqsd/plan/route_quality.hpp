@@ -33,8 +33,8 @@ RouteQuality route_quality(const std::vector<Eigen::Vector2d>& path_W, double sh
 
 /// A waypoint as a navigator enters it (route.geojson, and the RTZ export to come): where two
 /// legs' lines meet, with the course and mean speed of the leg that follows and the radius of the
-/// turn sailed there (its length over its course change). The first is the start, the last the
-/// route's end (turn radius 0 at both).
+/// turn sailed there (the tightest ship length of track between the legs: its length over its
+/// course change). The first is the start, the last the route's end (turn radius 0 at both).
 struct LegWaypoint {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
   double t_s = 0.0;           ///< when the sailed track passes the turn's middle
