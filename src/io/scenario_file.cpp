@@ -276,6 +276,7 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
       o.control = c == "course" ? world::ControlMode::course : world::ControlMode::rudder;
     }
     if (p.has("guide")) o.guide = p.boolean("guide");
+    if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
     if (p.has("evasive_rudder_deg")) o.evasive_rudder_rad = p.in_range("evasive_rudder_deg", 5.0, 45.0) * kDeg;
     if (p.has("autopilot_rudder_deg")) o.autopilot_rudder_rad = p.in_range("autopilot_rudder_deg", 5.0, 45.0) * kDeg;
     p.finish();

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
 
@@ -18,7 +19,7 @@ namespace {
 
 // Subspace indices and the layout of the real vector (v, r, δ, t).
 constexpr unsigned kPosition = 0, kHeading = 1, kRest = 2;
-constexpr unsigned kV = 0, kR = 1, kDelta = 2, kT = 3;
+constexpr unsigned kV = 0, kR = 1, kDelta = 2, kT = 3, kU = 4, kRestDims = 5;
 
 /// Projection onto the position, for KPIECE1, EST and PDST (cells of a ship length).
 class PositionProjection : public ob::ProjectionEvaluator {
@@ -39,7 +40,7 @@ class PositionProjection : public ob::ProjectionEvaluator {
 
 }  // namespace
 
-motion::ShipState to_ship_state(const ob::State* s, double surge_mps) {
+motion::ShipState to_ship_state(const ob::State* s) {
   const auto* c = s->as<ob::CompoundState>();
   const auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const auto* h = c->as<ob::SO2StateSpace::StateType>(kHeading);
@@ -48,7 +49,7 @@ motion::ShipState to_ship_state(const ob::State* s, double surge_mps) {
   ship.x_W_m = p->values[0];
   ship.y_W_m = p->values[1];
   ship.psi_rad = h->value;
-  ship.u_mps = surge_mps;
+  ship.u_mps = r->values[kU];
   ship.v_mps = r->values[kV];
   ship.r_radps = r->values[kR];
   ship.delta_rad = r->values[kDelta];
@@ -68,6 +69,7 @@ void from_ship_state(const motion::ShipState& ship, ob::State* s) {
   r->values[kR] = ship.r_radps;
   r->values[kDelta] = ship.delta_rad;
   r->values[kT] = ship.t_s;
+  r->values[kU] = ship.u_mps;
 }
 
 ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
@@ -78,8 +80,8 @@ ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
   pb.setHigh(0, b.hi_W.x());
   pb.setHigh(1, b.hi_W.y());
   position->setBounds(pb);
-  auto rest = std::make_shared<ob::RealVectorStateSpace>(4);
-  ob::RealVectorBounds rb(4);
+  auto rest = std::make_shared<ob::RealVectorStateSpace>(kRestDims);
+  ob::RealVectorBounds rb(kRestDims);
   rb.setLow(kV, -20.0);  // sway and yaw rate: generous physical bounds, never binding
   rb.setHigh(kV, 20.0);
   rb.setLow(kR, -0.5);
@@ -88,6 +90,8 @@ ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m) {
   rb.setHigh(kDelta, b.max_rudder_rad);
   rb.setLow(kT, 0.0);
   rb.setHigh(kT, b.max_time_s);
+  rb.setLow(kU, 0.0);  // surge: from stopped to above the service speed, never binding
+  rb.setHigh(kU, 2.0 * b.max_speed_mps);
   rest->setBounds(rb);
   auto space = std::make_shared<ob::CompoundStateSpace>();
   // Distance: metres of position, plus a ship length per radian of heading; the rest hardly counts.
@@ -130,7 +134,7 @@ void ShipStateSampler::sampleUniform(ob::State* s) {
   for (unsigned i = 0; i < 2; ++i) p->values[i] = rng_.uniformReal(pb.low[i], pb.high[i]);
   c->as<ob::SO2StateSpace::StateType>(kHeading)->value = rng_.uniformReal(-units::kPi, units::kPi);
   auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
-  for (unsigned i = 0; i < 4; ++i) r->values[i] = rng_.uniformReal(rb.low[i], rb.high[i]);
+  for (unsigned i = 0; i < kRestDims; ++i) r->values[i] = rng_.uniformReal(rb.low[i], rb.high[i]);
   if (cumulative_m_.size() >= 2 && cumulative_m_.back() > 0.0 && rng_.uniform01() < corridor_.share) {
     // A point along the corridor, then a normal spread about it.
     const double at = rng_.uniformReal(0.0, cumulative_m_.back());
@@ -193,17 +197,32 @@ CourseSampler::CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t s
 }
 
 void CourseSampler::sample(oc::Control* c) {
-  c->as<oc::RealVectorControlSpace::ControlType>()->values[0] = rng_.uniformReal(-units::kPi, units::kPi);
+  auto* v = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+  v[0] = rng_.uniformReal(-units::kPi, units::kPi);
+  v[1] = speed_order(rng_, space_);
 }
 
-CourseDirectedSampler::CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps)
-    : oc::DirectedControlSampler(si), speed_mps_(speed_mps) {}
+double speed_order(ompl::RNG& rng, const oc::ControlSpace* space) {
+  // Full speed half of the time, the reduced orders a quarter each (the bounds hold the range).
+  const auto& b = space->as<oc::RealVectorControlSpace>()->getBounds();
+  const double full = b.high[1], u = rng.uniform01();
+  if (b.low[1] >= full) return full;  // speed orders off
+  const double fraction = u < 0.5 ? kSpeedOrderFractions[0] : u < 0.75 ? kSpeedOrderFractions[1] : kSpeedOrderFractions[2];
+  return fraction * full;
+}
+
+CourseDirectedSampler::CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps, std::uint_fast32_t seed)
+    : oc::DirectedControlSampler(si), speed_mps_(speed_mps) {
+  rng_.setLocalSeed(seed);
+}
 
 unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const ob::State* source, ob::State* dest) {
   const auto* a = source->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const auto* b = dest->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const double dx = b->values[0] - a->values[0], dy = b->values[1] - a->values[1];
-  control->as<oc::RealVectorControlSpace::ControlType>()->values[0] = std::atan2(dy, dx);
+  auto* v = control->as<oc::RealVectorControlSpace::ControlType>()->values;
+  v[0] = std::atan2(dy, dx);
+  v[1] = previous_speed_ > 0.0 && rng_.uniform01() < 0.8 ? previous_speed_ : speed_order(rng_, si_->getControlSpace().get());
   // The distance in propagation steps at the surge speed (the speed is constant in this model).
   const double step_m = std::max(0.1, speed_mps_) * si_->getPropagationStepSize();
   const unsigned lo = si_->getMinControlDuration(), hi = si_->getMaxControlDuration();
@@ -211,9 +230,13 @@ unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const ob::Sta
   return si_->propagateWhileValid(source, control, steps, dest);
 }
 
-unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const oc::Control*, const ob::State* source,
+unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const oc::Control* previous, const ob::State* source,
                                              ob::State* dest) {
-  return sampleTo(control, source, dest);
+  // The speed order mostly stays what it was (a navigator changes speed rarely).
+  previous_speed_ = previous ? previous->as<oc::RealVectorControlSpace::ControlType>()->values[1] : 0.0;
+  const unsigned n = sampleTo(control, source, dest);
+  previous_speed_ = 0.0;
+  return n;
 }
 
 ShipValidityChecker::ShipValidityChecker(const oc::SpaceInformationPtr& si, const world::World& w,
@@ -222,7 +245,7 @@ ShipValidityChecker::ShipValidityChecker(const oc::SpaceInformationPtr& si, cons
 
 bool ShipValidityChecker::isValid(const ob::State* s) const {
   if (!si_->satisfiesBounds(s)) return false;
-  const motion::ShipState ship = to_ship_state(s, world_.scenario().own.speed_mps);
+  const motion::ShipState ship = to_ship_state(s);
   world::OwnPose pose{{ship.x_W_m, ship.y_W_m}, ship.psi_rad, ship.u_mps, ship.delta_rad, ship.t_s};
   if (!world_.hull_clear(pose)) return false;
   return !domain_hard_ || world_.intrusions(pose).intrusions.empty();
@@ -234,7 +257,7 @@ DomainObjective::DomainObjective(const ob::SpaceInformationPtr& si, const world:
 }
 
 double DomainObjective::rate(const ob::State* s) const {
-  return cost_rate(world_, to_ship_state(s, world_.scenario().own.speed_mps)).rate;
+  return cost_rate(world_, to_ship_state(s)).rate;
 }
 
 ob::Cost DomainObjective::stateCost(const ob::State*) const { return identityCost(); }

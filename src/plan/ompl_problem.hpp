@@ -1,7 +1,7 @@
 #pragma once
 // The OMPL adapter (internal to src/plan): state space, propagator, validity, objective, goal.
-// State: position (R², m), heading (SO(2)), and (v, r, δ, t) in one real vector; control: the
-// rudder order. One conversion pair, to_ship_state / from_ship_state.
+// State: position (R², m), heading (SO(2)), and (v, r, δ, t, u) in one real vector; control: the
+// rudder order, or the course and speed orders. One conversion pair, to_ship_state / from_ship_state.
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/StateSampler.h>
@@ -27,7 +27,7 @@ namespace oc = ompl::control;
 /// OMPL's log level (none: the library never prints) and its global seed, once per process.
 void configure_ompl_once();
 
-motion::ShipState to_ship_state(const ob::State* s, double surge_mps);
+motion::ShipState to_ship_state(const ob::State* s);
 void from_ship_state(const motion::ShipState& ship, ob::State* s);
 
 /// Bounds of the state space: the box around the map, start and goal, and the time horizon.
@@ -35,6 +35,7 @@ struct SpaceBounds {
   Eigen::Vector2d lo_W, hi_W;
   double max_time_s = 0.0;
   double max_rudder_rad = 0.0;
+  double max_speed_mps = 0.0;
 };
 
 ob::StateSpacePtr make_state_space(const SpaceBounds& b, double length_m);
@@ -108,7 +109,11 @@ class RudderSampler : public oc::ControlSampler {
   void sample(oc::Control* c) override;
 };
 
-/// Uniform course orders (course control; what SST, KPIECE1 and PDST draw).
+/// A speed order drawn from the closed loop's set (full half of the time); the control space's
+/// second dimension's upper bound is the full speed.
+double speed_order(ompl::RNG& rng, const oc::ControlSpace* space);
+
+/// Uniform course orders and speed orders from the set (course control; what SST, KPIECE1 and PDST draw).
 class CourseSampler : public oc::ControlSampler {
  public:
   CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed);
@@ -121,13 +126,15 @@ class CourseSampler : public oc::ControlSampler {
 /// RRT, EST and PDST call it (DESIGN.md §9). The target state is overwritten with the state reached.
 class CourseDirectedSampler : public oc::DirectedControlSampler {
  public:
-  CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps);
+  CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps, std::uint_fast32_t seed);
   unsigned int sampleTo(oc::Control* control, const ob::State* source, ob::State* dest) override;
   unsigned int sampleTo(oc::Control* control, const oc::Control* previous, const ob::State* source,
                         ob::State* dest) override;
 
  private:
   double speed_mps_;
+  double previous_speed_ = 0.0;
+  ompl::RNG rng_;
 };
 
 /// An OMPL control planner whose own generator is seeded locally.

@@ -64,6 +64,7 @@ detail::SpaceBounds bounds_of(const world::Scenario& sc) {
   const double straight = (sc.goal.p_W - sc.own.start_W).norm();
   b.max_time_s = 3.0 * straight / sc.own.speed_mps + 3600.0;
   b.max_rudder_rad = sc.own.ship.particulars.rudder.max_rad;
+  b.max_speed_mps = sc.own.speed_mps;
   return b;
 }
 
@@ -74,6 +75,7 @@ detail::SpaceBounds bounds_of(const world::Scenario& sc) {
 struct Route {
   std::vector<ControlSegment> controls;
   std::vector<Eigen::Vector2d> waypoints_W;
+  std::vector<double> leg_speeds_mps;  // a speed order per leg; empty: the service speed throughout
   VerifyResult check;
   PlanStatus status = PlanStatus::no_solution;
   int shortcuts = 0;  // waypoints removed from the route it came from
@@ -140,10 +142,171 @@ GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
   return g;
 }
 
-/// Douglas-Peucker simplification (Douglas & Peucker 1973) of a planner's waypoints: its tree
-/// edges are a ship length or more each, and kinks below the tolerance are not worth a turn.
-std::vector<Eigen::Vector2d> simplified(const std::vector<Eigen::Vector2d>& p, double tolerance_m) {
-  if (p.size() < 3) return p;
+PlanStatus status_of(const VerifyResult& v) {
+  if (!v.clear) return PlanStatus::failed_check;
+  return v.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
+}
+
+bool better(const Route& a, const Route& b) {  // a better than b
+  if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate) return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
+  if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
+  if (a.status != b.status) return false;
+  return a.status == PlanStatus::exact ? a.check.cost < b.check.cost : a.check.goal_distance_m < b.check.goal_distance_m;
+}
+
+/// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
+/// status says how it went (failed_check: a contact, at the end of the screened trajectory).
+Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                   std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds = {}) {
+  const world::Scenario& sc = w.scenario();
+  Route r;
+  const auto controls = course_orders_along(loop, start, waypoints, sc.goal, sc.own.ship.particulars.length_m, speeds);
+  if (!controls) return r;
+  VerifyOptions screen;
+  screen.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
+  screen.exact = false;
+  r.check = verify(w, start, *controls, screen);
+  r.status = status_of(r.check);
+  r.controls = *controls;
+  r.waypoints_W = std::move(waypoints);
+  r.leg_speeds_mps = std::move(speeds);
+  return r;
+}
+
+std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                                std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds = {}) {
+  Route r = screen_route(w, loop, start, std::move(waypoints), std::move(speeds));
+  if (r.status != PlanStatus::exact) return std::nullopt;
+  return r;
+}
+
+/// Repairs a route that meets traffic: slowing to 3/4 or 1/2 speed on every leg up to the
+/// contact (to let the other ship pass), or a detour waypoint abeam of the first contact, on
+/// either side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's
+/// side radius out; the cheapest clear one is kept, else the one whose first contact comes
+/// latest is repaired again (at most four repairs).
+std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+                              std::vector<Eigen::Vector2d> waypoints, double side_m) {
+  Route r = screen_route(w, loop, start, waypoints);
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    if (r.status == PlanStatus::exact) return r;
+    if (r.status != PlanStatus::failed_check || r.check.trajectory.empty()) return std::nullopt;
+    const auto& c = r.check.trajectory.back().state;
+    const Eigen::Vector2d p(c.x_W_m, c.y_W_m);
+    std::size_t leg = 0;
+    double nearest = INFINITY;
+    for (std::size_t i = 0; i + 1 < r.waypoints_W.size(); ++i) {
+      const Eigen::Vector2d a = r.waypoints_W[i], d = r.waypoints_W[i + 1] - a;
+      const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
+      const double dist = (a + t * d - p).norm();
+      if (dist < nearest) {
+        nearest = dist;
+        leg = i;
+      }
+    }
+    const Eigen::Vector2d d = (r.waypoints_W[leg + 1] - r.waypoints_W[leg]).normalized();
+    const Eigen::Vector2d normal(-d.y(), d.x());
+    std::optional<Route> best_clear;
+    Route furthest = r;
+    const auto consider_candidate = [&](Route cand) {
+      if (cand.status == PlanStatus::exact) {
+        if (!best_clear || cand.check.cost < best_clear->check.cost) best_clear = std::move(cand);
+      } else if (cand.status == PlanStatus::failed_check &&
+                 cand.check.contact_time_s.value_or(0.0) > furthest.check.contact_time_s.value_or(0.0)) {
+        furthest = std::move(cand);
+      }
+    };
+    std::vector<double> speeds = r.leg_speeds_mps;
+    speeds.resize(r.waypoints_W.size() - 1, loop.speed_orders_mps.front());
+    for (std::size_t k = 1; w.scenario().planner.speed_orders && k < loop.speed_orders_mps.size(); ++k) {
+      std::vector<double> slower = speeds;
+      for (std::size_t i = 0; i <= leg; ++i) slower[i] = std::min(slower[i], loop.speed_orders_mps[k]);
+      consider_candidate(screen_route(w, loop, start, r.waypoints_W, slower));
+    }
+    for (double k : {2.0, 4.0, 8.0}) {
+      for (double side : {1.0, -1.0}) {
+        std::vector<Eigen::Vector2d> wp = r.waypoints_W;
+        wp.insert(wp.begin() + static_cast<long>(leg) + 1, p + side * k * side_m * normal);
+        std::vector<double> sp = speeds;
+        sp.insert(sp.begin() + static_cast<long>(leg) + 1, speeds[leg]);
+        consider_candidate(screen_route(w, loop, start, wp, sp));
+      }
+      if (best_clear) return best_clear;
+    }
+    if (furthest.check.contact_time_s.value_or(0.0) <= r.check.contact_time_s.value_or(0.0)) return std::nullopt;  // no progress
+    r = furthest;
+  }
+  return r.status == PlanStatus::exact ? std::optional<Route>(r) : std::nullopt;
+}
+
+/// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
+/// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
+/// single waypoints, until nothing improves or the time is up.
+int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start, Route* best,
+             const ChartClearance& chart, const std::function<bool()>& stop) {
+  // A direct leg must keep at least the beam from the chart before it is worth sailing.
+  const double need = w.scenario().own.ship.particulars.beam_m;
+  int removed = 0;
+  bool improved = true;
+  while (improved && !stop()) {
+    improved = false;
+    const std::size_t n = best->waypoints_W.size();
+    // Runs (i, j): waypoints i+1 .. j-1 removed; longest first.
+    for (std::size_t span = n - 1; span >= 2 && !improved && !stop(); --span) {
+      for (std::size_t i = 0; i + span < n && !improved && !stop(); ++i) {
+        if (!chart.segment_clear(best->waypoints_W[i], best->waypoints_W[i + span], need)) continue;
+        std::vector<Eigen::Vector2d> wp(best->waypoints_W.begin(), best->waypoints_W.begin() + static_cast<long>(i) + 1);
+        wp.insert(wp.end(), best->waypoints_W.begin() + static_cast<long>(i + span), best->waypoints_W.end());
+        std::vector<double> sp;  // leg i takes over its own speed; the later legs keep theirs
+        if (!best->leg_speeds_mps.empty()) {
+          sp.assign(best->leg_speeds_mps.begin(), best->leg_speeds_mps.begin() + static_cast<long>(i) + 1);
+          sp.insert(sp.end(), best->leg_speeds_mps.begin() + static_cast<long>(i + span), best->leg_speeds_mps.end());
+        }
+        auto r = sail_route(w, loop, start, wp, sp);
+        if (r && r->check.cost < best->check.cost) {
+          removed += static_cast<int>(span) - 1;
+          r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
+          *best = std::move(*r);
+          improved = true;
+        }
+      }
+    }
+  }
+  return removed;
+}
+
+/// The legs of an OMPL course-control path: the start, every control's end and the goal's
+/// centre, with each control's speed order for the leg it begins.
+struct PathLegs {
+  std::vector<Eigen::Vector2d> waypoints;
+  std::vector<double> speeds;
+};
+PathLegs legs_of(const oc::PathControl& path, const world::Goal& goal) {
+  PathLegs out;
+  for (unsigned i = 0; i < static_cast<unsigned>(path.getStateCount()); ++i) {
+    const auto* p = path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+    const Eigen::Vector2d q(p->values[0], p->values[1]);
+    if (!out.waypoints.empty() && (q - out.waypoints.back()).norm() <= 1.0) continue;
+    if (!out.waypoints.empty()) {
+      out.speeds.push_back(path.getControl(i - 1)->as<oc::RealVectorControlSpace::ControlType>()->values[1]);
+    }
+    out.waypoints.push_back(q);
+  }
+  if (out.waypoints.size() >= 2 && (out.waypoints.back() - goal.p_W).norm() <= goal.radius_m) {
+    out.waypoints.back() = goal.p_W;
+  } else {
+    out.waypoints.push_back(goal.p_W);
+    out.speeds.push_back(out.speeds.empty() ? 0.0 : out.speeds.back());
+  }
+  return out;
+}
+
+/// Douglas-Peucker simplification (Douglas & Peucker 1973) of a planner's legs: its tree edges
+/// are a ship length or more each, and kinks below the tolerance are not worth a turn. A leg
+/// kept takes the speed of the first leg it replaces.
+PathLegs simplified(const PathLegs& legs, double tolerance_m) {
+  const auto& p = legs.waypoints;
+  if (p.size() < 3) return legs;
   std::vector<char> keep(p.size(), 0);
   keep.front() = keep.back() = 1;
   std::vector<std::pair<std::size_t, std::size_t>> stack{{0, p.size() - 1}};
@@ -168,139 +331,13 @@ std::vector<Eigen::Vector2d> simplified(const std::vector<Eigen::Vector2d>& p, d
       stack.push_back({at, b});
     }
   }
-  std::vector<Eigen::Vector2d> out;
+  PathLegs out;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (keep[i]) out.push_back(p[i]);
+    if (!keep[i]) continue;
+    out.waypoints.push_back(p[i]);
+    if (i + 1 < p.size()) out.speeds.push_back(legs.speeds[i]);
   }
   return out;
-}
-
-PlanStatus status_of(const VerifyResult& v) {
-  if (!v.clear) return PlanStatus::failed_check;
-  return v.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
-}
-
-bool better(const Route& a, const Route& b) {  // a better than b
-  if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate) return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
-  if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
-  if (a.status != b.status) return false;
-  return a.status == PlanStatus::exact ? a.check.cost < b.check.cost : a.check.goal_distance_m < b.check.goal_distance_m;
-}
-
-/// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
-/// status says how it went (failed_check: a contact, at the end of the screened trajectory).
-Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                   std::vector<Eigen::Vector2d> waypoints) {
-  const world::Scenario& sc = w.scenario();
-  Route r;
-  const auto controls = course_orders_along(loop, start, waypoints, sc.goal, sc.own.ship.particulars.length_m);
-  if (!controls) return r;
-  VerifyOptions screen;
-  screen.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
-  screen.exact = false;
-  r.check = verify(w, start, *controls, screen);
-  r.status = status_of(r.check);
-  r.controls = *controls;
-  r.waypoints_W = std::move(waypoints);
-  return r;
-}
-
-std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                                std::vector<Eigen::Vector2d> waypoints) {
-  Route r = screen_route(w, loop, start, std::move(waypoints));
-  if (r.status != PlanStatus::exact) return std::nullopt;
-  return r;
-}
-
-/// Repairs a route that meets traffic: a detour waypoint abeam of the first contact, on either
-/// side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's side
-/// radius out; the cheapest clear one is kept, else the one whose first contact comes latest is
-/// repaired again (at most four detours).
-std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                              std::vector<Eigen::Vector2d> waypoints, double side_m) {
-  Route r = screen_route(w, loop, start, waypoints);
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    if (r.status == PlanStatus::exact) return r;
-    if (r.status != PlanStatus::failed_check || r.check.trajectory.empty()) return std::nullopt;
-    const auto& c = r.check.trajectory.back().state;
-    const Eigen::Vector2d p(c.x_W_m, c.y_W_m);
-    std::size_t leg = 0;
-    double nearest = INFINITY;
-    for (std::size_t i = 0; i + 1 < r.waypoints_W.size(); ++i) {
-      const Eigen::Vector2d a = r.waypoints_W[i], d = r.waypoints_W[i + 1] - a;
-      const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
-      const double dist = (a + t * d - p).norm();
-      if (dist < nearest) {
-        nearest = dist;
-        leg = i;
-      }
-    }
-    const Eigen::Vector2d d = (r.waypoints_W[leg + 1] - r.waypoints_W[leg]).normalized();
-    const Eigen::Vector2d normal(-d.y(), d.x());
-    std::optional<Route> best_clear;
-    Route furthest = r;
-    for (double k : {2.0, 4.0, 8.0}) {
-      for (double side : {1.0, -1.0}) {
-        std::vector<Eigen::Vector2d> wp = r.waypoints_W;
-        wp.insert(wp.begin() + static_cast<long>(leg) + 1, p + side * k * side_m * normal);
-        Route cand = screen_route(w, loop, start, wp);
-        if (cand.status == PlanStatus::exact) {
-          if (!best_clear || cand.check.cost < best_clear->check.cost) best_clear = cand;
-        } else if (cand.status == PlanStatus::failed_check && cand.check.contact_time_s.value_or(0.0) >
-                                                                   furthest.check.contact_time_s.value_or(0.0)) {
-          furthest = cand;
-        }
-      }
-      if (best_clear) return best_clear;
-    }
-    if (furthest.waypoints_W.size() == r.waypoints_W.size()) return std::nullopt;  // no progress
-    r = furthest;
-  }
-  return r.status == PlanStatus::exact ? std::optional<Route>(r) : std::nullopt;
-}
-
-/// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
-/// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
-/// single waypoints, until nothing improves or the time is up.
-int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start, Route* best,
-             const ChartClearance& chart, const std::function<bool()>& stop) {
-  // A direct leg must keep at least the beam from the chart before it is worth sailing.
-  const double need = w.scenario().own.ship.particulars.beam_m;
-  int removed = 0;
-  bool improved = true;
-  while (improved && !stop()) {
-    improved = false;
-    const std::size_t n = best->waypoints_W.size();
-    // Runs (i, j): waypoints i+1 .. j-1 removed; longest first.
-    for (std::size_t span = n - 1; span >= 2 && !improved && !stop(); --span) {
-      for (std::size_t i = 0; i + span < n && !improved && !stop(); ++i) {
-        if (!chart.segment_clear(best->waypoints_W[i], best->waypoints_W[i + span], need)) continue;
-        std::vector<Eigen::Vector2d> wp(best->waypoints_W.begin(), best->waypoints_W.begin() + static_cast<long>(i) + 1);
-        wp.insert(wp.end(), best->waypoints_W.begin() + static_cast<long>(i + span), best->waypoints_W.end());
-        auto r = sail_route(w, loop, start, wp);
-        if (r && r->check.cost < best->check.cost) {
-          removed += static_cast<int>(span) - 1;
-          r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
-          *best = std::move(*r);
-          improved = true;
-        }
-      }
-    }
-  }
-  return removed;
-}
-
-/// The waypoints of an OMPL course-control path: the start, every control's end, the goal's centre.
-std::vector<Eigen::Vector2d> waypoints_of(const oc::PathControl& path, const world::Goal& goal) {
-  std::vector<Eigen::Vector2d> wp;
-  for (unsigned i = 0; i < static_cast<unsigned>(path.getStateCount()); ++i) {
-    const auto* p = path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
-    const Eigen::Vector2d q(p->values[0], p->values[1]);
-    if (wp.empty() || (q - wp.back()).norm() > 1.0) wp.push_back(q);
-  }
-  if (wp.size() >= 2 && (wp.back() - goal.p_W).norm() <= goal.radius_m) wp.back() = goal.p_W;
-  else wp.push_back(goal.p_W);
-  return wp;
 }
 
 }  // namespace
@@ -337,10 +374,16 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
 
   const SpaceBounds b = bounds_of(sc);
   auto space = make_state_space(b, part.length_m);
-  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 1);
-  ob::RealVectorBounds cb(1);
-  cb.setLow(course ? -units::kPi : -part.rudder.max_rad);
-  cb.setHigh(course ? units::kPi : part.rudder.max_rad);
+  // Rudder control: the rudder order. Course control: the course order and the speed order.
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, course ? 2 : 1);
+  ob::RealVectorBounds cb(course ? 2 : 1);
+  cb.setLow(0, course ? -units::kPi : -part.rudder.max_rad);
+  cb.setHigh(0, course ? units::kPi : part.rudder.max_rad);
+  if (course) {
+    cb.setLow(1, sc.planner.speed_orders ? kSpeedOrderFractions[std::size(kSpeedOrderFractions) - 1] * sc.own.speed_mps
+                                         : sc.own.speed_mps);
+    cb.setHigh(1, sc.own.speed_mps);
+  }
   cspace->setBounds(cb);
   // Every OMPL generator of this call is seeded from its own stream (thread-independent results).
   auto seeds = std::make_shared<SeedStream>(seed);
@@ -365,21 +408,21 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   if (course) {
     // Legs from a ship length to 20 (6 km for a VLCC).
     si->setMinMaxControlDuration(4, 80);
-    si->setDirectedControlSamplerAllocator([speed](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
-      return std::make_shared<CourseDirectedSampler>(s, speed);
+    si->setDirectedControlSamplerAllocator([speed, seeds](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
+      return std::make_shared<CourseDirectedSampler>(s, speed, seeds->next());
     });
     si->setStatePropagator([&loop](const ob::State* from, const oc::Control* c, double duration, ob::State* to) {
-      motion::ShipState s = to_ship_state(from, loop.model.speed_mps());
-      const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
+      motion::ShipState s = to_ship_state(from);
+      const double* v = c->as<oc::RealVectorControlSpace::ControlType>()->values;
       const int n = std::max(1, static_cast<int>(std::lround(duration / loop.period_s)));
-      for (int i = 0; i < n; ++i) s = loop.step(s, order);
+      for (int i = 0; i < n; ++i) s = loop.step(s, v[0], nullptr, v[1]);
       from_ship_state(s, to);
     });
   } else {
     si->setMinMaxControlDuration(1, 8);
     si->setStatePropagator([&model, speed](const ob::State* from, const oc::Control* c, double duration,
                                            ob::State* to) {
-      motion::ShipState s = to_ship_state(from, speed);
+      motion::ShipState s = to_ship_state(from);
       const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
       s = motion::propagate(model, s, order, duration, 1.0);
       from_ship_state(s, to);
@@ -463,10 +506,11 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     const domain::Radii q = world->own_domain(objective_pose(sc, start)).radii();
     const double side = std::max({part.length_m, q.starb_m, q.port_m});
     if (auto seeded = repaired(*world, loop, start, out.guide.waypoints_W, side)) {
-      const bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
+      bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
+      for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
       consider(*seeded);  // the first solution
       out.diagnostics.push_back(best.status != PlanStatus::exact ? "the guide, sailed by the autopilot, failed the dense re-check"
-                                : detoured ? "the guide, sailed by the autopilot with detours for traffic, is clear: the first route"
+                                : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for traffic, is clear: the first route"
                                            : "the guide, sailed by the autopilot, is clear: the first route");
       // Shortened within half the time (or budget), leaving the rest for other routes.
       const std::function<bool()> half = [&] {
@@ -496,9 +540,10 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     Route r;
     if (course && status == ob::PlannerStatus::EXACT_SOLUTION) {
       // Re-sailed along its waypoints (the leg ends), then shortened.
-      const std::vector<Eigen::Vector2d> wp = waypoints_of(*path, sc.goal);
-      auto sailed = sail_route(*world, loop, start, simplified(wp, part.length_m));
-      if (!sailed) sailed = sail_route(*world, loop, start, wp);
+      const PathLegs legs = legs_of(*path, sc.goal);
+      const PathLegs simple = simplified(legs, part.length_m);
+      auto sailed = sail_route(*world, loop, start, simple.waypoints, simple.speeds);
+      if (!sailed) sailed = sail_route(*world, loop, start, legs.waypoints, legs.speeds);
       if (sailed) {
         if (!first_only) shortcut(*world, loop, start, &*sailed, chart, stop_shortcuts);
         r = std::move(*sailed);
@@ -506,9 +551,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     }
     if (r.controls.empty()) {
       for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
-        const double v = path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values[0];
-        if (course) r.controls.push_back({0.0, path->getControlDuration(i), v});
-        else r.controls.push_back({v, path->getControlDuration(i), std::nullopt});
+        const double* v = path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+        if (course) r.controls.push_back({0.0, path->getControlDuration(i), v[0], v[1]});
+        else r.controls.push_back({v[0], path->getControlDuration(i), std::nullopt, std::nullopt});
       }
     }
     consider(std::move(r));
@@ -568,7 +613,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   double t = impl_->last_start_t;
   for (const ControlSegment& c : impl_->last_controls) {
     const double end = t + c.duration_s;
-    if (end > own.t_s + 1e-9) remaining.push_back({c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad});
+    if (end > own.t_s + 1e-9) remaining.push_back({c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad, c.speed_order_mps});
     t = end;
   }
   world::Scenario sc = impl_->world->scenario();

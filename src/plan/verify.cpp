@@ -78,7 +78,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const auto& part = sc.own.ship.particulars;
   const double speed = start.u_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
-  const ClosedLoop loop = closed_loop_for(sc, speed);
+  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
   const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
   const double check_dt = spacing / (speed / 0.9);
@@ -102,8 +102,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     return c.rate;
   };
-  // A step of h under `order` from the current state, which is a knot holding that order.
-  const auto advance = [&](double order, double h, bool last_of_segment) {
+  // Moves from the current state, a knot that holds `order`, to `next`, checking it.
+  const auto commit = [&](double order, const motion::ShipState& next, bool last_of_segment) {
     if (first) {
       last_rate = visit(s);
       r.trajectory.push_back({s, order});
@@ -113,7 +113,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
       r.trajectory.back().rudder_order_rad = order;  // the order changes at this knot
     }
     const double t0 = s.t_s;
-    s = motion::propagate(model, s, order, h, options.max_rk4_step_s);
+    s = next;
     const double rate = visit(s);
     r.cost += 0.5 * (rate + last_rate) * (s.t_s - t0);
     last_rate = rate;
@@ -122,11 +122,20 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
       last_knot_t = s.t_s;
     }
   };
+  // Open loop: a step of h under a held rudder order. Closed loop: one autopilot period.
+  const auto advance = [&](double order, double h, bool last_of_segment) {
+    commit(order, motion::propagate(model, s, order, h, options.max_rk4_step_s), last_of_segment);
+  };
+  const auto advance_closed = [&](double course, std::optional<double> speed_order, bool last_of_segment) {
+    double order = 0.0;
+    const motion::ShipState next = loop.step(s, course, &order, speed_order);
+    commit(order, next, last_of_segment);
+  };
   for (const ControlSegment& c : controls) {
     if (!options.exact && !r.clear) break;
     if (c.course_order_rad) {
       const int n = std::max(1, static_cast<int>(std::lround(c.duration_s / loop.period_s)));
-      for (int i = 0; i < n; ++i) advance(loop.pilot.order(s, *c.course_order_rad), loop.period_s, i + 1 == n);
+      for (int i = 0; i < n; ++i) advance_closed(*c.course_order_rad, c.speed_order_mps, i + 1 == n);
       continue;
     }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / check_dt - 1e-9)));

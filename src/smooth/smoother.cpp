@@ -35,7 +35,7 @@ State6 pack(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m, s.psi_rad, s
 std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
   std::vector<plan::ControlSegment> c;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s, std::nullopt});
+    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s, std::nullopt, std::nullopt});
   }
   return c;
 }
@@ -358,6 +358,13 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     r.diagnostics.push_back("no route to smooth");
     return finish();
   }
+  for (const auto& k : route) {
+    if (std::abs(k.state.u_mps - route.front().state.u_mps) > 1e-6 * route.front().state.u_mps) {
+      // The NLP holds the surge speed (its knots have no u): a route with speed orders is kept.
+      r.diagnostics.push_back("the route changes speed; the smoothing NLP holds the speed, so it is kept as planned");
+      return finish();
+    }
+  }
   const motion::ShipState start = route.front().state;
   const motion::SwayYawModel model = plan::own_model(sc, start.u_mps);
   plan::VerifyOptions vo;
@@ -418,7 +425,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     Reference sol;
     nlp.unpack(out.x.data(), &sol.knots, &sol.orders, &sol.h_s);
     std::vector<plan::ControlSegment> controls;
-    for (double d : sol.orders) controls.push_back({d, sol.h_s, std::nullopt});
+    for (double d : sol.orders) controls.push_back({d, sol.h_s, std::nullopt, std::nullopt});
     const plan::VerifyResult check = plan::verify(world, start, controls, vo);
     // The re-simulated state at each interval's end against the NLP's knot.
     double dev = 0.0;

@@ -49,7 +49,7 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
   const world::World w(sc);
   const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
   const motion::ShipState start = at_rest_heading(sc.own.heading_rad, sc.own.speed_mps);
-  const std::vector<ControlSegment> legs = {{0.0, 40 * loop.period_s, 0.5}, {0.0, 60 * loop.period_s, -0.3}};
+  const std::vector<ControlSegment> legs = {{0.0, 40 * loop.period_s, 0.5, std::nullopt}, {0.0, 60 * loop.period_s, -0.3, std::nullopt}};
   motion::ShipState s = start;
   for (const auto& c : legs) {
     for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i) s = loop.step(s, *c.course_order_rad);
@@ -63,7 +63,7 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
   // Each knot holds the order the autopilot gave there: re-running them open loop is the same route.
   std::vector<ControlSegment> open_loop;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
-    open_loop.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt});
+    open_loop.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt, std::nullopt});
   }
   const VerifyResult again = verify(w, start, open_loop, vo);
   EXPECT_NEAR(again.trajectory.back().state.x_W_m, s.x_W_m, 1e-6);
@@ -91,6 +91,48 @@ TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
   // A waypoint the ship cannot reach in twice the time (inside its turning circle, abeam) fails.
   const std::vector<Eigen::Vector2d> tight = {{0.0, 0.0}, {10.0, 50.0}, {20.0, 100.0}};
   EXPECT_FALSE(course_orders_along(loop, start, tight, world::Goal{{20.0, 100.0}, 1.0}, sc.own.ship.particulars.length_m).has_value());
+}
+
+// A speed order: from full to half speed on a straight course. The closed form of the
+// first-order response, u = u_c + (u₀ − u_c) e^(−t/T), and its integral for the distance sailed.
+TEST(ClosedLoop, SpeedOrderFollowsTheFirstOrderResponse) {
+  const world::Scenario sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  ASSERT_EQ(loop.speed_orders_mps.size(), 3u);
+  const double u0 = sc.own.speed_mps, uc = loop.speed_orders_mps[2], T = loop.surge_time_constants_s[2];
+  EXPECT_NEAR(uc, 0.5 * u0, 1e-12);
+  motion::ShipState s = at_rest_heading(0.0, u0);
+  const int n = 300;
+  for (int i = 0; i < n; ++i) s = loop.step(s, 0.0, nullptr, uc);
+  const double t = n * loop.period_s;
+  EXPECT_NEAR(s.u_mps, uc + (u0 - uc) * std::exp(-t / T), 1e-9);
+  EXPECT_NEAR(s.x_W_m, uc * t + (u0 - uc) * T * (1.0 - std::exp(-t / T)), 1e-6 * s.x_W_m);
+  EXPECT_NEAR(s.y_W_m, 0.0, 1e-6);
+}
+
+// T_u is the linearised time constant of the resistance decay m' u̇ = −(R(u) − R(u_c)): a 1 %
+// excess speed, integrated with the nonlinear R(u) ∝ u² C_F(u) (Euler, 0.1 s), falls to 1/e of
+// itself in T_u within 2 %.
+TEST(ClosedLoop, SurgeTimeConstantIsTheLinearisedResistanceDecay) {
+  const world::Scenario sc = open_sea();
+  const auto& p = sc.own.ship.particulars;
+  const double uc = sc.own.speed_mps, T = surge_time_constant_s(sc.own.ship, uc);
+  const double S = 1.7 * p.length_m * p.draft_m + p.displacement_m3 / p.draft_m;
+  const auto R = [&](double u) {
+    const double cf = 0.075 / std::pow(std::log10(u * p.length_m / 1.19e-6) - 2.0, 2);
+    return 0.5 * 1025.0 * S * u * u * 1.2 * cf;
+  };
+  const double mx = sc.own.ship.derivatives.mx / sc.own.ship.derivatives.m;
+  const double mass = 1025.0 * p.displacement_m3 * (1.0 + mx);
+  double u = 1.01 * uc, t = 0.0;
+  while (u - uc > 0.01 * uc / std::exp(1.0)) {
+    u -= 0.1 * (R(u) - R(uc)) / mass;
+    t += 0.1;
+  }
+  EXPECT_NEAR(t, T, 0.02 * T);
+  // The Table 1 tanker at 10 kn: some 20 minutes (large tankers take tens of minutes to change speed).
+  EXPECT_GT(T, 600.0);
+  EXPECT_LT(T, 3600.0);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ world::Scenario load(const std::string& name) {
   // the machine's speed (or a sanitizer's slowdown).
   s.smoothing.time_s = 1e6;
   s.smoothing.rounds = 2;  // the default 4 would double the time (most under the sanitizers)
+  s.planner.speed_orders = false;  // the NLP holds the speed; routes with speed orders are kept as planned
   return s;
 }
 
@@ -60,7 +61,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   // Its cost as the planner's dense re-check computes it from its orders.
   std::vector<plan::ControlSegment> controls;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
-    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt});
+    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt, std::nullopt});
   }
   plan::VerifyOptions vo;
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * L;
@@ -123,6 +124,26 @@ TEST(Smoother, ThreadsGiveTheSameResultAsOneAfterAnother) {
       EXPECT_EQ(r->trajectory[i].state.x_W_m, alone.trajectory[i].state.x_W_m);
     }
   }
+}
+
+// A route that changes speed (a slow-down for traffic) is handed back unchanged: the NLP's knots
+// have no surge speed.
+TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
+  world::Scenario sc = load("open-sea-crossing-starboard.yaml");
+  sc.planner.speed_orders = true;
+  plan::Planner planner(sc);
+  const plan::PlanResult planned = planner.plan(1e6);
+  ASSERT_TRUE(planned.has_route());
+  double lo = INFINITY, hi = 0.0;
+  for (const auto& k : planned.trajectory) {
+    lo = std::min(lo, k.state.u_mps);
+    hi = std::max(hi, k.state.u_mps);
+  }
+  ASSERT_GT(hi - lo, 0.1) << "the plan should slow down for the crossing ship (speed orders on)";
+  const SmoothResult r = smooth(world::World(planner.scenario()), planned.trajectory);
+  EXPECT_EQ(r.status, SmoothStatus::skipped);
+  ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
+  EXPECT_EQ(r.trajectory.back().state.x_W_m, planned.trajectory.back().state.x_W_m);
 }
 
 TEST(Smoother, DisabledOrEmptyIsSkipped) {

@@ -18,11 +18,13 @@ inline constexpr double kDenseCheckSpacingOverL = 0.125;
 
 /// One control of a route: a rudder order held for a duration (open loop) or, when
 /// course_order_rad is set, a course order held by the autopilot (plan/closed_loop) for a
-/// duration that is a whole number of its periods.
+/// duration that is a whole number of its periods, at speed_order_mps if set (one of the
+/// closed loop's speed orders; else the service speed).
 struct ControlSegment {
   double rudder_order_rad = 0.0;
   double duration_s = 0.0;
   std::optional<double> course_order_rad;
+  std::optional<double> speed_order_mps;
 };
 
 struct VerifyOptions {

@@ -52,6 +52,7 @@ struct PlannerOptions {
   /// laden ship with 10-20° of rudder and keeps hard over for emergencies.
   double autopilot_rudder_rad = 20.0 * 3.14159265358979323846 / 180.0;
   bool guide = true;  ///< seed, bias and reference length from the chart-wide guide (plan/guide)
+  bool speed_orders = true;  ///< course control may order 3/4 and 1/2 speed (plan/closed_loop)
 };
 
 /// The trajectory smoother (src/smooth, DESIGN.md §3): an Ipopt NLP over knots of the planner's
