@@ -16,3 +16,6 @@ target_compile_definitions(smooth_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_
 add_executable(deadline_benchmark planner/deadline_benchmark.cpp)
 target_link_libraries(deadline_benchmark PRIVATE dqsd_io dqsd_smooth benchmark::benchmark_main dqsd_warnings)
 target_compile_definitions(deadline_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
+add_executable(guide_benchmark planner/guide_benchmark.cpp)
+target_link_libraries(guide_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
+target_compile_definitions(guide_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
