@@ -164,12 +164,34 @@ std::vector<Edge> edges_of(const world::Map& map) {
   return edges;
 }
 
-bool inside_any(const world::Map& map, const Vec& p) {
-  for (const auto& area : map.polygons) {
-    if (world::contains(area, p)) return true;
+/// Point-in-area tests behind a bounding-box test per area.
+class AreaIndex {
+ public:
+  explicit AreaIndex(const world::Map& map) : map_(map) {
+    for (const auto& a : map.polygons) {
+      Vec lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+      for (const Vec& q : a.outer) {
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+      boxes_.push_back({lo, hi});
+    }
   }
-  return false;
-}
+  bool inside_any(const Vec& p) const {
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+      const auto& [lo, hi] = boxes_[i];
+      if (p.x() < lo.x() || p.y() < lo.y() || p.x() > hi.x() || p.y() > hi.y()) continue;
+      if (world::contains(map_.polygons[i], p)) return true;
+    }
+    return false;
+  }
+
+ private:
+  const world::Map& map_;
+  std::vector<std::pair<Vec, Vec>> boxes_;
+};
+
+bool inside_any(const world::Map& map, const Vec& p) { return AreaIndex(map).inside_any(p); }
 
 /// Offset vertices around the water-side convex corners of a ring. Outer rings run
 /// counter-clockwise and holes clockwise (map.hpp), so the water is on the right of every edge and
@@ -261,8 +283,9 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
       add_corner_nodes(area.outer, r, corners);
       for (const auto& h : area.holes) add_corner_nodes(h, r, corners);
     }
+    const AreaIndex areas(map);
     for (const Node& c : corners) {
-      if (grid.point_clear(c.p_W, r * kSlack) && !inside_any(map, c.p_W)) nodes.push_back(c);
+      if (grid.point_clear(c.p_W, r * kSlack) && !areas.inside_any(c.p_W)) nodes.push_back(c);
     }
   }
   out.corner_nodes = static_cast<int>(nodes.size()) - 2;
