@@ -177,6 +177,10 @@ TEST(CliPlan, StartOnLandGoalOnLandAndUnreachableGoal) {
   EXPECT_NE(r.out.find("goal"), std::string::npos) << r.out;
   r = run_dqsd("plan " + base + " --iterations 3000 --json --out " + dir + "/o3");
   EXPECT_EQ(r.code, 1) << r.out;
+  // Unreachable on the chart: said so on stderr (merged into r.out here), without any sampling.
+  EXPECT_NE(r.out.find("dqsd plan: no route (unreachable)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot be reached on the chart"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"status\": \"unreachable\""), std::string::npos) << r.out;
 }
 
 TEST(CliInspect, CountsAndAPoseReport) {
