@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/objective.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "route_checks.hpp"
@@ -62,8 +63,7 @@ double domain_exposure(const world::World& w, const Trajectory& t) {
   double e = 0.0, last = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const auto& k = t[i];
-    const double now = w.intrusions({{k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad, k.state.u_mps,
-                                     k.rudder_order_rad, k.state.t_s}).sum_of_degrees();
+    const double now = w.intrusions(objective_pose(w.scenario(), k.state)).sum_of_degrees();
     if (i > 0) e += 0.5 * (now + last) * (k.state.t_s - t[i - 1].state.t_s);
     last = now;
   }
@@ -74,10 +74,9 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   // The same problem, budget and objective, with and without the domain weight, in the strait
   // (coasts, a shoal, an anchorage and three ships). Measured by the time-integrated intrusion
   // degree of the dense trajectory (0 = nobody's domain is entered) and the least clearance.
-  // The budget allows about 25 restarts of SST. Measured when written (this process's seed
-  // stream): exposure 16.5 s vs 299 s, least clearance 407 m vs 73 m; in four paired runs with a
-  // 5 s deadline, 0-27 s vs 127-816 s.
-  world::Scenario on = load("strait-crossing.yaml", 200000);
+  // With course control both start from the guide; without the domain term the shortcuts and
+  // passes then trade clearance for time. (The fast tier runs a quarter of the budget.)
+  world::Scenario on = load("strait-crossing.yaml", dqsd::testing::tier_iterations(200000, 50000));
   world::Scenario off = on;
   off.planner.w_domain = 0.0;
   Planner p_on(on), p_off(off);
