@@ -76,6 +76,7 @@ int run(const PlanOptions& o) {
   smooth::SmoothResult sm;
   if (r.has_route() && planner.scenario().smoothing.enabled) {
     sm = smooth::smooth(world, r.trajectory);
+    if (sm.status == smooth::SmoothStatus::skipped) sm.cost_before = sm.cost_after = r.cost;  // kept as planned
   } else {
     sm.trajectory = r.trajectory;
     sm.cost_before = sm.cost_after = r.cost;
