@@ -69,6 +69,7 @@ std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop&
                                                                const std::vector<double>& leg_speeds) {
   using Vec = Eigen::Vector2d;
   constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
+  constexpr double kGoalInside = 0.99;  // a percent inside the disk, so rounding never leaves it out
   std::vector<ControlSegment> out;
   if (wp.size() < 2) return out;
   motion::ShipState s = start;
@@ -98,7 +99,7 @@ std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop&
       const double along = (p - a).dot(t);
       if (last) {
         const double to_goal = (p - goal.p_W).norm();
-        if (to_goal <= 0.5 * goal.radius_m || (along >= len && to_goal <= goal.radius_m)) break;
+        if (to_goal <= kGoalInside * goal.radius_m) break;  // the goal is reached on entering its disk
       } else if (along >= len - wheel_over) {
         break;
       }

@@ -57,8 +57,8 @@ ClosedLoop closed_loop_for(const world::Scenario& scenario, double speed_mps);
 /// Course orders that sail from `start` along the legs between waypoints_W (the first is the
 /// start's position, the last the goal's centre): on each leg, the line-of-sight course
 /// (Fossen 2011, §10.3.2; lookahead 2 L) in steps of at most 0.5°, and the turn to the next leg
-/// at its wheel-over point, R tan(Δχ/2) + L before the waypoint (R: turn_radius_m). Stops inside
-/// the goal disk, within half its radius of the centre or past the last leg's end. None when the
+/// at its wheel-over point, R tan(Δχ/2) + L before the waypoint (R: turn_radius_m). Stops on
+/// entering the goal disk (1 % of its radius inside). None when the
 /// ship cannot follow them (a waypoint inside the turning circle, say) within twice the time.
 /// leg_speeds_mps, if not empty, gives the speed order of each leg (one per waypoint but the last).
 std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop& loop, const motion::ShipState& start,
