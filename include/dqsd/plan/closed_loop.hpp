@@ -14,13 +14,12 @@
 // C_F = 0.075 / (log₁₀ Re − 2)², a form factor 1 + k = 1.2 (Holtrop & Mennen 1982 give 1.1–1.3 for
 // full hulls) and the wetted surface of Denny–Mumford, S = 1.7 L d + ∇ / d; wave resistance is
 // left out (it is small below Fn 0.15, where laden tankers sail). For the Table 1 tanker at 10 kn
-// this gives about 20 minutes. Within one autopilot period the surge speed is held at its mean
+// this gives about 18 minutes. Within one autopilot period the surge speed is held at its mean
 // over the period (exact for the exponential); the yaw model is the one at the ordered speed.
 #include <optional>
 #include <vector>
 
 #include "dqsd/motion/heading_autopilot.hpp"
-
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/scenario.hpp"
