@@ -153,6 +153,7 @@ TEST(Smoother, StraightensARudderControlRoute) {
 TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
   world::Scenario sc = load("open-sea-crossing-starboard.yaml");
   sc.planner.speed_orders = true;
+  sc.planner.iterations = 60000;  // the same plan in both tiers: its slow-down is what is tested
   plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());
