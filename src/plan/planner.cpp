@@ -137,7 +137,7 @@ GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
   for (double c : guide_clearances(w, start)) {
     g = shortest_clear_path(sc.map, {start.x_W_m, start.y_W_m}, sc.goal.p_W, c);
     if (g.found) return g;
-    if (g.corner_nodes == 0 && g.edges_tested == 0 && !g.reason.empty() && g.reason.find("inside") != std::string::npos) break;
+    if (g.reason.find("inside") != std::string::npos) break;  // start or goal in an area: no clearance helps
   }
   return g;
 }

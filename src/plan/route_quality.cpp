@@ -81,13 +81,12 @@ std::vector<Run> legs_of(const Polyline& l, double L) {
   const double band = 2.0 * units::deg(kLegCourseBandDeg);
   std::vector<Run> legs;
   for (std::size_t i = 0; i < l.course.size();) {
-    double lo = l.course[i], hi = l.course[i], run = 0.0, sum = 0.0;
+    double lo = l.course[i], hi = l.course[i], run = 0.0;
     std::size_t j = i;
     while (j < l.course.size() && std::max(hi, l.course[j]) - std::min(lo, l.course[j]) <= band) {
       lo = std::min(lo, l.course[j]);
       hi = std::max(hi, l.course[j]);
       run += l.length[j];
-      sum += l.course[j] * l.length[j];
       ++j;
     }
     if (run >= kLegMinLengthOverL * L) {
@@ -99,7 +98,6 @@ std::vector<Run> legs_of(const Polyline& l, double L) {
       while (r.core_last > r.core_first + 1 && std::abs(l.course[r.core_last - 1] - r.course_rad) > tol) --r.core_last;
       legs.push_back(r);
     }
-    (void)sum;
     i = j;
   }
   return legs;

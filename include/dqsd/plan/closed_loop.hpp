@@ -13,7 +13,7 @@
 // the ITTC-1957 friction line
 // C_F = 0.075 / (log₁₀ Re − 2)², a form factor 1 + k = 1.2 (Holtrop & Mennen 1982 give 1.1–1.3 for
 // full hulls) and the wetted surface of Denny–Mumford, S = 1.7 L d + ∇ / d; wave resistance is
-// left out (it is small below Fn 0.15, where laden tankers sail). For the Table 1 tanker at 10 kn
+// left out (it is small below Fn 0.15, where laden tankers sail). For the Table 1 tanker at 12 kn
 // this gives about 18 minutes. Within one autopilot period the surge speed is held at its mean
 // over the period (exact for the exponential); the yaw model is the one at the ordered speed.
 #include <optional>
