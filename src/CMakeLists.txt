@@ -11,7 +11,7 @@ dqsd_layer(domain
   SOURCES domain/qsd.cpp domain/polygon.cpp domain/classic_domains.cpp domain/wang_qsd.cpp
   PUBLIC_DEPS Eigen3::Eigen)
 dqsd_layer(ship
-  SOURCES ship/particulars.cpp ship/derivatives.cpp ship/nomoto.cpp ship/steering_gear.cpp ship/presets.cpp
+  SOURCES ship/particulars.cpp ship/derivatives.cpp ship/nomoto.cpp ship/steering_gear.cpp ship/presets.cpp ship/propulsion.cpp
   PUBLIC_DEPS Eigen3::Eigen)
 dqsd_layer(motion
   SOURCES motion/sway_yaw_model.cpp motion/propagate.cpp motion/turning.cpp motion/nomoto_model.cpp motion/zigzag.cpp motion/mmg_model.cpp motion/track_keeping.cpp

@@ -23,6 +23,7 @@ struct ManeuverOptions {
   std::string ship = ship::default_preset_name();
   double speed_kn = NAN;
   double rudder_deg = NAN;
+  motion::SurgeMode surge = motion::SurgeMode::free;
   bool json = false;
   std::string csv;
 };
@@ -75,7 +76,7 @@ int run(const ManeuverOptions& o) {
     throw UsageError("--rudder-deg = " + std::to_string(o.rudder_deg) + ": must be non-zero and within +-" + std::to_string(max_deg));
   }
   const double V = o.speed_kn * kKnot;
-  const motion::SwayYawModel model(ship, V, motion::SwayYawModel::terms_for(ship, V));
+  const motion::SwayYawModel model = motion::SwayYawModel::of(ship, V, o.surge);
   const double L = ship.particulars.length_m;
   nlohmann::ordered_json j;
   std::vector<motion::ShipState> track;
@@ -83,15 +84,30 @@ int run(const ManeuverOptions& o) {
   if (o.kind == "turn") {
     motion::TurningOptions opt;
     const motion::TurningCircle t = motion::simulate_turning_circle(model, o.rudder_deg * kDeg, opt);
+    if (!t.completed) {
+      // Never a silent zero: a turn that does not come round is an outcome, exit 1 (DESIGN.md §4).
+      std::cerr << "dqsd maneuver turn: '" << ship.particulars.name << "' at " << o.speed_kn << " kn, rudder "
+                << o.rudder_deg << " deg did not reach a heading change of " << (t.reached_90 ? "180" : "90")
+                << " deg within " << opt.max_time_s << " s";
+      if (t.reached_90) std::cerr << " (advance " << t.advance_m << " m, transfer " << t.transfer_m << " m at 90 deg)";
+      std::cerr << "; no tactical diameter\n";
+      return kNoRoute;
+    }
     j["advance_m"] = t.advance_m;
     j["transfer_m"] = t.transfer_m;
     j["tactical_diameter_m"] = t.tactical_diameter_m;
     j["steady_diameter_m"] = t.steady_diameter_m;
+    j["time_to_90_s"] = t.time_to_90_s;
+    j["time_to_180_s"] = t.time_to_180_s;
+    j["speed_loss_ratio"] = t.speed_loss_ratio;
+    j["surge"] = o.surge == motion::SurgeMode::free ? "free" : "held";
     if (!o.json) {
       std::cout << "turning circle of '" << ship.particulars.name << "' at " << o.speed_kn << " kn, rudder "
                 << o.rudder_deg << " deg:\n  advance " << t.advance_m << " m (" << t.advance_m / L
                 << " L), transfer " << t.transfer_m << " m, tactical diameter " << t.tactical_diameter_m
                 << " m (" << t.tactical_diameter_m / L << " L), steady diameter " << t.steady_diameter_m << " m\n"
+                << "  90 deg after " << t.time_to_90_s << " s, 180 deg after " << t.time_to_180_s
+                << " s; steady speed " << t.speed_loss_ratio * 100.0 << " % of the approach speed\n"
                 << "  IMO MSC.137(76): advance <= 4.5 L " << (t.advance_m <= 4.5 * L ? "met" : "NOT met")
                 << ", tactical diameter <= 5 L " << (t.tactical_diameter_m <= 5.0 * L ? "met" : "NOT met") << "\n";
     }
@@ -145,6 +161,8 @@ Action add_maneuver_command(CLI::App& app) {
   cmd->add_option("--speed-kn", o->speed_kn, "Approach speed, kn (required for turn and zigzag)");
   cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder angle (turn) or rudder and switching heading (zigzag), deg");
   cmd->add_flag("--json", o->json, "Print JSON");
+  cmd->add_flag_callback("--held-speed", [o] { o->surge = motion::SurgeMode::held; },
+                         "Hold the surge speed (the paper's model) instead of the surge equation");
   cmd->add_option("--csv", o->csv, "Write the time series to this CSV file");
   return [o] { return run(*o); };
 }

@@ -89,7 +89,7 @@ int run_checked(const TrackOptions& o) {
     L = s.particulars.length_m;
     B = s.particulars.beam_m;
     opt.max_rudder_rad = s.particulars.rudder.max_rad;
-    nomoto = std::make_unique<motion::SwayYawModel>(s, V, motion::SwayYawModel::terms_for(s, V));
+    nomoto = std::make_unique<motion::SwayYawModel>(motion::SwayYawModel::of(s, V, motion::SurgeMode::free));
     step = [m = nomoto.get()](const motion::ShipState& s0, double d, double dt) { return motion::rk4_step(*m, s0, d, dt); };
   } else {
     const motion::MmgParameters p = motion::MmgParameters::kvlcc2();

@@ -12,6 +12,7 @@ ShipState advanced(const ShipState& s, const StateRate& k, double h) {
   o.x_W_m += h * k.x_W_mps;
   o.y_W_m += h * k.y_W_mps;
   o.psi_rad += h * k.psi_radps;
+  o.u_mps += h * k.u_mps2;
   o.v_mps += h * k.v_mps2;
   o.r_radps += h * k.r_radps2;
   o.delta_rad += h * k.delta_radps;
@@ -52,6 +53,7 @@ ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_o
   k.x_W_mps = (k1.x_W_mps + 2.0 * (k2.x_W_mps + k3.x_W_mps) + k4.x_W_mps) * i6;
   k.y_W_mps = (k1.y_W_mps + 2.0 * (k2.y_W_mps + k3.y_W_mps) + k4.y_W_mps) * i6;
   k.psi_radps = (k1.psi_radps + 2.0 * (k2.psi_radps + k3.psi_radps) + k4.psi_radps) * i6;
+  k.u_mps2 = (k1.u_mps2 + 2.0 * (k2.u_mps2 + k3.u_mps2) + k4.u_mps2) * i6;
   k.v_mps2 = (k1.v_mps2 + 2.0 * (k2.v_mps2 + k3.v_mps2) + k4.v_mps2) * i6;
   k.r_radps2 = (k1.r_radps2 + 2.0 * (k2.r_radps2 + k3.r_radps2) + k4.r_radps2) * i6;
   k.delta_radps = (k1.delta_radps + 2.0 * (k2.delta_radps + k3.delta_radps) + k4.delta_radps) * i6;

@@ -6,27 +6,73 @@
 #include <string>
 
 #include "dqsd/ship/nomoto.hpp"
+#include "dqsd/ship/propulsion.hpp"
 
 namespace dqsd::motion {
 
-SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms)
+SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms, SurgeMode surge)
     : speed_(speed_mps),
       length_(ship.particulars.length_m),
       terms_(terms),
+      surge_(surge),
       gear_(ship::SteeringGear::of(ship.particulars.rudder)),
-      d_(ship.derivatives) {
+      d_(ship.derivatives),
+      x_(ship.surge) {
   if (!std::isfinite(speed_mps) || speed_mps <= 0.0) {
     throw std::invalid_argument("the sway-yaw model needs a speed > 0 m/s, got " +
                                 std::to_string(speed_mps));
   }
-  inv_speed_ = 1.0 / speed_;
-  length_over_speed_ = length_ / speed_;
+  const double L = length_, U = speed_;
+  inv_speed_ = 1.0 / U;
+  length_over_speed_ = L / U;
   inv_time_constant_ = 1.0 / gear_.time_constant_s;
-  sway_scale_ = speed_ * speed_ / length_ / (d_.m + d_.my);
-  yaw_scale_ = speed_ * speed_ / (length_ * length_) / (d_.Izz + d_.Jzz);
+  // M of eq. (8) with x_G (header), in the units of the forces on ½ρL²d and ½ρL⁴d.
+  const double M11 = d_.m + d_.my, M12 = d_.xG * d_.m * L, M21 = d_.xG * d_.m / L;
+  const double M22 = d_.Izz + d_.Jzz + d_.xG * d_.xG * d_.m;
+  const double det = M11 * M22 - M12 * M21;
+  mi11_ = M22 / det;
+  mi12_ = -M12 / det;
+  mi21_ = -M21 / det;
+  mi22_ = M11 / det;
+  a11_ = mi11_ * U * U / L;
+  a12_ = mi12_ * U * U / (L * L);
+  a21_ = mi21_ * U * U / L;
+  a22_ = mi22_ * U * U / (L * L);
+  // The free model: the hull's own linear terms (the totals less the rudder's share).
+  Yv_h_ = d_.Yv - d_.rudder.Yv;
+  Yr_h_ = d_.Yr - d_.rudder.Yr;
+  Nv_h_ = d_.Nv - d_.rudder.Nv;
+  Nr_h_ = d_.Nr - d_.rudder.Nr;
+  centrifugal_y_ = d_.m + d_.mx;
+  centrifugal_n_ = d_.xG * d_.m / L;
+  surge_mass_inv_ = 1.0 / (d_.m + d_.mx);
+  surge_vr_ = d_.m + d_.my;
+  surge_rr_ = d_.xG * d_.m * L;
+  const ship::Particulars& p = ship.particulars;
+  const ship::Propulsion& q = ship.propulsion;
+  const ship::OperatingPoint op = ship::straight_operating_point(p, q, x_, U);
+  n_rps_ = op.revolutions_rps;
+  const double D = q.diameter_m;
+  wake_keep_ = 1.0 - q.wake_fraction;
+  inv_nD_ = n_rps_ > 0.0 ? 1.0 / (n_rps_ * D) : 0.0;
+  slip_scale_ = 8.0 * n_rps_ * n_rps_ * D * D / units::kPi;
+  eta_ = D / p.rudder.height_m;
+  kappa_ = q.slipstream_factor;
+  eps2_ = q.rudder_wake_ratio * q.rudder_wake_ratio;
+  inv_uR0_sq_ = op.rudder_inflow_mps > 0.0 ? 1.0 / (op.rudder_inflow_mps * op.rudder_inflow_mps) : 0.0;
+  thrust_scale_ = (1.0 - q.thrust_deduction) * 2.0 * n_rps_ * n_rps_ * std::pow(D, 4) / (L * L * p.draft_m);
+  kt0_ = q.kt0;
+  kt1_ = q.kt1;
+  kt2_ = q.kt2;
+  rudder_drag_ = (1.0 - q.rudder_drag_deduction) / (1.0 + q.hull_rudder_interaction);
+  if (surge_ == SurgeMode::free && !(n_rps_ > 0.0 && inv_uR0_sq_ > 0.0)) {
+    throw std::invalid_argument("ship '" + p.name + "': the surge model has no propeller operating point at " +
+                                std::to_string(U) + " m/s (propulsion and surge.R0 must give a positive thrust)");
+  }
 }
 
-YawTerms SwayYawModel::terms_for(const ship::Ship& ship, double speed_mps) {
+YawTerms SwayYawModel::terms_for(const ship::Ship& ship, double speed_mps, SurgeMode surge) {
+  if (surge == SurgeMode::free) return YawTerms::with_nonlinear;
   const auto n = ship::nomoto_parameters(ship.derivatives, ship.particulars.length_m, speed_mps);
   return n.course_stable() ? YawTerms::linear : YawTerms::with_nonlinear;
 }

@@ -12,21 +12,24 @@ NomotoParameters nomoto_parameters(const Derivatives& d, double length_m, double
                                 std::to_string(speed_mps));
   }
   const double tau = length_m / speed_mps;  // L/V, s
-  const double mass_y = d.m + d.my;
-  const double inertia = d.Izz + d.Jzz;
-  const double yr_centrifugal = d.Yr - (d.m + d.mx);
-  const double c = d.stability_index();                        // eq. (10), C'
-  const double k_num = d.Nv * d.Ydelta - d.Ndelta * d.Yv;      // eq. (10), K numerator
-  const double kv_num = d.Ndelta * yr_centrifugal - d.Ydelta * d.Nr;  // corrected K_v numerator
+  // Eq. (8) with x_G (Yasukawa & Yoshimura 2015, eq. 4) in non-dimensional time t' = t V / L:
+  // M (v̇', ṙ') = A (v', r') + b δ, M = [m'+m'_y, x'_G m'; x'_G m', I'+J'+x'_G² m'],
+  // A = [Y'_v, Y'_r - m' - m'_x; N'_v, N'_r - x'_G m'], b = (Y'_δ, N'_δ). With x_G = 0 this is
+  // the printed eq. (10): det(sM - A) = det M s² - (M11 A22 + M22 A11 - M12 (A12 + A21)) s + C'.
+  const double M11 = d.m + d.my, M12 = d.xG * d.m, M22 = d.Izz + d.Jzz + d.xG * d.xG * d.m;
+  const double A11 = d.Yv, A12 = d.Yr - (d.m + d.mx), A21 = d.Nv, A22 = d.Nr - d.xG * d.m;
+  const double c = d.stability_index();                        // eq. (10), C' = det A
+  const double k_num = A21 * d.Ydelta - A11 * d.Ndelta;        // eq. (10), K numerator
+  const double kv_num = A12 * d.Ndelta - A22 * d.Ydelta;       // corrected K_v numerator
 
   NomotoParameters n;
   n.stability_index = c;
-  n.T1T2_s2 = tau * tau * mass_y * inertia / c;                       // eq. (10)
-  n.T1_plus_T2_s = tau * (-mass_y * d.Nr - inertia * d.Yv) / c;       // eq. (10)
-  n.K_per_s = k_num / (tau * c);                                      // eq. (10)
-  n.T3_s = tau * mass_y * d.Ndelta / k_num;                           // eq. (10)
-  n.Kv_mps = speed_mps * kv_num / c;                                  // §5.3
-  n.T3v_s = tau * d.Ydelta * inertia / kv_num;                        // §5.3
+  n.T1T2_s2 = tau * tau * (M11 * M22 - M12 * M12) / c;                          // eq. (10)
+  n.T1_plus_T2_s = tau * -(M11 * A22 + M22 * A11 - M12 * (A12 + A21)) / c;      // eq. (10)
+  n.K_per_s = k_num / (tau * c);                                                // eq. (10)
+  n.T3_s = tau * (M11 * d.Ndelta - M12 * d.Ydelta) / k_num;                     // eq. (10)
+  n.Kv_mps = speed_mps * kv_num / c;                                            // §5.3
+  n.T3v_s = tau * (M22 * d.Ydelta - M12 * d.Ndelta) / kv_num;                   // §5.3
   // T1, T2: roots of T1T2 x² - (T1+T2) x + 1 = 0 in x = T.
   const double disc = n.T1_plus_T2_s * n.T1_plus_T2_s - 4.0 * n.T1T2_s2;
   n.real_time_constants = disc >= 0.0;

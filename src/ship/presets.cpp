@@ -1,5 +1,6 @@
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "dqsd/ship/ship.hpp"
 
@@ -16,7 +17,7 @@ RudderParticulars paper_gear(double area_m2, double height_m) {
 
 }  // namespace
 
-Ship make_ship(const Particulars& particulars, DerivativeMethod method) {
+Ship make_ship(const Particulars& particulars, DerivativeMethod method, RudderShare share) {
   validate(particulars);
   Ship s;
   s.particulars = particulars;
@@ -27,8 +28,58 @@ Ship make_ship(const Particulars& particulars, DerivativeMethod method) {
     case DerivativeMethod::explicit_values:
       throw std::invalid_argument("make_ship: explicit derivatives must be given, not computed");
   }
-  validate(s.derivatives, particulars.name);
+  s.surge = yoshimura2012_surge(particulars, s.derivatives.my);
+  s.propulsion = estimated_propulsion(particulars, &s.estimated);
+  complete_ship(s, share);
   return s;
+}
+
+void complete_ship(Ship& s, RudderShare share) {
+  const Particulars& p = s.particulars;
+  Derivatives& d = s.derivatives;
+  validate(s.propulsion, p.name);
+  const OperatingPoint op = straight_operating_point(p, s.propulsion, s.surge, p.design_speed_mps);
+  if (!(op.revolutions_rps > 0.0) || !std::isfinite(op.rudder_inflow_mps)) {
+    throw std::invalid_argument("ship '" + p.name + "': no propeller revolutions hold the design speed " +
+                                "(check propulsion.kt0..kt2 and surge.R0)");
+  }
+  s.rudder_inflow_ratio = op.rudder_inflow_mps / p.design_speed_mps;
+  if (s.method != DerivativeMethod::explicit_values) {
+    // common_mass_terms() takes the rudder inflow at U; the rudder works in the slipstream.
+    const double q2 = s.rudder_inflow_ratio * s.rudder_inflow_ratio;
+    d.Ydelta *= q2;
+    d.Ndelta *= q2;
+  }
+  d.Yv -= d.rudder.Yv;  // idempotent: the share of an earlier call comes out first
+  d.Yr -= d.rudder.Yr;
+  d.Nv -= d.rudder.Nv;
+  d.Nr -= d.rudder.Nr;
+  d.rudder = share == RudderShare::with_rudder ? rudder_damping(d.Ydelta, d.Ndelta, s.propulsion, s.rudder_inflow_ratio)
+                                               : RudderDamping{};
+  d.Yv += d.rudder.Yv;
+  d.Yr += d.rudder.Yr;
+  d.Nv += d.rudder.Nv;
+  d.Nr += d.rudder.Nr;
+  validate(d, p.name);
+  validate_rudder_sign(s);
+}
+
+void validate_rudder_sign(const Ship& s) {
+  const Derivatives& d = s.derivatives;
+  // The yaw acceleration right after a rudder step, M⁻¹ (Y'_δ, N'_δ) (eq. 8 with x_G), must be to
+  // starboard; and for a course-stable hull the steady gain K of eq. (10) must be positive too.
+  const double m11 = d.m + d.my, m12 = d.xG * d.m;
+  const double r_dot = m11 * d.Ndelta - m12 * d.Ydelta;  // times 1 / det M > 0
+  const double k_num = d.Nv * d.Ydelta - d.Ndelta * d.Yv;
+  const bool stable = d.stability_index() > 0.0;
+  if (r_dot <= 0.0 || (stable && k_num <= 0.0)) {
+    throw std::invalid_argument(
+        "ship '" + s.particulars.name + "': derivatives.Ydelta = " + std::to_string(d.Ydelta) +
+        ", derivatives.Ndelta = " + std::to_string(d.Ndelta) +
+        ": a positive rudder angle would turn this ship to port; the documented convention (MMG, "
+        "DESIGN.md §6) is that δ > 0 turns the ship to starboard, so a normal stern rudder has "
+        "Ydelta < 0 and Ndelta > 0 (derivatives written in the other sign convention must be converted)");
+  }
 }
 
 std::vector<std::string> preset_names() { return {"esso-osaka", "esso-osaka-crane1979"}; }

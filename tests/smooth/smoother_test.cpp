@@ -149,25 +149,30 @@ TEST(Smoother, StraightensARudderControlRoute) {
 }
 
 // A route that changes speed (a slow-down for traffic) is handed back unchanged: the NLP's knots
-// have no surge speed.
+// have no surge speed. The route is made here, not planned: half ahead on the start's course for
+// ten minutes, then full ahead, as the closed loop sails it (whether a planner slows down depends
+// on its costs, which are not what this tests).
 TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
   world::Scenario sc = load("open-sea-crossing-starboard.yaml");
-  sc.planner.speed_orders = true;
-  sc.planner.iterations = 60000;  // the same plan in both tiers: its slow-down is what is tested
-  sc.colregs.costs = false;       // with the rule costs the planner alters course instead
-  plan::Planner planner(sc);
-  const plan::PlanResult planned = planner.plan(1e6);
-  ASSERT_TRUE(planned.has_route());
+  const world::World w(sc);
+  motion::ShipState start;
+  start.x_W_m = sc.own.start_W.x();
+  start.y_W_m = sc.own.start_W.y();
+  start.psi_rad = sc.own.heading_rad;
+  start.u_mps = sc.own.speed_mps;
+  const std::vector<plan::ControlSegment> controls = {
+      {0.0, 600.0, sc.own.heading_rad, 0.5 * sc.own.speed_mps}, {0.0, 600.0, sc.own.heading_rad, std::nullopt}};
+  const plan::Trajectory route = plan::verify(w, start, controls).trajectory;
   double lo = INFINITY, hi = 0.0;
-  for (const auto& k : planned.trajectory) {
+  for (const auto& k : route) {
     lo = std::min(lo, k.state.u_mps);
     hi = std::max(hi, k.state.u_mps);
   }
-  ASSERT_GT(hi - lo, 0.1) << "the plan should slow down for the crossing ship (speed orders on)";
-  const SmoothResult r = smooth(world::World(planner.scenario()), planned.trajectory);
+  ASSERT_GT(hi - lo, 0.1);
+  const SmoothResult r = smooth(w, route);
   EXPECT_EQ(r.status, SmoothStatus::skipped);
-  ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
-  EXPECT_EQ(r.trajectory.back().state.x_W_m, planned.trajectory.back().state.x_W_m);
+  ASSERT_EQ(r.trajectory.size(), route.size());
+  EXPECT_EQ(r.trajectory.back().state.x_W_m, route.back().state.x_W_m);
 }
 
 TEST(Smoother, DisabledOrEmptyIsSkipped) {

@@ -8,25 +8,41 @@
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/ship/ship.hpp"
 #include "dqsd/ship/steering_gear.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 
 /// Time derivative of the integrated part of ShipState.
 struct StateRate {
   double x_W_mps = 0.0, y_W_mps = 0.0, psi_radps = 0.0;
-  double v_mps2 = 0.0, r_radps2 = 0.0, delta_radps = 0.0;
+  double u_mps2 = 0.0, v_mps2 = 0.0, r_radps2 = 0.0, delta_radps = 0.0;
 };
 
 enum class YawTerms { linear, with_nonlinear };
 
-/// Immutable model at one surge speed. With v' = v/U, r' = r L/U:
-///   (m' + m'_y) v̇ = (U²/L) [Y'_v v' + (Y'_r - m' - m'_x) r' + Y'_δ δ + Y'_NL]     eq. (8)
-///   (I'_zz + J'_zz) ṙ = (U²/L²) [N'_v v' + N'_r r' + N'_δ δ + N'_NL]               eq. (8)
-///   δ̇ from eq. (13);  ẋ = u cos ψ - v sin ψ,  ẏ = u sin ψ + v cos ψ,  ψ̇ = r.
+/// held: the surge speed of the state never changes and eq. (8) is taken at the model's speed
+/// (the paper's model). free: the surge equation of the MMG method (Yasukawa & Yoshimura 2015,
+/// eq. 4, 8, 9, 20, 29) with the propeller at the revolutions that hold the model's speed on a
+/// straight course; the sway-yaw forces are those of eq. (8) at the current speed.
+enum class SurgeMode { held, free };
+
+/// Immutable model whose propeller holds speed_mps on a straight course. With U the speed,
+/// v' = v/U, r' = r L/U, and the forces on ½ρL²d (sway, surge) and ½ρL⁴d (yaw):
+///   M (v̇, ṙ) = (F_Y, F_N),  M = [m'+m'_y, x'_G m' L; x'_G m'/L, I'_zz+J'_zz+x'_G² m']   eq. (8) + x_G
+///   F_Y = (U²/L) [Y'_v,h v' + Y'_r,h r' + Y'_NL] + Y_R - (m' + m'_x) u r
+///   F_N = (U²/L²) [N'_v,h v' + N'_r,h r' + N'_NL] + N_R - (x'_G m'/L) u r
+///   (m' + m'_x) u̇ = (U²/L) X'_H(v', r') + X_P + X_R + (m' + m'_y) v r + x'_G m' L r²   (free only)
+/// The rudder's forces go with its inflow u_R (propulsion.hpp), q = u_R / u_R0 its ratio to the
+/// straight-course inflow at the model's speed U0:
+///   Y_R = (U0² q² Y'_δ δ + U0 q U (Y'_vR v' + Y'_rR r')) / L, N_R likewise over L²,
+///   X_R = (1 - t_R) Y_R sin δ / (1 + a_H) (the normal force's drag, F_N = -Y_R / (1 + a_H)),
+///   X_P = (1 - t_P) ρ n² D_P⁴ K_T(J) / (½ρL²d), J = u (1 - w_P) / (n D_P).
+/// Held, q = 1 and U = U0, and the two rudder terms join the hull's: eq. (8) exactly.
 /// Y'_NL, N'_NL are the Kijima terms of ship::NonlinearDerivatives (zero for YawTerms::linear).
+/// ẋ = u cos ψ - v sin ψ,  ẏ = u sin ψ + v cos ψ,  ψ̇ = r,  δ̇ from eq. (13).
 class SwayYawModel {
  public:
-  SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms);
+  SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms, SurgeMode surge = SurgeMode::held);
 
   StateRate rate(const ShipState& s, double delta_order_rad) const {
     return rate(s, delta_order_rad, std::cos(s.psi_rad), std::sin(s.psi_rad));
@@ -34,26 +50,52 @@ class SwayYawModel {
   /// The same with cos ψ and sin ψ given (the propagator computes them once per step).
   StateRate rate(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
 
-  /// The terms a ship needs: linear if its linear model is course-stable at this speed, else
-  /// with the nonlinear terms.
-  static YawTerms terms_for(const ship::Ship& ship, double speed_mps);
+  /// The terms a ship needs: with the surge free, always the nonlinear ones (speed loss makes r'
+  /// large in every hard turn, where the linear model alone would spin the ship on the spot);
+  /// with the surge held, linear if the linear model is course-stable at this speed, else with
+  /// the nonlinear terms.
+  static YawTerms terms_for(const ship::Ship& ship, double speed_mps, SurgeMode surge = SurgeMode::held);
+
+  /// The ship's model at speed_mps with the terms of terms_for().
+  static SwayYawModel of(const ship::Ship& ship, double speed_mps, SurgeMode surge) {
+    return SwayYawModel(ship, speed_mps, terms_for(ship, speed_mps, surge), surge);
+  }
 
   double speed_mps() const { return speed_; }
   YawTerms terms() const { return terms_; }
+  SurgeMode surge() const { return surge_; }
   const ship::SteeringGear& gear() const { return gear_; }
+  double revolutions_rps() const { return n_rps_; }
 
-  /// The sway and yaw accelerations of eq. (8) (with the Kijima terms if selected), written once
-  /// for any scalar: double here, the smoother's derivative scalar in src/smooth.
+  /// The sway and yaw accelerations of the held model (with the Kijima terms if selected),
+  /// written once for any scalar: double here, the smoother's derivative scalar in src/smooth.
   template <class T>
   void accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2) const;
 
+  /// The free model's sway and yaw accelerations at a given surge speed u (any scalar for v, r,
+  /// δ: the smoother prescribes u from the route it starts from); rudder_Y, if set, gets Y_R.
+  template <class T>
+  void free_sway_yaw(double u_mps, const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2,
+                     T* rudder_Y = nullptr) const;
+
  private:
+  void free_accelerations(const ShipState& s, StateRate* out) const;
+
   double speed_, length_;
   YawTerms terms_;
+  SurgeMode surge_;
   ship::SteeringGear gear_;
   ship::Derivatives d_;
-  double sway_scale_, yaw_scale_;  // (U²/L)/(m'+m'_y), (U²/L²)/(I'+J')
   double inv_speed_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
+  // M⁻¹ times the force scales of the held model: v̇ = a11 Y' + a12 N', ṙ = a21 Y' + a22 N'.
+  double a11_, a12_, a21_, a22_;
+  // The free model: M⁻¹, hull-only linear terms, rudder, propeller and surge constants.
+  double mi11_, mi12_, mi21_, mi22_;
+  double Yv_h_, Yr_h_, Nv_h_, Nr_h_;
+  double centrifugal_y_, centrifugal_n_, surge_mass_inv_, surge_vr_, surge_rr_;
+  ship::SurgeDerivatives x_;
+  double n_rps_ = 0.0, wake_keep_, inv_nD_, slip_scale_, eta_, kappa_, eps2_, inv_uR0_sq_, thrust_scale_;
+  double kt0_, kt1_, kt2_, rudder_drag_;
 };
 
 template <class T>
@@ -63,7 +105,7 @@ void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delt
   const T vp = v_mps * inv_speed_;              // v'
   const T rp = r_radps * length_over_speed_;    // r'
   T Y = d_.Yv * vp + (d_.Yr - d_.m - d_.mx) * rp + d_.Ydelta * delta_rad;
-  T N = d_.Nv * vp + d_.Nr * rp + d_.Ndelta * delta_rad;
+  T N = d_.Nv * vp + (d_.Nr - d_.xG * d_.m) * rp + d_.Ndelta * delta_rad;
   if (terms_ == YawTerms::with_nonlinear) {
     const ship::NonlinearDerivatives& n = d_.nonlinear;
     const T b = -1.0 * vp;  // drift angle β = -v' (Kijima's form)
@@ -71,8 +113,8 @@ void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delt
     Y = Y + n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
     N = N + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
   }
-  *v_mps2 = sway_scale_ * Y;
-  *r_radps2 = yaw_scale_ * N;
+  *v_mps2 = a11_ * Y + a12_ * N;
+  *r_radps2 = a21_ * Y + a22_ * N;
 }
 
 // Inline: the propagator's inner loop (benchmarks/motion).
@@ -82,12 +124,69 @@ inline StateRate SwayYawModel::rate(const ShipState& s, double delta_order_rad, 
   out.x_W_mps = s.u_mps * c - s.v_mps * sn;
   out.y_W_mps = s.u_mps * sn + s.v_mps * c;
   out.psi_radps = s.r_radps;
-  accelerations(s.v_mps, s.r_radps, s.delta_rad, &out.v_mps2, &out.r_radps2);
+  if (surge_ == SurgeMode::free) {
+    free_accelerations(s, &out);
+  } else {
+    accelerations(s.v_mps, s.r_radps, s.delta_rad, &out.v_mps2, &out.r_radps2);
+  }
   // Eq. (13) as in SteeringGear::rudder_rate, with the division by T_E precomputed.
   const double order = std::clamp(delta_order_rad, -gear_.max_rad, gear_.max_rad);
   out.delta_radps =
       std::clamp((order - s.delta_rad) * inv_time_constant_, -gear_.rate_rad_s, gear_.rate_rad_s);
   return out;
+}
+
+template <class T>
+void SwayYawModel::free_sway_yaw(double u, const T& v, const T& r, const T& delta, T* v_mps2, T* r_radps2,
+                                 T* rudder_Y) const {
+  using std::abs;
+  using std::sqrt;
+  const double L = length_;
+  const T U2 = u * u + v * v + 1e-6;
+  const T U = sqrt(U2), inv_U = 1.0 / U;
+  const T vp = v * inv_U, rp = r * L * inv_U;
+  T Yh = Yv_h_ * vp + Yr_h_ * rp, Nh = Nv_h_ * vp + Nr_h_ * rp;
+  if (terms_ == YawTerms::with_nonlinear) {
+    const ship::NonlinearDerivatives& n = d_.nonlinear;
+    const T b = -1.0 * vp;
+    const T bb = b * abs(b), rr = rp * abs(rp);
+    Yh = Yh + n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
+    Nh = Nh + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
+  }
+  // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form).
+  const double ua = std::max(u, 0.0) * wake_keep_;
+  const double J = ua * inv_nD_;
+  const double kt = kt0_ + (kt1_ + kt2_ * J) * J;
+  const double slip = std::sqrt(std::max(0.0, ua * ua + slip_scale_ * kt));
+  const double with_slip = ua + kappa_ * (slip - ua);
+  const double q2 = eps2_ * (eta_ * with_slip * with_slip + (1.0 - eta_) * ua * ua) * inv_uR0_sq_;
+  const double q = std::sqrt(q2);
+  const double U0 = speed_;
+  const T lin = U0 * q * U;
+  const T YR = (U0 * U0 * q2 * d_.Ydelta * delta + lin * (d_.rudder.Yv * vp + d_.rudder.Yr * rp)) * (1.0 / L);
+  const T NR = (U0 * U0 * q2 * d_.Ndelta * delta + lin * (d_.rudder.Nv * vp + d_.rudder.Nr * rp)) * (1.0 / (L * L));
+  const T ur = u * r;
+  const T FY = U2 * Yh * (1.0 / L) + YR - centrifugal_y_ * ur;
+  const T FN = U2 * Nh * (1.0 / (L * L)) + NR - centrifugal_n_ * ur;
+  *v_mps2 = mi11_ * FY + mi12_ * FN;
+  *r_radps2 = mi21_ * FY + mi22_ * FN;
+  if (rudder_Y) *rudder_Y = YR;
+}
+
+inline void SwayYawModel::free_accelerations(const ShipState& s, StateRate* out) const {
+  const double u = s.u_mps, v = s.v_mps, r = s.r_radps, delta = s.delta_rad, L = length_;
+  double YR = 0.0;
+  free_sway_yaw(u, v, r, delta, &out->v_mps2, &out->r_radps2, &YR);
+  // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag, centrifugal.
+  const double U2 = u * u + v * v + 1e-6, inv_U = 1.0 / std::sqrt(U2);
+  const double vp = v * inv_U, rp = r * L * inv_U, vp2 = vp * vp;
+  const double XH = U2 / L * (-x_.R0 + x_.Xvv * vp2 + x_.Xvr * vp * rp + x_.Xrr * rp * rp + x_.Xvvvv * vp2 * vp2);
+  const double J = std::max(u, 0.0) * wake_keep_ * inv_nD_;
+  const double kt = kt0_ + (kt1_ + kt2_ * J) * J;
+  const double d2 = delta * delta;
+  const double sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));  // error < 1e-5 to 40°
+  const double XR = rudder_drag_ * YR * sin_delta;
+  out->u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + XR + surge_vr_ * v * r + surge_rr_ * r * r);
 }
 
 }  // namespace dqsd::motion

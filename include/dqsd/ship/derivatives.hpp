@@ -3,6 +3,7 @@
 #include <string>
 
 #include "dqsd/ship/particulars.hpp"
+#include "dqsd/ship/propulsion.hpp"
 
 namespace dqsd::ship {
 
@@ -20,13 +21,20 @@ struct NonlinearDerivatives {
 /// inertia on ½ρL⁴d; v' = v/U, r' = rL/U. Y_r is the pure hull term of eq. (8) (the centrifugal
 /// (m + m_x) u r stays on the left). Sign convention: δ > 0 turns the ship to starboard, so a
 /// normal rudder has Y_delta < 0 and N_delta > 0.
+/// Izz is about the centre of gravity, which lies xG L forward of midship (x'_G = xG); the
+/// derivatives are about midship, as in the MMG method (Yasukawa & Yoshimura 2015, eq. 4).
+/// Yv, Yr, Nv, Nr are the totals the ship's linear model uses: the hull's plus, when the rudder's
+/// share is modelled, `rudder` (ship::rudder_damping), which is kept so that the model can scale
+/// the rudder's share with its inflow speed and the hull's with the ship's.
 struct Derivatives {
-  double m = 0.0, mx = 0.0, my = 0.0, Izz = 0.0, Jzz = 0.0;
+  double m = 0.0, mx = 0.0, my = 0.0, Izz = 0.0, Jzz = 0.0, xG = 0.0;
   double Yv = 0.0, Yr = 0.0, Nv = 0.0, Nr = 0.0, Ydelta = 0.0, Ndelta = 0.0;
   NonlinearDerivatives nonlinear;
+  RudderDamping rudder;
 
-  /// C' of eq. (10): N'_r Y'_v - N'_v (Y'_r - (m' + m'_x)). Positive for a course-stable ship.
-  double stability_index() const { return Nr * Yv - Nv * (Yr - (m + mx)); }
+  /// C' of eq. (10) with x_G (the x_G m u r of the yaw equation joins N'_r):
+  /// (N'_r - x'_G m') Y'_v - N'_v (Y'_r - (m' + m'_x)). Positive for a course-stable ship.
+  double stability_index() const { return (Nr - xG * m) * Yv - Nv * (Yr - (m + mx)); }
 };
 
 /// Where a ship's derivatives came from.
