@@ -35,14 +35,17 @@ int compare(const ManeuverOptions& o) {
   const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
   const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, V));
   const ship::Ship lin = mmg.linearised_ship(V);
-  const motion::SwayYawModel nomoto(lin, V, motion::SwayYawModel::terms_for(lin, V));
+  const motion::SwayYawModel nomoto = motion::SwayYawModel::of(lin, V, o.surge);
   const motion::StepFunction ref = [&mmg](const motion::ShipState& s, double d, double dt) { return mmg.rk4_step(s, d, dt); };
   const motion::StepFunction nom = [&nomoto](const motion::ShipState& s, double d, double dt) { return motion::rk4_step(nomoto, s, d, dt); };
   motion::ShipState start;
   start.u_mps = V;
   const double L = p.L;
   std::cout << "KVLCC2 at " << V / kKnot << " kn: Nomoto propagator (eq. 8-10, derivatives linearised from the MMG model"
-            << (nomoto.terms() == motion::YawTerms::with_nonlinear ? ", Kijima's nonlinear terms" : "") << ") vs MMG reference\n\n";
+            << (nomoto.terms() == motion::YawTerms::with_nonlinear ? ", Kijima's nonlinear terms" : "")
+            << (o.surge == motion::SurgeMode::free ? ", surge equation with the MMG model's surge terms and propulsion"
+                                                   : ", surge speed held")
+            << ") vs MMG reference\n\n";
   std::cout << "| manoeuvre | quantity | Nomoto | MMG reference | Nomoto error |\n|---|---|---|---|---|\n";
   const auto row = [](const std::string& m, const std::string& q, double a, double b, const std::string& unit) {
     char buf[256];
@@ -55,6 +58,13 @@ int compare(const ManeuverOptions& o) {
     const std::string m = "turn " + std::to_string(static_cast<int>(deg)) + " deg";
     row(m, "advance", a.advance_m / L, b.advance_m / L, "L");
     row(m, "tactical diameter", a.tactical_diameter_m / L, b.tactical_diameter_m / L, "L");
+    // The speed at the end of a 30-minute turn (steady by then) over the approach speed.
+    motion::ShipState sa = start, sb = start;
+    for (double t = 0.0; t < 1800.0; t += 0.25) {
+      sa = nom(sa, deg * kDeg, 0.25);
+      sb = ref(sb, deg * kDeg, 0.25);
+    }
+    row(m, "steady speed / approach", std::hypot(sa.u_mps, sa.v_mps) / V, std::hypot(sb.u_mps, sb.v_mps) / V, "");
   }
   for (double deg : {10.0, 20.0}) {
     const auto a = motion::simulate_zigzag(nom, start, deg * kDeg, deg * kDeg), b = motion::simulate_zigzag(ref, start, deg * kDeg, deg * kDeg);

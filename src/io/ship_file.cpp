@@ -36,6 +36,52 @@ ship::Derivatives read_explicit(Mapping& m) {
   return d;
 }
 
+/// `propulsion:` (optional; every key optional): a key the file leaves out keeps the estimate of
+/// ship::estimated_propulsion and stays listed as an estimate.
+void read_propulsion(Mapping* top, ship::Ship* s) {
+  std::vector<std::string> estimates;
+  s->propulsion = ship::estimated_propulsion(s->particulars, &estimates);
+  if (!top->has("propulsion")) {
+    s->estimated.insert(s->estimated.end(), estimates.begin(), estimates.end());
+    return;
+  }
+  Mapping m = top->child("propulsion");
+  ship::Propulsion& q = s->propulsion;
+  const std::pair<const char*, double*> keys[] = {
+      {"diameter_m", &q.diameter_m},           {"wake_fraction", &q.wake_fraction},
+      {"thrust_deduction", &q.thrust_deduction}, {"kt0", &q.kt0},
+      {"kt1", &q.kt1},                         {"kt2", &q.kt2},
+      {"rudder_wake_ratio", &q.rudder_wake_ratio}, {"slipstream_factor", &q.slipstream_factor},
+      {"rudder_drag_deduction", &q.rudder_drag_deduction}, {"hull_rudder_interaction", &q.hull_rudder_interaction},
+      {"flow_straightening", &q.flow_straightening}, {"rudder_lever", &q.rudder_lever}};
+  bool all = true;
+  for (const auto& [key, field] : keys) {
+    if (m.has(key)) {
+      *field = m.number(key);
+    } else {
+      all = false;
+    }
+  }
+  m.finish();
+  if (!all) s->estimated.push_back("propulsion: keys the file leaves out are the KVLCC2-based estimates");
+}
+
+/// `surge:` (optional): R0, Xvv, Xvr, Xrr, Xvvvv on ½ρLdU²; without it, yoshimura2012_surge.
+void read_surge(Mapping* top, ship::Ship* s) {
+  if (!top->has("surge")) {
+    s->surge = ship::yoshimura2012_surge(s->particulars, s->derivatives.my);
+    s->estimated.push_back("surge: R0 from ITTC 1957, X_vv..X_vvvv from Yoshimura & Masumoto (2012)");
+    return;
+  }
+  Mapping m = top->child("surge");
+  s->surge.R0 = m.positive("R0");
+  s->surge.Xvv = m.number("Xvv");
+  s->surge.Xvr = m.number("Xvr");
+  s->surge.Xrr = m.number("Xrr");
+  s->surge.Xvvvv = m.number("Xvvvv");
+  m.finish();
+}
+
 }  // namespace
 
 namespace {
@@ -95,6 +141,9 @@ ship::Ship read_ship_file_unchecked(const std::string& path) {
   rudder.finish();
 
   Mapping deriv = top.child("derivatives");
+  const ship::RudderShare share = deriv.has("rudder_share") && deriv.boolean("rudder_share")
+                                      ? ship::RudderShare::with_rudder
+                                      : ship::RudderShare::hull_only;
   if (deriv.has("method")) {
     const std::string method = deriv.text("method");
     deriv.finish();
@@ -128,10 +177,13 @@ ship::Ship read_ship_file_unchecked(const std::string& path) {
     }
     deriv.finish();
   }
+  if (top.has("lcg_m")) s.derivatives.xG = top.number("lcg_m") / p.length_m;
+  read_surge(&top, &s);
+  read_propulsion(&top, &s);
   top.finish();
   try {
     ship::validate(p);
-    ship::validate(s.derivatives, p.name);
+    ship::complete_ship(s, share);  // validates the propulsion, the derivatives and the rudder's sign
   } catch (const std::invalid_argument& e) {
     throw InputError(path, 0, "", "", e.what());
   }

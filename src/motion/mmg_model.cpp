@@ -38,7 +38,9 @@ struct Forces {
   double X, Y, N;
 };
 
-Forces forces(const MmgParameters& p, double n, double u, double vm, double r, double delta) {
+/// The hull, propeller and rudder forces; *rudder_only, if set, gets the rudder's alone.
+Forces forces(const MmgParameters& p, double n, double u, double vm, double r, double delta,
+              Forces* rudder_only = nullptr) {
   const double U = std::hypot(u, vm);
   Forces f{0, 0, 0};
   if (U < 1e-9) return f;
@@ -69,15 +71,18 @@ Forces forces(const MmgParameters& p, double n, double u, double vm, double r, d
   const double U_R2 = u_R * u_R + v_R * v_R;
   const double alpha_R = delta - std::atan2(v_R, u_R);
   const double F_N = 0.5 * p.rho * p.A_R * U_R2 * p.f_alpha * std::sin(alpha_R);
-  f.X += -(1.0 - p.t_R) * F_N * std::sin(delta);
-  f.Y += -(1.0 + p.a_H) * F_N * std::cos(delta);
-  f.N += -(p.x_R * p.L + p.a_H * p.x_H * p.L) * F_N * std::cos(delta);
+  const Forces rudder{-(1.0 - p.t_R) * F_N * std::sin(delta), -(1.0 + p.a_H) * F_N * std::cos(delta),
+                      -(p.x_R * p.L + p.a_H * p.x_H * p.L) * F_N * std::cos(delta)};
+  f.X += rudder.X;
+  f.Y += rudder.Y;
+  f.N += rudder.N;
+  if (rudder_only) *rudder_only = rudder;
   return f;
 }
 
 }  // namespace
 
-ship::Ship MmgModel::linearised_ship(double U) const {
+ship::Ship MmgModel::linearised_ship(double U, bool include_xG) const {
   ship::Ship s;
   ship::Particulars& q = s.particulars;
   q.name = "kvlcc2-linearised";
@@ -89,8 +94,9 @@ ship::Ship MmgModel::linearised_ship(double U) const {
   q.design_speed_mps = U;
   q.rudder = {p_.A_R, p_.H_R, p_.gear.max_rad, p_.gear.rate_rad_s, p_.gear.time_constant_s};
   const double hv = 1e-4 * U, hr = 1e-4 * U / p_.L, hd = 1e-4;
-  const Forces v1 = forces(p_, n_, U, hv, 0, 0), v0 = forces(p_, n_, U, -hv, 0, 0);
-  const Forces r1 = forces(p_, n_, U, 0, hr, 0), r0 = forces(p_, n_, U, 0, -hr, 0);
+  Forces v1r, v0r, r1r, r0r;  // the rudder's own share
+  const Forces v1 = forces(p_, n_, U, hv, 0, 0, &v1r), v0 = forces(p_, n_, U, -hv, 0, 0, &v0r);
+  const Forces r1 = forces(p_, n_, U, 0, hr, 0, &r1r), r0 = forces(p_, n_, U, 0, -hr, 0, &r0r);
   const Forces d1 = forces(p_, n_, U, 0, 0, hd), d0 = forces(p_, n_, U, 0, 0, -hd);
   const double qf = 0.5 * p_.rho * p_.L * p_.d * U * U, qm = qf * p_.L;
   // ∂F/∂v' = U ∂F/∂v, ∂F/∂r' = (U/L) ∂F/∂r.
@@ -99,6 +105,10 @@ ship::Ship MmgModel::linearised_ship(double U) const {
   d.Nv = (v1.N - v0.N) / (2 * hv) * U / qm;
   d.Yr = (r1.Y - r0.Y) / (2 * hr) * (U / p_.L) / qf;
   d.Nr = (r1.N - r0.N) / (2 * hr) * (U / p_.L) / qm;
+  d.rudder.Yv = (v1r.Y - v0r.Y) / (2 * hv) * U / qf;
+  d.rudder.Nv = (v1r.N - v0r.N) / (2 * hv) * U / qm;
+  d.rudder.Yr = (r1r.Y - r0r.Y) / (2 * hr) * (U / p_.L) / qf;
+  d.rudder.Nr = (r1r.N - r0r.N) / (2 * hr) * (U / p_.L) / qm;
   d.Ydelta = (d1.Y - d0.Y) / (2 * hd) / qf;
   d.Ndelta = (d1.N - d0.N) / (2 * hd) / qm;
   d.m = ship::nondimensional_mass(q);
@@ -106,9 +116,28 @@ ship::Ship MmgModel::linearised_ship(double U) const {
   d.my = p_.my;
   d.Izz = d.m / 16.0;
   d.Jzz = p_.Jz;
+  d.xG = include_xG ? p_.x_G / p_.L : 0.0;
   d.nonlinear = ship::kijima1990_nonlinear(q);
+  // The surge equation's terms and the propulsion: the same model's (YY2015 Tables 2-3).
+  s.surge = {p_.R0, p_.Xvv, p_.Xvr, p_.Xrr, p_.Xvvvv};
+  ship::Propulsion& pr = s.propulsion;
+  pr.diameter_m = p_.D_P;
+  pr.wake_fraction = p_.w_P0;
+  pr.thrust_deduction = p_.t_P;
+  pr.kt0 = p_.k0;
+  pr.kt1 = p_.k1;
+  pr.kt2 = p_.k2;
+  pr.rudder_wake_ratio = p_.epsilon;
+  pr.slipstream_factor = p_.kappa;
+  pr.rudder_drag_deduction = p_.t_R;
+  pr.hull_rudder_interaction = p_.a_H;
+  pr.flow_straightening = 0.5 * (p_.gamma_R_neg + p_.gamma_R_pos);
+  pr.rudder_lever = p_.l_R;
   s.method = ship::DerivativeMethod::explicit_values;
-  s.estimated = {"derivatives linearised from the MMG KVLCC2 model; x_G neglected"};
+  // The linear terms already hold the rudder's share (d.rudder); complete_ship keeps it as it is.
+  s.rudder_inflow_ratio = ship::rudder_inflow_mps(q, pr, U, n_) / U;
+  s.estimated = {std::string("derivatives linearised from the MMG KVLCC2 model; ") +
+                 (include_xG ? "x_G = 11.2 m" : "x_G neglected")};
   return s;
 }
 

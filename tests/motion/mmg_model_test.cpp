@@ -51,12 +51,13 @@ TEST(Mmg, TurningCircleLosesSpeedAndMeetsTheImoCriteria) {
 
 TEST(Mmg, Eq10ParametersOfTheLinearisedHullMatchAStateSpaceLinearisation) {
   // Two routes to the same linear dynamics: (a) the non-dimensional derivatives of the MMG forces
-  // through eq. (10); (b) the Jacobian of the MMG model's (v̇, ṙ) in (v, r, δ). Eq. (8) has no
-  // x_G coupling, so the hull is taken with x_G = 0 here; with KVLCC2's x_G = 0.035 L the
-  // marginal stability index C' (a difference of nearly equal products) changes several-fold,
-  // which is why the comparison table of the README uses the full model as the reference.
+  // through eq. (10) with x_G (nomoto.cpp); (b) the Jacobian of the MMG model's (v̇, ṙ) in
+  // (v, r, δ). Both with x_G = 0 and with KVLCC2's own x_G = 11.2 m (0.035 L), which changes the
+  // marginal stability index C' several-fold.
+  for (const double xG : {0.0, 11.2}) {
+  SCOPED_TRACE(xG);
   MmgParameters p = MmgParameters::kvlcc2();
-  p.x_G = 0.0;
+  p.x_G = xG;
   const MmgModel m(p, MmgModel::propeller_for_speed(p, kV));
   const ship::Ship lin = m.linearised_ship(kV);
   const ship::NomotoParameters n = ship::nomoto_parameters(lin.derivatives, lin.particulars.length_m, kV);
@@ -78,10 +79,14 @@ TEST(Mmg, Eq10ParametersOfTheLinearisedHullMatchAStateSpaceLinearisation) {
   const double det = A11 * A22 - A12 * A21, tr = A11 + A22;
   const double T1T2 = 1.0 / det, T1pT2 = -tr / det;
   const double K = -(-A21 * B1 + A11 * B2) / det;  // r_ss / δ = [-A⁻¹ B]_r
-  EXPECT_NEAR(n.T1T2_s2 / T1T2, 1.0, 1e-4);
-  EXPECT_NEAR(n.T1_plus_T2_s / T1pT2, 1.0, 1e-4);
-  EXPECT_NEAR(n.K_per_s / K, 1.0, 1e-4);
+  // All three divide by C' = det A: with x_G it is several times smaller, and the central
+  // differences' relative error in it grows as much (4e-4 measured).
+  const double tol = xG == 0.0 ? 1e-4 : 1e-3;
+  EXPECT_NEAR(n.T1T2_s2 / T1T2, 1.0, tol);
+  EXPECT_NEAR(n.T1_plus_T2_s / T1pT2, 1.0, tol);
+  EXPECT_NEAR(n.K_per_s / K, 1.0, tol);
   EXPECT_FALSE(n.course_stable());  // KVLCC2 is known to be marginally course-unstable
+  }
 }
 
 TEST(Mmg, ZigZagCompletesWithPlausibleOvershoots) {

@@ -43,10 +43,10 @@ class MmgModel {
 
   /// The linear sway-yaw derivatives of this model at straight motion at speed_mps (central
   /// differences of its hull, propeller and rudder forces in v, r and δ, non-dimensional in the
-  /// MMG convention), as a ship for the project's Nomoto model. x_G is neglected there (eq. 8 is
-  /// written about midship); Kijima's (1990) second-order terms are added for the nonlinear yaw
-  /// model.
-  ship::Ship linearised_ship(double speed_mps) const;
+  /// MMG convention; the rudder's share kept apart in Derivatives::rudder), as a ship for the
+  /// project's Nomoto model, with this model's surge terms and propulsion. x_G (11.2 m) is kept
+  /// if include_xG; Kijima's (1990) second-order hull terms are added for the nonlinear yaw model.
+  ship::Ship linearised_ship(double speed_mps, bool include_xG = true) const;
 
  private:
   MmgParameters p_;
