@@ -9,46 +9,25 @@
 
 namespace dqsd::plan {
 
-double surge_time_constant_s(const ship::Ship& ship, double u) {
-  constexpr double kRho = 1025.0, kNu = 1.19e-6;  // sea water at 15 °C (ITTC 2011)
-  constexpr double kFormFactor = 1.2;
-  const auto& p = ship.particulars;
-  const double S = 1.7 * p.length_m * p.draft_m + p.displacement_m3 / p.draft_m;  // Denny-Mumford
-  const double Re = std::max(u, 0.1) * p.length_m / kNu;
-  const double cf = 0.075 / std::pow(std::log10(Re) - 2.0, 2);                     // ITTC 1957
-  const double R = 0.5 * kRho * S * u * u * kFormFactor * cf;
-  // Surge added mass m_x' on ½ρL²d (the MMG convention), made relative to the mass.
-  const double mx = ship.derivatives.m > 0.0 ? ship.derivatives.mx / ship.derivatives.m : 0.0;
-  const double mass = kRho * p.displacement_m3;
-  // dR/du = (R/u) (2 + d ln C_F / d ln u), and d ln C_F / d ln u = −2 / (ln 10 (log₁₀ Re − 2)).
-  const double slope = 2.0 - 2.0 / (std::log(10.0) * (std::log10(Re) - 2.0));
-  return mass * (1.0 + mx) * u / (slope * std::max(R, 1e-9));
-}
-
 motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_order_rad, double* order,
                                    std::optional<double> speed_order_mps) const {
   const double o = pilot.order(s, course_order_rad);
   if (order) *order = o;
   if (!speed_order_mps) return motion::propagate(model, s, o, period_s, max_rk4_step_s);
-  // The speed order's model and time constant (the nearest of the orders).
+  // The speed order's model (the nearest of the orders): the propeller at the revolutions that
+  // hold that speed on a straight course; the surge equation takes the ship there.
   std::size_t k = 0;
   for (std::size_t i = 1; i < speed_orders_mps.size(); ++i) {
     if (std::abs(speed_orders_mps[i] - *speed_order_mps) < std::abs(speed_orders_mps[k] - *speed_order_mps)) k = i;
   }
-  const double uc = speed_orders_mps[k], T = surge_time_constants_s[k];
-  const double decay = std::exp(-period_s / T);
-  motion::ShipState mid = s;
-  mid.u_mps = uc + (s.u_mps - uc) * T / period_s * (1.0 - decay);  // the mean of u over the period
-  motion::ShipState out = motion::propagate(speed_models[k], mid, o, period_s, max_rk4_step_s);
-  out.u_mps = uc + (s.u_mps - uc) * decay;
-  return out;
+  return motion::propagate(speed_models[k], s, o, period_s, max_rk4_step_s);
 }
 
 ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
   const auto& part = sc.own.ship.particulars;
   const double max_rudder = std::min(sc.planner.autopilot_rudder_rad, part.rudder.max_rad);
   ClosedLoop loop{own_model(sc, speed_mps), motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
-                  {}, {}, {}, kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9), 1.0, 0.0};
+                  {}, {}, kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9), 1.0, 0.0};
   // The steady turn: the rudder limit held for 40 minutes (far beyond the yaw time constant).
   motion::ShipState s;
   s.u_mps = speed_mps;
@@ -58,7 +37,6 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
     const double u = f * speed_mps;
     loop.speed_orders_mps.push_back(u);
     loop.speed_models.push_back(own_model(sc, u));
-    loop.surge_time_constants_s.push_back(surge_time_constant_s(sc.own.ship, u));
   }
   return loop;
 }

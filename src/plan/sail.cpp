@@ -40,7 +40,7 @@ motion::TrackKeepingResult sail_waypoints(const world::Scenario& sc, motion::Shi
   opt.ship_length_m = part.length_m;
   opt.max_rudder_rad = part.rudder.max_rad;
   if (which == SailModel::own_model) {
-    const motion::SwayYawModel model = own_model(sc, start.u_mps);
+    const motion::SwayYawModel model = own_model(sc, sc.own.speed_mps);
     const motion::StepFunction step = [&model](const motion::ShipState& s, double d, double dt) {
       return motion::rk4_step(model, s, d, dt);
     };

@@ -34,7 +34,7 @@ double box_gap(const Box& a, const Box& b) {
 }  // namespace
 
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps) {
-  return motion::SwayYawModel(s.own.ship, speed_mps, motion::SwayYawModel::terms_for(s.own.ship, speed_mps));
+  return motion::SwayYawModel::of(s.own.ship, speed_mps, motion::SurgeMode::free);
 }
 
 bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id) {
@@ -77,7 +77,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const world::Scenario& sc = world.scenario();
   const auto& part = sc.own.ship.particulars;
   const double speed = start.u_mps;
-  const motion::SwayYawModel model = own_model(sc, speed);
+  const motion::SwayYawModel model = own_model(sc, sc.own.speed_mps);  // the engine at the service speed
   const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
   const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
@@ -103,14 +103,16 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     return c.rate;
   };
   // Moves from the current state, a knot that holds `order`, to `next`, checking it.
-  const auto commit = [&](double order, const motion::ShipState& next, bool last_of_segment) {
+  const auto commit = [&](double order, const motion::ShipState& next, bool last_of_segment,
+                          std::optional<double> speed_order = std::nullopt) {
     if (first) {
       last_rate = visit(s);
-      r.trajectory.push_back({s, order});
+      r.trajectory.push_back({s, order, speed_order});
       last_knot_t = s.t_s;
       first = false;
     } else if (!r.trajectory.empty() && r.trajectory.back().state.t_s == s.t_s) {
       r.trajectory.back().rudder_order_rad = order;  // the order changes at this knot
+      r.trajectory.back().speed_order_mps = speed_order;
     }
     const double t0 = s.t_s;
     s = next;
@@ -118,7 +120,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     r.cost += 0.5 * (rate + last_rate) * (s.t_s - t0);
     last_rate = rate;
     if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 || last_of_segment) {
-      r.trajectory.push_back({s, order});
+      r.trajectory.push_back({s, order, speed_order});
       last_knot_t = s.t_s;
     }
   };
@@ -129,7 +131,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const auto advance_closed = [&](double course, std::optional<double> speed_order, bool last_of_segment) {
     double order = 0.0;
     const motion::ShipState next = loop.step(s, course, &order, speed_order);
-    commit(order, next, last_of_segment);
+    commit(order, next, last_of_segment, speed_order);
   };
   for (const ControlSegment& c : controls) {
     if (!options.exact && !r.clear) break;

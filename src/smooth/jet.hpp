@@ -199,8 +199,8 @@ Jet2<N> compose(const Jet2<M>& f, const Jet2<N>* u) {
   return o;
 }
 
-/// The smoother's lift: dynamics jets over (ψ, v, r, δ, δc, h) into jets over (x, y, ψ, ..., h).
-inline Jet2<8> lift(const Jet2<6>& a) { return embed<8, 2>(a); }
+/// The smoother's lift: dynamics jets over (ψ, v, r, δ, u, δc, h) into jets over (x, y, ψ, ..., h).
+inline Jet2<9> lift(const Jet2<7>& a) { return embed<9, 2>(a); }
 inline double lift(double a) { return a; }
 
 template <int N>

@@ -9,7 +9,7 @@ namespace dqsd::smooth {
 
 NlpEvaluator::NlpEvaluator(const SmoothingProblem& problem) : P_(problem) {
   const int N = P_.intervals;
-  n_ = 1 + 7 * N + kStateSize;
+  n_ = 1 + kKnotSize * N + kStateSize;
   int row = 0;
   for (int k = 0; k < N; ++k) {
     row_of_interval_.push_back(row);
@@ -25,7 +25,7 @@ NlpEvaluator::NlpEvaluator(const SmoothingProblem& problem) : P_(problem) {
     jac_row_.push_back(row);  // rudder rate: δc_k - δ_k
     jac_col_.push_back(order_index(k));
     jac_row_.push_back(row);
-    jac_col_.push_back(state_index(k, 5));
+    jac_col_.push_back(state_index(k, kRudder));
     ++row;
     for (int p = 0, np = P_.plane_count(k); p < np; ++p, ++row) {
       for (int i = 0; i < kIntervalInputs; ++i) {
@@ -88,8 +88,10 @@ void NlpEvaluator::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, 
       (*x_hi)[static_cast<std::size_t>(state_index(k, 0))] = P_.box_hi_W[ku].x();
       (*x_lo)[static_cast<std::size_t>(state_index(k, 1))] = P_.box_lo_W[ku].y();
       (*x_hi)[static_cast<std::size_t>(state_index(k, 1))] = P_.box_hi_W[ku].y();
-      (*x_lo)[static_cast<std::size_t>(state_index(k, 5))] = -P_.max_rudder_rad;
-      (*x_hi)[static_cast<std::size_t>(state_index(k, 5))] = P_.max_rudder_rad;
+      (*x_lo)[static_cast<std::size_t>(state_index(k, kRudder))] = -P_.max_rudder_rad;
+      (*x_hi)[static_cast<std::size_t>(state_index(k, kRudder))] = P_.max_rudder_rad;
+      (*x_lo)[static_cast<std::size_t>(state_index(k, kSurge))] = 0.05 * P_.speed_mps;  // ahead, never astern
+      (*x_hi)[static_cast<std::size_t>(state_index(k, kSurge))] = 2.0 * P_.speed_mps;
     }
     if (k < N) {
       (*x_lo)[static_cast<std::size_t>(order_index(k))] = -P_.max_rudder_rad;
@@ -156,7 +158,7 @@ void NlpEvaluator::constraint_values(const double* x, double* g) const {
     load(k, x, &x0, &y0, q);
     evaluate_interval(P_, k, x0, y0, q, end, &cost, g + r + kStateSize + 1);
     for (int j = 0; j < kStateSize; ++j) g[r + j] = end[j] - x[state_index(k + 1, j)];
-    g[r + kStateSize] = x[order_index(k)] - x[state_index(k, 5)];
+    g[r + kStateSize] = x[order_index(k)] - x[state_index(k, kRudder)];
   }
   const double dx = x[state_index(N, 0)] - P_.goal_W.x(), dy = x[state_index(N, 1)] - P_.goal_W.y();
   g[m_ - 1] = dx * dx + dy * dy;
@@ -228,7 +230,7 @@ void NlpEvaluator::hessian_values(const double* x, double sigma, const double* l
 
 void NlpEvaluator::scaling(double* objective, std::vector<double>* x_scale, std::vector<double>* g_scale) const {
   const double L = P_.length_m, U = P_.speed_mps;
-  const double state[kStateSize] = {1.0 / L, 1.0 / L, 1.0, 1.0 / U, L / U, 1.0};
+  const double state[kStateSize] = {1.0 / L, 1.0 / L, 1.0, 1.0 / U, L / U, 1.0, 1.0 / U};
   x_scale->assign(static_cast<std::size_t>(n_), 1.0);
   (*x_scale)[0] = 1.0 / P_.h0_s;
   for (int k = 0; k <= P_.intervals; ++k) {

@@ -23,8 +23,8 @@ class NlpEvaluator {
   int hessian_nonzeros() const { return static_cast<int>(hess_row_.size()); }
 
   static int h_index() { return 0; }
-  static int state_index(int k, int j) { return 1 + 7 * k + j; }
-  static int order_index(int k) { return 1 + 7 * k + 6; }
+  static int state_index(int k, int j) { return 1 + kKnotSize * k + j; }
+  static int order_index(int k) { return 1 + kKnotSize * k + kStateSize; }
 
   void bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, std::vector<double>* g_lo,
               std::vector<double>* g_hi) const;
@@ -51,8 +51,8 @@ class NlpEvaluator {
               std::vector<double>* orders, double* h) const;
 
  private:
-  using J = Jet2<kIntervalInputs>;   // outputs: over (x, y, ψ, v, r, δ, δc, h) of the interval
-  using JD = Jet2<kDynamicInputs>;   // the dynamics: over (ψ, v, r, δ, δc, h)
+  using J = Jet2<kIntervalInputs>;   // outputs: over (x, y, ψ, v, r, δ, u, δc, h) of the interval
+  using JD = Jet2<kDynamicInputs>;   // the dynamics: over (ψ, v, r, δ, u, δc, h)
   const SmoothingProblem& P_;
   int n_ = 0, m_ = 0;
   std::vector<int> row_of_interval_;  // first constraint row of interval k
@@ -61,7 +61,7 @@ class NlpEvaluator {
   std::vector<std::array<int, J::kTri>> hess_slot_;  // [interval][local lower-triangle entry]
   int goal_slot_x_ = 0, goal_slot_y_ = 0;
 
-  int global_of_local(int k, int i) const { return i < 7 ? 1 + 7 * k + i : 0; }
+  int global_of_local(int k, int i) const { return i < kKnotSize ? 1 + kKnotSize * k + i : 0; }
   void load(int k, const double* x, double* x0, double* y0, double* q) const;
   void load(int k, const double* x, J* x0, J* y0, JD* q) const;
   /// Every interval in jets (cached by x: Ipopt asks for the Jacobian and Hessian at one x).

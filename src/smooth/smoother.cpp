@@ -30,9 +30,11 @@ const char* to_string(SmoothStatus s) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using State6 = std::array<double, kStateSize>;
+using State7 = std::array<double, kStateSize>;
 
-State6 pack(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m, s.psi_rad, s.v_mps, s.r_radps, s.delta_rad}; }
+State7 pack(const motion::ShipState& s) {
+  return {s.x_W_m, s.y_W_m, s.psi_rad, s.v_mps, s.r_radps, s.delta_rad, s.u_mps};
+}
 
 std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
   std::vector<plan::ControlSegment> c;
@@ -45,7 +47,7 @@ std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
 /// Where a round starts: knots t0 + k h, orders held over each interval, and the clear route
 /// (dense, heading unwrapped) they came from, whose poses the linearisation uses.
 struct Reference {
-  std::vector<State6> knots;
+  std::vector<State7> knots;
   std::vector<double> orders;
   double h_s = 0.0;
   std::vector<motion::ShipState> path;
@@ -61,15 +63,15 @@ std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route) {
 }
 
 /// The state at time t by linear interpolation (clamped to the ends).
-State6 state_at(const std::vector<motion::ShipState>& s, double t) {
+State7 state_at(const std::vector<motion::ShipState>& s, double t) {
   const auto it = std::lower_bound(s.begin(), s.end(), t, [](const motion::ShipState& a, double x) { return a.t_s < x; });
   if (it == s.begin()) return pack(s.front());
   if (it == s.end()) return pack(s.back());
   const motion::ShipState& a = *(it - 1);
   const motion::ShipState& b = *it;
   const double w = std::clamp((t - a.t_s) / std::max(1e-9, b.t_s - a.t_s), 0.0, 1.0);
-  const State6 x0 = pack(a), x1 = pack(b);
-  State6 x;
+  const State7 x0 = pack(a), x1 = pack(b);
+  State7 x;
   for (std::size_t q = 0; q < x.size(); ++q) x[q] = (1.0 - w) * x0[q] + w * x1[q];
   return x;
 }
@@ -252,7 +254,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
     const double order = P.orders[static_cast<std::size_t>(k)];
     for (int i = 0; i < P.substeps; ++i) {
       const double t = P.t0_s + (k + (i + 1.0) / P.substeps) * P.h0_s;
-      const State6 s = state_at(ref.path, t);
+      const State7 s = state_at(ref.path, t);
       const Eigen::Vector2d p(s[0], s[1]);
       const double psi = s[2];
       SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
@@ -264,7 +266,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         sp.planes.push_back(separate(hull, poly, t));
       }
       const RudderFit own_fit =
-          fit_rudder(world, {p, psi, P.speed_mps, order, t}, P.small_rudder_rad, P.max_rudder_rad);
+          fit_rudder(world, {p, psi, s[kSurge], order, t}, P.small_rudder_rad, P.max_rudder_rad);
       // Targets: with h free, the own ship may pass here up to `shift` earlier or later, so a
       // target counts if it comes near at any time in that window.
       const double shift = kTimeShift * (t - P.t0_s) + P.h0_s;
@@ -283,7 +285,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         if (P.w.domain <= 0.0) continue;
         // Own hull in the target's domain, and the target's hull in the own domain.
         const domain::Qsd theirs = world.target_domain(ti, t);
-        const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, order, t}).domain();
+        const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
         const double far = std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
                                      theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
                                      own.radii().starb_m, own.radii().port_m});
@@ -313,7 +315,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       }
       if (P.w.domain <= 0.0) continue;
       // Areas in the own domain: per area, the piece nearest in the gauge.
-      const domain::Qsd own = world.own_domain({p, psi, P.speed_mps, order, t}).domain();
+      const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
       const auto& R = own.radii();
       const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
       std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
@@ -361,14 +363,14 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     return finish();
   }
   for (const auto& k : route) {
-    if (std::abs(k.state.u_mps - route.front().state.u_mps) > 1e-6 * route.front().state.u_mps) {
-      // The NLP holds the surge speed (its knots have no u): a route with speed orders is kept.
-      r.diagnostics.push_back("the route changes speed; the smoothing NLP holds the speed, so it is kept as planned");
+    if (k.speed_order_mps && std::abs(*k.speed_order_mps - sc.own.speed_mps) > 1e-9 * sc.own.speed_mps) {
+      // The NLP's propeller turns at the service revolutions: a route with speed orders is kept.
+      r.diagnostics.push_back("the route gives speed orders; the smoothing NLP has the engine at the service order only, so it is kept as planned");
       return finish();
     }
   }
   const motion::ShipState start = route.front().state;
-  const motion::SwayYawModel model = plan::own_model(sc, start.u_mps);
+  const motion::SwayYawModel model = plan::own_model(sc, sc.own.speed_mps);
   plan::VerifyOptions vo;
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * part.length_m;
   const plan::VerifyResult before = plan::verify(world, start, controls_of(route), vo);

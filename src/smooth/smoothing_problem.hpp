@@ -1,12 +1,13 @@
 #pragma once
 // The smoothing NLP as plain data plus one templated evaluation (no Ipopt here; the adapter is
 // ipopt_adapter.cpp). Direct multiple shooting (Bock & Plitt 1984): knots 0..N with the ship state
-// s_k = (x, y, ψ, v, r, δ) and a rudder order δc_k held over interval k; one common interval
+// s_k = (x, y, ψ, v, r, δ, u) and a rudder order δc_k held over interval k; one common interval
 // length h (free final time T = N h). Interval k maps z_k = (s_k, δc_k, h) through m RK4 steps of
-// the propagator's equations (eq. 8 and eq. 13, sway_yaw_model.hpp) to the state at its end
-// (the gear integrated exactly, see evaluate_interval).
+// the propagator's equations (eq. 8, the surge equation and eq. 13, sway_yaw_model.hpp) to the
+// state at its end (the gear integrated exactly, see evaluate_interval). With the surge held,
+// u̇ = 0 and u stays the start's.
 //
-// Constraints, per interval: the 6 defects end(z_k) - s_{k+1} = 0; the rudder rate of eq. (13),
+// Constraints, per interval: the 7 defects end(z_k) - s_{k+1} = 0; the rudder rate of eq. (13),
 // |δc_k - δ_k| <= δ̇_max T_E (then the gear's rate clamp is never active inside the interval,
 // because δ approaches δc monotonically, so the propagator sees the same model); and, at each RK4
 // sub-point, one separating half-plane per nearby obstacle or target hull, linearised around the
@@ -29,9 +30,12 @@
 
 namespace dqsd::smooth {
 
-constexpr int kStateSize = 6;    // x, y, ψ, v, r, δ
-constexpr int kIntervalInputs = 8;  // s_k, δc_k, h
-constexpr int kDynamicInputs = 6;   // ψ_k, v_k, r_k, δ_k, δc_k, h (not x_k, y_k)
+constexpr int kStateSize = 7;    // x, y, ψ, v, r, δ, u
+constexpr int kIntervalInputs = 9;  // s_k, δc_k, h
+constexpr int kDynamicInputs = 7;   // ψ_k, v_k, r_k, δ_k, u_k, δc_k, h (not x_k, y_k)
+constexpr int kRudder = 5;          // δ's index in the state
+constexpr int kSurge = 6;           // u's index in the state
+constexpr int kKnotSize = kStateSize + 1;  // a knot's variables: the state and the order held after it
 
 /// |a| made smooth: sqrt(a² + ε²), never below |a| (so the hull support stays conservative).
 constexpr double kSmoothAbsEpsilon = 1e-3;
@@ -135,16 +139,23 @@ T inverse_effective_rudder(const T& order, double small_rudder_rad) {
   return 1.0 / eff;
 }
 
-/// Eq. (8) for the states x, y, ψ, v, r (ds[0..4]) at the rudder angle s[5].
+/// Eq. (8) and the surge equation for the states x, y, ψ, v, r, u (ds[0..4], ds[6]) at the rudder
+/// angle s[5].
 template <class T>
 void state_rate(const SmoothingProblem& P, const T* s, T* ds) {
   using std::cos;
   using std::sin;
   const T c = cos(s[2]), sn = sin(s[2]);
-  ds[0] = P.speed_mps * c - s[3] * sn;
-  ds[1] = P.speed_mps * sn + s[3] * c;
+  const T& u = s[kSurge];
+  ds[0] = u * c - s[3] * sn;
+  ds[1] = u * sn + s[3] * c;
   ds[2] = s[4];
-  P.model->accelerations(s[3], s[4], s[5], &ds[3], &ds[4]);
+  if (P.model->surge() == motion::SurgeMode::free) {
+    P.model->free_rates(u, s[3], s[4], s[kRudder], &ds[kSurge], &ds[3], &ds[4]);
+  } else {
+    P.model->accelerations(s[3], s[4], s[kRudder], &ds[3], &ds[4]);
+    ds[kSurge] = T(0.0);
+  }
 }
 
 /// The intrusion degree of one term for the own ship at (x, y, ψ) and time t.
@@ -201,10 +212,10 @@ Jet2<N> domain_degrees(const SubPoint& sp, double small_rudder_rad, const Jet2<N
 }
 
 /// One interval. The position (x0, y0) of knot k enters linearly (the dynamics do not depend on
-/// it), so it is kept apart: q = (ψ, v, r, δ, δc, h) are the inputs the dynamics see, in scalar T,
-/// and the outputs are in scalar U, the same as T for values, or a jet over all eight inputs
+/// it), so it is kept apart: q = (ψ, v, r, δ, u, δc, h) are the inputs the dynamics see, in scalar
+/// T, and the outputs are in scalar U, the same as T for values, or a jet over all nine inputs
 /// (x, y, q) into which T's jets are lifted (lift(), jet.hpp): second derivatives then cost a
-/// 6-input jet along the RK4 steps instead of an 8-input one. Writes the end state, the running
+/// 7-input jet along the RK4 steps instead of a 9-input one. Writes the end state, the running
 /// cost and the half-plane values (>= 0 is feasible) in the order of sub[k][i].planes.
 template <class T, class U>
 void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y0, const T* q, U* end, U* cost,
@@ -212,10 +223,10 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
   using std::cos;
   using std::sin;
   const int m = P.substeps;
-  const T& order = q[4];
-  const T& h = q[5];
+  const T& order = q[kDynamicInputs - 2];
+  const T& h = q[kDynamicInputs - 1];
   const T dt = h * (1.0 / m);
-  // s = (Δx, Δy, ψ, v, r, δ): the position as the offset from (x0, y0).
+  // s = (Δx, Δy, ψ, v, r, δ, u): the position as the offset from (x0, y0).
   T s[kStateSize], k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], tmp[kStateSize];
   s[0] = T(0.0);
   s[1] = T(0.0);
@@ -226,25 +237,25 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
   const double L2 = 0.5 * P.length_m, B2 = 0.5 * P.beam_m;
   // The steering gear, eq. (13) without its clamps (the rate constraint keeps them inactive), is
   // linear with the order held: δ(τ) = δc + (δ_0 - δc) exp(-τ/T_E), used exactly at the stage
-  // times; the other five states take classical RK4 steps (motion/propagate.cpp) on it. The gear's
+  // times; the other six states take classical RK4 steps (motion/propagate.cpp) on it. The gear's
   // time constant (2.5 s) would otherwise limit the step: RK4's error at dt/T_E = 1.6 is 35 %.
   using std::exp;
   const T e_half = exp(dt * (-0.5 / P.gear_time_constant_s)), e_full = e_half * e_half;
-  constexpr int kHull = kStateSize - 1;  // x, y, ψ, v, r
+  constexpr int kIntegrated[] = {0, 1, 2, 3, 4, kSurge};  // x, y, ψ, v, r, u
   for (int i = 0; i < m; ++i) {
-    const T d0 = s[5] - order;
+    const T d0 = s[kRudder] - order;
     const T d_half = order + d0 * e_half, d_full = order + d0 * e_full;
     state_rate(P, s, k1);
-    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + 0.5 * dt * k1[j];
-    tmp[5] = d_half;
+    for (int j : kIntegrated) tmp[j] = s[j] + 0.5 * dt * k1[j];
+    tmp[kRudder] = d_half;
     state_rate(P, tmp, k2);
-    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + 0.5 * dt * k2[j];
+    for (int j : kIntegrated) tmp[j] = s[j] + 0.5 * dt * k2[j];
     state_rate(P, tmp, k3);
-    for (int j = 0; j < kHull; ++j) tmp[j] = s[j] + dt * k3[j];
-    tmp[5] = d_full;
+    for (int j : kIntegrated) tmp[j] = s[j] + dt * k3[j];
+    tmp[kRudder] = d_full;
     state_rate(P, tmp, k4);
-    for (int j = 0; j < kHull; ++j) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-    s[5] = d_full;
+    for (int j : kIntegrated) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    s[kRudder] = d_full;
     // The sub-point at time t0 + (k + (i+1)/m) h.
     const T t = P.t0_s + h * (k + (i + 1.0) / m);
     const T c = cos(s[2]), sn = sin(s[2]);
@@ -256,8 +267,8 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
                      (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
       planes[plane++] = lift(rest) + hp.n_W.x() * x0 + hp.n_W.y() * y0;
     }
-    const T rud = s[5] * (1.0 / P.max_rudder_rad);
-    const T rate = (order - s[5]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
+    const T rud = s[kRudder] * (1.0 / P.max_rudder_rad);
+    const T rate = (order - s[kRudder]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
     cost_dyn = cost_dyn + dt * (P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate);
     if (P.w.domain > 0.0 && !sp.terms.empty()) {
       const U degrees = domain_degrees(sp, P.small_rudder_rad, x0 + lift(s[0]), y0 + lift(s[1]), lift(s[2]), lift(t),

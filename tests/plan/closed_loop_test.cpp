@@ -93,46 +93,44 @@ TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
   EXPECT_FALSE(course_orders_along(loop, start, tight, world::Goal{{20.0, 100.0}, 1.0}, sc.own.ship.particulars.length_m).has_value());
 }
 
-// A speed order: from full to half speed on a straight course. The closed form of the
-// first-order response, u = u_c + (u₀ − u_c) e^(−t/T), and its integral for the distance sailed.
-TEST(ClosedLoop, SpeedOrderFollowsTheFirstOrderResponse) {
+// A speed order: from full to half speed on a straight course. Sway, yaw and rudder stay zero, so
+// the surge equation is the scalar (m + m_x) u̇ = (1 - t_P) ρ n² D⁴ K_T(J) - R'_0 ½ρLd u² with n
+// the half-speed revolutions: integrated here on its own (dimensional, Euler at 0.01 s), it gives
+// the closed loop's speed within 0.1 %, and the speed falls monotonically to the order.
+TEST(ClosedLoop, SpeedOrderActsThroughTheSurgeEquation) {
   const world::Scenario sc = open_sea();
   const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
   ASSERT_EQ(loop.speed_orders_mps.size(), 3u);
-  const double u0 = sc.own.speed_mps, uc = loop.speed_orders_mps[2], T = loop.surge_time_constants_s[2];
+  const double u0 = sc.own.speed_mps, uc = loop.speed_orders_mps[2];
   EXPECT_NEAR(uc, 0.5 * u0, 1e-12);
-  motion::ShipState s = at_rest_heading(0.0, u0);
-  const int n = 300;
-  for (int i = 0; i < n; ++i) s = loop.step(s, 0.0, nullptr, uc);
-  const double t = n * loop.period_s;
-  EXPECT_NEAR(s.u_mps, uc + (u0 - uc) * std::exp(-t / T), 1e-9);
-  EXPECT_NEAR(s.x_W_m, uc * t + (u0 - uc) * T * (1.0 - std::exp(-t / T)), 1e-6 * s.x_W_m);
-  EXPECT_NEAR(s.y_W_m, 0.0, 1e-6);
-}
-
-// T_u is the linearised time constant of the resistance decay m' u̇ = −(R(u) − R(u_c)): a 1 %
-// excess speed, integrated with the nonlinear R(u) ∝ u² C_F(u) (Euler, 0.1 s), falls to 1/e of
-// itself in T_u within 2 %.
-TEST(ClosedLoop, SurgeTimeConstantIsTheLinearisedResistanceDecay) {
-  const world::Scenario sc = open_sea();
-  const auto& p = sc.own.ship.particulars;
-  const double uc = sc.own.speed_mps, T = surge_time_constant_s(sc.own.ship, uc);
-  const double S = 1.7 * p.length_m * p.draft_m + p.displacement_m3 / p.draft_m;
-  const auto R = [&](double u) {
-    const double cf = 0.075 / std::pow(std::log10(u * p.length_m / 1.19e-6) - 2.0, 2);
-    return 0.5 * 1025.0 * S * u * u * 1.2 * cf;
+  const ship::Ship& ship = sc.own.ship;
+  const auto& p = ship.particulars;
+  const auto& q = ship.propulsion;
+  const double n = loop.speed_models[2].revolutions_rps();
+  const double rho = 1025.0, half = 0.5 * rho * p.length_m * p.length_m * p.draft_m;
+  const double mass = half * (ship.derivatives.m + ship.derivatives.mx);
+  const auto udot = [&](double u) {
+    const double J = u * (1.0 - q.wake_fraction) / (n * q.diameter_m);
+    const double thrust = rho * n * n * std::pow(q.diameter_m, 4) * (q.kt0 + q.kt1 * J + q.kt2 * J * J);
+    return ((1.0 - q.thrust_deduction) * thrust - ship.surge.R0 * 0.5 * rho * p.length_m * p.draft_m * u * u) / mass;
   };
-  const double mx = sc.own.ship.derivatives.mx / sc.own.ship.derivatives.m;
-  const double mass = 1025.0 * p.displacement_m3 * (1.0 + mx);
-  double u = 1.01 * uc, t = 0.0;
-  while (u - uc > 0.01 * uc / std::exp(1.0)) {
-    u -= 0.1 * (R(u) - R(uc)) / mass;
-    t += 0.1;
+  motion::ShipState s = at_rest_heading(0.0, u0);
+  double u = u0, t = 0.0, last = u0;
+  for (int i = 0; i < 600; ++i) {
+    s = loop.step(s, 0.0, nullptr, uc);
+    while (t < s.t_s - 1e-9) {
+      u += 0.01 * udot(u);
+      t += 0.01;
+    }
+    EXPECT_LE(s.u_mps, last + 1e-12);
+    last = s.u_mps;
   }
-  EXPECT_NEAR(t, T, 0.02 * T);
-  // The Table 1 tanker at 10 kn: some 20 minutes (large tankers take tens of minutes to change speed).
-  EXPECT_GT(T, 600.0);
-  EXPECT_LT(T, 3600.0);
+  EXPECT_NEAR(s.u_mps, u, 1e-3 * u);
+  EXPECT_GT(s.u_mps, uc);
+  EXPECT_NEAR(s.y_W_m, 0.0, 1e-6);
+  // After three hours the ship sails at the order (large tankers take tens of minutes).
+  for (int i = 0; i < 10800 / loop.period_s; ++i) s = loop.step(s, 0.0, nullptr, uc);
+  EXPECT_NEAR(s.u_mps, uc, 0.01 * uc);
 }
 
 }  // namespace

@@ -18,8 +18,9 @@ namespace {
 // r, δ, δc), and for h.
 double step_for(int index) {
   if (index == NlpEvaluator::h_index()) return 1e-3;
-  static const double steps[7] = {0.1, 0.1, 1e-4, 1e-3, 2e-6, 1e-4, 1e-4};
-  return steps[(index - 1) % 7];
+  // A knot's x, y, ψ, v, r, δ, u and the order after it.
+  static const double steps[kKnotSize] = {0.1, 0.1, 1e-4, 1e-3, 2e-6, 1e-4, 1e-3, 1e-4};
+  return steps[(index - 1) % kKnotSize];
 }
 
 double derivative(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x, int i) {
@@ -47,8 +48,8 @@ std::vector<double> random_point(const NlpEvaluator& nlp, std::mt19937& rng) {
   std::vector<double> x = nlp.starting_point();
   x[0] += 5.0 * u(rng);
   for (std::size_t i = 1; i < x.size(); ++i) {
-    static const double spread[7] = {50.0, 50.0, 0.2, 0.2, 0.002, 0.1, 0.1};
-    x[i] += spread[(i - 1) % 7] * u(rng);
+    static const double spread[kKnotSize] = {50.0, 50.0, 0.2, 0.2, 0.002, 0.1, 0.3, 0.1};
+    x[i] += spread[(i - 1) % kKnotSize] * u(rng);
   }
   return x;
 }
@@ -78,7 +79,9 @@ double hessian_jumps(const NlpEvaluator& nlp, std::vector<double> x, double sigm
 TEST_P(NlpDerivatives, MatchFiniteDifferences) {
   const ship::Ship ship = ship::preset("esso-osaka");
   int hessian_entries = 0, kinks = 0;
-  const motion::SwayYawModel model(ship, 7.0, GetParam());
+  for (const motion::SurgeMode surge : {motion::SurgeMode::held, motion::SurgeMode::free}) {
+  SCOPED_TRACE(surge == motion::SurgeMode::free ? "surge free" : "surge held");
+  const motion::SwayYawModel model(ship, 7.0, GetParam(), surge);
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const SmoothingProblem P = testing::random_problem(model, ship.particulars, 3, 2, seed);
     const NlpEvaluator nlp(P);
@@ -149,6 +152,7 @@ TEST_P(NlpDerivatives, MatchFiniteDifferences) {
         }
       }
     }
+  }
   }
   // Kinks are rare: almost every entry is compared.
   EXPECT_LE(kinks, hessian_entries / 100) << kinks << " of " << hessian_entries << " Hessian entries at a kink";

@@ -32,7 +32,8 @@ inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const 
   P.sub.assign(static_cast<std::size_t>(intervals), std::vector<SubPoint>(static_cast<std::size_t>(substeps)));
   for (int k = 0; k <= intervals; ++k) {
     const double x = k * P.h0_s * P.speed_mps;
-    P.knots.push_back({x, 10.0 * u(rng), 0.2 * u(rng), 0.3 * u(rng), 0.003 * u(rng), 0.3 * u(rng)});
+    P.knots.push_back({x, 10.0 * u(rng), 0.2 * u(rng), 0.3 * u(rng), 0.003 * u(rng), 0.3 * u(rng),
+                       P.speed_mps * (1.0 + 0.2 * u(rng))});
     P.box_lo_W.emplace_back(x - 600.0, -600.0);
     P.box_hi_W.emplace_back(x + 600.0, 600.0);
     if (k < intervals) P.orders.push_back(0.3 * u(rng));

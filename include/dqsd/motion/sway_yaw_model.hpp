@@ -72,11 +72,11 @@ class SwayYawModel {
   template <class T>
   void accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2) const;
 
-  /// The free model's sway and yaw accelerations at a given surge speed u (any scalar for v, r,
-  /// δ: the smoother prescribes u from the route it starts from); rudder_Y, if set, gets Y_R.
+  /// The free model's surge, sway and yaw accelerations (header), for any scalar: double here,
+  /// the smoother's derivative scalar in src/smooth.
   template <class T>
-  void free_sway_yaw(double u_mps, const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2,
-                     T* rudder_Y = nullptr) const;
+  void free_rates(const T& u_mps, const T& v_mps, const T& r_radps, const T& delta_rad, T* u_mps2, T* v_mps2,
+                  T* r_radps2) const;
 
  private:
   void free_accelerations(const ShipState& s, StateRate* out) const;
@@ -137,13 +137,14 @@ inline StateRate SwayYawModel::rate(const ShipState& s, double delta_order_rad, 
 }
 
 template <class T>
-void SwayYawModel::free_sway_yaw(double u, const T& v, const T& r, const T& delta, T* v_mps2, T* r_radps2,
-                                 T* rudder_Y) const {
+void SwayYawModel::free_rates(const T& u, const T& v, const T& r, const T& delta, T* u_mps2, T* v_mps2,
+                              T* r_radps2) const {
   using std::abs;
   using std::sqrt;
-  const double L = length_;
+  const double L = length_, inv_L = 1.0 / length_, inv_L2 = inv_L * inv_L;
   const T U2 = u * u + v * v + 1e-6;
-  const T U = sqrt(U2), inv_U = 1.0 / U;
+  const T inv_U = 1.0 / sqrt(U2);
+  const T U = U2 * inv_U;
   const T vp = v * inv_U, rp = r * L * inv_U;
   T Yh = Yv_h_ * vp + Yr_h_ * rp, Nh = Nv_h_ * vp + Nr_h_ * rp;
   if (terms_ == YawTerms::with_nonlinear) {
@@ -154,39 +155,33 @@ void SwayYawModel::free_sway_yaw(double u, const T& v, const T& r, const T& delt
     Nh = Nh + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
   }
   // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form).
-  const double ua = std::max(u, 0.0) * wake_keep_;
-  const double J = ua * inv_nD_;
-  const double kt = kt0_ + (kt1_ + kt2_ * J) * J;
-  const double slip = std::sqrt(std::max(0.0, ua * ua + slip_scale_ * kt));
-  const double with_slip = ua + kappa_ * (slip - ua);
-  const double q2 = eps2_ * (eta_ * with_slip * with_slip + (1.0 - eta_) * ua * ua) * inv_uR0_sq_;
-  const double q = std::sqrt(q2);
-  const double U0 = speed_;
-  const T lin = U0 * q * U;
-  const T YR = (U0 * U0 * q2 * d_.Ydelta * delta + lin * (d_.rudder.Yv * vp + d_.rudder.Yr * rp)) * (1.0 / L);
-  const T NR = (U0 * U0 * q2 * d_.Ndelta * delta + lin * (d_.rudder.Nv * vp + d_.rudder.Nr * rp)) * (1.0 / (L * L));
+  const T ua = u * wake_keep_;
+  const T J = ua * inv_nD_;
+  const T kt = kt0_ + (kt1_ + kt2_ * J) * J;
+  const T slip = sqrt(ua * ua + slip_scale_ * kt);
+  const T with_slip = ua + kappa_ * (slip - ua);
+  const T q2 = (eps2_ * inv_uR0_sq_) * (eta_ * with_slip * with_slip + (1.0 - eta_) * ua * ua);
+  const T lin = (speed_ * sqrt(q2)) * U;
+  const double U0sq = speed_ * speed_;
+  const T YR = (U0sq * d_.Ydelta) * q2 * delta * inv_L + lin * (d_.rudder.Yv * vp + d_.rudder.Yr * rp) * inv_L;
+  const T NR = (U0sq * d_.Ndelta) * q2 * delta * inv_L2 + lin * (d_.rudder.Nv * vp + d_.rudder.Nr * rp) * inv_L2;
   const T ur = u * r;
-  const T FY = U2 * Yh * (1.0 / L) + YR - centrifugal_y_ * ur;
-  const T FN = U2 * Nh * (1.0 / (L * L)) + NR - centrifugal_n_ * ur;
+  const T FY = U2 * Yh * inv_L + YR - centrifugal_y_ * ur;
+  const T FN = U2 * Nh * inv_L2 + NR - centrifugal_n_ * ur;
   *v_mps2 = mi11_ * FY + mi12_ * FN;
   *r_radps2 = mi21_ * FY + mi22_ * FN;
-  if (rudder_Y) *rudder_Y = YR;
+  // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag (F_N = -Y_R / (1 + a_H)),
+  // centrifugal; sin δ by its Taylor series to δ⁵ (error < 1e-5 up to 40°).
+  const T vp2 = vp * vp;
+  const T XH = U2 * inv_L * (-x_.R0 + x_.Xvv * vp2 + x_.Xvr * vp * rp + x_.Xrr * rp * rp + x_.Xvvvv * vp2 * vp2);
+  const T d2 = delta * delta;
+  const T sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
+  *u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + rudder_drag_ * YR * sin_delta + surge_vr_ * v * r +
+                               surge_rr_ * r * r);
 }
 
 inline void SwayYawModel::free_accelerations(const ShipState& s, StateRate* out) const {
-  const double u = s.u_mps, v = s.v_mps, r = s.r_radps, delta = s.delta_rad, L = length_;
-  double YR = 0.0;
-  free_sway_yaw(u, v, r, delta, &out->v_mps2, &out->r_radps2, &YR);
-  // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag, centrifugal.
-  const double U2 = u * u + v * v + 1e-6, inv_U = 1.0 / std::sqrt(U2);
-  const double vp = v * inv_U, rp = r * L * inv_U, vp2 = vp * vp;
-  const double XH = U2 / L * (-x_.R0 + x_.Xvv * vp2 + x_.Xvr * vp * rp + x_.Xrr * rp * rp + x_.Xvvvv * vp2 * vp2);
-  const double J = std::max(u, 0.0) * wake_keep_ * inv_nD_;
-  const double kt = kt0_ + (kt1_ + kt2_ * J) * J;
-  const double d2 = delta * delta;
-  const double sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));  // error < 1e-5 to 40°
-  const double XR = rudder_drag_ * YR * sin_delta;
-  out->u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + XR + surge_vr_ * v * r + surge_rr_ * r * r);
+  free_rates(s.u_mps, s.v_mps, s.r_radps, s.delta_rad, &out->u_mps2, &out->v_mps2, &out->r_radps2);
 }
 
 }  // namespace dqsd::motion

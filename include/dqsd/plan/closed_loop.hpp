@@ -6,16 +6,10 @@
 // (eq. 13) and the yaw model (eq. 8) follow. The planner's propagator, the dense re-check and the
 // guide's sailing all run this one loop, so the route the planner believes is the route re-checked.
 //
-// Speed orders (a manoeuvre of their own: navigators slow down to let a crossing ship pass) act
-// through a first-order surge response, u̇ = (u_c − u) / T_u, until the project has a surge model
-// (the fidelity issue). T_u is the linearised resistance time constant at the ordered speed,
-// T_u = m (1 + m_x') / R'(u_c), R'(u) = (R/u) (2 + d ln C_F / d ln u), with R = ½ ρ S u² (1 + k) C_F:
-// the ITTC-1957 friction line
-// C_F = 0.075 / (log₁₀ Re − 2)², a form factor 1 + k = 1.2 (Holtrop & Mennen 1982 give 1.1–1.3 for
-// full hulls) and the wetted surface of Denny–Mumford, S = 1.7 L d + ∇ / d; wave resistance is
-// left out (it is small below Fn 0.15, where laden tankers sail). For the Table 1 tanker at 12 kn
-// this gives about 18 minutes. Within one autopilot period the surge speed is held at its mean
-// over the period (exact for the exponential); the yaw model is the one at the ordered speed.
+// Speed orders (a manoeuvre of their own: navigators slow down to let a crossing ship pass) are
+// engine orders: the propeller goes to the revolutions that hold the ordered speed on a straight
+// course, and the surge equation (motion/sway_yaw_model.hpp, SurgeMode::free) takes the ship there
+// and loses speed in every turn, as a real one does.
 #include <optional>
 #include <vector>
 
@@ -29,15 +23,11 @@ namespace dqsd::plan {
 /// The speed orders a route may give, as fractions of the scenario's speed (full, 3/4, 1/2 ahead).
 inline constexpr double kSpeedOrderFractions[] = {1.0, 0.75, 0.5};
 
-/// Surge time constant of the first-order response at speed u (closed_loop.hpp header), s.
-double surge_time_constant_s(const ship::Ship& ship, double speed_mps);
-
 struct ClosedLoop {
-  motion::SwayYawModel model;  ///< at the service speed (the scenario's)
+  motion::SwayYawModel model;  ///< the propeller at the service speed (the scenario's), surge free
   motion::HeadingAutopilot pilot;
   std::vector<motion::SwayYawModel> speed_models;  ///< at each of kSpeedOrderFractions
   std::vector<double> speed_orders_mps;            ///< the speeds of kSpeedOrderFractions
-  std::vector<double> surge_time_constants_s;      ///< T_u at each
   double period_s = 1.0;     ///< autopilot sampling period (= the dense re-check's spacing in time)
   double max_rk4_step_s = 1.0;
   double turn_radius_m = 0.0;  ///< steady turn at the autopilot's rudder limit (for wheel-over points)

@@ -1,5 +1,6 @@
 #pragma once
 // A planned trajectory: sampled states of the own ship with the rudder order held at each.
+#include <optional>
 #include <vector>
 
 #include "dqsd/motion/ship_state.hpp"
@@ -10,6 +11,9 @@ namespace dqsd::plan {
 struct TrajectoryPoint {
   motion::ShipState state;
   double rudder_order_rad = 0.0;
+  /// The engine's speed order held from this knot, if the route gives one (plan/closed_loop.hpp);
+  /// none: the service speed.
+  std::optional<double> speed_order_mps = std::nullopt;
 };
 
 using Trajectory = std::vector<TrajectoryPoint>;

@@ -48,7 +48,8 @@ struct VerifyResult {
   Trajectory trajectory;
 };
 
-/// The own ship's yaw model for a scenario (linear or with the nonlinear terms, DESIGN.md §5.7).
+/// The own ship's model with its propeller at the revolutions that hold speed_mps on a straight
+/// course (the engine order; surge free, so the state's speed follows the surge equation).
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
 
 /// Course segments are checked at every autopilot period (the closed loop's knots).
