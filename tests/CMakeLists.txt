@@ -9,8 +9,8 @@ function(dqsd_test name)
 endfunction()
 
 dqsd_test(domain_tests domain/qsd_test.cpp domain/classic_domains_test.cpp domain/wang_qsd_test.cpp)
-dqsd_test(ship_tests ship/nomoto_test.cpp ship/steering_gear_test.cpp ship/derivatives_test.cpp)
-dqsd_test(motion_tests motion/turning_test.cpp motion/zigzag_test.cpp motion/mmg_model_test.cpp
+dqsd_test(ship_tests ship/nomoto_test.cpp ship/steering_gear_test.cpp ship/derivatives_test.cpp ship/propulsion_test.cpp)
+dqsd_test(motion_tests motion/turning_test.cpp motion/zigzag_test.cpp motion/mmg_model_test.cpp motion/surge_test.cpp
           motion/track_keeping_test.cpp)
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)

@@ -1,4 +1,5 @@
-// RK4 steps of the yaw model (the planner's propagator).
+// RK4 steps of the yaw model (the planner's propagator): linear and nonlinear with the surge
+// speed held (the paper's model), and nonlinear with the surge equation (the planner's).
 #include <benchmark/benchmark.h>
 
 #include "dqsd/motion/propagate.hpp"
@@ -9,7 +10,8 @@ void BM_Rk4Step(benchmark::State& state) {
   const dqsd::ship::Ship ship = dqsd::ship::preset("esso-osaka");
   const auto terms = state.range(0) ? dqsd::motion::YawTerms::with_nonlinear
                                     : dqsd::motion::YawTerms::linear;
-  const dqsd::motion::SwayYawModel model(ship, 8.0, terms);
+  const auto surge = state.range(1) ? dqsd::motion::SurgeMode::free : dqsd::motion::SurgeMode::held;
+  const dqsd::motion::SwayYawModel model(ship, 8.0, terms, surge);
   // A state in a turn; each iteration steps from it (a planner expands many states, not one
   // long track), so the numbers do not depend on where a long run would drift to.
   dqsd::motion::ShipState s;
@@ -26,6 +28,6 @@ void BM_Rk4Step(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Rk4Step)->Arg(0)->Arg(1);
+BENCHMARK(BM_Rk4Step)->ArgNames({"nonlinear", "surge"})->Args({0, 0})->Args({1, 0})->Args({1, 1});
 
 }  // namespace

@@ -24,6 +24,7 @@ struct ManeuverOptions {
   double speed_kn = NAN;
   double rudder_deg = NAN;
   motion::SurgeMode surge = motion::SurgeMode::free;
+  double max_time_s = 7200.0;
   bool json = false;
   std::string csv;
 };
@@ -93,6 +94,7 @@ int run(const ManeuverOptions& o) {
   std::vector<double> orders;
   if (o.kind == "turn") {
     motion::TurningOptions opt;
+    opt.max_time_s = o.max_time_s;
     const motion::TurningCircle t = motion::simulate_turning_circle(model, o.rudder_deg * kDeg, opt);
     if (!t.completed) {
       // Never a silent zero: a turn that does not come round is an outcome, exit 1 (DESIGN.md §4).
@@ -171,6 +173,9 @@ Action add_maneuver_command(CLI::App& app) {
   cmd->add_option("--speed-kn", o->speed_kn, "Approach speed, kn (required for turn and zigzag)");
   cmd->add_option("--rudder-deg", o->rudder_deg, "Rudder angle (turn) or rudder and switching heading (zigzag), deg");
   cmd->add_flag("--json", o->json, "Print JSON");
+  cmd->add_option("--max-time-s", o->max_time_s, "Simulated time for a turn, s")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_flag_callback("--held-speed", [o] { o->surge = motion::SurgeMode::held; },
                          "Hold the surge speed (the paper's model) instead of the surge equation");
   cmd->add_option("--csv", o->csv, "Write the time series to this CSV file");

@@ -43,13 +43,15 @@ void complete_ship(Ship& s, RudderShare share) {
     throw std::invalid_argument("ship '" + p.name + "': no propeller revolutions hold the design speed " +
                                 "(check propulsion.kt0..kt2 and surge.R0)");
   }
-  s.rudder_inflow_ratio = op.rudder_inflow_mps / p.design_speed_mps;
+  const double ratio = op.rudder_inflow_mps / p.design_speed_mps;
   if (s.method != DerivativeMethod::explicit_values) {
-    // common_mass_terms() takes the rudder inflow at U; the rudder works in the slipstream.
-    const double q2 = s.rudder_inflow_ratio * s.rudder_inflow_ratio;
-    d.Ydelta *= q2;
-    d.Ndelta *= q2;
+    // common_mass_terms() takes the rudder inflow at U (ratio 1); the rudder works in the
+    // slipstream. Scaled from the ratio they are at, so that a second call changes nothing.
+    const double q = ratio / s.rudder_inflow_ratio;
+    d.Ydelta *= q * q;
+    d.Ndelta *= q * q;
   }
+  s.rudder_inflow_ratio = ratio;
   d.Yv -= d.rudder.Yv;  // idempotent: the share of an earlier call comes out first
   d.Yr -= d.rudder.Yr;
   d.Nv -= d.rudder.Nv;

@@ -227,6 +227,48 @@ TEST(CliManeuver, TurnAndZigZagJsonKeys) {
   EXPECT_EQ(run_dqsd("maneuver turn --speed-kn 0 --rudder-deg 10").code, 2);
 }
 
+// The surge model's quantities: 90° before 180°, and the steady speed below the approach speed
+// (with the surge held it stays at the approach speed, up to the drift).
+TEST(CliManeuver, TurnReportsTimesAndSpeedLoss) {
+  CliRun r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["time_to_90_s"].get<double>(), 0.0);
+  EXPECT_GT(j["time_to_180_s"].get<double>(), j["time_to_90_s"].get<double>());
+  EXPECT_GT(j["speed_loss_ratio"].get<double>(), 0.0);
+  EXPECT_LT(j["speed_loss_ratio"].get<double>(), 0.9);
+  EXPECT_EQ(j["surge"], "free");
+  r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --json --held-speed");
+  ASSERT_EQ(r.code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["speed_loss_ratio"].get<double>(), 0.99);
+  EXPECT_EQ(j["surge"], "held");
+}
+
+// Never a silent zero: a turn that does not come round in the simulated time exits 1 and says which
+// heading change it missed; a ship whose rudder turns it to port is refused with exit 2.
+TEST(CliManeuver, TurnThatDoesNotComeRoundOrWrongRudderSignIsNotReportedAsZero) {
+  CliRun r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --max-time-s 60 --json");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("did not reach a heading change of 90 deg"), std::string::npos) << r.out;
+  r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --max-time-s 240");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("did not reach a heading change of 180 deg"), std::string::npos) << r.out;
+  std::ifstream in(DQSD_TEST_DATA "/explicit_ship.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"Ydelta: -0.06", "Ydelta: 0.06"},
+                                 {"Ndelta: 0.03", "Ndelta: -0.03"}}) {
+    text.replace(text.find(from), from.size(), to);
+  }
+  const std::string path = "/tmp/dqsd_cli_wrong_rudder.yaml";
+  std::ofstream(path) << text;
+  r = run_dqsd("maneuver turn --speed-kn 15 --rudder-deg 35 --ship " + path);
+  EXPECT_EQ(r.code, 2) << r.out;
+  for (const char* f : {path.c_str(), "Ydelta", "Ndelta", "to port", "starboard"}) {
+    EXPECT_NE(r.out.find(f), std::string::npos) << f << "\n" << r.out;
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -142,7 +142,7 @@ void SwayYawModel::free_rates(const T& u, const T& v, const T& r, const T& delta
   using std::abs;
   using std::sqrt;
   const double L = length_, inv_L = 1.0 / length_, inv_L2 = inv_L * inv_L;
-  const T U2 = u * u + v * v + 1e-6;
+  const T U2 = u * u + v * v + 1e-12;  // never 0 (a ship at rest), 1e-16 of U² at sea
   const T inv_U = 1.0 / sqrt(U2);
   const T U = U2 * inv_U;
   const T vp = v * inv_U, rp = r * L * inv_U;

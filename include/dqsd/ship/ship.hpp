@@ -14,7 +14,8 @@ struct Ship {
   DerivativeMethod method = DerivativeMethod::kijima1990;
   SurgeDerivatives surge;  ///< the surge equation's hull terms
   Propulsion propulsion;   ///< propeller and hull-propeller-rudder interaction
-  /// u_R / U on a straight course at any speed (n ∝ U there, so J and the ratio are fixed).
+  /// u_R / U on a straight course at any speed (n ∝ U there, so J and the ratio are fixed), the
+  /// inflow Y'_δ and N'_δ are taken at; 1 (inflow at U) until complete_ship() sets it.
   double rudder_inflow_ratio = 1.0;
   /// Values that are estimates rather than data of the source, in words (shown by the CLI/README).
   std::vector<std::string> estimated;

@@ -1,0 +1,99 @@
+// The propulsion and surge terms (ship/propulsion.hpp) against independent numbers: the paper's
+// Table 1 revolutions, and the MMG model's own rudder forces.
+#include "dqsd/ship/propulsion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dqsd/motion/mmg_model.hpp"
+#include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/ship/ship.hpp"
+
+namespace dqsd::ship {
+namespace {
+
+constexpr double kKnot = 1852.0 / 3600.0;
+
+// The revolutions that hold 16 kn are computed from the resistance and the estimated propeller,
+// not given: the paper's Table 1 lists 80 rpm for the tanker at that speed.
+TEST(Propulsion, TankerRevolutionsAgreeWithTable1) {
+  const Ship s = preset("esso-osaka");
+  const OperatingPoint op = straight_operating_point(s.particulars, s.propulsion, s.surge, 16.0 * kKnot);
+  EXPECT_NEAR(op.revolutions_rps * 60.0, 80.0, 0.05 * 80.0);
+  EXPECT_GT(op.advance_ratio, 0.0);
+  EXPECT_GT(op.thrust_coefficient, 0.0);
+  // n ∝ u on a straight course (R and T both ∝ u² at a fixed J), so u_R / u does not change.
+  const OperatingPoint half = straight_operating_point(s.particulars, s.propulsion, s.surge, 8.0 * kKnot);
+  EXPECT_NEAR(half.revolutions_rps / op.revolutions_rps, 0.5, 1e-12);
+  EXPECT_NEAR(half.rudder_inflow_mps / (8.0 * kKnot), s.rudder_inflow_ratio, 1e-12);
+}
+
+// On a straight course at the model's speed, the free surge model is in equilibrium (the thrust
+// holds the resistance), at the service speed and at a speed order.
+TEST(Propulsion, ThrustHoldsTheSpeedOnAStraightCourse) {
+  const Ship s = preset("esso-osaka");
+  for (const double kn : {16.0, 12.0, 6.0}) {
+    const motion::SwayYawModel m(s, kn * kKnot, motion::YawTerms::with_nonlinear, motion::SurgeMode::free);
+    motion::ShipState st;
+    st.u_mps = kn * kKnot;
+    EXPECT_NEAR(m.rate(st, 0.0).u_mps2, 0.0, 1e-12) << kn;
+    st.u_mps *= 1.1;  // faster than the propeller holds: it slows down
+    EXPECT_LT(m.rate(st, 0.0).u_mps2, 0.0) << kn;
+  }
+}
+
+// The rudder's linear share of the damping (rudder_damping, the linearised angle of attack) against
+// central differences of the MMG KVLCC2 model's own rudder force (motion/mmg_model.cpp), which
+// linearised_ship keeps apart; the same propulsion on both sides.
+TEST(Propulsion, RudderDampingMatchesTheMmgRudderForce) {
+  const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
+  const double V = 15.5 * kKnot;
+  const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, V));
+  const Ship lin = mmg.linearised_ship(V);
+  const Derivatives& d = lin.derivatives;
+  const RudderDamping r = rudder_damping(d.Ydelta, d.Ndelta, lin.propulsion, lin.rudder_inflow_ratio);
+  EXPECT_NEAR(r.Yv / d.rudder.Yv, 1.0, 1e-3);
+  EXPECT_NEAR(r.Yr / d.rudder.Yr, 1.0, 1e-3);
+  EXPECT_NEAR(r.Nv / d.rudder.Nv, 1.0, 1e-3);
+  EXPECT_NEAR(r.Nr / d.rudder.Nr, 1.0, 1e-3);
+  // Signs of a stern rudder (δ > 0 to starboard): more sway and yaw damping, N'_v less negative.
+  EXPECT_LT(r.Yv, 0.0);
+  EXPECT_LT(r.Nr, 0.0);
+  EXPECT_GT(r.Nv, 0.0);
+}
+
+// The option: with the rudder's share both tankers come out course-stable, hull-only unstable
+// (the full-scale trials of the Esso Osaka show an unstable ship; README, "Surge and speed loss").
+TEST(Propulsion, RudderShareMakesTheTankerCourseStable) {
+  const Particulars p = preset("esso-osaka").particulars;
+  EXPECT_LT(make_ship(p, DerivativeMethod::kijima1990).derivatives.stability_index(), 0.0);
+  EXPECT_GT(make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder).derivatives.stability_index(), 0.0);
+  Ship twice = make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder);
+  const double yv = twice.derivatives.Yv;
+  complete_ship(twice, RudderShare::with_rudder);
+  EXPECT_DOUBLE_EQ(twice.derivatives.Yv, yv * 1.0);  // the share is added once
+}
+
+TEST(Propulsion, WrongRudderSignIsRefusedNamingTheFields) {
+  Ship s = preset("esso-osaka");
+  s.derivatives.Ydelta = -s.derivatives.Ydelta;
+  s.derivatives.Ndelta = -s.derivatives.Ndelta;
+  try {
+    validate_rudder_sign(s);
+    FAIL() << "a rudder that turns the ship to port was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    for (const char* f : {"esso-osaka", "Ydelta", "Ndelta", "to port", "starboard"}) {
+      EXPECT_NE(m.find(f), std::string::npos) << f << ": " << m;
+    }
+  }
+  EXPECT_NO_THROW(validate_rudder_sign(preset("esso-osaka")));
+  Propulsion q = s.propulsion;
+  q.wake_fraction = 1.2;
+  EXPECT_THROW(validate(q, "x"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dqsd::ship
