@@ -36,18 +36,17 @@ struct CosSin {
   }
 };
 
-}  // namespace
 
-ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_order_rad,
-                   double dt_s) {
+template <SurgeMode M>
+ShipState rk4_step_of(const SwayYawModel& model, const ShipState& s, double delta_order_rad, double dt_s) {
   const CosSin cs0{std::cos(s.psi_rad), std::sin(s.psi_rad)};
-  const StateRate k1 = model.rate(s, delta_order_rad, cs0.c, cs0.s);
+  const StateRate k1 = model.rate_of<M>(s, delta_order_rad, cs0.c, cs0.s);
   const CosSin cs2 = cs0.rotated(0.5 * dt_s * k1.psi_radps);
-  const StateRate k2 = model.rate(advanced(s, k1, 0.5 * dt_s), delta_order_rad, cs2.c, cs2.s);
+  const StateRate k2 = model.rate_of<M>(advanced(s, k1, 0.5 * dt_s), delta_order_rad, cs2.c, cs2.s);
   const CosSin cs3 = cs0.rotated(0.5 * dt_s * k2.psi_radps);
-  const StateRate k3 = model.rate(advanced(s, k2, 0.5 * dt_s), delta_order_rad, cs3.c, cs3.s);
+  const StateRate k3 = model.rate_of<M>(advanced(s, k2, 0.5 * dt_s), delta_order_rad, cs3.c, cs3.s);
   const CosSin cs4 = cs0.rotated(dt_s * k3.psi_radps);
-  const StateRate k4 = model.rate(advanced(s, k3, dt_s), delta_order_rad, cs4.c, cs4.s);
+  const StateRate k4 = model.rate_of<M>(advanced(s, k3, dt_s), delta_order_rad, cs4.c, cs4.s);
   StateRate k;
   constexpr double i6 = 1.0 / 6.0;
   k.x_W_mps = (k1.x_W_mps + 2.0 * (k2.x_W_mps + k3.x_W_mps) + k4.x_W_mps) * i6;
@@ -62,6 +61,13 @@ ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_o
   const double max = model.gear().max_rad;
   out.delta_rad = std::clamp(out.delta_rad, -max, max);
   return out;
+}
+
+}  // namespace
+
+ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_order_rad, double dt_s) {
+  return model.surge() == SurgeMode::free ? rk4_step_of<SurgeMode::free>(model, s, delta_order_rad, dt_s)
+                                          : rk4_step_of<SurgeMode::held>(model, s, delta_order_rad, dt_s);
 }
 
 ShipState propagate(const SwayYawModel& model, ShipState s, double delta_order_rad,

@@ -24,6 +24,7 @@ SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms te
   }
   const double L = length_, U = speed_;
   inv_speed_ = 1.0 / U;
+  inv_length_ = 1.0 / L;
   length_over_speed_ = L / U;
   inv_time_constant_ = 1.0 / gear_.time_constant_s;
   // M of eq. (8) with x_G (header), in the units of the forces on ½ρL²d and ½ρL⁴d.
@@ -54,18 +55,27 @@ SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms te
   n_rps_ = op.revolutions_rps;
   const double D = q.diameter_m;
   wake_keep_ = 1.0 - q.wake_fraction;
-  inv_nD_ = n_rps_ > 0.0 ? 1.0 / (n_rps_ * D) : 0.0;
-  slip_scale_ = 8.0 * n_rps_ * n_rps_ * D * D / units::kPi;
-  eta_ = D / p.rudder.height_m;
+  const double j_per_u = n_rps_ > 0.0 ? wake_keep_ / (n_rps_ * D) : 0.0;  // J = j_per_u u
+  const double slip_scale = 8.0 * n_rps_ * n_rps_ * D * D / units::kPi;
+  const double eta = D / p.rudder.height_m;
   kappa_ = q.slipstream_factor;
-  eps2_ = q.rudder_wake_ratio * q.rudder_wake_ratio;
-  inv_uR0_sq_ = op.rudder_inflow_mps > 0.0 ? 1.0 / (op.rudder_inflow_mps * op.rudder_inflow_mps) : 0.0;
-  thrust_scale_ = (1.0 - q.thrust_deduction) * 2.0 * n_rps_ * n_rps_ * std::pow(D, 4) / (L * L * p.draft_m);
+  // K_T = k0 + k1 J + k2 J²  and  u_a² + slip_scale K_T, as quadratics in u.
   kt0_ = q.kt0;
-  kt1_ = q.kt1;
-  kt2_ = q.kt2;
+  kt_u1_ = q.kt1 * j_per_u;
+  kt_u2_ = q.kt2 * j_per_u * j_per_u;
+  slip_u0_ = slip_scale * kt0_;
+  slip_u1_ = slip_scale * kt_u1_;
+  slip_u2_ = wake_keep_ * wake_keep_ + slip_scale * kt_u2_;
+  const double inv_uR0_sq = op.rudder_inflow_mps > 0.0 ? 1.0 / (op.rudder_inflow_mps * op.rudder_inflow_mps) : 0.0;
+  const double inflow_scale = q.rudder_wake_ratio * q.rudder_wake_ratio * inv_uR0_sq;
+  inflow_w2_ = inflow_scale * eta;
+  inflow_u2_ = inflow_scale * (1.0 - eta) * wake_keep_ * wake_keep_;
+  rudder_y_ = U * U * d_.Ydelta / L;        // U0² Y'_δ / L
+  rudder_n_ = U * U * d_.Ndelta / (L * L);  // U0² N'_δ / L²
+  rudder_share_ = d_.rudder.Yv != 0.0 || d_.rudder.Yr != 0.0 || d_.rudder.Nv != 0.0 || d_.rudder.Nr != 0.0;
+  thrust_scale_ = (1.0 - q.thrust_deduction) * 2.0 * n_rps_ * n_rps_ * std::pow(D, 4) / (L * L * p.draft_m);
   rudder_drag_ = (1.0 - q.rudder_drag_deduction) / (1.0 + q.hull_rudder_interaction);
-  if (surge_ == SurgeMode::free && !(n_rps_ > 0.0 && inv_uR0_sq_ > 0.0)) {
+  if (surge_ == SurgeMode::free && !(n_rps_ > 0.0 && inv_uR0_sq > 0.0)) {
     throw std::invalid_argument("ship '" + p.name + "': the surge model has no propeller operating point at " +
                                 std::to_string(U) + " m/s (propulsion and surge.R0 must give a positive thrust)");
   }

@@ -48,7 +48,13 @@ class SwayYawModel {
     return rate(s, delta_order_rad, std::cos(s.psi_rad), std::sin(s.psi_rad));
   }
   /// The same with cos ψ and sin ψ given (the propagator computes them once per step).
-  StateRate rate(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
+  StateRate rate(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const {
+    return surge_ == SurgeMode::free ? rate_of<SurgeMode::free>(s, delta_order_rad, cos_psi, sin_psi)
+                                     : rate_of<SurgeMode::held>(s, delta_order_rad, cos_psi, sin_psi);
+  }
+  /// The same for a known surge mode (the propagator's inner loop is compiled once for each).
+  template <SurgeMode M>
+  StateRate rate_of(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
 
   /// The terms a ship needs: with the surge free, always the nonlinear ones (speed loss makes r'
   /// large in every hard turn, where the linear model alone would spin the ship on the spot);
@@ -79,14 +85,12 @@ class SwayYawModel {
                   T* r_radps2) const;
 
  private:
-  void free_accelerations(const ShipState& s, StateRate* out) const;
-
   double speed_, length_;
   YawTerms terms_;
   SurgeMode surge_;
   ship::SteeringGear gear_;
   ship::Derivatives d_;
-  double inv_speed_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
+  double inv_speed_, inv_length_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
   // M⁻¹ times the force scales of the held model: v̇ = a11 Y' + a12 N', ṙ = a21 Y' + a22 N'.
   double a11_, a12_, a21_, a22_;
   // The free model: M⁻¹, hull-only linear terms, rudder, propeller and surge constants.
@@ -94,12 +98,14 @@ class SwayYawModel {
   double Yv_h_, Yr_h_, Nv_h_, Nr_h_;
   double centrifugal_y_, centrifugal_n_, surge_mass_inv_, surge_vr_, surge_rr_;
   ship::SurgeDerivatives x_;
-  double n_rps_ = 0.0, wake_keep_, inv_nD_, slip_scale_, eta_, kappa_, eps2_, inv_uR0_sq_, thrust_scale_;
-  double kt0_, kt1_, kt2_, rudder_drag_;
+  double n_rps_ = 0.0, wake_keep_, kappa_, thrust_scale_;
+  double kt0_, kt_u1_, kt_u2_, slip_u0_, slip_u1_, slip_u2_, inflow_w2_, inflow_u2_;
+  double rudder_drag_, rudder_y_, rudder_n_;
+  bool rudder_share_ = false;
 };
 
 template <class T>
-void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2,
+[[gnu::always_inline]] inline void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2,
                                  T* r_radps2) const {
   using std::abs;
   const T vp = v_mps * inv_speed_;              // v'
@@ -117,15 +123,17 @@ void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delt
   *r_radps2 = a21_ * Y + a22_ * N;
 }
 
-// Inline: the propagator's inner loop (benchmarks/motion).
-inline StateRate SwayYawModel::rate(const ShipState& s, double delta_order_rad, double c,
-                             double sn) const {
+// Forced inline: the propagator's inner loop (benchmarks/motion); left to itself, GCC 12 calls
+// it out of line and the RK4 step takes twice as long.
+template <SurgeMode M>
+[[gnu::always_inline]] inline StateRate SwayYawModel::rate_of(const ShipState& s, double delta_order_rad, double c,
+                                                              double sn) const {
   StateRate out;
   out.x_W_mps = s.u_mps * c - s.v_mps * sn;
   out.y_W_mps = s.u_mps * sn + s.v_mps * c;
   out.psi_radps = s.r_radps;
-  if (surge_ == SurgeMode::free) {
-    free_accelerations(s, &out);
+  if constexpr (M == SurgeMode::free) {
+    free_rates(s.u_mps, s.v_mps, s.r_radps, s.delta_rad, &out.u_mps2, &out.v_mps2, &out.r_radps2);
   } else {
     accelerations(s.v_mps, s.r_radps, s.delta_rad, &out.v_mps2, &out.r_radps2);
   }
@@ -136,52 +144,52 @@ inline StateRate SwayYawModel::rate(const ShipState& s, double delta_order_rad, 
   return out;
 }
 
+// The forces of the header multiplied out (v' U = v, r' U = r L, β = -v'), so that U enters only
+// where it must: U in the linear hull terms, 1/U in Kijima's cubic ones, 1/U² in X'_vvvv. U = √U²
+// and 1/U² are independent (the square root and the division overlap in the pipeline).
 template <class T>
-void SwayYawModel::free_rates(const T& u, const T& v, const T& r, const T& delta, T* u_mps2, T* v_mps2,
+[[gnu::always_inline]] inline void SwayYawModel::free_rates(const T& u, const T& v, const T& r, const T& delta, T* u_mps2, T* v_mps2,
                               T* r_radps2) const {
   using std::abs;
   using std::sqrt;
-  const double L = length_, inv_L = 1.0 / length_, inv_L2 = inv_L * inv_L;
+  const double L = length_, inv_L = inv_length_, inv_L2 = inv_length_ * inv_length_;
   const T U2 = u * u + v * v + 1e-12;  // never 0 (a ship at rest), 1e-16 of U² at sea
-  const T inv_U = 1.0 / sqrt(U2);
-  const T U = U2 * inv_U;
-  const T vp = v * inv_U, rp = r * L * inv_U;
-  T Yh = Yv_h_ * vp + Yr_h_ * rp, Nh = Nv_h_ * vp + Nr_h_ * rp;
+  const T U = sqrt(U2), inv_U2 = 1.0 / U2;
+  const T Lr = L * r;
+  T Yh = U * (Yv_h_ * v + Yr_h_ * Lr), Nh = U * (Nv_h_ * v + Nr_h_ * Lr);  // U² × (linear in v', r')
   if (terms_ == YawTerms::with_nonlinear) {
     const ship::NonlinearDerivatives& n = d_.nonlinear;
-    const T b = -1.0 * vp;
-    const T bb = b * abs(b), rr = rp * abs(rp);
-    Yh = Yh + n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
-    Nh = Nh + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
+    const T vv = v * abs(v), rr = Lr * abs(Lr), cross = (-1.0 * v) * Lr * (U * inv_U2);  // U² β r' / U
+    Yh = Yh - n.Y_bb * vv + n.Y_rr * rr + (n.Y_brr * Lr - n.Y_bbr * v) * cross;
+    Nh = Nh - n.N_bb * vv + n.N_rr * rr + (n.N_brr * Lr - n.N_bbr * v) * cross;
   }
-  // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form).
-  const T ua = u * wake_keep_;
-  const T J = ua * inv_nD_;
-  const T kt = kt0_ + (kt1_ + kt2_ * J) * J;
-  const T slip = sqrt(ua * ua + slip_scale_ * kt);
-  const T with_slip = ua + kappa_ * (slip - ua);
-  const T q2 = (eps2_ * inv_uR0_sq_) * (eta_ * with_slip * with_slip + (1.0 - eta_) * ua * ua);
-  const T lin = (speed_ * sqrt(q2)) * U;
-  const double U0sq = speed_ * speed_;
-  const T YR = (U0sq * d_.Ydelta) * q2 * delta * inv_L + lin * (d_.rudder.Yv * vp + d_.rudder.Yr * rp) * inv_L;
-  const T NR = (U0sq * d_.Ndelta) * q2 * delta * inv_L2 + lin * (d_.rudder.Nv * vp + d_.rudder.Nr * rp) * inv_L2;
+  // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form). With
+  // u_a = u (1 - w_P) and J = u_a / (n D_P), K_T and the slipstream's u_a² + 8 K_T n² D_P² / π are
+  // quadratics in u (coefficients in the constructor): two multiply-adds each from u.
+  const T kt = (kt_u2_ * u + kt_u1_) * u + kt0_;
+  const T slip = sqrt((slip_u2_ * u + slip_u1_) * u + slip_u0_);
+  const T with_slip = wake_keep_ * (1.0 - kappa_) * u + kappa_ * slip;
+  const T q2 = inflow_w2_ * with_slip * with_slip + inflow_u2_ * (u * u);  // (u_R / u_R0)²
+  T YR = (rudder_y_ * delta) * q2, NR = (rudder_n_ * delta) * q2;
+  if (rudder_share_) {
+    const T lin = speed_ * sqrt(q2);  // U0 q: the rudder's damping goes with u_R U (v' U = v)
+    YR = YR + lin * (d_.rudder.Yv * v + d_.rudder.Yr * Lr) * inv_L;
+    NR = NR + lin * (d_.rudder.Nv * v + d_.rudder.Nr * Lr) * inv_L2;
+  }
   const T ur = u * r;
-  const T FY = U2 * Yh * inv_L + YR - centrifugal_y_ * ur;
-  const T FN = U2 * Nh * inv_L2 + NR - centrifugal_n_ * ur;
+  const T FY = Yh * inv_L + YR - centrifugal_y_ * ur;
+  const T FN = Nh * inv_L2 + NR - centrifugal_n_ * ur;
   *v_mps2 = mi11_ * FY + mi12_ * FN;
   *r_radps2 = mi21_ * FY + mi22_ * FN;
   // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag (F_N = -Y_R / (1 + a_H)),
   // centrifugal; sin δ by its Taylor series to δ⁵ (error < 1e-5 up to 40°).
-  const T vp2 = vp * vp;
-  const T XH = U2 * inv_L * (-x_.R0 + x_.Xvv * vp2 + x_.Xvr * vp * rp + x_.Xrr * rp * rp + x_.Xvvvv * vp2 * vp2);
+  const T v2 = v * v;
+  const T XH = inv_L * (x_.Xvv * v2 + x_.Xvr * v * Lr + x_.Xrr * Lr * Lr + x_.Xvvvv * v2 * v2 * inv_U2 - x_.R0 * U2);
   const T d2 = delta * delta;
   const T sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
   *u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + rudder_drag_ * YR * sin_delta + surge_vr_ * v * r +
                                surge_rr_ * r * r);
 }
 
-inline void SwayYawModel::free_accelerations(const ShipState& s, StateRate* out) const {
-  free_rates(s.u_mps, s.v_mps, s.r_radps, s.delta_rad, &out->u_mps2, &out->v_mps2, &out->r_radps2);
-}
 
 }  // namespace dqsd::motion
