@@ -29,6 +29,7 @@ Ship make_ship(const Particulars& particulars, DerivativeMethod method, RudderSh
       throw std::invalid_argument("make_ship: explicit derivatives must be given, not computed");
   }
   s.surge = yoshimura2012_surge(particulars, s.derivatives.my);
+  s.estimated.push_back("surge: R0 from ITTC 1957, X_vv..X_vvvv from Yoshimura & Masumoto (2012)");
   s.propulsion = estimated_propulsion(particulars, &s.estimated);
   complete_ship(s, share);
   return s;
@@ -94,8 +95,8 @@ Ship preset(const std::string& name) {
     Particulars p{"esso-osaka", 304.8, 47.17, 18.46, 220000.0, 0.83, 16.0 * kKnot,
                   paper_gear(119.8, 0.76 * 18.46)};
     Ship s = make_ship(p, DerivativeMethod::kijima1990);
-    s.estimated = {"rudder.area_m2 = 119.8 (Crane 1979 trials ship)",
-                   "rudder.height_m = 0.76 d (KVLCC2 ratio)"};
+    s.estimated.insert(s.estimated.begin(), {"rudder.area_m2 = 119.8 (Crane 1979 trials ship)",
+                                             "rudder.height_m = 0.76 d (KVLCC2 ratio)"});
     return s;
   }
   if (name == "esso-osaka-crane1979") {
@@ -105,7 +106,7 @@ Ship preset(const std::string& name) {
     Particulars p{"esso-osaka-crane1979", L, B, d, cb * L * B * d, cb, 16.0 * kKnot,
                   paper_gear(119.8, 0.76 * d)};
     Ship s = make_ship(p, DerivativeMethod::kijima1990);
-    s.estimated = {"displacement_m3 = C_b L B d", "rudder.height_m = 0.76 d (KVLCC2 ratio)"};
+    s.estimated.insert(s.estimated.begin(), {"displacement_m3 = C_b L B d", "rudder.height_m = 0.76 d (KVLCC2 ratio)"});
     return s;
   }
   std::string names;
