@@ -11,12 +11,13 @@
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/motion/turning.hpp"
 #include "dqsd/motion/zigzag.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::cli {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 struct ManeuverOptions {
   std::string kind;

@@ -8,12 +8,13 @@
 #include "dqsd/io/input_error.hpp"
 #include "yaml_mapping.hpp"
 #include "dqsd/ship/derivatives.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 ship::Derivatives read_explicit(Mapping& m) {
   const std::string convention = m.text("convention");

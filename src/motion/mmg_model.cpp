@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::motion {
 
 MmgParameters MmgParameters::kvlcc2() {
@@ -19,7 +21,7 @@ MmgParameters MmgParameters::kvlcc2() {
   p.C1 = 2.0; p.C2_pos = 1.6; p.C2_neg = 1.1;
   p.t_R = 0.387; p.a_H = 0.312; p.x_H = -0.464; p.gamma_R_neg = 0.395; p.gamma_R_pos = 0.640;
   p.l_R = -0.710; p.epsilon = 1.09; p.kappa = 0.50; p.f_alpha = 2.747; p.x_R = -0.5;
-  p.gear = {35.0 * M_PI / 180.0, 2.32 * M_PI / 180.0, 2.5};
+  p.gear = {35.0 * units::kPi / 180.0, 2.32 * units::kPi / 180.0, 2.5};
   return p;
 }
 
@@ -62,7 +64,7 @@ Forces forces(const MmgParameters& p, double n, double u, double vm, double r, d
   f.X += (1.0 - p.t_P) * p.rho * n * n * std::pow(p.D_P, 4) * K_T;
   // Rudder, eq. (22)-(33).
   const double eta = p.D_P / p.H_R;
-  const double slip = J > 1e-9 ? std::sqrt(1.0 + 8.0 * K_T / (M_PI * J * J)) - 1.0 : 0.0;
+  const double slip = J > 1e-9 ? std::sqrt(1.0 + 8.0 * K_T / (units::kPi * J * J)) - 1.0 : 0.0;
   const double u_R = p.epsilon * u * (1.0 - w_P) *
                      std::sqrt(eta * std::pow(1.0 + p.kappa * slip, 2) + (1.0 - eta));
   const double beta_R = beta - p.l_R * rp;

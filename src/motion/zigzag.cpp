@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dqsd/motion/propagate.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 
@@ -62,19 +63,19 @@ TurningCircle simulate_turn(const StepFunction& step, const ShipState& start, do
   TurningCircle out;
   ShipState s = start;
   const double side = delta0_rad >= 0.0 ? 1.0 : -1.0;
-  bool have_90 = false;
   while (s.t_s < max_time_s) {
     const ShipState next = step(s, delta0_rad, step_s);
     const double a = side * s.psi_rad, b = side * next.psi_rad;
     const auto at = [&](double target, double p, double q) { return p + (target - a) / (b - a) * (q - p); };
-    if (!have_90 && b >= 0.5 * M_PI) {
-      out.advance_m = at(0.5 * M_PI, s.x_W_m, next.x_W_m);
-      out.transfer_m = side * at(0.5 * M_PI, s.y_W_m, next.y_W_m);
-      out.time_to_90_s = at(0.5 * M_PI, s.t_s, next.t_s);
-      have_90 = true;
+    if (!out.reached_90 && b >= 0.5 * units::kPi) {
+      out.advance_m = at(0.5 * units::kPi, s.x_W_m, next.x_W_m);
+      out.transfer_m = side * at(0.5 * units::kPi, s.y_W_m, next.y_W_m);
+      out.time_to_90_s = at(0.5 * units::kPi, s.t_s, next.t_s);
+      out.reached_90 = true;
     }
-    if (b >= M_PI) {
-      out.tactical_diameter_m = side * at(M_PI, s.y_W_m, next.y_W_m);
+    if (b >= units::kPi) {
+      out.tactical_diameter_m = side * at(units::kPi, s.y_W_m, next.y_W_m);
+      out.time_to_180_s = at(units::kPi, s.t_s, next.t_s);
       out.completed = true;
       out.steady_yaw_rate_radps = next.r_radps;
       return out;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::ship {
 
 std::string to_string(DerivativeMethod method) {
@@ -29,7 +31,7 @@ constexpr double kRudderPosition_xR = -0.5;
 
 void common_mass_terms(const Particulars& p, Derivatives& d) {
   const double L = p.length_m, B = p.beam_m, T = p.draft_m, Cb = p.block_coefficient;
-  const double F = M_PI * T / L;
+  const double F = units::kPi * T / L;
   d.m = nondimensional_mass(p);
   d.Izz = d.m * kYawGyrationRadiusOverL * kYawGyrationRadiusOverL;
   d.mx = kSurgeAddedMassRatio * d.m;
@@ -64,7 +66,7 @@ Derivatives kijima1990(const Particulars& p) {
   common_mass_terms(p, d);
   const double k = 2.0 * p.draft_m / p.length_m;
   const double cbl = p.block_coefficient * p.beam_m / p.length_m;
-  d.Yv = -(0.5 * M_PI * k + 1.4 * cbl);
+  d.Yv = -(0.5 * units::kPi * k + 1.4 * cbl);
   d.Yr = (d.m + d.mx) - 1.5 * cbl;
   d.Nv = -k;
   d.Nr = -0.54 * k + k * k;
@@ -77,7 +79,7 @@ Derivatives clarke1983(const Particulars& p) {
   Derivatives d;
   common_mass_terms(p, d);
   const double L = p.length_m, B = p.beam_m, T = p.draft_m, Cb = p.block_coefficient;
-  const double F = M_PI * T / L;
+  const double F = units::kPi * T / L;
   d.Yv = -F * (1.0 + 0.4 * Cb * B / T);
   d.Yr = -F * (-0.5 + 2.2 * B / L - 0.080 * B / T);
   d.Nv = -F * (0.5 + 2.4 * T / L);

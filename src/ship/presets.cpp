@@ -3,12 +3,13 @@
 #include <string>
 
 #include "dqsd/ship/ship.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::ship {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 /// Eq. (13) gear: |δ| <= 35°, |δ̇| <= 3°/s, T_E = 2.5 s.
 RudderParticulars paper_gear(double area_m2, double height_m) {
