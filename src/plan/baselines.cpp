@@ -69,15 +69,6 @@ Extent extent_of(const world::Scenario& sc) {
   return e;
 }
 
-motion::ShipState start_state(const world::Scenario& sc) {
-  motion::ShipState s;
-  s.x_W_m = sc.own.start_W.x();
-  s.y_W_m = sc.own.start_W.y();
-  s.psi_rad = sc.own.heading_rad;
-  s.u_mps = sc.own.speed_mps;
-  return s;
-}
-
 /// Sails the waypoints and measures the track like a planned route.
 void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>& wp, BaselineResult* res) {
   const world::Scenario& sc = w.scenario();

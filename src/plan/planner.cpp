@@ -396,12 +396,7 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
 
 GuideResult chart_guide(const world::Scenario& sc) {
   const world::World w(sc);
-  motion::ShipState start;
-  start.x_W_m = sc.own.start_W.x();
-  start.y_W_m = sc.own.start_W.y();
-  start.psi_rad = sc.own.heading_rad;
-  start.u_mps = sc.own.speed_mps;
-  return find_guide(w, start);
+  return find_guide(w, start_state(sc));
 }
 
 PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
@@ -675,13 +670,7 @@ Planner::~Planner() = default;
 const world::Scenario& Planner::scenario() const { return impl_->world->scenario(); }
 
 PlanResult Planner::plan(double deadline_s) {
-  const world::Scenario& sc = impl_->world->scenario();
-  motion::ShipState start;
-  start.x_W_m = sc.own.start_W.x();
-  start.y_W_m = sc.own.start_W.y();
-  start.psi_rad = sc.own.heading_rad;
-  start.u_mps = sc.own.speed_mps;
-  return impl_->solve(start, deadline_s);
+  return impl_->solve(start_state(impl_->world->scenario()), deadline_s);
 }
 
 PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,

@@ -33,6 +33,15 @@ double box_gap(const Box& a, const Box& b) {
 
 }  // namespace
 
+motion::ShipState start_state(const world::Scenario& sc) {
+  motion::ShipState s;
+  s.x_W_m = sc.own.start_W.x();
+  s.y_W_m = sc.own.start_W.y();
+  s.psi_rad = sc.own.heading_rad;
+  s.u_mps = sc.own.speed_mps;
+  return s;
+}
+
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps) {
   return motion::SwayYawModel::of(s.own.ship, speed_mps, motion::SurgeMode::free);
 }

@@ -193,8 +193,8 @@ PlanResult expect_compliant_plan(const char* name, int iterations) {
 }
 
 // A known regression of the surge model (README, "Surge and speed loss"): with this budget the
-// planner's best route for the stand-on ship orders 3/4 ahead from the start (planner cost 14 978
-// against the guide's 18 735); the guide's route, smoothed, costs 5 438 and is compliant, but the
+// planner's route for the stand-on ship orders 3/4 ahead from the start (final cost 14 978; with one
+// iteration the guide's route has planner cost 18 735 and, smoothed, 5 438, compliant), but the
 // route is chosen before smoothing, and a route with speed orders is not smoothed. Kept visible
 // as a disabled test until the planner stops slowing down as the stand-on vessel.
 TEST(Planner, DISABLED_StandOnRouteKeepsCourseAndSpeed) { expect_compliant_plan("open-sea-crossing-port.yaml", 30000); }

@@ -73,7 +73,7 @@ TEST(Propulsion, RudderShareMakesTheTankerCourseStable) {
   Ship twice = make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder);
   const double yv = twice.derivatives.Yv;
   complete_ship(twice, RudderShare::with_rudder);
-  EXPECT_DOUBLE_EQ(twice.derivatives.Yv, yv * 1.0);  // the share is added once
+  EXPECT_DOUBLE_EQ(twice.derivatives.Yv, yv);  // the share is added once
 }
 
 TEST(Propulsion, WrongRudderSignIsRefusedNamingTheFields) {

@@ -159,11 +159,7 @@ TEST(Smoother, StraightensARudderControlRoute) {
 TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
   world::Scenario sc = load("open-sea-crossing-starboard.yaml");
   const world::World w(sc);
-  motion::ShipState start;
-  start.x_W_m = sc.own.start_W.x();
-  start.y_W_m = sc.own.start_W.y();
-  start.psi_rad = sc.own.heading_rad;
-  start.u_mps = sc.own.speed_mps;
+  const motion::ShipState start = plan::start_state(sc);
   const std::vector<plan::ControlSegment> controls = {
       {0.0, 600.0, sc.own.heading_rad, 0.5 * sc.own.speed_mps}, {0.0, 600.0, sc.own.heading_rad, std::nullopt}};
   const plan::Trajectory route = plan::verify(w, start, controls).trajectory;

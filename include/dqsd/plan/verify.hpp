@@ -48,6 +48,9 @@ struct VerifyResult {
   Trajectory trajectory;
 };
 
+/// The own ship's state at t = 0: the scenario's start, heading and service speed, at rest in yaw.
+motion::ShipState start_state(const world::Scenario& s);
+
 /// The own ship's model with its propeller at the revolutions that hold speed_mps on a straight
 /// course (the engine order; surge free, so the state's speed follows the surge equation).
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
