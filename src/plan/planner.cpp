@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "dqsd/colregs/encounters.hpp"
+#include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
@@ -80,6 +81,7 @@ struct Route {
   VerifyResult check;
   PlanStatus status = PlanStatus::no_solution;
   int shortcuts = 0;  // waypoints removed from the route it came from
+  int violations = 0;  // COLREGs checks the route fails (colregs/evaluation.hpp), when the rules are costed
 };
 
 struct Planner::Impl {
@@ -157,11 +159,26 @@ PlanStatus status_of(const VerifyResult& v) {
   return v.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
 }
 
+/// The number of failed COLREGs checks of a route's trajectory, when the scenario costs the rules
+/// (else 0): the officer of the watch's first question of a route, before its cost.
+int violations_of(const world::Scenario& sc, const VerifyResult& check) {
+  if (!sc.colregs.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
+  int n = 0;
+  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets) n += static_cast<int>(t.reasons.size());
+  return n;
+}
+
+/// Between two clear routes that reach the goal: fewer failed rule checks first, then the cost.
+bool cheaper(const Route& a, const Route& b) {
+  if (a.violations != b.violations) return a.violations < b.violations;
+  return a.check.cost < b.check.cost;
+}
+
 bool better(const Route& a, const Route& b) {  // a better than b
   if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate) return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
   if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
   if (a.status != b.status) return false;
-  return a.status == PlanStatus::exact ? a.check.cost < b.check.cost : a.check.goal_distance_m < b.check.goal_distance_m;
+  return a.status == PlanStatus::exact ? cheaper(a, b) : a.check.goal_distance_m < b.check.goal_distance_m;
 }
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
@@ -177,6 +194,7 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
   screen.exact = false;
   r.check = verify(w, start, *controls, screen);
   r.status = status_of(r.check);
+  if (r.status == PlanStatus::exact) r.violations = violations_of(sc, r.check);
   r.controls = *controls;
   r.waypoints_W = std::move(waypoints);
   r.leg_speeds_mps = std::move(speeds);
@@ -226,7 +244,7 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, con
     Route furthest = r;
     const auto consider_candidate = [&](Route cand) {
       if (cand.status == PlanStatus::exact) {
-        if (!best_clear || cand.check.cost < best_clear->check.cost) best_clear = std::move(cand);
+        if (!best_clear || cheaper(cand, *best_clear)) best_clear = std::move(cand);
       } else if (cand.status == PlanStatus::failed_check &&
                  cand.check.contact_time_s.value_or(0.0) > furthest.check.contact_time_s.value_or(0.0)) {
         furthest = std::move(cand);
@@ -279,7 +297,7 @@ int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipSt
           sp.insert(sp.end(), best->leg_speeds_mps.begin() + static_cast<long>(i + span), best->leg_speeds_mps.end());
         }
         auto r = sail_route(w, loop, start, wp, sp);
-        if (r && r->check.cost < best->check.cost) {
+        if (r && cheaper(*r, *best)) {
           removed += static_cast<int>(span) - 1;
           r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
           *best = std::move(*r);
@@ -356,36 +374,68 @@ PathLegs simplified(const PathLegs& legs, double tolerance_m) {
   return out;
 }
 
-/// The alterations an officer of the watch tries first for the first give-way encounter on the
-/// guide: at its activation point a new course 30°, 45°, 60° or 90° to starboard (either side
-/// when overtaking, rule 13) held for 1, 2 or 3 nautical miles, then on to the guide's next
-/// waypoint. Empty if the guide meets no give-way encounter.
+/// Where and to which side an alteration for one encounter starts on the nominal track: a give-way
+/// vessel at the activation (rules 8, 14-16: early and substantial, to starboard; either side when
+/// overtaking, rule 13); a stand-on vessel that the other ship is not keeping clear of at the
+/// rule 17(a)(ii) point (nine tenths of its range, so that the turn begins inside it), to
+/// starboard for a crossing target on the port side (rule 17(c)), either side when overtaken.
+struct AlterationPoint {
+  std::size_t k = 0;          // index into the nominal track
+  double course_rad = 0.0;    // the course the alteration departs from
+  std::vector<double> sides;  // +1 starboard, -1 port
+};
+
+std::optional<AlterationPoint> alteration_point(const world::Scenario& sc, const world::Encounter& e,
+                                                const colregs::Track& nominal) {
+  const world::OwnRole role = world::role_of(e.situation);
+  if (role == world::OwnRole::none || e.target >= sc.targets.size()) return std::nullopt;
+  const bool either = e.situation == world::Situation::overtaking || e.situation == world::Situation::overtaken;
+  AlterationPoint a;
+  a.course_rad = e.reference_course_rad;
+  a.sides = either ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0};
+  if (role == world::OwnRole::give_way) {
+    while (a.k + 1 < nominal.size() && nominal[a.k].t_s < e.t_activation_s) ++a.k;
+    return a;
+  }
+  const world::TargetShip& t = sc.targets[e.target];
+  for (; a.k < nominal.size(); ++a.k) {
+    const motion::ShipState& s = nominal[a.k];
+    const world::TargetPose tp = t.at(s.t_s);
+    const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
+    if ((tp.p_W - p).norm() > 0.9 * sc.colregs.stand_on_action_range_m) continue;
+    const colregs::Cpa cpa = colregs::closest_approach(p, colregs::velocity_W(s), tp.p_W, colregs::velocity_W(tp));
+    if (cpa.tcpa_s <= 0.0 || cpa.dcpa_m >= sc.colregs.safe_passing_m) return std::nullopt;  // it keeps clear, or passed
+    a.course_rad = s.psi_rad;
+    return a;
+  }
+  return std::nullopt;
+}
+
+/// The alterations an officer of the watch tries first, for each encounter on the guide that
+/// calls for one (alteration_point): from that point a new course 30°, 45°, 60° or 90° off,
+/// held for 1, 2 or 3 nautical miles, then on to the guide's next waypoint. Empty if the guide
+/// meets no such encounter.
 std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc, const GuideResult& guide,
                                                           const colregs::Track& nominal) {
   std::vector<std::vector<Eigen::Vector2d>> out;
-  const world::Encounter* first = nullptr;
-  for (const world::Encounter& e : sc.encounters) {
-    if (world::role_of(e.situation) != world::OwnRole::give_way) continue;
-    if (!first || e.t_activation_s < first->t_activation_s) first = &e;
-  }
   const auto& wp = guide.waypoints_W;
-  if (!first || wp.size() < 2 || nominal.empty()) return out;
-  std::size_t k = 0;
-  while (k + 1 < nominal.size() && nominal[k].t_s < first->t_activation_s) ++k;
-  const Eigen::Vector2d turn(nominal[k].x_W_m, nominal[k].y_W_m);
-  const std::size_t leg = nearest_leg(wp, turn);  // the guide leg the turning point is on
+  if (wp.size() < 2 || nominal.empty()) return out;
   const double length = sc.own.ship.particulars.length_m;
-  std::vector<double> sides{1.0};
-  if (first->situation == world::Situation::overtaking) sides.push_back(-1.0);
-  for (double side : sides) {
-    for (double deg : {30.0, 45.0, 60.0, 90.0}) {
-      for (double nm : {1.0, 2.0, 3.0}) {
-        const double course = first->reference_course_rad + side * units::deg(deg);
-        std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);
-        if ((turn - w.back()).norm() > length) w.push_back(turn);
-        w.push_back(w.back() + nm * units::kNauticalMile_m * Eigen::Vector2d(std::cos(course), std::sin(course)));
-        w.insert(w.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
-        out.push_back(std::move(w));
+  for (const world::Encounter& e : sc.encounters) {
+    const auto a = alteration_point(sc, e, nominal);
+    if (!a) continue;
+    const Eigen::Vector2d turn(nominal[a->k].x_W_m, nominal[a->k].y_W_m);
+    const std::size_t leg = nearest_leg(wp, turn);  // the guide leg the turning point is on
+    for (double side : a->sides) {
+      for (double deg : {30.0, 45.0, 60.0, 90.0}) {
+        for (double nm : {1.0, 2.0, 3.0}) {
+          const double course = a->course_rad + side * units::deg(deg);
+          std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);
+          if ((turn - w.back()).norm() > length) w.push_back(turn);
+          w.push_back(w.back() + nm * units::kNauticalMile_m * Eigen::Vector2d(std::cos(course), std::sin(course)));
+          w.insert(w.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
+          out.push_back(std::move(w));
+        }
       }
     }
   }
@@ -540,6 +590,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   const auto consider = [&](Route r) {
     r.check = verify(*world, start, r.controls, vo);  // the exact re-check of what is reported
     r.status = status_of(r.check);
+    r.violations = r.status == PlanStatus::exact ? violations_of(sc, r.check) : 0;
     if (r.status == PlanStatus::failed_check) {
       ++failed_checks;
       if (best.status == PlanStatus::no_solution) {
@@ -576,16 +627,16 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     } else {
       out.diagnostics.push_back("the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): searching");
     }
-    // The standard alterations for the first give-way encounter (rules 8, 14-16): the cheapest
-    // clear one by the objective, which weighs the rules.
+    // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear
+    // one with the fewest failed rule checks, then the least cost.
     if (sc.colregs.costs) {
       std::optional<Route> pick;
       for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
         auto r = repaired(*world, loop, start, std::move(wp), side);
-        if (r && (!pick || r->check.cost < pick->check.cost)) pick = std::move(r);
+        if (r && (!pick || cheaper(*r, *pick))) pick = std::move(r);
       }
       if (pick) {
-        out.diagnostics.push_back("an alteration for the first give-way encounter, sailed by the autopilot, is clear");
+        out.diagnostics.push_back("a standard alteration for an encounter, sailed by the autopilot, is clear");
         consider(*pick);
         const std::function<bool()> share = [&] {
           if (budget > 0) {

@@ -4,12 +4,14 @@
 // propeller and rudder forces.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/motion/turning.hpp"
 #include "dqsd/motion/zigzag.hpp"
+#include "dqsd/ship/propulsion.hpp"
 
 namespace dqsd::motion {
 namespace {
@@ -83,6 +85,55 @@ TEST(Surge, FreeAndHeldAgreeStraightAndDifferInATurn) {
   EXPECT_LT(tf.speed_loss_ratio, 0.9);
   EXPECT_GT(th.speed_loss_ratio, 0.99);
   EXPECT_LT(tf.tactical_diameter_m, th.tactical_diameter_m);
+}
+
+// The free model's accelerations against the forces of its header written out term by term, with
+// the rudder inflow from ship::rudder_inflow_mps (the square roots of eq. 31-32 as printed, not
+// the propagator's multiplied-out quadratics) and M solved by Eigen; both rudder shares.
+TEST(Surge, RatesAreTheHeaderForcesWrittenOut) {
+  for (const ship::RudderShare share : {ship::RudderShare::hull_only, ship::RudderShare::with_rudder}) {
+    const ship::Ship s = ship::make_ship(ship::preset("esso-osaka").particulars, ship::DerivativeMethod::kijima1990, share);
+    const ship::Particulars& p = s.particulars;
+    const ship::Derivatives& d = s.derivatives;
+    const ship::Propulsion& q = s.propulsion;
+    const double L = p.length_m, U0 = 14.0 * kKnot;
+    const SwayYawModel m(s, U0, YawTerms::with_nonlinear, SurgeMode::free);
+    ShipState st;
+    st.u_mps = 5.1;
+    st.v_mps = -0.45;
+    st.r_radps = 0.0042;
+    st.delta_rad = 0.31;
+    const StateRate got = m.rate(st, st.delta_rad);
+
+    const double u = st.u_mps, v = st.v_mps, r = st.r_radps, delta = st.delta_rad;
+    const double U = std::hypot(u, v), vp = v / U, rp = r * L / U, b = -vp;
+    const ship::NonlinearDerivatives& n = d.nonlinear;
+    const double YNL = n.Y_bb * b * std::abs(b) + n.Y_rr * rp * std::abs(rp) + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
+    const double NNL = n.N_bb * b * std::abs(b) + n.N_rr * rp * std::abs(rp) + (n.N_bbr * b + n.N_brr * rp) * b * rp;
+    const double rev = m.revolutions_rps();
+    const double qr = ship::rudder_inflow_mps(p, q, u, rev) / ship::rudder_inflow_mps(p, q, U0, rev);
+    const double YR = (U0 * U0 * qr * qr * d.Ydelta * delta + U0 * qr * U * (d.rudder.Yv * vp + d.rudder.Yr * rp)) / L;
+    const double NR = (U0 * U0 * qr * qr * d.Ndelta * delta + U0 * qr * U * (d.rudder.Nv * vp + d.rudder.Nr * rp)) / (L * L);
+    const double FY = U * U / L * ((d.Yv - d.rudder.Yv) * vp + (d.Yr - d.rudder.Yr) * rp + YNL) + YR - (d.m + d.mx) * u * r;
+    const double FN = U * U / (L * L) * ((d.Nv - d.rudder.Nv) * vp + (d.Nr - d.rudder.Nr) * rp + NNL) + NR -
+                      d.xG * d.m / L * u * r;
+    Eigen::Matrix2d M;
+    M << d.m + d.my, d.xG * d.m * L, d.xG * d.m / L, d.Izz + d.Jzz + d.xG * d.xG * d.m;
+    const Eigen::Vector2d acc = M.fullPivLu().solve(Eigen::Vector2d(FY, FN));
+    const double J = u * (1.0 - q.wake_fraction) / (rev * q.diameter_m);
+    const double XP = (1.0 - q.thrust_deduction) * 2.0 * rev * rev * std::pow(q.diameter_m, 4) *
+                      (q.kt0 + q.kt1 * J + q.kt2 * J * J) / (L * L * p.draft_m);
+    const ship::SurgeDerivatives& x = s.surge;
+    const double XH = U * U / L * (x.Xvv * vp * vp + x.Xvr * vp * rp + x.Xrr * rp * rp + x.Xvvvv * std::pow(vp, 4) - x.R0);
+    const double XR = (1.0 - q.rudder_drag_deduction) * YR * std::sin(delta) / (1.0 + q.hull_rudder_interaction);
+    const double udot = (XH + XP + XR + (d.m + d.my) * v * r + d.xG * d.m * L * r * r) / (d.m + d.mx);
+
+    const bool with = share == ship::RudderShare::with_rudder;
+    EXPECT_EQ(with, d.rudder.Yv != 0.0);
+    EXPECT_NEAR(got.v_mps2, acc(0), 1e-7 * std::abs(acc(0))) << with;
+    EXPECT_NEAR(got.r_radps2, acc(1), 1e-7 * std::abs(acc(1))) << with;
+    EXPECT_NEAR(got.u_mps2, udot, 1e-6 * std::abs(udot)) << with;
+  }
 }
 
 // Never a silent zero: a turn cut short reports which heading change it did not reach.

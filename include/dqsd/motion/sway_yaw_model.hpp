@@ -99,8 +99,8 @@ class SwayYawModel {
   double centrifugal_y_, centrifugal_n_, surge_mass_inv_, surge_vr_, surge_rr_;
   ship::SurgeDerivatives x_;
   double n_rps_ = 0.0, wake_keep_, kappa_, thrust_scale_;
-  double kt0_, kt_u1_, kt_u2_, slip_u0_, slip_u1_, slip_u2_, inflow_w2_, inflow_u2_;
-  double rudder_drag_, rudder_y_, rudder_n_;
+  double kt0_, kt_u1_, kt_u2_, slip_u0_, slip_u1_, slip_u2_, q2_u0_, q2_u1_, q2_u2_, q2_us_;
+  double rudder_drag_, rudder_v_, rudder_r_, rudder_u_;
   bool rudder_share_ = false;
 };
 
@@ -165,30 +165,38 @@ template <class T>
   }
   // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form). With
   // u_a = u (1 - w_P) and J = u_a / (n D_P), K_T and the slipstream's u_a² + 8 K_T n² D_P² / π are
-  // quadratics in u (coefficients in the constructor): two multiply-adds each from u.
+  // quadratics in u; (u_R / u_R0)² = η (ε(1-κ) u_a + κ √slipstream)² + (1-η) ε² u_a² multiplied
+  // out is a quadratic in u plus a term in u √slipstream (coefficients in the constructor), so the
+  // square root is the only step between u and the rudder force.
   const T kt = (kt_u2_ * u + kt_u1_) * u + kt0_;
   const T slip = sqrt((slip_u2_ * u + slip_u1_) * u + slip_u0_);
-  const T with_slip = wake_keep_ * (1.0 - kappa_) * u + kappa_ * slip;
-  const T q2 = inflow_w2_ * with_slip * with_slip + inflow_u2_ * (u * u);  // (u_R / u_R0)²
-  T YR = (rudder_y_ * delta) * q2, NR = (rudder_n_ * delta) * q2;
-  if (rudder_share_) {
-    const T lin = speed_ * sqrt(q2);  // U0 q: the rudder's damping goes with u_R U (v' U = v)
-    YR = YR + lin * (d_.rudder.Yv * v + d_.rudder.Yr * Lr) * inv_L;
-    NR = NR + lin * (d_.rudder.Nv * v + d_.rudder.Nr * Lr) * inv_L2;
-  }
+  const T q2 = ((q2_u2_ * u + q2_u1_) * u + q2_u0_) + (q2_us_ * u) * slip;  // (u_R / u_R0)²
   const T ur = u * r;
-  const T FY = Yh * inv_L + YR - centrifugal_y_ * ur;
-  const T FN = Nh * inv_L2 + NR - centrifugal_n_ * ur;
-  *v_mps2 = mi11_ * FY + mi12_ * FN;
-  *r_radps2 = mi21_ * FY + mi22_ * FN;
+  // Eq. (8) solved: M⁻¹ (hull and centrifugal forces) plus M⁻¹ (Y_R, N_R), whose rudder part is
+  // (M⁻¹ (Y'_δ, N'_δ) U0²) δ q2 (the products taken in the constructor).
+  const T FY = Yh * inv_L - centrifugal_y_ * ur;
+  const T FN = Nh * inv_L2 - centrifugal_n_ * ur;
+  const T dq2 = delta * q2;
+  *v_mps2 = (mi11_ * FY + mi12_ * FN) + rudder_v_ * dq2;
+  *r_radps2 = (mi21_ * FY + mi22_ * FN) + rudder_r_ * dq2;
   // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag (F_N = -Y_R / (1 + a_H)),
   // centrifugal; sin δ by its Taylor series to δ⁵ (error < 1e-5 up to 40°).
   const T v2 = v * v;
   const T XH = inv_L * (x_.Xvv * v2 + x_.Xvr * v * Lr + x_.Xrr * Lr * Lr + x_.Xvvvv * v2 * v2 * inv_U2 - x_.R0 * U2);
   const T d2 = delta * delta;
   const T sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
-  *u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + rudder_drag_ * YR * sin_delta + surge_vr_ * v * r +
-                               surge_rr_ * r * r);
+  *u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + surge_vr_ * v * r + surge_rr_ * r * r) +
+            rudder_u_ * (dq2 * sin_delta);
+  if (rudder_share_) {
+    // The rudder's damping share (the flow straightening of its inflow angle): in Y_R and N_R, and
+    // in F_N, so in the rudder drag as well.
+    const T lin = speed_ * sqrt(q2);  // U0 q: the rudder's damping goes with u_R U (v' U = v)
+    const T YRl = lin * (d_.rudder.Yv * v + d_.rudder.Yr * Lr) * inv_L;
+    const T NRl = lin * (d_.rudder.Nv * v + d_.rudder.Nr * Lr) * inv_L2;
+    *v_mps2 = *v_mps2 + (mi11_ * YRl + mi12_ * NRl);
+    *r_radps2 = *r_radps2 + (mi21_ * YRl + mi22_ * NRl);
+    *u_mps2 = *u_mps2 + (surge_mass_inv_ * rudder_drag_) * (YRl * sin_delta);
+  }
 }
 
 
