@@ -50,6 +50,12 @@ void set_colregs(const plan::Trajectory& route, const world::Scenario& sc, RunRe
   for (const auto& t : ev.targets) r->colregs_judged += t.verdict != colregs::Verdict::not_applicable ? 1 : 0;
   r->colregs_violations = ev.violations;
   r->least_dcpa_m = ev.least_dcpa_m.value_or(kNaN);
+  std::string reasons;
+  for (const auto& t : ev.targets) {
+    for (const auto& c : t.reasons) reasons += (reasons.empty() ? "" : ";") + t.target + ":" + c.check;
+  }
+  std::replace(reasons.begin(), reasons.end(), ',', '_');  // a target id with a comma keeps the CSV's columns
+  r->colregs_reasons = reasons.empty() ? "-" : reasons;
 }
 
 /// Removes a variant suffix ("-rudder", "-norules") from a planner name; true if it was there.
@@ -169,7 +175,8 @@ const char* const kColumns[] = {"index", "scenario", "planner", "run", "seed", "
                                 "smoothing_status", "smoothing_time_s", "smoothing_gain", "cross_track_max_m",
                                 "cross_track_rms_m", "cross_track_mmg_max_m", "rudder_reversals", "length_ratio",
                                 "course_reversals", "self_intersections", "legs", "straight_fraction",
-                                "total_turn_deg", "colregs_judged", "colregs_violations", "least_dcpa_m"};
+                                "total_turn_deg", "colregs_judged", "colregs_violations", "least_dcpa_m",
+                                "colregs_reasons"};
 
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
@@ -191,7 +198,7 @@ std::string csv(const std::vector<RunRecord>& records) {
       << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
       << r.rudder_reversals << "," << num(r.length_ratio) << "," << r.course_reversals << "," << r.self_intersections
       << "," << r.legs << "," << num(r.straight_fraction) << "," << num(r.total_turn_deg) << "," << r.colregs_judged
-      << "," << r.colregs_violations << "," << num(r.least_dcpa_m) << "\n";
+      << "," << r.colregs_violations << "," << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
   }
   return o.str();
 }
@@ -330,6 +337,7 @@ std::vector<RunRecord> read_runs(const std::string& dir) {
       r.colregs_judged = std::stoi(f[26]);
       r.colregs_violations = std::stoi(f[27]);
       r.least_dcpa_m = d(28);
+      r.colregs_reasons = f[29];
       out.push_back(r);
     } catch (const std::logic_error&) {
       throw io::InputError(path, line_no, "", line, "a number field is not a number");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "dqsd/bench/bench.hpp"
@@ -113,6 +114,23 @@ std::string dcpa_share_cell(const std::vector<const RunRecord*>& runs, double le
   return g4(100.0 * ok / n) + " % (" + std::to_string(ok) + "/" + std::to_string(n) + ")";
 }
 
+/// The failed COLREGs checks of the runs that reached the goal, counted by name, most frequent
+/// first: "action_not_apparent ×3, turned_to_port ×1"; empty if none.
+std::string reasons_cell(const std::vector<const RunRecord*>& runs) {
+  std::map<std::string, int> count;
+  for (const RunRecord* r : runs) {
+    if (r->status != "exact" || r->colregs_reasons == "-") continue;
+    std::stringstream ss(r->colregs_reasons);
+    std::string item;
+    while (std::getline(ss, item, ';')) ++count[item.substr(item.rfind(':') + 1)];
+  }
+  std::vector<std::pair<std::string, int>> v(count.begin(), count.end());
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string out;
+  for (const auto& [check, n] : v) out += (out.empty() ? "" : ", ") + check + " ×" + std::to_string(n);
+  return out;
+}
+
 }  // namespace
 
 Quartiles quartiles(std::vector<double> v) {
@@ -154,6 +172,24 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
         << " | " << compliance_cell(runs) << " | " << cell(runs, &RunRecord::least_dcpa_m, true, 1.0 / 1852.0) << " | "
         << dcpa_share_cell(runs, 926.0) << " |\n";
     }
+    for (const auto& p : c.planners) {
+      const std::string reasons = reasons_cell(select(records, s, p));
+      if (!reasons.empty()) o << "\nFailed COLREGs checks, " << p << ": " << reasons << ".\n";
+    }
+  }
+  // Pooled over every scenario: the figures of issue #14's floors.
+  o << "\n## All scenarios\n\n| planner | success | COLREGs compliance | least DCPA ≥ 0.5 nm | failed COLREGs checks |\n"
+    << "|---|---|---|---|---|\n";
+  for (const auto& p : c.planners) {
+    std::vector<const RunRecord*> runs;
+    for (const RunRecord& r : records) {
+      if (r.planner == p) runs.push_back(&r);
+    }
+    if (runs.empty()) continue;
+    const auto ok = std::count_if(runs.begin(), runs.end(), [](const RunRecord* r) { return r->status == "exact"; });
+    const std::string reasons = reasons_cell(runs);
+    o << "| " << p << " | " << ok << "/" << runs.size() << " | " << compliance_cell(runs) << " | "
+      << dcpa_share_cell(runs, 926.0) << " | " << (reasons.empty() ? "none" : reasons) << " |\n";
   }
   return o.str();
 }

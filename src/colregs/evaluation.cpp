@@ -194,8 +194,12 @@ void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& tar
                                                   num(o.stand_on_action_range_m / units::kNauticalMile_m, 2) + " nm"});
       early_done = true;
     }
+    // Rule 17(c) forbids a turn to port "for a vessel on her own port side": not once the other
+    // ship has crossed ahead to the starboard side. The side is taken from the reference course
+    // (a port turn swings the bow past a ship on the port bow: the heading would hide the turn).
+    const bool on_port_side = relative_bearing(position(s), e.reference_course_rad, target.at(s.t_s).p_W) < 0.0;
     if (!port_done && e.situation == Situation::crossing_stand_on && range <= o.stand_on_action_range_m &&
-        -dev > o.port_turn_tolerance_rad) {
+        on_port_side && -dev > o.port_turn_tolerance_rad) {
       out->reasons.push_back({"turned_to_port", num(units::to_deg(-dev), 1) + "° to port for a target on the port side " +
                                                     at_time(s.t_s, range) + " (rule 17(c))"});
       port_done = true;

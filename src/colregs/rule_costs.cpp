@@ -49,6 +49,7 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
     const world::Encounter* e;
     double range;
     double dcpa_m;
+    double bearing_rad;  // from the reference course, + starboard (the evaluation's 17(c) side)
   };
   std::vector<StandOn> stand_on;
   for (const world::Encounter& e : sc.encounters) {
@@ -61,7 +62,7 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
     if (cpa.tcpa_s <= 0.0) continue;  // passed
     const double port = -wrap(s.psi_rad - e.reference_course_rad);  // > 0: to port of the reference
     if (world::role_of(e.situation) == world::OwnRole::stand_on) {
-      stand_on.push_back({&e, range, cpa.dcpa_m});
+      stand_on.push_back({&e, range, cpa.dcpa_m, relative_bearing(p, e.reference_course_rad, tp.p_W)});
       continue;
     }
     giving_way = true;  // open until its CPA, as the evaluation excuses stand-on changes
@@ -102,7 +103,7 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
       // Rule 17(a)(ii), (b): past the point the stand-on may act, it must not let the other ship
       // (which has not given way, or the CPA would not be a risk) come close: the give-way risk term.
       c.collision_risk += risk_of(so.dcpa_m, o);
-      if (e.situation == Situation::crossing_stand_on) {
+      if (e.situation == Situation::crossing_stand_on && so.bearing_rad < 0.0) {  // still on the port side
         c.port_turn += ramp(-dev, o.port_turn_tolerance_rad, kPortSpan_rad);  // rule 17(c)
       }
     }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +88,14 @@ void csv_has_one_row_per_run(const fs::path& dir_) {
     ++per_pair[rows[i][col("scenario")] + "/" + rows[i][col("planner")]];
     const int run = std::stoi(rows[i][col("run")]);
     EXPECT_EQ(rows[i][col("seed")], std::to_string(5 + run));
+    // The failed checks name a target each; a run with violations has at least one per target.
+    const std::string reasons = rows[i][col("colregs_reasons")];
+    const int violations = std::stoi(rows[i][col("colregs_violations")]);
+    std::set<std::string> targets;
+    std::stringstream ss(reasons);
+    for (std::string item; violations > 0 && std::getline(ss, item, ';');) targets.insert(item.substr(0, item.find(':')));
+    EXPECT_EQ(reasons == "-", violations == 0) << reasons;
+    EXPECT_EQ(static_cast<int>(targets.size()), violations) << reasons;
   }
   EXPECT_EQ(per_pair.size(), 4u);
   for (const auto& [k, n] : per_pair) EXPECT_EQ(n, 2) << k;

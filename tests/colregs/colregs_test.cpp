@@ -169,6 +169,20 @@ TEST(Colregs, AStandOnShipThatKeepsItsCourseIsCompliant) {
   EXPECT_TRUE(has(held.targets[0], "close_quarters"));
 }
 
+// Rule 17(c): "not alter course to port for a vessel on her own port side". The ship from port
+// crosses 1 nm ahead (bearing 0° at t = 1200 s, CPA 0.71 nm at 1350 s): a 20° turn to port at
+// t = 1080 s, range 1.46 nm with the other ship 16° on the port bow, is one; the same turn at
+// t = 1260 s, once it bears 14° on the starboard bow, turns away from it and is not.
+TEST(Colregs, APortTurnCountsForAStandOnShipOnlyWhileTheOtherIsOnThePortSide) {
+  const world::Scenario sc = with({target(5, -5 + 1, 90)});
+  const Evaluation before = evaluate(sc, sail({{1080.0, -20.0}}));
+  EXPECT_EQ(before.targets[0].encounter.situation, Situation::crossing_stand_on);
+  EXPECT_TRUE(has(before.targets[0], "turned_to_port"));
+  const Evaluation after = evaluate(sc, sail({{1260.0, -20.0}}));
+  EXPECT_FALSE(has(after.targets[0], "turned_to_port"));
+  EXPECT_EQ(after.targets[0].verdict, Verdict::compliant) << (after.targets[0].reasons.empty() ? "" : after.targets[0].reasons[0].detail);
+}
+
 TEST(Colregs, GivingWayToOneShipExcusesAStandOnChange) {
   // Head-on ahead and a ship from port: the starboard turn for the head-on one is not an early
   // action against the other.

@@ -192,11 +192,12 @@ PlanResult expect_compliant_plan(const char* name, int iterations) {
   return r;
 }
 
-// A known regression of the surge model (README, "Surge and speed loss"): with this budget the
-// planner's route for the stand-on ship orders 3/4 ahead from the start (final cost 14 978; with one
-// iteration the guide's route has planner cost 18 735 and, smoothed, 5 438, compliant), but the
-// route is chosen before smoothing, and a route with speed orders is not smoothed. Kept visible
-// as a disabled test until the planner stops slowing down as the stand-on vessel.
+// A known shortfall (README, "COLREGs"): the ship from port does not give way, and every route
+// the planner finds with this budget fails one check. Before routes were ranked by their failed
+// checks, the cheapest ordered 3/4 ahead from the start (early_action); now the stand-on ship keeps
+// its course to the rule 17(a)(ii) point and turns to starboard, but its way back to the goal turns
+// 5.9° to port at 0.85 nm while the other ship is still on its port side (rule 17(c)). Kept visible
+// as a disabled test until the planner's stand-on manoeuvre is a round turn or a stop.
 TEST(Planner, DISABLED_StandOnRouteKeepsCourseAndSpeed) { expect_compliant_plan("open-sea-crossing-port.yaml", 30000); }
 
 // The rule costs at work on the shipped COLREGs scenarios: the give-way routes are compliant by the

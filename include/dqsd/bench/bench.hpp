@@ -47,6 +47,9 @@ struct RunRecord {
   // distance to any target on the route (NaN without a route or targets).
   int colregs_judged = 0, colregs_violations = 0;
   double least_dcpa_m = 0.0;
+  /// The failed checks, "target:check" joined by ';' ("-" when none), so that a summary's
+  /// compliance can be traced to its reasons without re-running.
+  std::string colregs_reasons = "-";
 };
 
 /// The full run list's size, and whether run `index` belongs to the configured shard.

@@ -25,7 +25,8 @@
 //                           it was a risk to its CPA; the note says so); after such a manoeuvre the
 //                           course and speed of its end count as kept as well
 //   turned_to_port          crossing only, rule 17(c): past the rule 17(a)(ii) point, a turn to port
-//                           for a target on the port side
+//                           while the target is on the own port side (once it has crossed ahead to
+//                           starboard, coming back to port passes astern of it)
 //   close_quarters          the least distance was below safe_passing_m: past the rule 17(a)(ii)
 //                           point the own ship must act when the other does not keep clear (17(b))
 // Distances are between the ships' reference points (midships).

@@ -26,8 +26,8 @@
 //                    tolerance + ramp of the speed change from 0 to its tolerance), while farther
 //                    than stand_on_action_range
 //                    (rule 17(a)(i)); inside it the give-way collision-risk term
-//                    (rule 17(a)(ii), (b)) and, for a target on the port side, the port-turn term
-//                    (rule 17(c)).
+//                    (rule 17(a)(ii), (b)) and, while a crossing target is on the own port side,
+//                    the port-turn term (rule 17(c)).
 #include <cstdint>
 
 #include "dqsd/motion/ship_state.hpp"

@@ -53,6 +53,9 @@ class SwayYawModel {
                                      : rate_of<SurgeMode::held>(s, delta_order_rad, cos_psi, sin_psi);
   }
   /// The same for a known surge mode (the propagator's inner loop is compiled once for each).
+  /// GCC 12 inlines the held model's and calls the free model's out of line (the definition's
+  /// always_inline is not honoured without the attribute on this declaration too; with it, the
+  /// RK4 step measured slower for both modes: 57/77/117 ns against 45/60/115 ns).
   template <SurgeMode M>
   StateRate rate_of(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
 
