@@ -98,11 +98,12 @@ template <int N>
 Jet2<N> operator*(const Jet2<N>& a, const Jet2<N>& b) {
   Jet2<N> o(a.v * b.v);
   for (int i = 0; i < N; ++i) o.g[i] = a.v * b.g[i] + b.v * a.g[i];
+  // The value-scaled Hessians first, over the whole triangle (contiguous, so it vectorises), then
+  // the outer products row by row.
+  for (int k = 0; k < Jet2<N>::kTri; ++k) o.h[k] = a.v * b.h[k] + b.v * a.h[k];
   std::size_t k = 0;
   for (int i = 0; i < N; ++i) {
-    for (int j = 0; j <= i; ++j, ++k) {
-      o.h[k] = a.v * b.h[k] + b.v * a.h[k] + a.g[i] * b.g[j] + b.g[i] * a.g[j];
-    }
+    for (int j = 0; j <= i; ++j, ++k) o.h[k] += a.g[i] * b.g[j] + b.g[i] * a.g[j];
   }
   return o;
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dqsd/bench/bench.hpp"
+#include "test_tier.hpp"
 
 namespace {
 
@@ -40,8 +41,12 @@ Result sh(const std::string& cmd) {
   return r;
 }
 
-const std::string kArgs = " bench --scenarios open-sea-head-on,open-sea-crossing-port --planners sst,grid-astar --runs 2 "
-                          "--iterations 3000 --seed-base 5";
+// Smoothing is 96 % of this benchmark's time (Release: 24 s with it, 1 s without); under the
+// sanitizers (fast tier) the runs are not smoothed: the smoother has its own tests there, and no
+// check here reads a smoothing column.
+const std::string kArgs = std::string(" bench --scenarios open-sea-head-on,open-sea-crossing-port --planners sst,grid-astar "
+                                      "--runs 2 --iterations 3000 --seed-base 5") +
+                          (dqsd::testing::fast_tier() ? " --no-smooth" : "");
 
 fs::path fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("dqsd_bench_test_" + name);
