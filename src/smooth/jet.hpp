@@ -204,6 +204,14 @@ Jet2<N> compose(const Jet2<M>& f, const Jet2<N>* u) {
 inline Jet2<9> lift(const Jet2<7>& a) { return embed<9, 2>(a); }
 inline double lift(double a) { return a; }
 
+/// g(a) for a scalar function given by its value and first two derivatives at a's value: the
+/// chain rule for jets, the value itself for doubles.
+template <int N>
+Jet2<N> apply(const Jet2<N>& a, double f, double d1, double d2) {
+  return detail::chain(a, f, d1, d2);
+}
+inline double apply(double /*a*/, double f, double /*d1*/, double /*d2*/) { return f; }
+
 template <int N>
 double value_of(const Jet2<N>& a) {
   return a.v;

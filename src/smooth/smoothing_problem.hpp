@@ -118,6 +118,25 @@ T smooth_hinge(const T& a) {
   return 0.5 * (a + sqrt(a * a + kSmoothHingeEpsilon * kSmoothHingeEpsilon));
 }
 
+/// The hull rectangle's support along n at heading ψ, smoothed: (L/2)|n·e_fore| + (B/2)|n·e_starb|
+/// with |·| as smooth_abs. It depends on ψ alone, so its jet is the chain rule on ψ's jet with the
+/// closed-form derivatives below (A = n·e_fore, C = n·e_starb: A' = C, C' = -A; S(a) = sqrt(a² + ε²),
+/// S' = a/S, S'' = ε²/S³), far cheaper than products of 7-input jets.
+inline double hull_support(const Eigen::Vector2d& n, double psi, double L2, double B2) {
+  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
+  return L2 * smooth_abs(A) + B2 * smooth_abs(C);
+}
+inline double hull_support_d1(const Eigen::Vector2d& n, double psi, double L2, double B2) {
+  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
+  return L2 * (A / smooth_abs(A)) * C - B2 * (C / smooth_abs(C)) * A;
+}
+inline double hull_support_d2(const Eigen::Vector2d& n, double psi, double L2, double B2) {
+  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
+  const double e2 = kSmoothAbsEpsilon * kSmoothAbsEpsilon, SA = smooth_abs(A), SC = smooth_abs(C);
+  // (S(A))'' = S''(A) A'² + S'(A) A'' with A'' = -A; likewise for C with C' = -A, C'' = -C.
+  return L2 * (e2 / (SA * SA * SA) * C * C - A * A / SA) + B2 * (e2 / (SC * SC * SC) * A * A - C * C / SC);
+}
+
 /// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed; inv_rudder is
 /// 1/δ_eff for the rudder-dependent radii (DomainTerm).
 template <class T>
@@ -258,12 +277,12 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     s[kRudder] = d_full;
     // The sub-point at time t0 + (k + (i+1)/m) h.
     const T t = P.t0_s + h * (k + (i + 1.0) / m);
-    const T c = cos(s[2]), sn = sin(s[2]);
     const SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+    const double psi = value_of(s[2]);
     for (const HalfPlane& hp : sp.planes) {
-      const T along = hp.n_W.x() * c + hp.n_W.y() * sn;        // n · e_fore
-      const T across = -1.0 * hp.n_W.x() * sn + hp.n_W.y() * c;  // n · e_starb
-      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - L2 * smooth_abs(along) - B2 * smooth_abs(across) -
+      const double support = hull_support(hp.n_W, psi, L2, B2);
+      const double d1 = hull_support_d1(hp.n_W, psi, L2, B2), d2 = hull_support_d2(hp.n_W, psi, L2, B2);
+      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - apply(s[2], support, d1, d2) -
                      (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
       planes[plane++] = lift(rest) + hp.n_W.x() * x0 + hp.n_W.y() * y0;
     }
