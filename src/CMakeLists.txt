@@ -47,7 +47,7 @@ dqsd_layer(smooth
   PRIVATE_DEPS PkgConfig::IPOPT)
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/route_writer.cpp io/route_reader.cpp
-          io/route_picture.cpp io/plot.cpp io/figures.cpp
+          io/route_picture.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
 dqsd_layer(bench

@@ -1,0 +1,197 @@
+// AIS messages to vessels (the latest report per MMSI) and vessels to the scenario's targets.
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "dqsd/io/ais.hpp"
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
+
+namespace dqsd::io {
+
+void AisTraffic::feed(std::string_view line, std::optional<double> receive_time_unix_s) {
+  ++line_;
+  const std::optional<AisMessage> m = decoder_.feed(line);
+  if (!m) return;
+  const std::optional<double> time = m->time_unix_s ? m->time_unix_s : receive_time_unix_s;
+  if (time && (!latest_ || *time > *latest_)) latest_ = time;
+  AisVessel& v = vessels_[m->mmsi];
+  v.mmsi = m->mmsi;
+  v.own = v.own || m->own;
+  if (m->position) {
+    // Keep the newest report: one without a time replaces any, one with a time only an older one.
+    if (!v.has_position || !time || !v.position_time_unix_s || *time >= *v.position_time_unix_s) {
+      v.position = *m->position;
+      v.has_position = true;
+      v.position_time_unix_s = time;
+      v.position_line = line_;
+      v.class_b = m->type == 18 || m->type == 19;
+    }
+  }
+  if (m->statics) {
+    const AisStatic& s = *m->statics;
+    if (m->type == 24 && m->part == 0) {
+      v.statics.name = s.name;  // part A carries the name only
+    } else if (m->type == 24) {
+      v.statics.ship_type = s.ship_type;
+      v.statics.callsign = s.callsign;
+      if (s.to_bow_m + s.to_stern_m > 0) {
+        v.statics.to_bow_m = s.to_bow_m;
+        v.statics.to_stern_m = s.to_stern_m;
+        v.statics.to_port_m = s.to_port_m;
+        v.statics.to_starboard_m = s.to_starboard_m;
+      }
+    } else {
+      v.statics = s;
+    }
+    v.has_statics = true;
+  }
+}
+
+namespace {
+
+/// Distance from p to the segment a-b.
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
+
+}  // namespace
+
+std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection& projection, const Eigen::Vector2d& start_W,
+                                                   const Eigen::Vector2d& goal_W, const AisTargetOptions& o,
+                                                   AisTargetCounts* counts) const {
+  AisTargetCounts c;
+  std::vector<world::TargetShip> out;
+  const std::optional<double> now = o.planning_time_unix_s ? o.planning_time_unix_s : latest_;
+  for (const auto& [mmsi, v] : vessels_) {
+    ++c.vessels;
+    if (v.own || (o.own_mmsi && *o.own_mmsi == mmsi)) {
+      ++c.own;
+      continue;
+    }
+    if (!v.has_position || !v.position.lat_deg || !v.position.lon_deg) {
+      ++c.no_position;
+      continue;
+    }
+    // Age at the planning time; a report without a time is taken as current.
+    const double age_s = now && v.position_time_unix_s ? *now - *v.position_time_unix_s : 0.0;
+    if (age_s > o.max_age_s) {
+      ++c.stale;
+      continue;
+    }
+    world::TargetShip t;
+    t.id = v.statics.name.empty() ? "mmsi-" + std::to_string(mmsi) : v.statics.name + " (" + std::to_string(mmsi) + ")";
+    const AisPosition& p = v.position;
+    const bool stopped_by_status = !v.class_b && (p.nav_status == 1 || p.nav_status == 5);  // at anchor, moored
+    const std::optional<double> course_deg = p.cog_deg ? p.cog_deg
+                                             : p.heading_deg ? std::optional<double>(*p.heading_deg)
+                                                             : std::nullopt;
+    double speed = p.sog_kn ? *p.sog_kn * units::kKnot_mps : 0.0;
+    if (stopped_by_status) {
+      if (speed > 0.0) ++c.stopped_by_status;
+      speed = 0.0;
+    } else if (!p.sog_kn || (speed > 0.0 && !course_deg)) {
+      ++c.no_course;
+      speed = 0.0;
+    }
+    t.course_rad = units::deg(course_deg.value_or(p.heading_deg.value_or(0)));
+    t.speed_mps = speed;
+    // Dead reckoning at constant course and speed over the report's age (in the local frame, whose
+    // scale and grid north are true to 1e-5 within 50 km of the origin: world/geo.hpp).
+    const Eigen::Vector2d at_report = projection.to_local(world::GeoPoint{*p.lat_deg, *p.lon_deg});
+    t.start_W = at_report + speed * age_s * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    if (distance_to_segment(t.start_W, start_W, goal_W) > o.range_m) {
+      ++c.out_of_range;
+      continue;
+    }
+    const double length = v.statics.to_bow_m + v.statics.to_stern_m, beam = v.statics.to_port_m + v.statics.to_starboard_m;
+    if (length > 0.0 && beam > 0.0) {
+      t.length_m = length;
+      t.beam_m = beam;
+    } else {
+      ++c.default_size;
+      t.length_m = v.class_b ? o.default_length_b_m : o.default_length_m;
+      t.beam_m = v.class_b ? o.default_beam_b_m : o.default_beam_m;
+    }
+    out.push_back(std::move(t));
+  }
+  c.targets = static_cast<int>(out.size());
+  if (counts) *counts = c;
+  return out;
+}
+
+AisTraffic read_ais_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "", "", "cannot open the AIS file");
+  AisTraffic traffic;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') {
+      traffic.feed("");  // keeps the line numbers
+      continue;
+    }
+    traffic.feed(line);
+  }
+  bool any_position = false;
+  for (const auto& [mmsi, v] : traffic.vessels()) any_position = any_position || (v.has_position && v.position.lat_deg);
+  if (!any_position) {
+    const AisCounts& c = traffic.counts();
+    throw InputError(path, 0, "", "",
+                     "no usable AIS position report (" + std::to_string(c.lines) + " lines: " + std::to_string(c.bad_checksum) +
+                         " bad checksums, " + std::to_string(c.malformed) + " malformed, " +
+                         std::to_string(c.other_types) + " messages of other types)");
+  }
+  return traffic;
+}
+
+std::optional<double> parse_iso8601_utc(std::string_view s) {
+  // YYYY-MM-DDTHH:MM:SS[.fff][Z|±hh:mm]
+  auto num = [&](std::size_t at, std::size_t len, int* v) {
+    if (at + len > s.size()) return false;
+    *v = 0;
+    for (std::size_t i = at; i < at + len; ++i) {
+      if (s[i] < '0' || s[i] > '9') return false;
+      *v = *v * 10 + (s[i] - '0');
+    }
+    return true;
+  };
+  int Y, M, D, h, m, sec;
+  if (!num(0, 4, &Y) || s.size() < 19 || s[4] != '-' || !num(5, 2, &M) || s[7] != '-' || !num(8, 2, &D) ||
+      (s[10] != 'T' && s[10] != ' ') || !num(11, 2, &h) || s[13] != ':' || !num(14, 2, &m) || s[16] != ':' ||
+      !num(17, 2, &sec)) {
+    return std::nullopt;
+  }
+  if (M < 1 || M > 12 || D < 1 || D > 31 || h > 23 || m > 59 || sec > 60) return std::nullopt;
+  std::size_t i = 19;
+  double frac = 0.0;
+  if (i < s.size() && s[i] == '.') {
+    double scale = 0.1;
+    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, scale *= 0.1) frac += (s[i] - '0') * scale;
+  }
+  int offset_s = 0;
+  if (i < s.size()) {
+    if (s[i] == 'Z' && i + 1 == s.size()) {
+      // UTC
+    } else if ((s[i] == '+' || s[i] == '-') && i + 6 == s.size() && s[i + 3] == ':') {
+      int oh, om;
+      if (!num(i + 1, 2, &oh) || !num(i + 4, 2, &om) || oh > 14 || om > 59) return std::nullopt;
+      offset_s = (s[i] == '+' ? 1 : -1) * (oh * 3600 + om * 60);
+    } else {
+      return std::nullopt;
+    }
+  }
+  // Days from the civil date (proleptic Gregorian; H. Hinnant's days_from_civil algorithm).
+  const int y = M <= 2 ? Y - 1 : Y;
+  const int era = (y >= 0 ? y : y - 399) / 400;
+  const int yoe = y - era * 400;
+  const int doy = (153 * (M + (M > 2 ? -3 : 9)) + 2) / 5 + D - 1;
+  const int doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  const long long days = static_cast<long long>(era) * 146097 + doe - 719468;
+  return static_cast<double>(days * 86400 + h * 3600 + m * 60 + sec - offset_s) + frac;
+}
+
+}  // namespace dqsd::io
