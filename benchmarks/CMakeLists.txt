@@ -19,3 +19,5 @@ target_compile_definitions(deadline_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURC
 add_executable(guide_benchmark planner/guide_benchmark.cpp)
 target_link_libraries(guide_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
 target_compile_definitions(guide_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
+add_executable(ais_benchmark io/ais_benchmark.cpp)
+target_link_libraries(ais_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   const Action track = add_track_command(app);
   const Action bench = add_bench_command(app);
   const Action colregs = add_colregs_command(app);
+  const Action ais = add_ais_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("track")) return track();
     if (app.got_subcommand("bench")) return bench();
     if (app.got_subcommand("colregs")) return colregs();
+    if (app.got_subcommand("ais")) return ais();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";

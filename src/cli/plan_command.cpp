@@ -6,8 +6,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "ais_options.hpp"
 #include "colregs_json.hpp"
 #include "commands.hpp"
+#include "dqsd/io/ais.hpp"
 #include "dqsd/io/route_picture.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
@@ -32,6 +34,9 @@ struct PlanOptions {
   bool first_solution = false;
   std::string control;
   bool no_guide = false;
+  std::string ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
+  bool ais_replace = false;
+  AisCliOptions ais_targets;
 };
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
@@ -64,6 +69,13 @@ int run(const PlanOptions& o) {
   if (o.no_guide) sc.planner.guide = false;
   if (o.no_smooth) sc.smoothing.enabled = false;
   if (o.first_solution) sc.planner.stop_at_first_solution = true;
+  std::optional<io::AisTargetCounts> ais;
+  if (!o.ais.empty()) {
+    const io::AisTargetOptions options = ais_target_options(o.ais_targets, "ais-");
+    ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), options, o.ais_replace, o.ais);
+  } else if (o.ais_replace || !o.ais_targets.time.empty()) {
+    throw UsageError("--ais-replace and --ais-time need --ais FILE");
+  }
   const std::string name = sc.name;
   const double deadline = sc.planner.time_s;
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
@@ -153,6 +165,12 @@ int run(const PlanOptions& o) {
   j["colregs"] = colregs_json(colregs::evaluate(planner.scenario(), plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
+  if (ais) {
+    j["ais"] = {{"vessels", ais->vessels}, {"targets", ais->targets}, {"own", ais->own},
+                {"no_position", ais->no_position}, {"stale", ais->stale}, {"out_of_range", ais->out_of_range},
+                {"default_size", ais->default_size}, {"stopped_by_status", ais->stopped_by_status},
+                {"no_course", ais->no_course}};
+  }
   j["diagnostics"] = r.diagnostics;
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -168,6 +186,11 @@ int run(const PlanOptions& o) {
       std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost " << sm.cost_before << " -> "
                 << sm.cost_after << ", rudder reversals " << sm.rudder_reversals_before << " -> "
                 << sm.rudder_reversals_after << ", " << sm.time_s << " s)\n";
+    }
+    if (ais) {
+      std::cout << "  AIS: " << ais->targets << " targets of " << ais->vessels << " vessels (" << ais->own << " own, "
+                << ais->no_position << " without position, " << ais->stale << " stale, " << ais->out_of_range
+                << " out of range; " << ais->default_size << " of default size)\n";
     }
     for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
     for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
@@ -199,6 +222,10 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_flag("--no-track", o->no_track, "Skip sailing the route with the autopilot (tracking in the JSON)");
   cmd->add_flag("--first-solution", o->first_solution, "Stop at the first exact solution (not anytime)");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
+  cmd->add_option("--ais", o->ais, "AIS sentences (NMEA 0183 !AIVDM/!AIVDO, one per line): their vessels become targets")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--ais-replace", o->ais_replace, "The AIS targets replace the scenario's (default: added to them)");
+  add_ais_target_options(cmd, &o->ais_targets, "ais-");
   return [o] { return run(*o); };
 }
 

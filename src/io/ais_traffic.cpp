@@ -62,7 +62,7 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, c
 
 std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection& projection, const Eigen::Vector2d& start_W,
                                                    const Eigen::Vector2d& goal_W, const AisTargetOptions& o,
-                                                   AisTargetCounts* counts) const {
+                                                   AisTargetCounts* counts, std::vector<std::uint32_t>* mmsis) const {
   AisTargetCounts c;
   std::vector<world::TargetShip> out;
   const std::optional<double> now = o.planning_time_unix_s ? o.planning_time_unix_s : latest_;
@@ -117,10 +117,30 @@ std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection&
       t.beam_m = v.class_b ? o.default_beam_b_m : o.default_beam_m;
     }
     out.push_back(std::move(t));
+    if (mmsis) mmsis->push_back(mmsi);
   }
   c.targets = static_cast<int>(out.size());
   if (counts) *counts = c;
   return out;
+}
+
+AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, AisTargetOptions options, bool replace,
+                                const std::string& source) {
+  if (!options.own_mmsi) options.own_mmsi = sc->own.mmsi;
+  AisTargetCounts counts;
+  std::vector<std::uint32_t> mmsis;
+  std::vector<world::TargetShip> targets =
+      traffic.targets(sc->projection, sc->own.start_W, sc->goal.p_W, options, &counts, &mmsis);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (const auto conflict = world::target_conflict(*sc, targets[i])) {
+      const AisVessel& v = traffic.vessels().at(mmsis[i]);
+      throw InputError(source, static_cast<int>(v.position_line), "mmsi", std::to_string(mmsis[i]),
+                       conflict->problem + (conflict->at_goal ? "" : "; if it is the own ship, give own_ship.mmsi"));
+    }
+  }
+  if (replace) sc->targets.clear();
+  for (auto& t : targets) sc->targets.push_back(std::move(t));
+  return counts;
 }
 
 AisTraffic read_ais_file(const std::string& path) {

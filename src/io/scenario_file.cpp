@@ -135,6 +135,11 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
   } else {
     sc.own.navigator.entries.push_back({0.0, NavigatorState{}});
   }
+  if (own.has("mmsi")) {  // the own ship's AIS identity, so that its own reports are not a target
+    const double mmsi = own.in_range("mmsi", 1.0, 999999999.0);
+    if (mmsi != std::floor(mmsi)) own.fail("mmsi", "must be a whole number (9 digits)");
+    sc.own.mmsi = static_cast<std::uint32_t>(mmsi);
+  }
   own.finish();
 
   world::GeoPoint origin = start_geo;
@@ -355,18 +360,11 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
   // Nor inside a target ship at t = 0 (the goal: a ship at anchor; one under way has left by
   // the time the own ship arrives, as in the Imazu problems, where a target starts at the goal).
   for (const auto& t : sc.targets) {
-    const world::TargetPose tp = t.at(0.0);
-    const domain::Polygon target_hull =
-        domain::to_world(domain::hull_rectangle(t.length_m, t.beam_m), tp.p_W, tp.psi_rad);
-    if (world::rings_overlap(hull, target_hull)) {
-      throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
-                       std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg),
-                       "the own hull at the start touches target '" + t.id + "' (at t = 0)");
-    }
-    if (t.speed_mps <= 0.0 && domain::contains(target_hull, sc.goal.p_W)) {
-      throw InputError(path, Mapping::line(root["goal"]), "goal", "",
-                       "the goal lies inside target '" + t.id + "' (at t = 0)");
-    }
+    const std::optional<world::TargetConflict> conflict = world::target_conflict(sc, t);
+    if (!conflict) continue;
+    if (conflict->at_goal) throw InputError(path, Mapping::line(root["goal"]), "goal", "", conflict->problem);
+    throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
+                     std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg), conflict->problem);
   }
   return sc;
 }

@@ -522,7 +522,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     });
   } else {
     si->setMinMaxControlDuration(1, 8);
-    si->setStatePropagator([&model, speed](const ob::State* from, const oc::Control* c, double duration,
+    si->setStatePropagator([&model](const ob::State* from, const oc::Control* c, double duration,
                                            ob::State* to) {
       motion::ShipState s = to_ship_state(from);
       const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];

@@ -1,5 +1,8 @@
 #include "dqsd/world/scenario.hpp"
 
+#include "dqsd/domain/polygon.hpp"
+#include "dqsd/world/exact_geometry.hpp"
+
 namespace dqsd::world {
 
 const char* to_string(ControlMode m) { return m == ControlMode::course ? "course" : "rudder"; }
@@ -30,6 +33,19 @@ OwnRole role_of(Situation s) {
     case Situation::none: break;
   }
   return OwnRole::none;
+}
+
+std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetShip& t) {
+  const auto& part = sc.own.ship.particulars;
+  const domain::Polygon own = domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m), sc.own.start_W,
+                                               sc.own.heading_rad);
+  const TargetPose tp = t.at(0.0);
+  const domain::Polygon hull = domain::to_world(domain::hull_rectangle(t.length_m, t.beam_m), tp.p_W, tp.psi_rad);
+  if (rings_overlap(own, hull)) return TargetConflict{false, "the own hull at the start touches target '" + t.id + "' (at t = 0)"};
+  if (t.speed_mps <= 0.0 && domain::contains(hull, sc.goal.p_W)) {
+    return TargetConflict{true, "the goal lies inside target '" + t.id + "' (at t = 0)"};
+  }
+  return std::nullopt;
 }
 
 }  // namespace dqsd::world

@@ -8,14 +8,15 @@ cd "$(dirname "$0")/../.."
 seconds="${1:-60}"
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDQSD_BUILD_FUZZERS=ON \
   -DDQSD_BUILD_TESTS=OFF > /dev/null
-cmake --build build-fuzz -j"$(nproc)" --target fuzz_scenario fuzz_ship_file fuzz_geojson
+cmake --build build-fuzz -j"$(nproc)" --target fuzz_scenario fuzz_ship_file fuzz_geojson fuzz_ais
 work="$(mktemp -d)"
-mkdir -p "$work/scenario" "$work/ship" "$work/geojson"
+mkdir -p "$work/scenario" "$work/ship" "$work/geojson" "$work/ais"
 cp maps/*.yaml tests/data/closed-bay.yaml "$work/scenario/"
 cp tests/data/s175_clarke.yaml tests/data/explicit_ship.yaml "$work/ship/"
 cp maps/strait.geojson maps/archipelago.geojson tests/data/closed-bay.geojson tests/data/fuzz/*.json "$work/geojson/"
+cp maps/ais/*.nmea "$work/ais/"
 export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
-for t in scenario ship geojson; do
+for t in scenario ship geojson ais; do
   exe=build-fuzz/tests/fuzz/fuzz_${t/ship/ship_file}
   echo "== fuzzing ${t} for ${seconds} s"
   "$exe" -seed=1 -max_total_time="$seconds" -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \

@@ -179,6 +179,18 @@ TEST(Scenario, BadValuesNameTheKeyAndValue) {
   expect_rejected(replace(kScenario, "radius_m: 500", "radius_m: abc"), {"goal.radius_m", "abc"});
   expect_rejected(replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{domain: squishy}"),
                   {"planner.domain", "squishy"});
+  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 56300.5\n  start"),
+                  {"own_ship.mmsi", "whole number"});
+  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 0\n  start"),
+                  {"own_ship.mmsi", "0"});
+}
+
+TEST(Scenario, OwnShipMmsiIsRead) {
+  write("island.geojson", kIsland);
+  const world::Scenario s =
+      read_scenario(write("ok.yaml", replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 563000100\n  start")));
+  ASSERT_TRUE(s.own.mmsi);
+  EXPECT_EQ(*s.own.mmsi, 563000100u);
 }
 
 TEST(Scenario, StartOnLandGoalOnLandAndMissingMap) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dqsd/world/geo.hpp"
+#include "dqsd/world/scenario.hpp"
 #include "dqsd/world/traffic.hpp"
 
 namespace dqsd::io {
@@ -155,7 +156,8 @@ class AisTraffic {
   /// means speed 0. start_W and goal_W give the line the range filter measures from.
   std::vector<world::TargetShip> targets(const world::LocalProjection& projection, const Eigen::Vector2d& start_W,
                                          const Eigen::Vector2d& goal_W, const AisTargetOptions& options,
-                                         AisTargetCounts* counts = nullptr) const;
+                                         AisTargetCounts* counts = nullptr,
+                                         std::vector<std::uint32_t>* mmsis = nullptr) const;
 
  private:
   AisDecoder decoder_;
@@ -163,6 +165,14 @@ class AisTraffic {
   std::optional<double> latest_;
   long line_ = 0;
 };
+
+/// Puts the AIS targets into a scenario, after its own (or instead of them, with replace): the
+/// own ship is known by !AIVDO or by sc->own.mmsi, and the range is measured from the own start
+/// to the goal. A target whose hull touches the own hull at the start, or that lies stopped on
+/// the goal, is refused with an InputError naming `source`, the line of its last report and its
+/// MMSI (it is most likely the own ship's echo: give own_ship.mmsi).
+AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, AisTargetOptions options, bool replace,
+                                const std::string& source);
 
 /// Reads a file of sentences (one per line; blank lines and lines starting with '#' skipped).
 /// Throws InputError if the file cannot be read or holds no decodable position report.

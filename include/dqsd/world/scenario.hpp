@@ -1,5 +1,7 @@
 #pragma once
 // A planning problem in local metres, as read from a scenario file (io/) or built in memory.
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@ struct OwnShip {
   double heading_rad = 0.0;
   double speed_mps = 0.0;
   NavigatorSchedule navigator;
+  std::optional<std::uint32_t> mmsi;  ///< its AIS identity (scenario key own_ship.mmsi)
 };
 
 struct Goal {
@@ -33,6 +36,7 @@ struct Goal {
 /// for a leg (closed loop, Kuwata et al. 2009), or a rudder order held for a time (open loop).
 enum class ControlMode { course, rudder };
 const char* to_string(ControlMode m);
+
 
 struct PlannerOptions {
   std::string name = "rrt";
@@ -89,5 +93,14 @@ struct Scenario {
   /// its guide (plan/planner); empty: no rule costs.
   std::vector<Encounter> encounters;
 };
+
+/// Why target t cannot be part of the scenario as it starts: the own hull at the start touches
+/// its hull at t = 0, or the goal lies inside it and it does not move (a ship under way has left
+/// by the time the own ship arrives, as in the Imazu problems). Empty if neither.
+struct TargetConflict {
+  bool at_goal = false;  ///< false: at the start
+  std::string problem;
+};
+std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetShip& t);
 
 }  // namespace dqsd::world

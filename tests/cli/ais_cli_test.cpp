@@ -1,0 +1,129 @@
+// `dqsd ais` and `dqsd plan --ais` on the shipped sample (maps/ais/open-sea-traffic.nmea, written
+// by a Python encoder apart from dqsd), and their bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../io/ais_encoder.hpp"
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;  // stdout (and stderr when asked)
+};
+
+CliRun run_dqsd(const std::string& args, bool with_stderr = true) {
+  const std::string cmd = std::string(DQSD_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kSample = std::string(DQSD_MAPS) + "/ais/open-sea-traffic.nmea";
+const std::string kScenario = std::string(DQSD_MAPS) + "/open-sea-crossing-starboard.yaml";
+
+TEST(CliAis, ListsTheSampleVesselsAndWhatWasSkipped) {
+  const CliRun r = run_dqsd("ais " + kSample + " --scenario " + kScenario + " --time 2026-12-15T21:30:00Z --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["counts"]["bad_checksum"], 1);
+  EXPECT_EQ(j["counts"]["fragments_dropped"], 1);
+  EXPECT_EQ(j["counts"]["other_types"], 1);
+  EXPECT_EQ(j["counts"]["decoded"], 7);
+  ASSERT_EQ(j["vessels"].size(), 4u);
+  ASSERT_EQ(j["targets"].size(), 3u);  // the own ship (!AIVDO) is not a target
+  EXPECT_EQ(j["left_out"]["own"], 1);
+  bool pioneer = false;
+  for (const auto& t : j["targets"]) {
+    if (t["id"] != "STRAITS PIONEER (563000200)") continue;
+    pioneer = true;
+    // Reported 30 s before the planning time at 12 kn westward, from 1.2669959 N,
+    // 103.8582413 E + 30 s of its run: dead-reckoned back onto the scenario's own target position.
+    EXPECT_NEAR(t["north_m"].get<double>(), 7400.0, 15.0);
+    EXPECT_NEAR(t["east_m"].get<double>(), 6480.0, 15.0);
+    EXPECT_DOUBLE_EQ(t["length_m"].get<double>(), 180.0);
+    EXPECT_DOUBLE_EQ(t["beam_m"].get<double>(), 30.0);
+    EXPECT_NEAR(t["course_deg"].get<double>(), 270.0, 1e-9);
+  }
+  EXPECT_TRUE(pioneer);
+  // The readable listing names them too.
+  const CliRun text = run_dqsd("ais " + kSample);
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("SEA BREEZE"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("1 bad checksums"), std::string::npos) << text.out;
+}
+
+TEST(CliAis, PlansAmongTheAisTargets) {
+  const std::string out = "/tmp/dqsd_cli_ais_plan";
+  std::filesystem::remove_all(out);
+  const CliRun r = run_dqsd("plan " + kScenario + " --ais " + kSample +
+                                " --ais-time 2026-12-15T21:30:00Z --ais-replace --iterations 20000 --no-smooth --no-track --json --out " + out,
+                            false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_EQ(j["ais"]["targets"], 3);
+  EXPECT_EQ(j["ais"]["stopped_by_status"], 1);  // the tanker at anchor reporting 0.1 kn
+  EXPECT_GT(j["min_clearance_m"].get<double>(), 0.0);
+  // The COLREGs evaluation judges the AIS targets (the scenario's own were replaced).
+  int ais_targets = 0;
+  for (const auto& t : j["colregs"]["targets"]) ais_targets += t["target"].get<std::string>().find("(5") != std::string::npos;
+  EXPECT_EQ(ais_targets, 2);  // the two named ones; the anchored tanker has no static report
+}
+
+TEST(CliAis, BadAisInputExitsWith2AndSaysWhy) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dqsd_cli_ais_bad";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string junk = (dir / "junk.nmea").string();
+  std::ofstream(junk) << "hello\n!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4B\n";
+  CliRun r = run_dqsd("ais " + junk);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(junk), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no usable AIS position report"), std::string::npos) << r.out;
+
+  r = run_dqsd("ais " + kSample + " --time yesterday");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--time = 'yesterday'"), std::string::npos) << r.out;
+  r = run_dqsd("ais " + kSample + " --range-nm -1");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--range-nm"), std::string::npos) << r.out;
+
+  // A vessel reporting from the own ship's start without being known as the own ship (no
+  // !AIVDO, no own_ship.mmsi): refused, naming the file, the line and the MMSI.
+  dqsd::testing::Type1 echo;
+  echo.mmsi = 563999999;
+  echo.lat_deg = 1.2;
+  echo.lon_deg = 103.8;
+  echo.sog_tenths = 120;
+  echo.cog_tenths = 0;
+  echo.heading = 0;
+  const std::string echo_file = (dir / "echo.nmea").string();
+  std::ofstream(echo_file) << "# the own ship's own report, as a receiver hears it\n"
+                           << dqsd::testing::ais_sentence(dqsd::testing::type1_bits(echo)) << "\n";
+  const std::string out = (dir / "out").string();
+  r = run_dqsd("plan " + kScenario + " --ais " + echo_file + " --iterations 100 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find(echo_file + ":2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("563999999"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("own_ship.mmsi"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written for bad input";
+  r = run_dqsd("plan " + kScenario + " --ais-replace --iterations 100 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+}
+
+}  // namespace
