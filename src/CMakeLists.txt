@@ -1,9 +1,13 @@
 # One target per layer (DESIGN.md §3); dependencies point downward only.
+include(GNUInstallDirs)
 function(dqsd_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(dqsd_${name} STATIC ${L_SOURCES})
   add_library(dqsd::${name} ALIAS dqsd_${name})
-  target_include_directories(dqsd_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(dqsd_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(dqsd_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY DQSD_LAYERS dqsd_${name})
   target_link_libraries(dqsd_${name} PUBLIC ${L_PUBLIC_DEPS} PRIVATE dqsd_warnings ${L_PRIVATE_DEPS})
 endfunction()
 
@@ -56,3 +60,4 @@ dqsd_layer(bench
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)
+add_subdirectory(package)
