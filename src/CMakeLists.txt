@@ -49,11 +49,12 @@ dqsd_layer(smooth
   SOURCES smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
   PUBLIC_DEPS dqsd_plan
   PRIVATE_DEPS PkgConfig::IPOPT)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET GLOBAL libxml-2.0)
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/route_writer.cpp io/route_reader.cpp
-          io/route_picture.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp
+          io/route_picture.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp io/iso8601.cpp io/route_rtz.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan
-  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::LIBXML2)
 dqsd_layer(bench
   SOURCES bench/bench.cpp bench/report.cpp
   PUBLIC_DEPS dqsd_io dqsd_smooth

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/route_picture.hpp"
+#include "dqsd/io/route_rtz.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
@@ -37,6 +38,7 @@ struct PlanOptions {
   std::string ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
   bool ais_replace = false;
   AisCliOptions ais_targets;
+  std::string departure;  ///< ISO 8601 ETD for the RTZ schedule; default --ais-time, else now
 };
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
@@ -76,6 +78,14 @@ int run(const PlanOptions& o) {
   } else if (o.ais_replace || !o.ais_targets.time.empty()) {
     throw UsageError("--ais-replace and --ais-time need --ais FILE");
   }
+  double departure_unix_s = std::floor(
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
+  if (!o.departure.empty() || !o.ais_targets.time.empty()) {
+    const std::string& when = o.departure.empty() ? o.ais_targets.time : o.departure;
+    const std::optional<double> t = io::parse_iso8601_utc(when);
+    if (!t) throw UsageError("--departure = '" + when + "': expected ISO 8601 like 2026-12-15T21:30:00Z");
+    departure_unix_s = *t;
+  }
   const std::string name = sc.name;
   const double deadline = sc.planner.time_s;
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
@@ -102,6 +112,12 @@ int run(const PlanOptions& o) {
     io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
     io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
     io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
+    io::RtzOptions rtz;
+    rtz.route_name = name;
+    rtz.vessel_name = planner.scenario().own.ship.particulars.name;
+    rtz.vessel_mmsi = planner.scenario().own.mmsi;
+    rtz.departure_unix_s = departure_unix_s;
+    io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
     if (smoothed) {  // the planner's route as well, for comparison
       io::write_file_atomically(out_dir, "route-planned.geojson", io::route_geojson(world, r.trajectory, name + " (planner)"));
       io::write_file_atomically(out_dir, "trajectory-planned.csv", io::trajectory_csv(world, r.trajectory));
@@ -224,6 +240,8 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print a JSON summary");
   cmd->add_option("--ais", o->ais, "AIS sentences (NMEA 0183 !AIVDM/!AIVDO, one per line): their vessels become targets")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--departure", o->departure,
+                  "ETD of route.rtz's schedule (ISO 8601; default: --ais-time, else the time of planning)");
   cmd->add_flag("--ais-replace", o->ais_replace, "The AIS targets replace the scenario's (default: added to them)");
   add_ais_target_options(cmd, &o->ais_targets, "ais-");
   return [o] { return run(*o); };

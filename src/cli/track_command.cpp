@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/io/route_rtz.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/motion/mmg_model.hpp"
@@ -39,7 +40,27 @@ int run(const TrackOptions& o) {
   }
 }
 
-int run_checked(const TrackOptions& o) {
+/// The route's waypoints, planned duration and first speed, from an RTZ file.
+struct ReadRoute {
+  std::vector<world::GeoPoint> points;
+  double planned_s = NAN;
+  double speed_kn = NAN;
+};
+
+ReadRoute read_rtz(const std::string& path) {
+  ReadRoute r;
+  const std::vector<io::RouteWaypoint> wps = io::read_route_rtz(path);
+  for (const auto& w : wps) r.points.push_back(w.position);
+  if (wps.front().eta_unix_s && wps.back().eta_unix_s) r.planned_s = *wps.back().eta_unix_s - *wps.front().eta_unix_s;
+  if (wps.front().speed_kn) r.speed_kn = *wps.front().speed_kn;
+  return r;
+}
+
+bool is_rtz(const std::string& path) {
+  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 || path.compare(path.size() - 4, 4, ".RTZ") == 0);
+}
+
+ReadRoute read_geojson(const TrackOptions& o) {
   std::ifstream in(o.route);
   if (!in) throw io::InputError(o.route, 0, "", "", "route file not found");
   nlohmann::json j;
@@ -61,16 +82,24 @@ int run_checked(const TrackOptions& o) {
   if (!line) throw io::InputError(o.route, 0, "features", "", "no LineString feature (a route.geojson of dqsd plan)");
   const auto& coords = (*line)["geometry"]["coordinates"];
   if (!coords.is_array() || coords.size() < 2) throw io::InputError(o.route, 0, "coordinates", "", "needs at least 2 positions");
+  ReadRoute r;
+  for (const auto& c : coords) r.points.push_back({c[1].get<double>(), c[0].get<double>()});
+  const auto& props = (*line)["properties"];
+  if (props.contains("t_s")) r.planned_s = props["t_s"].back().get<double>() - props["t_s"][0].get<double>();
+  if (props.contains("speed_kn")) r.speed_kn = props["speed_kn"][0].get<double>();
+  return r;
+}
+
+int run_checked(const TrackOptions& o) {
+  const ReadRoute route = is_rtz(o.route) ? read_rtz(o.route) : read_geojson(o);
   std::unique_ptr<world::Scenario> sc;
   if (!o.scenario.empty()) sc = std::make_unique<world::Scenario>(io::read_scenario(o.scenario));
-  const world::LocalProjection proj = sc ? sc->projection
-                                         : world::LocalProjection({coords[0][1].get<double>(), coords[0][0].get<double>()});
+  const world::LocalProjection proj = sc ? sc->projection : world::LocalProjection(route.points.front());
   std::vector<Eigen::Vector2d> wp;
-  for (const auto& c : coords) wp.push_back(proj.to_local({c[1].get<double>(), c[0].get<double>()}));
-  const auto& props = (*line)["properties"];
-  const double planned_s = props.contains("t_s") ? props["t_s"].back().get<double>() - props["t_s"][0].get<double>() : NAN;
+  for (const auto& g : route.points) wp.push_back(proj.to_local(g));
+  const double planned_s = route.planned_s;
   double speed_kn = o.speed_kn;
-  if (std::isnan(speed_kn) && props.contains("speed_kn")) speed_kn = props["speed_kn"][0].get<double>();
+  if (std::isnan(speed_kn)) speed_kn = route.speed_kn;
   if (!(speed_kn > 0.0 && speed_kn <= 50.0)) throw UsageError("--speed-kn: give a speed in (0, 50] kn (the route has none)");
   const double V = speed_kn * kKnot;
 
@@ -137,7 +166,7 @@ int run_checked(const TrackOptions& o) {
 Action add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   CLI::App* cmd = app.add_subcommand("track", "Sail a route (route.geojson) with a LOS autopilot and report how well it follows");
-  cmd->add_option("route", o->route, "route.geojson written by dqsd plan")->required();
+  cmd->add_option("route", o->route, "route.geojson or route.rtz written by dqsd plan (or any RTZ 1.0/1.1 route)")->required();
   cmd->add_option("--model", o->model, "nomoto (the planner's model) or reference (MMG KVLCC2)")
       ->check(CLI::IsMember({"nomoto", "reference"}))->capture_default_str();
   cmd->add_option("--ship", o->ship, "Ship for the nomoto model")->capture_default_str();

@@ -116,6 +116,11 @@ TEST(CliHelp, DocumentsEveryOption) {
 
 namespace {
 
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 std::string fresh_dir(const std::string& name) {
   const std::string d = "/tmp/dqsd_cli_" + name;
   std::system(("rm -rf " + d).c_str());
@@ -149,6 +154,9 @@ TEST(CliPlan, WritesTheRouteFilesAndAJsonSummary) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t_s,lat_deg,lon_deg", 0), 0u);
+  const std::string rtz = slurp(out + "/route.rtz");
+  EXPECT_NE(rtz.find("<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">"), std::string::npos) << rtz;
+  EXPECT_NE(rtz.find("<scheduleElement waypointId=\"1\" etd="), std::string::npos) << rtz;
 }
 
 TEST(CliPlan, NeverWritesIntoANonEmptyDirectoryWithoutForce) {
@@ -273,17 +281,14 @@ TEST(CliManeuver, TurnThatDoesNotComeRoundOrWrongRudderSignIsNotReportedAsZero) 
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
   const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b");
-  const std::string args = "plan " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --seed 7 --iterations 20000 --out ";
+  // The RTZ schedule's departure is an input (default: the time of planning), fixed here.
+  const std::string args = "plan " + std::string(DQSD_MAPS) +
+                           "/strait-crossing.yaml --seed 7 --iterations 20000 --departure 2026-12-15T21:30:00Z --out ";
   ASSERT_EQ(run_dqsd(args + a).code, 0);
   ASSERT_EQ(run_dqsd(args + b).code, 0);
-  for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg"}) {
+  for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz"}) {
     const std::string x = slurp(a + "/" + f), y = slurp(b + "/" + f);
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == y) << f << " differs between two runs";
@@ -309,7 +314,16 @@ TEST(CliTrack, SailsAPlannedRouteOnBothModels) {
     EXPECT_TRUE(j["stayed_clear"].get<bool>());
     EXPECT_LT(j["max_cross_track_m"].get<double>(), 2000.0) << model;
   }
+  // The same route from its RTZ file (waypoints at the course changes, speed and times from the
+  // schedule): sailed to the end, clear, and within the planned time by a few minutes.
+  const CliRun rtz = run_dqsd("track " + out + "/route.rtz --scenario " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --json");
+  ASSERT_EQ(rtz.code, 0) << rtz.out;
+  const auto j = nlohmann::json::parse(rtz.out);
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_TRUE(j["stayed_clear"].get<bool>());
+  EXPECT_LT(std::abs(j["time_error_s"].get<double>()), 900.0);
   EXPECT_EQ(run_dqsd("track /nonexistent/route.geojson").code, 2);
+  EXPECT_EQ(run_dqsd("track /nonexistent/route.rtz").code, 2);
 }
 
 }  // namespace

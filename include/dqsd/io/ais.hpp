@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dqsd/io/iso8601.hpp"
 #include "dqsd/world/geo.hpp"
 #include "dqsd/world/scenario.hpp"
 #include "dqsd/world/traffic.hpp"
@@ -177,9 +178,5 @@ AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, 
 /// Reads a file of sentences (one per line; blank lines and lines starting with '#' skipped).
 /// Throws InputError if the file cannot be read or holds no decodable position report.
 AisTraffic read_ais_file(const std::string& path);
-
-/// ISO 8601 date-time ("2026-12-15T21:30:00Z", "...+01:00", fractional seconds allowed; no zone
-/// means UTC) to Unix seconds; empty if it does not parse.
-std::optional<double> parse_iso8601_utc(std::string_view text);
 
 }  // namespace dqsd::io
