@@ -30,6 +30,7 @@ find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 dqsd_layer(world
   SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
           world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp world/scenario.cpp
+          world/option_ranges.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 dqsd_layer(colregs
@@ -46,7 +47,7 @@ dqsd_layer(plan
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 dqsd_layer(smooth
-  SOURCES smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
+  SOURCES smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp smooth/final_route.cpp
   PUBLIC_DEPS dqsd_plan
   PRIVATE_DEPS PkgConfig::IPOPT)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET GLOBAL libxml-2.0)

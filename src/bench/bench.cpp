@@ -17,7 +17,7 @@
 #include "dqsd/plan/baselines.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/sail.hpp"
-#include "dqsd/smooth/smoother.hpp"
+#include "dqsd/smooth/final_route.hpp"
 
 namespace dqsd::bench {
 namespace {
@@ -129,27 +129,23 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   if (norules) sc.colregs.costs = false;
   sc.planner.control = rudder ? world::ControlMode::rudder : world::ControlMode::course;
   sc.smoothing.enabled = c.smooth;
-  plan::Planner pl(sc);
-  const plan::PlanResult p = pl.plan(c.time_s);
+  // Plan, smooth and pick as dqsd plan does (smooth/final_route.hpp): c.time_s for planning,
+  // then smoothing's own time.
+  const smooth::FinalRoute fr = smooth::plan_final_route(sc, smooth::deadline_for(sc, c.time_s));
+  const plan::PlanResult& p = fr.plan;
   r.status = plan::to_string(p.status);
   r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
-  plan::Trajectory route = p.trajectory;
-  double cost = p.cost, clearance = p.min_clearance_m, intrusion = p.max_intrusion_degree;
+  const plan::Trajectory& route = fr.route();
+  const double cost = fr.cost(), clearance = fr.min_clearance_m(), intrusion = fr.max_intrusion_degree();
   r.smoothing_status = "skipped";
   r.smoothing_time_s = r.smoothing_gain = kNaN;
   if (p.has_route() && c.smooth) {
-    const world::World w(pl.scenario());
-    const smooth::SmoothResult s = smooth::smooth(w, p.trajectory);
+    const smooth::SmoothResult& s = fr.smoothing;
     r.smoothing_status = smooth::to_string(s.status);
     r.smoothing_time_s = s.time_s;
     r.smoothing_gain = s.cost_before > 0.0 ? 1.0 - s.cost_after / s.cost_before : kNaN;
-    if (s.status == smooth::SmoothStatus::smoothed) {
-      route = s.trajectory;
-      cost = s.cost_after;
-      clearance = s.min_clearance_m;
-      intrusion = s.max_intrusion_degree;
-    }
   }
+  const world::Scenario& planned = fr.world->scenario();
   r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const bool have = !route.empty();
   r.cost = have ? cost : kNaN;
@@ -158,10 +154,10 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   r.min_clearance_m = have ? finite_or_nan(clearance) : kNaN;
   r.max_intrusion_degree = have ? intrusion : kNaN;
   r.rudder_reversals = plan::rudder_reversals(route);
-  set_quality(route, pl.scenario(), p.guide, &r);
-  set_colregs(route, pl.scenario(), &r);
+  set_quality(route, planned, p.guide, &r);
+  set_colregs(route, planned, &r);
   if (have) {
-    track(pl.scenario(), route, &r);
+    track(planned, route, &r);
   } else {
     r.cross_track_max_m = r.cross_track_rms_m = r.cross_track_mmg_max_m = kNaN;
   }

@@ -16,7 +16,7 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/sail.hpp"
-#include "dqsd/smooth/smoother.hpp"
+#include "dqsd/smooth/final_route.hpp"
 
 namespace dqsd::cli {
 namespace {
@@ -91,22 +91,15 @@ int run(const PlanOptions& o) {
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
   io::prepare_output_dir(out_dir, o.force || o.out.empty());
 
-  plan::Planner planner(std::move(sc));
-  const plan::PlanResult r = planner.plan(deadline);
-  const world::World world(planner.scenario());
-  // Smoothing (on by default) starts from an exact route; it returns the planner's route unless
-  // its own passes every check and costs less.
-  smooth::SmoothResult sm;
-  if (r.has_route() && planner.scenario().smoothing.enabled) {
-    sm = smooth::smooth(world, r.trajectory);
-    if (sm.status == smooth::SmoothStatus::skipped) sm.cost_before = sm.cost_after = r.cost;  // kept as planned
-  } else {
-    sm.trajectory = r.trajectory;
-    sm.cost_before = sm.cost_after = r.cost;
-    sm.rudder_reversals_before = sm.rudder_reversals_after = plan::rudder_reversals(r.trajectory);
-  }
-  const bool smoothed = sm.status == smooth::SmoothStatus::smoothed;
-  const plan::Trajectory& route = smoothed ? sm.trajectory : r.trajectory;
+  const double total_deadline = smooth::deadline_for(sc, deadline);
+  // Plan, smooth (on by default; it returns the planner's route unless its own passes every
+  // check and costs less) and pick the route, in one call (smooth/final_route.hpp).
+  const smooth::FinalRoute final_route = smooth::plan_final_route(std::move(sc), total_deadline);
+  const plan::PlanResult& r = final_route.plan;
+  const smooth::SmoothResult& sm = final_route.smoothing;
+  const world::World& world = *final_route.world;
+  const bool smoothed = final_route.smoothed();
+  const plan::Trajectory& route = final_route.route();
   const bool written = !route.empty();
   if (written) {
     io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
@@ -114,8 +107,8 @@ int run(const PlanOptions& o) {
     io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
     io::RtzOptions rtz;
     rtz.route_name = name;
-    rtz.vessel_name = planner.scenario().own.ship.particulars.name;
-    rtz.vessel_mmsi = planner.scenario().own.mmsi;
+    rtz.vessel_name = world.scenario().own.ship.particulars.name;
+    rtz.vessel_mmsi = world.scenario().own.mmsi;
     rtz.departure_unix_s = departure_unix_s;
     io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
     if (smoothed) {  // the planner's route as well, for comparison
@@ -133,7 +126,7 @@ int run(const PlanOptions& o) {
   j["planner"] = r.planner;
   j["seed"] = r.seed;
   j["planning_time_s"] = r.planning_time_s;
-  j["control"] = world::to_string(planner.scenario().planner.control);
+  j["control"] = world::to_string(world.scenario().planner.control);
   j["first_solution_time_s"] = r.first_solution_time_s ? nlohmann::json(*r.first_solution_time_s) : nlohmann::json();
   j["cost"] = sm.cost_after;
   j["planner_cost"] = r.planner_cost;
@@ -145,8 +138,8 @@ int run(const PlanOptions& o) {
   j["goal_distance_m"] = r.goal_distance_m;
   j["rudder_reversals"] = plan::rudder_reversals(route);
   {
-    const plan::RouteQuality q = plan::route_quality(route, planner.scenario().own.ship.particulars.length_m,
-                                                     plan::reference_length_m(r.guide, planner.scenario().goal));
+    const plan::RouteQuality q = plan::route_quality(route, world.scenario().own.ship.particulars.length_m,
+                                                     plan::reference_length_m(r.guide, world.scenario().goal));
     j["length_ratio"] = q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json();
     j["course_reversals"] = q.course_reversals;
     j["self_intersections"] = q.self_intersections;
@@ -158,7 +151,7 @@ int run(const PlanOptions& o) {
     j["waypoints"] = r.waypoints_W.size();
     j["shortcuts"] = r.shortcuts;
   }
-  j["smoothing_status"] = !planner.scenario().smoothing.enabled ? "skipped" : r.has_route() ? smooth::to_string(sm.status) : "skipped";
+  j["smoothing_status"] = !world.scenario().smoothing.enabled ? "skipped" : r.has_route() ? smooth::to_string(sm.status) : "skipped";
   j["smoothing_time_s"] = sm.time_s;
   j["cost_before"] = sm.cost_before;
   j["cost_after"] = sm.cost_after;
@@ -170,7 +163,7 @@ int run(const PlanOptions& o) {
   if (written && !o.no_track) {
     nlohmann::ordered_json tr;
     for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {
-      const motion::TrackKeepingResult t = plan::sail(planner.scenario(), route, m);
+      const motion::TrackKeepingResult t = plan::sail(world.scenario(), route, m);
       tr[plan::to_string(m)] = {{"completed", t.completed}, {"max_cross_track_m", t.max_cross_track_m},
                                 {"rms_cross_track_m", t.rms_cross_track_m}, {"rudder_reversals", t.rudder_reversals}};
     }
@@ -178,7 +171,7 @@ int run(const PlanOptions& o) {
   }
   // COLREGs: the evaluation of the route as written (after smoothing), and the encounters the
   // planner's rule costs were classified with (along the guide).
-  j["colregs"] = colregs_json(colregs::evaluate(planner.scenario(), plan::states_of(route)));
+  j["colregs"] = colregs_json(colregs::evaluate(world.scenario(), plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
   if (ais) {

@@ -7,6 +7,7 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/world/exact_geometry.hpp"
+#include "dqsd/world/option_ranges.hpp"
 #include "dqsd/world/polygon_ops.hpp"
 #include "yaml_mapping.hpp"
 
@@ -94,6 +95,17 @@ ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir, const std::st
 }  // namespace
 
 namespace {
+/// The numeric options of a section, by the table of their keys and ranges (world/option_ranges).
+template <class T>
+void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& table) {
+  for (const world::NumberOption<T>& n : table) {
+    if (!m.has(n.key)) continue;
+    const double v = m.number(n.key);
+    if (const auto problem = world::range_problem(v, n.lo, n.hi, n.lo_open, n.whole)) m.fail(n.key, *problem);
+    n.set(*o, v * n.to_si);
+  }
+}
+
 world::Scenario read_scenario_unchecked(const std::string& path);
 }  // namespace
 
@@ -258,18 +270,8 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
     Mapping p = top.child("planner");
     world::PlannerOptions& o = sc.planner;
     if (p.has("name")) o.name = p.text("name");
-    if (p.has("time_s")) o.time_s = p.positive("time_s");
-    if (p.has("seed")) {
-      const double seed = p.in_range("seed", 0.0, 4294967295.0);
-      if (seed != std::floor(seed)) p.fail("seed", "must be a whole number");
-      o.seed = static_cast<unsigned>(seed);
-      o.seed_given = true;
-    }
+    read_numbers(p, &o, world::planner_number_options());
     if (p.has("stop_at_first_solution")) o.stop_at_first_solution = p.boolean("stop_at_first_solution");
-    if (p.has("iterations")) o.iterations = static_cast<int>(p.in_range("iterations", 1.0, 1e9));
-    if (p.has("w_time")) o.w_time = p.in_range("w_time", 0.0, 1e9);
-    if (p.has("w_domain")) o.w_domain = p.in_range("w_domain", 0.0, 1e9);
-    if (p.has("w_rudder")) o.w_rudder = p.in_range("w_rudder", 0.0, 1e9);
     if (p.has("domain")) {
       const std::string d = p.text("domain");
       if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
@@ -282,60 +284,21 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
     }
     if (p.has("guide")) o.guide = p.boolean("guide");
     if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
-    if (p.has("evasive_rudder_deg")) o.evasive_rudder_rad = p.in_range("evasive_rudder_deg", 5.0, 45.0) * kDeg;
-    if (p.has("autopilot_rudder_deg")) o.autopilot_rudder_rad = p.in_range("autopilot_rudder_deg", 5.0, 45.0) * kDeg;
     p.finish();
   }
   if (top.has("colregs")) {
     Mapping c = top.child("colregs");
     world::ColregsOptions& o = sc.colregs;
-    const double nm = 1852.0;
     if (c.has("costs")) o.costs = c.boolean("costs");
-    if (c.has("activation_range_nm")) o.activation_range_m = c.in_range("activation_range_nm", 0.1, 100.0) * nm;
-    if (c.has("observation_range_nm")) o.observation_range_m = c.in_range("observation_range_nm", 0.1, 100.0) * nm;
-    if (c.has("head_on_sector_deg")) o.head_on_sector_rad = c.in_range("head_on_sector_deg", 0.5, 45.0) * kDeg;
-    if (c.has("overtaking_sector_deg")) o.overtaking_sector_rad = c.in_range("overtaking_sector_deg", 90.0, 180.0) * kDeg;
-    if (c.has("risk_dcpa_nm")) o.risk_dcpa_m = c.in_range("risk_dcpa_nm", 0.01, 20.0) * nm;
-    if (c.has("risk_tcpa_min")) o.risk_tcpa_s = c.in_range("risk_tcpa_min", 0.1, 1440.0) * 60.0;
-    if (c.has("safe_passing_nm")) o.safe_passing_m = c.in_range("safe_passing_nm", 0.0, 20.0) * nm;
-    if (c.has("bow_crossing_range_nm")) o.bow_crossing_range_m = c.in_range("bow_crossing_range_nm", 0.0, 20.0) * nm;
-    if (c.has("apparent_course_change_deg")) o.apparent_course_change_rad = c.in_range("apparent_course_change_deg", 1.0, 90.0) * kDeg;
-    if (c.has("apparent_speed_change")) o.apparent_speed_change = c.in_range("apparent_speed_change", 0.01, 1.0);
-    if (c.has("late_action_tcpa_min")) o.late_action_tcpa_s = c.in_range("late_action_tcpa_min", 0.0, 1440.0) * 60.0;
-    if (c.has("port_turn_tolerance_deg")) o.port_turn_tolerance_rad = c.in_range("port_turn_tolerance_deg", 0.0, 90.0) * kDeg;
-    if (c.has("stand_on_course_tolerance_deg")) o.stand_on_course_tolerance_rad = c.in_range("stand_on_course_tolerance_deg", 0.0, 90.0) * kDeg;
-    if (c.has("stand_on_speed_tolerance")) o.stand_on_speed_tolerance = c.in_range("stand_on_speed_tolerance", 0.0, 1.0);
-    if (c.has("stand_on_action_range_nm")) o.stand_on_action_range_m = c.in_range("stand_on_action_range_nm", 0.0, 100.0) * nm;
-    for (auto [key, field] : {std::pair<const char*, double*>{"w_collision_risk", &o.w_collision_risk},
-                              {"w_not_apparent", &o.w_not_apparent}, {"w_port_turn", &o.w_port_turn}, {"w_crossing_ahead", &o.w_crossing_ahead},
-                              {"w_passing_side", &o.w_passing_side}, {"w_stand_on", &o.w_stand_on}}) {
-      if (c.has(key)) *field = c.in_range(key, 0.0, 1e9);
-    }
-    if (o.safe_passing_m > o.risk_dcpa_m) c.fail("safe_passing_nm", "must not exceed risk_dcpa_nm");
-    if (o.observation_range_m < o.activation_range_m) c.fail("observation_range_nm", "must not be below activation_range_nm");
-    if (o.stand_on_action_range_m > o.activation_range_m) c.fail("stand_on_action_range_nm", "must not exceed activation_range_nm");
+    read_numbers(c, &o, world::colregs_number_options());
+    for (const world::OptionProblem& pr : world::colregs_relation_problems(o)) c.fail(pr.key, pr.problem);
     c.finish();
   }
   if (top.has("smoothing")) {
     Mapping s = top.child("smoothing");
     world::SmoothingOptions& o = sc.smoothing;
-    const auto whole = [&s](const std::string& key, double lo, double hi) {
-      const double v = s.in_range(key, lo, hi);
-      if (v != std::floor(v)) s.fail(key, "must be a whole number");
-      return static_cast<int>(v);
-    };
     if (s.has("enabled")) o.enabled = s.boolean("enabled");
-    if (s.has("time_s")) o.time_s = s.positive("time_s");
-    if (s.has("max_knots")) o.max_knots = whole("max_knots", 4.0, 5000.0);
-    if (s.has("knot_spacing_s")) o.knot_spacing_s = s.positive("knot_spacing_s");
-    if (s.has("substep_s")) o.substep_s = s.positive("substep_s");
-    if (s.has("w_rate")) o.w_rate = s.in_range("w_rate", 0.0, 1e9);
-    if (s.has("trust_radius_m")) o.trust_radius_m = s.positive("trust_radius_m");
-    if (s.has("clearance_margin_m")) o.clearance_margin_m = s.in_range("clearance_margin_m", 0.0, 1e5);
-    if (s.has("rounds")) o.rounds = whole("rounds", 1.0, 100.0);
-    if (s.has("max_iterations")) o.max_iterations = whole("max_iterations", 1.0, 1e6);
-    if (s.has("tolerance")) o.tolerance = s.in_range("tolerance", 1e-12, 1.0);
-    if (s.has("max_deviation_m")) o.max_deviation_m = s.positive("max_deviation_m");
+    read_numbers(s, &o, world::smoothing_number_options());
     s.finish();
   }
   top.finish();

@@ -25,6 +25,7 @@
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/world/option_ranges.hpp"
 #include "ompl_problem.hpp"
 
 namespace dqsd::plan {
@@ -92,6 +93,7 @@ struct Planner::Impl {
   double last_start_t = 0.0;
 
   explicit Impl(world::Scenario s) : scenario(std::move(s)) {
+    world::require_valid(scenario);  // an in-memory scenario is refused as its file would be
     const auto& names = planner_names();
     if (std::find(names.begin(), names.end(), scenario.planner.name) == names.end()) {
       throw std::invalid_argument(scenario.source + ": planner.name = '" + scenario.planner.name +

@@ -3,13 +3,12 @@
 //   autopilot SCENARIO.yaml [AIS.nmea]
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/scenario_file.hpp"
-#include "dqsd/plan/planner.hpp"
-#include "dqsd/smooth/smoother.hpp"
-#include "dqsd/world/world.hpp"
+#include "dqsd/smooth/final_route.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -24,16 +23,17 @@ int main(int argc, char** argv) {
       std::printf("AIS: %d targets of %d vessels\n", c.targets, c.vessels);
     }
     sc.planner.iterations = 20000;  // repeatable; an autopilot would plan to its deadline
-    dqsd::plan::Planner planner(std::move(sc));
-    const dqsd::plan::PlanResult r = planner.plan(/*deadline_s=*/10.0);
-    std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n", dqsd::plan::to_string(r.status), r.length_m,
-                r.duration_s, r.min_clearance_m);
+    const dqsd::smooth::FinalRoute r = dqsd::smooth::plan_final_route(std::move(sc), /*deadline_s=*/15.0);
+    std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n", dqsd::plan::to_string(r.plan.status), r.plan.length_m,
+                r.plan.duration_s, r.min_clearance_m());
     if (!r.has_route()) return 1;
-    const dqsd::world::World world(planner.scenario());
-    const dqsd::smooth::SmoothResult s = dqsd::smooth::smooth(world, r.trajectory);
-    std::printf("smoothing: %s, cost %.1f -> %.1f\n", dqsd::smooth::to_string(s.status), s.cost_before, s.cost_after);
+    std::printf("smoothing: %s, cost %.1f -> %.1f; %zu knots to sail\n", dqsd::smooth::to_string(r.smoothing.status),
+                r.smoothing.cost_before, r.smoothing.cost_after, r.route().size());
     return 0;
-  } catch (const dqsd::io::InputError& e) {
+  } catch (const dqsd::io::InputError& e) {  // a bad file
+    std::fprintf(stderr, "autopilot: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // a bad in-memory value (world::require_valid)
     std::fprintf(stderr, "autopilot: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -10,6 +10,8 @@
 
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/plan/planner.hpp"
+#include "dqsd/world/option_ranges.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -265,6 +267,59 @@ TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
   write("island.geojson", kIsland);
   const std::string path = write("mapkey.yaml", std::string(kScenario) + "? [a, b]\n: 1\n");
   EXPECT_THROW(read_scenario(path), InputError);
+}
+
+}  // namespace
+}  // namespace dqsd::io
+
+namespace dqsd::io {
+namespace {
+
+// The ranges have one home (world/option_ranges): a scenario built in memory is refused with the
+// same key as its file would be.
+TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
+  expect_rejected(replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{name: sst, w_domain: -1}"),
+                  {"planner.w_domain", "-1", "must be in ["});
+  write("island.geojson", kIsland);
+  world::Scenario sc = read_scenario(write("ok.yaml", kScenario));
+  EXPECT_TRUE(world::validate(sc).empty());
+  sc.planner.w_domain = -1.0;
+  sc.colregs.safe_passing_m = 2.0 * sc.colregs.risk_dcpa_m;
+  sc.targets[0].length_m = 0.0;
+  const std::vector<world::OptionProblem> problems = world::validate(sc);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0].key, "planner.w_domain");
+  EXPECT_EQ(problems[0].value, "-1");
+  EXPECT_EQ(problems[1].key, "colregs.safe_passing_nm");
+  EXPECT_EQ(problems[2].key, "targets[0].length_m");
+  try {
+    plan::Planner planner(sc);
+    ADD_FAILURE() << "the planner accepted a negative weight";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("planner.w_domain = -1: must be in ["), std::string::npos) << what;
+    EXPECT_NE(what.find("targets[0].length_m = 0: must be > 0"), std::string::npos) << what;
+  }
+}
+
+TEST(OptionRanges, EveryShippedScenarioAndTheDefaultsAreValid) {
+  for (const auto& entry : fs::directory_iterator(DQSD_MAPS)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const world::Scenario sc = read_scenario(entry.path().string());
+    for (const auto& p : world::validate(sc)) ADD_FAILURE() << entry.path() << ": " << world::to_string(p);
+  }
+  // A unit that does not divide exactly (degrees) is not refused at its bound.
+  world::Scenario sc;
+  sc.own.speed_mps = 6.0;
+  sc.goal.radius_m = 500.0;
+  sc.own.ship.particulars.length_m = 100.0;
+  sc.own.ship.particulars.beam_m = 16.0;
+  sc.planner.evasive_rudder_rad = 45.0 * M_PI / 180.0;
+  sc.colregs.overtaking_sector_rad = M_PI;
+  EXPECT_TRUE(world::validate(sc).empty());
+  sc.planner.evasive_rudder_rad = 46.0 * M_PI / 180.0;
+  ASSERT_EQ(world::validate(sc).size(), 1u);
+  EXPECT_EQ(world::validate(sc)[0].key, "planner.evasive_rudder_deg");
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
 // Example: autopilot software calling dqsd as a library, with everything built in memory (no
-// files). Plans, sails part of the route, then replans with updated traffic. CI runs it; it exits
-// non-zero if any step fails.
+// files). Plans and smooths in one call (smooth/final_route.hpp), sails part of the route, then
+// replans with updated traffic. CI runs it; it exits non-zero if any step fails.
 #include <cmath>
 #include <cstdio>
 
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/smooth/final_route.hpp"
 
 int main() {
   using namespace dqsd;
@@ -29,10 +30,15 @@ int main() {
   s.planner.iterations = 30000;  // a repeatable budget; an autopilot would use the deadline
   s.planner.stop_at_first_solution = true;
 
+  // Plan, smooth and pick the route to sail within one deadline.
+  const smooth::FinalRoute route = smooth::plan_final_route(s, /*deadline_s=*/10.0);
+  std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m; smoothing: %s\n", plan::to_string(route.plan.status),
+              route.plan.length_m, route.plan.duration_s, route.min_clearance_m(), smooth::to_string(route.smoothing.status));
+  if (!route.has_route()) return 1;
+
+  // The planner itself, for replanning as the traffic changes.
   plan::Planner planner(s);
   const plan::PlanResult first = planner.plan(/*deadline_s=*/5.0);
-  std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n", plan::to_string(first.status),
-              first.length_m, first.duration_s, first.min_clearance_m);
   if (!first.has_route()) return 1;
 
   // Ten minutes later the ferry has altered course to the north-west.

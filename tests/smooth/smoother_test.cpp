@@ -2,6 +2,7 @@
 // reversals, re-simulation within L/10 of the NLP's knots, clear by the brute-force geometry; and
 // when it cannot do better, the planner's route comes back unchanged.
 #include "dqsd/smooth/smoother.hpp"
+#include "dqsd/smooth/final_route.hpp"
 
 #include <gtest/gtest.h>
 
@@ -183,6 +184,43 @@ TEST(Smoother, DisabledOrEmptyIsSkipped) {
   sc.smoothing.enabled = true;
   const world::World w2(sc);
   EXPECT_EQ(smooth(w2, {}).status, SmoothStatus::skipped);
+}
+
+}  // namespace
+}  // namespace dqsd::smooth
+
+namespace dqsd::smooth {
+namespace {
+
+// The facade gives what composing the planner and the smoother by hand gives (what dqsd plan did
+// before it), picks the smoothed route only when smoothing won, and refuses a bad scenario.
+TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
+  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  const FinalRoute fr = plan_final_route(sc, 60.0);
+  ASSERT_TRUE(fr.has_route());
+  plan::Planner planner(sc);
+  const plan::PlanResult by_hand = planner.plan(60.0 - std::min(sc.smoothing.time_s, 30.0));
+  const world::World w(planner.scenario());
+  const SmoothResult s = smooth(w, by_hand.trajectory);
+  ASSERT_EQ(by_hand.trajectory.size(), fr.plan.trajectory.size());
+  for (std::size_t i = 0; i < by_hand.trajectory.size(); ++i) {
+    EXPECT_EQ(by_hand.trajectory[i].state.x_W_m, fr.plan.trajectory[i].state.x_W_m);
+    EXPECT_EQ(by_hand.trajectory[i].state.y_W_m, fr.plan.trajectory[i].state.y_W_m);
+  }
+  EXPECT_EQ(s.status, fr.smoothing.status);
+  EXPECT_EQ(s.cost_after, fr.smoothing.cost_after);
+  EXPECT_EQ(fr.world->scenario().encounters.size(), planner.scenario().encounters.size());
+  if (fr.smoothed()) {
+    EXPECT_EQ(&fr.route(), &fr.smoothing.trajectory);
+    EXPECT_EQ(fr.cost(), fr.smoothing.cost_after);
+    EXPECT_LT(fr.cost(), fr.plan.cost);
+  } else {
+    EXPECT_EQ(&fr.route(), &fr.plan.trajectory);
+    EXPECT_EQ(fr.cost(), fr.plan.cost);
+  }
+  sc.smoothing.rounds = 0;
+  EXPECT_THROW(plan_final_route(sc, 60.0), std::invalid_argument);
+  EXPECT_THROW(plan_final_route(load("open-sea-crossing-port.yaml"), 0.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,39 @@
+#pragma once
+// One call for integrators: plan, smooth, and pick the route to sail, within one deadline. What
+// `dqsd plan` and `dqsd bench` do (they call it); an autopilot calls it too.
+#include <memory>
+
+#include "dqsd/plan/planner.hpp"
+#include "dqsd/smooth/smoother.hpp"
+#include "dqsd/world/world.hpp"
+
+namespace dqsd::smooth {
+
+struct FinalRoute {
+  plan::PlanResult plan;   ///< the planner's result: its route, guide, diagnostics
+  SmoothResult smoothing;  ///< status skipped when smoothing is off or there is no route
+  /// The world the route was planned and checked in (the scenario with the planner's encounters).
+  std::shared_ptr<const world::World> world;
+
+  bool has_route() const { return plan.has_route(); }
+  bool smoothed() const { return smoothing.status == SmoothStatus::smoothed; }
+  /// The route to sail: the smoothed one if smoothing won, else the planner's.
+  const plan::Trajectory& route() const { return smoothed() ? smoothing.trajectory : plan.trajectory; }
+  double cost() const { return smoothed() ? smoothing.cost_after : plan.cost; }
+  double min_clearance_m() const { return smoothed() ? smoothing.min_clearance_m : plan.min_clearance_m; }
+  double max_intrusion_degree() const { return smoothed() ? smoothing.max_intrusion_degree : plan.max_intrusion_degree; }
+};
+
+/// Plans (plan::Planner), smooths (smooth()) when the scenario enables it, and picks the route,
+/// all within deadline_s of wall-clock time: planning gets the deadline less the smoothing
+/// reserve, min(smoothing.time_s, deadline_s / 2); smoothing what is left of the deadline, at most
+/// smoothing.time_s. With a planner iteration budget both stages stop on their own counts (the
+/// same route on any machine) and the deadline only bounds the planner. The scenario is
+/// validated first (world::require_valid: std::invalid_argument naming every bad key).
+FinalRoute plan_final_route(world::Scenario scenario, double deadline_s);
+
+/// The deadline that gives planning `planning_s` and smoothing its own time_s (what `dqsd plan
+/// --time T` means: T for planning, then smoothing's time_s).
+double deadline_for(const world::Scenario& scenario, double planning_s);
+
+}  // namespace dqsd::smooth

@@ -1,0 +1,40 @@
+#include "dqsd/smooth/final_route.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "dqsd/world/option_ranges.hpp"
+
+namespace dqsd::smooth {
+
+double deadline_for(const world::Scenario& sc, double planning_s) {
+  return planning_s + (sc.smoothing.enabled ? sc.smoothing.time_s : 0.0);
+}
+
+FinalRoute plan_final_route(world::Scenario scenario, double deadline_s) {
+  if (!(deadline_s > 0.0)) throw std::invalid_argument("plan_final_route: the deadline must be > 0 s");
+  world::require_valid(scenario);
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  const bool smoothing_on = scenario.smoothing.enabled;
+  const double reserve = smoothing_on ? std::min(scenario.smoothing.time_s, 0.5 * deadline_s) : 0.0;
+  FinalRoute out;
+  plan::Planner planner(std::move(scenario));
+  out.plan = planner.plan(deadline_s - reserve);
+  world::Scenario checked = planner.scenario();  // with the encounters the planner classified
+  const double left = deadline_s - std::chrono::duration<double>(Clock::now() - t0).count();
+  checked.smoothing.time_s = std::max(1e-3, std::min(checked.smoothing.time_s, left));
+  out.world = std::make_shared<const world::World>(std::move(checked));
+  if (out.plan.has_route() && smoothing_on) {
+    out.smoothing = smooth(*out.world, out.plan.trajectory);
+    if (out.smoothing.status == SmoothStatus::skipped) out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
+  } else {
+    out.smoothing.trajectory = out.plan.trajectory;
+    out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
+    out.smoothing.rudder_reversals_before = out.smoothing.rudder_reversals_after = plan::rudder_reversals(out.plan.trajectory);
+  }
+  return out;
+}
+
+}  // namespace dqsd::smooth
