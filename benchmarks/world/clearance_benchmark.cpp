@@ -58,3 +58,31 @@ void BM_HullClear(benchmark::State& state) {
 BENCHMARK(BM_HullClear)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+namespace {
+
+// Replanning (issue #17): a world from scratch against one for new traffic that keeps the chart
+// geometry and the own ship model (World's sharing constructor), on the large map (867 convex
+// pieces, 24 targets); floor for the update: 5 ms.
+void BM_WorldFromScratchLarge(benchmark::State& state) {
+  const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
+  for (auto _ : state) {
+    const dqsd::world::World w(sc);
+    benchmark::DoNotOptimize(&w);
+  }
+}
+BENCHMARK(BM_WorldFromScratchLarge)->Unit(benchmark::kMillisecond);
+
+void BM_WorldNewTrafficLarge(benchmark::State& state) {
+  const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
+  const dqsd::world::World statics(sc);
+  dqsd::world::Scenario moved = sc;
+  for (auto& t : moved.targets) t.start_W += Eigen::Vector2d(100.0, -50.0);  // a minute of new AIS reports
+  for (auto _ : state) {
+    const dqsd::world::World w(moved, statics);
+    benchmark::DoNotOptimize(&w);
+  }
+}
+BENCHMARK(BM_WorldNewTrafficLarge)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -119,7 +119,7 @@ struct Planner::Impl {
     world::Scenario s = world->scenario();
     if (s.targets.empty() && s.encounters.empty()) return;
     s.encounters = colregs::classify_all(s, nominal);
-    world = make_world(s);
+    world = std::make_unique<world::World>(std::move(s), *world);  // the same chart: its geometry kept
   }
 };
 
@@ -741,7 +741,9 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   sc.targets = std::move(traffic);
   sc.own.start_W = {own.x_W_m, own.y_W_m};
   sc.own.heading_rad = own.psi_rad;
-  impl_->world = Impl::make_world(sc);
+  // Only the traffic and the own state changed: the chart geometry and the own ship model are
+  // kept (world::World's sharing constructor), the targets' domains rebuilt.
+  impl_->world = std::make_unique<world::World>(sc, *impl_->world);
   PlanResult fresh = impl_->solve(own, deadline_s);
   if (!remaining.empty()) {
     VerifyOptions vo;

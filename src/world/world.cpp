@@ -140,7 +140,42 @@ World::World(Scenario scenario, double hull_margin_m)
   if (!(hull_margin_m >= 0.0) || !std::isfinite(hull_margin_m)) {
     throw std::invalid_argument("hull margin must be finite and >= 0, got " + std::to_string(hull_margin_m));
   }
-  own_model_ = std::make_unique<DqsdModel>(ShipSubmodel(scenario_.own.ship));
+  own_model_ = std::make_shared<const DqsdModel>(ShipSubmodel(scenario_.own.ship));
+  const auto& p = scenario_.own.ship.particulars;
+  collision_ = std::make_shared<const CollisionWorld>(
+      scenario_.map, rectangle(p.length_m + 2.0 * hull_margin_m_, p.beam_m + 2.0 * hull_margin_m_));
+  build_traffic();
+}
+
+namespace {
+
+/// The same chart: the same areas in the same order with the same rings (what the decomposition
+/// was built from).
+bool same_map(const Map& a, const Map& b) {
+  if (a.polygons.size() != b.polygons.size()) return false;
+  for (std::size_t i = 0; i < a.polygons.size(); ++i) {
+    const MapPolygon &x = a.polygons[i], &y = b.polygons[i];
+    if (x.id != y.id || x.kind != y.kind || x.outer != y.outer || x.holes != y.holes) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+World::World(Scenario scenario, const World& statics)
+    : scenario_(std::move(scenario)), hull_margin_m_(statics.hull_margin_m_), own_model_(statics.own_model_),
+      collision_(statics.collision_) {
+  const auto &p = scenario_.own.ship.particulars, &q = statics.scenario_.own.ship.particulars;
+  if (p.name != q.name || p.length_m != q.length_m || p.beam_m != q.beam_m) {
+    throw std::invalid_argument("World: the own ship differs from the one the shared geometry was built for");
+  }
+  if (!same_map(scenario_.map, statics.scenario_.map)) {
+    throw std::invalid_argument("World: the map differs from the one the shared geometry was built for");
+  }
+  build_traffic();
+}
+
+void World::build_traffic() {
   std::map<std::string, std::shared_ptr<const DqsdModel>> by_ship;  // share a model per ship name
   for (const TargetShip& t : scenario_.targets) {
     if (!t.ship) {
@@ -163,9 +198,6 @@ World::World(Scenario scenario, double hull_margin_m)
     parts.reach_bound_m = kMaxZoom * std::max({parts.Q.fore_m, parts.Q.aft_m, parts.Q.starb_m, parts.Q.port_m});
     target_parts_.push_back(parts);
   }
-  const auto& p = scenario_.own.ship.particulars;
-  collision_ = std::make_unique<CollisionWorld>(
-      scenario_.map, rectangle(p.length_m + 2.0 * hull_margin_m_, p.beam_m + 2.0 * hull_margin_m_));
 }
 
 World::~World() = default;

@@ -131,3 +131,44 @@ TEST(World, MinFOverPolygonMatchesDenseSampling) {
 
 }  // namespace
 }  // namespace dqsd::world
+
+namespace dqsd::world {
+namespace {
+
+// Replanning's world: new traffic on the kept chart geometry answers every query as a world
+// built from scratch for the same scenario does, and a different chart or ship is refused.
+TEST(World, NewTrafficOnTheKeptGeometryAnswersAsAFreshWorld) {
+  Scenario s = open_sea_with({small_target("a", {3000, 200}, 0.0)});
+  s.map.polygons.push_back({"rock", AreaKind::land, {{5000, 400}, {5200, 400}, {5200, 600}, {5000, 600}}, {}});
+  const World base(s, 5.0);
+  Scenario moved = s;
+  moved.targets = {small_target("b", {3500, -150}, 1.0), small_target("c", {6000, 300}, 2.0)};
+  const World shared(moved, base);
+  const World fresh(moved, 5.0);
+  EXPECT_EQ(&shared.collision(), &base.collision());  // the geometry is the same object
+  EXPECT_DOUBLE_EQ(shared.hull_margin_m(), 5.0);
+  for (double x = 0.0; x <= 7000.0; x += 250.0) {
+    for (double y : {-400.0, 0.0, 350.0}) {
+      OwnPose pose;
+      pose.p_W = {x, y};
+      pose.psi_rad = 0.3;
+      pose.speed_mps = s.own.speed_mps;
+      pose.t_s = 60.0;
+      const ClearanceReport a = shared.query(pose), b = fresh.query(pose);
+      EXPECT_EQ(a.hull_contact, b.hull_contact);
+      EXPECT_EQ(a.min_clearance_m, b.min_clearance_m);
+      EXPECT_EQ(a.intrusions.size(), b.intrusions.size());
+      EXPECT_EQ(a.sum_of_degrees(), b.sum_of_degrees());
+      EXPECT_EQ(shared.hull_clear(pose), fresh.hull_clear(pose));
+    }
+  }
+  Scenario other_chart = moved;
+  other_chart.map.polygons.clear();
+  EXPECT_THROW(World(other_chart, base), std::invalid_argument);
+  Scenario other_ship = moved;
+  other_ship.own.ship.particulars.length_m += 1.0;
+  EXPECT_THROW(World(other_ship, base), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dqsd::world

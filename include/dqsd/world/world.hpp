@@ -51,6 +51,12 @@ class World {
   /// hull_margin_m inflates the own hull in hull_clear() on every side: a planner that checks
   /// states a distance d apart plans with d/2, so that the motion between checks stays clear.
   explicit World(Scenario scenario, double hull_margin_m = 0.0);
+  /// A world for an updated scenario that keeps `statics`'s chart geometry (the convex
+  /// decomposition and FCL tree) and own ship model, rebuilding only what the traffic, conditions
+  /// and encounters change: for replanning. The map, the own ship and the hull margin must be
+  /// those of `statics` (checked: std::invalid_argument otherwise). The two worlds share the
+  /// geometry's scratch objects, so use them from one thread.
+  World(Scenario scenario, const World& statics);
   ~World();
 
   const Scenario& scenario() const { return scenario_; }
@@ -80,15 +86,16 @@ class World {
  private:
   Scenario scenario_;
   double hull_margin_m_ = 0.0;
-  std::unique_ptr<DqsdModel> own_model_;
+  std::shared_ptr<const DqsdModel> own_model_;
   std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
-  std::unique_ptr<CollisionWorld> collision_;
+  std::shared_ptr<const CollisionWorld> collision_;
   struct TargetDomainParts {
     domain::Radii Q;             ///< before the zoom C
     double k = 1.0;
     double reach_bound_m = 0.0;  ///< max radius times the largest C: no intrusion beyond it
   };
   std::vector<TargetDomainParts> target_parts_;
+  void build_traffic();  ///< the targets' models and domain parts
   HumanSubmodel human_;
   CircumstanceSubmodel circumstance_;
 };
