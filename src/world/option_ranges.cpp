@@ -144,9 +144,11 @@ void check_section(const T& o, const std::vector<NumberOption<T>>& table, const 
     const double si = n.get(o);
     if (n.zero_derived && si == 0.0) continue;
     double v = si / n.to_si;
-    // Undo the unit's rounding at the bounds (20° -> rad -> 20.000000000000004°).
-    for (double bound : {n.lo, n.hi}) {
-      if (std::isfinite(bound) && std::abs(v - bound) <= 1e-9 * std::max(1.0, std::abs(bound))) v = bound;
+    // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
+    if (n.to_si != 1.0) {
+      for (double bound : {n.lo, n.hi}) {
+        if (std::isfinite(bound) && std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v))) v = bound;
+      }
     }
     if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole)) out->push_back({section + "." + n.key, number_text(v), *p});
   }
