@@ -3,7 +3,8 @@
 #include "dqsd/io/iso8601.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 namespace dqsd::io {
 
@@ -68,9 +69,10 @@ std::string iso8601_utc(double unix_s) {
   const long long d = doy - (153 * mp + 2) / 5 + 1;
   const long long m = mp < 10 ? mp + 3 : mp - 9;
   const long long y = yoe + era * 400 + (m <= 2 ? 1 : 0);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%04lld-%02lld-%02lldT%02lld:%02lld:%02lldZ", y, m, d, sod / 3600, (sod / 60) % 60, sod % 60);
-  return buf;
+  std::ostringstream o;
+  o << std::setfill('0') << std::setw(4) << y << '-' << std::setw(2) << m << '-' << std::setw(2) << d << 'T'
+    << std::setw(2) << sod / 3600 << ':' << std::setw(2) << (sod / 60) % 60 << ':' << std::setw(2) << sod % 60 << 'Z';
+  return o.str();
 }
 
 }  // namespace dqsd::io

@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "dqsd/io/input_error.hpp"
@@ -28,9 +30,9 @@ const char* kNamespace = "http://www.cirm.org/RTZ/1/1";
 const xmlChar* X(const char* s) { return reinterpret_cast<const xmlChar*>(s); }
 
 std::string number(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(decimals) << v;
+  return o.str();
 }
 
 /// A thin RAII wrapper of xmlTextWriter into a memory buffer; every call checked.
@@ -110,9 +112,9 @@ std::string route_rtz(const world::World& w, const plan::Trajectory& t, const Rt
     const world::GeoPoint g = sc.projection.to_geo(wps[i].p_W);
     x.start("waypoint");
     x.attr("id", std::to_string(i + 1));
-    char name[32];
-    std::snprintf(name, sizeof name, "WP%03zu", i + 1);
-    x.attr("name", name);
+    std::ostringstream name;
+    name << "WP" << std::setfill('0') << std::setw(3) << i + 1;
+    x.attr("name", name.str());
     // The schema's radius is 0-5 nm; a wider turn is written as 5.
     x.attr("radius", number(std::min(5.0, wps[i].turn_radius_m / units::kNauticalMile_m), 3));
     x.start("position");
