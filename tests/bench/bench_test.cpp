@@ -3,10 +3,8 @@
 // the ompl-demos package) into the database Planner Arena reads, the CSV has the runs, the summary
 // agrees with the CSV; and two shards merged equal the single run.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,28 +16,15 @@
 #include <vector>
 
 #include "dqsd/bench/bench.hpp"
+#include "run_command.hpp"
 #include "test_tier.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = dqsd::testing::CommandResult;
+Result sh(const std::string& cmd) { return dqsd::testing::run_command(cmd + " 2>&1"); }
 
 // Smoothing is 96 % of this benchmark's time (Release: 24 s with it, 1 s without); under the
 // sanitizers (fast tier) the runs are not smoothed: the smoother has its own tests there, and no

@@ -1,9 +1,7 @@
 // `dqsd ais` and `dqsd plan --ais` on the shipped sample (maps/ais/open-sea-traffic.nmea, written
 // by a Python encoder apart from dqsd), and their bad input.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,26 +10,12 @@
 #include <string>
 
 #include "../io/ais_encoder.hpp"
+#include "run_command.hpp"
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout (and stderr when asked)
-};
-
-CliRun run_dqsd(const std::string& args, bool with_stderr = true) {
-  const std::string cmd = std::string(DQSD_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CliRun = dqsd::testing::CommandResult;
+using dqsd::testing::run_dqsd;
 
 const std::string kSample = std::string(DQSD_MAPS) + "/ais/open-sea-traffic.nmea";
 const std::string kScenario = std::string(DQSD_MAPS) + "/open-sea-crossing-starboard.yaml";

@@ -2,14 +2,14 @@
 // code 2 (1 where it is a valid problem without a route), a message naming the file, the key and
 // the value, and no output files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "run_command.hpp"
 
 namespace {
 
@@ -120,22 +120,8 @@ std::vector<Case> cases() {
   return c;
 }
 
-struct CliResult {
-  int code = -1;
-  std::string out;
-};
-
-CliResult run(const std::string& args) {
-  CliResult r;
-  FILE* pipe = popen((std::string(DQSD_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CliResult = dqsd::testing::CommandResult;
+CliResult run(const std::string& args) { return dqsd::testing::run_dqsd(args); }
 
 fs::path write_case(const Case& c) {
   const fs::path dir = fs::temp_directory_path() / ("dqsd_bad_input_" + c.name);

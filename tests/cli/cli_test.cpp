@@ -1,8 +1,6 @@
 // The dqsd executable: golden keys, exit codes and messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,25 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "run_command.hpp"
+
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun run_dqsd(const std::string& args) {
-  const std::string cmd = std::string(DQSD_BINARY) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CliRun = dqsd::testing::CommandResult;
+using dqsd::testing::run_dqsd;
 
 TEST(CliDomain, JsonHasExactlyTheDocumentedKeys) {
   const CliRun r = run_dqsd("domain --speed-kn 16 --rudder-deg 35 --json");

@@ -42,24 +42,36 @@ class AisBits {
   std::vector<int> bits_;
 };
 
-/// "!AIVDM,1,1,,A,<payload>,<fill>*hh" (or AIVDO), optionally with a tag block carrying c:time.
-inline std::string ais_sentence(const AisBits& bits, bool own = false, long long tag_time = -1) {
-  int fill = 0;
-  const std::string body = std::string(own ? "AIVDO" : "AIVDM") + ",1,1,,A," + bits.payload(&fill) + "," + std::to_string(fill);
+/// body + "*hh": the NMEA checksum (XOR of the body's characters) in hex.
+inline std::string with_checksum(const std::string& body) {
   unsigned cs = 0;
   for (char c : body) cs ^= static_cast<unsigned char>(c);
   char tail[8];
   std::snprintf(tail, sizeof tail, "*%02X", cs);
-  std::string line = "!" + body + tail;
-  if (tag_time >= 0) {
-    const std::string tag = "c:" + std::to_string(tag_time);
-    unsigned tcs = 0;
-    for (char c : tag) tcs ^= static_cast<unsigned char>(c);
-    char ttail[8];
-    std::snprintf(ttail, sizeof ttail, "*%02X", tcs);
-    line = "\\" + tag + ttail + "\\" + line;
+  return body + tail;
+}
+
+/// "!AIVDM,1,1,,A,<payload>,<fill>*hh" (or AIVDO), optionally with a tag block carrying c:time.
+inline std::string ais_sentence(const AisBits& bits, bool own = false, long long tag_time = -1) {
+  int fill = 0;
+  const std::string line =
+      "!" + with_checksum(std::string(own ? "AIVDO" : "AIVDM") + ",1,1,,A," + bits.payload(&fill) + "," + std::to_string(fill));
+  return tag_time < 0 ? line : "\\" + with_checksum("c:" + std::to_string(tag_time)) + "\\" + line;
+}
+
+/// The message in parts of at most `chars` payload characters, sequential id `seq`, as a
+/// transponder sends a long message (the fill bits on the last part).
+inline std::vector<std::string> ais_sentences(const AisBits& bits, int seq, std::size_t chars = 60) {
+  int fill = 0;
+  const std::string payload = bits.payload(&fill);
+  const std::size_t parts = (payload.size() + chars - 1) / chars;
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < parts; ++i) {
+    out.push_back("!" + with_checksum("AIVDM," + std::to_string(parts) + "," + std::to_string(i + 1) + "," +
+                                      std::to_string(seq) + ",A," + payload.substr(i * chars, chars) + "," +
+                                      std::to_string(i + 1 == parts ? fill : 0)));
   }
-  return line;
+  return out;
 }
 
 /// A class A position report (type 1) in AIS units: SOG in 0.1 kn (1023 n/a), position in

@@ -287,19 +287,10 @@ TEST(AisTargets, DeadReckonedAtCogAndSogWithSizesFromTheStaticReport) {
   r.heading = 90;
   AisTraffic traffic;
   traffic.feed(at(r, kT0));
-  const testing::AisBits s5 = testing::type5_bits(563000001, "PACIFIC STAR", 150, 50, 12, 20);
-  int fill = 0;
-  const std::string payload = s5.payload(&fill);
-  // Split the 71-character type 5 over two sentences, as a transponder would.
-  for (int part = 1; part <= 2; ++part) {
-    const std::string chunk = part == 1 ? payload.substr(0, 60) : payload.substr(60);
-    const std::string body = "AIVDM,2," + std::to_string(part) + ",3,A," + chunk + "," + std::to_string(part == 2 ? fill : 0);
-    unsigned cs = 0;
-    for (char c : body) cs ^= static_cast<unsigned char>(c);
-    char tail[8];
-    std::snprintf(tail, sizeof tail, "*%02X", cs);
-    traffic.feed("!" + body + tail);
-  }
+  // The 71-character type 5 in two sentences, as a transponder sends it.
+  const auto parts = testing::ais_sentences(testing::type5_bits(563000001, "PACIFIC STAR", 150, 50, 12, 20), 3);
+  ASSERT_EQ(parts.size(), 2u);
+  for (const std::string& line : parts) traffic.feed(line);
   AisTargetOptions o;
   o.planning_time_unix_s = kT0 + 60.0;
   AisTargetCounts c;
