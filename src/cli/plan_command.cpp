@@ -72,20 +72,20 @@ int run(const PlanOptions& o) {
   if (o.no_smooth) sc.smoothing.enabled = false;
   if (o.first_solution) sc.planner.stop_at_first_solution = true;
   std::optional<io::AisTargetCounts> ais;
+  const io::AisTargetOptions ais_options = ais_target_options(o.ais_targets, "ais-");
   if (!o.ais.empty()) {
-    const io::AisTargetOptions options = ais_target_options(o.ais_targets, "ais-");
-    ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), options, o.ais_replace, o.ais);
-  } else if (o.ais_replace || !o.ais_targets.time.empty()) {
+    ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), ais_options, o.ais_replace, o.ais);
+  } else if (o.ais_replace || ais_options.planning_time_unix_s) {
     throw UsageError("--ais-replace and --ais-time need --ais FILE");
   }
-  double departure_unix_s = std::floor(
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
-  if (!o.departure.empty() || !o.ais_targets.time.empty()) {
-    const std::string& when = o.departure.empty() ? o.ais_targets.time : o.departure;
-    const std::optional<double> t = io::parse_iso8601_utc(when);
-    if (!t) throw UsageError("--departure = '" + when + "': expected ISO 8601 like 2026-12-15T21:30:00Z");
-    departure_unix_s = *t;
+  // The RTZ schedule's ETD: --departure, else the AIS planning time, else now.
+  std::optional<double> departure = ais_options.planning_time_unix_s;
+  if (!o.departure.empty()) {
+    departure = io::parse_iso8601_utc(o.departure);
+    if (!departure) throw UsageError("--departure = '" + o.departure + "': expected ISO 8601 like 2026-12-15T21:30:00Z");
   }
+  const double departure_unix_s = departure.value_or(
+      std::floor(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()));
   const std::string name = sc.name;
   const double deadline = sc.planner.time_s;
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
