@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../io/ais_encoder.hpp"
+#include "dqsd/world/geo.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -35,10 +36,13 @@ TEST(CliAis, ListsTheSampleVesselsAndWhatWasSkipped) {
   for (const auto& t : j["targets"]) {
     if (t["id"] != "STRAITS PIONEER (563000200)") continue;
     pioneer = true;
-    // Reported 30 s before the planning time at 12 kn westward, from 1.2669959 N,
-    // 103.8582413 E + 30 s of its run: dead-reckoned back onto the scenario's own target position.
-    EXPECT_NEAR(t["north_m"].get<double>(), 7400.0, 15.0);
-    EXPECT_NEAR(t["east_m"].get<double>(), 6480.0, 15.0);
+    // Reported 30 s before the planning time at 12 kn westward, from 30 s of its run east of the
+    // scenario's own target (1.2669959 N, 103.8582413 E): dead-reckoned back onto that position,
+    // to the encoder's rounding (1/600000°, 0.19 m) and its flat-earth offset (below 0.1 m).
+    const Eigen::Vector2d expected =
+        dqsd::world::LocalProjection({1.2, 103.8}).to_local({1.2669959, 103.8582413});
+    EXPECT_NEAR(t["north_m"].get<double>(), expected.x(), 0.5);
+    EXPECT_NEAR(t["east_m"].get<double>(), expected.y(), 0.5);
     EXPECT_DOUBLE_EQ(t["length_m"].get<double>(), 180.0);
     EXPECT_DOUBLE_EQ(t["beam_m"].get<double>(), 30.0);
     EXPECT_NEAR(t["course_deg"].get<double>(), 270.0, 1e-9);
