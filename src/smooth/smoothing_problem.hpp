@@ -119,22 +119,18 @@ T smooth_hinge(const T& a) {
 }
 
 /// The hull rectangle's support along n at heading ψ, smoothed: (L/2)|n·e_fore| + (B/2)|n·e_starb|
-/// with |·| as smooth_abs. It depends on ψ alone, so its jet is the chain rule on ψ's jet with the
-/// closed-form derivatives below (A = n·e_fore, C = n·e_starb: A' = C, C' = -A; S(a) = sqrt(a² + ε²),
-/// S' = a/S, S'' = ε²/S³), far cheaper than products of 7-input jets.
-inline double hull_support(const Eigen::Vector2d& n, double psi, double L2, double B2) {
-  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
-  return L2 * smooth_abs(A) + B2 * smooth_abs(C);
-}
-inline double hull_support_d1(const Eigen::Vector2d& n, double psi, double L2, double B2) {
-  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
-  return L2 * (A / smooth_abs(A)) * C - B2 * (C / smooth_abs(C)) * A;
-}
-inline double hull_support_d2(const Eigen::Vector2d& n, double psi, double L2, double B2) {
-  const double A = n.x() * std::cos(psi) + n.y() * std::sin(psi), C = -n.x() * std::sin(psi) + n.y() * std::cos(psi);
+/// with |·| as smooth_abs, and its first two derivatives in ψ. It depends on ψ alone, so its jet
+/// is the chain rule on ψ's jet, far cheaper than products of 7-input jets. With A = n·e_fore,
+/// C = n·e_starb: A' = C, C' = -A; S(a) = sqrt(a² + ε²), S' = a/S, S'' = ε²/S³, so
+/// (S(A))'' = S''(A) A'² + S'(A) A'' with A'' = -A, and likewise for C with C'' = -C.
+struct HullSupport {
+  double value, d1, d2;
+};
+inline HullSupport hull_support(const Eigen::Vector2d& n, double cos_psi, double sin_psi, double L2, double B2) {
+  const double A = n.x() * cos_psi + n.y() * sin_psi, C = -n.x() * sin_psi + n.y() * cos_psi;
   const double e2 = kSmoothAbsEpsilon * kSmoothAbsEpsilon, SA = smooth_abs(A), SC = smooth_abs(C);
-  // (S(A))'' = S''(A) A'² + S'(A) A'' with A'' = -A; likewise for C with C' = -A, C'' = -C.
-  return L2 * (e2 / (SA * SA * SA) * C * C - A * A / SA) + B2 * (e2 / (SC * SC * SC) * A * A - C * C / SC);
+  return {L2 * SA + B2 * SC, L2 * (A / SA) * C - B2 * (C / SC) * A,
+          L2 * (e2 / (SA * SA * SA) * C * C - A * A / SA) + B2 * (e2 / (SC * SC * SC) * A * A - C * C / SC)};
 }
 
 /// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed; inv_rudder is
@@ -278,11 +274,10 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     // The sub-point at time t0 + (k + (i+1)/m) h.
     const T t = P.t0_s + h * (k + (i + 1.0) / m);
     const SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-    const double psi = value_of(s[2]);
+    const double psi = value_of(s[2]), cos_psi = std::cos(psi), sin_psi = std::sin(psi);
     for (const HalfPlane& hp : sp.planes) {
-      const double support = hull_support(hp.n_W, psi, L2, B2);
-      const double d1 = hull_support_d1(hp.n_W, psi, L2, B2), d2 = hull_support_d2(hp.n_W, psi, L2, B2);
-      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - apply(s[2], support, d1, d2) -
+      const HullSupport hull = hull_support(hp.n_W, cos_psi, sin_psi, L2, B2);
+      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - apply(s[2], hull.value, hull.d1, hull.d2) -
                      (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
       planes[plane++] = lift(rest) + hp.n_W.x() * x0 + hp.n_W.y() * y0;
     }
