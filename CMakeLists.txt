@@ -15,6 +15,13 @@ option(DQSD_WERROR "Treat warnings as errors" OFF)
 option(DQSD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DQSD_TSAN "Build with ThreadSanitizer (for the thread tests)" OFF)
 option(DQSD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+option(DQSD_BUILD_PYTHON "Build the Python module (pybind11, src/python)" OFF)
+if(DQSD_BUILD_PYTHON)
+  # The layers' static libraries are linked into a shared Python extension.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+endif()
 
 # Warnings for the project's own targets only (third-party headers are included as SYSTEM).
 add_library(dqsd_warnings INTERFACE)
@@ -44,6 +51,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo cairo-svg)
 
 add_subdirectory(src)
+if(DQSD_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(DQSD_BUILD_TESTS)
   enable_testing()

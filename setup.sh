@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # dqsd set-up for a fresh Debian 12 machine.
 #   ./setup.sh          install the Debian packages, build (Release) and run the main job
-#   ./setup.sh test     install, build with warnings as errors, and run the test suite (CTest)
+#   ./setup.sh test     install, build with warnings as errors, and run the test suite (CTest:
+#                       the C++ tests and the Python module's pytest suite)
 #   ./setup.sh deps     install the Debian packages only
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -13,6 +14,7 @@ PACKAGES=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgeographiclib-dev libgeos-dev libcairo2-dev libxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev ompl-demos
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -36,8 +38,9 @@ case "$mode" in
     ./build/dqsd plan
     ;;
   test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=ON -DDQSD_BUILD_BENCHMARKS=ON \
-      -DDQSD_WERROR=ON
+    # The Python module is built for Debian's interpreter, where python3-numpy and python3-pytest are.
+    cmake -S . -B build -DPython3_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -DDQSD_BUILD_TESTS=ON -DDQSD_BUILD_BENCHMARKS=ON \
+      -DDQSD_BUILD_PYTHON=ON -DDQSD_WERROR=ON
     cmake --build build -j"$jobs"
     ctest --test-dir build --output-on-failure -j"$jobs"
     ;;

@@ -21,3 +21,6 @@ target_link_libraries(guide_benchmark PRIVATE dqsd_io benchmark::benchmark_main 
 target_compile_definitions(guide_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 add_executable(ais_benchmark io/ais_benchmark.cpp)
 target_link_libraries(ais_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
+add_executable(receding_horizon_benchmark planner/receding_horizon_benchmark.cpp)
+target_link_libraries(receding_horizon_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
+target_compile_definitions(receding_horizon_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

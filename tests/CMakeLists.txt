@@ -43,3 +43,11 @@ dqsd_test(bench_tests bench/bench_test.cpp)
 target_link_libraries(bench_tests PRIVATE dqsd_bench)
 add_dependencies(bench_tests dqsd)
 set_tests_properties(${bench_tests_TESTS} PROPERTIES TIMEOUT 1200)
+if(DQSD_BUILD_PYTHON)
+  # The Python module's suite (pytest), against the module just built and the shipped maps.
+  add_test(NAME python_bindings
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_bindings PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;DQSD_MAPS=${PROJECT_SOURCE_DIR}/maps"
+    TIMEOUT 600)
+endif()

@@ -106,211 +106,159 @@ void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& t
   }
 }
 
-world::Scenario read_scenario_unchecked(const std::string& path);
-}  // namespace
+/// What the own-ship section gives besides the ship: the start as written, in the file's units.
+struct OwnStart {
+  world::GeoPoint geo;
+  double heading_deg = 0.0;
+  double speed_kn = 0.0;
+};
 
-world::Scenario read_scenario(const std::string& path) {
-  try {
-    return read_scenario_unchecked(path);
-  } catch (const YAML::Exception& e) {
-    // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
-    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "unexpected YAML content: " + e.msg);
-  }
-}
-
-namespace {
-world::Scenario read_scenario_unchecked(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "not valid YAML: " + e.msg);
-  }
-  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  Mapping top(root, path, "");
-  world::Scenario sc;
-  sc.source = path;
-  sc.name = top.text("name");
-
-  // Own ship first: the default origin is its start.
+OwnStart read_own_ship(Mapping& top, const std::string& path, const std::filesystem::path& dir,
+                       world::OwnShip& own_ship) {
   Mapping own = top.child("own_ship");
-  sc.own.ship = ship_from(own, dir, ship::default_preset_name());
+  own_ship.ship = ship_from(own, dir, ship::default_preset_name());
   Mapping start = own.child("start");
-  const world::GeoPoint start_geo = geo_point(start);
-  const double heading_deg = start.number("heading_deg");
-  const double speed_kn = start.number("speed_kn");
-  if (speed_kn <= 0.0 || speed_kn > 50.0) start.fail("speed_kn", "must be in (0, 50] kn");
+  OwnStart s;
+  s.geo = geo_point(start);
+  s.heading_deg = start.number("heading_deg");
+  s.speed_kn = start.number("speed_kn");
+  if (s.speed_kn <= 0.0 || s.speed_kn > 50.0) start.fail("speed_kn", "must be in (0, 50] kn");
   start.finish();
   if (own.has("navigator")) {
-    sc.own.navigator = navigator(own.get("navigator"), path, "own_ship.navigator");
+    own_ship.navigator = navigator(own.get("navigator"), path, "own_ship.navigator");
   } else {
-    sc.own.navigator.entries.push_back({0.0, NavigatorState{}});
+    own_ship.navigator.entries.push_back({0.0, NavigatorState{}});
   }
   if (own.has("mmsi")) {  // the own ship's AIS identity, so that its own reports are not a target
     const double mmsi = own.in_range("mmsi", 1.0, 999999999.0);
     if (mmsi != std::floor(mmsi)) own.fail("mmsi", "must be a whole number (9 digits)");
-    sc.own.mmsi = static_cast<std::uint32_t>(mmsi);
+    own_ship.mmsi = static_cast<std::uint32_t>(mmsi);
   }
   own.finish();
+  return s;
+}
 
-  world::GeoPoint origin = start_geo;
-  if (top.has("origin")) {
-    Mapping o = top.child("origin");
-    origin = geo_point(o);
-    o.finish();
+void read_conditions(Mapping& c, const std::string& path, world::Scenario& sc) {
+  world::ConditionField& f = sc.conditions;
+  if (c.has("visibility")) f.base.visibility = c.in_range("visibility", 0.0, 1.0);
+  if (c.has("wind")) f.base.wind = c.in_range("wind", 0.0, 1.0);
+  if (c.has("wave")) f.base.wave = c.in_range("wave", 0.0, 1.0);
+  if (c.has("congestion")) {
+    const YAML::Node n = c.get("congestion");
+    if (n.IsScalar() && n.Scalar() == "auto") {
+      f.congestion_auto = true;
+    } else {
+      f.base.congestion = c.in_range("congestion", 0.0, 1.0);
+    }
   }
-  sc.projection = world::LocalProjection(origin);
-  sc.own.start_W = sc.projection.to_local(start_geo);
-  sc.own.heading_rad = heading_deg * kDeg;
-  sc.own.speed_mps = speed_kn * kKnot;
-
-  if (top.has("map")) {
-    const std::string map_path = (dir / top.text("map")).string();
-    if (!std::filesystem::exists(map_path)) {
-      top.fail("map", "map file not found: " + map_path);
-    }
-    sc.map = read_geojson_map(map_path, sc.projection);
-  }
-
-  Mapping goal = top.child("goal");
-  sc.goal.p_W = sc.projection.to_local(geo_point(goal));
-  sc.goal.radius_m = goal.positive("radius_m");
-  goal.finish();
-
-  if (top.has("conditions")) {
-    Mapping c = top.child("conditions");
-    world::ConditionField& f = sc.conditions;
-    if (c.has("visibility")) f.base.visibility = c.in_range("visibility", 0.0, 1.0);
-    if (c.has("wind")) f.base.wind = c.in_range("wind", 0.0, 1.0);
-    if (c.has("wave")) f.base.wave = c.in_range("wave", 0.0, 1.0);
-    if (c.has("congestion")) {
-      const YAML::Node n = c.get("congestion");
-      if (n.IsScalar() && n.Scalar() == "auto") {
-        f.congestion_auto = true;
-      } else {
-        f.base.congestion = c.in_range("congestion", 0.0, 1.0);
-      }
-    }
-    if (c.has("schedule")) {
-      const YAML::Node list = c.sequence("schedule");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        Mapping e(list[i], path, "conditions.schedule[" + std::to_string(i) + "]");
-        world::ConditionChange change;
-        change.t_s = e.number("t_s");
-        read_override(e, change.values);
-        e.finish();
-        f.schedule.push_back(change);
-      }
-    }
-    if (c.has("zones")) {
-      const YAML::Node list = c.sequence("zones");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const std::string at = "conditions.zones[" + std::to_string(i) + "]";
-        Mapping z(list[i], path, at);
-        world::ConditionZone zone;
-        zone.name = z.text("name");
-        zone.polygon_W = lonlat_polygon(z.get("polygon"), path, at + ".polygon", sc.projection);
-        read_override(z, zone.values);
-        z.finish();
-        f.zones.push_back(zone);
-      }
-    }
-    c.finish();
-  }
-
-  if (top.has("targets")) {
-    const YAML::Node list = top.sequence("targets");
+  if (c.has("schedule")) {
+    const YAML::Node list = c.sequence("schedule");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string at = "targets[" + std::to_string(i) + "]";
-      Mapping t(list[i], path, at);
-      world::TargetShip target;
-      target.id = t.text("id");
-      for (const auto& other : sc.targets) {
-        if (other.id == target.id) t.fail("id", "duplicate target id");
-      }
-      if (t.has("preset") || t.has("ship_file")) target.ship = ship_from(t, dir, "");
-      Mapping pos = t.child("position");
-      target.start_W = sc.projection.to_local(geo_point(pos));
-      pos.finish();
-      target.speed_mps = t.in_range("speed_kn", 0.0, 50.0) * kKnot;
-      const bool has_course = t.has("course_deg"), has_waypoints = t.has("waypoints");
-      if (has_course == has_waypoints) t.fail("course_deg", "give exactly one of course_deg and waypoints");
-      if (has_course) target.course_rad = t.number("course_deg") * kDeg;
-      if (has_waypoints) {
-        const YAML::Node wps = t.sequence("waypoints");
-        target.waypoints_W.push_back(target.start_W);
-        for (std::size_t w = 0; w < wps.size(); ++w) {
-          Mapping wp(wps[w], path, at + ".waypoints[" + std::to_string(w) + "]");
-          target.waypoints_W.push_back(sc.projection.to_local(geo_point(wp)));
-          wp.finish();
-        }
-        if (wps.size() == 0) t.fail("waypoints", "needs at least one waypoint");
-      }
-      if (target.ship) {
-        target.length_m = target.ship->particulars.length_m;
-        target.beam_m = target.ship->particulars.beam_m;
-        if (t.has("length_m")) target.length_m = t.positive("length_m");
-        if (t.has("beam_m")) target.beam_m = t.positive("beam_m");
-      } else {
-        target.length_m = t.positive("length_m");
-        target.beam_m = t.positive("beam_m");
-      }
-      if (t.has("navigator")) {
-        Mapping n = t.child("navigator");
-        target.navigator = navigator_values(n);
-        n.finish();
-      }
-      t.finish();
-      sc.targets.push_back(target);
+      Mapping e(list[i], path, "conditions.schedule[" + std::to_string(i) + "]");
+      world::ConditionChange change;
+      change.t_s = e.number("t_s");
+      read_override(e, change.values);
+      e.finish();
+      f.schedule.push_back(change);
     }
   }
+  if (c.has("zones")) {
+    const YAML::Node list = c.sequence("zones");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "conditions.zones[" + std::to_string(i) + "]";
+      Mapping z(list[i], path, at);
+      world::ConditionZone zone;
+      zone.name = z.text("name");
+      zone.polygon_W = lonlat_polygon(z.get("polygon"), path, at + ".polygon", sc.projection);
+      read_override(z, zone.values);
+      z.finish();
+      f.zones.push_back(zone);
+    }
+  }
+}
 
-  if (top.has("planner")) {
-    Mapping p = top.child("planner");
-    world::PlannerOptions& o = sc.planner;
-    if (p.has("name")) o.name = p.text("name");
-    read_numbers(p, &o, world::planner_number_options());
-    if (p.has("stop_at_first_solution")) o.stop_at_first_solution = p.boolean("stop_at_first_solution");
-    if (p.has("domain")) {
-      const std::string d = p.text("domain");
-      if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
-      o.domain_hard = d == "hard";
+world::TargetShip read_target(Mapping& t, const std::string& path, const std::string& at,
+                              const std::filesystem::path& dir, const world::Scenario& sc) {
+  world::TargetShip target;
+  target.id = t.text("id");
+  for (const auto& other : sc.targets) {
+    if (other.id == target.id) t.fail("id", "duplicate target id");
+  }
+  if (t.has("preset") || t.has("ship_file")) target.ship = ship_from(t, dir, "");
+  Mapping pos = t.child("position");
+  target.start_W = sc.projection.to_local(geo_point(pos));
+  pos.finish();
+  target.speed_mps = t.in_range("speed_kn", 0.0, 50.0) * kKnot;
+  const bool has_course = t.has("course_deg"), has_waypoints = t.has("waypoints");
+  if (has_course == has_waypoints) t.fail("course_deg", "give exactly one of course_deg and waypoints");
+  if (has_course) target.course_rad = t.number("course_deg") * kDeg;
+  if (has_waypoints) {
+    const YAML::Node wps = t.sequence("waypoints");
+    target.waypoints_W.push_back(target.start_W);
+    for (std::size_t w = 0; w < wps.size(); ++w) {
+      Mapping wp(wps[w], path, at + ".waypoints[" + std::to_string(w) + "]");
+      target.waypoints_W.push_back(sc.projection.to_local(geo_point(wp)));
+      wp.finish();
     }
-    if (p.has("control")) {
-      const std::string c = p.text("control");
-      if (c != "course" && c != "rudder") p.fail("control", "expected course or rudder");
-      o.control = c == "course" ? world::ControlMode::course : world::ControlMode::rudder;
-    }
-    if (p.has("guide")) o.guide = p.boolean("guide");
-    if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
-    p.finish();
+    if (wps.size() == 0) t.fail("waypoints", "needs at least one waypoint");
   }
-  if (top.has("colregs")) {
-    Mapping c = top.child("colregs");
-    world::ColregsOptions& o = sc.colregs;
-    if (c.has("costs")) o.costs = c.boolean("costs");
-    read_numbers(c, &o, world::colregs_number_options());
-    for (const world::OptionProblem& pr : world::colregs_relation_problems(o)) c.fail(pr.key, pr.problem);
-    c.finish();
+  if (target.ship) {
+    target.length_m = target.ship->particulars.length_m;
+    target.beam_m = target.ship->particulars.beam_m;
+    if (t.has("length_m")) target.length_m = t.positive("length_m");
+    if (t.has("beam_m")) target.beam_m = t.positive("beam_m");
+  } else {
+    target.length_m = t.positive("length_m");
+    target.beam_m = t.positive("beam_m");
   }
-  if (top.has("smoothing")) {
-    Mapping s = top.child("smoothing");
-    world::SmoothingOptions& o = sc.smoothing;
-    if (s.has("enabled")) o.enabled = s.boolean("enabled");
-    read_numbers(s, &o, world::smoothing_number_options());
-    s.finish();
+  if (t.has("navigator")) {
+    Mapping n = t.child("navigator");
+    target.navigator = navigator_values(n);
+    n.finish();
   }
-  top.finish();
+  t.finish();
+  return target;
+}
 
-  // Start and goal must be in open water.
+void read_planner(Mapping& p, world::PlannerOptions& o) {
+  if (p.has("name")) o.name = p.text("name");
+  read_numbers(p, &o, world::planner_number_options());
+  if (p.has("stop_at_first_solution")) o.stop_at_first_solution = p.boolean("stop_at_first_solution");
+  if (p.has("domain")) {
+    const std::string d = p.text("domain");
+    if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
+    o.domain_hard = d == "hard";
+  }
+  if (p.has("control")) {
+    const std::string c = p.text("control");
+    if (c != "course" && c != "rudder") p.fail("control", "expected course or rudder");
+    o.control = c == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+  }
+  if (p.has("guide")) o.guide = p.boolean("guide");
+  if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
+}
+
+void read_colregs(Mapping& c, world::ColregsOptions& o) {
+  if (c.has("costs")) o.costs = c.boolean("costs");
+  read_numbers(c, &o, world::colregs_number_options());
+  for (const world::OptionProblem& pr : world::colregs_relation_problems(o)) c.fail(pr.key, pr.problem);
+}
+
+void read_smoothing(Mapping& s, world::SmoothingOptions& o) {
+  if (s.has("enabled")) o.enabled = s.boolean("enabled");
+  read_numbers(s, &o, world::smoothing_number_options());
+}
+
+/// Start and goal must be in open water, and clear of the target ships at t = 0.
+void check_start_and_goal(const YAML::Node& root, const std::string& path, const world::GeoPoint& start_geo,
+                          const world::Scenario& sc) {
+  const std::string start_text = std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg);
   const auto& part = sc.own.ship.particulars;
   const domain::Polygon hull =
       domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m), sc.own.start_W, sc.own.heading_rad);
   for (const auto& area : sc.map.polygons) {
     if (world::overlaps(hull, area)) {
-      throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
-                       std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg),
+      throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start", start_text,
                        std::string("the own hull at the start touches ") + world::to_string(area.kind) +
                            " '" + area.id + "'");
     }
@@ -326,12 +274,103 @@ world::Scenario read_scenario_unchecked(const std::string& path) {
     const std::optional<world::TargetConflict> conflict = world::target_conflict(sc, t);
     if (!conflict) continue;
     if (conflict->at_goal) throw InputError(path, Mapping::line(root["goal"]), "goal", "", conflict->problem);
-    throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start",
-                     std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg), conflict->problem);
+    throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start", start_text,
+                     conflict->problem);
   }
+}
+
+/// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map
+/// and ship files.
+world::Scenario scenario_from(const YAML::Node& root, const std::string& path, const std::filesystem::path& dir) {
+  Mapping top(root, path, "");
+  world::Scenario sc;
+  sc.source = path;
+  sc.name = top.text("name");
+
+  // Own ship first: the default origin is its start.
+  const OwnStart start = read_own_ship(top, path, dir, sc.own);
+  world::GeoPoint origin = start.geo;
+  if (top.has("origin")) {
+    Mapping o = top.child("origin");
+    origin = geo_point(o);
+    o.finish();
+  }
+  sc.projection = world::LocalProjection(origin);
+  sc.own.start_W = sc.projection.to_local(start.geo);
+  sc.own.heading_rad = start.heading_deg * kDeg;
+  sc.own.speed_mps = start.speed_kn * kKnot;
+
+  if (top.has("map")) {
+    const std::string map_path = (dir / top.text("map")).string();
+    if (!std::filesystem::exists(map_path)) top.fail("map", "map file not found: " + map_path);
+    sc.map = read_geojson_map(map_path, sc.projection);
+  }
+
+  Mapping goal = top.child("goal");
+  sc.goal.p_W = sc.projection.to_local(geo_point(goal));
+  sc.goal.radius_m = goal.positive("radius_m");
+  goal.finish();
+
+  if (top.has("conditions")) {
+    Mapping c = top.child("conditions");
+    read_conditions(c, path, sc);
+    c.finish();
+  }
+  if (top.has("targets")) {
+    const YAML::Node list = top.sequence("targets");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "targets[" + std::to_string(i) + "]";
+      Mapping t(list[i], path, at);
+      sc.targets.push_back(read_target(t, path, at, dir, sc));
+    }
+  }
+  if (top.has("planner")) {
+    Mapping p = top.child("planner");
+    read_planner(p, sc.planner);
+    p.finish();
+  }
+  if (top.has("colregs")) {
+    Mapping c = top.child("colregs");
+    read_colregs(c, sc.colregs);
+    c.finish();
+  }
+  if (top.has("smoothing")) {
+    Mapping s = top.child("smoothing");
+    read_smoothing(s, sc.smoothing);
+    s.finish();
+  }
+  top.finish();
+  check_start_and_goal(root, path, start.geo, sc);
   return sc;
 }
 
+/// Runs a reading step and returns what it returns, turning yaml-cpp's own exceptions into
+/// InputError for `path`.
+template <class F>
+auto reporting_yaml_errors(const std::string& path, const std::string& what, F&& f) {
+  try {
+    return f();
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", what + e.msg);
+  }
+}
+
 }  // namespace
+
+world::Scenario read_scenario(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
+  const YAML::Node root = reporting_yaml_errors(path, "not valid YAML: ", [&] { return YAML::LoadFile(path); });
+  // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
+  return reporting_yaml_errors(path, "unexpected YAML content: ", [&] {
+    return scenario_from(root, path, std::filesystem::path(path).parent_path());
+  });
+}
+
+world::Scenario read_scenario_text(const std::string& text, const std::string& source,
+                                   const std::string& base_dir) {
+  const YAML::Node root = reporting_yaml_errors(source, "not valid YAML: ", [&] { return YAML::Load(text); });
+  return reporting_yaml_errors(source, "unexpected YAML content: ",
+                               [&] { return scenario_from(root, source, std::filesystem::path(base_dir)); });
+}
 
 }  // namespace dqsd::io

@@ -187,6 +187,32 @@ TEST(Scenario, BadValuesNameTheKeyAndValue) {
                   {"own_ship.mmsi", "0"});
 }
 
+TEST(Scenario, TextInMemoryReadsAsTheFileAndNamesItsSource) {
+  const std::string dir = temp_dir().string();
+  write("island.geojson", kIsland);
+  const world::Scenario from_file = read_scenario(write("ok.yaml", kScenario));
+  const world::Scenario from_text = read_scenario_text(kScenario, "<dict>", dir);
+  EXPECT_EQ(from_text.source, "<dict>");
+  EXPECT_EQ(from_text.goal.p_W, from_file.goal.p_W);
+  EXPECT_EQ(from_text.map.polygons.size(), from_file.map.polygons.size());
+  ASSERT_EQ(from_text.targets.size(), 2u);
+  EXPECT_EQ(from_text.targets[1].waypoints_W, from_file.targets[1].waypoints_W);
+  // JSON is YAML: the Python binding's dicts arrive this way.
+  const world::Scenario json = read_scenario_text(
+      R"({"name": "j", "own_ship": {"start": {"lat": 1.2, "lon": 103.8, "heading_deg": 0, "speed_kn": 10}},
+          "goal": {"lat": 1.25, "lon": 103.8, "radius_m": 400}})",
+      "<dict>", dir);
+  EXPECT_NEAR(json.goal.radius_m, 400.0, 0.0);
+  try {
+    read_scenario_text(replace(kScenario, "radius_m: 500", "radius_m: -1"), "<dict>", dir);
+    ADD_FAILURE() << "a negative goal radius was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("<dict>"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("goal.radius_m"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_scenario_text("name: [unclosed", "<dict>", dir), InputError);
+}
+
 TEST(Scenario, OwnShipMmsiIsRead) {
   write("island.geojson", kIsland);
   const world::Scenario s =

@@ -11,4 +11,10 @@ namespace dqsd::io {
 /// restricted area, or a goal inside one, throw InputError naming the file, line, key and value.
 world::Scenario read_scenario(const std::string& path);
 
+/// The same from YAML text held in memory (a JSON document is YAML too: the Python binding's
+/// dicts arrive this way). `source` names it in messages; `base_dir` resolves the map and ship
+/// files the text names.
+world::Scenario read_scenario_text(const std::string& text, const std::string& source,
+                                   const std::string& base_dir);
+
 }  // namespace dqsd::io

@@ -75,7 +75,10 @@ class Planner {
   PlanResult plan(double deadline_s);
 
   /// Plans again from a new own state with updated traffic; the previous route's remaining part is
-  /// re-checked first and kept if it is still clear and no worse (within the deadline).
+  /// re-checked first and kept if it is still clear and no worse (within the deadline). Times run
+  /// on the first plan's clock: own.t_s is the time now, and each target's start_W is where its
+  /// course and speed put it at t = 0 (its position now projected back: TargetShip::at(own.t_s)
+  /// is where it is now).
   PlanResult replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
                     double deadline_s);
 

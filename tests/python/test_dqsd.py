@@ -1,0 +1,186 @@
+"""The Python module `dqsd` (src/python): each figure is checked against a computation of its own
+here (NumPy on the returned track, the shipped scenario file's numbers, the paper's closed forms)
+rather than against the binding's output alone. Run by CTest (tests/CMakeLists.txt) with PYTHONPATH
+at the built module and DQSD_MAPS at the shipped maps."""
+import math
+import os
+import threading
+
+import numpy as np
+import pytest
+
+import dqsd
+
+MAPS = os.environ.get("DQSD_MAPS", os.path.join(os.path.dirname(__file__), "..", "..", "maps"))
+KNOT = 1852.0 / 3600.0
+
+
+def head_on_dict():
+    """maps/open-sea-head-on.yaml written out by hand as a dict (a second route to the same problem)."""
+    return {
+        "name": "open-sea-head-on",
+        "own_ship": {
+            "preset": "esso-osaka",
+            "start": {"lat": 1.2, "lon": 103.8, "heading_deg": 0, "speed_kn": 12},
+            "navigator": {"skill": -0.2, "physical": -0.1, "mental": -0.2},
+        },
+        "goal": {"lat": 1.3339917, "lon": 103.8, "radius_m": 600},
+        "conditions": {"visibility": 1.0, "wind": 0.2, "wave": 0.1, "congestion": 0.3},
+        "targets": [
+            {"id": "head-on", "position": {"lat": 1.3172428, "lon": 103.8008985}, "course_deg": 180,
+             "speed_kn": 12, "length_m": 200, "beam_m": 32},
+        ],
+        "planner": {"name": "sst", "time_s": 5, "seed": 1},
+        "smoothing": {"enabled": True},
+    }
+
+
+def budgeted(scenario, iterations=400, seed=3):
+    """The scenario with an iteration budget: the same route on any machine and any load."""
+    s = scenario.copy()
+    s.planner.iterations = iterations
+    s.planner.seed = seed
+    return s
+
+
+def test_a_shipped_scenario_reads_with_its_numbers():
+    s = dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml"))
+    assert s.name == "open-sea-head-on"
+    assert s.start == pytest.approx((0.0, 0.0), abs=1e-6)  # no origin key: the start is the origin
+    # The goal is 0.1339917° of latitude north: about 14.8 km on the WGS 84 meridian at 1.2° N
+    # (meridian arc per degree ≈ 110 574 m there).
+    assert s.goal[0] == pytest.approx(0.1339917 * 110574.0, rel=2e-3)
+    assert abs(s.goal[1]) < 1.0
+    assert s.goal_radius_m == 600.0
+    assert s.heading_rad == pytest.approx(0.0)
+    assert s.speed_mps == pytest.approx(12 * KNOT)
+    assert [t.id for t in s.targets] == ["head-on"]
+    assert s.targets[0].course_rad == pytest.approx(math.pi)
+    assert s.targets[0].speed_mps == pytest.approx(12 * KNOT)
+    assert s.planner.name == "sst"
+
+
+def test_a_dict_gives_the_same_scenario_as_the_file():
+    f = dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml"))
+    d = dqsd.scenario_from_dict(head_on_dict(), base_dir=MAPS)
+    assert d.source == "<dict>"
+    assert d.goal == pytest.approx(f.goal, abs=1e-6)
+    assert d.targets[0].position == pytest.approx(f.targets[0].position, abs=1e-6)
+    assert d.ship_length_m == f.ship_length_m
+
+
+def test_bad_input_names_the_key_and_value():
+    bad = head_on_dict()
+    bad["goal"]["radius_m"] = -5
+    with pytest.raises(ValueError, match=r"goal\.radius_m"):
+        dqsd.scenario_from_dict(bad)
+    unknown = head_on_dict()
+    unknown["planner"]["colour"] = "red"
+    with pytest.raises(ValueError, match=r"planner\.colour"):
+        dqsd.scenario_from_dict(unknown)
+    with pytest.raises(ValueError, match=r"no-such-file\.yaml"):
+        dqsd.read_scenario("no-such-file.yaml")
+    # An in-memory change is checked by the library exactly as the file reader checks it.
+    s = dqsd.scenario_from_dict(head_on_dict())
+    s.planner.w_domain = -1.0
+    with pytest.raises(ValueError, match=r"w_domain"):
+        dqsd.Planner(s)
+
+
+def test_a_plan_reaches_the_goal_and_its_figures_match_the_track():
+    s = budgeted(dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml")))
+    r = dqsd.Planner(s).plan(10.0)
+    assert r.status == "exact" and r.has_route
+    track = r.track
+    assert track.shape[1] == len(dqsd.TRACK_COLUMNS) == 10
+    col = {name: i for i, name in enumerate(dqsd.TRACK_COLUMNS)}
+    xy = track[:, [col["x_m"], col["y_m"]]]
+    assert xy[0] == pytest.approx(s.start, abs=1e-6)
+    assert np.all(np.diff(track[:, col["t_s"]]) > 0.0)
+    # Inside the goal region at the end.
+    assert np.hypot(*(xy[-1] - np.array(s.goal))) <= s.goal_radius_m + 1e-6
+    # Length and duration recomputed from the knots.
+    assert r.length_m == pytest.approx(np.sum(np.hypot(*np.diff(xy, axis=0).T)), rel=1e-9)
+    assert r.duration_s == pytest.approx(track[-1, col["t_s"]] - track[0, col["t_s"]], rel=1e-9)
+    assert r.quality.length_m == pytest.approx(r.length_m, rel=1e-6)
+    assert r.quality.length_ratio >= 1.0
+    # Course control: the waypoints start at the start.
+    assert r.waypoints.shape[1] == 2 and r.waypoints[0] == pytest.approx(s.start, abs=1e-6)
+    # The head-on target is judged: one evaluation, with its rule 14.
+    assert [e.target for e in r.colregs.targets] == ["head-on"]
+    assert 14 in r.colregs.targets[0].rules
+    assert r.colregs.least_dcpa_m > 0.0
+
+
+def test_the_same_budget_and_seed_give_the_same_route_also_from_two_threads():
+    s = budgeted(dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml")), iterations=200)
+    alone = dqsd.Planner(s).plan(10.0).track
+    results = [None, None]
+
+    def run(i):
+        results[i] = dqsd.Planner(s).plan(10.0).track
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for tr in results:
+        np.testing.assert_array_equal(tr, alone)
+
+
+def test_replan_starts_from_the_given_state_with_the_new_traffic():
+    s = budgeted(dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml")))
+    p = dqsd.Planner(s)
+    first = p.plan(10.0)
+    col = {name: i for i, name in enumerate(dqsd.TRACK_COLUMNS)}
+    row = first.track[len(first.track) // 3]
+    own = dqsd.ShipState(t_s=row[col["t_s"]], x_m=row[col["x_m"]], y_m=row[col["y_m"]],
+                         psi_rad=row[col["psi_rad"]], u_mps=row[col["u_mps"]], v_mps=row[col["v_mps"]],
+                         r_radps=row[col["r_radps"]])
+    # The target has altered 30° to its starboard at the replanning time: its position at t = 0
+    # of the planning clock is projected back along the new course (what Planner.replan expects).
+    t0 = s.targets[0]
+    tx, ty, _ = t0.at(own.t_s)
+    course = t0.course_rad + math.radians(30.0)
+    back = own.t_s * t0.speed_mps
+    moved = dqsd.Target("head-on", tx - back * math.cos(course), ty - back * math.sin(course), course,
+                        t0.speed_mps, t0.length_m, t0.beam_m)
+    assert moved.at(own.t_s)[:2] == pytest.approx((tx, ty), abs=1e-6)
+    again = p.replan(own, [moved], 10.0)
+    assert again.has_route
+    assert again.track[0, [col["t_s"], col["x_m"], col["y_m"]]] == pytest.approx((own.t_s, own.x_m, own.y_m), abs=1e-6)
+    end = again.track[-1, [col["x_m"], col["y_m"]]]
+    assert np.hypot(*(end - np.array(s.goal))) <= s.goal_radius_m + 1e-6
+
+
+def test_plan_route_smooths_or_says_why_not():
+    s = budgeted(dqsd.read_scenario(os.path.join(MAPS, "open-sea-head-on.yaml")), iterations=200)
+    s.smoothing.max_iterations = 30
+    f = dqsd.plan_route(s, 20.0)
+    assert f.has_route
+    assert f.smoothing_status in {"smoothed", "not_better", "solver_failed", "check_failed"}
+    # The route to sail is the smoothed one exactly when smoothing won.
+    if f.smoothed:
+        assert f.cost <= f.plan.cost
+    else:
+        np.testing.assert_array_equal(f.track, f.plan.track)
+    assert f.track[0, 1:3] == pytest.approx(s.start, abs=1e-6)
+
+
+def test_the_domain_has_the_papers_closed_forms():
+    d = dqsd.domain(speed_kn=15, rudder_deg=20, human=(-1, -1, -1), env=(0.5, 0.5, 0.5, 0.5))
+    assert d["k"] == pytest.approx(math.exp(1.0 - math.exp(-1.0)), abs=1e-9)  # eq. (21) at R = e^-1
+    assert d["C"] == pytest.approx(1.0, abs=1e-9)  # eq. (24): the rule table's middle
+    for side in ("fore", "aft", "starb", "port"):
+        assert d["R_%s_m" % side] == pytest.approx(d["C"] * d["Q_%s_m" % side])
+    # eq. (15) from the manoeuvre figures: L + A_d, L + D/2, B + D/2, B + αD/2 (α = 0.75 default).
+    L, B, A, D = d["length_m"], d["beam_m"], d["advance_m"], d["turning_diameter_m"]
+    assert (d["Q_fore_m"], d["Q_aft_m"], d["Q_starb_m"], d["Q_port_m"]) == pytest.approx(
+        (L + A, L + D / 2, B + D / 2, B + 0.75 * D / 2), rel=1e-9)
+    calm = dqsd.domain(speed_kn=15, rudder_deg=20, human=(0, 0, 0))
+    assert calm["k"] == pytest.approx(1.0)  # eq. (21): a navigator in the best state, reliability 1
+    with pytest.raises(ValueError, match="speed_kn"):
+        dqsd.domain(speed_kn=-3, rudder_deg=0)
+    with pytest.raises(ValueError, match="rudder"):
+        dqsd.domain(speed_kn=10, rudder_deg=80)
