@@ -7,6 +7,7 @@
 //   course_jump_median_deg, _max_deg    continuity at the splice: the course the new route orders
 //                                       from the ship's position against the course of the leg the
 //                                       old route had it on there
+// The autopilot follows the planned track (knots a ship length apart, as plan::sail does).
 //   min_clearance_m                     of the sailed hull to land, shoal, restricted areas and target
 //                                       hulls (world::World::query every 10 s of the sailed track)
 //   reached_goal, replans, failed_replans, sailed_s
@@ -79,7 +80,8 @@ double leg_course(const Points& wp, std::size_t i) {
 
 double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * dqsd::units::kPi)); }
 
-Points waypoints_of(const dqsd::plan::PlanResult& r, double length_m) {
+/// The ordered legs: the route's waypoints (course control), else its knots a ship length apart.
+Points legs_of(const dqsd::plan::PlanResult& r, double length_m) {
   return r.waypoints_W.size() >= 2 ? r.waypoints_W : dqsd::plan::route_waypoints(r.trajectory, length_m);
 }
 
@@ -104,7 +106,11 @@ void BM_RecedingHorizon(benchmark::State& state) {
       return;
     }
     ShipState own = first.trajectory.front().state;
-    Points route = waypoints_of(first, L);
+    // Sailed along the planned track (its knots a ship length apart, as plan::sail does), so that
+    // the turns are sailed where the plan turns rather than cut by the autopilot's circle of
+    // acceptance at the legs' corners; the ordered legs measure the splice.
+    Points route = dqsd::plan::route_waypoints(first.trajectory, L);
+    Points legs = legs_of(first, L);
     for (int cycle = 0; cycle < kMaxCycles; ++cycle) {
       dqsd::motion::TrackKeepingOptions opt;
       opt.ship_length_m = L;
@@ -135,10 +141,10 @@ void BM_RecedingHorizon(benchmark::State& state) {
         ++failed;
         continue;
       }
-      const Points next = waypoints_of(again, L);
-      const Points old_ahead = remaining(route, p);
-      jump.push_back(angle_between(leg_course(next, 0), leg_course(old_ahead, 0)));
-      route = next;
+      const Points next_legs = legs_of(again, L);
+      jump.push_back(angle_between(leg_course(next_legs, 0), leg_course(remaining(legs, p), 0)));
+      legs = next_legs;
+      route = dqsd::plan::route_waypoints(again.trajectory, L);
     }
     sailed = own.t_s;
   }

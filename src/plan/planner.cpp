@@ -456,11 +456,20 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   PlanResult out;
   // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
   out.guide = find_guide(*world, start);
+  // Where the time went, for the diagnostics (an integrator tuning a deadline wants to know).
+  std::vector<std::pair<const char*, double>> stage_s;
+  double stage_t0 = 0.0;
+  const auto stage_done = [&](const char* what) {
+    const double now = seconds_since(t0);
+    stage_s.emplace_back(what, now - stage_t0);
+    stage_t0 = now;
+  };
   colregs::Track nominal;
   if (out.guide.found) {
     nominal = colregs::nominal_track(out.guide.waypoints_W, world->scenario().own.speed_mps, start.t_s, 10.0);
     classify_encounters(nominal);
   }
+  stage_done("guide and encounters");
   const world::Scenario& sc = world->scenario();
   const auto& part = sc.own.ship.particulars;
   const bool course = sc.planner.control == world::ControlMode::course;
@@ -573,16 +582,24 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   // the cheapest clear route is kept. With stop_at_first_solution, the first route found.
   const int budget = sc.planner.iterations;
   int count = 0;
+  // With a deadline, every stage stops early enough to finish the candidate in hand: sailing it
+  // and its exact re-check, whose cost is the longest re-check seen in this call (`finish_s`,
+  // measured by `consider`). Without that reserve a replan on a large chart returned several
+  // hundred ms late (receding_horizon_benchmark).
+  double finish_s = 0.0;
+  const auto time_up = [&](double fraction, double reserve_s) {
+    return seconds_since(t0) + reserve_s > fraction * deadline_s;
+  };
   const ob::PlannerTerminationCondition limit(
       budget > 0 ? ob::PlannerTerminationCondition([&count, budget] { return ++count > budget; })
-                 : ob::timedPlannerTerminationCondition(deadline_s));
+                 : ob::PlannerTerminationCondition([&] { return time_up(1.0, 2.0 * finish_s); }));
   // Shortcut searches count against the same budget: one screening counts as 200 iterations.
   const std::function<bool()> stop_shortcuts = [&] {
     if (budget > 0) {
       count += 200;
       return count > budget;
     }
-    return seconds_since(t0) > deadline_s;
+    return time_up(1.0, finish_s);
   };
   const bool first_only = sc.planner.stop_at_first_solution;
   VerifyOptions vo;
@@ -590,7 +607,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   int passes = 0, failed_checks = 0;
   Route best;
   const auto consider = [&](Route r) {
+    const auto check_t0 = Clock::now();
     r.check = verify(*world, start, r.controls, vo);  // the exact re-check of what is reported
+    finish_s = std::max(finish_s, seconds_since(check_t0));
     r.status = status_of(r.check);
     r.violations = r.status == PlanStatus::exact ? violations_of(sc, r.check) : 0;
     if (r.status == PlanStatus::failed_check) {
@@ -623,12 +642,13 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
           count += 200;
           return count > budget / 2;
         }
-        return seconds_since(t0) > 0.5 * deadline_s;
+        return time_up(0.5, finish_s);
       };
       if (!first_only && shortcut(*world, loop, start, &*seeded, chart, half) > 0) consider(std::move(*seeded));
     } else {
       out.diagnostics.push_back("the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): searching");
     }
+    stage_done("the guide sailed and shortened");
     // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear
     // one with the fewest failed rule checks, then the least cost.
     if (sc.colregs.costs) {
@@ -645,10 +665,11 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
             count += 200;
             return count > (3 * budget) / 4;
           }
-          return seconds_since(t0) > 0.75 * deadline_s;
+          return time_up(0.75, finish_s);
         };
         if (!first_only && shortcut(*world, loop, start, &*pick, chart, share) > 0) consider(std::move(*pick));
       }
+      stage_done("standard alterations");
     }
   }
   goal->start_clock();
@@ -684,6 +705,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     }
     consider(std::move(r));
   }
+  stage_done("OMPL passes");
   if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
     out.status = best.status;
     out.cost = best.check.cost;
@@ -703,6 +725,11 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   }
   out.quality = route_quality(out.trajectory, part.length_m, reference_length_m(out.guide, sc.goal));
   out.colregs = colregs::evaluate(sc, states_of(out.trajectory));
+  stage_done("route evaluation");
+  std::string times = "time (ms):";
+  for (const auto& [what, t] : stage_s) times += " " + std::string(what) + " " + std::to_string(std::lround(1e3 * t)) + ";";
+  times.pop_back();
+  out.diagnostics.push_back(times);
   out.diagnostics.push_back(std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
                             world::to_string(sc.planner.control) + " control), " + std::to_string(failed_checks) +
                             " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
@@ -728,7 +755,7 @@ PlanResult Planner::plan(double deadline_s) {
 
 PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
                            double deadline_s) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   // The remaining part of the previous route, as orders from the new state's time on.
   std::vector<ControlSegment> remaining;
   double t = impl_->last_start_t;
@@ -744,11 +771,17 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // Only the traffic and the own state changed: the chart geometry and the own ship model are
   // kept (world::World's sharing constructor), the targets' domains rebuilt.
   impl_->world = std::make_unique<world::World>(sc, *impl_->world);
-  PlanResult fresh = impl_->solve(own, deadline_s);
+  // The remaining route's re-check comes first and counts against the deadline; the search gets
+  // what is left.
+  std::optional<VerifyResult> kept_check;
   if (!remaining.empty()) {
     VerifyOptions vo;
     vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
-    const VerifyResult kept = verify(*impl_->world, own, remaining, vo);
+    kept_check = verify(*impl_->world, own, remaining, vo);
+  }
+  PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - seconds_since(t0)));
+  if (kept_check) {
+    const VerifyResult& kept = *kept_check;
     if (kept.clear && kept.goal_distance_m <= 0.0 && (!fresh.has_route() || kept.cost < fresh.cost)) {
       fresh.status = PlanStatus::exact;
       fresh.cost = kept.cost;
@@ -763,7 +796,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
       impl_->last_start_t = own.t_s;
     }
   }
-  fresh.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fresh.planning_time_s = seconds_since(t0);
   return fresh;
 }
 

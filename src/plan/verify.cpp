@@ -46,39 +46,70 @@ motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps) {
   return motion::SwayYawModel::of(s.own.ship, speed_mps, motion::SurgeMode::free);
 }
 
+/// The exact contact and clearance tests of the re-check, with the areas' bounding boxes computed
+/// once per route rather than at every state.
+class ExactChecks {
+ public:
+  explicit ExactChecks(const world::World& world) : world_(world) {
+    for (const auto& area : world.scenario().map.polygons) boxes_.push_back(box_of(area.outer));
+  }
+
+  bool contact(const world::OwnPose& pose, std::string* id) const {
+    const domain::Polygon hull = world_.own_hull_W(pose.p_W, pose.psi_rad);
+    const Box hb = box_of(hull);
+    const auto& areas = world_.scenario().map.polygons;
+    for (std::size_t a = 0; a < areas.size(); ++a) {
+      if (box_gap(hb, boxes_[a]) > 0.0) continue;
+      if (world::overlaps(hull, areas[a])) {
+        if (id) *id = areas[a].id;
+        return true;
+      }
+    }
+    for (std::size_t i = 0; i < world_.scenario().targets.size(); ++i) {
+      const auto& t = world_.scenario().targets[i];
+      if (world::rings_overlap(hull, world_.target_hull_W(i, t.at(pose.t_s)))) {
+        if (id) *id = t.id;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  double clearance_m(const world::OwnPose& pose) const {
+    const domain::Polygon hull = world_.own_hull_W(pose.p_W, pose.psi_rad);
+    const Box hb = box_of(hull);
+    const auto& areas = world_.scenario().map.polygons;
+    // The area with the nearest box first: its distance bounds the rest, most of which are then
+    // skipped by their box gaps (lower bounds). The least distance is the same in any order.
+    std::size_t nearest = 0;
+    double nearest_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < areas.size(); ++a) {
+      const double g = box_gap(hb, boxes_[a]);
+      if (g < nearest_gap) nearest_gap = g, nearest = a;
+    }
+    double best = areas.empty() ? std::numeric_limits<double>::infinity() : world::distance(hull, areas[nearest]);
+    for (std::size_t a = 0; a < areas.size(); ++a) {
+      if (a == nearest || box_gap(hb, boxes_[a]) >= best) continue;
+      best = std::min(best, world::distance(hull, areas[a]));
+    }
+    for (std::size_t i = 0; i < world_.scenario().targets.size(); ++i) {
+      const auto& t = world_.scenario().targets[i];
+      best = std::min(best, world::distance(hull, world_.target_hull_W(i, t.at(pose.t_s))));
+    }
+    return best;
+  }
+
+ private:
+  const world::World& world_;
+  std::vector<Box> boxes_;
+};
+
 bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id) {
-  const domain::Polygon hull = world.own_hull_W(pose.p_W, pose.psi_rad);
-  const Box hb = box_of(hull);
-  for (const auto& area : world.scenario().map.polygons) {
-    if (box_gap(hb, box_of(area.outer)) > 0.0) continue;
-    if (world::overlaps(hull, area)) {
-      if (id) *id = area.id;
-      return true;
-    }
-  }
-  for (std::size_t i = 0; i < world.scenario().targets.size(); ++i) {
-    const auto& t = world.scenario().targets[i];
-    if (world::rings_overlap(hull, world.target_hull_W(i, t.at(pose.t_s)))) {
-      if (id) *id = t.id;
-      return true;
-    }
-  }
-  return false;
+  return ExactChecks(world).contact(pose, id);
 }
 
 double exact_clearance_m(const world::World& world, const world::OwnPose& pose) {
-  const domain::Polygon hull = world.own_hull_W(pose.p_W, pose.psi_rad);
-  const Box hb = box_of(hull);
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& area : world.scenario().map.polygons) {
-    if (box_gap(hb, box_of(area.outer)) >= best) continue;  // a lower bound
-    best = std::min(best, world::distance(hull, area));
-  }
-  for (std::size_t i = 0; i < world.scenario().targets.size(); ++i) {
-    const auto& t = world.scenario().targets[i];
-    best = std::min(best, world::distance(hull, world.target_hull_W(i, t.at(pose.t_s))));
-  }
-  return best;
+  return ExactChecks(world).clearance_m(pose);
 }
 
 VerifyResult verify(const world::World& world, const motion::ShipState& start,
@@ -94,6 +125,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
 
   VerifyResult r;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
+  const ExactChecks exact(world);
   motion::ShipState s = start;
   double last_rate = 0.0, last_knot_t = -INFINITY;
   bool first = true;
@@ -101,12 +133,12 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const auto visit = [&](const motion::ShipState& st) {
     const world::OwnPose pose = objective_pose(sc, st);
     std::string id;
-    if (r.clear && (options.exact ? exact_contact(world, pose, &id) : !world.hull_clear(pose, &id))) {
+    if (r.clear && (options.exact ? exact.contact(pose, &id) : !world.hull_clear(pose, &id))) {
       r.clear = false;
       r.contact_id = id;
       r.contact_time_s = st.t_s;
     }
-    if (options.exact) r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
+    if (options.exact) r.min_clearance_m = std::min(r.min_clearance_m, exact.clearance_m(pose));
     const CostRate c = cost_rate(world, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     return c.rate;
@@ -165,19 +197,20 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
   VerifyResult r;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   r.trajectory = states;
+  const ExactChecks exact(world);
   double last_rate = 0.0, last_t = 0.0;
   Eigen::Vector2d last_p(INFINITY, INFINITY);
   for (std::size_t i = 0; i < states.size(); ++i) {
     const motion::ShipState& st = states[i].state;
     const world::OwnPose pose = objective_pose(sc, st);
     std::string id;
-    if (r.clear && exact_contact(world, pose, &id)) {
+    if (r.clear && exact.contact(pose, &id)) {
       r.clear = false;
       r.contact_id = id;
       r.contact_time_s = st.t_s;
     }
     if (i + 1 < states.size() && i > 0 && (pose.p_W - last_p).norm() < check_spacing_m) continue;
-    r.min_clearance_m = std::min(r.min_clearance_m, exact_clearance_m(world, pose));
+    r.min_clearance_m = std::min(r.min_clearance_m, exact.clearance_m(pose));
     const CostRate c = cost_rate(world, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     const double rate = c.rate;

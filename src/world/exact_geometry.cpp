@@ -34,11 +34,37 @@ void for_each_edge(const domain::Polygon& p, F&& f) {
   for (std::size_t i = 0, n = p.size(); i < n; ++i) f(p[i], p[(i + 1) % n]);
 }
 
+/// An axis-aligned bounding box. Only used to skip pairs of edges that cannot meet or that cannot
+/// be nearer than a distance already found: the results are those of the full O(n·m) loops.
+struct Box {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void add(const Eigen::Vector2d& p) {
+    x0 = std::min(x0, p.x()), y0 = std::min(y0, p.y()), x1 = std::max(x1, p.x()), y1 = std::max(y1, p.y());
+  }
+};
+
+Box box_of(const domain::Polygon& p) {
+  Box b;
+  for (const Eigen::Vector2d& v : p) b.add(v);
+  return b;
+}
+
+/// The squared distance between the box and the segment's box: a lower bound of the squared
+/// distance from anything inside the box to the segment (0 when the boxes touch).
+double box_gap2(const Box& b, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+  const double dx = std::max({0.0, std::min(p.x(), q.x()) - b.x1, b.x0 - std::max(p.x(), q.x())});
+  const double dy = std::max({0.0, std::min(p.y(), q.y()) - b.y1, b.y0 - std::max(p.y(), q.y())});
+  return dx * dx + dy * dy;
+}
+
 bool edges_cross(const domain::Polygon& a, const domain::Polygon& b) {
+  const domain::Polygon& small = a.size() <= b.size() ? a : b;
+  const domain::Polygon& large = a.size() <= b.size() ? b : a;
+  const Box sb = box_of(small);
   bool hit = false;
-  for_each_edge(a, [&](const auto& a0, const auto& a1) {
-    if (hit) return;
-    for_each_edge(b, [&](const auto& b0, const auto& b1) {
+  for_each_edge(large, [&](const auto& b0, const auto& b1) {
+    if (hit || box_gap2(sb, b0, b1) > 0.0) return;  // crossing edges have touching boxes
+    for_each_edge(small, [&](const auto& a0, const auto& a1) {
       if (!hit && segments_intersect(a0, a1, b0, b1)) hit = true;
     });
   });
@@ -46,9 +72,14 @@ bool edges_cross(const domain::Polygon& a, const domain::Polygon& b) {
 }
 
 double edge_distance(const domain::Polygon& a, const domain::Polygon& b) {
+  const domain::Polygon& small = a.size() <= b.size() ? a : b;
+  const domain::Polygon& large = a.size() <= b.size() ? b : a;
+  const Box sb = box_of(small);
   double best = std::numeric_limits<double>::infinity();
-  for_each_edge(a, [&](const auto& a0, const auto& a1) {
-    for_each_edge(b, [&](const auto& b0, const auto& b1) {
+  for_each_edge(large, [&](const auto& b0, const auto& b1) {
+    // No edge of `small` is nearer to this one than the boxes are (with a margin for rounding).
+    if (box_gap2(sb, b0, b1) * (1.0 - 1e-12) > best * best) return;
+    for_each_edge(small, [&](const auto& a0, const auto& a1) {
       best = std::min(best, segment_distance(a0, a1, b0, b1));
     });
   });

@@ -1,6 +1,7 @@
 #pragma once
 // Exact, brute-force planar geometry: the reference the FCL collision world is tested against, and
-// the re-check of planned routes. O(n·m); no acceleration structures.
+// the re-check of planned routes. O(n·m) pairs of edges, less those whose bounding boxes show
+// they cannot meet or be nearest (the same results); no other acceleration structures.
 #include "dqsd/domain/polygon.hpp"
 #include "dqsd/world/map.hpp"
 
