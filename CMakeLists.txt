@@ -17,8 +17,11 @@ option(DQSD_TSAN "Build with ThreadSanitizer (for the thread tests)" OFF)
 option(DQSD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 option(DQSD_BUILD_PYTHON "Build the Python module (pybind11, src/python)" OFF)
 if(DQSD_BUILD_PYTHON)
-  # The layers' static libraries are linked into a shared Python extension.
+  # The layers' static libraries are linked into a shared Python extension. With
+  # -fno-semantic-interposition GCC may still inline the library's own functions under PIC (the
+  # RK4 step measured the same with and without PIC, motion_benchmark).
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.6 REQUIRED CONFIG)
 endif()
