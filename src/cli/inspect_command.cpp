@@ -104,6 +104,15 @@ int run(const InspectOptions& o) {
     j["extent_m"] = {{"north_min", min_n}, {"north_max", max_n}, {"east_min", min_e}, {"east_max", max_e},
                      {"width_east_m", max_e - min_e}, {"height_north_m", max_n - min_n}};
   }
+  j["safety_depth_m"] = world::safety_depth_m(s.own);
+  if (s.map.chart) {
+    const world::ChartSummary& c = *s.map.chart;
+    j["chart"] = {{"driver", c.driver}, {"datasets", c.datasets}, {"features_used", c.features_used},
+                  {"features_ignored", c.features_ignored}, {"polygons_before", c.polygons_before},
+                  {"positions_before", c.positions_before}, {"polygons_after", c.polygons_after},
+                  {"positions_after", c.positions_after}, {"polygons_dropped", c.polygons_dropped},
+                  {"safety_depth_m", c.safety_depth_m}, {"simplify_m", c.simplify_m}};
+  }
   j["start_clear"] = !at_start.hull_contact;
   j["goal_clear"] = goal_clear;
   j["start_to_goal_m"] = (s.goal.p_W - s.own.start_W).norm();
@@ -114,6 +123,16 @@ int run(const InspectOptions& o) {
     std::cout << "scenario '" << s.name << "': " << land << " land, " << shoal << " shoal, " << restricted
               << " restricted polygons (" << w.collision().piece_count() << " convex pieces), "
               << s.targets.size() << " targets, " << s.conditions.zones.size() << " condition zones\n";
+    std::cout << "safety depth " << j["safety_depth_m"].get<double>() << " m (shoal: charted depths below it)\n";
+    if (s.map.chart) {
+      const world::ChartSummary& c = *s.map.chart;
+      std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset" << (c.datasets == 1 ? "" : "s") << "): "
+                << c.features_used << " features used, " << c.features_ignored << " ignored; " << c.polygons_before
+                << " polygons / " << c.positions_before << " positions read, " << c.polygons_after << " / "
+                << c.positions_after << " after clipping and simplifying to " << c.simplify_m << " m";
+      if (c.polygons_dropped > 0) std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
+      std::cout << "\n";
+    }
     if (!s.map.polygons.empty()) {
       std::cout << "extent: " << (max_n - min_n) << " m north-south x " << (max_e - min_e) << " m east-west\n";
     }

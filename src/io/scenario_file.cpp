@@ -3,9 +3,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dqsd/io/chart.hpp"
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "dqsd/world/option_ranges.hpp"
 #include "dqsd/world/polygon_ops.hpp"
@@ -129,6 +131,7 @@ OwnStart read_own_ship(Mapping& top, const std::string& path, const std::filesys
   } else {
     own_ship.navigator.entries.push_back({0.0, NavigatorState{}});
   }
+  if (own.has("safety_depth_m")) own_ship.safety_depth_m = own.positive("safety_depth_m");
   if (own.has("mmsi")) {  // the own ship's AIS identity, so that its own reports are not a target
     const double mmsi = own.in_range("mmsi", 1.0, 999999999.0);
     if (mmsi != std::floor(mmsi)) own.fail("mmsi", "must be a whole number (9 digits)");
@@ -279,6 +282,61 @@ void check_start_and_goal(const YAML::Node& root, const std::string& path, const
   }
 }
 
+/// The part of a chart kept: the box around the start, the goal, the targets' starts, waypoints
+/// and their positions after 1.5 times the own ship's straight passage, plus margin_m.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& sc, double margin_m) {
+  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W), hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
+  const double horizon_s = 1.5 * (sc.goal.p_W - sc.own.start_W).norm() / sc.own.speed_mps;
+  for (const auto& t : sc.targets) {
+    std::vector<Eigen::Vector2d> pts = t.waypoints_W;
+    pts.push_back(t.start_W);
+    pts.push_back(t.at(horizon_s).p_W);
+    for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector2d m(margin_m, margin_m);
+  return {lo - m, hi + m};
+}
+
+/// The map: a GeoJSON file (the project's format), else a chart through GDAL (io/chart.hpp) with
+/// the `chart:` options and, for non-S-57 datasets, the `layers:` mapping.
+world::Map read_map(Mapping& top, const std::string& path, const std::filesystem::path& dir,
+                    const world::Scenario& sc) {
+  const std::string map_path = (dir / top.text("map")).string();
+  if (!std::filesystem::exists(map_path)) top.fail("map", "map file not found: " + map_path);
+  const bool chart_keys = top.has("layers") || top.has("chart");
+  if (is_geojson_map(map_path) && !chart_keys) return read_geojson_map(map_path, sc.projection);
+  ChartOptions o;
+  o.safety_depth_m = world::safety_depth_m(sc.own);
+  o.simplify_m = 0.1 * sc.own.ship.particulars.beam_m;
+  double margin_m = 5.0 * units::kNauticalMile_m;
+  if (top.has("chart")) {
+    Mapping c = top.child("chart");
+    if (c.has("point_buffer_m")) o.point_buffer_m = c.in_range("point_buffer_m", 0.0, 5000.0);
+    if (c.has("simplify_m")) o.simplify_m = c.in_range("simplify_m", 0.0, 0.5 * sc.own.ship.particulars.beam_m);
+    if (c.has("margin_m")) margin_m = c.positive("margin_m");
+    c.finish();
+  }
+  o.clip_W = chart_extent(sc, margin_m);
+  if (top.has("layers")) {
+    const YAML::Node list = top.sequence("layers");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Mapping l(list[i], path, "layers[" + std::to_string(i) + "]");
+      ChartLayer layer;
+      layer.layer = l.text("layer");
+      const std::string kind = l.text("kind");
+      if (kind == "land") layer.kind = world::AreaKind::land;
+      else if (kind == "shoal") layer.kind = world::AreaKind::shoal;
+      else if (kind == "restricted") layer.kind = world::AreaKind::restricted;
+      else l.fail("kind", "expected land, shoal or restricted");
+      if (l.has("where")) layer.where = l.text("where");
+      l.finish();
+      o.layers.push_back(layer);
+    }
+    if (o.layers.empty()) top.fail("layers", "needs at least one layer");
+  }
+  return read_chart(map_path, sc.projection, o);
+}
+
 /// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map
 /// and ship files.
 world::Scenario scenario_from(const YAML::Node& root, const std::string& path, const std::filesystem::path& dir) {
@@ -300,12 +358,6 @@ world::Scenario scenario_from(const YAML::Node& root, const std::string& path, c
   sc.own.heading_rad = start.heading_deg * kDeg;
   sc.own.speed_mps = start.speed_kn * kKnot;
 
-  if (top.has("map")) {
-    const std::string map_path = (dir / top.text("map")).string();
-    if (!std::filesystem::exists(map_path)) top.fail("map", "map file not found: " + map_path);
-    sc.map = read_geojson_map(map_path, sc.projection);
-  }
-
   Mapping goal = top.child("goal");
   sc.goal.p_W = sc.projection.to_local(geo_point(goal));
   sc.goal.radius_m = goal.positive("radius_m");
@@ -324,6 +376,8 @@ world::Scenario scenario_from(const YAML::Node& root, const std::string& path, c
       sc.targets.push_back(read_target(t, path, at, dir, sc));
     }
   }
+  // After the targets: a chart is clipped to the extent they and the start and goal span.
+  if (top.has("map")) sc.map = read_map(top, path, dir, sc);
   if (top.has("planner")) {
     Mapping p = top.child("planner");
     read_planner(p, sc.planner);

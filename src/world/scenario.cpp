@@ -1,5 +1,7 @@
 #include "dqsd/world/scenario.hpp"
 
+#include <algorithm>
+
 #include "dqsd/domain/polygon.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 
@@ -33,6 +35,13 @@ OwnRole role_of(Situation s) {
     case Situation::none: break;
   }
   return OwnRole::none;
+}
+
+double default_under_keel_clearance_m(double draft_m) { return std::max(1.0, 0.1 * draft_m); }
+
+double safety_depth_m(const OwnShip& own) {
+  const double d = own.ship.particulars.draft_m;
+  return own.safety_depth_m.value_or(d + default_under_keel_clearance_m(d));
 }
 
 std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetShip& t) {

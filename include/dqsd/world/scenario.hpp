@@ -21,7 +21,15 @@ struct OwnShip {
   double speed_mps = 0.0;
   NavigatorSchedule navigator;
   std::optional<std::uint32_t> mmsi;  ///< its AIS identity (scenario key own_ship.mmsi)
+  std::optional<double> safety_depth_m;  ///< scenario key own_ship.safety_depth_m; none: safety_depth_m()
 };
+
+/// The under-keel clearance added to the draught for the default safety depth: 10 % of the
+/// draught, at least 1 m (a project choice; DESIGN §5 leaves it open).
+double default_under_keel_clearance_m(double draft_m);
+/// The depth below which a charted area is a shoal for the own ship: own_ship.safety_depth_m, else
+/// the draught plus default_under_keel_clearance_m.
+double safety_depth_m(const OwnShip& own);
 
 struct Goal {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();

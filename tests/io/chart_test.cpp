@@ -1,0 +1,335 @@
+// Charts through GDAL (io/chart.hpp). Every chart here is written by GDAL's own tools (ogr2ogr of
+// gdal-bin): S-57 cells by GDAL's S57 writer from vector primitives (connected and isolated nodes,
+// edges) and feature records that point at them, shapefiles and GeoPackages from GeoJSON. The
+// expected areas are computed here from the coordinates written.
+#include "dqsd/io/chart.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "dqsd/io/input_error.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "run_command.hpp"
+
+namespace dqsd::io {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / "dqsd_chart_test" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void ogr2ogr(const std::string& args) {
+  const dqsd::testing::CommandResult r = dqsd::testing::run_command("ogr2ogr " + args + " 2>&1");
+  ASSERT_EQ(r.code, 0) << "ogr2ogr " << args << "\n" << r.out;
+}
+
+/// lon, lat of a rectangle's corners.
+using Ring = std::vector<std::array<double, 2>>;
+Ring rect(double lon0, double lat0, double lon1, double lat1) {
+  return {{lon0, lat0}, {lon1, lat0}, {lon1, lat1}, {lon0, lat1}};
+}
+
+/// An S-57 cell in the chain-node structure: each area is one closed edge from a connected node
+/// back to itself, each point hazard an isolated node. Written by ogr2ogr's S57 driver from a
+/// GeoPackage whose layers are the primitive and object-class layers GDAL's writer takes.
+class S57Cell {
+ public:
+  void area(const std::string& objclass, int objl, const Ring& ring, json attributes = json::object()) {
+    const int id = next_++;
+    nodes_.push_back(feature({{"RCNM", 120}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", ring[0]}}));
+    json line = json::array();
+    for (std::size_t i = 1; i < ring.size(); ++i) line.push_back(ring[i]);
+    edges_.push_back(feature({{"RCNM", 130}, {"RCID", id}, {"NAME_RCNM_0", 120}, {"NAME_RCID_0", id}, {"ORNT_0", 255},
+                              {"USAG_0", 255}, {"TOPI_0", 1}, {"MASK_0", 255}, {"NAME_RCNM_1", 120}, {"NAME_RCID_1", id},
+                              {"ORNT_1", 255}, {"USAG_1", 255}, {"TOPI_1", 2}, {"MASK_1", 255}},
+                             {{"type", "LineString"}, {"coordinates", line}}));
+    attributes.update({{"RCID", id}, {"PRIM", 3}, {"GRUP", 1}, {"OBJL", objl}, {"AGEN", 550}, {"FIDN", id}, {"FIDS", 1},
+                       {"NAME_RCNM", {130}}, {"NAME_RCID", {id}}, {"ORNT", {1}}, {"USAG", {1}}, {"MASK", {2}}});
+    objects_[objclass].push_back(feature(attributes, nullptr));
+  }
+  void point(const std::string& objclass, int objl, double lon, double lat, json attributes = json::object()) {
+    const int id = next_++;
+    isolated_.push_back(feature({{"RCNM", 110}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", {lon, lat}}}));
+    attributes.update({{"RCID", id}, {"PRIM", 1}, {"GRUP", 2}, {"OBJL", objl}, {"AGEN", 550}, {"FIDN", id}, {"FIDS", 1},
+                       {"NAME_RCNM", {110}}, {"NAME_RCID", {id}}, {"ORNT", {255}}, {"USAG", {255}}, {"MASK", {255}}});
+    objects_[objclass].push_back(feature(attributes, nullptr));
+  }
+  /// Writes the cell; returns its path.
+  std::string write(const fs::path& dir, const std::string& name) const {
+    const fs::path gpkg = dir / (name + "-source.gpkg");
+    bool first = true;
+    const auto layer = [&](const std::string& lname, const json& features) {
+      if (features.empty()) return;
+      const fs::path gj = dir / (name + "-" + lname + ".geojson");
+      std::ofstream(gj) << json{{"type", "FeatureCollection"}, {"features", features}}.dump();
+      ogr2ogr(std::string(first ? "" : "-update ") + "-f GPKG " + gpkg.string() + " " + gj.string() + " -nln " + lname);
+      first = false;
+    };
+    layer("IsolatedNode", isolated_);
+    layer("ConnectedNode", nodes_);
+    layer("Edge", edges_);
+    for (const auto& [cls, features] : objects_) layer(cls, features);
+    const fs::path cell = dir / (name + ".000");
+    ogr2ogr("-f S57 " + cell.string() + " " + gpkg.string());
+    return cell.string();
+  }
+
+ private:
+  static json feature(json properties, json geometry) {
+    return {{"type", "Feature"}, {"properties", std::move(properties)}, {"geometry", std::move(geometry)}};
+  }
+  int next_ = 1;
+  json nodes_ = json::array(), isolated_ = json::array(), edges_ = json::array();
+  std::map<std::string, json> objects_;
+};
+
+// The chart's origin: off Singapore, where the shipped scenarios are.
+const world::LocalProjection kProjection({1.20, 103.80});
+
+double area_of(const world::MapPolygon& p) {
+  double a = domain::signed_area(p.outer);
+  for (const auto& h : p.holes) a += domain::signed_area(h);  // holes are clockwise: negative
+  return a;
+}
+
+double projected_area(const Ring& ring) {
+  domain::Polygon p;
+  for (const auto& c : ring) p.push_back(kProjection.to_local({c[1], c[0]}));
+  return std::abs(domain::signed_area(p));
+}
+
+std::vector<const world::MapPolygon*> of_kind(const world::Map& m, world::AreaKind k) {
+  std::vector<const world::MapPolygon*> out;
+  for (const auto& p : m.polygons) {
+    if (p.kind == k) out.push_back(&p);
+  }
+  return out;
+}
+
+S57Cell sample_cell() {
+  S57Cell c;
+  c.area("LNDARE", 71, rect(103.82, 1.19, 103.83, 1.21));                          // an island
+  c.area("DEPARE", 42, rect(103.84, 1.19, 103.85, 1.21), {{"DRVAL1", 5.0}, {"DRVAL2", 10.0}});  // 5 m
+  c.area("DEPARE", 42, rect(103.86, 1.19, 103.87, 1.21), {{"DRVAL1", 30.0}, {"DRVAL2", 50.0}}); // deep
+  c.area("RESARE", 112, rect(103.88, 1.19, 103.89, 1.21));
+  c.point("OBSTRN", 86, 103.835, 1.23, {{"VALSOU", 3.0}});   // a 3 m obstruction
+  c.point("WRECKS", 159, 103.845, 1.23, {{"VALSOU", 40.0}}); // a deep wreck
+  c.point("UWTROC", 153, 103.855, 1.23);                     // a rock of unknown depth
+  return c;
+}
+
+TEST(Chart, S57ObjectClassesBecomeLandShoalAndRestricted) {
+  const fs::path dir = temp_dir();
+  const std::string cell = sample_cell().write(dir, "TEST0001");
+  ChartOptions o;
+  o.safety_depth_m = 22.0;
+  o.point_buffer_m = 50.0;
+  const world::Map m = read_chart(cell, kProjection, o);
+  ASSERT_TRUE(m.chart);
+  EXPECT_EQ(m.chart->driver, "S57");
+  EXPECT_EQ(m.chart->datasets, 1u);
+  const auto land = of_kind(m, world::AreaKind::land), shoal = of_kind(m, world::AreaKind::shoal),
+             restricted = of_kind(m, world::AreaKind::restricted);
+  ASSERT_EQ(land.size(), 1u);
+  ASSERT_EQ(restricted.size(), 1u);
+  // Shoal: the 5 m depth area, the 3 m obstruction, the rock of unknown depth; not the 30 m area
+  // nor the 40 m wreck.
+  ASSERT_EQ(shoal.size(), 3u);
+  EXPECT_EQ(m.chart->features_used, 5u);
+  EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)), 1e-6 * area_of(*land[0]));
+  EXPECT_NEAR(area_of(*restricted[0]), projected_area(rect(103.88, 1.19, 103.89, 1.21)), 1e-6 * area_of(*restricted[0]));
+  // A point hazard is a 32-gon inscribed in a 50 m circle: area 16 r² sin(π/16), centred on it.
+  int disks = 0;
+  for (const auto* s : shoal) {
+    if (s->outer.size() != 32) continue;
+    ++disks;
+    EXPECT_NEAR(area_of(*s), 16.0 * 50.0 * 50.0 * std::sin(M_PI / 16.0), 1e-6);
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& p : s->outer) c += p / 32.0;
+    const Eigen::Vector2d a = kProjection.to_local({1.23, 103.835}), b = kProjection.to_local({1.23, 103.855});
+    EXPECT_LT(std::min((c - a).norm(), (c - b).norm()), 1e-6);
+  }
+  EXPECT_EQ(disks, 2);
+  for (const auto& p : m.polygons) EXPECT_GT(domain::signed_area(p.outer), 0.0) << p.id;  // outer rings CCW
+
+  // A safety depth of 4 m: the 5 m area is no longer a shoal, the 3 m obstruction still is.
+  o.safety_depth_m = 4.0;
+  EXPECT_EQ(of_kind(read_chart(cell, kProjection, o), world::AreaKind::shoal).size(), 2u);
+}
+
+TEST(Chart, ClippedToTheExtentAndCountedBeforeAndAfter) {
+  const fs::path dir = temp_dir();
+  const std::string cell = sample_cell().write(dir, "TEST0002");
+  ChartOptions o;
+  o.safety_depth_m = 22.0;
+  // A box through the middle of the island (lat 1.20), everything east of lon 103.835 outside.
+  const Eigen::Vector2d lo = kProjection.to_local({1.15, 103.70}), hi = kProjection.to_local({1.20, 103.835});
+  o.clip_W = std::make_pair(lo, hi);
+  const world::Map m = read_chart(cell, kProjection, o);
+  ASSERT_TRUE(m.chart);
+  EXPECT_EQ(m.polygons.size(), 1u);  // the southern half of the island
+  ASSERT_EQ(of_kind(m, world::AreaKind::land).size(), 1u);
+  EXPECT_NEAR(area_of(m.polygons[0]), projected_area(rect(103.82, 1.19, 103.83, 1.20)), 1e-3 * area_of(m.polygons[0]));
+  EXPECT_EQ(m.chart->polygons_before, 5u);  // the deep area and the deep wreck are not read as areas
+  EXPECT_EQ(m.chart->polygons_after, 1u);
+  EXPECT_GT(m.chart->positions_before, m.chart->positions_after);
+}
+
+TEST(Chart, SimplifiedWithinTheTolerance) {
+  const fs::path dir = temp_dir();
+  S57Cell c;
+  Ring circle;  // a round island of 2 km radius drawn with 2000 vertices
+  const Eigen::Vector2d centre = kProjection.to_local({1.25, 103.85});
+  for (int i = 0; i < 2000; ++i) {
+    const double a = 2.0 * M_PI * i / 2000.0;
+    const world::GeoPoint g = kProjection.to_geo(centre + 2000.0 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    circle.push_back({g.lon_deg, g.lat_deg});
+  }
+  c.area("LNDARE", 71, circle);
+  const std::string cell = c.write(dir, "TEST0003");
+  ChartOptions o;
+  o.simplify_m = 2.0;
+  const world::Map m = read_chart(cell, kProjection, o);
+  ASSERT_EQ(m.polygons.size(), 1u);
+  const domain::Polygon& s = m.polygons[0].outer;
+  EXPECT_LT(s.size(), 400u);
+  EXPECT_EQ(m.chart->positions_before, 2001u);  // the closed ring as read
+  // Every vertex drawn lies within the tolerance (plus the S-57 coordinate grid, 1e-7°) of the
+  // simplified ring.
+  double worst = 0.0;
+  for (const auto& g : circle) {
+    const Eigen::Vector2d p = kProjection.to_local({g[1], g[0]});
+    double best = INFINITY;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Eigen::Vector2d a = s[i], b = s[(i + 1) % s.size()];
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LE(worst, 2.0 + 0.05);
+}
+
+TEST(Chart, AFolderOfCellsReadsEveryCell) {
+  const fs::path dir = temp_dir();
+  S57Cell a, b;
+  a.area("LNDARE", 71, rect(103.82, 1.19, 103.83, 1.21));
+  b.area("LNDARE", 71, rect(103.92, 1.19, 103.93, 1.21));
+  fs::create_directories(dir / "ENC_ROOT" / "A");
+  fs::create_directories(dir / "ENC_ROOT" / "B");
+  a.write(dir / "ENC_ROOT" / "A", "TESTA001");
+  b.write(dir / "ENC_ROOT" / "B", "TESTB001");
+  const world::Map m = read_chart((dir / "ENC_ROOT").string(), kProjection, ChartOptions{});
+  EXPECT_EQ(m.chart->datasets, 2u);
+  EXPECT_EQ(of_kind(m, world::AreaKind::land).size(), 2u);
+}
+
+/// GeoJSON with a `type` attribute, turned by ogr2ogr into another format (and CRS).
+std::string gis_file(const fs::path& dir, const std::string& name, const std::string& args) {
+  const json features = json::array({
+      {{"type", "Feature"}, {"properties", {{"type", "rock"}}},
+       {"geometry", {{"type", "Polygon"}, {"coordinates", {{{103.82, 1.19}, {103.83, 1.19}, {103.83, 1.21}, {103.82, 1.21}, {103.82, 1.19}}}}}}},
+      {{"type", "Feature"}, {"properties", {{"type", "reef"}}},
+       {"geometry", {{"type", "Polygon"}, {"coordinates", {{{103.84, 1.19}, {103.85, 1.19}, {103.85, 1.21}, {103.84, 1.21}, {103.84, 1.19}}}}}}}});
+  const fs::path src = dir / "coast.geojson";
+  std::ofstream(src) << json{{"type", "FeatureCollection"}, {"features", features}}.dump();
+  const fs::path out = dir / name;
+  ogr2ogr(args + " " + out.string() + " " + src.string() + " -nln coast");
+  return out.string();
+}
+
+TEST(Chart, ShapefilesAndGeoPackagesReadThroughTheLayerMapping) {
+  const fs::path dir = temp_dir();
+  ChartOptions o;
+  o.layers = {{"coast", world::AreaKind::land, "type = 'rock'"}, {"coast", world::AreaKind::shoal, "type = 'reef'"}};
+  for (const std::string& file : {gis_file(dir, "coast.shp", "-f \"ESRI Shapefile\""),
+                                  gis_file(dir, "coast-utm.gpkg", "-f GPKG -t_srs EPSG:32648")}) {
+    SCOPED_TRACE(file);
+    const world::Map m = read_chart(file, kProjection, o);
+    const auto land = of_kind(m, world::AreaKind::land), shoal = of_kind(m, world::AreaKind::shoal);
+    ASSERT_EQ(land.size(), 1u);
+    ASSERT_EQ(shoal.size(), 1u);
+    // The UTM GeoPackage comes back through GDAL's transformation to WGS 84: to a millimetre.
+    const Eigen::Vector2d corner = kProjection.to_local({1.19, 103.82});
+    double nearest = INFINITY;
+    for (const auto& p : land[0]->outer) nearest = std::min(nearest, (p - corner).norm());
+    EXPECT_LT(nearest, 1e-3);
+    EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)), 1e-6 * area_of(*land[0]));
+  }
+}
+
+void expect_input_error(const std::function<void()>& f, std::initializer_list<const char*> fragments) {
+  try {
+    f();
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    for (const char* s : fragments) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+  }
+}
+
+TEST(Chart, BadChartsAndMappingsNameTheFileKeyAndValue) {
+  const fs::path dir = temp_dir();
+  const std::string shp = gis_file(dir, "coast.shp", "-f \"ESRI Shapefile\"");
+  expect_input_error([&] { read_chart(shp, kProjection, ChartOptions{}); }, {"coast.shp", "layers", "coast"});
+  ChartOptions unknown;
+  unknown.layers = {{"coastline", world::AreaKind::land, ""}};
+  expect_input_error([&] { read_chart(shp, kProjection, unknown); }, {"layers[0].layer", "coastline", "no such layer"});
+  ChartOptions bad_filter;
+  bad_filter.layers = {{"coast", world::AreaKind::land, "type === rock"}};
+  expect_input_error([&] { read_chart(shp, kProjection, bad_filter); }, {"layers[0].where", "type === rock"});
+  const fs::path junk = dir / "junk.000";
+  std::ofstream(junk) << "not a chart";
+  expect_input_error([&] { read_chart(junk.string(), kProjection, ChartOptions{}); }, {"junk.000", "GDAL cannot open"});
+  expect_input_error([&] { read_chart((dir / "nothing.000").string(), kProjection, ChartOptions{}); }, {"not found"});
+  fs::create_directories(dir / "empty");
+  expect_input_error([&] { read_chart((dir / "empty").string(), kProjection, ChartOptions{}); }, {"no S-57 cells"});
+}
+
+TEST(Chart, AScenarioNamesACellAndItsSafetyDepth) {
+  const fs::path dir = temp_dir();
+  sample_cell().write(dir, "TEST0004");
+  const std::string yaml = R"(name: chart
+map: TEST0004.000
+origin: {lat: 1.20, lon: 103.80}
+own_ship:
+  preset: esso-osaka
+  safety_depth_m: 4
+  start: {lat: 1.17, lon: 103.80, heading_deg: 90, speed_kn: 12}
+goal: {lat: 1.17, lon: 103.90, radius_m: 500}
+chart: {point_buffer_m: 100, margin_m: 20000}
+)";
+  std::ofstream(dir / "chart.yaml") << yaml;
+  const world::Scenario sc = read_scenario((dir / "chart.yaml").string());
+  ASSERT_TRUE(sc.map.chart);
+  EXPECT_EQ(sc.map.chart->safety_depth_m, 4.0);
+  EXPECT_EQ(of_kind(sc.map, world::AreaKind::shoal).size(), 2u);  // the 3 m obstruction, the rock
+  // The default: the draught plus 10 % of it, at least 1 m.
+  world::OwnShip own = sc.own;
+  own.safety_depth_m.reset();
+  const double d = own.ship.particulars.draft_m;
+  EXPECT_DOUBLE_EQ(world::safety_depth_m(own), d + std::max(1.0, 0.1 * d));
+  // dqsd inspect reports the safety depth and the counts.
+  const dqsd::testing::CommandResult r = dqsd::testing::run_dqsd("inspect " + (dir / "chart.yaml").string() + " --json", false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["chart"]["driver"], "S57");
+  EXPECT_EQ(j["chart"]["safety_depth_m"], 4.0);
+  EXPECT_EQ(j["chart"]["polygons_after"], 4);
+  // A layers mapping is refused for an S-57 cell, with the key named.
+  std::ofstream(dir / "bad.yaml") << yaml << "layers: [{layer: LNDARE, kind: land}]\n";
+  expect_input_error([&] { read_scenario((dir / "bad.yaml").string()); }, {"layers", "object class"});
+}
+
+}  // namespace
+}  // namespace dqsd::io
