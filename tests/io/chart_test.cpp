@@ -333,3 +333,35 @@ chart: {point_buffer_m: 100, margin_m: 20000}
 
 }  // namespace
 }  // namespace dqsd::io
+
+namespace dqsd::io {
+namespace {
+
+// The shipped cell (maps/charts/make_strait_s57.py, GDAL's S57 writer) holds the strait map: the
+// same areas as maps/strait.geojson, to the S-57 coordinate grid (1e-7°, about 1 cm).
+TEST(Chart, TheShippedCellIsTheStraitMap) {
+  const world::Scenario cell = read_scenario(std::string(DQSD_MAPS) + "/strait-crossing-s57.yaml");
+  const world::Scenario geojson = read_scenario(std::string(DQSD_MAPS) + "/strait-crossing.yaml");
+  ASSERT_TRUE(cell.map.chart);
+  EXPECT_EQ(cell.map.chart->driver, "S57");
+  ASSERT_EQ(cell.map.polygons.size(), geojson.map.polygons.size());
+  for (const auto& g : geojson.map.polygons) {
+    SCOPED_TRACE(g.id);
+    int matches = 0;
+    for (const auto& c : cell.map.polygons) {
+      if (c.kind != g.kind || std::abs(area_of(c) - area_of(g)) > 1e-6 * area_of(g)) continue;
+      ++matches;
+      double worst = 0.0;  // every GeoJSON vertex is a vertex of the cell's polygon
+      for (const auto& p : g.outer) {
+        double best = INFINITY;
+        for (const auto& q : c.outer) best = std::min(best, (p - q).norm());
+        worst = std::max(worst, best);
+      }
+      EXPECT_LT(worst, 0.02);
+    }
+    EXPECT_EQ(matches, 1);
+  }
+}
+
+}  // namespace
+}  // namespace dqsd::io
