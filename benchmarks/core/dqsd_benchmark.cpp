@@ -37,7 +37,8 @@ void BM_CircumstanceSubmodel(benchmark::State& state) {
 BENCHMARK(BM_CircumstanceSubmodel);
 
 void BM_ShipSubmodelConstructionTanker(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(dqsd::ShipSubmodel(dqsd::ship::preset("esso-osaka")));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dqsd::ShipSubmodel(dqsd::ship::preset("esso-osaka")));
 }
 BENCHMARK(BM_ShipSubmodelConstructionTanker)->Unit(benchmark::kMillisecond);
 

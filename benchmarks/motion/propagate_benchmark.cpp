@@ -8,8 +8,8 @@ namespace {
 
 void BM_Rk4Step(benchmark::State& state) {
   const dqsd::ship::Ship ship = dqsd::ship::preset("esso-osaka");
-  const auto terms = state.range(0) ? dqsd::motion::YawTerms::with_nonlinear
-                                    : dqsd::motion::YawTerms::linear;
+  const auto terms =
+      state.range(0) ? dqsd::motion::YawTerms::with_nonlinear : dqsd::motion::YawTerms::linear;
   const auto surge = state.range(1) ? dqsd::motion::SurgeMode::free : dqsd::motion::SurgeMode::held;
   const dqsd::motion::SwayYawModel model(ship, 8.0, terms, surge);
   // A state in a turn; each iteration steps from it (a planner expands many states, not one

@@ -21,7 +21,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Arguments: map index, deadline in ms.
 void BM_PlanningOverrun(benchmark::State& state) {
-  dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
+  dqsd::world::Scenario sc =
+      dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   const double deadline = static_cast<double>(state.range(1)) / 1000.0;
   double worst = 0.0, sum = 0.0;
   int n = 0;
@@ -44,7 +45,8 @@ BENCHMARK(BM_PlanningOverrun)
     ->Unit(benchmark::kMillisecond);
 
 void BM_SmoothingOverrun(benchmark::State& state) {
-  dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
+  dqsd::world::Scenario sc =
+      dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   sc.planner.iterations = 60000;
   dqsd::plan::Planner planner(sc);
   const dqsd::plan::PlanResult planned = planner.plan(1e6);

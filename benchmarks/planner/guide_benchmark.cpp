@@ -25,7 +25,8 @@ void BM_GuideLargeMap(benchmark::State& state) {
 }
 BENCHMARK(BM_GuideLargeMap)->Unit(benchmark::kMillisecond);
 
-// The planner's own entry: the clearance ladder, from the widest clearance down to one that connects.
+// The planner's own entry: the clearance ladder, from the widest clearance down to one that
+// connects.
 void BM_ChartGuideLargeMap(benchmark::State& state) {
   const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
   for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::chart_guide(sc).length_m);

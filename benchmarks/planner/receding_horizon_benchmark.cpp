@@ -8,7 +8,8 @@
 //                                       from the ship's position against the course of the leg the
 //                                       old route had it on there
 // The autopilot follows the planned track (knots a ship length apart, as plan::sail does).
-//   min_clearance_m                     of the sailed hull to land, shoal, restricted areas and target
+//   min_clearance_m                     of the sailed hull to land, shoal, restricted areas and
+//   target
 //                                       hulls (world::World::query every 10 s of the sailed track)
 //   reached_goal, replans, failed_replans, sailed_s
 // A failed replan keeps the old route. The MMG propeller is set for the scenario's speed and held
@@ -50,7 +51,8 @@ double median(std::vector<double> v) {
 }
 
 double max_of(const std::vector<double>& v) {
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(v.begin(), v.end());
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN()
+                   : *std::max_element(v.begin(), v.end());
 }
 
 /// The leg of a polyline nearest to p (index of its first point).
@@ -78,20 +80,25 @@ double leg_course(const Points& wp, std::size_t i) {
   return std::atan2(d.y(), d.x());
 }
 
-double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * dqsd::units::kPi)); }
+double angle_between(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * dqsd::units::kPi));
+}
 
 /// The ordered legs: the route's waypoints (course control), else its knots a ship length apart.
 Points legs_of(const dqsd::plan::PlanResult& r, double length_m) {
-  return r.waypoints_W.size() >= 2 ? r.waypoints_W : dqsd::plan::route_waypoints(r.trajectory, length_m);
+  return r.waypoints_W.size() >= 2 ? r.waypoints_W
+                                   : dqsd::plan::route_waypoints(r.trajectory, length_m);
 }
 
 void BM_RecedingHorizon(benchmark::State& state) {
   const dqsd::world::Scenario sc =
       dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   const double L = sc.own.ship.particulars.length_m;
-  const dqsd::world::World world(sc);  // the traffic keeps its courses: one world for the clearances
+  const dqsd::world::World world(
+      sc);  // the traffic keeps its courses: one world for the clearances
   const dqsd::motion::MmgParameters mmg_p = dqsd::motion::MmgParameters::kvlcc2();
-  const dqsd::motion::MmgModel mmg(mmg_p, dqsd::motion::MmgModel::propeller_for_speed(mmg_p, sc.own.speed_mps));
+  const dqsd::motion::MmgModel mmg(
+      mmg_p, dqsd::motion::MmgModel::propeller_for_speed(mmg_p, sc.own.speed_mps));
   const dqsd::motion::StepFunction step = [&mmg](const ShipState& s, double d, double dt) {
     return mmg.rk4_step(s, d, dt);
   };

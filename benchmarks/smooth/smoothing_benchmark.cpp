@@ -12,9 +12,9 @@
 
 namespace {
 
-const char* const kMaps[] = {"strait-crossing.yaml", "archipelago.yaml", "large.yaml",
-                             "open-sea-crossing-port.yaml", "open-sea-head-on.yaml",
-                             "open-sea-multi-ship.yaml"};
+const char* const kMaps[] = {
+    "strait-crossing.yaml",        "archipelago.yaml",      "large.yaml",
+    "open-sea-crossing-port.yaml", "open-sea-head-on.yaml", "open-sea-multi-ship.yaml"};
 
 struct Planned {
   dqsd::world::Scenario scenario;
@@ -54,11 +54,13 @@ BENCHMARK(BM_SmoothRoute)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iter
 void BM_NlpDerivatives200Knots(benchmark::State& state) {
   const dqsd::ship::Ship ship = dqsd::ship::preset("esso-osaka");
   const dqsd::motion::SwayYawModel model(ship, 7.0, dqsd::motion::YawTerms::with_nonlinear);
-  const dqsd::smooth::SmoothingProblem P = dqsd::smooth::testing::random_problem(model, ship.particulars, 200, 5, 1);
+  const dqsd::smooth::SmoothingProblem P =
+      dqsd::smooth::testing::random_problem(model, ship.particulars, 200, 5, 1);
   const dqsd::smooth::NlpEvaluator nlp(P);
   std::vector<double> x = nlp.starting_point();
   std::vector<double> jac(static_cast<std::size_t>(nlp.jacobian_nonzeros())),
-      hess(static_cast<std::size_t>(nlp.hessian_nonzeros())), lambda(static_cast<std::size_t>(nlp.constraints()), 0.1);
+      hess(static_cast<std::size_t>(nlp.hessian_nonzeros())),
+      lambda(static_cast<std::size_t>(nlp.constraints()), 0.1);
   for (auto _ : state) {
     x[0] += 1e-9;  // a new point each time (no cached jets)
     nlp.jacobian_values(x.data(), jac.data());
@@ -71,7 +73,8 @@ BENCHMARK(BM_NlpDerivatives200Knots)->Unit(benchmark::kMillisecond);
 void BM_NlpValues200Knots(benchmark::State& state) {
   const dqsd::ship::Ship ship = dqsd::ship::preset("esso-osaka");
   const dqsd::motion::SwayYawModel model(ship, 7.0, dqsd::motion::YawTerms::with_nonlinear);
-  const dqsd::smooth::SmoothingProblem P = dqsd::smooth::testing::random_problem(model, ship.particulars, 200, 5, 1);
+  const dqsd::smooth::SmoothingProblem P =
+      dqsd::smooth::testing::random_problem(model, ship.particulars, 200, 5, 1);
   const dqsd::smooth::NlpEvaluator nlp(P);
   const std::vector<double> x = nlp.starting_point();
   std::vector<double> g(static_cast<std::size_t>(nlp.constraints()));

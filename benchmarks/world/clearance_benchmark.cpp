@@ -30,8 +30,8 @@ std::vector<dqsd::world::OwnPose> poses(const dqsd::world::World& w, int n) {
 }
 
 void BM_ClearanceQuery(benchmark::State& state) {
-  const dqsd::world::World w(dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" +
-                                                     kScenarios[state.range(0)]));
+  const dqsd::world::World w(
+      dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kScenarios[state.range(0)]));
   const auto p = poses(w, 1024);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -45,8 +45,8 @@ void BM_ClearanceQuery(benchmark::State& state) {
 BENCHMARK(BM_ClearanceQuery)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_HullClear(benchmark::State& state) {
-  const dqsd::world::World w(dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" +
-                                                     kScenarios[state.range(0)]));
+  const dqsd::world::World w(
+      dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kScenarios[state.range(0)]));
   const auto p = poses(w, 1024);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -77,7 +77,8 @@ void BM_WorldNewTrafficLarge(benchmark::State& state) {
   const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
   const dqsd::world::World statics(sc);
   dqsd::world::Scenario moved = sc;
-  for (auto& t : moved.targets) t.start_W += Eigen::Vector2d(100.0, -50.0);  // a minute of new AIS reports
+  for (auto& t : moved.targets)
+    t.start_W += Eigen::Vector2d(100.0, -50.0);  // a minute of new AIS reports
   for (auto _ : state) {
     const dqsd::world::World w(moved, statics);
     benchmark::DoNotOptimize(&w);

@@ -8,7 +8,11 @@ inline constexpr double kKnot_mps = 1852.0 / 3600.0;  ///< 1 kn = 1 nautical mil
 inline constexpr double kNauticalMile_m = 1852.0;
 inline constexpr double kDegree_rad = kPi / 180.0;
 
-inline constexpr double deg(double degrees) { return degrees * kDegree_rad; }
-inline constexpr double to_deg(double radians) { return radians / kDegree_rad; }
+inline constexpr double deg(double degrees) {
+  return degrees * kDegree_rad;
+}
+inline constexpr double to_deg(double radians) {
+  return radians / kDegree_rad;
+}
 
 }  // namespace dqsd::units

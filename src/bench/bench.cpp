@@ -25,15 +25,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
+double finite_or_nan(double v) {
+  return std::isfinite(v) ? v : kNaN;
+}
 
 /// The route-quality figures of a run (plan/route_quality.hpp); length_ratio against the guide.
-void set_quality(const plan::Trajectory& route, const world::Scenario& sc, const plan::GuideResult& guide, RunRecord* r) {
+void set_quality(const plan::Trajectory& route, const world::Scenario& sc,
+                 const plan::GuideResult& guide, RunRecord* r) {
   if (route.empty()) {
     r->length_ratio = r->straight_fraction = r->total_turn_deg = kNaN;
     return;
   }
-  const plan::RouteQuality q = plan::route_quality(route, sc.own.ship.particulars.length_m, plan::reference_length_m(guide, sc.goal));
+  const plan::RouteQuality q = plan::route_quality(route, sc.own.ship.particulars.length_m,
+                                                   plan::reference_length_m(guide, sc.goal));
   r->length_ratio = q.length_ratio.value_or(kNaN);
   r->course_reversals = q.course_reversals;
   r->self_intersections = q.self_intersections;
@@ -47,20 +51,24 @@ void set_colregs(const plan::Trajectory& route, const world::Scenario& sc, RunRe
   r->least_dcpa_m = kNaN;
   if (route.empty()) return;
   const colregs::Evaluation ev = colregs::evaluate(sc, plan::states_of(route));
-  for (const auto& t : ev.targets) r->colregs_judged += t.verdict != colregs::Verdict::not_applicable ? 1 : 0;
+  for (const auto& t : ev.targets)
+    r->colregs_judged += t.verdict != colregs::Verdict::not_applicable ? 1 : 0;
   r->colregs_violations = ev.violations;
   r->least_dcpa_m = ev.least_dcpa_m.value_or(kNaN);
   std::string reasons;
   for (const auto& t : ev.targets) {
-    for (const auto& c : t.reasons) reasons += (reasons.empty() ? "" : ";") + t.target + ":" + c.check;
+    for (const auto& c : t.reasons)
+      reasons += (reasons.empty() ? "" : ";") + t.target + ":" + c.check;
   }
-  std::replace(reasons.begin(), reasons.end(), ',', '_');  // a target id with a comma keeps the CSV's columns
+  std::replace(reasons.begin(), reasons.end(), ',',
+               '_');  // a target id with a comma keeps the CSV's columns
   r->colregs_reasons = reasons.empty() ? "-" : reasons;
 }
 
 /// Removes a variant suffix ("-rudder", "-norules") from a planner name; true if it was there.
 bool strip(std::string* name, const std::string& suffix) {
-  const bool has = name->size() > suffix.size() && name->compare(name->size() - suffix.size(), suffix.size(), suffix) == 0;
+  const bool has = name->size() > suffix.size() &&
+                   name->compare(name->size() - suffix.size(), suffix.size(), suffix) == 0;
   if (has) name->resize(name->size() - suffix.size());
   return has;
 }
@@ -79,7 +87,8 @@ void track(const world::Scenario& sc, const plan::Trajectory& route, RunRecord* 
   r->cross_track_mmg_max_m = mmg.track.empty() ? kNaN : mmg.max_cross_track_m;
 }
 
-RunRecord run_one(const world::Scenario& base, const std::string& planner, int run, const BenchConfig& c) {
+RunRecord run_one(const world::Scenario& base, const std::string& planner, int run,
+                  const BenchConfig& c) {
   world::Scenario sc = base;
   sc.planner.seed = c.seed_base + static_cast<unsigned>(run);
   sc.planner.seed_given = true;
@@ -93,7 +102,9 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   r.seed = sc.planner.seed;
   const auto t0 = Clock::now();
   if (is_baseline(planner)) {
-    const plan::BaselineResult b = planner == "grid-astar" ? plan::plan_grid_astar(sc) : plan::plan_dubins_rrtstar(sc, c.time_s);
+    const plan::BaselineResult b = planner == "grid-astar"
+                                       ? plan::plan_grid_astar(sc)
+                                       : plan::plan_dubins_rrtstar(sc, c.time_s);
     const plan::PlanResult& p = b.plan;
     r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
     r.status = plan::to_string(p.status);
@@ -110,7 +121,8 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
     r.cross_track_rms_m = have ? b.rms_cross_track_m : kNaN;
     if (have) {
       motion::ShipState start = p.trajectory.front().state;
-      const motion::TrackKeepingResult mmg = plan::sail_waypoints(sc, start, b.waypoints_W, plan::SailModel::mmg_reference);
+      const motion::TrackKeepingResult mmg =
+          plan::sail_waypoints(sc, start, b.waypoints_W, plan::SailModel::mmg_reference);
       r.cross_track_mmg_max_m = mmg.max_cross_track_m;
     } else {
       r.cross_track_mmg_max_m = kNaN;
@@ -120,8 +132,9 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
     set_colregs(p.trajectory, sc, &r);
     return r;
   }
-  // "NAME-rudder": the same planner with open-loop rudder orders (the first design); "NAME-norules":
-  // without the COLREGs terms in the objective (the routes are still evaluated), to compare.
+  // "NAME-rudder": the same planner with open-loop rudder orders (the first design);
+  // "NAME-norules": without the COLREGs terms in the objective (the routes are still evaluated), to
+  // compare.
   std::string base_name = planner;
   const bool norules = strip(&base_name, "-norules");
   const bool rudder = strip(&base_name, "-rudder");
@@ -136,7 +149,8 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   r.status = plan::to_string(p.status);
   r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
   const plan::Trajectory& route = fr.route();
-  const double cost = fr.cost(), clearance = fr.min_clearance_m(), intrusion = fr.max_intrusion_degree();
+  const double cost = fr.cost(), clearance = fr.min_clearance_m(),
+               intrusion = fr.max_intrusion_degree();
   r.smoothing_status = "skipped";
   r.smoothing_time_s = r.smoothing_gain = kNaN;
   if (p.has_route() && c.smooth) {
@@ -166,12 +180,35 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
 
 // --- CSV --------------------------------------------------------------------------------------
 
-const char* const kColumns[] = {"index", "scenario", "planner", "run", "seed", "status", "time_s", "first_solution_s",
-                                "cost", "duration_s", "length_m", "min_clearance_m", "max_intrusion_degree",
-                                "smoothing_status", "smoothing_time_s", "smoothing_gain", "cross_track_max_m",
-                                "cross_track_rms_m", "cross_track_mmg_max_m", "rudder_reversals", "length_ratio",
-                                "course_reversals", "self_intersections", "legs", "straight_fraction",
-                                "total_turn_deg", "colregs_judged", "colregs_violations", "least_dcpa_m",
+const char* const kColumns[] = {"index",
+                                "scenario",
+                                "planner",
+                                "run",
+                                "seed",
+                                "status",
+                                "time_s",
+                                "first_solution_s",
+                                "cost",
+                                "duration_s",
+                                "length_m",
+                                "min_clearance_m",
+                                "max_intrusion_degree",
+                                "smoothing_status",
+                                "smoothing_time_s",
+                                "smoothing_gain",
+                                "cross_track_max_m",
+                                "cross_track_rms_m",
+                                "cross_track_mmg_max_m",
+                                "rudder_reversals",
+                                "length_ratio",
+                                "course_reversals",
+                                "self_intersections",
+                                "legs",
+                                "straight_fraction",
+                                "total_turn_deg",
+                                "colregs_judged",
+                                "colregs_violations",
+                                "least_dcpa_m",
                                 "colregs_reasons"};
 
 std::string num(double v) {
@@ -187,22 +224,25 @@ std::string csv(const std::vector<RunRecord>& records) {
   for (std::size_t i = 0; i < std::size(kColumns); ++i) o << (i ? "," : "") << kColumns[i];
   o << "\n";
   for (const RunRecord& r : records) {
-    o << r.index << "," << r.scenario << "," << r.planner << "," << r.run << "," << r.seed << "," << r.status << ","
-      << num(r.time_s) << "," << num(r.first_solution_s) << "," << num(r.cost) << "," << num(r.duration_s) << ","
-      << num(r.length_m) << "," << num(r.min_clearance_m) << "," << num(r.max_intrusion_degree) << ","
-      << r.smoothing_status << "," << num(r.smoothing_time_s) << "," << num(r.smoothing_gain) << ","
-      << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
-      << r.rudder_reversals << "," << num(r.length_ratio) << "," << r.course_reversals << "," << r.self_intersections
-      << "," << r.legs << "," << num(r.straight_fraction) << "," << num(r.total_turn_deg) << "," << r.colregs_judged
-      << "," << r.colregs_violations << "," << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
+    o << r.index << "," << r.scenario << "," << r.planner << "," << r.run << "," << r.seed << ","
+      << r.status << "," << num(r.time_s) << "," << num(r.first_solution_s) << "," << num(r.cost)
+      << "," << num(r.duration_s) << "," << num(r.length_m) << "," << num(r.min_clearance_m) << ","
+      << num(r.max_intrusion_degree) << "," << r.smoothing_status << "," << num(r.smoothing_time_s)
+      << "," << num(r.smoothing_gain) << "," << num(r.cross_track_max_m) << ","
+      << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
+      << r.rudder_reversals << "," << num(r.length_ratio) << "," << r.course_reversals << ","
+      << r.self_intersections << "," << r.legs << "," << num(r.straight_fraction) << ","
+      << num(r.total_turn_deg) << "," << r.colregs_judged << "," << r.colregs_violations << ","
+      << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
   }
   return o.str();
 }
 
 nlohmann::json manifest(const BenchConfig& c) {
-  return {{"scenarios", c.scenarios}, {"planners", c.planners}, {"runs", c.runs}, {"time_s", c.time_s},
-          {"iterations", c.iterations}, {"seed_base", c.seed_base}, {"smooth", c.smooth},
-          {"shard_index", c.shard_index}, {"shard_count", c.shard_count}};
+  return {
+      {"scenarios", c.scenarios}, {"planners", c.planners},       {"runs", c.runs},
+      {"time_s", c.time_s},       {"iterations", c.iterations},   {"seed_base", c.seed_base},
+      {"smooth", c.smooth},       {"shard_index", c.shard_index}, {"shard_count", c.shard_count}};
 }
 
 }  // namespace
@@ -212,14 +252,16 @@ std::size_t run_count(const BenchConfig& c) {
 }
 
 bool in_shard(const BenchConfig& c, std::size_t index) {
-  return index % static_cast<std::size_t>(c.shard_count) == static_cast<std::size_t>(c.shard_index - 1);
+  return index % static_cast<std::size_t>(c.shard_count) ==
+         static_cast<std::size_t>(c.shard_index - 1);
 }
 
-std::vector<RunRecord> run_benchmark(const BenchConfig& c,
-                                     const std::function<void(std::size_t, std::size_t, const RunRecord&)>& progress) {
+std::vector<RunRecord> run_benchmark(
+    const BenchConfig& c,
+    const std::function<void(std::size_t, std::size_t, const RunRecord&)>& progress) {
   if (c.shard_count < 1 || c.shard_index < 1 || c.shard_index > c.shard_count) {
-    throw std::invalid_argument("--shard " + std::to_string(c.shard_index) + "/" + std::to_string(c.shard_count) +
-                                ": expected I/N with 1 <= I <= N");
+    throw std::invalid_argument("--shard " + std::to_string(c.shard_index) + "/" +
+                                std::to_string(c.shard_count) + ": expected I/N with 1 <= I <= N");
   }
   const auto names = plan::Planner::planner_names();
   for (const auto& p : c.planners) {
@@ -227,11 +269,15 @@ std::vector<RunRecord> run_benchmark(const BenchConfig& c,
     strip(&base, "-norules");
     strip(&base, "-rudder");
     if (std::find(names.begin(), names.end(), base) == names.end() && !is_baseline(p)) {
-      throw std::invalid_argument("--planners: '" + p + "' is not a planner (sst, rrt, kpiece, est, pdst, each also as NAME-rudder, NAME-norules or NAME-rudder-norules; rrtstar-dubins, grid-astar)");
+      throw std::invalid_argument(
+          "--planners: '" + p +
+          "' is not a planner (sst, rrt, kpiece, est, pdst, each also as NAME-rudder, NAME-norules "
+          "or NAME-rudder-norules; rrtstar-dubins, grid-astar)");
     }
   }
   std::vector<world::Scenario> scenarios;
-  for (const auto& f : c.scenarios) scenarios.push_back(io::read_scenario(f));  // bad files fail before any run
+  for (const auto& f : c.scenarios)
+    scenarios.push_back(io::read_scenario(f));  // bad files fail before any run
   std::size_t total = 0;
   for (std::size_t i = 0; i < run_count(c); ++i) total += in_shard(c, i) ? 1 : 0;
   std::vector<RunRecord> out;
@@ -250,12 +296,14 @@ std::vector<RunRecord> run_benchmark(const BenchConfig& c,
   return out;
 }
 
-void write_results(const std::string& dir, const BenchConfig& c, const std::vector<RunRecord>& records) {
+void write_results(const std::string& dir, const BenchConfig& c,
+                   const std::vector<RunRecord>& records) {
   io::write_file_atomically(dir, "runs.csv", csv(records));
   io::write_file_atomically(dir, "summary.md", summary_markdown(c, records));
   std::vector<std::string> names;
   for (const auto& r : records) {
-    if (std::find(names.begin(), names.end(), r.scenario) == names.end()) names.push_back(r.scenario);
+    if (std::find(names.begin(), names.end(), r.scenario) == names.end())
+      names.push_back(r.scenario);
   }
   for (const auto& n : names) io::write_file_atomically(dir, n + ".log", ompl_log(c, n, records));
   io::write_file_atomically(dir, "manifest.json", manifest(c).dump(2) + "\n");
@@ -264,7 +312,8 @@ void write_results(const std::string& dir, const BenchConfig& c, const std::vect
 BenchConfig read_manifest(const std::string& dir) {
   const std::string path = dir + "/manifest.json";
   std::ifstream in(path);
-  if (!in) throw io::InputError(path, 0, "", "", "not found: is this a dqsd bench output directory?");
+  if (!in)
+    throw io::InputError(path, 0, "", "", "not found: is this a dqsd bench output directory?");
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     BenchConfig c;
@@ -299,7 +348,8 @@ std::vector<RunRecord> read_runs(const std::string& dir) {
     std::string cell;
     while (std::getline(ss, cell, ',')) f.push_back(cell);
     if (f.size() != std::size(kColumns)) {
-      throw io::InputError(path, line_no, "", line, "expected " + std::to_string(std::size(kColumns)) + " fields");
+      throw io::InputError(path, line_no, "", line,
+                           "expected " + std::to_string(std::size(kColumns)) + " fields");
     }
     try {
       const auto d = [&](std::size_t i) { return f[i] == "nan" ? kNaN : std::stod(f[i]); };
@@ -353,12 +403,17 @@ void merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
       a.shard_index = b.shard_index = 1;
       return manifest(a) == manifest(b);
     };
-    if (!same(c, first)) throw io::InputError(d + "/manifest.json", 0, "", "", "a different benchmark than " + dirs.front());
+    if (!same(c, first))
+      throw io::InputError(d + "/manifest.json", 0, "", "",
+                           "a different benchmark than " + dirs.front());
     if (!shards.insert(c.shard_index).second) {
-      throw io::InputError(d + "/manifest.json", 0, "shard_index", std::to_string(c.shard_index), "given twice");
+      throw io::InputError(d + "/manifest.json", 0, "shard_index", std::to_string(c.shard_index),
+                           "given twice");
     }
     for (auto& r : read_runs(d)) {
-      if (!in_shard(c, r.index)) throw io::InputError(d + "/runs.csv", 0, "index", std::to_string(r.index), "not in this shard");
+      if (!in_shard(c, r.index))
+        throw io::InputError(d + "/runs.csv", 0, "index", std::to_string(r.index),
+                             "not in this shard");
       all.push_back(r);
     }
   }
@@ -366,9 +421,11 @@ void merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
     throw std::invalid_argument("bench merge: " + std::to_string(shards.size()) + " of " +
                                 std::to_string(first.shard_count) + " shards given");
   }
-  std::sort(all.begin(), all.end(), [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+  std::sort(all.begin(), all.end(),
+            [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
   if (all.size() != run_count(first)) {
-    throw std::invalid_argument("bench merge: " + std::to_string(all.size()) + " runs, expected " + std::to_string(run_count(first)));
+    throw std::invalid_argument("bench merge: " + std::to_string(all.size()) + " runs, expected " +
+                                std::to_string(run_count(first)));
   }
   first.shard_index = first.shard_count = 1;
   write_results(out_dir, first, all);

@@ -15,13 +15,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<const RunRecord*> select(const std::vector<RunRecord>& records, const std::string& scenario,
-                                     const std::string& planner) {
+std::vector<const RunRecord*> select(const std::vector<RunRecord>& records,
+                                     const std::string& scenario, const std::string& planner) {
   std::vector<const RunRecord*> out;
   for (const auto& r : records) {
     if (r.scenario == scenario && r.planner == planner) out.push_back(&r);
   }
-  std::sort(out.begin(), out.end(), [](const RunRecord* a, const RunRecord* b) { return a->run < b->run; });
+  std::sort(out.begin(), out.end(),
+            [](const RunRecord* a, const RunRecord* b) { return a->run < b->run; });
   return out;
 }
 
@@ -34,7 +35,8 @@ std::string g4(double v) {
   return o.str();
 }
 
-std::string cell(const std::vector<const RunRecord*>& runs, double RunRecord::*field, bool exact_only, double scale = 1.0) {
+std::string cell(const std::vector<const RunRecord*>& runs, double RunRecord::*field,
+                 bool exact_only, double scale = 1.0) {
   std::vector<double> v;
   for (const RunRecord* r : runs) {
     if (exact_only && r->status != "exact") continue;
@@ -49,7 +51,8 @@ std::string cell(const std::vector<const RunRecord*>& runs, double RunRecord::*f
 std::vector<std::string> scenario_names(const std::vector<RunRecord>& records) {
   std::vector<std::string> names;
   for (const auto& r : records) {
-    if (std::find(names.begin(), names.end(), r.scenario) == names.end()) names.push_back(r.scenario);
+    if (std::find(names.begin(), names.end(), r.scenario) == names.end())
+      names.push_back(r.scenario);
   }
   return names;
 }
@@ -57,7 +60,8 @@ std::vector<std::string> scenario_names(const std::vector<RunRecord>& records) {
 /// OMPL's status enum (ompl::base::PlannerStatus), and ours mapped onto it: a path that failed
 /// the dense re-check (or a sailed track that touched) counts as "Infeasible".
 const char* const kStatusEnum =
-    "status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate solution|"
+    "status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate "
+    "solution|"
     "Exact solution|Crash|Abort|Infeasible";
 int status_code(const std::string& s) {
   if (s == "exact") return 6;
@@ -89,7 +93,8 @@ std::string cpu_info() {
   return "unknown";
 }
 
-/// Compliant targets over judged targets, pooled over the runs that reached the goal: "95 % (38/40)".
+/// Compliant targets over judged targets, pooled over the runs that reached the goal: "95 %
+/// (38/40)".
 std::string compliance_cell(const std::vector<const RunRecord*>& runs) {
   int judged = 0, violations = 0;
   for (const RunRecord* r : runs) {
@@ -98,7 +103,8 @@ std::string compliance_cell(const std::vector<const RunRecord*>& runs) {
     violations += r->colregs_violations;
   }
   if (judged == 0) return "n/a";
-  return g4(100.0 * (judged - violations) / judged) + " % (" + std::to_string(judged - violations) + "/" + std::to_string(judged) + ")";
+  return g4(100.0 * (judged - violations) / judged) + " % (" + std::to_string(judged - violations) +
+         "/" + std::to_string(judged) + ")";
 }
 
 /// The share of the runs that reached the goal whose least distance to any target is at least
@@ -125,9 +131,11 @@ std::string reasons_cell(const std::vector<const RunRecord*>& runs) {
     while (std::getline(ss, item, ';')) ++count[item.substr(item.rfind(':') + 1)];
   }
   std::vector<std::pair<std::string, int>> v(count.begin(), count.end());
-  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
   std::string out;
-  for (const auto& [check, n] : v) out += (out.empty() ? "" : ", ") + check + " ×" + std::to_string(n);
+  for (const auto& [check, n] : v)
+    out += (out.empty() ? "" : ", ") + check + " ×" + std::to_string(n);
   return out;
 }
 
@@ -148,28 +156,39 @@ Quartiles quartiles(std::vector<double> v) {
 std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>& records) {
   std::ostringstream o;
   o << "# dqsd bench summary\n\n"
-    << c.runs << " runs per planner and scenario, seeds " << c.seed_base << "–" << c.seed_base + static_cast<unsigned>(c.runs) - 1
-    << ", " << (c.iterations > 0 ? std::to_string(c.iterations) + " iterations" : g4(c.time_s) + " s") << " per run, smoothing "
-    << (c.smooth ? "on" : "off") << ". Cells: median [first quartile, third quartile] over the runs that reached the goal "
-    << "(success: over all runs). Baselines (rrtstar-dubins, grid-astar) are measured on the track the autopilot sailed.\n";
+    << c.runs << " runs per planner and scenario, seeds " << c.seed_base << "–"
+    << c.seed_base + static_cast<unsigned>(c.runs) - 1 << ", "
+    << (c.iterations > 0 ? std::to_string(c.iterations) + " iterations" : g4(c.time_s) + " s")
+    << " per run, smoothing " << (c.smooth ? "on" : "off")
+    << ". Cells: median [first quartile, third quartile] over the runs that reached the goal "
+    << "(success: over all runs). Baselines (rrtstar-dubins, grid-astar) are measured on the track "
+       "the autopilot sailed.\n";
   for (const auto& s : scenario_names(records)) {
     o << "\n## " << s << "\n\n"
-      << "| planner | success | first solution (s) | time (s) | cost | duration (s) | length (km) | min clearance (m) | "
-         "max intrusion | smoothing gain (%) | cross-track max (m) | cross-track MMG (m) | length ratio | straight fraction | "
+      << "| planner | success | first solution (s) | time (s) | cost | duration (s) | length (km) "
+         "| min clearance (m) | "
+         "max intrusion | smoothing gain (%) | cross-track max (m) | cross-track MMG (m) | length "
+         "ratio | straight fraction | "
          "COLREGs compliance | least DCPA (nm) | least DCPA ≥ 0.5 nm |\n"
       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : c.planners) {
       const auto runs = select(records, s, p);
       if (runs.empty()) continue;
-      const auto ok = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](const RunRecord* r) { return r->status == "exact"; }));
-      o << "| " << p << " | " << ok << "/" << runs.size() << " | " << cell(runs, &RunRecord::first_solution_s, true) << " | "
-        << cell(runs, &RunRecord::time_s, false) << " | " << cell(runs, &RunRecord::cost, true) << " | "
-        << cell(runs, &RunRecord::duration_s, true) << " | " << cell(runs, &RunRecord::length_m, true, 1e-3) << " | "
-        << cell(runs, &RunRecord::min_clearance_m, true) << " | " << cell(runs, &RunRecord::max_intrusion_degree, true)
-        << " | " << cell(runs, &RunRecord::smoothing_gain, true, 100.0) << " | "
-        << cell(runs, &RunRecord::cross_track_max_m, true) << " | " << cell(runs, &RunRecord::cross_track_mmg_max_m, true)
-        << " | " << cell(runs, &RunRecord::length_ratio, true) << " | " << cell(runs, &RunRecord::straight_fraction, true)
-        << " | " << compliance_cell(runs) << " | " << cell(runs, &RunRecord::least_dcpa_m, true, 1.0 / 1852.0) << " | "
+      const auto ok = static_cast<std::size_t>(std::count_if(
+          runs.begin(), runs.end(), [](const RunRecord* r) { return r->status == "exact"; }));
+      o << "| " << p << " | " << ok << "/" << runs.size() << " | "
+        << cell(runs, &RunRecord::first_solution_s, true) << " | "
+        << cell(runs, &RunRecord::time_s, false) << " | " << cell(runs, &RunRecord::cost, true)
+        << " | " << cell(runs, &RunRecord::duration_s, true) << " | "
+        << cell(runs, &RunRecord::length_m, true, 1e-3) << " | "
+        << cell(runs, &RunRecord::min_clearance_m, true) << " | "
+        << cell(runs, &RunRecord::max_intrusion_degree, true) << " | "
+        << cell(runs, &RunRecord::smoothing_gain, true, 100.0) << " | "
+        << cell(runs, &RunRecord::cross_track_max_m, true) << " | "
+        << cell(runs, &RunRecord::cross_track_mmg_max_m, true) << " | "
+        << cell(runs, &RunRecord::length_ratio, true) << " | "
+        << cell(runs, &RunRecord::straight_fraction, true) << " | " << compliance_cell(runs)
+        << " | " << cell(runs, &RunRecord::least_dcpa_m, true, 1.0 / 1852.0) << " | "
         << dcpa_share_cell(runs, 926.0) << " |\n";
     }
     for (const auto& p : c.planners) {
@@ -178,7 +197,8 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
     }
   }
   // Pooled over every scenario: the figures of issue #14's floors.
-  o << "\n## All scenarios\n\n| planner | success | COLREGs compliance | least DCPA ≥ 0.5 nm | failed COLREGs checks |\n"
+  o << "\n## All scenarios\n\n| planner | success | COLREGs compliance | least DCPA ≥ 0.5 nm | "
+       "failed COLREGs checks |\n"
     << "|---|---|---|---|---|\n";
   for (const auto& p : c.planners) {
     std::vector<const RunRecord*> runs;
@@ -186,7 +206,8 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
       if (r.planner == p) runs.push_back(&r);
     }
     if (runs.empty()) continue;
-    const auto ok = std::count_if(runs.begin(), runs.end(), [](const RunRecord* r) { return r->status == "exact"; });
+    const auto ok = std::count_if(runs.begin(), runs.end(),
+                                  [](const RunRecord* r) { return r->status == "exact"; });
     const std::string reasons = reasons_cell(runs);
     o << "| " << p << " | " << ok << "/" << runs.size() << " | " << compliance_cell(runs) << " | "
       << dcpa_share_cell(runs, 926.0) << " | " << (reasons.empty() ? "none" : reasons) << " |\n";
@@ -194,7 +215,8 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
   return o.str();
 }
 
-std::string ompl_log(const BenchConfig& c, const std::string& scenario, const std::vector<RunRecord>& records) {
+std::string ompl_log(const BenchConfig& c, const std::string& scenario,
+                     const std::vector<RunRecord>& records) {
   std::ostringstream o;
   double total = 0.0;
   for (const auto& r : records) {
@@ -211,7 +233,8 @@ std::string ompl_log(const BenchConfig& c, const std::string& scenario, const st
     << "Running on " << hostname() << "\n"
     << "Starting at " << date << "\n"
     << "<<<|\n"
-    << "dqsd bench: scenario " << scenario << ", own ship planned with the DQSD objective (README, dqsd plan)\n"
+    << "dqsd bench: scenario " << scenario
+    << ", own ship planned with the DQSD objective (README, dqsd plan)\n"
     << "|>>>\n"
     << "<<<|\n"
     << cpu_info() << "\n"
@@ -230,7 +253,10 @@ std::string ompl_log(const BenchConfig& c, const std::string& scenario, const st
   o << planners.size() << " planners\n";
   for (const auto& p : planners) {
     const auto runs = select(records, scenario, p);
-    o << (p == "grid-astar" ? "dqsd_grid_astar" : p == "rrtstar-dubins" ? "geometric_RRTstar_Dubins" : "control_" + p) << "\n"
+    o << (p == "grid-astar"       ? "dqsd_grid_astar"
+          : p == "rrtstar-dubins" ? "geometric_RRTstar_Dubins"
+                                  : "control_" + p)
+      << "\n"
       << "0 common properties\n"
       << "17 properties for each run\n"
       << "seed INTEGER\n"
@@ -252,12 +278,14 @@ std::string ompl_log(const BenchConfig& c, const std::string& scenario, const st
       << "rudder reversals INTEGER\n"
       << runs.size() << " runs\n";
     for (const RunRecord* r : runs) {
-      o << r->seed << "; " << status_code(r->status) << "; " << (r->status == "exact" ? 1 : 0) << "; "
-        << (r->status == "approximate" ? 1 : 0) << "; " << value(r->time_s) << "; " << value(r->first_solution_s) << "; "
-        << value(r->cost) << "; " << value(r->duration_s) << "; " << value(r->length_m) << "; " << value(r->min_clearance_m)
-        << "; " << value(r->max_intrusion_degree) << "; " << value(r->smoothing_time_s) << "; " << value(r->smoothing_gain)
-        << "; " << value(r->cross_track_max_m) << "; " << value(r->cross_track_rms_m) << "; "
-        << value(r->cross_track_mmg_max_m) << "; " << r->rudder_reversals << "; \n";
+      o << r->seed << "; " << status_code(r->status) << "; " << (r->status == "exact" ? 1 : 0)
+        << "; " << (r->status == "approximate" ? 1 : 0) << "; " << value(r->time_s) << "; "
+        << value(r->first_solution_s) << "; " << value(r->cost) << "; " << value(r->duration_s)
+        << "; " << value(r->length_m) << "; " << value(r->min_clearance_m) << "; "
+        << value(r->max_intrusion_degree) << "; " << value(r->smoothing_time_s) << "; "
+        << value(r->smoothing_gain) << "; " << value(r->cross_track_max_m) << "; "
+        << value(r->cross_track_rms_m) << "; " << value(r->cross_track_mmg_max_m) << "; "
+        << r->rudder_reversals << "; \n";
     }
     o << ".\n";
   }

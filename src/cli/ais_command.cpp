@@ -3,8 +3,8 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "ais_options.hpp"
 #include "commands.hpp"
@@ -44,7 +44,8 @@ nlohmann::ordered_json counts_json(const io::AisCounts& c) {
 
 nlohmann::ordered_json vessel_json(const io::AisVessel& v, std::optional<double> now) {
   const io::AisPosition& p = v.position;
-  nlohmann::ordered_json j = {{"mmsi", v.mmsi}, {"own", v.own}, {"class", v.class_b ? "B" : "A"}, {"name", v.statics.name}};
+  nlohmann::ordered_json j = {
+      {"mmsi", v.mmsi}, {"own", v.own}, {"class", v.class_b ? "B" : "A"}, {"name", v.statics.name}};
   j["lat_deg"] = opt(p.lat_deg);
   j["lon_deg"] = opt(p.lon_deg);
   j["sog_kn"] = opt(p.sog_kn);
@@ -56,7 +57,8 @@ nlohmann::ordered_json vessel_json(const io::AisVessel& v, std::optional<double>
   j["ship_type"] = v.statics.ship_type;
   j["callsign"] = v.statics.callsign;
   j["destination"] = v.statics.destination;
-  j["age_s"] = now && v.position_time_unix_s ? nlohmann::json(*now - *v.position_time_unix_s) : nlohmann::json();
+  j["age_s"] = now && v.position_time_unix_s ? nlohmann::json(*now - *v.position_time_unix_s)
+                                             : nlohmann::json();
   return j;
 }
 
@@ -70,7 +72,8 @@ std::string fixed1(const std::optional<double>& v) {
 int run(const AisCommandOptions& o) {
   const io::AisTargetOptions options = ais_target_options(o.targets, "");
   const io::AisTraffic traffic = io::read_ais_file(o.file);
-  const std::optional<double> now = options.planning_time_unix_s ? options.planning_time_unix_s : traffic.latest_time_unix_s();
+  const std::optional<double> now =
+      options.planning_time_unix_s ? options.planning_time_unix_s : traffic.latest_time_unix_s();
   nlohmann::ordered_json j;
   j["file"] = o.file;
   j["counts"] = counts_json(traffic.counts());
@@ -91,23 +94,29 @@ int run(const AisCommandOptions& o) {
                               {"length_m", t.length_m},
                               {"beam_m", t.beam_m}});
     }
-    j["left_out"] = {{"own", tc.own}, {"no_position", tc.no_position}, {"stale", tc.stale},
-                     {"out_of_range", tc.out_of_range}, {"no_course", tc.no_course}};
+    j["left_out"] = {{"own", tc.own},
+                     {"no_position", tc.no_position},
+                     {"stale", tc.stale},
+                     {"out_of_range", tc.out_of_range},
+                     {"no_course", tc.no_course}};
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return kDone;
   }
   const io::AisCounts& c = traffic.counts();
-  std::cout << o.file << ": " << c.lines << " lines, " << c.sentences << " AIS sentences, " << c.decoded
-            << " messages decoded; skipped: " << c.bad_checksum << " bad checksums, " << c.malformed << " malformed, "
-            << c.fragments_dropped << " fragments of incomplete messages, " << c.other_types << " messages of other types, "
-            << c.too_short << " too short, " << c.other_sentences << " other NMEA sentences\n";
+  std::cout << o.file << ": " << c.lines << " lines, " << c.sentences << " AIS sentences, "
+            << c.decoded << " messages decoded; skipped: " << c.bad_checksum << " bad checksums, "
+            << c.malformed << " malformed, " << c.fragments_dropped
+            << " fragments of incomplete messages, " << c.other_types
+            << " messages of other types, " << c.too_short << " too short, " << c.other_sentences
+            << " other NMEA sentences\n";
   std::cout << std::fixed;
   for (const auto& [mmsi, v] : traffic.vessels()) {
     const io::AisPosition& p = v.position;
-    std::cout << "  " << std::setw(9) << mmsi << (v.own ? " own" : "    ") << " class " << (v.class_b ? 'B' : 'A') << "  "
-              << std::left << std::setw(20) << (v.statics.name.empty() ? "-" : v.statics.name) << std::right;
+    std::cout << "  " << std::setw(9) << mmsi << (v.own ? " own" : "    ") << " class "
+              << (v.class_b ? 'B' : 'A') << "  " << std::left << std::setw(20)
+              << (v.statics.name.empty() ? "-" : v.statics.name) << std::right;
     if (p.lat_deg && p.lon_deg) {
       std::cout << std::setprecision(5) << " " << *p.lat_deg << ", " << *p.lon_deg;
     } else {
@@ -115,15 +124,19 @@ int run(const AisCommandOptions& o) {
     }
     std::cout << "  SOG " << fixed1(p.sog_kn) << " kn  COG " << fixed1(p.cog_deg);
     if (!v.class_b) std::cout << "  status " << p.nav_status;
-    const int length = v.statics.to_bow_m + v.statics.to_stern_m, beam = v.statics.to_port_m + v.statics.to_starboard_m;
+    const int length = v.statics.to_bow_m + v.statics.to_stern_m,
+              beam = v.statics.to_port_m + v.statics.to_starboard_m;
     if (length > 0) std::cout << "  " << length << " x " << beam << " m";
-    if (now && v.position_time_unix_s) std::cout << "  age " << fixed1(*now - *v.position_time_unix_s) << " s";
+    if (now && v.position_time_unix_s)
+      std::cout << "  age " << fixed1(*now - *v.position_time_unix_s) << " s";
     std::cout << "\n";
   }
   if (sc) {
-    std::cout << std::defaultfloat << "scenario '" << sc->name << "': " << tc.targets << " targets (left out: " << tc.own
-              << " own, " << tc.no_position << " without position, " << tc.stale << " stale, " << tc.out_of_range
-              << " out of range; " << tc.no_course << " moving without a course, taken as stopped)\n";
+    std::cout << std::defaultfloat << "scenario '" << sc->name << "': " << tc.targets
+              << " targets (left out: " << tc.own << " own, " << tc.no_position
+              << " without position, " << tc.stale << " stale, " << tc.out_of_range
+              << " out of range; " << tc.no_course
+              << " moving without a course, taken as stopped)\n";
   }
   return kDone;
 }
@@ -132,11 +145,15 @@ int run(const AisCommandOptions& o) {
 
 Action add_ais_command(CLI::App& app) {
   auto o = std::make_shared<AisCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("ais", "Decode AIS sentences (NMEA 0183) and list the vessels, or the targets for a scenario");
-  cmd->add_option("file", o->file, "AIS sentences (!AIVDM/!AIVDO, one per line; NMEA 4 tag blocks give times)")
+  CLI::App* cmd = app.add_subcommand(
+      "ais",
+      "Decode AIS sentences (NMEA 0183) and list the vessels, or the targets for a scenario");
+  cmd->add_option("file", o->file,
+                  "AIS sentences (!AIVDM/!AIVDO, one per line; NMEA 4 tag blocks give times)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", o->scenario, "Also list the targets this scenario would get (YAML)")->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", o->scenario, "Also list the targets this scenario would get (YAML)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "Print JSON: counts, vessels and (with --scenario) targets");
   add_ais_target_options(cmd, &o->targets, "");
   return [o] { return run(*o); };

@@ -16,7 +16,8 @@ namespace {
 struct BenchOptions {
   std::vector<std::string> scenarios;
   bool all = false;
-  std::vector<std::string> planners = {"sst", "rrt", "kpiece", "est", "pdst", "rrtstar-dubins", "grid-astar"};
+  std::vector<std::string> planners = {
+      "sst", "rrt", "kpiece", "est", "pdst", "rrtstar-dubins", "grid-astar"};
   int runs = 10;
   double time_s = 5.0;
   long long iterations = 0;
@@ -32,7 +33,8 @@ struct BenchOptions {
 /// A scenario given by name (a shipped map) or by path.
 std::string scenario_path(const std::string& s) {
   if (std::filesystem::exists(s)) return s;
-  const std::string shipped = std::string(DQSD_MAPS_DIR) + "/" + s + (s.size() > 5 && s.substr(s.size() - 5) == ".yaml" ? "" : ".yaml");
+  const std::string shipped = std::string(DQSD_MAPS_DIR) + "/" + s +
+                              (s.size() > 5 && s.substr(s.size() - 5) == ".yaml" ? "" : ".yaml");
   if (std::filesystem::exists(shipped)) return shipped;
   throw UsageError("--scenarios: '" + s + "' is neither a file nor a shipped map (see maps/)");
 }
@@ -51,13 +53,16 @@ int run(const BenchOptions& o) {
     for (const auto& s : o.scenarios) c.scenarios.push_back(scenario_path(s));
   }
   c.planners = o.planners;
-  if (o.runs < 1 || o.runs > 100000) throw UsageError("--runs = " + std::to_string(o.runs) + ": must be in [1, 100000]");
+  if (o.runs < 1 || o.runs > 100000)
+    throw UsageError("--runs = " + std::to_string(o.runs) + ": must be in [1, 100000]");
   c.runs = o.runs;
   if (!(o.time_s > 0.0) || !std::isfinite(o.time_s)) throw UsageError("--time: must be > 0 s");
   c.time_s = o.time_s;
-  if (o.iterations < 0 || o.iterations > 1000000000LL) throw UsageError("--iterations must be in [1, 1e9]");
+  if (o.iterations < 0 || o.iterations > 1000000000LL)
+    throw UsageError("--iterations must be in [1, 1e9]");
   c.iterations = static_cast<int>(o.iterations);
-  if (o.seed_base < 0 || o.seed_base > 4000000000LL) throw UsageError("--seed-base must be in [0, 4e9]");
+  if (o.seed_base < 0 || o.seed_base > 4000000000LL)
+    throw UsageError("--seed-base must be in [0, 4e9]");
   c.seed_base = static_cast<unsigned>(o.seed_base);
   c.smooth = !o.no_smooth;
   const auto slash = o.shard.find('/');
@@ -77,14 +82,16 @@ int run(const BenchOptions& o) {
     if (!tty) return;
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(kWidth * done / std::max<std::size_t>(1, total));
-    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(kWidth - filled), '.')
-              << "] " << done << "/" << total << "  " << r.planner << " on " << r.scenario << ", seed " << r.seed << ": "
+    std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << done << "/"
+              << total << "  " << r.planner << " on " << r.scenario << ", seed " << r.seed << ": "
               << r.status << "        " << std::flush;
   };
   const auto records = bench::run_benchmark(c, progress);
   if (tty) std::cerr << "\n";
   bench::write_results(o.out, c, records);
-  std::cout << records.size() << " runs written to " << o.out << "/ (runs.csv, summary.md, one OMPL log per scenario)\n";
+  std::cout << records.size() << " runs written to " << o.out
+            << "/ (runs.csv, summary.md, one OMPL log per scenario)\n";
   return kDone;
 }
 
@@ -99,17 +106,25 @@ int merge(const BenchOptions& o) {
 
 Action add_bench_command(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmark planners and baselines over scenarios and seeds");
-  cmd->add_option("--scenarios", o->scenarios, "Scenario files or shipped map names")->delimiter(',');
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Benchmark planners and baselines over scenarios and seeds");
+  cmd->add_option("--scenarios", o->scenarios, "Scenario files or shipped map names")
+      ->delimiter(',');
   cmd->add_flag("--all", o->all, "Every shipped scenario (maps/*.yaml)");
-  cmd->add_option("--planners", o->planners, "sst, rrt, kpiece, est, pdst, rrtstar-dubins, grid-astar")
-      ->delimiter(',')->capture_default_str();
-  cmd->add_option("--runs", o->runs, "Runs (seeds) per planner and scenario")->capture_default_str();
+  cmd->add_option("--planners", o->planners,
+                  "sst, rrt, kpiece, est, pdst, rrtstar-dubins, grid-astar")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--runs", o->runs, "Runs (seeds) per planner and scenario")
+      ->capture_default_str();
   cmd->add_option("--time", o->time_s, "Time per run, s")->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "Iteration budget per run instead of the time (deterministic)");
-  cmd->add_option("--seed-base", o->seed_base, "First seed; run r uses seed-base + r")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations,
+                  "Iteration budget per run instead of the time (deterministic)");
+  cmd->add_option("--seed-base", o->seed_base, "First seed; run r uses seed-base + r")
+      ->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
-  cmd->add_option("--shard", o->shard, "Run the I-th of N disjoint slices (I/N)")->capture_default_str();
+  cmd->add_option("--shard", o->shard, "Run the I-th of N disjoint slices (I/N)")
+      ->capture_default_str();
   cmd->add_flag("--no-smooth", o->no_smooth, "Do not smooth the planners' routes");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   CLI::App* m = cmd->add_subcommand("merge", "Merge shard directories into one result");

@@ -31,14 +31,16 @@ int run(const ColregsCommandOptions& o) {
   } else {
     std::cout << "no encounter the rules apply to";
   }
-  if (ev.least_dcpa_m) std::cout << ", least distance " << *ev.least_dcpa_m / units::kNauticalMile_m << " nm";
+  if (ev.least_dcpa_m)
+    std::cout << ", least distance " << *ev.least_dcpa_m / units::kNauticalMile_m << " nm";
   std::cout << "\n";
   for (const colregs::TargetEvaluation& t : ev.targets) {
     std::cout << "  " << t.target << ": " << world::to_string(t.encounter.situation) << " ("
               << world::to_string(world::role_of(t.encounter.situation)) << "), CPA "
-              << t.dcpa_m / units::kNauticalMile_m << " nm at t = " << t.tcpa_s << " s: " << colregs::to_string(t.verdict)
-              << "\n";
-    for (const colregs::Check& c : t.reasons) std::cout << "    " << c.check << ": " << c.detail << "\n";
+              << t.dcpa_m / units::kNauticalMile_m << " nm at t = " << t.tcpa_s
+              << " s: " << colregs::to_string(t.verdict) << "\n";
+    for (const colregs::Check& c : t.reasons)
+      std::cout << "    " << c.check << ": " << c.detail << "\n";
     for (const std::string& n : t.notes) std::cout << "    note: " << n << "\n";
   }
   return kDone;
@@ -48,10 +50,17 @@ int run(const ColregsCommandOptions& o) {
 
 Action add_colregs_command(CLI::App& app) {
   auto o = std::make_shared<ColregsCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("colregs", "Evaluate a route's COLREGs compliance (rules 13-17) against a scenario's targets");
-  cmd->add_option("route", o->route, "A route.geojson written by dqsd plan")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--scenario", o->scenario, "The scenario the route was planned in (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_flag("--json", o->json, "Print JSON: one entry per target and the colregs_compliance summary");
+  CLI::App* cmd = app.add_subcommand(
+      "colregs",
+      "Evaluate a route's COLREGs compliance (rules 13-17) against a scenario's targets");
+  cmd->add_option("route", o->route, "A route.geojson written by dqsd plan")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scenario", o->scenario, "The scenario the route was planned in (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--json", o->json,
+                "Print JSON: one entry per target and the colregs_compliance summary");
   return [o] { return run(*o); };
 }
 

@@ -11,7 +11,8 @@ inline nlohmann::ordered_json colregs_json(const colregs::Evaluation& ev) {
   nlohmann::ordered_json targets = nlohmann::ordered_json::array();
   for (const colregs::TargetEvaluation& t : ev.targets) {
     nlohmann::ordered_json reasons = nlohmann::ordered_json::array();
-    for (const colregs::Check& c : t.reasons) reasons.push_back({{"check", c.check}, {"detail", c.detail}});
+    for (const colregs::Check& c : t.reasons)
+      reasons.push_back({{"check", c.check}, {"detail", c.detail}});
     const world::Encounter& e = t.encounter;
     nlohmann::ordered_json j;
     j["target"] = t.target;

@@ -99,13 +99,12 @@ int run(const DomainOptions& o) {
   std::cout << std::setprecision(1);
   std::cout << "  domain C*Q (eq. 6)         fore " << r.fore_m << "  aft " << r.aft_m << "  starb "
             << r.starb_m << "  port " << r.port_m << " m\n";
-  std::cout << "  advance A_d " << s.advance_m << " m, turning diameter D "
-            << s.turning_diameter_m << " m, t1 " << s.t1_s << " s (" << to_string(s.method)
-            << ")\n";
+  std::cout << "  advance A_d " << s.advance_m << " m, turning diameter D " << s.turning_diameter_m
+            << " m, t1 " << s.t1_s << " s (" << to_string(s.method) << ")\n";
   std::cout << std::setprecision(5) << "  Nomoto (eq. 10)            K " << s.nomoto.K_per_s
             << " 1/s, T1 " << s.nomoto.T1_s << " s, T2 " << s.nomoto.T2_s << " s, T3 "
-            << s.nomoto.T3_s << " s, " << (s.nomoto.course_stable() ? "course-stable" : "course-unstable")
-            << "\n";
+            << s.nomoto.T3_s << " s, "
+            << (s.nomoto.course_stable() ? "course-stable" : "course-unstable") << "\n";
   for (const auto& e : ship.estimated) std::cout << "  estimated: " << e << "\n";
   return kDone;
 }
@@ -124,8 +123,7 @@ Action add_domain_command(CLI::App& app) {
       ->delimiter(',')
       ->expected(3)
       ->capture_default_str();
-  cmd->add_option("--env", o->env,
-                  "Circumstances visibility,wind,wave,congestion, each in [0, 1]")
+  cmd->add_option("--env", o->env, "Circumstances visibility,wind,wave,congestion, each in [0, 1]")
       ->delimiter(',')
       ->expected(4)
       ->capture_default_str();

@@ -29,7 +29,8 @@ int run(const FiguresOptions& o) {
 
 Action add_figures_command(CLI::App& app) {
   auto o = std::make_shared<FiguresOptions>();
-  CLI::App* cmd = app.add_subcommand("figures", "Draw the paper's Figures 1-6 and a comparison with the classic domains");
+  CLI::App* cmd = app.add_subcommand(
+      "figures", "Draw the paper's Figures 1-6 and a comparison with the classic domains");
   cmd->add_option("--ship", o->ship, "Preset name or ship file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out, "Output directory")->capture_default_str();
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");

@@ -33,10 +33,12 @@ nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
   nlohmann::ordered_json j;
   j["hull_contact"] = r.hull_contact;
   if (r.hull_contact) j["contact_id"] = r.contact_id;
-  j["min_clearance_m"] = std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m) : nlohmann::json();
+  j["min_clearance_m"] =
+      std::isfinite(r.min_clearance_m) ? nlohmann::json(r.min_clearance_m) : nlohmann::json();
   j["intrusions"] = nlohmann::json::array();
   for (const auto& i : r.intrusions) {
-    j["intrusions"].push_back({{"kind", world::to_string(i.kind)}, {"id", i.id}, {"degree", i.degree}});
+    j["intrusions"].push_back(
+        {{"kind", world::to_string(i.kind)}, {"id", i.id}, {"degree", i.degree}});
   }
   return j;
 }
@@ -47,7 +49,8 @@ int run(const InspectOptions& o) {
   const world::Scenario& s = w.scenario();
   if (!o.pose.empty() || std::isfinite(o.at_time_s)) {
     if (o.pose.size() != 3) throw UsageError("--pose needs LAT,LON,HEADING_DEG");
-    if (!std::isfinite(o.at_time_s) || o.at_time_s < 0.0) throw UsageError("--at-time must be a time >= 0 s");
+    if (!std::isfinite(o.at_time_s) || o.at_time_s < 0.0)
+      throw UsageError("--at-time must be a time >= 0 s");
     if (std::abs(o.pose[0]) > 90.0 || std::abs(o.pose[1]) > 180.0 || !std::isfinite(o.pose[2])) {
       throw UsageError("--pose " + std::to_string(o.pose[0]) + "," + std::to_string(o.pose[1]) +
                        ": latitude must be in [-90, 90], longitude in [-180, 180]");
@@ -63,10 +66,12 @@ int run(const InspectOptions& o) {
     if (o.json) {
       std::cout << report_json(r).dump(2) << "\n";
     } else {
-      std::cout << "hull contact: " << (r.hull_contact ? "yes (" + r.contact_id + ")" : "no") << "\n";
+      std::cout << "hull contact: " << (r.hull_contact ? "yes (" + r.contact_id + ")" : "no")
+                << "\n";
       std::cout << "min clearance: " << r.min_clearance_m << " m\n";
       for (const auto& i : r.intrusions) {
-        std::cout << "intrusion: " << world::to_string(i.kind) << " " << i.id << " degree " << i.degree << "\n";
+        std::cout << "intrusion: " << world::to_string(i.kind) << " " << i.id << " degree "
+                  << i.degree << "\n";
       }
     }
     return kDone;
@@ -79,10 +84,14 @@ int run(const InspectOptions& o) {
   int land = 0, shoal = 0, restricted = 0;
   double min_n = INFINITY, max_n = -INFINITY, min_e = INFINITY, max_e = -INFINITY;
   for (const auto& a : s.map.polygons) {
-    (a.kind == world::AreaKind::land ? land : a.kind == world::AreaKind::shoal ? shoal : restricted)++;
+    (a.kind == world::AreaKind::land    ? land
+     : a.kind == world::AreaKind::shoal ? shoal
+                                        : restricted)++;
     for (const auto& p : a.outer) {
-      min_n = std::min(min_n, p.x()); max_n = std::max(max_n, p.x());
-      min_e = std::min(min_e, p.y()); max_e = std::max(max_e, p.y());
+      min_n = std::min(min_n, p.x());
+      max_n = std::max(max_n, p.x());
+      min_e = std::min(min_e, p.y());
+      max_e = std::max(max_e, p.y());
     }
   }
   world::OwnPose start;
@@ -91,27 +100,40 @@ int run(const InspectOptions& o) {
   start.speed_mps = s.own.speed_mps;
   const world::ClearanceReport at_start = w.query(start);
   const bool goal_clear = [&] {
-    for (const auto& a : s.map.polygons) if (world::contains(a, s.goal.p_W)) return false;
+    for (const auto& a : s.map.polygons)
+      if (world::contains(a, s.goal.p_W)) return false;
     return true;
   }();
   nlohmann::ordered_json j;
   j["name"] = s.name;
-  j["polygons"] = {{"land", land}, {"shoal", shoal}, {"restricted", restricted},
+  j["polygons"] = {{"land", land},
+                   {"shoal", shoal},
+                   {"restricted", restricted},
                    {"convex_pieces", w.collision().piece_count()}};
   j["targets"] = s.targets.size();
   j["condition_zones"] = s.conditions.zones.size();
   if (!s.map.polygons.empty()) {
-    j["extent_m"] = {{"north_min", min_n}, {"north_max", max_n}, {"east_min", min_e}, {"east_max", max_e},
-                     {"width_east_m", max_e - min_e}, {"height_north_m", max_n - min_n}};
+    j["extent_m"] = {{"north_min", min_n},
+                     {"north_max", max_n},
+                     {"east_min", min_e},
+                     {"east_max", max_e},
+                     {"width_east_m", max_e - min_e},
+                     {"height_north_m", max_n - min_n}};
   }
   j["safety_depth_m"] = world::safety_depth_m(s.own);
   if (s.map.chart) {
     const world::ChartSummary& c = *s.map.chart;
-    j["chart"] = {{"driver", c.driver}, {"datasets", c.datasets}, {"features_used", c.features_used},
-                  {"features_ignored", c.features_ignored}, {"polygons_before", c.polygons_before},
-                  {"positions_before", c.positions_before}, {"polygons_after", c.polygons_after},
-                  {"positions_after", c.positions_after}, {"polygons_dropped", c.polygons_dropped},
-                  {"safety_depth_m", c.safety_depth_m}, {"simplify_m", c.simplify_m}};
+    j["chart"] = {{"driver", c.driver},
+                  {"datasets", c.datasets},
+                  {"features_used", c.features_used},
+                  {"features_ignored", c.features_ignored},
+                  {"polygons_before", c.polygons_before},
+                  {"positions_before", c.positions_before},
+                  {"polygons_after", c.polygons_after},
+                  {"positions_after", c.positions_after},
+                  {"polygons_dropped", c.polygons_dropped},
+                  {"safety_depth_m", c.safety_depth_m},
+                  {"simplify_m", c.simplify_m}};
   }
   j["start_clear"] = !at_start.hull_contact;
   j["goal_clear"] = goal_clear;
@@ -120,21 +142,27 @@ int run(const InspectOptions& o) {
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "scenario '" << s.name << "': " << land << " land, " << shoal << " shoal, " << restricted
-              << " restricted polygons (" << w.collision().piece_count() << " convex pieces), "
-              << s.targets.size() << " targets, " << s.conditions.zones.size() << " condition zones\n";
-    std::cout << "safety depth " << j["safety_depth_m"].get<double>() << " m (shoal: charted depths below it)\n";
+    std::cout << "scenario '" << s.name << "': " << land << " land, " << shoal << " shoal, "
+              << restricted << " restricted polygons (" << w.collision().piece_count()
+              << " convex pieces), " << s.targets.size() << " targets, "
+              << s.conditions.zones.size() << " condition zones\n";
+    std::cout << "safety depth " << j["safety_depth_m"].get<double>()
+              << " m (shoal: charted depths below it)\n";
     if (s.map.chart) {
       const world::ChartSummary& c = *s.map.chart;
-      std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset" << (c.datasets == 1 ? "" : "s") << "): "
-                << c.features_used << " features used, " << c.features_ignored << " ignored; " << c.polygons_before
-                << " polygons / " << c.positions_before << " positions read, " << c.polygons_after << " / "
-                << c.positions_after << " after clipping and simplifying to " << c.simplify_m << " m";
-      if (c.polygons_dropped > 0) std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
+      std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset"
+                << (c.datasets == 1 ? "" : "s") << "): " << c.features_used << " features used, "
+                << c.features_ignored << " ignored; " << c.polygons_before << " polygons / "
+                << c.positions_before << " positions read, " << c.polygons_after << " / "
+                << c.positions_after << " after clipping and simplifying to " << c.simplify_m
+                << " m";
+      if (c.polygons_dropped > 0)
+        std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
       std::cout << "\n";
     }
     if (!s.map.polygons.empty()) {
-      std::cout << "extent: " << (max_n - min_n) << " m north-south x " << (max_e - min_e) << " m east-west\n";
+      std::cout << "extent: " << (max_n - min_n) << " m north-south x " << (max_e - min_e)
+                << " m east-west\n";
     }
     std::cout << "start " << (at_start.hull_contact ? "NOT clear" : "clear") << ", goal "
               << (goal_clear ? "clear" : "NOT clear") << ", " << j["start_to_goal_m"].get<double>()
@@ -147,7 +175,8 @@ int run(const InspectOptions& o) {
 
 Action add_inspect_command(CLI::App& app) {
   auto o = std::make_shared<InspectOptions>();
-  CLI::App* cmd = app.add_subcommand("inspect", "Summarise a scenario, or report the clearance of one pose");
+  CLI::App* cmd =
+      app.add_subcommand("inspect", "Summarise a scenario, or report the clearance of one pose");
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->required();
   cmd->add_option("--at-time", o->at_time_s, "Time of the pose, s from the scenario start");
   cmd->add_option("--pose", o->pose, "Own pose LAT,LON,HEADING_DEG")->delimiter(',')->expected(3);

@@ -35,7 +35,8 @@ struct PlanOptions {
   bool first_solution = false;
   std::string control;
   bool no_guide = false;
-  std::string ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
+  std::string
+      ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
   bool ais_replace = false;
   AisCliOptions ais_targets;
   std::string departure;  ///< ISO 8601 ETD for the RTZ schedule; default --ais-time, else now
@@ -53,20 +54,25 @@ int run(const PlanOptions& o) {
   world::Scenario sc = io::read_scenario(o.scenario);
   if (!o.planner.empty()) sc.planner.name = o.planner;
   if (!std::isnan(o.time_s)) {
-    if (!(o.time_s > 0.0) || !std::isfinite(o.time_s)) throw UsageError("--time = " + std::to_string(o.time_s) + ": must be > 0 s");
+    if (!(o.time_s > 0.0) || !std::isfinite(o.time_s))
+      throw UsageError("--time = " + std::to_string(o.time_s) + ": must be > 0 s");
     sc.planner.time_s = o.time_s;
   }
   if (o.seed >= 0) {
-    if (o.seed > 4294967295LL) throw UsageError("--seed = " + std::to_string(o.seed) + ": must fit in 32 bits");
+    if (o.seed > 4294967295LL)
+      throw UsageError("--seed = " + std::to_string(o.seed) + ": must fit in 32 bits");
     sc.planner.seed = static_cast<unsigned>(o.seed);
   }
   if (o.iterations >= 0) {
-    if (o.iterations == 0 || o.iterations > 1000000000LL) throw UsageError("--iterations must be in [1, 1e9]");
+    if (o.iterations == 0 || o.iterations > 1000000000LL)
+      throw UsageError("--iterations must be in [1, 1e9]");
     sc.planner.iterations = static_cast<int>(o.iterations);
   }
   if (!o.control.empty()) {
-    if (o.control != "course" && o.control != "rudder") throw UsageError("--control = '" + o.control + "': must be course or rudder");
-    sc.planner.control = o.control == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+    if (o.control != "course" && o.control != "rudder")
+      throw UsageError("--control = '" + o.control + "': must be course or rudder");
+    sc.planner.control =
+        o.control == "course" ? world::ControlMode::course : world::ControlMode::rudder;
   }
   if (o.no_guide) sc.planner.guide = false;
   if (o.no_smooth) sc.smoothing.enabled = false;
@@ -82,10 +88,12 @@ int run(const PlanOptions& o) {
   std::optional<double> departure = ais_options.planning_time_unix_s;
   if (!o.departure.empty()) {
     departure = io::parse_iso8601_utc(o.departure);
-    if (!departure) throw UsageError("--departure = '" + o.departure + "': expected ISO 8601 like 2026-12-15T21:30:00Z");
+    if (!departure)
+      throw UsageError("--departure = '" + o.departure +
+                       "': expected ISO 8601 like 2026-12-15T21:30:00Z");
   }
-  const double departure_unix_s = departure.value_or(
-      std::floor(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()));
+  const double departure_unix_s = departure.value_or(std::floor(
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()));
   const std::string name = sc.name;
   const double deadline = sc.planner.time_s;
   const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
@@ -112,14 +120,18 @@ int run(const PlanOptions& o) {
     rtz.departure_unix_s = departure_unix_s;
     io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
     if (smoothed) {  // the planner's route as well, for comparison
-      io::write_file_atomically(out_dir, "route-planned.geojson", io::route_geojson(world, r.trajectory, name + " (planner)"));
-      io::write_file_atomically(out_dir, "trajectory-planned.csv", io::trajectory_csv(world, r.trajectory));
+      io::write_file_atomically(out_dir, "route-planned.geojson",
+                                io::route_geojson(world, r.trajectory, name + " (planner)"));
+      io::write_file_atomically(out_dir, "trajectory-planned.csv",
+                                io::trajectory_csv(world, r.trajectory));
     }
     io::PictureOptions po;
     if (smoothed) po.before_smoothing = r.trajectory;
     io::write_route_picture(world, route, out_dir, "route",
-                            name + ": " + plan::to_string(r.status) + (smoothed ? " smoothed" : "") + " route (" +
-                                r.planner + ", seed " + std::to_string(r.seed) + ")", po);
+                            name + ": " + plan::to_string(r.status) +
+                                (smoothed ? " smoothed" : "") + " route (" + r.planner + ", seed " +
+                                std::to_string(r.seed) + ")",
+                            po);
   }
   nlohmann::ordered_json j;
   j["status"] = plan::to_string(r.status);
@@ -127,7 +139,8 @@ int run(const PlanOptions& o) {
   j["seed"] = r.seed;
   j["planning_time_s"] = r.planning_time_s;
   j["control"] = world::to_string(world.scenario().planner.control);
-  j["first_solution_time_s"] = r.first_solution_time_s ? nlohmann::json(*r.first_solution_time_s) : nlohmann::json();
+  j["first_solution_time_s"] =
+      r.first_solution_time_s ? nlohmann::json(*r.first_solution_time_s) : nlohmann::json();
   j["cost"] = sm.cost_after;
   j["planner_cost"] = r.planner_cost;
   j["duration_s"] = plan::duration_s(route);
@@ -138,8 +151,9 @@ int run(const PlanOptions& o) {
   j["goal_distance_m"] = r.goal_distance_m;
   j["rudder_reversals"] = plan::rudder_reversals(route);
   {
-    const plan::RouteQuality q = plan::route_quality(route, world.scenario().own.ship.particulars.length_m,
-                                                     plan::reference_length_m(r.guide, world.scenario().goal));
+    const plan::RouteQuality q =
+        plan::route_quality(route, world.scenario().own.ship.particulars.length_m,
+                            plan::reference_length_m(r.guide, world.scenario().goal));
     j["length_ratio"] = q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json();
     j["course_reversals"] = q.course_reversals;
     j["self_intersections"] = q.self_intersections;
@@ -151,11 +165,14 @@ int run(const PlanOptions& o) {
     j["waypoints"] = r.waypoints_W.size();
     j["shortcuts"] = r.shortcuts;
   }
-  j["smoothing_status"] = !world.scenario().smoothing.enabled ? "skipped" : r.has_route() ? smooth::to_string(sm.status) : "skipped";
+  j["smoothing_status"] = !world.scenario().smoothing.enabled ? "skipped"
+                          : r.has_route()                     ? smooth::to_string(sm.status)
+                                                              : "skipped";
   j["smoothing_time_s"] = sm.time_s;
   j["cost_before"] = sm.cost_before;
   j["cost_after"] = sm.cost_after;
-  j["max_resim_deviation_m"] = smoothed ? nlohmann::json(sm.max_resim_deviation_m) : nlohmann::json();
+  j["max_resim_deviation_m"] =
+      smoothed ? nlohmann::json(sm.max_resim_deviation_m) : nlohmann::json();
   j["rudder_reversals_before"] = sm.rudder_reversals_before;
   j["rudder_reversals_after"] = sm.rudder_reversals_after;
   j["smoothing_knots"] = sm.knots;
@@ -164,8 +181,10 @@ int run(const PlanOptions& o) {
     nlohmann::ordered_json tr;
     for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {
       const motion::TrackKeepingResult t = plan::sail(world.scenario(), route, m);
-      tr[plan::to_string(m)] = {{"completed", t.completed}, {"max_cross_track_m", t.max_cross_track_m},
-                                {"rms_cross_track_m", t.rms_cross_track_m}, {"rudder_reversals", t.rudder_reversals}};
+      tr[plan::to_string(m)] = {{"completed", t.completed},
+                                {"max_cross_track_m", t.max_cross_track_m},
+                                {"rms_cross_track_m", t.rms_cross_track_m},
+                                {"rudder_reversals", t.rudder_reversals}};
     }
     j["tracking"] = tr;
   }
@@ -175,9 +194,14 @@ int run(const PlanOptions& o) {
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
   if (ais) {
-    j["ais"] = {{"vessels", ais->vessels}, {"targets", ais->targets}, {"own", ais->own},
-                {"no_position", ais->no_position}, {"stale", ais->stale}, {"out_of_range", ais->out_of_range},
-                {"default_size", ais->default_size}, {"stopped_by_status", ais->stopped_by_status},
+    j["ais"] = {{"vessels", ais->vessels},
+                {"targets", ais->targets},
+                {"own", ais->own},
+                {"no_position", ais->no_position},
+                {"stale", ais->stale},
+                {"out_of_range", ais->out_of_range},
+                {"default_size", ais->default_size},
+                {"stopped_by_status", ais->stopped_by_status},
                 {"no_course", ais->no_course}};
   }
   j["diagnostics"] = r.diagnostics;
@@ -187,19 +211,22 @@ int run(const PlanOptions& o) {
     std::cout << "scenario '" << name << "': " << plan::to_string(r.status) << " (" << r.planner
               << ", seed " << r.seed << ", " << r.planning_time_s << " s)\n";
     if (written) {
-      std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>() << " s, cost " << sm.cost_after
-                << ", min clearance " << clearance << " m, max intrusion degree "
-                << j["max_intrusion_degree"].get<double>() << "\n  written to " << out_dir << "/\n";
+      std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>()
+                << " s, cost " << sm.cost_after << ", min clearance " << clearance
+                << " m, max intrusion degree " << j["max_intrusion_degree"].get<double>()
+                << "\n  written to " << out_dir << "/\n";
     }
     if (written) {
-      std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost " << sm.cost_before << " -> "
-                << sm.cost_after << ", rudder reversals " << sm.rudder_reversals_before << " -> "
-                << sm.rudder_reversals_after << ", " << sm.time_s << " s)\n";
+      std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost "
+                << sm.cost_before << " -> " << sm.cost_after << ", rudder reversals "
+                << sm.rudder_reversals_before << " -> " << sm.rudder_reversals_after << ", "
+                << sm.time_s << " s)\n";
     }
     if (ais) {
-      std::cout << "  AIS: " << ais->targets << " targets of " << ais->vessels << " vessels (" << ais->own << " own, "
-                << ais->no_position << " without position, " << ais->stale << " stale, " << ais->out_of_range
-                << " out of range; " << ais->default_size << " of default size)\n";
+      std::cout << "  AIS: " << ais->targets << " targets of " << ais->vessels << " vessels ("
+                << ais->own << " own, " << ais->no_position << " without position, " << ais->stale
+                << " stale, " << ais->out_of_range << " out of range; " << ais->default_size
+                << " of default size)\n";
     }
     for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
     for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
@@ -217,25 +244,35 @@ int run(const PlanOptions& o) {
 
 Action add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan a route for a scenario (default: the shipped default)");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan a route for a scenario (default: the shipped default)");
   cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->capture_default_str();
   cmd->add_option("--planner", o->planner, "rrt (default), sst, kpiece, est or pdst");
-  cmd->add_option("--control", o->control, "course (default: course orders held by the autopilot) or rudder");
-  cmd->add_flag("--no-guide", o->no_guide, "Plan without the chart-wide guide (no seed, no sampling bias)");
+  cmd->add_option("--control", o->control,
+                  "course (default: course orders held by the autopilot) or rudder");
+  cmd->add_flag("--no-guide", o->no_guide,
+                "Plan without the chart-wide guide (no seed, no sampling bias)");
   cmd->add_option("--time", o->time_s, "Planning deadline, s (default: the scenario's)");
   cmd->add_option("--seed", o->seed, "Random seed (default: the scenario's; echoed in the output)");
-  cmd->add_option("--iterations", o->iterations, "Iteration budget instead of the deadline (repeatable)");
+  cmd->add_option("--iterations", o->iterations,
+                  "Iteration budget instead of the deadline (repeatable)");
   cmd->add_option("--out", o->out, "Output directory (default: a new dqsd-out/NAME-seedN)");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   cmd->add_flag("--no-smooth", o->no_smooth, "Skip trajectory smoothing");
-  cmd->add_flag("--no-track", o->no_track, "Skip sailing the route with the autopilot (tracking in the JSON)");
-  cmd->add_flag("--first-solution", o->first_solution, "Stop at the first exact solution (not anytime)");
+  cmd->add_flag("--no-track", o->no_track,
+                "Skip sailing the route with the autopilot (tracking in the JSON)");
+  cmd->add_flag("--first-solution", o->first_solution,
+                "Stop at the first exact solution (not anytime)");
   cmd->add_flag("--json", o->json, "Print a JSON summary");
-  cmd->add_option("--ais", o->ais, "AIS sentences (NMEA 0183 !AIVDM/!AIVDO, one per line): their vessels become targets")
+  cmd->add_option(
+         "--ais", o->ais,
+         "AIS sentences (NMEA 0183 !AIVDM/!AIVDO, one per line): their vessels become targets")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--departure", o->departure,
-                  "ETD of route.rtz's schedule (ISO 8601; default: --ais-time, else the time of planning)");
-  cmd->add_flag("--ais-replace", o->ais_replace, "The AIS targets replace the scenario's (default: added to them)");
+  cmd->add_option(
+      "--departure", o->departure,
+      "ETD of route.rtz's schedule (ISO 8601; default: --ais-time, else the time of planning)");
+  cmd->add_flag("--ais-replace", o->ais_replace,
+                "The AIS targets replace the scenario's (default: added to them)");
   add_ais_target_options(cmd, &o->ais_targets, "ais-");
   return [o] { return run(*o); };
 }

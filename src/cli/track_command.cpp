@@ -36,7 +36,8 @@ int run(const TrackOptions& o) {
   try {
     return run_checked(o);
   } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(o.route, 0, "", "", std::string("not a route.geojson of dqsd plan: ") + e.what());
+    throw io::InputError(o.route, 0, "", "",
+                         std::string("not a route.geojson of dqsd plan: ") + e.what());
   }
 }
 
@@ -51,13 +52,15 @@ ReadRoute read_rtz(const std::string& path) {
   ReadRoute r;
   const std::vector<io::RouteWaypoint> wps = io::read_route_rtz(path);
   for (const auto& w : wps) r.points.push_back(w.position);
-  if (wps.front().eta_unix_s && wps.back().eta_unix_s) r.planned_s = *wps.back().eta_unix_s - *wps.front().eta_unix_s;
+  if (wps.front().eta_unix_s && wps.back().eta_unix_s)
+    r.planned_s = *wps.back().eta_unix_s - *wps.front().eta_unix_s;
   if (wps.front().speed_kn) r.speed_kn = *wps.front().speed_kn;
   return r;
 }
 
 bool is_rtz(const std::string& path) {
-  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 || path.compare(path.size() - 4, 4, ".RTZ") == 0);
+  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 ||
+                             path.compare(path.size() - 4, 4, ".RTZ") == 0);
 }
 
 ReadRoute read_geojson(const TrackOptions& o) {
@@ -79,13 +82,17 @@ ReadRoute read_geojson(const TrackOptions& o) {
       break;
     }
   }
-  if (!line) throw io::InputError(o.route, 0, "features", "", "no LineString feature (a route.geojson of dqsd plan)");
+  if (!line)
+    throw io::InputError(o.route, 0, "features", "",
+                         "no LineString feature (a route.geojson of dqsd plan)");
   const auto& coords = (*line)["geometry"]["coordinates"];
-  if (!coords.is_array() || coords.size() < 2) throw io::InputError(o.route, 0, "coordinates", "", "needs at least 2 positions");
+  if (!coords.is_array() || coords.size() < 2)
+    throw io::InputError(o.route, 0, "coordinates", "", "needs at least 2 positions");
   ReadRoute r;
   for (const auto& c : coords) r.points.push_back({c[1].get<double>(), c[0].get<double>()});
   const auto& props = (*line)["properties"];
-  if (props.contains("t_s")) r.planned_s = props["t_s"].back().get<double>() - props["t_s"][0].get<double>();
+  if (props.contains("t_s"))
+    r.planned_s = props["t_s"].back().get<double>() - props["t_s"][0].get<double>();
   if (props.contains("speed_kn")) r.speed_kn = props["speed_kn"][0].get<double>();
   return r;
 }
@@ -94,13 +101,15 @@ int run_checked(const TrackOptions& o) {
   const ReadRoute route = is_rtz(o.route) ? read_rtz(o.route) : read_geojson(o);
   std::unique_ptr<world::Scenario> sc;
   if (!o.scenario.empty()) sc = std::make_unique<world::Scenario>(io::read_scenario(o.scenario));
-  const world::LocalProjection proj = sc ? sc->projection : world::LocalProjection(route.points.front());
+  const world::LocalProjection proj =
+      sc ? sc->projection : world::LocalProjection(route.points.front());
   std::vector<Eigen::Vector2d> wp;
   for (const auto& g : route.points) wp.push_back(proj.to_local(g));
   const double planned_s = route.planned_s;
   double speed_kn = o.speed_kn;
   if (std::isnan(speed_kn)) speed_kn = route.speed_kn;
-  if (!(speed_kn > 0.0 && speed_kn <= 50.0)) throw UsageError("--speed-kn: give a speed in (0, 50] kn (the route has none)");
+  if (!(speed_kn > 0.0 && speed_kn <= 50.0))
+    throw UsageError("--speed-kn: give a speed in (0, 50] kn (the route has none)");
   const double V = speed_kn * kKnot;
 
   motion::ShipState start;
@@ -118,14 +127,19 @@ int run_checked(const TrackOptions& o) {
     L = s.particulars.length_m;
     B = s.particulars.beam_m;
     opt.max_rudder_rad = s.particulars.rudder.max_rad;
-    nomoto = std::make_unique<motion::SwayYawModel>(motion::SwayYawModel::of(s, V, motion::SurgeMode::free));
-    step = [m = nomoto.get()](const motion::ShipState& s0, double d, double dt) { return motion::rk4_step(*m, s0, d, dt); };
+    nomoto = std::make_unique<motion::SwayYawModel>(
+        motion::SwayYawModel::of(s, V, motion::SurgeMode::free));
+    step = [m = nomoto.get()](const motion::ShipState& s0, double d, double dt) {
+      return motion::rk4_step(*m, s0, d, dt);
+    };
   } else {
     const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
     L = p.L;
     B = p.B;
     mmg = std::make_unique<motion::MmgModel>(p, motion::MmgModel::propeller_for_speed(p, V));
-    step = [m = mmg.get()](const motion::ShipState& s0, double d, double dt) { return m->rk4_step(s0, d, dt); };
+    step = [m = mmg.get()](const motion::ShipState& s0, double d, double dt) {
+      return m->rk4_step(s0, d, dt);
+    };
   }
   opt.ship_length_m = L;
   const motion::TrackKeepingResult r = motion::keep_track(step, start, wp, opt);
@@ -135,15 +149,18 @@ int run_checked(const TrackOptions& o) {
   out["max_cross_track_m"] = r.max_cross_track_m;
   out["rms_cross_track_m"] = r.rms_cross_track_m;
   out["duration_s"] = r.duration_s;
-  out["time_error_s"] = std::isnan(planned_s) ? nlohmann::json() : nlohmann::json(r.duration_s - planned_s);
+  out["time_error_s"] =
+      std::isnan(planned_s) ? nlohmann::json() : nlohmann::json(r.duration_s - planned_s);
   out["mean_abs_rudder_deg"] = r.mean_abs_rudder_rad / kDeg;
   out["rudder_reversals"] = r.rudder_reversals;
   if (sc) {
     bool clear = true;
     for (std::size_t i = 0; i < r.track.size() && clear; i += 4) {
       const auto& s = r.track[i];
-      const domain::Polygon hull = domain::to_world(domain::hull_rectangle(L, B), {s.x_W_m, s.y_W_m}, s.psi_rad);
-      for (const auto& a : sc->map.polygons) if (world::overlaps(hull, a)) clear = false;
+      const domain::Polygon hull =
+          domain::to_world(domain::hull_rectangle(L, B), {s.x_W_m, s.y_W_m}, s.psi_rad);
+      for (const auto& a : sc->map.polygons)
+        if (world::overlaps(hull, a)) clear = false;
     }
     out["stayed_clear"] = clear;
   } else {
@@ -152,11 +169,16 @@ int run_checked(const TrackOptions& o) {
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << "sailed " << o.route << " with " << out["model"].get<std::string>() << ": max cross-track "
-              << r.max_cross_track_m << " m, rms " << r.rms_cross_track_m << " m, " << r.duration_s << " s"
-              << (std::isnan(planned_s) ? "" : " (planned " + std::to_string(planned_s) + " s)") << ", mean |rudder| "
-              << r.mean_abs_rudder_rad / kDeg << " deg, " << r.rudder_reversals << " rudder reversals"
-              << (sc ? (out["stayed_clear"].get<bool>() ? ", clear of the chart's areas" : ", TOUCHED an area") : "") << "\n";
+    std::cout << "sailed " << o.route << " with " << out["model"].get<std::string>()
+              << ": max cross-track " << r.max_cross_track_m << " m, rms " << r.rms_cross_track_m
+              << " m, " << r.duration_s << " s"
+              << (std::isnan(planned_s) ? "" : " (planned " + std::to_string(planned_s) + " s)")
+              << ", mean |rudder| " << r.mean_abs_rudder_rad / kDeg << " deg, "
+              << r.rudder_reversals << " rudder reversals"
+              << (sc ? (out["stayed_clear"].get<bool>() ? ", clear of the chart's areas"
+                                                        : ", TOUCHED an area")
+                     : "")
+              << "\n";
   }
   return r.completed ? kDone : kNoRoute;
 }
@@ -165,12 +187,17 @@ int run_checked(const TrackOptions& o) {
 
 Action add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
-  CLI::App* cmd = app.add_subcommand("track", "Sail a route (route.geojson) with a LOS autopilot and report how well it follows");
-  cmd->add_option("route", o->route, "route.geojson or route.rtz written by dqsd plan (or any RTZ 1.0/1.1 route)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "track", "Sail a route (route.geojson) with a LOS autopilot and report how well it follows");
+  cmd->add_option("route", o->route,
+                  "route.geojson or route.rtz written by dqsd plan (or any RTZ 1.0/1.1 route)")
+      ->required();
   cmd->add_option("--model", o->model, "nomoto (the planner's model) or reference (MMG KVLCC2)")
-      ->check(CLI::IsMember({"nomoto", "reference"}))->capture_default_str();
+      ->check(CLI::IsMember({"nomoto", "reference"}))
+      ->capture_default_str();
   cmd->add_option("--ship", o->ship, "Ship for the nomoto model")->capture_default_str();
-  cmd->add_option("--scenario", o->scenario, "Scenario of the route: also check the hull against its chart");
+  cmd->add_option("--scenario", o->scenario,
+                  "Scenario of the route: also check the hull against its chart");
   cmd->add_option("--speed-kn", o->speed_kn, "Speed (default: the route's first speed_kn)");
   cmd->add_flag("--json", o->json, "Print JSON");
   return [o] { return run(*o); };

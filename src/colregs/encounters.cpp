@@ -4,8 +4,8 @@
 
 namespace dqsd::colregs {
 
-Cpa closest_approach(const Eigen::Vector2d& p_own, const Eigen::Vector2d& v_own, const Eigen::Vector2d& p_target,
-                     const Eigen::Vector2d& v_target) {
+Cpa closest_approach(const Eigen::Vector2d& p_own, const Eigen::Vector2d& v_own,
+                     const Eigen::Vector2d& p_target, const Eigen::Vector2d& v_target) {
   const Eigen::Vector2d r = p_target - p_own, w = v_target - v_own;
   const double ww = w.squaredNorm();
   Cpa c;
@@ -28,7 +28,8 @@ double wrap(double a) {
   return a <= -units::kPi ? a + 2.0 * units::kPi : a;
 }
 
-double relative_bearing(const Eigen::Vector2d& from, double heading_rad, const Eigen::Vector2d& to) {
+double relative_bearing(const Eigen::Vector2d& from, double heading_rad,
+                        const Eigen::Vector2d& to) {
   const Eigen::Vector2d d = to - from;
   return wrap(std::atan2(d.y(), d.x()) - heading_rad);  // x north, y east: atan2(east, north)
 }
@@ -39,33 +40,41 @@ world::Situation situation_at(const world::ColregsOptions& o, const motion::Ship
   const Eigen::Vector2d p(own.x_W_m, own.y_W_m), v = velocity_W(own);
   const Cpa cpa = closest_approach(p, v, target.p_W, velocity_W(target));
   if (cpa_out) *cpa_out = cpa;
-  if (cpa.tcpa_s < 0.0 || cpa.tcpa_s > o.risk_tcpa_s || cpa.dcpa_m > o.risk_dcpa_m) return Situation::none;
-  const double beta = relative_bearing(p, own.psi_rad, target.p_W);      // target from the own bow
-  const double alpha = relative_bearing(target.p_W, target.psi_rad, p);  // own ship from the target's bow
+  if (cpa.tcpa_s < 0.0 || cpa.tcpa_s > o.risk_tcpa_s || cpa.dcpa_m > o.risk_dcpa_m)
+    return Situation::none;
+  const double beta = relative_bearing(p, own.psi_rad, target.p_W);  // target from the own bow
+  const double alpha =
+      relative_bearing(target.p_W, target.psi_rad, p);  // own ship from the target's bow
   const double own_speed = v.norm();
   // Rule 13(b): coming up from more than 22.5° abaft the other's beam.
-  if (std::abs(alpha) > o.overtaking_sector_rad && own_speed > target.speed_mps) return Situation::overtaking;
-  if (std::abs(beta) > o.overtaking_sector_rad && target.speed_mps > own_speed) return Situation::overtaken;
+  if (std::abs(alpha) > o.overtaking_sector_rad && own_speed > target.speed_mps)
+    return Situation::overtaking;
+  if (std::abs(beta) > o.overtaking_sector_rad && target.speed_mps > own_speed)
+    return Situation::overtaken;
   // Rule 14(a, b): ahead or nearly ahead, on reciprocal or nearly reciprocal courses.
-  if (std::abs(beta) < o.head_on_sector_rad && std::abs(wrap(target.psi_rad - own.psi_rad - units::kPi)) < o.head_on_sector_rad) {
+  if (std::abs(beta) < o.head_on_sector_rad &&
+      std::abs(wrap(target.psi_rad - own.psi_rad - units::kPi)) < o.head_on_sector_rad) {
     return Situation::head_on;
   }
   // Rule 15: the vessel which has the other on her own starboard side keeps out of the way.
   return beta >= 0.0 ? Situation::crossing_give_way : Situation::crossing_stand_on;
 }
 
-bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target, const motion::ShipState& s) {
+bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target,
+                const motion::ShipState& s) {
   const world::TargetPose tp = target.at(s.t_s);
   if ((tp.p_W - Eigen::Vector2d(s.x_W_m, s.y_W_m)).norm() > o.observation_range_m) return false;
   Cpa cpa;
   return situation_at(o, s, tp, &cpa) != world::Situation::none && cpa.dcpa_m < o.safe_passing_m;
 }
 
-world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target, std::size_t index,
-                          const Track& track) {
+world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
+                          std::size_t index, const Track& track) {
   world::Encounter e;
   e.target = index;
-  const auto range_at = [&](const motion::ShipState& s) { return (target.at(s.t_s).p_W - Eigen::Vector2d(s.x_W_m, s.y_W_m)).norm(); };
+  const auto range_at = [&](const motion::ShipState& s) {
+    return (target.at(s.t_s).p_W - Eigen::Vector2d(s.x_W_m, s.y_W_m)).norm();
+  };
   const auto set = [&](const motion::ShipState& s) {
     const world::TargetPose tp = target.at(s.t_s);
     const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
@@ -96,11 +105,13 @@ world::Encounter classify(const world::ColregsOptions& o, const world::TargetShi
 
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track) {
   std::vector<world::Encounter> out;
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) out.push_back(classify(sc.colregs, sc.targets[i], i, track));
+  for (std::size_t i = 0; i < sc.targets.size(); ++i)
+    out.push_back(classify(sc.colregs, sc.targets[i], i, track));
   return out;
 }
 
-Track nominal_track(const std::vector<Eigen::Vector2d>& wp, double speed_mps, double t0_s, double step_s) {
+Track nominal_track(const std::vector<Eigen::Vector2d>& wp, double speed_mps, double t0_s,
+                    double step_s) {
   Track out;
   if (wp.empty() || speed_mps <= 0.0 || step_s <= 0.0) return out;
   double t = t0_s, along = 0.0;  // along: distance sailed on the current leg

@@ -23,17 +23,25 @@ std::string at_time(double t_s, double range_m) {
 
 std::vector<int> rules_of(Situation s) {
   switch (s) {
-    case Situation::head_on: return {8, 14, 16};
-    case Situation::crossing_give_way: return {8, 15, 16};
-    case Situation::crossing_stand_on: return {17};
-    case Situation::overtaking: return {8, 13, 16};
-    case Situation::overtaken: return {13, 17};
-    case Situation::none: break;
+    case Situation::head_on:
+      return {8, 14, 16};
+    case Situation::crossing_give_way:
+      return {8, 15, 16};
+    case Situation::crossing_stand_on:
+      return {17};
+    case Situation::overtaking:
+      return {8, 13, 16};
+    case Situation::overtaken:
+      return {13, 17};
+    case Situation::none:
+      break;
   }
   return {};
 }
 
-Eigen::Vector2d position(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m}; }
+Eigen::Vector2d position(const motion::ShipState& s) {
+  return {s.x_W_m, s.y_W_m};
+}
 
 double range_to(const world::TargetShip& t, const motion::ShipState& s) {
   return (t.at(s.t_s).p_W - position(s)).norm();
@@ -65,13 +73,16 @@ struct Window {
   std::size_t from = 0, to = 0;  // [activation, CPA]
 };
 
-void check_give_way(const world::ColregsOptions& o, const world::TargetShip& target, const world::Encounter& e,
-                    const Track& route, Window w, TargetEvaluation* out) {
+void check_give_way(const world::ColregsOptions& o, const world::TargetShip& target,
+                    const world::Encounter& e, const Track& route, Window w,
+                    TargetEvaluation* out) {
   const bool crossing = e.situation == Situation::crossing_give_way;
   const bool head_on = e.situation == Situation::head_on;
   if (out->dcpa_m < o.safe_passing_m) {
-    out->reasons.push_back({"not_well_clear", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
-                                                  " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) + " nm"});
+    out->reasons.push_back(
+        {"not_well_clear", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
+                               " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) +
+                               " nm"});
   }
   if (!crossing && !head_on) return;  // overtaking: either side, any manner, well clear
   double most_port = 0.0;
@@ -90,7 +101,8 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
     const Cpa now = closest_approach(position(s), velocity_W(s), tp.p_W, velocity_W(tp));
     const bool risk = now.tcpa_s > 0.0 && now.dcpa_m < o.risk_dcpa_m;
     // A turn that removes the risk counts as well: the risk at the state before it is enough.
-    const bool counts = (risk || risk_before) && (crossing ? beta > 0.0 : std::abs(beta) < 0.5 * units::kPi);
+    const bool counts =
+        (risk || risk_before) && (crossing ? beta > 0.0 : std::abs(beta) < 0.5 * units::kPi);
     risk_before = risk;
     if (counts && -dev > most_port) {
       most_port = -dev;
@@ -98,29 +110,37 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
     }
     const double speed = velocity_W(s).norm();
     const bool apparent = std::abs(dev) >= o.apparent_course_change_rad ||
-                          (e.reference_speed_mps > 0.0 && 1.0 - speed / e.reference_speed_mps >= o.apparent_speed_change);
+                          (e.reference_speed_mps > 0.0 &&
+                           1.0 - speed / e.reference_speed_mps >= o.apparent_speed_change);
     if (apparent && !k_action) k_action = k;
   }
   if (most_port > o.port_turn_tolerance_rad) {
-    out->reasons.push_back({"turned_to_port", num(units::to_deg(most_port), 1) + "° to port of the course at activation " +
-                                                  at_time(route[k_port].t_s, range_to(target, route[k_port]))});
+    out->reasons.push_back(
+        {"turned_to_port", num(units::to_deg(most_port), 1) +
+                               "° to port of the course at activation " +
+                               at_time(route[k_port].t_s, range_to(target, route[k_port]))});
   }
   if (!k_action) {
-    out->reasons.push_back({"action_not_apparent", "no course change of " + num(units::to_deg(o.apparent_course_change_rad)) +
-                                                       "° or speed change of " + num(100.0 * o.apparent_speed_change) +
-                                                       " % before the CPA"});
+    out->reasons.push_back(
+        {"action_not_apparent",
+         "no course change of " + num(units::to_deg(o.apparent_course_change_rad)) +
+             "° or speed change of " + num(100.0 * o.apparent_speed_change) + " % before the CPA"});
   } else {
     const double left = e.t_activation_s + e.predicted_tcpa_s - route[*k_action].t_s;
     if (left < o.late_action_tcpa_s) {
-      out->reasons.push_back({"late_action", "first apparent action " + at_time(route[*k_action].t_s, range_to(target, route[*k_action])) +
-                                                 ", " + num(left) + " s before the CPA predicted at activation (at least " +
-                                                 num(o.late_action_tcpa_s) + " s wanted)"});
+      out->reasons.push_back(
+          {"late_action", "first apparent action " +
+                              at_time(route[*k_action].t_s, range_to(target, route[*k_action])) +
+                              ", " + num(left) +
+                              " s before the CPA predicted at activation (at least " +
+                              num(o.late_action_tcpa_s) + " s wanted)"});
     }
   }
   if (head_on) {
     const motion::ShipState& s = route[w.to];
     if (relative_bearing(position(s), s.psi_rad, target.at(s.t_s).p_W) > 0.0) {
-      out->reasons.push_back({"starboard_to_starboard", "at the CPA the target was on the own starboard side"});
+      out->reasons.push_back(
+          {"starboard_to_starboard", "at the CPA the target was on the own starboard side"});
     }
   }
   if (crossing) {
@@ -132,9 +152,12 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
       if (r.norm() > o.observation_range_m) continue;
       const Eigen::Vector2d h(std::cos(tp.psi_rad), std::sin(tp.psi_rad)), n(-h.y(), h.x());
       const double c = r.dot(n), a = r.dot(h);
-      if (std::isfinite(last_c) && (c == 0.0 || (c > 0.0) != (last_c > 0.0)) && a > 0.0 && a < o.bow_crossing_range_m) {
-        out->reasons.push_back({"crossed_ahead", "crossed the target's bow line " + num(a / units::kNauticalMile_m, 2) +
-                                                     " nm ahead of it " + at_time(route[k].t_s, r.norm())});
+      if (std::isfinite(last_c) && (c == 0.0 || (c > 0.0) != (last_c > 0.0)) && a > 0.0 &&
+          a < o.bow_crossing_range_m) {
+        out->reasons.push_back({"crossed_ahead", "crossed the target's bow line " +
+                                                     num(a / units::kNauticalMile_m, 2) +
+                                                     " nm ahead of it " +
+                                                     at_time(route[k].t_s, r.norm())});
         break;
       }
       last_c = c;
@@ -144,8 +167,9 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
 
 /// The first open give-way encounter (other than `self`) at time t, if any: from the first state
 /// within the observation range at which it was a risk (as the rule costs see it) to its CPA.
-const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all, const std::vector<double>& from_s,
-                                      std::size_t self, double t_s) {
+const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all,
+                                      const std::vector<double>& from_s, std::size_t self,
+                                      double t_s) {
   for (std::size_t j = 0; j < all.size(); ++j) {
     const TargetEvaluation& g = all[j];
     if (j == self || world::role_of(g.encounter.situation) != world::OwnRole::give_way) continue;
@@ -155,16 +179,19 @@ const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all, 
 }
 
 /// The first time the target was an early_risk (encounters.hpp), else +inf.
-double risk_seen_from(const world::ColregsOptions& o, const world::TargetShip& target, const Track& route) {
+double risk_seen_from(const world::ColregsOptions& o, const world::TargetShip& target,
+                      const Track& route) {
   for (const motion::ShipState& s : route) {
     if (early_risk(o, target, s)) return s.t_s;
   }
   return std::numeric_limits<double>::infinity();
 }
 
-void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& target, const world::Encounter& e,
-                    const Track& route, Window w, const std::vector<TargetEvaluation>& all,
-                    const std::vector<double>& obligations_from_s, std::size_t self, TargetEvaluation* out) {
+void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& target,
+                    const world::Encounter& e, const Track& route, Window w,
+                    const std::vector<TargetEvaluation>& all,
+                    const std::vector<double>& obligations_from_s, std::size_t self,
+                    TargetEvaluation* out) {
   bool early_done = false, port_done = false;
   std::string excused;
   // After keeping out of another ship's way, the course and speed kept may be those of the end of
@@ -172,7 +199,8 @@ void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& tar
   std::optional<motion::ShipState> resumed;
   const auto departure = [&](const motion::ShipState& s, double ref_course, double ref_speed) {
     const double ds = ref_speed > 0.0 ? std::abs(velocity_W(s).norm() / ref_speed - 1.0) : 0.0;
-    return std::abs(wrap(s.psi_rad - ref_course)) > o.stand_on_course_tolerance_rad || ds > o.stand_on_speed_tolerance;
+    return std::abs(wrap(s.psi_rad - ref_course)) > o.stand_on_course_tolerance_rad ||
+           ds > o.stand_on_speed_tolerance;
   };
   for (std::size_t k = w.from; k <= w.to; ++k) {
     const motion::ShipState& s = route[k];
@@ -183,33 +211,40 @@ void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& tar
                          (!resumed || departure(s, resumed->psi_rad, velocity_W(*resumed).norm()));
     const TargetEvaluation* other = giving_way_at(all, obligations_from_s, self, s.t_s);
     if (other) {
-      if (changed && excused.empty()) excused = "course or speed changed while keeping out of the way of '" + other->target + "'";
+      if (changed && excused.empty())
+        excused = "course or speed changed while keeping out of the way of '" + other->target + "'";
       resumed = s;
       continue;
     }
     if (!early_done && changed && range > o.stand_on_action_range_m) {
-      out->reasons.push_back({"early_action", "course changed " + num(units::to_deg(dev), 1) + "°, speed " +
-                                                  num(100.0 * (speed / std::max(1e-9, e.reference_speed_mps) - 1.0)) + " %, " +
-                                                  at_time(s.t_s, range) + ", before the rule 17(a)(ii) point at " +
-                                                  num(o.stand_on_action_range_m / units::kNauticalMile_m, 2) + " nm"});
+      out->reasons.push_back(
+          {"early_action", "course changed " + num(units::to_deg(dev), 1) + "°, speed " +
+                               num(100.0 * (speed / std::max(1e-9, e.reference_speed_mps) - 1.0)) +
+                               " %, " + at_time(s.t_s, range) +
+                               ", before the rule 17(a)(ii) point at " +
+                               num(o.stand_on_action_range_m / units::kNauticalMile_m, 2) + " nm"});
       early_done = true;
     }
     // Rule 17(c) forbids a turn to port "for a vessel on her own port side": not once the other
     // ship has crossed ahead to the starboard side. The side is taken from the reference course
     // (a port turn swings the bow past a ship on the port bow: the heading would hide the turn).
-    const bool on_port_side = relative_bearing(position(s), e.reference_course_rad, target.at(s.t_s).p_W) < 0.0;
-    if (!port_done && e.situation == Situation::crossing_stand_on && range <= o.stand_on_action_range_m &&
-        on_port_side && -dev > o.port_turn_tolerance_rad) {
-      out->reasons.push_back({"turned_to_port", num(units::to_deg(-dev), 1) + "° to port for a target on the port side " +
+    const bool on_port_side =
+        relative_bearing(position(s), e.reference_course_rad, target.at(s.t_s).p_W) < 0.0;
+    if (!port_done && e.situation == Situation::crossing_stand_on &&
+        range <= o.stand_on_action_range_m && on_port_side && -dev > o.port_turn_tolerance_rad) {
+      out->reasons.push_back({"turned_to_port", num(units::to_deg(-dev), 1) +
+                                                    "° to port for a target on the port side " +
                                                     at_time(s.t_s, range) + " (rule 17(c))"});
       port_done = true;
     }
   }
   if (!excused.empty()) out->notes.push_back(excused);
   if (out->dcpa_m < o.safe_passing_m) {
-    out->reasons.push_back({"close_quarters", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
-                                                  " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) +
-                                                  " nm: the other ship did not keep clear and the own ship did not act (rule 17(a)(ii), (b))"});
+    out->reasons.push_back(
+        {"close_quarters", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
+                               " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) +
+                               " nm: the other ship did not keep clear and the own ship did not "
+                               "act (rule 17(a)(ii), (b))"});
   }
 }
 
@@ -229,26 +264,30 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
     TargetEvaluation te;
     te.target = target.id;
     te.encounter = classify(o, target, i, route);
-    const std::size_t k_a = te.encounter.in_range ? index_at(route, te.encounter.t_activation_s) : 0;
+    const std::size_t k_a =
+        te.encounter.in_range ? index_at(route, te.encounter.t_activation_s) : 0;
     const std::size_t k_cpa = cpa_index(target, route, k_a);
     te.dcpa_m = range_to(target, route[k_cpa]);
     te.tcpa_s = route[k_cpa].t_s;
     const double overall = range_to(target, route[cpa_index(target, route, 0)]);
     if (!ev.least_dcpa_m || overall < *ev.least_dcpa_m) ev.least_dcpa_m = overall;
-    if (k_cpa + 1 == route.size() && route.size() >= 2 && range_to(target, route[k_cpa - 1]) > te.dcpa_m) {
+    if (k_cpa + 1 == route.size() && route.size() >= 2 &&
+        range_to(target, route[k_cpa - 1]) > te.dcpa_m) {
       te.notes.push_back("the route ends before the CPA: the least distance is at its end");
     }
     if (!te.encounter.in_range) te.notes.push_back("never within the activation range");
     if (te.encounter.before_activation) {
-      te.notes.push_back("classified at t = " + num(te.encounter.t_activation_s) +
-                         " s, before the activation range: the own ship had removed the risk by then");
+      te.notes.push_back(
+          "classified at t = " + num(te.encounter.t_activation_s) +
+          " s, before the activation range: the own ship had removed the risk by then");
     }
     te.rules = rules_of(te.encounter.situation);
     windows[i] = {k_a, k_cpa};
     ev.targets.push_back(std::move(te));
   }
   std::vector<double> obligations_from(sc.targets.size());
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) obligations_from[i] = risk_seen_from(o, sc.targets[i], route);
+  for (std::size_t i = 0; i < sc.targets.size(); ++i)
+    obligations_from[i] = risk_seen_from(o, sc.targets[i], route);
   // Judged from the first state within the observation range at which the target was a risk, when
   // that came before the classification: an early action is measured from the course it left
   // (the classification says what the rules are, the course then what was done about them).
@@ -256,12 +295,15 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
   for (std::size_t i = 0; i < ev.targets.size(); ++i) {
     TargetEvaluation& te = ev.targets[i];
     judged[i] = te.encounter;
-    if (te.encounter.situation == Situation::none || !(obligations_from[i] < te.encounter.t_activation_s)) continue;
+    if (te.encounter.situation == Situation::none ||
+        !(obligations_from[i] < te.encounter.t_activation_s))
+      continue;
     const std::size_t k = index_at(route, obligations_from[i]);
     judged[i].reference_course_rad = route[k].psi_rad;
     judged[i].reference_speed_mps = velocity_W(route[k]).norm();
     windows[i].from = std::min(windows[i].from, k);
-    te.notes.push_back("judged from t = " + num(route[k].t_s) + " s, when it was first a risk within " +
+    te.notes.push_back("judged from t = " + num(route[k].t_s) +
+                       " s, when it was first a risk within " +
                        num(o.observation_range_m / units::kNauticalMile_m, 1) + " nm");
   }
   // Give-way checks first: the stand-on checks ask whether the own ship was giving way to another.
@@ -269,9 +311,11 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
     for (std::size_t i = 0; i < ev.targets.size(); ++i) {
       TargetEvaluation& te = ev.targets[i];
       const world::OwnRole role = world::role_of(te.encounter.situation);
-      if (role == world::OwnRole::give_way && pass == 0) check_give_way(o, sc.targets[i], judged[i], route, windows[i], &te);
+      if (role == world::OwnRole::give_way && pass == 0)
+        check_give_way(o, sc.targets[i], judged[i], route, windows[i], &te);
       if (role == world::OwnRole::stand_on && pass == 1) {
-        check_stand_on(o, sc.targets[i], judged[i], route, windows[i], ev.targets, obligations_from, i, &te);
+        check_stand_on(o, sc.targets[i], judged[i], route, windows[i], ev.targets, obligations_from,
+                       i, &te);
       }
     }
   }
@@ -281,7 +325,8 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
     te.verdict = te.reasons.empty() ? Verdict::compliant : Verdict::violation;
     (te.verdict == Verdict::compliant ? compliant : ev.violations) += 1;
   }
-  if (compliant + ev.violations > 0) ev.compliance = static_cast<double>(compliant) / (compliant + ev.violations);
+  if (compliant + ev.violations > 0)
+    ev.compliance = static_cast<double>(compliant) / (compliant + ev.violations);
   return ev;
 }
 

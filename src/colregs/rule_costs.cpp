@@ -14,13 +14,16 @@ namespace {
 constexpr double kPortSpan_rad = units::deg(10.0);
 
 /// 0 up to the tolerance, rising linearly to 1 at tolerance + span.
-double ramp(double x, double tolerance, double span) { return std::clamp((x - tolerance) / span, 0.0, 1.0); }
+double ramp(double x, double tolerance, double span) {
+  return std::clamp((x - tolerance) / span, 0.0, 1.0);
+}
 
 /// Where the own ship's relative motion crosses the target's fore-and-aft line, measured ahead
 /// of the target (negative: astern); nullopt if it does not cross it in the future.
-std::optional<double> bow_crossing_range(const Eigen::Vector2d& r_own_from_target, const Eigen::Vector2d& w_rel,
-                                         double target_psi) {
-  const Eigen::Vector2d h(std::cos(target_psi), std::sin(target_psi)), n(-std::sin(target_psi), std::cos(target_psi));
+std::optional<double> bow_crossing_range(const Eigen::Vector2d& r_own_from_target,
+                                         const Eigen::Vector2d& w_rel, double target_psi) {
+  const Eigen::Vector2d h(std::cos(target_psi), std::sin(target_psi)),
+      n(-std::sin(target_psi), std::cos(target_psi));
   const double a0 = r_own_from_target.dot(h), c0 = r_own_from_target.dot(n);
   const double va = w_rel.dot(h), vc = w_rel.dot(n);
   if (std::abs(vc) < 1e-9 || c0 * vc >= 0.0) return std::nullopt;
@@ -59,10 +62,11 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
     if (range > o.observation_range_m) continue;  // as the evaluation looks back (encounter.hpp)
     const Eigen::Vector2d vt = velocity_W(tp);
     const Cpa cpa = closest_approach(p, v, tp.p_W, vt);
-    if (cpa.tcpa_s <= 0.0) continue;  // passed
+    if (cpa.tcpa_s <= 0.0) continue;                                // passed
     const double port = -wrap(s.psi_rad - e.reference_course_rad);  // > 0: to port of the reference
     if (world::role_of(e.situation) == world::OwnRole::stand_on) {
-      stand_on.push_back({&e, range, cpa.dcpa_m, relative_bearing(p, e.reference_course_rad, tp.p_W)});
+      stand_on.push_back(
+          {&e, range, cpa.dcpa_m, relative_bearing(p, e.reference_course_rad, tp.p_W)});
       continue;
     }
     giving_way = true;  // open until its CPA, as the evaluation excuses stand-on changes
@@ -73,18 +77,23 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
         (e.situation == Situation::crossing_give_way && beta > 0.0)) {
       c.port_turn += ramp(port, o.port_turn_tolerance_rad, kPortSpan_rad);
     }
-    if (e.situation != Situation::overtaking) {  // for as long as the encounter is open, as the evaluation judges
+    if (e.situation !=
+        Situation::overtaking) {  // for as long as the encounter is open, as the evaluation judges
       const double dev = std::abs(wrap(s.psi_rad - e.reference_course_rad));
-      const double slower = e.reference_speed_mps > 0.0 ? std::max(0.0, 1.0 - speed / e.reference_speed_mps) : 0.0;
-      c.not_apparent += 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad, slower / o.apparent_speed_change));
+      const double slower =
+          e.reference_speed_mps > 0.0 ? std::max(0.0, 1.0 - speed / e.reference_speed_mps) : 0.0;
+      c.not_apparent += 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad,
+                                                     slower / o.apparent_speed_change));
     }
     if (e.situation == Situation::crossing_give_way) {
       const auto bcr = bow_crossing_range(p - tp.p_W, v - vt, tp.psi_rad);
       if (bcr && *bcr > 0.0) c.crossing_ahead += std::max(0.0, 1.0 - *bcr / o.bow_crossing_range_m);
     }
     if (e.situation == Situation::head_on) {
-      const Eigen::Vector2d r_cpa = tp.p_W + cpa.tcpa_s * vt - (p + cpa.tcpa_s * v);  // target from own at the CPA
-      const double side = std::cos(s.psi_rad) * r_cpa.y() - std::sin(s.psi_rad) * r_cpa.x();  // + starboard
+      const Eigen::Vector2d r_cpa =
+          tp.p_W + cpa.tcpa_s * vt - (p + cpa.tcpa_s * v);  // target from own at the CPA
+      const double side =
+          std::cos(s.psi_rad) * r_cpa.y() - std::sin(s.psi_rad) * r_cpa.x();  // + starboard
       if (side > 0.0 && cpa.dcpa_m < 2.0 * o.risk_dcpa_m) c.passing_side += 1.0;
     }
   }
@@ -94,22 +103,27 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
     if (so.range > o.stand_on_action_range_m) {
       if (giving_way) continue;  // keeping out of another ship's way comes first
       if (e.target < 64) c.standing_on |= std::uint64_t{1} << e.target;
-      const double ds = e.reference_speed_mps > 0.0 ? std::abs(speed / e.reference_speed_mps - 1.0) : 0.0;
+      const double ds =
+          e.reference_speed_mps > 0.0 ? std::abs(speed / e.reference_speed_mps - 1.0) : 0.0;
       // Full weight at the tolerance, which the evaluation counts any departure beyond: the course
       // from half of it, the speed from any change (a speed order shows in the speed only slowly).
       const double half = 0.5 * o.stand_on_course_tolerance_rad;
-      c.stand_on += ramp(std::abs(dev), half, std::max(half, 1e-3)) + ramp(ds, 0.0, std::max(o.stand_on_speed_tolerance, 1e-3));
+      c.stand_on += ramp(std::abs(dev), half, std::max(half, 1e-3)) +
+                    ramp(ds, 0.0, std::max(o.stand_on_speed_tolerance, 1e-3));
     } else {
       // Rule 17(a)(ii), (b): past the point the stand-on may act, it must not let the other ship
-      // (which has not given way, or the CPA would not be a risk) come close: the give-way risk term.
+      // (which has not given way, or the CPA would not be a risk) come close: the give-way risk
+      // term.
       c.collision_risk += risk_of(so.dcpa_m, o);
-      if (e.situation == Situation::crossing_stand_on && so.bearing_rad < 0.0) {  // still on the port side
+      if (e.situation == Situation::crossing_stand_on &&
+          so.bearing_rad < 0.0) {  // still on the port side
         c.port_turn += ramp(-dev, o.port_turn_tolerance_rad, kPortSpan_rad);  // rule 17(c)
       }
     }
   }
-  c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent + o.w_port_turn * c.port_turn +
-           o.w_crossing_ahead * c.crossing_ahead + o.w_passing_side * c.passing_side + o.w_stand_on * c.stand_on;
+  c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent +
+           o.w_port_turn * c.port_turn + o.w_crossing_ahead * c.crossing_ahead +
+           o.w_passing_side * c.passing_side + o.w_stand_on * c.stand_on;
   return c;
 }
 

@@ -20,8 +20,8 @@ void validate(const Circumstances& omega) {
 }
 
 FuzzyRuleBase FuzzyRuleBase::paper_default() {
-  constexpr double kSigma = 0.5;                                     // §3.3
-  constexpr std::array<double, 5> kB = {0.6, 0.8, 1.0, 1.2, 1.4};    // §3.3 singletons
+  constexpr double kSigma = 0.5;                                          // §3.3
+  constexpr std::array<double, 5> kB = {0.6, 0.8, 1.0, 1.2, 1.4};         // §3.3 singletons
   constexpr std::array<double, 4> kAdverseCentre = {0.0, 1.0, 1.0, 1.0};  // §5.2
   FuzzyRuleBase base;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -59,8 +59,8 @@ CircumstanceSubmodel::CircumstanceSubmodel(FuzzyRuleBase rules) : base_(std::mov
     for (std::size_t i = 0; i < 4; ++i) {
       const int j = rule.antecedent[i];
       if (j < 0 || j >= static_cast<int>(base_.sets[i].size())) {
-        throw std::invalid_argument("fuzzy rule refers to set " + std::to_string(j) +
-                                    " of input " + std::to_string(i) + ", which does not exist");
+        throw std::invalid_argument("fuzzy rule refers to set " + std::to_string(j) + " of input " +
+                                    std::to_string(i) + ", which does not exist");
       }
     }
   }

@@ -37,6 +37,8 @@ double HumanSubmodel::reliability(const NavigatorState& xi) const {
   return std::exp(std::exp(-rho_over_eta) - 1.0);  // eq. (19)
 }
 
-double HumanSubmodel::k(const NavigatorState& xi) const { return 1.0 / reliability(xi); }  // eq. (21)
+double HumanSubmodel::k(const NavigatorState& xi) const {
+  return 1.0 / reliability(xi);
+}  // eq. (21)
 
 }  // namespace dqsd

@@ -14,7 +14,9 @@ std::string to_string(ManoeuvreMethod method) {
 }
 
 ShipSubmodel::ShipSubmodel(ship::Ship ship, ShipSubmodelOptions options)
-    : ship_(std::move(ship)), options_(options), gear_(ship::SteeringGear::of(ship_.particulars.rudder)) {
+    : ship_(std::move(ship)),
+      options_(options),
+      gear_(ship::SteeringGear::of(ship_.particulars.rudder)) {
   if (!(options_.alpha > 0.0 && options_.alpha <= 1.0)) {
     throw std::invalid_argument("COLREGs factor alpha must be in (0, 1] (eq. 15), got " +
                                 std::to_string(options_.alpha));
@@ -58,10 +60,9 @@ ShipSubmodel::TurnGeometry ShipSubmodel::simulated_turn(double speed_mps, double
   const double r_guess = turn.steady_yaw_rate_radps;
   const motion::SteadyTurn steady = motion::solve_steady_turn(model, rudder_rad, 0.0, r_guess);
   if (!steady.converged || steady.r_radps * rudder_rad <= 0.0 || turn.advance_m <= 0.0) {
-    throw std::runtime_error("ship '" + ship_.particulars.name +
-                             "': simulated turn did not settle at speed " +
-                             std::to_string(speed_mps) + " m/s, rudder " +
-                             std::to_string(rudder_rad) + " rad");
+    throw std::runtime_error(
+        "ship '" + ship_.particulars.name + "': simulated turn did not settle at speed " +
+        std::to_string(speed_mps) + " m/s, rudder " + std::to_string(rudder_rad) + " rad");
   }
   TurnGeometry g;
   g.advance_m = turn.advance_m;
@@ -101,7 +102,8 @@ ShipSubmodelOutput ShipSubmodel::evaluate(double speed_mps, double rudder_order_
   }
   ShipSubmodelOutput out;
   // §5.5: below Δ the domain is the one at Δ; above the limit the gear clamps the order.
-  out.rudder_used_rad = std::clamp(std::abs(rudder_order_rad), options_.small_rudder_rad, gear_.max_rad);
+  out.rudder_used_rad =
+      std::clamp(std::abs(rudder_order_rad), options_.small_rudder_rad, gear_.max_rad);
   out.t1_s = gear_.rudder_time_t1(out.rudder_used_rad);
   out.nomoto = ship::nomoto_parameters(ship_.derivatives, ship_.particulars.length_m, speed_mps);
   TurnGeometry g;
@@ -115,10 +117,10 @@ ShipSubmodelOutput ShipSubmodel::evaluate(double speed_mps, double rudder_order_
   out.advance_m = g.advance_m;
   out.turning_diameter_m = g.turning_diameter_m;
   const double L = ship_.particulars.length_m, B = ship_.particulars.beam_m;
-  out.Q = {L + g.advance_m,                                      // eq. (15) R_fore
-           L + 0.5 * g.turning_diameter_m,                       // eq. (15) R_aft
-           B + 0.5 * g.turning_diameter_m,                       // eq. (15) R_starb
-           B + 0.5 * options_.alpha * g.turning_diameter_m};     // eq. (15) R_port
+  out.Q = {L + g.advance_m,                                   // eq. (15) R_fore
+           L + 0.5 * g.turning_diameter_m,                    // eq. (15) R_aft
+           B + 0.5 * g.turning_diameter_m,                    // eq. (15) R_starb
+           B + 0.5 * options_.alpha * g.turning_diameter_m};  // eq. (15) R_port
   return out;
 }
 

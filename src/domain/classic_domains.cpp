@@ -69,7 +69,9 @@ double EllipseDomain::gauge(const Eigen::Vector2d& p_B) const {
   return 1.0 / t;
 }
 
-double EllipseDomain::area_m2() const { return M_PI * a_ * b_; }
+double EllipseDomain::area_m2() const {
+  return M_PI * a_ * b_;
+}
 
 SectorDomain::SectorDomain(std::string name, double starboard_m, double astern_m, double port_m)
     : name_(std::move(name)), starboard_m_(starboard_m), astern_m_(astern_m), port_m_(port_m) {
@@ -96,9 +98,9 @@ double SectorDomain::area_m2() const {
 std::unique_ptr<Domain> fujii_tanaka_1971(double length_m, Waters waters) {
   require_positive(length_m, "Fujii-Tanaka length_m");
   const bool open = waters == Waters::open_sea;
-  return std::make_unique<EllipseDomain>(open ? "fujii-tanaka-1971" : "fujii-tanaka-1971-restricted",
-                                         (open ? 8.0 : 6.0) * length_m,
-                                         (open ? 3.2 : 1.6) * length_m);
+  return std::make_unique<EllipseDomain>(
+      open ? "fujii-tanaka-1971" : "fujii-tanaka-1971-restricted", (open ? 8.0 : 6.0) * length_m,
+      (open ? 3.2 : 1.6) * length_m);
 }
 
 std::unique_ptr<Domain> goodwin_1975() {
@@ -120,7 +122,8 @@ std::unique_ptr<Domain> coldwell_1983_overtaking(double length_m) {
                                          1.75 * length_m);
 }
 
-std::unique_ptr<Domain> davis_1980(double radius_m, const Eigen::Vector2d& ship_offset_from_centre_B) {
+std::unique_ptr<Domain> davis_1980(double radius_m,
+                                   const Eigen::Vector2d& ship_offset_from_centre_B) {
   return std::make_unique<EllipseDomain>("davis-1980", radius_m, radius_m,
                                          -ship_offset_from_centre_B);
 }

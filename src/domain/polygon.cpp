@@ -25,7 +25,7 @@ bool is_convex(const Polygon& polygon) {
     const Eigen::Vector2d e1 = polygon[(i + 2) % n] - polygon[(i + 1) % n];
     const double cross = e0.x() * e1.y() - e0.y() * e1.x();
     const double scale = e0.norm() * e1.norm();
-    if (scale == 0.0) return false;                      // repeated vertex
+    if (scale == 0.0) return false;  // repeated vertex
     if (std::abs(cross) > 1e-12 * scale) {
       const int s = cross > 0.0 ? 1 : -1;
       if (sign != 0 && s != sign) return false;
@@ -54,7 +54,8 @@ Polygon to_world(const Polygon& polygon_B, const Eigen::Vector2d& p_W, double ps
   const double c = std::cos(psi_rad), s = std::sin(psi_rad);
   Polygon out;
   out.reserve(polygon_B.size());
-  for (const auto& q : polygon_B) out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
+  for (const auto& q : polygon_B)
+    out.emplace_back(p_W.x() + c * q.x() - s * q.y(), p_W.y() + s * q.x() + c * q.y());
   return out;
 }
 

@@ -9,8 +9,8 @@ namespace {
 
 void require_radius(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("QSD radius ") + field + " must be finite and > 0, got " +
-                                std::to_string(value));
+    throw std::invalid_argument(std::string("QSD radius ") + field +
+                                " must be finite and > 0, got " + std::to_string(value));
   }
 }
 
@@ -38,7 +38,9 @@ double Qsd::f(const Eigen::Vector2d& p_B) const {
   return std::pow(a, k_) + std::pow(b, k_);
 }
 
-double Qsd::gauge(const Eigen::Vector2d& p_B) const { return std::pow(f(p_B), 1.0 / k_); }
+double Qsd::gauge(const Eigen::Vector2d& p_B) const {
+  return std::pow(f(p_B), 1.0 / k_);
+}
 
 bool Qsd::contains(const Eigen::Vector2d& p_B) const {
   const double a = p_B.x() >= 0.0 ? p_B.x() * inv_fore_ : -p_B.x() * inv_aft_;

@@ -21,9 +21,9 @@ Radii wang_radii(double length_m, double speed_kn) {
   }
   const WangGains g = wang_gains(speed_kn);
   const double s = std::sqrt(g.k_ad * g.k_ad + 0.25 * g.k_dt * g.k_dt);
-  return {(1.0 + 1.34 * s) * length_m,      // eq. (4) R_fore
-          (1.0 + 0.67 * s) * length_m,      // eq. (4) R_aft
-          (0.2 + g.k_dt) * length_m,        // eq. (4) R_starb
+  return {(1.0 + 1.34 * s) * length_m,        // eq. (4) R_fore
+          (1.0 + 0.67 * s) * length_m,        // eq. (4) R_aft
+          (0.2 + g.k_dt) * length_m,          // eq. (4) R_starb
           (0.2 + 0.75 * g.k_dt) * length_m};  // eq. (4) R_port
 }
 

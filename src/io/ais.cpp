@@ -50,13 +50,15 @@ class Bits {
   int size() const { return size_; }
   std::uint32_t u(int start, int len) const {
     std::uint32_t acc = 0;
-    for (int i = start; i < start + len; ++i) acc = (acc << 1) | ((sym_[static_cast<std::size_t>(i / 6)] >> (5 - i % 6)) & 1u);
+    for (int i = start; i < start + len; ++i)
+      acc = (acc << 1) | ((sym_[static_cast<std::size_t>(i / 6)] >> (5 - i % 6)) & 1u);
     return acc;
   }
   std::int32_t s(int start, int len) const {
     const std::uint32_t v = u(start, len);
     const std::uint32_t sign = 1u << (len - 1);
-    return static_cast<std::int32_t>(v ^ sign) - static_cast<std::int32_t>(sign);  // two's complement
+    return static_cast<std::int32_t>(v ^ sign) -
+           static_cast<std::int32_t>(sign);  // two's complement
   }
   /// Up to `chars` 6-bit characters from `start` (fewer if the payload ends), '@' and trailing
   /// blanks removed.
@@ -191,7 +193,8 @@ int split(std::string_view body, std::array<std::string_view, 8>* out) {
   std::size_t from = 0;
   while (n < 8) {
     const std::size_t comma = body.find(',', from);
-    (*out)[static_cast<std::size_t>(n++)] = body.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
+    (*out)[static_cast<std::size_t>(n++)] =
+        body.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
     if (comma == std::string_view::npos) break;
     from = comma + 1;
   }
@@ -224,7 +227,8 @@ std::optional<double> tag_time(std::string_view tags) {
   std::size_t from = 0;
   while (from < tags.size()) {
     const std::size_t comma = tags.find(',', from);
-    const std::string_view t = tags.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
+    const std::string_view t =
+        tags.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from);
     if (t.size() > 2 && t[0] == 'c' && t[1] == ':') {
       long long v = 0;
       const auto r = std::from_chars(t.data() + 2, t.data() + t.size(), v);
@@ -241,7 +245,8 @@ std::optional<double> tag_time(std::string_view tags) {
 }  // namespace
 
 std::optional<AisMessage> AisDecoder::feed(std::string_view line) {
-  while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r' || line.back() == ' '))
+    line.remove_suffix(1);
   if (line.empty()) return std::nullopt;
   ++counts_.lines;
   std::optional<double> time;
@@ -291,8 +296,9 @@ std::optional<AisMessage> AisDecoder::feed(std::string_view line) {
   }
   std::array<std::string_view, 8> f;
   int total = 0, num = 0, fill = 0;
-  if (split(body, &f) != 7 || !small_int(f[1], &total) || !small_int(f[2], &num) || !small_int(f[6], &fill) ||
-      total < 1 || total > 9 || num < 1 || num > total || f[5].empty() || f[4].size() > 1) {
+  if (split(body, &f) != 7 || !small_int(f[1], &total) || !small_int(f[2], &num) ||
+      !small_int(f[6], &fill) || total < 1 || total > 9 || num < 1 || num > total || f[5].empty() ||
+      f[4].size() > 1) {
     ++counts_.malformed;
     return std::nullopt;
   }
@@ -338,8 +344,8 @@ std::optional<AisMessage> AisDecoder::feed(std::string_view line) {
   return complete(done.payload, done.fill, done.own, done.channel, done.time ? done.time : time);
 }
 
-std::optional<AisMessage> AisDecoder::complete(std::string_view payload, int fill, bool own, char channel,
-                                               std::optional<double> time) {
+std::optional<AisMessage> AisDecoder::complete(std::string_view payload, int fill, bool own,
+                                               char channel, std::optional<double> time) {
   Bits b;
   if (!b.load(payload, fill) || b.size() < 38) {
     ++counts_.malformed;
@@ -354,7 +360,8 @@ std::optional<AisMessage> AisDecoder::complete(std::string_view payload, int fil
   m.channel = channel;
   m.time_unix_s = time;
   ++counts_.by_type[m.type];
-  const bool supported = (m.type >= 1 && m.type <= 3) || m.type == 5 || m.type == 18 || m.type == 19 || m.type == 24;
+  const bool supported =
+      (m.type >= 1 && m.type <= 3) || m.type == 5 || m.type == 18 || m.type == 19 || m.type == 24;
   if (!supported) {
     ++counts_.other_types;
     return std::nullopt;

@@ -51,7 +51,8 @@ void AisTraffic::feed(std::string_view line, std::optional<double> receive_time_
 namespace {
 
 /// Distance from p to the segment a-b.
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -60,9 +61,12 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, c
 
 }  // namespace
 
-std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection& projection, const Eigen::Vector2d& start_W,
-                                                   const Eigen::Vector2d& goal_W, const AisTargetOptions& o,
-                                                   AisTargetCounts* counts, std::vector<std::uint32_t>* mmsis) const {
+std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection& projection,
+                                                   const Eigen::Vector2d& start_W,
+                                                   const Eigen::Vector2d& goal_W,
+                                                   const AisTargetOptions& o,
+                                                   AisTargetCounts* counts,
+                                                   std::vector<std::uint32_t>* mmsis) const {
   AisTargetCounts c;
   std::vector<world::TargetShip> out;
   const std::optional<double> now = o.planning_time_unix_s ? o.planning_time_unix_s : latest_;
@@ -83,10 +87,12 @@ std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection&
       continue;
     }
     world::TargetShip t;
-    t.id = v.statics.name.empty() ? "mmsi-" + std::to_string(mmsi) : v.statics.name + " (" + std::to_string(mmsi) + ")";
+    t.id = v.statics.name.empty() ? "mmsi-" + std::to_string(mmsi)
+                                  : v.statics.name + " (" + std::to_string(mmsi) + ")";
     const AisPosition& p = v.position;
-    const bool stopped_by_status = !v.class_b && (p.nav_status == 1 || p.nav_status == 5);  // at anchor, moored
-    const std::optional<double> course_deg = p.cog_deg ? p.cog_deg
+    const bool stopped_by_status =
+        !v.class_b && (p.nav_status == 1 || p.nav_status == 5);  // at anchor, moored
+    const std::optional<double> course_deg = p.cog_deg       ? p.cog_deg
                                              : p.heading_deg ? std::optional<double>(*p.heading_deg)
                                                              : std::nullopt;
     double speed = p.sog_kn ? *p.sog_kn * units::kKnot_mps : 0.0;
@@ -102,12 +108,14 @@ std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection&
     // Dead reckoning at constant course and speed over the report's age (in the local frame, whose
     // scale and grid north are true to 1e-5 within 50 km of the origin: world/geo.hpp).
     const Eigen::Vector2d at_report = projection.to_local(world::GeoPoint{*p.lat_deg, *p.lon_deg});
-    t.start_W = at_report + speed * age_s * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    t.start_W =
+        at_report + speed * age_s * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
     if (distance_to_segment(t.start_W, start_W, goal_W) > o.range_m) {
       ++c.out_of_range;
       continue;
     }
-    const double length = v.statics.to_bow_m + v.statics.to_stern_m, beam = v.statics.to_port_m + v.statics.to_starboard_m;
+    const double length = v.statics.to_bow_m + v.statics.to_stern_m,
+                 beam = v.statics.to_port_m + v.statics.to_starboard_m;
     if (length > 0.0 && beam > 0.0) {
       t.length_m = length;
       t.beam_m = beam;
@@ -124,8 +132,8 @@ std::vector<world::TargetShip> AisTraffic::targets(const world::LocalProjection&
   return out;
 }
 
-AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, AisTargetOptions options, bool replace,
-                                const std::string& source) {
+AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic,
+                                AisTargetOptions options, bool replace, const std::string& source) {
   if (!options.own_mmsi) options.own_mmsi = sc->own.mmsi;
   AisTargetCounts counts;
   std::vector<std::uint32_t> mmsis;
@@ -134,8 +142,10 @@ AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, 
   for (std::size_t i = 0; i < targets.size(); ++i) {
     if (const auto conflict = world::target_conflict(*sc, targets[i])) {
       const AisVessel& v = traffic.vessels().at(mmsis[i]);
-      throw InputError(source, static_cast<int>(v.position_line), "mmsi", std::to_string(mmsis[i]),
-                       conflict->problem + (conflict->at_goal ? "" : "; if it is the own ship, give own_ship.mmsi"));
+      throw InputError(
+          source, static_cast<int>(v.position_line), "mmsi", std::to_string(mmsis[i]),
+          conflict->problem +
+              (conflict->at_goal ? "" : "; if it is the own ship, give own_ship.mmsi"));
     }
   }
   if (replace) sc->targets.clear();
@@ -157,12 +167,14 @@ AisTraffic read_ais_file(const std::string& path) {
     traffic.feed(line);
   }
   bool any_position = false;
-  for (const auto& [mmsi, v] : traffic.vessels()) any_position = any_position || (v.has_position && v.position.lat_deg);
+  for (const auto& [mmsi, v] : traffic.vessels())
+    any_position = any_position || (v.has_position && v.position.lat_deg);
   if (!any_position) {
     const AisCounts& c = traffic.counts();
     throw InputError(path, 0, "", "",
-                     "no usable AIS position report (" + std::to_string(c.lines) + " lines: " + std::to_string(c.bad_checksum) +
-                         " bad checksums, " + std::to_string(c.malformed) + " malformed, " +
+                     "no usable AIS position report (" + std::to_string(c.lines) +
+                         " lines: " + std::to_string(c.bad_checksum) + " bad checksums, " +
+                         std::to_string(c.malformed) + " malformed, " +
                          std::to_string(c.other_types) + " messages of other types)");
   }
   return traffic;

@@ -49,12 +49,14 @@ std::string gdal_message() {
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
 /// The S-57 kind of a feature of object class `layer`, none if it is not an area here.
-std::optional<world::AreaKind> s57_kind(const std::string& layer, const OGRFeature& f, double safety_depth_m) {
+std::optional<world::AreaKind> s57_kind(const std::string& layer, const OGRFeature& f,
+                                        double safety_depth_m) {
   // A depth attribute shallower than the safety depth, or absent (unknown), makes a hazard.
   const auto shallower = [&](const char* field) {
     const int i = f.GetFieldIndex(field);
@@ -77,7 +79,8 @@ class ToLonLat {
   explicit ToLonLat(const OGRSpatialReference* source) {
     wgs84_.SetWellKnownGeogCS("WGS84");
     wgs84_.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    if (source && !source->IsSame(&wgs84_)) transform_.reset(OGRCreateCoordinateTransformation(source, &wgs84_));
+    if (source && !source->IsSame(&wgs84_))
+      transform_.reset(OGRCreateCoordinateTransformation(source, &wgs84_));
   }
   bool needed() const { return transform_ != nullptr; }
   OGRCoordinateTransformation* get() const { return transform_.get(); }
@@ -99,16 +102,19 @@ struct Reader {
     throw InputError(file, 0, key, value, what);
   }
 
-  Eigen::Vector2d local(double lon, double lat, const std::string& file, const std::string& id) const {
-    if (!std::isfinite(lon) || !std::isfinite(lat) || std::abs(lon) > 180.0 || std::abs(lat) > 90.0) {
-      fail(file, "map", id, "a position outside |lon| <= 180, |lat| <= 90 (is the layer's CRS set?)");
+  Eigen::Vector2d local(double lon, double lat, const std::string& file,
+                        const std::string& id) const {
+    if (!std::isfinite(lon) || !std::isfinite(lat) || std::abs(lon) > 180.0 ||
+        std::abs(lat) > 90.0) {
+      fail(file, "map", id,
+           "a position outside |lon| <= 180, |lat| <= 90 (is the layer's CRS set?)");
     }
     return projection.to_local({lat, lon});
   }
 
   /// The geometry's areas in local metres, appended to `out`; false if it has none (lines).
-  bool add_local(const OGRGeometry& g, bool buffer_points, OGRMultiPolygon& out, const std::string& file,
-                 const std::string& id) {
+  bool add_local(const OGRGeometry& g, bool buffer_points, OGRMultiPolygon& out,
+                 const std::string& file, const std::string& id) {
     switch (wkbFlatten(g.getGeometryType())) {
       case wkbPolygon: {
         const OGRPolygon& poly = *g.toPolygon();
@@ -133,7 +139,8 @@ struct Reader {
         const OGRPoint& pt = *g.toPoint();
         const Eigen::Vector2d p = local(pt.getX(), pt.getY(), file, id);
         const OGRPoint lp(p.x(), p.y());
-        GeometryPtr disk(lp.Buffer(options.point_buffer_m, kBufferQuadrantSegments), OGRGeometryFactory::destroyGeometry);
+        GeometryPtr disk(lp.Buffer(options.point_buffer_m, kBufferQuadrantSegments),
+                         OGRGeometryFactory::destroyGeometry);
         if (!disk || wkbFlatten(disk->getGeometryType()) != wkbPolygon) return false;
         ++summary.polygons_before;
         ++summary.positions_before;
@@ -145,7 +152,8 @@ struct Reader {
       case wkbGeometryCollection: {
         bool any = false;
         const OGRGeometryCollection& c = *g.toGeometryCollection();
-        for (int i = 0; i < c.getNumGeometries(); ++i) any = add_local(*c.getGeometryRef(i), buffer_points, out, file, id) || any;
+        for (int i = 0; i < c.getNumGeometries(); ++i)
+          any = add_local(*c.getGeometryRef(i), buffer_points, out, file, id) || any;
         return any;
       }
       default:
@@ -169,7 +177,8 @@ struct Reader {
       box.addRing(&ring);
       g.reset(g->Intersection(&box));
     }
-    if (g && options.simplify_m > 0.0 && !g->IsEmpty()) g.reset(g->SimplifyPreserveTopology(options.simplify_m));
+    if (g && options.simplify_m > 0.0 && !g->IsEmpty())
+      g.reset(g->SimplifyPreserveTopology(options.simplify_m));
     if (g && !g->IsEmpty() && !g->IsValid()) g.reset(g->MakeValid());
     if (!g || g->IsEmpty()) return;
     int part = 0;
@@ -220,19 +229,22 @@ struct Reader {
     layer.ResetReading();
     for (auto& feature : layer) {
       const OGRGeometry* g = feature->GetGeometryRef();
-      std::optional<world::AreaKind> kind = rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
+      std::optional<world::AreaKind> kind =
+          rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
       if (!kind || !g) {
         ++summary.features_ignored;
         continue;
       }
       GeometryPtr lonlat(g->clone(), OGRGeometryFactory::destroyGeometry);
       if (to_lonlat.needed() && lonlat->transform(to_lonlat.get()) != OGRERR_NONE) {
-        fail(file, "map", name, "cannot transform the layer's coordinates to WGS 84" + gdal_message());
+        fail(file, "map", name,
+             "cannot transform the layer's coordinates to WGS 84" + gdal_message());
       }
       std::string id = name + ":" + std::to_string(feature->GetFID());
       if (s57) {
         const int lnam = feature->GetFieldIndex("LNAM");
-        if (lnam >= 0 && feature->IsFieldSetAndNotNull(lnam)) id = name + ":" + feature->GetFieldAsString(lnam);
+        if (lnam >= 0 && feature->IsFieldSetAndNotNull(lnam))
+          id = name + ":" + feature->GetFieldAsString(lnam);
       }
       OGRMultiPolygon areas;
       // Point hazards and islets are disks; a point in a mapped layer too.
@@ -261,15 +273,19 @@ struct Reader {
     }
     if (options.layers.empty()) {
       std::string names;
-      for (OGRLayer* layer : ds->GetLayers()) names += (names.empty() ? "" : ", ") + std::string(layer->GetName());
-      fail(file, "layers", "", "a " + driver + " dataset needs a layers mapping (layer, kind, where); its layers: " + names);
+      for (OGRLayer* layer : ds->GetLayers())
+        names += (names.empty() ? "" : ", ") + std::string(layer->GetName());
+      fail(file, "layers", "",
+           "a " + driver +
+               " dataset needs a layers mapping (layer, kind, where); its layers: " + names);
     }
     for (std::size_t i = 0; i < options.layers.size(); ++i) {
       const ChartLayer& rule = options.layers[i];
       const std::string at = "layers[" + std::to_string(i) + "]";
       OGRLayer* layer = ds->GetLayerByName(rule.layer.c_str());
       if (!layer) fail(file, at + ".layer", rule.layer, "no such layer in the dataset");
-      if (layer->SetAttributeFilter(rule.where.empty() ? nullptr : rule.where.c_str()) != OGRERR_NONE) {
+      if (layer->SetAttributeFilter(rule.where.empty() ? nullptr : rule.where.c_str()) !=
+          OGRERR_NONE) {
         fail(file, at + ".where", rule.where, "not a valid attribute filter" + gdal_message());
       }
       read_layer(*layer, file, false, &rule);
@@ -283,10 +299,12 @@ std::vector<std::string> datasets_of(const std::string& path) {
   if (!fs::is_directory(path)) return {path};
   std::vector<std::string> cells;
   for (const auto& e : fs::recursive_directory_iterator(path)) {
-    if (e.is_regular_file() && lower(e.path().extension().string()) == ".000") cells.push_back(e.path().string());
+    if (e.is_regular_file() && lower(e.path().extension().string()) == ".000")
+      cells.push_back(e.path().string());
   }
   std::sort(cells.begin(), cells.end());
-  if (cells.empty()) throw InputError(path, 0, "map", "", "a folder with no S-57 cells (*.000) in it");
+  if (cells.empty())
+    throw InputError(path, 0, "map", "", "a folder with no S-57 cells (*.000) in it");
   return cells;
 }
 
@@ -297,7 +315,8 @@ bool is_geojson_map(const std::string& path) {
   return ext == ".geojson" || ext == ".json";
 }
 
-world::Map read_chart(const std::string& path, const world::LocalProjection& projection, const ChartOptions& options) {
+world::Map read_chart(const std::string& path, const world::LocalProjection& projection,
+                      const ChartOptions& options) {
   if (!fs::exists(path)) throw InputError(path, 0, "map", "", "chart not found");
   register_drivers();
   const QuietGdal quiet;

@@ -43,17 +43,21 @@ struct Reader {
         fail(at, p.dump(), "a position must be [lon, lat] numbers");
       }
       const double lon = p[0].get<double>(), lat = p[1].get<double>();
-      if (!std::isfinite(lon) || std::abs(lon) > 180.0) fail(at, p.dump(), "longitude outside [-180, 180]");
-      if (!std::isfinite(lat) || std::abs(lat) > 90.0) fail(at, p.dump(), "latitude outside [-90, 90]");
+      if (!std::isfinite(lon) || std::abs(lon) > 180.0)
+        fail(at, p.dump(), "longitude outside [-180, 180]");
+      if (!std::isfinite(lat) || std::abs(lat) > 90.0)
+        fail(at, p.dump(), "latitude outside [-90, 90]");
       if (!geo.empty() && geo.back().lat_deg == lat && geo.back().lon_deg == lon) {
         fail(at, p.dump(), "repeats the previous position");
       }
       if (!geo.empty() && std::abs(lon - geo.back().lon_deg) > 180.0) {
-        fail(at, p.dump(), "the ring crosses the antimeridian (a longitude jump of more than 180°): split it at "
-                           "±180° into a MultiPolygon (RFC 7946 §3.1.9)");
+        fail(at, p.dump(),
+             "the ring crosses the antimeridian (a longitude jump of more than 180°): split it at "
+             "±180° into a MultiPolygon (RFC 7946 §3.1.9)");
       }
       if (++*vertices > kMaxVertices) {
-        fail(at, p.dump(), "the map has more than " + std::to_string(kMaxVertices) + " positions (the limit)");
+        fail(at, p.dump(),
+             "the map has more than " + std::to_string(kMaxVertices) + " positions (the limit)");
       }
       geo.push_back({lat, lon});
     }
@@ -67,7 +71,8 @@ struct Reader {
     domain::Polygon lonlat;
     double perimeter = 0.0;
     for (const auto& g : geo) lonlat.emplace_back(g.lon_deg, g.lat_deg);
-    for (std::size_t i = 0; i < lonlat.size(); ++i) perimeter += (lonlat[(i + 1) % lonlat.size()] - lonlat[i]).norm();
+    for (std::size_t i = 0; i < lonlat.size(); ++i)
+      perimeter += (lonlat[(i + 1) % lonlat.size()] - lonlat[i]).norm();
     if (std::abs(domain::signed_area(lonlat)) <= 1e-10 * perimeter * perimeter) {
       fail(where, "", "the ring has zero area");
     }
@@ -115,7 +120,8 @@ world::AreaKind kind_of(const json& props, const Reader& r, const std::string& w
 
 void read_feature(const json& f, std::size_t index, const Reader& r, world::Map& map) {
   const std::string where = "features[" + std::to_string(index) + "]";
-  if (!f.is_object() || f.value("type", "") != "Feature") r.fail(where + ".type", "", "expected a Feature");
+  if (!f.is_object() || f.value("type", "") != "Feature")
+    r.fail(where + ".type", "", "expected a Feature");
   const json props = f.contains("properties") ? f["properties"] : json::object();
   std::string id = "feature-" + std::to_string(index);
   if (f.contains("id") && (f["id"].is_string() || f["id"].is_number())) {
@@ -124,7 +130,8 @@ void read_feature(const json& f, std::size_t index, const Reader& r, world::Map&
     id = props["name"].get<std::string>();
   }
   const world::AreaKind kind = kind_of(props, r, where);
-  if (!f.contains("geometry") || !f["geometry"].is_object()) r.fail(where + ".geometry", "", "required");
+  if (!f.contains("geometry") || !f["geometry"].is_object())
+    r.fail(where + ".geometry", "", "required");
   const json& g = f["geometry"];
   const std::string type = g.value("type", "");
   if (!g.contains("coordinates")) r.fail(where + ".geometry.coordinates", "", "required");
@@ -132,7 +139,8 @@ void read_feature(const json& f, std::size_t index, const Reader& r, world::Map&
     map.polygons.push_back(r.polygon(g["coordinates"], id, kind, where + ".geometry"));
   } else if (type == "MultiPolygon") {
     const json& parts = g["coordinates"];
-    if (!parts.is_array()) r.fail(where + ".geometry.coordinates", "", "expected an array of polygons");
+    if (!parts.is_array())
+      r.fail(where + ".geometry.coordinates", "", "expected an array of polygons");
     for (std::size_t p = 0; p < parts.size(); ++p) {
       map.polygons.push_back(r.polygon(parts[p], id + "#" + std::to_string(p), kind,
                                        where + ".geometry.coordinates[" + std::to_string(p) + "]"));
@@ -159,8 +167,10 @@ world::Map parse_checked(const std::string& text, const std::string& file,
   world::Map map;
   const std::string type = root.is_object() ? root.value("type", "") : "";
   if (type == "FeatureCollection") {
-    if (!root.contains("features") || !root["features"].is_array()) r.fail("features", "", "required array");
-    for (std::size_t i = 0; i < root["features"].size(); ++i) read_feature(root["features"][i], i, r, map);
+    if (!root.contains("features") || !root["features"].is_array())
+      r.fail("features", "", "required array");
+    for (std::size_t i = 0; i < root["features"].size(); ++i)
+      read_feature(root["features"][i], i, r, map);
   } else if (type == "Feature") {
     read_feature(root, 0, r, map);
   } else {
@@ -187,8 +197,9 @@ world::Map read_geojson_map(const std::string& path, const world::LocalProjectio
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > kMaxFileBytes) {
-    throw InputError(path, 0, "", std::to_string(bytes) + " bytes",
-                     "the map file is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB (the limit)");
+    throw InputError(
+        path, 0, "", std::to_string(bytes) + " bytes",
+        "the map file is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB (the limit)");
   }
   std::stringstream ss;
   ss << in.rdbuf();

@@ -20,9 +20,9 @@ std::optional<double> parse_iso8601_utc(std::string_view s) {
     return true;
   };
   int Y, M, D, h, m, sec;
-  if (!num(0, 4, &Y) || s.size() < 19 || s[4] != '-' || !num(5, 2, &M) || s[7] != '-' || !num(8, 2, &D) ||
-      (s[10] != 'T' && s[10] != ' ') || !num(11, 2, &h) || s[13] != ':' || !num(14, 2, &m) || s[16] != ':' ||
-      !num(17, 2, &sec)) {
+  if (!num(0, 4, &Y) || s.size() < 19 || s[4] != '-' || !num(5, 2, &M) || s[7] != '-' ||
+      !num(8, 2, &D) || (s[10] != 'T' && s[10] != ' ') || !num(11, 2, &h) || s[13] != ':' ||
+      !num(14, 2, &m) || s[16] != ':' || !num(17, 2, &sec)) {
     return std::nullopt;
   }
   if (M < 1 || M > 12 || D < 1 || D > 31 || h > 23 || m > 59 || sec > 60) return std::nullopt;
@@ -30,7 +30,8 @@ std::optional<double> parse_iso8601_utc(std::string_view s) {
   double frac = 0.0;
   if (i < s.size() && s[i] == '.') {
     double scale = 0.1;
-    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, scale *= 0.1) frac += (s[i] - '0') * scale;
+    for (++i; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, scale *= 0.1)
+      frac += (s[i] - '0') * scale;
   }
   int offset_s = 0;
   if (i < s.size()) {
@@ -70,8 +71,9 @@ std::string iso8601_utc(double unix_s) {
   const long long m = mp < 10 ? mp + 3 : mp - 9;
   const long long y = yoe + era * 400 + (m <= 2 ? 1 : 0);
   std::ostringstream o;
-  o << std::setfill('0') << std::setw(4) << y << '-' << std::setw(2) << m << '-' << std::setw(2) << d << 'T'
-    << std::setw(2) << sod / 3600 << ':' << std::setw(2) << (sod / 60) % 60 << ':' << std::setw(2) << sod % 60 << 'Z';
+  o << std::setfill('0') << std::setw(4) << y << '-' << std::setw(2) << m << '-' << std::setw(2)
+    << d << 'T' << std::setw(2) << sod / 3600 << ':' << std::setw(2) << (sod / 60) % 60 << ':'
+    << std::setw(2) << sod % 60 << 'Z';
   return o.str();
 }
 

@@ -4,16 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "dqsd/io/input_error.hpp"
 
 namespace dqsd::io::plot {
 namespace {
 
-void set(cairo_t* cr, const Rgb& c, double a = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, a); }
+void set(cairo_t* cr, const Rgb& c, double a = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, a);
+}
 
 void text_at(cairo_t* cr, double x, double y, const std::string& t, double size, double align = 0.0,
              bool bold = false) {
@@ -30,9 +32,13 @@ void text_at(cairo_t* cr, double x, double y, const std::string& t, double size,
 std::vector<double> ticks(double a, double b) {
   const double raw = (b - a) / 5.0;
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double step = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2 * mag : raw / mag < 7.5 ? 5 * mag : 10 * mag;
+  const double step = raw / mag < 1.5   ? mag
+                      : raw / mag < 3.5 ? 2 * mag
+                      : raw / mag < 7.5 ? 5 * mag
+                                        : 10 * mag;
   std::vector<double> t;
-  for (double v = std::ceil(a / step - 1e-9) * step; v <= b + 1e-9 * step; v += step) t.push_back(v);
+  for (double v = std::ceil(a / step - 1e-9) * step; v <= b + 1e-9 * step; v += step)
+    t.push_back(v);
   return t;
 }
 
@@ -51,12 +57,14 @@ Rgb viridis(double t) {
   t = std::clamp(t, 0.0, 1.0) * 8.0;
   const int i = std::min(7, static_cast<int>(t));
   const double w = t - i;
-  return {k[i].r + w * (k[i + 1].r - k[i].r), k[i].g + w * (k[i + 1].g - k[i].g), k[i].b + w * (k[i + 1].b - k[i].b)};
+  return {k[i].r + w * (k[i + 1].r - k[i].r), k[i].g + w * (k[i + 1].g - k[i].g),
+          k[i].b + w * (k[i + 1].b - k[i].b)};
 }
 
 Rgb palette(int i) {
-  static const Rgb p[8] = {{0.12, 0.47, 0.71}, {0.84, 0.15, 0.16}, {0.17, 0.63, 0.17}, {1.00, 0.50, 0.05},
-                           {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.30, 0.30, 0.30}};
+  static const Rgb p[8] = {{0.12, 0.47, 0.71}, {0.84, 0.15, 0.16}, {0.17, 0.63, 0.17},
+                           {1.00, 0.50, 0.05}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                           {0.89, 0.47, 0.76}, {0.30, 0.30, 0.30}};
   return p[((i % 8) + 8) % 8];
 }
 
@@ -66,8 +74,8 @@ void title(cairo_t* cr, const Style& s, double x, double y, const std::string& t
   text_at(cr, x, y, t, size, 0.0, true);
 }
 
-void axes(cairo_t* cr, const Style& s, const Panel& p, const std::string& xlabel, const std::string& ylabel,
-          const std::string& panel_title) {
+void axes(cairo_t* cr, const Style& s, const Panel& p, const std::string& xlabel,
+          const std::string& ylabel, const std::string& panel_title) {
   set(cr, {0, 0, 0});
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, p.x_px, p.y_px, p.w_px, p.h_px);
@@ -100,7 +108,8 @@ void heatmap(cairo_t* cr, const Style& s, const Panel& p, int nx, int ny,
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
-      const double x = p.x0 + (i + 0.5) / nx * (p.x1 - p.x0), y = p.y0 + (j + 0.5) / ny * (p.y1 - p.y0);
+      const double x = p.x0 + (i + 0.5) / nx * (p.x1 - p.x0),
+                   y = p.y0 + (j + 0.5) / ny * (p.y1 - p.y0);
       const double z = f(x, y);
       v[static_cast<std::size_t>(j * nx + i)] = z;
       lo = std::min(lo, z);
@@ -138,12 +147,16 @@ void line(cairo_t* cr, const Panel& p, const std::vector<double>& x, const std::
   set(cr, c);
   cairo_set_line_width(cr, width);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, p.px(x[i]), p.py(y[i])); else cairo_line_to(cr, p.px(x[i]), p.py(y[i]));
+    if (i == 0)
+      cairo_move_to(cr, p.px(x[i]), p.py(y[i]));
+    else
+      cairo_line_to(cr, p.px(x[i]), p.py(y[i]));
   }
   cairo_stroke(cr);
 }
 
-void shape(cairo_t* cr, const Panel& p, const domain::Polygon& poly, const Rgb& c, double width, bool dashed) {
+void shape(cairo_t* cr, const Panel& p, const domain::Polygon& poly, const Rgb& c, double width,
+           bool dashed) {
   set(cr, c);
   cairo_set_line_width(cr, width);
   if (dashed) {
@@ -151,14 +164,18 @@ void shape(cairo_t* cr, const Panel& p, const domain::Polygon& poly, const Rgb& 
     cairo_set_dash(cr, d, 2, 0.0);
   }
   for (std::size_t i = 0; i < poly.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, p.px(poly[i].x()), p.py(poly[i].y())); else cairo_line_to(cr, p.px(poly[i].x()), p.py(poly[i].y()));
+    if (i == 0)
+      cairo_move_to(cr, p.px(poly[i].x()), p.py(poly[i].y()));
+    else
+      cairo_line_to(cr, p.px(poly[i].x()), p.py(poly[i].y()));
   }
   cairo_close_path(cr);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0.0);
 }
 
-void legend(cairo_t* cr, const Style& s, double x, double y, const std::vector<std::pair<std::string, Rgb>>& items) {
+void legend(cairo_t* cr, const Style& s, double x, double y,
+            const std::vector<std::pair<std::string, Rgb>>& items) {
   for (std::size_t i = 0; i < items.size(); ++i) {
     set(cr, items[i].second);
     cairo_set_line_width(cr, 2.5);
@@ -184,17 +201,20 @@ void write_png_svg(const std::string& dir, const std::string& stem, double width
     draw(cr);
     cairo_destroy(cr);
   };
-  cairo_surface_t* png = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
+  cairo_surface_t* png = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                    static_cast<int>(height));
   paint(png);
   const cairo_status_t st = cairo_surface_write_to_png(png, png_tmp.c_str());
   cairo_surface_destroy(png);
-  if (st != CAIRO_STATUS_SUCCESS) throw InputError(png_tmp, 0, "", "", "could not write the PNG picture");
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw InputError(png_tmp, 0, "", "", "could not write the PNG picture");
   cairo_surface_t* svg = cairo_svg_surface_create(svg_tmp.c_str(), width, height);
   paint(svg);
   cairo_surface_finish(svg);
   const cairo_status_t st2 = cairo_surface_status(svg);
   cairo_surface_destroy(svg);
-  if (st2 != CAIRO_STATUS_SUCCESS) throw InputError(svg_tmp, 0, "", "", "could not write the SVG picture");
+  if (st2 != CAIRO_STATUS_SUCCESS)
+    throw InputError(svg_tmp, 0, "", "", "could not write the SVG picture");
   fs::rename(png_tmp, fs::path(dir) / (stem + ".png"));
   fs::rename(svg_tmp, fs::path(dir) / (stem + ".svg"));
 }

@@ -35,17 +35,19 @@ struct Style {
   bool text = true;  ///< false draws no text (the golden test compares geometry only)
 };
 
-void title(cairo_t* cr, const Style& s, double x, double y, const std::string& text, double size = 15);
-void axes(cairo_t* cr, const Style& s, const Panel& p, const std::string& xlabel, const std::string& ylabel,
-          const std::string& panel_title);
+void title(cairo_t* cr, const Style& s, double x, double y, const std::string& text,
+           double size = 15);
+void axes(cairo_t* cr, const Style& s, const Panel& p, const std::string& xlabel,
+          const std::string& ylabel, const std::string& panel_title);
 /// f(x, y) over the panel on an nx x ny grid; colour from [lo, hi]; a colour bar to the right.
 void heatmap(cairo_t* cr, const Style& s, const Panel& p, int nx, int ny,
              const std::function<double(double, double)>& f, const std::string& bar_label);
 void line(cairo_t* cr, const Panel& p, const std::vector<double>& x, const std::vector<double>& y,
           const Rgb& c, double width = 1.8);
-void shape(cairo_t* cr, const Panel& p, const domain::Polygon& poly, const Rgb& c, double width = 1.6,
-           bool dashed = false);
-void legend(cairo_t* cr, const Style& s, double x, double y, const std::vector<std::pair<std::string, Rgb>>& items);
+void shape(cairo_t* cr, const Panel& p, const domain::Polygon& poly, const Rgb& c,
+           double width = 1.6, bool dashed = false);
+void legend(cairo_t* cr, const Style& s, double x, double y,
+            const std::vector<std::pair<std::string, Rgb>>& items);
 
 /// Draws with `draw(cr)` onto a PNG and an SVG surface of width x height and writes
 /// dir/stem.png and dir/stem.svg through temporary files.

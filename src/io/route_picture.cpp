@@ -1,4 +1,3 @@
-#include "dqsd/plan/objective.hpp"
 #include "dqsd/io/route_picture.hpp"
 
 #include <cairo-svg.h>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/plan/objective.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -23,9 +23,9 @@ struct Rgb {
   double r, g, b;
 };
 const Rgb kWater{0.86, 0.93, 0.98}, kLand{0.87, 0.80, 0.62}, kShoal{0.70, 0.85, 0.90},
-    kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10}, kUnsmoothed{0.35, 0.35, 0.35},
-    kOwnDomain{0.10, 0.30, 0.80}, kTarget{0.15, 0.15, 0.15}, kTargetDomain{0.95, 0.55, 0.05},
-    kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20};
+    kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10},
+    kUnsmoothed{0.35, 0.35, 0.35}, kOwnDomain{0.10, 0.30, 0.80}, kTarget{0.15, 0.15, 0.15},
+    kTargetDomain{0.95, 0.55, 0.05}, kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20};
 
 /// World (x north, y east) to picture pixels (u right = east, v down = south).
 struct View {
@@ -36,7 +36,9 @@ struct View {
   double v(const Eigen::Vector2d& p) const { return header_px + (hi.x() - p.x()) * scale; }
 };
 
-void set(cairo_t* cr, const Rgb& c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+void set(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
 
 void ring_path(cairo_t* cr, const View& view, const domain::Polygon& ring) {
   for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -63,7 +65,8 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   set(cr, {1, 1, 1});
   cairo_paint(cr);
   set(cr, kWater);
-  cairo_rectangle(cr, view.margin_px, view.header_px, width - 2 * view.margin_px, height - view.header_px - view.margin_px);
+  cairo_rectangle(cr, view.margin_px, view.header_px, width - 2 * view.margin_px,
+                  height - view.header_px - view.margin_px);
   cairo_fill_preserve(cr);
   cairo_save(cr);
   cairo_clip(cr);  // everything of the chart stays inside its frame
@@ -110,13 +113,18 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     cairo_set_line_width(cr, 1.0);
     for (double s = 0.0; s <= t_end; s += std::max(10.0, t_end / 200.0)) {
       const Eigen::Vector2d p = t.at(s).p_W;
-      if (s == 0.0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+      if (s == 0.0)
+        cairo_move_to(cr, view.u(p), view.v(p));
+      else
+        cairo_line_to(cr, view.u(p), view.v(p));
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
     for (double s = 0.0; s <= t_end + 1e-9; s += o.domain_interval_s) {
       const world::TargetPose pose = t.at(s);
-      ring_path(cr, view, domain::to_world(w.target_domain(i, s).boundary_polygon(48), pose.p_W, pose.psi_rad));
+      ring_path(
+          cr, view,
+          domain::to_world(w.target_domain(i, s).boundary_polygon(48), pose.p_W, pose.psi_rad));
       set(cr, kTargetDomain, 0.9);
       cairo_set_line_width(cr, 1.0);
       cairo_stroke(cr);
@@ -137,7 +145,10 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     cairo_set_dash(cr, dash, 2, 0.0);
     for (std::size_t i = 0; i < o.before_smoothing.size(); ++i) {
       const Eigen::Vector2d p(o.before_smoothing[i].state.x_W_m, o.before_smoothing[i].state.y_W_m);
-      if (i == 0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+      if (i == 0)
+        cairo_move_to(cr, view.u(p), view.v(p));
+      else
+        cairo_line_to(cr, view.u(p), view.v(p));
     }
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
@@ -147,8 +158,11 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     for (const auto& k : route) {
       if (k.state.t_s + 1e-9 < next) continue;
       next = k.state.t_s + o.domain_interval_s;
-      const world::OwnPose pose = plan::objective_pose(w.scenario(), k.state);  // the domain planned with
-      ring_path(cr, view, domain::to_world(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W, pose.psi_rad));
+      const world::OwnPose pose =
+          plan::objective_pose(w.scenario(), k.state);  // the domain planned with
+      ring_path(cr, view,
+                domain::to_world(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W,
+                                 pose.psi_rad));
       set(cr, kOwnDomain, 0.08);
       cairo_fill_preserve(cr);
       set(cr, kOwnDomain, 0.9);
@@ -162,7 +176,10 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     cairo_set_line_width(cr, 2.0);
     for (std::size_t i = 0; i < route.size(); ++i) {
       const Eigen::Vector2d p(route[i].state.x_W_m, route[i].state.y_W_m);
-      if (i == 0) cairo_move_to(cr, view.u(p), view.v(p)); else cairo_line_to(cr, view.u(p), view.v(p));
+      if (i == 0)
+        cairo_move_to(cr, view.u(p), view.v(p));
+      else
+        cairo_line_to(cr, view.u(p), view.v(p));
     }
     cairo_stroke(cr);
   }
@@ -175,7 +192,8 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   set(cr, kGoal);
   cairo_set_line_width(cr, 2.0);
   cairo_new_sub_path(cr);
-  cairo_arc(cr, view.u(sc.goal.p_W), view.v(sc.goal.p_W), std::max(4.0, sc.goal.radius_m * view.scale), 0, 2 * M_PI);
+  cairo_arc(cr, view.u(sc.goal.p_W), view.v(sc.goal.p_W),
+            std::max(4.0, sc.goal.radius_m * view.scale), 0, 2 * M_PI);
   cairo_stroke(cr);
   text(cr, view.u(sc.goal.p_W) + 8, view.v(sc.goal.p_W) - 8, "goal", 12.0, true);
   cairo_new_path(cr);
@@ -183,10 +201,16 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
 
   // Title, scale bar (nautical miles), north arrow, legend.
   set(cr, {0, 0, 0});
-  text(cr, view.margin_px, 26, title + " — own ship " + part.name + " (L " +
-                                   std::to_string(static_cast<int>(std::lround(part.length_m))) + " m)", 16.0, true);
+  text(cr, view.margin_px, 26,
+       title + " — own ship " + part.name + " (L " +
+           std::to_string(static_cast<int>(std::lround(part.length_m))) + " m)",
+       16.0, true);
   const double span_nm = (view.hi.y() - view.lo.y()) / kNm;
-  const double bar_nm = span_nm > 40 ? 10 : span_nm > 16 ? 5 : span_nm > 6 ? 2 : span_nm > 3 ? 1 : 0.5;
+  const double bar_nm = span_nm > 40   ? 10
+                        : span_nm > 16 ? 5
+                        : span_nm > 6  ? 2
+                        : span_nm > 3  ? 1
+                                       : 0.5;
   const double bar_px = bar_nm * kNm * view.scale;
   const double bx = view.margin_px + 20, by = height - view.margin_px - 20;
   cairo_set_line_width(cr, 3.0);
@@ -204,12 +228,21 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   cairo_close_path(cr);
   cairo_fill(cr);
   text(cr, nx - 5, ny + 16, "N", 14.0, true);
-  struct Entry { Rgb c; const char* name; bool line; };
-  std::vector<Entry> entries = {{kLand, "land", false}, {kShoal, "shoal", false}, {kRestricted, "restricted area", false},
-                                {kFog, "condition zone (fog)", false},
-                                {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true}};
-  if (!o.before_smoothing.empty()) entries.push_back({kUnsmoothed, "planner's route (dashed)", true});
-  entries.insert(entries.end(), {{kOwnDomain, "own DQSD", true}, {kTargetDomain, "target domain", true},
+  struct Entry {
+    Rgb c;
+    const char* name;
+    bool line;
+  };
+  std::vector<Entry> entries = {
+      {kLand, "land", false},
+      {kShoal, "shoal", false},
+      {kRestricted, "restricted area", false},
+      {kFog, "condition zone (fog)", false},
+      {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true}};
+  if (!o.before_smoothing.empty())
+    entries.push_back({kUnsmoothed, "planner's route (dashed)", true});
+  entries.insert(entries.end(), {{kOwnDomain, "own DQSD", true},
+                                 {kTargetDomain, "target domain", true},
                                  {kTarget, "target track", true}});
   double ly = view.header_px + 20;
   const double lx = width - view.margin_px - 190;
@@ -235,12 +268,18 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
 
 }  // namespace
 
-void write_route_picture(const world::World& w, const plan::Trajectory& route, const std::string& dir,
-                         const std::string& stem, const std::string& title, const PictureOptions& o) {
+void write_route_picture(const world::World& w, const plan::Trajectory& route,
+                         const std::string& dir, const std::string& stem, const std::string& title,
+                         const PictureOptions& o) {
   const world::Scenario& sc = w.scenario();
-  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W), hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
-  const auto grow = [&](const Eigen::Vector2d& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); };
-  for (const auto& a : sc.map.polygons) for (const auto& p : a.outer) grow(p);
+  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W),
+                  hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
+  const auto grow = [&](const Eigen::Vector2d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const auto& a : sc.map.polygons)
+    for (const auto& p : a.outer) grow(p);
   for (const auto& k : route) grow({k.state.x_W_m, k.state.y_W_m});
   for (const auto& k : o.before_smoothing) grow({k.state.x_W_m, k.state.y_W_m});
   const Eigen::Vector2d pad = 0.05 * (hi - lo) + Eigen::Vector2d::Constant(2000.0);
@@ -256,13 +295,15 @@ void write_route_picture(const world::World& w, const plan::Trajectory& route, c
   const std::string png_tmp = (fs::path(dir) / ("." + stem + ".png.tmp")).string();
   const std::string svg_tmp = (fs::path(dir) / ("." + stem + ".svg.tmp")).string();
   {
-    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                    static_cast<int>(height));
     cairo_t* cr = cairo_create(s);
     draw(cr, view, width, height, w, route, title, o);
     cairo_destroy(cr);
     const cairo_status_t st = cairo_surface_write_to_png(s, png_tmp.c_str());
     cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS) throw InputError(png_tmp, 0, "", "", "could not write the PNG picture");
+    if (st != CAIRO_STATUS_SUCCESS)
+      throw InputError(png_tmp, 0, "", "", "could not write the PNG picture");
   }
   {
     cairo_surface_t* s = cairo_svg_surface_create(svg_tmp.c_str(), width, height);
@@ -272,7 +313,8 @@ void write_route_picture(const world::World& w, const plan::Trajectory& route, c
     cairo_surface_finish(s);
     const cairo_status_t st = cairo_surface_status(s);
     cairo_surface_destroy(s);
-    if (st != CAIRO_STATUS_SUCCESS) throw InputError(svg_tmp, 0, "", "", "could not write the SVG picture");
+    if (st != CAIRO_STATUS_SUCCESS)
+      throw InputError(svg_tmp, 0, "", "", "could not write the SVG picture");
   }
   fs::rename(png_tmp, fs::path(dir) / (stem + ".png"));
   fs::rename(svg_tmp, fs::path(dir) / (stem + ".svg"));

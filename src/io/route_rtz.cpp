@@ -27,7 +27,9 @@ namespace {
 
 const char* kNamespace = "http://www.cirm.org/RTZ/1/1";
 
-const xmlChar* X(const char* s) { return reinterpret_cast<const xmlChar*>(s); }
+const xmlChar* X(const char* s) {
+  return reinterpret_cast<const xmlChar*>(s);
+}
 
 std::string number(double v, int decimals) {
   std::ostringstream o;
@@ -59,7 +61,8 @@ class Writer {
     check(xmlTextWriterEndDocument(w_));
     xmlFreeTextWriter(w_);  // flushes into the buffer
     w_ = nullptr;
-    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buf_)), static_cast<std::size_t>(xmlBufferLength(buf_)));
+    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buf_)),
+                       static_cast<std::size_t>(xmlBufferLength(buf_)));
   }
 
  private:
@@ -125,7 +128,10 @@ std::string route_rtz(const world::World& w, const plan::Trajectory& t, const Rt
       const LegFigures& f = legs[i];
       // Half the least clearance kept on the leg, on either side (the clearance is not split by
       // side), within the schema's XtdType [0, 10) nm and at least 0.01 nm.
-      const double xtd_nm = std::isfinite(f.clearance_m) ? std::clamp(0.5 * f.clearance_m / units::kNauticalMile_m, 0.01, 9.99) : 9.99;
+      const double xtd_nm =
+          std::isfinite(f.clearance_m)
+              ? std::clamp(0.5 * f.clearance_m / units::kNauticalMile_m, 0.01, 9.99)
+              : 9.99;
       x.start("leg");
       x.attr("starboardXTD", number(xtd_nm, 3));
       x.attr("portsideXTD", number(xtd_nm, 3));
@@ -163,7 +169,9 @@ std::string route_rtz(const world::World& w, const plan::Trajectory& t, const Rt
 
 namespace {
 
-std::string name_of(const xmlNode* n) { return reinterpret_cast<const char*>(n->name); }
+std::string name_of(const xmlNode* n) {
+  return reinterpret_cast<const char*>(n->name);
+}
 
 std::optional<std::string> attribute(const xmlNode* n, const char* name) {
   xmlChar* v = xmlGetProp(n, X(name));
@@ -184,16 +192,19 @@ std::vector<const xmlNode*> children(const xmlNode* n, const char* name) {
 }  // namespace
 
 std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING),
-                                                    &xmlFreeDoc);
+  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
+      xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING),
+      &xmlFreeDoc);
   if (!doc) {
     const xmlError* e = xmlGetLastError();
-    throw InputError(path, e ? e->line : 0, "", "", std::string("not a well-formed XML file") +
-                                                        (e && e->message ? std::string(": ") + e->message : ""));
+    throw InputError(path, e ? e->line : 0, "", "",
+                     std::string("not a well-formed XML file") +
+                         (e && e->message ? std::string(": ") + e->message : ""));
   }
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   const auto line = [](const xmlNode* n) { return static_cast<int>(xmlGetLineNo(n)); };
-  if (!root || name_of(root) != "route") throw InputError(path, root ? line(root) : 0, "route", "", "the root element is not <route>");
+  if (!root || name_of(root) != "route")
+    throw InputError(path, root ? line(root) : 0, "route", "", "the root element is not <route>");
   const auto number_of = [&](const xmlNode* n, const char* field, const std::string& v) {
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
@@ -203,29 +214,38 @@ std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
     return d;
   };
   const std::vector<const xmlNode*> lists = children(root, "waypoints");
-  if (lists.size() != 1) throw InputError(path, line(root), "route.waypoints", "", "expected exactly one <waypoints>");
+  if (lists.size() != 1)
+    throw InputError(path, line(root), "route.waypoints", "", "expected exactly one <waypoints>");
   std::vector<RouteWaypoint> out;
   std::map<long, std::size_t> by_id;
   for (const xmlNode* wp : children(lists[0], "waypoint")) {
     RouteWaypoint r;
     const std::optional<std::string> id = attribute(wp, "id");
-    if (!id) throw InputError(path, line(wp), "waypoint.id", "", "missing (required by the schema)");
+    if (!id)
+      throw InputError(path, line(wp), "waypoint.id", "", "missing (required by the schema)");
     const double idv = number_of(wp, "id", *id);
-    if (idv < 0 || idv != std::floor(idv)) throw InputError(path, line(wp), "waypoint.id", *id, "not a non-negative integer");
-    if (!by_id.emplace(static_cast<long>(idv), out.size()).second) throw InputError(path, line(wp), "waypoint.id", *id, "used twice");
+    if (idv < 0 || idv != std::floor(idv))
+      throw InputError(path, line(wp), "waypoint.id", *id, "not a non-negative integer");
+    if (!by_id.emplace(static_cast<long>(idv), out.size()).second)
+      throw InputError(path, line(wp), "waypoint.id", *id, "used twice");
     r.name = attribute(wp, "name").value_or("");
     if (const auto radius = attribute(wp, "radius")) r.radius_nm = number_of(wp, "radius", *radius);
     const std::vector<const xmlNode*> pos = children(wp, "position");
-    if (pos.size() != 1) throw InputError(path, line(wp), "waypoint.position", *id, "expected exactly one <position>");
+    if (pos.size() != 1)
+      throw InputError(path, line(wp), "waypoint.position", *id, "expected exactly one <position>");
     const std::optional<std::string> lat = attribute(pos[0], "lat"), lon = attribute(pos[0], "lon");
     if (!lat || !lon) throw InputError(path, line(pos[0]), "position", *id, "needs lat and lon");
     r.position.lat_deg = number_of(pos[0], "lat", *lat);
     r.position.lon_deg = number_of(pos[0], "lon", *lon);
-    if (std::abs(r.position.lat_deg) > 90.0) throw InputError(path, line(pos[0]), "position.lat", *lat, "outside [-90, 90]");
-    if (std::abs(r.position.lon_deg) > 180.0) throw InputError(path, line(pos[0]), "position.lon", *lon, "outside [-180, 180]");
+    if (std::abs(r.position.lat_deg) > 90.0)
+      throw InputError(path, line(pos[0]), "position.lat", *lat, "outside [-90, 90]");
+    if (std::abs(r.position.lon_deg) > 180.0)
+      throw InputError(path, line(pos[0]), "position.lon", *lon, "outside [-180, 180]");
     out.push_back(r);
   }
-  if (out.size() < 2) throw InputError(path, line(lists[0]), "waypoints", std::to_string(out.size()), "a route needs at least two waypoints");
+  if (out.size() < 2)
+    throw InputError(path, line(lists[0]), "waypoints", std::to_string(out.size()),
+                     "a route needs at least two waypoints");
   // The first schedule: calculated if present, else manual.
   for (const xmlNode* schedules : children(root, "schedules")) {
     const std::vector<const xmlNode*> list = children(schedules, "schedule");
@@ -235,15 +255,21 @@ std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
     if (parts.empty()) break;
     for (const xmlNode* e : children(parts[0], "scheduleElement")) {
       const std::optional<std::string> wid = attribute(e, "waypointId");
-      if (!wid) throw InputError(path, line(e), "scheduleElement.waypointId", "", "missing (required by the schema)");
+      if (!wid)
+        throw InputError(path, line(e), "scheduleElement.waypointId", "",
+                         "missing (required by the schema)");
       const auto it = by_id.find(static_cast<long>(number_of(e, "waypointId", *wid)));
-      if (it == by_id.end()) throw InputError(path, line(e), "scheduleElement.waypointId", *wid, "no waypoint has this id");
+      if (it == by_id.end())
+        throw InputError(path, line(e), "scheduleElement.waypointId", *wid,
+                         "no waypoint has this id");
       RouteWaypoint& r = out[it->second];
       for (const char* key : {"eta", "etd"}) {
         const std::optional<std::string> when = attribute(e, key);
         if (!when || r.eta_unix_s) continue;
         r.eta_unix_s = parse_iso8601_utc(*when);
-        if (!r.eta_unix_s) throw InputError(path, line(e), std::string("scheduleElement.") + key, *when, "not an ISO 8601 date-time");
+        if (!r.eta_unix_s)
+          throw InputError(path, line(e), std::string("scheduleElement.") + key, *when,
+                           "not an ISO 8601 date-time");
       }
       if (const auto speed = attribute(e, "speed")) r.speed_kn = number_of(e, "speed", *speed);
     }

@@ -60,7 +60,8 @@ void read_override(Mapping& m, world::CircumstanceOverride& o) {
 domain::Polygon lonlat_polygon(const YAML::Node& node, const std::string& file,
                                const std::string& path, const world::LocalProjection& proj) {
   if (!node.IsSequence() || node.size() < 3) {
-    throw InputError(file, Mapping::line(node), path, "", "a polygon needs at least 3 [lon, lat] points");
+    throw InputError(file, Mapping::line(node), path, "",
+                     "a polygon needs at least 3 [lon, lat] points");
   }
   domain::Polygon poly;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -78,11 +79,13 @@ domain::Polygon lonlat_polygon(const YAML::Node& node, const std::string& file,
   if (domain::signed_area(poly) < 0.0) std::reverse(poly.begin(), poly.end());
   world::MapPolygon check{path, world::AreaKind::restricted, poly, {}};
   const std::string reason = world::invalid_reason(check);
-  if (!reason.empty()) throw InputError(file, Mapping::line(node), path, "", "invalid polygon: " + reason);
+  if (!reason.empty())
+    throw InputError(file, Mapping::line(node), path, "", "invalid polygon: " + reason);
   return poly;
 }
 
-ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir, const std::string& default_preset) {
+ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir,
+                     const std::string& default_preset) {
   const bool has_preset = m.has("preset"), has_file = m.has("ship_file");
   if (has_preset && has_file) m.fail("ship_file", "give either preset or ship_file, not both");
   if (has_file) return read_ship_file((dir / m.text("ship_file")).string());
@@ -103,7 +106,8 @@ void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& t
   for (const world::NumberOption<T>& n : table) {
     if (!m.has(n.key)) continue;
     const double v = m.number(n.key);
-    if (const auto problem = world::range_problem(v, n.lo, n.hi, n.lo_open, n.whole)) m.fail(n.key, *problem);
+    if (const auto problem = world::range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
+      m.fail(n.key, *problem);
     n.set(*o, v * n.to_si);
   }
 }
@@ -193,7 +197,8 @@ world::TargetShip read_target(Mapping& t, const std::string& path, const std::st
   pos.finish();
   target.speed_mps = t.in_range("speed_kn", 0.0, 50.0) * kKnot;
   const bool has_course = t.has("course_deg"), has_waypoints = t.has("waypoints");
-  if (has_course == has_waypoints) t.fail("course_deg", "give exactly one of course_deg and waypoints");
+  if (has_course == has_waypoints)
+    t.fail("course_deg", "give exactly one of course_deg and waypoints");
   if (has_course) target.course_rad = t.number("course_deg") * kDeg;
   if (has_waypoints) {
     const YAML::Node wps = t.sequence("waypoints");
@@ -226,7 +231,8 @@ world::TargetShip read_target(Mapping& t, const std::string& path, const std::st
 void read_planner(Mapping& p, world::PlannerOptions& o) {
   if (p.has("name")) o.name = p.text("name");
   read_numbers(p, &o, world::planner_number_options());
-  if (p.has("stop_at_first_solution")) o.stop_at_first_solution = p.boolean("stop_at_first_solution");
+  if (p.has("stop_at_first_solution"))
+    o.stop_at_first_solution = p.boolean("stop_at_first_solution");
   if (p.has("domain")) {
     const std::string d = p.text("domain");
     if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
@@ -244,7 +250,8 @@ void read_planner(Mapping& p, world::PlannerOptions& o) {
 void read_colregs(Mapping& c, world::ColregsOptions& o) {
   if (c.has("costs")) o.costs = c.boolean("costs");
   read_numbers(c, &o, world::colregs_number_options());
-  for (const world::OptionProblem& pr : world::colregs_relation_problems(o)) c.fail(pr.key, pr.problem);
+  for (const world::OptionProblem& pr : world::colregs_relation_problems(o))
+    c.fail(pr.key, pr.problem);
 }
 
 void read_smoothing(Mapping& s, world::SmoothingOptions& o) {
@@ -253,17 +260,18 @@ void read_smoothing(Mapping& s, world::SmoothingOptions& o) {
 }
 
 /// Start and goal must be in open water, and clear of the target ships at t = 0.
-void check_start_and_goal(const YAML::Node& root, const std::string& path, const world::GeoPoint& start_geo,
-                          const world::Scenario& sc) {
-  const std::string start_text = std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg);
+void check_start_and_goal(const YAML::Node& root, const std::string& path,
+                          const world::GeoPoint& start_geo, const world::Scenario& sc) {
+  const std::string start_text =
+      std::to_string(start_geo.lat_deg) + ", " + std::to_string(start_geo.lon_deg);
   const auto& part = sc.own.ship.particulars;
-  const domain::Polygon hull =
-      domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m), sc.own.start_W, sc.own.heading_rad);
+  const domain::Polygon hull = domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m),
+                                                sc.own.start_W, sc.own.heading_rad);
   for (const auto& area : sc.map.polygons) {
     if (world::overlaps(hull, area)) {
       throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start", start_text,
-                       std::string("the own hull at the start touches ") + world::to_string(area.kind) +
-                           " '" + area.id + "'");
+                       std::string("the own hull at the start touches ") +
+                           world::to_string(area.kind) + " '" + area.id + "'");
     }
     if (world::contains(area, sc.goal.p_W)) {
       throw InputError(path, Mapping::line(root["goal"]), "goal", "",
@@ -276,7 +284,8 @@ void check_start_and_goal(const YAML::Node& root, const std::string& path, const
   for (const auto& t : sc.targets) {
     const std::optional<world::TargetConflict> conflict = world::target_conflict(sc, t);
     if (!conflict) continue;
-    if (conflict->at_goal) throw InputError(path, Mapping::line(root["goal"]), "goal", "", conflict->problem);
+    if (conflict->at_goal)
+      throw InputError(path, Mapping::line(root["goal"]), "goal", "", conflict->problem);
     throw InputError(path, Mapping::line(root["own_ship"]["start"]), "own_ship.start", start_text,
                      conflict->problem);
   }
@@ -284,8 +293,10 @@ void check_start_and_goal(const YAML::Node& root, const std::string& path, const
 
 /// The part of a chart kept: the box around the start, the goal, the targets' starts, waypoints
 /// and their positions after 1.5 times the own ship's straight passage, plus margin_m.
-std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& sc, double margin_m) {
-  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W), hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
+std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& sc,
+                                                         double margin_m) {
+  Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W),
+                  hi = sc.own.start_W.cwiseMax(sc.goal.p_W);
   const double horizon_s = 1.5 * (sc.goal.p_W - sc.own.start_W).norm() / sc.own.speed_mps;
   for (const auto& t : sc.targets) {
     std::vector<Eigen::Vector2d> pts = t.waypoints_W;
@@ -312,7 +323,8 @@ world::Map read_map(Mapping& top, const std::string& path, const std::filesystem
   if (top.has("chart")) {
     Mapping c = top.child("chart");
     if (c.has("point_buffer_m")) o.point_buffer_m = c.in_range("point_buffer_m", 0.0, 5000.0);
-    if (c.has("simplify_m")) o.simplify_m = c.in_range("simplify_m", 0.0, 0.5 * sc.own.ship.particulars.beam_m);
+    if (c.has("simplify_m"))
+      o.simplify_m = c.in_range("simplify_m", 0.0, 0.5 * sc.own.ship.particulars.beam_m);
     if (c.has("margin_m")) margin_m = c.positive("margin_m");
     c.finish();
   }
@@ -324,10 +336,14 @@ world::Map read_map(Mapping& top, const std::string& path, const std::filesystem
       ChartLayer layer;
       layer.layer = l.text("layer");
       const std::string kind = l.text("kind");
-      if (kind == "land") layer.kind = world::AreaKind::land;
-      else if (kind == "shoal") layer.kind = world::AreaKind::shoal;
-      else if (kind == "restricted") layer.kind = world::AreaKind::restricted;
-      else l.fail("kind", "expected land, shoal or restricted");
+      if (kind == "land")
+        layer.kind = world::AreaKind::land;
+      else if (kind == "shoal")
+        layer.kind = world::AreaKind::shoal;
+      else if (kind == "restricted")
+        layer.kind = world::AreaKind::restricted;
+      else
+        l.fail("kind", "expected land, shoal or restricted");
       if (l.has("where")) layer.where = l.text("where");
       l.finish();
       o.layers.push_back(layer);
@@ -339,7 +355,8 @@ world::Map read_map(Mapping& top, const std::string& path, const std::filesystem
 
 /// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map
 /// and ship files.
-world::Scenario scenario_from(const YAML::Node& root, const std::string& path, const std::filesystem::path& dir) {
+world::Scenario scenario_from(const YAML::Node& root, const std::string& path,
+                              const std::filesystem::path& dir) {
   Mapping top(root, path, "");
   world::Scenario sc;
   sc.source = path;
@@ -413,7 +430,8 @@ auto reporting_yaml_errors(const std::string& path, const std::string& what, F&&
 
 world::Scenario read_scenario(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
-  const YAML::Node root = reporting_yaml_errors(path, "not valid YAML: ", [&] { return YAML::LoadFile(path); });
+  const YAML::Node root =
+      reporting_yaml_errors(path, "not valid YAML: ", [&] { return YAML::LoadFile(path); });
   // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
   return reporting_yaml_errors(path, "unexpected YAML content: ", [&] {
     return scenario_from(root, path, std::filesystem::path(path).parent_path());
@@ -422,9 +440,11 @@ world::Scenario read_scenario(const std::string& path) {
 
 world::Scenario read_scenario_text(const std::string& text, const std::string& source,
                                    const std::string& base_dir) {
-  const YAML::Node root = reporting_yaml_errors(source, "not valid YAML: ", [&] { return YAML::Load(text); });
-  return reporting_yaml_errors(source, "unexpected YAML content: ",
-                               [&] { return scenario_from(root, source, std::filesystem::path(base_dir)); });
+  const YAML::Node root =
+      reporting_yaml_errors(source, "not valid YAML: ", [&] { return YAML::Load(text); });
+  return reporting_yaml_errors(source, "unexpected YAML content: ", [&] {
+    return scenario_from(root, source, std::filesystem::path(base_dir));
+  });
 }
 
 }  // namespace dqsd::io

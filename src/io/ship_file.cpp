@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "dqsd/io/input_error.hpp"
-#include "yaml_mapping.hpp"
 #include "dqsd/ship/derivatives.hpp"
 #include "dqsd/units.hpp"
+#include "yaml_mapping.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -49,12 +49,18 @@ void read_propulsion(Mapping* top, ship::Ship* s) {
   Mapping m = top->child("propulsion");
   ship::Propulsion& q = s->propulsion;
   const std::pair<const char*, double*> keys[] = {
-      {"diameter_m", &q.diameter_m},           {"wake_fraction", &q.wake_fraction},
-      {"thrust_deduction", &q.thrust_deduction}, {"kt0", &q.kt0},
-      {"kt1", &q.kt1},                         {"kt2", &q.kt2},
-      {"rudder_wake_ratio", &q.rudder_wake_ratio}, {"slipstream_factor", &q.slipstream_factor},
-      {"rudder_drag_deduction", &q.rudder_drag_deduction}, {"hull_rudder_interaction", &q.hull_rudder_interaction},
-      {"flow_straightening", &q.flow_straightening}, {"rudder_lever", &q.rudder_lever}};
+      {"diameter_m", &q.diameter_m},
+      {"wake_fraction", &q.wake_fraction},
+      {"thrust_deduction", &q.thrust_deduction},
+      {"kt0", &q.kt0},
+      {"kt1", &q.kt1},
+      {"kt2", &q.kt2},
+      {"rudder_wake_ratio", &q.rudder_wake_ratio},
+      {"slipstream_factor", &q.slipstream_factor},
+      {"rudder_drag_deduction", &q.rudder_drag_deduction},
+      {"hull_rudder_interaction", &q.hull_rudder_interaction},
+      {"flow_straightening", &q.flow_straightening},
+      {"rudder_lever", &q.rudder_lever}};
   bool all = true;
   for (const auto& [key, field] : keys) {
     if (m.has(key)) {
@@ -64,14 +70,16 @@ void read_propulsion(Mapping* top, ship::Ship* s) {
     }
   }
   m.finish();
-  if (!all) s->estimated.push_back("propulsion: keys the file leaves out are the KVLCC2-based estimates");
+  if (!all)
+    s->estimated.push_back("propulsion: keys the file leaves out are the KVLCC2-based estimates");
 }
 
 /// `surge:` (optional): R0, Xvv, Xvr, Xrr, Xvvvv on ½ρLdU²; without it, yoshimura2012_surge.
 void read_surge(Mapping* top, ship::Ship* s) {
   if (!top->has("surge")) {
     s->surge = ship::yoshimura2012_surge(s->particulars, s->derivatives.my);
-    s->estimated.push_back("surge: R0 from ITTC 1957, X_vv..X_vvvv from Yoshimura & Masumoto (2012)");
+    s->estimated.push_back(
+        "surge: R0 from ITTC 1957, X_vv..X_vvvv from Yoshimura & Masumoto (2012)");
     return;
   }
   Mapping m = top->child("surge");
@@ -94,7 +102,8 @@ ship::Ship read_ship_file(const std::string& path) {
     return read_ship_file_unchecked(path);
   } catch (const YAML::Exception& e) {
     // yaml-cpp conversions the strict reader did not anticipate (e.g. a mapping used as a key).
-    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "", "unexpected YAML content: " + e.msg);
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "",
+                     "unexpected YAML content: " + e.msg);
   }
 }
 
@@ -184,7 +193,8 @@ ship::Ship read_ship_file_unchecked(const std::string& path) {
   top.finish();
   try {
     ship::validate(p);
-    ship::complete_ship(s, share);  // validates the propulsion, the derivatives and the rudder's sign
+    ship::complete_ship(s,
+                        share);  // validates the propulsion, the derivatives and the rudder's sign
   } catch (const std::invalid_argument& e) {
     throw InputError(path, 0, "", "", e.what());
   }

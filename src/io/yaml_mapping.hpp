@@ -23,7 +23,9 @@ class Mapping {
 
   static int line(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
 
-  std::string path(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::string path(const std::string& key) const {
+    return prefix_.empty() ? key : prefix_ + "." + key;
+  }
 
   bool has(const std::string& key) {
     seen_.insert(key);
@@ -83,7 +85,8 @@ class Mapping {
   bool boolean(const std::string& key) {
     const YAML::Node n = get(key);
     bool value = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value)) fail(key, "expected true or false");
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, value))
+      fail(key, "expected true or false");
     return value;
   }
 

@@ -11,16 +11,53 @@ MmgParameters MmgParameters::kvlcc2() {
   // Yasukawa & Yoshimura (2015), Table 1 (principal particulars, full scale), Table 2
   // (hydrodynamic derivatives and coefficients); rudder rate 2.32°/s (full scale, as there).
   MmgParameters p;
-  p.L = 320.0; p.B = 58.0; p.d = 20.8; p.displacement_m3 = 312600.0; p.x_G = 11.2;
-  p.D_P = 9.86; p.H_R = 15.80; p.A_R = 112.5;
-  p.mx = 0.022; p.my = 0.223; p.Jz = 0.011;
-  p.R0 = 0.022; p.Xvv = -0.040; p.Xvr = 0.002; p.Xrr = 0.011; p.Xvvvv = 0.771;
-  p.Yv = -0.315; p.Yr = 0.083; p.Yvvv = -1.607; p.Yvvr = 0.379; p.Yvrr = -0.391; p.Yrrr = 0.008;
-  p.Nv = -0.137; p.Nr = -0.049; p.Nvvv = -0.030; p.Nvvr = -0.294; p.Nvrr = 0.055; p.Nrrr = -0.013;
-  p.t_P = 0.220; p.w_P0 = 0.40; p.x_P = -0.48; p.k0 = 0.2931; p.k1 = -0.2753; p.k2 = -0.1385;
-  p.C1 = 2.0; p.C2_pos = 1.6; p.C2_neg = 1.1;
-  p.t_R = 0.387; p.a_H = 0.312; p.x_H = -0.464; p.gamma_R_neg = 0.395; p.gamma_R_pos = 0.640;
-  p.l_R = -0.710; p.epsilon = 1.09; p.kappa = 0.50; p.f_alpha = 2.747; p.x_R = -0.5;
+  p.L = 320.0;
+  p.B = 58.0;
+  p.d = 20.8;
+  p.displacement_m3 = 312600.0;
+  p.x_G = 11.2;
+  p.D_P = 9.86;
+  p.H_R = 15.80;
+  p.A_R = 112.5;
+  p.mx = 0.022;
+  p.my = 0.223;
+  p.Jz = 0.011;
+  p.R0 = 0.022;
+  p.Xvv = -0.040;
+  p.Xvr = 0.002;
+  p.Xrr = 0.011;
+  p.Xvvvv = 0.771;
+  p.Yv = -0.315;
+  p.Yr = 0.083;
+  p.Yvvv = -1.607;
+  p.Yvvr = 0.379;
+  p.Yvrr = -0.391;
+  p.Yrrr = 0.008;
+  p.Nv = -0.137;
+  p.Nr = -0.049;
+  p.Nvvv = -0.030;
+  p.Nvvr = -0.294;
+  p.Nvrr = 0.055;
+  p.Nrrr = -0.013;
+  p.t_P = 0.220;
+  p.w_P0 = 0.40;
+  p.x_P = -0.48;
+  p.k0 = 0.2931;
+  p.k1 = -0.2753;
+  p.k2 = -0.1385;
+  p.C1 = 2.0;
+  p.C2_pos = 1.6;
+  p.C2_neg = 1.1;
+  p.t_R = 0.387;
+  p.a_H = 0.312;
+  p.x_H = -0.464;
+  p.gamma_R_neg = 0.395;
+  p.gamma_R_pos = 0.640;
+  p.l_R = -0.710;
+  p.epsilon = 1.09;
+  p.kappa = 0.50;
+  p.f_alpha = 2.747;
+  p.x_R = -0.5;
   p.gear = {35.0 * units::kPi / 180.0, 2.32 * units::kPi / 180.0, 2.5};
   return p;
 }
@@ -50,15 +87,18 @@ Forces forces(const MmgParameters& p, double n, double u, double vm, double r, d
   const double beta = std::atan2(-vm, u);
   const double q = 0.5 * p.rho * p.L * p.d * U * U;
   // Hull, eq. (9)-(10).
-  f.X = q * (-p.R0 + p.Xvv * vp * vp + p.Xvr * vp * rp + p.Xrr * rp * rp + p.Xvvvv * vp * vp * vp * vp);
-  f.Y = q * (p.Yv * vp + p.Yr * rp + p.Yvvv * vp * vp * vp + p.Yvvr * vp * vp * rp + p.Yvrr * vp * rp * rp +
-             p.Yrrr * rp * rp * rp);
-  f.N = q * p.L * (p.Nv * vp + p.Nr * rp + p.Nvvv * vp * vp * vp + p.Nvvr * vp * vp * rp + p.Nvrr * vp * rp * rp +
-                   p.Nrrr * rp * rp * rp);
+  f.X = q *
+        (-p.R0 + p.Xvv * vp * vp + p.Xvr * vp * rp + p.Xrr * rp * rp + p.Xvvvv * vp * vp * vp * vp);
+  f.Y = q * (p.Yv * vp + p.Yr * rp + p.Yvvv * vp * vp * vp + p.Yvvr * vp * vp * rp +
+             p.Yvrr * vp * rp * rp + p.Yrrr * rp * rp * rp);
+  f.N = q * p.L *
+        (p.Nv * vp + p.Nr * rp + p.Nvvv * vp * vp * vp + p.Nvvr * vp * vp * rp +
+         p.Nvrr * vp * rp * rp + p.Nrrr * rp * rp * rp);
   // Propeller, eq. (15)-(21): wake changes with the geometric inflow angle at the propeller.
   const double beta_P = beta - p.x_P * rp;
   const double C2 = beta_P > 0.0 ? p.C2_pos : p.C2_neg;
-  const double w_P = 1.0 - (1.0 - p.w_P0) * (1.0 + (1.0 - std::exp(-p.C1 * std::abs(beta_P))) * (C2 - 1.0));
+  const double w_P =
+      1.0 - (1.0 - p.w_P0) * (1.0 + (1.0 - std::exp(-p.C1 * std::abs(beta_P))) * (C2 - 1.0));
   const double J = n > 0.0 ? u * (1.0 - w_P) / (n * p.D_P) : 0.0;
   const double K_T = p.k0 + p.k1 * J + p.k2 * J * J;
   f.X += (1.0 - p.t_P) * p.rho * n * n * std::pow(p.D_P, 4) * K_T;
@@ -73,7 +113,8 @@ Forces forces(const MmgParameters& p, double n, double u, double vm, double r, d
   const double U_R2 = u_R * u_R + v_R * v_R;
   const double alpha_R = delta - std::atan2(v_R, u_R);
   const double F_N = 0.5 * p.rho * p.A_R * U_R2 * p.f_alpha * std::sin(alpha_R);
-  const Forces rudder{-(1.0 - p.t_R) * F_N * std::sin(delta), -(1.0 + p.a_H) * F_N * std::cos(delta),
+  const Forces rudder{-(1.0 - p.t_R) * F_N * std::sin(delta),
+                      -(1.0 + p.a_H) * F_N * std::cos(delta),
                       -(p.x_R * p.L + p.a_H * p.x_H * p.L) * F_N * std::cos(delta)};
   f.X += rudder.X;
   f.Y += rudder.Y;
@@ -175,12 +216,18 @@ ShipState MmgModel::rate(const ShipState& s, double order) const {
 ShipState MmgModel::rk4_step(const ShipState& s, double order, double h) const {
   const auto add = [](const ShipState& a, const ShipState& k, double w) {
     ShipState o = a;
-    o.t_s += w * k.t_s; o.x_W_m += w * k.x_W_m; o.y_W_m += w * k.y_W_m; o.psi_rad += w * k.psi_rad;
-    o.u_mps += w * k.u_mps; o.v_mps += w * k.v_mps; o.r_radps += w * k.r_radps; o.delta_rad += w * k.delta_rad;
+    o.t_s += w * k.t_s;
+    o.x_W_m += w * k.x_W_m;
+    o.y_W_m += w * k.y_W_m;
+    o.psi_rad += w * k.psi_rad;
+    o.u_mps += w * k.u_mps;
+    o.v_mps += w * k.v_mps;
+    o.r_radps += w * k.r_radps;
+    o.delta_rad += w * k.delta_rad;
     return o;
   };
-  const ShipState k1 = rate(s, order), k2 = rate(add(s, k1, h / 2), order), k3 = rate(add(s, k2, h / 2), order),
-                  k4 = rate(add(s, k3, h), order);
+  const ShipState k1 = rate(s, order), k2 = rate(add(s, k1, h / 2), order),
+                  k3 = rate(add(s, k2, h / 2), order), k4 = rate(add(s, k3, h), order);
   ShipState o = add(s, k1, h / 6);
   o = add(o, k2, h / 3);
   o = add(o, k3, h / 3);

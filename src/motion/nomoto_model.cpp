@@ -9,10 +9,12 @@ NomotoState rate(const ship::NomotoParameters& p, const ship::SteeringGear& gear
   NomotoState d;
   d.r_radps = s.r_dot_radps2;
   d.r_dot_radps2 = (p.K_per_s * (s.delta_rad + p.T3_s * delta_dot) - s.r_radps -
-                    p.T1_plus_T2_s * s.r_dot_radps2) / p.T1T2_s2;  // eq. (9)
+                    p.T1_plus_T2_s * s.r_dot_radps2) /
+                   p.T1T2_s2;  // eq. (9)
   d.v_mps = s.v_dot_mps2;
-  d.v_dot_mps2 = (p.Kv_mps * (s.delta_rad + p.T3v_s * delta_dot) - s.v_mps -
-                  p.T1_plus_T2_s * s.v_dot_mps2) / p.T1T2_s2;  // eq. (9)
+  d.v_dot_mps2 =
+      (p.Kv_mps * (s.delta_rad + p.T3v_s * delta_dot) - s.v_mps - p.T1_plus_T2_s * s.v_dot_mps2) /
+      p.T1T2_s2;  // eq. (9)
   d.delta_rad = delta_dot;
   return d;
 }

@@ -36,9 +36,9 @@ struct CosSin {
   }
 };
 
-
 template <SurgeMode M>
-ShipState rk4_step_of(const SwayYawModel& model, const ShipState& s, double delta_order_rad, double dt_s) {
+ShipState rk4_step_of(const SwayYawModel& model, const ShipState& s, double delta_order_rad,
+                      double dt_s) {
   const CosSin cs0{std::cos(s.psi_rad), std::sin(s.psi_rad)};
   const StateRate k1 = model.rate_of<M>(s, delta_order_rad, cs0.c, cs0.s);
   const CosSin cs2 = cs0.rotated(0.5 * dt_s * k1.psi_radps);
@@ -65,9 +65,11 @@ ShipState rk4_step_of(const SwayYawModel& model, const ShipState& s, double delt
 
 }  // namespace
 
-ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_order_rad, double dt_s) {
-  return model.surge() == SurgeMode::free ? rk4_step_of<SurgeMode::free>(model, s, delta_order_rad, dt_s)
-                                          : rk4_step_of<SurgeMode::held>(model, s, delta_order_rad, dt_s);
+ShipState rk4_step(const SwayYawModel& model, const ShipState& s, double delta_order_rad,
+                   double dt_s) {
+  return model.surge() == SurgeMode::free
+             ? rk4_step_of<SurgeMode::free>(model, s, delta_order_rad, dt_s)
+             : rk4_step_of<SurgeMode::held>(model, s, delta_order_rad, dt_s);
 }
 
 ShipState propagate(const SwayYawModel& model, ShipState s, double delta_order_rad,

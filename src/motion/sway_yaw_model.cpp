@@ -10,7 +10,8 @@
 
 namespace dqsd::motion {
 
-SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms, SurgeMode surge)
+SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms,
+                           SurgeMode surge)
     : speed_(speed_mps),
       length_(ship.particulars.length_m),
       terms_(terms),
@@ -66,7 +67,8 @@ SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms te
   slip_u0_ = slip_scale * kt0_;
   slip_u1_ = slip_scale * kt_u1_;
   slip_u2_ = wake_keep_ * wake_keep_ + slip_scale * kt_u2_;
-  const double inv_uR0_sq = op.rudder_inflow_mps > 0.0 ? 1.0 / (op.rudder_inflow_mps * op.rudder_inflow_mps) : 0.0;
+  const double inv_uR0_sq =
+      op.rudder_inflow_mps > 0.0 ? 1.0 / (op.rudder_inflow_mps * op.rudder_inflow_mps) : 0.0;
   const double inflow_scale = q.rudder_wake_ratio * q.rudder_wake_ratio * inv_uR0_sq;
   // (u_R / u_R0)² = w2 (a u + κ √S(u))² + u2 u² with a = (1 - w_P)(1 - κ), S the slipstream's
   // quadratic: w2 (a² u² + κ² S(u)) + u2 u² + 2 w2 a κ u √S(u).
@@ -79,15 +81,18 @@ SwayYawModel::SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms te
   q2_us_ = 2.0 * inflow_w2 * a * kappa_;
   const double rudder_y = U * U * d_.Ydelta / L;        // U0² Y'_δ / L
   const double rudder_n = U * U * d_.Ndelta / (L * L);  // U0² N'_δ / L²
-  rudder_share_ = d_.rudder.Yv != 0.0 || d_.rudder.Yr != 0.0 || d_.rudder.Nv != 0.0 || d_.rudder.Nr != 0.0;
-  thrust_scale_ = (1.0 - q.thrust_deduction) * 2.0 * n_rps_ * n_rps_ * std::pow(D, 4) / (L * L * p.draft_m);
+  rudder_share_ =
+      d_.rudder.Yv != 0.0 || d_.rudder.Yr != 0.0 || d_.rudder.Nv != 0.0 || d_.rudder.Nr != 0.0;
+  thrust_scale_ =
+      (1.0 - q.thrust_deduction) * 2.0 * n_rps_ * n_rps_ * std::pow(D, 4) / (L * L * p.draft_m);
   rudder_drag_ = (1.0 - q.rudder_drag_deduction) / (1.0 + q.hull_rudder_interaction);
   rudder_v_ = mi11_ * rudder_y + mi12_ * rudder_n;
   rudder_r_ = mi21_ * rudder_y + mi22_ * rudder_n;
   rudder_u_ = surge_mass_inv_ * rudder_drag_ * rudder_y;
   if (surge_ == SurgeMode::free && !(n_rps_ > 0.0 && inv_uR0_sq > 0.0)) {
-    throw std::invalid_argument("ship '" + p.name + "': the surge model has no propeller operating point at " +
-                                std::to_string(U) + " m/s (propulsion and surge.R0 must give a positive thrust)");
+    throw std::invalid_argument(
+        "ship '" + p.name + "': the surge model has no propeller operating point at " +
+        std::to_string(U) + " m/s (propulsion and surge.R0 must give a positive thrust)");
   }
 }
 

@@ -8,7 +8,8 @@
 namespace dqsd::motion {
 
 TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
-                              const std::vector<Eigen::Vector2d>& wp, const TrackKeepingOptions& o) {
+                              const std::vector<Eigen::Vector2d>& wp,
+                              const TrackKeepingOptions& o) {
   TrackKeepingResult out;
   if (wp.size() < 2) return out;
   const double L = o.ship_length_m > 0.0 ? o.ship_length_m : 100.0;
@@ -26,7 +27,8 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
     const Eigen::Vector2d t = d / len;
     const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
     const double along = (p - a).dot(t);
-    const double e = t.x() * (p - a).y() - t.y() * (p - a).x();  // + to the right (east of a northward leg)
+    const double e =
+        t.x() * (p - a).y() - t.y() * (p - a).x();  // + to the right (east of a northward leg)
     const bool last = leg + 2 >= wp.size();
     // Switch to the next leg within the circle of acceptance (two ship lengths) of the waypoint;
     // the last leg ends at its waypoint's normal.
@@ -47,7 +49,8 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
     double r_path = 0.0;
     if (!last) {
       const Eigen::Vector2d dn = wp[leg + 2] - wp[leg + 1];
-      r_path = std::remainder(std::atan2(dn.y(), dn.x()) - leg_course, 2.0 * units::kPi) * s.u_mps / len;
+      r_path =
+          std::remainder(std::atan2(dn.y(), dn.x()) - leg_course, 2.0 * units::kPi) * s.u_mps / len;
     }
     const double order = pilot.order(s, course, r_path);
     sum_rudder += std::abs(s.delta_rad);

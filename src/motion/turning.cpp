@@ -1,10 +1,9 @@
 #include "dqsd/motion/turning.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <Eigen/Dense>
 
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/units.hpp"
@@ -93,7 +92,8 @@ SteadyTurn solve_steady_turn(const SwayYawModel& model, double delta_rad, double
   SteadyTurn out;
   for (int iteration = 0; iteration < 50; ++iteration) {
     const Eigen::Vector3d f = residual(s);
-    const double hs[3] = {1e-7 * std::max(1.0, std::abs(s.v_mps)), 1e-7 * std::max(1e-3, std::abs(s.r_radps)),
+    const double hs[3] = {1e-7 * std::max(1.0, std::abs(s.v_mps)),
+                          1e-7 * std::max(1e-3, std::abs(s.r_radps)),
                           1e-7 * std::max(1.0, std::abs(s.u_mps))};
     Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
     for (int i = 0; i < n; ++i) J.col(i) = (residual(shifted(s, i, hs[i])) - f) / hs[i];

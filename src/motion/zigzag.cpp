@@ -12,7 +12,8 @@ ZigZag simulate_zigzag(const SwayYawModel& model, double rudder_rad, double swit
                        double step_s, double max_time_s) {
   ShipState start;
   start.u_mps = model.speed_mps();
-  return simulate_zigzag([&model](const ShipState& s, double order, double dt) { return rk4_step(model, s, order, dt); },
+  return simulate_zigzag([&model](const ShipState& s, double order,
+                                  double dt) { return rk4_step(model, s, order, dt); },
                          start, rudder_rad, switch_heading_rad, step_s, max_time_s);
 }
 
@@ -21,9 +22,9 @@ ZigZag simulate_zigzag(const StepFunction& step, const ShipState& start, double 
   ZigZag z;
   ShipState s = start;
   const double d = std::abs(rudder_rad), psi_s = std::abs(switch_heading_rad);
-  double order = d;        // first execute: to starboard
+  double order = d;  // first execute: to starboard
   int reversals = 0;
-  double extreme = 0.0;    // the heading extreme after the latest reversal
+  double extreme = 0.0;  // the heading extreme after the latest reversal
   while (s.t_s < max_time_s) {
     z.track.push_back(s);
     z.orders_rad.push_back(order);
@@ -66,7 +67,9 @@ TurningCircle simulate_turn(const StepFunction& step, const ShipState& start, do
   while (s.t_s < max_time_s) {
     const ShipState next = step(s, delta0_rad, step_s);
     const double a = side * s.psi_rad, b = side * next.psi_rad;
-    const auto at = [&](double target, double p, double q) { return p + (target - a) / (b - a) * (q - p); };
+    const auto at = [&](double target, double p, double q) {
+      return p + (target - a) / (b - a) * (q - p);
+    };
     if (!out.reached_90 && b >= 0.5 * units::kPi) {
       out.advance_m = at(0.5 * units::kPi, s.x_W_m, next.x_W_m);
       out.transfer_m = side * at(0.5 * units::kPi, s.y_W_m, next.y_W_m);

@@ -28,7 +28,9 @@ namespace og = ompl::geometric;
 using namespace detail;
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// Distance from a point to the map's areas and to the targets' hulls at t = 0 (0 inside).
 double point_clearance(const world::World& w, const Eigen::Vector2d& p, double within_m) {
@@ -45,7 +47,8 @@ double point_clearance(const world::World& w, const Eigen::Vector2d& p, double w
     }
     return d;
   };
-  for (std::size_t piece : coll.pieces_near(p - box, p + box)) best = std::min(best, to_polygon(coll.piece(piece)));
+  for (std::size_t piece : coll.pieces_near(p - box, p + box))
+    best = std::min(best, to_polygon(coll.piece(piece)));
   for (std::size_t i = 0; i < w.scenario().targets.size(); ++i) {
     best = std::min(best, to_polygon(w.target_hull_W(i, w.scenario().targets[i].at(0.0))));
   }
@@ -70,17 +73,20 @@ Extent extent_of(const world::Scenario& sc) {
 }
 
 /// Sails the waypoints and measures the track like a planned route.
-void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>& wp, BaselineResult* res) {
+void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>& wp,
+                      BaselineResult* res) {
   const world::Scenario& sc = w.scenario();
   PlanResult* out = &res->plan;
   res->waypoints_W = wp;
   res->planned_length_m = 0.0;
   for (std::size_t k = 1; k < wp.size(); ++k) res->planned_length_m += (wp[k] - wp[k - 1]).norm();
-  const motion::TrackKeepingResult sailed = sail_waypoints(sc, start_state(sc), wp, SailModel::own_model);
+  const motion::TrackKeepingResult sailed =
+      sail_waypoints(sc, start_state(sc), wp, SailModel::own_model);
   res->max_cross_track_m = sailed.max_cross_track_m;
   res->rms_cross_track_m = sailed.rms_cross_track_m;
   out->trajectory = to_trajectory(sailed);
-  const VerifyResult m = measure(w, out->trajectory, kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m);
+  const VerifyResult m =
+      measure(w, out->trajectory, kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m);
   out->cost = out->planner_cost = m.cost;
   out->min_clearance_m = m.min_clearance_m;
   out->max_intrusion_degree = m.max_intrusion_degree;
@@ -89,16 +95,20 @@ void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>&
   out->length_m = path_length_m(out->trajectory);
   if (!m.clear) {
     out->status = PlanStatus::failed_check;
-    out->diagnostics.push_back("the sailed track touches '" + m.contact_id + "' at t = " + std::to_string(m.contact_time_s.value_or(0.0)) + " s");
+    out->diagnostics.push_back("the sailed track touches '" + m.contact_id +
+                               "' at t = " + std::to_string(m.contact_time_s.value_or(0.0)) + " s");
   } else {
-    out->status = sailed.completed && m.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
+    out->status =
+        sailed.completed && m.goal_distance_m <= 0.0 ? PlanStatus::exact : PlanStatus::approximate;
   }
 }
 
 /// Uniform SE(2) samples from a locally seeded generator.
 class Se2Sampler : public ob::StateSampler {
  public:
-  Se2Sampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::StateSampler(space) { rng_.setLocalSeed(seed); }
+  Se2Sampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::StateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
   void sampleUniform(ob::State* s) override {
     const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
     auto* q = s->as<ob::SE2StateSpace::StateType>();
@@ -131,12 +141,15 @@ class DubinsSpace : public ob::SE2StateSpace {
   bool hasSymmetricInterpolate() const override { return false; }
   double distance(const ob::State* a, const ob::State* b) const override {
     const Pose2 p = pose(a), q = pose(b);
-    return radius_ * std::min(shortest_dubins(p, q, radius_).total(), shortest_dubins(q, p, radius_).total());
+    return radius_ *
+           std::min(shortest_dubins(p, q, radius_).total(), shortest_dubins(q, p, radius_).total());
   }
-  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override {
     const Pose2 p = pose(from);
     const DubinsPath path = shortest_dubins(p, pose(to), radius_);
-    const Pose2 r = dubins_point(p, path, radius_, std::clamp(t, 0.0, 1.0) * path.total() * radius_);
+    const Pose2 r =
+        dubins_point(p, path, radius_, std::clamp(t, 0.0, 1.0) * path.total() * radius_);
     auto* s = state->as<StateType>();
     s->setXY(r.x, r.y);
     s->setYaw(r.theta);
@@ -153,10 +166,14 @@ class DubinsSpace : public ob::SE2StateSpace {
 /// The goal disk in the plane (heading free).
 class PlaneGoal : public ob::GoalRegion {
  public:
-  PlaneGoal(const ob::SpaceInformationPtr& si, const world::Goal& g) : ob::GoalRegion(si), goal_(g) { setThreshold(1e-6); }
+  PlaneGoal(const ob::SpaceInformationPtr& si, const world::Goal& g)
+      : ob::GoalRegion(si), goal_(g) {
+    setThreshold(1e-6);
+  }
   double distanceGoal(const ob::State* s) const override {
     const auto* q = s->as<ob::SE2StateSpace::StateType>();
-    return std::max(0.0, std::hypot(q->getX() - goal_.p_W.x(), q->getY() - goal_.p_W.y()) - goal_.radius_m);
+    return std::max(
+        0.0, std::hypot(q->getX() - goal_.p_W.x(), q->getY() - goal_.p_W.y()) - goal_.radius_m);
   }
 
  private:
@@ -166,7 +183,9 @@ class PlaneGoal : public ob::GoalRegion {
 template <class P>
 class SeededGeometric : public P {
  public:
-  SeededGeometric(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  SeededGeometric(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) {
+    this->rng_.setLocalSeed(seed);
+  }
 };
 
 double safety_of(const world::Scenario& sc, const BaselineOptions& o) {
@@ -175,9 +194,12 @@ double safety_of(const world::Scenario& sc, const BaselineOptions& o) {
 
 }  // namespace
 
-std::vector<std::string> baseline_names() { return {"rrtstar-dubins", "grid-astar"}; }
+std::vector<std::string> baseline_names() {
+  return {"rrtstar-dubins", "grid-astar"};
+}
 
-BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s, const BaselineOptions& o) {
+BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
+                                   const BaselineOptions& o) {
   const auto t0 = Clock::now();
   BaselineResult res;
   PlanResult& out = res.plan;
@@ -188,9 +210,12 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
   const auto& part = sc.own.ship.particulars;
   const double U = sc.own.speed_mps, L = part.length_m, safety = safety_of(sc, o);
   const motion::SwayYawModel model = own_model(sc, U);
-  const motion::SteadyTurn turn = motion::solve_steady_turn(model, part.rudder.max_rad, 0.0, U / (3.0 * L));
-  const double radius = turn.converged && std::abs(turn.r_radps) > 0.0 ? U / std::abs(turn.r_radps) : 3.0 * L;
-  out.diagnostics.push_back("Dubins turning radius " + std::to_string(radius) + " m, safety zone " + std::to_string(safety) + " m");
+  const motion::SteadyTurn turn =
+      motion::solve_steady_turn(model, part.rudder.max_rad, 0.0, U / (3.0 * L));
+  const double radius =
+      turn.converged && std::abs(turn.r_radps) > 0.0 ? U / std::abs(turn.r_radps) : 3.0 * L;
+  out.diagnostics.push_back("Dubins turning radius " + std::to_string(radius) + " m, safety zone " +
+                            std::to_string(safety) + " m");
 
   auto space = std::make_shared<DubinsSpace>(radius);
   const Extent e = extent_of(sc);
@@ -219,9 +244,10 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<PlaneGoal>(si, sc.goal));
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  pdef->setIntermediateSolutionCallback([&out, t0](const ob::Planner*, const std::vector<const ob::State*>&, ob::Cost) {
-    if (!out.first_solution_time_s) out.first_solution_time_s = seconds_since(t0);
-  });
+  pdef->setIntermediateSolutionCallback(
+      [&out, t0](const ob::Planner*, const std::vector<const ob::State*>&, ob::Cost) {
+        if (!out.first_solution_time_s) out.first_solution_time_s = seconds_since(t0);
+      });
   auto planner = std::make_shared<SeededGeometric<og::RRTstar>>(si, seeds->next());
   planner->setProblemDefinition(pdef);
   planner->setup();
@@ -267,23 +293,29 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   double cell = o.cell_m > 0.0 ? o.cell_m : 0.5 * L;
   const Eigen::Vector2d span = e.hi - e.lo;
   cell = std::max(cell, std::sqrt(span.x() * span.y() / kMaxCells));
-  const int nx = static_cast<int>(std::ceil(span.x() / cell)), ny = static_cast<int>(std::ceil(span.y() / cell));
-  const auto centre = [&](int i, int j) { return Eigen::Vector2d(e.lo.x() + (i + 0.5) * cell, e.lo.y() + (j + 0.5) * cell); };
+  const int nx = static_cast<int>(std::ceil(span.x() / cell)),
+            ny = static_cast<int>(std::ceil(span.y() / cell));
+  const auto centre = [&](int i, int j) {
+    return Eigen::Vector2d(e.lo.x() + (i + 0.5) * cell, e.lo.y() + (j + 0.5) * cell);
+  };
   std::vector<char> blocked(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny));
   for (int i = 0; i < nx; ++i) {
     for (int j = 0; j < ny; ++j) {
-      blocked[static_cast<std::size_t>(i) * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j)] =
-          point_clearance(w, centre(i, j), safety) < safety;
+      blocked[static_cast<std::size_t>(i) * static_cast<std::size_t>(ny) +
+              static_cast<std::size_t>(j)] = point_clearance(w, centre(i, j), safety) < safety;
     }
   }
-  const auto index = [ny](int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j); };
+  const auto index = [ny](int i, int j) {
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(ny) + static_cast<std::size_t>(j);
+  };
   const auto cell_of = [&](const Eigen::Vector2d& p) {
     return std::make_pair(std::clamp(static_cast<int>((p.x() - e.lo.x()) / cell), 0, nx - 1),
                           std::clamp(static_cast<int>((p.y() - e.lo.y()) / cell), 0, ny - 1));
   };
   const auto [si, sj] = cell_of(sc.own.start_W);
-  out.diagnostics.push_back(std::to_string(nx) + " x " + std::to_string(ny) + " cells of " + std::to_string(cell) +
-                            " m, obstacles inflated by " + std::to_string(safety) + " m");
+  out.diagnostics.push_back(std::to_string(nx) + " x " + std::to_string(ny) + " cells of " +
+                            std::to_string(cell) + " m, obstacles inflated by " +
+                            std::to_string(safety) + " m");
   if (blocked[index(si, sj)]) {
     out.diagnostics.push_back("the start is within the safety distance of an obstacle");
     out.planning_time_s = seconds_since(t0);
@@ -295,14 +327,17 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   std::vector<std::size_t> parent(blocked.size(), std::numeric_limits<std::size_t>::max());
   using Item = std::pair<double, std::size_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const auto h = [&](int i, int j) { return std::max(0.0, (centre(i, j) - sc.goal.p_W).norm() - sc.goal.radius_m); };
+  const auto h = [&](int i, int j) {
+    return std::max(0.0, (centre(i, j) - sc.goal.p_W).norm() - sc.goal.radius_m);
+  };
   g[index(si, sj)] = 0.0;
   open.push({h(si, sj), index(si, sj)});
   std::size_t reached = std::numeric_limits<std::size_t>::max();
   while (!open.empty()) {
     const auto [f, c] = open.top();
     open.pop();
-    const int i = static_cast<int>(c / static_cast<std::size_t>(ny)), j = static_cast<int>(c % static_cast<std::size_t>(ny));
+    const int i = static_cast<int>(c / static_cast<std::size_t>(ny)),
+              j = static_cast<int>(c % static_cast<std::size_t>(ny));
     if (f > g[c] + h(i, j) + 1e-9) continue;  // stale entry
     if ((centre(i, j) - sc.goal.p_W).norm() <= sc.goal.radius_m) {
       reached = c;
@@ -311,7 +346,8 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
     for (int di = -1; di <= 1; ++di) {
       for (int dj = -1; dj <= 1; ++dj) {
         const int a = i + di, b = j + dj;
-        if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny || blocked[index(a, b)]) continue;
+        if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny || blocked[index(a, b)])
+          continue;
         const double ng = g[c] + cell * std::hypot(di, dj);
         if (ng < g[index(a, b)]) {
           g[index(a, b)] = ng;
@@ -328,7 +364,8 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   }
   std::vector<Eigen::Vector2d> cells;
   for (std::size_t c = reached; c != std::numeric_limits<std::size_t>::max(); c = parent[c]) {
-    cells.push_back(centre(static_cast<int>(c / static_cast<std::size_t>(ny)), static_cast<int>(c % static_cast<std::size_t>(ny))));
+    cells.push_back(centre(static_cast<int>(c / static_cast<std::size_t>(ny)),
+                           static_cast<int>(c % static_cast<std::size_t>(ny))));
   }
   std::reverse(cells.begin(), cells.end());
   cells.front() = sc.own.start_W;
@@ -358,7 +395,8 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   out.first_solution_time_s = out.planning_time_s;
   double planned = 0.0;
   for (std::size_t k = 1; k < wp.size(); ++k) planned += (wp[k] - wp[k - 1]).norm();
-  out.diagnostics.push_back("planned path " + std::to_string(planned) + " m, " + std::to_string(wp.size()) + " waypoints");
+  out.diagnostics.push_back("planned path " + std::to_string(planned) + " m, " +
+                            std::to_string(wp.size()) + " waypoints");
   sail_and_measure(w, wp, &res);
   return res;
 }

@@ -9,8 +9,8 @@
 
 namespace dqsd::plan {
 
-motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_order_rad, double* order,
-                                   std::optional<double> speed_order_mps) const {
+motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_order_rad,
+                                   double* order, std::optional<double> speed_order_mps) const {
   const double o = pilot.order(s, course_order_rad);
   if (order) *order = o;
   if (!speed_order_mps) return motion::propagate(model, s, o, period_s, max_rk4_step_s);
@@ -18,7 +18,9 @@ motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_ord
   // hold that speed on a straight course; the surge equation takes the ship there.
   std::size_t k = 0;
   for (std::size_t i = 1; i < speed_orders_mps.size(); ++i) {
-    if (std::abs(speed_orders_mps[i] - *speed_order_mps) < std::abs(speed_orders_mps[k] - *speed_order_mps)) k = i;
+    if (std::abs(speed_orders_mps[i] - *speed_order_mps) <
+        std::abs(speed_orders_mps[k] - *speed_order_mps))
+      k = i;
   }
   return motion::propagate(speed_models[k], s, o, period_s, max_rk4_step_s);
 }
@@ -26,8 +28,13 @@ motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_ord
 ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
   const auto& part = sc.own.ship.particulars;
   const double max_rudder = std::min(sc.planner.autopilot_rudder_rad, part.rudder.max_rad);
-  ClosedLoop loop{own_model(sc, speed_mps), motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
-                  {}, {}, kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9), 1.0, 0.0};
+  ClosedLoop loop{own_model(sc, speed_mps),
+                  motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
+                  {},
+                  {},
+                  kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9),
+                  1.0,
+                  0.0};
   // The steady turn: the rudder limit held for 40 minutes (far beyond the yaw time constant).
   motion::ShipState s;
   s.u_mps = speed_mps;
@@ -41,13 +48,13 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
   return loop;
 }
 
-std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop& loop, const motion::ShipState& start,
-                                                               const std::vector<Eigen::Vector2d>& wp,
-                                                               const world::Goal& goal, double L,
-                                                               const std::vector<double>& leg_speeds) {
+std::optional<std::vector<ControlSegment>> course_orders_along(
+    const ClosedLoop& loop, const motion::ShipState& start, const std::vector<Eigen::Vector2d>& wp,
+    const world::Goal& goal, double L, const std::vector<double>& leg_speeds) {
   using Vec = Eigen::Vector2d;
   constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
-  constexpr double kGoalInside = 0.99;  // a percent inside the disk, so rounding never leaves it out
+  constexpr double kGoalInside =
+      0.99;  // a percent inside the disk, so rounding never leaves it out
   std::vector<ControlSegment> out;
   if (wp.size() < 2) return out;
   motion::ShipState s = start;
@@ -63,29 +70,37 @@ std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop&
     double wheel_over = 0.0;
     if (!last) {
       const Vec dn = wp[leg + 2] - b;
-      const double turn = std::abs(std::remainder(std::atan2(dn.y(), dn.x()) - chi, 2.0 * units::kPi));
+      const double turn =
+          std::abs(std::remainder(std::atan2(dn.y(), dn.x()) - chi, 2.0 * units::kPi));
       const double cap = 0.5 * std::min(len, dn.norm());
-      wheel_over = turn < 0.5 * units::kPi ? std::min(cap, loop.turn_radius_m * std::tan(0.5 * turn) + L) : cap;
+      wheel_over = turn < 0.5 * units::kPi
+                       ? std::min(cap, loop.turn_radius_m * std::tan(0.5 * turn) + L)
+                       : cap;
     }
     const std::optional<double> speed_order =
         leg < leg_speeds.size() ? std::optional<double>(leg_speeds[leg]) : std::nullopt;
     const double leg_speed = std::max(0.1, std::min(speed, speed_order.value_or(speed)));
     const Vec p0(s.x_W_m, s.y_W_m);
-    int budget = static_cast<int>(2.0 * ((b - p0).norm() + 2.0 * loop.turn_radius_m) / leg_speed / loop.period_s) + 50;
+    int budget = static_cast<int>(2.0 * ((b - p0).norm() + 2.0 * loop.turn_radius_m) / leg_speed /
+                                  loop.period_s) +
+                 50;
     while (true) {
       const Vec p(s.x_W_m, s.y_W_m);
       const double along = (p - a).dot(t);
       if (last) {
         const double to_goal = (p - goal.p_W).norm();
-        if (to_goal <= kGoalInside * goal.radius_m) break;  // the goal is reached on entering its disk
+        if (to_goal <= kGoalInside * goal.radius_m)
+          break;  // the goal is reached on entering its disk
       } else if (along >= len - wheel_over) {
         break;
       }
       if (--budget < 0) return std::nullopt;
       const double e = t.x() * (p - a).y() - t.y() * (p - a).x();  // + to starboard of the leg
       const double los = chi + std::atan(-e / lookahead);
-      if (out.empty() || !out.back().course_order_rad || out.back().speed_order_mps != speed_order ||
-          std::abs(std::remainder(los - *out.back().course_order_rad, 2.0 * units::kPi)) > kOrderStep_rad) {
+      if (out.empty() || !out.back().course_order_rad ||
+          out.back().speed_order_mps != speed_order ||
+          std::abs(std::remainder(los - *out.back().course_order_rad, 2.0 * units::kPi)) >
+              kOrderStep_rad) {
         out.push_back({0.0, 0.0, std::remainder(los, 2.0 * units::kPi), speed_order});
       }
       s = loop.step(s, *out.back().course_order_rad, nullptr, speed_order);

@@ -25,7 +25,8 @@ DubinsPath shortest_dubins(const Pose2& a, const Pose2& b, double rho) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d = std::hypot(dx, dy) / rho, phi = std::atan2(dy, dx);
   const double al = mod2pi(a.theta - phi), be = mod2pi(b.theta - phi);
-  const double sa = std::sin(al), sb = std::sin(be), ca = std::cos(al), cb = std::cos(be), cab = std::cos(al - be);
+  const double sa = std::sin(al), sb = std::sin(be), ca = std::cos(al), cb = std::cos(be),
+               cab = std::cos(al - be);
   DubinsPath best;
   double best_len = std::numeric_limits<double>::infinity();
   const auto consider = [&](const DubinsPath& w) {

@@ -12,7 +12,9 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
-double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec& a, const Vec& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
   const Vec d = b - a;
@@ -24,7 +26,8 @@ double point_segment_distance(const Vec& p, const Vec& a, const Vec& b) {
 bool segments_cross(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+         ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
 }
 
 double segment_segment_distance(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
@@ -41,7 +44,8 @@ struct Edge {
 /// the clearance, touches, so that a segment's cells hold every edge within the clearance of it.
 class EdgeGrid {
  public:
-  EdgeGrid(std::vector<Edge> edges, double reach_m) : edges_(std::move(edges)), stamp_(edges_.size(), 0) {
+  EdgeGrid(std::vector<Edge> edges, double reach_m)
+      : edges_(std::move(edges)), stamp_(edges_.size(), 0) {
     lo_ = Vec(INFINITY, INFINITY);
     Vec hi(-INFINITY, -INFINITY);
     for (const Edge& e : edges_) {
@@ -53,7 +57,8 @@ class EdgeGrid {
     hi.array() += reach_m + 1.0;
     // About four edges per cell on average, at most 512 cells a side, never below the reach.
     const Vec span = hi - lo_;
-    const double by_count = std::sqrt(span.x() * span.y() * 4.0 / static_cast<double>(edges_.size()));
+    const double by_count =
+        std::sqrt(span.x() * span.y() * 4.0 / static_cast<double>(edges_.size()));
     cell_ = std::max({by_count, reach_m, span.maxCoeff() / 512.0, 1.0});
     nx_ = static_cast<int>(std::ceil(span.x() / cell_)) + 1;
     ny_ = static_cast<int>(std::ceil(span.y() / cell_)) + 1;
@@ -61,7 +66,8 @@ class EdgeGrid {
     for (std::size_t i = 0; i < edges_.size(); ++i) {
       const Vec elo = edges_[i].a.cwiseMin(edges_[i].b).array() - reach_m;
       const Vec ehi = edges_[i].a.cwiseMax(edges_[i].b).array() + reach_m;
-      const int x0 = cell_x(elo.x()), x1 = cell_x(ehi.x()), y0 = cell_y(elo.y()), y1 = cell_y(ehi.y());
+      const int x0 = cell_x(elo.x()), x1 = cell_x(ehi.x()), y0 = cell_y(elo.y()),
+                y1 = cell_y(ehi.y());
       for (int ix = x0; ix <= x1; ++ix) {
         for (int iy = y0; iy <= y1; ++iy) cells_[index(ix, iy)].push_back(i);
       }
@@ -99,11 +105,19 @@ class EdgeGrid {
   }
 
  private:
-  int cell_x(double x) const { return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1); }
-  int cell_y(double y) const { return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1); }
-  std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(iy); }
+  int cell_x(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - lo_.x()) / cell_)), 0, nx_ - 1);
+  }
+  int cell_y(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - lo_.y()) / cell_)), 0, ny_ - 1);
+  }
+  std::size_t index(int ix, int iy) const {
+    return static_cast<std::size_t>(ix) * static_cast<std::size_t>(ny_) +
+           static_cast<std::size_t>(iy);
+  }
 
-  /// The cells the segment passes through, in order (Amanatides & Woo 1987); fn returns false to stop.
+  /// The cells the segment passes through, in order (Amanatides & Woo 1987); fn returns false to
+  /// stop.
   template <class F>
   void visit_cells(const Vec& p, const Vec& q, F&& fn) const {
     const Vec g0 = (p - lo_) / cell_, g1 = (q - lo_) / cell_, d = g1 - g0;
@@ -155,7 +169,8 @@ bool tangent_at(const Node& n, const Vec& direction) {
 std::vector<Edge> edges_of(const world::Map& map) {
   std::vector<Edge> edges;
   const auto add_ring = [&](const domain::Polygon& ring) {
-    for (std::size_t i = 0, n = ring.size(); i < n; ++i) edges.push_back({ring[i], ring[(i + 1) % n]});
+    for (std::size_t i = 0, n = ring.size(); i < n; ++i)
+      edges.push_back({ring[i], ring[(i + 1) % n]});
   };
   for (const auto& area : map.polygons) {
     add_ring(area.outer);
@@ -191,7 +206,9 @@ class AreaIndex {
   std::vector<std::pair<Vec, Vec>> boxes_;
 };
 
-bool inside_any(const world::Map& map, const Vec& p) { return AreaIndex(map).inside_any(p); }
+bool inside_any(const world::Map& map, const Vec& p) {
+  return AreaIndex(map).inside_any(p);
+}
 
 /// Offset vertices around the water-side convex corners of a ring. Outer rings run
 /// counter-clockwise and holes clockwise (map.hpp), so the water is on the right of every edge and
@@ -239,7 +256,8 @@ ChartClearance::ChartClearance(const world::Map& map, double reach_m)
     : impl_(std::make_unique<Impl>(Impl{EdgeGrid(edges_of(map), reach_m)})) {}
 ChartClearance::~ChartClearance() = default;
 
-bool ChartClearance::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double required_m) const {
+bool ChartClearance::segment_clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                   double required_m) const {
   return impl_->grid.segment_clear(a, b, required_m);
 }
 
@@ -290,7 +308,8 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
   }
   out.corner_nodes = static_cast<int>(nodes.size()) - 2;
 
-  // A* with lazy edges: an entry is a candidate leg parent -> v, tested when it comes off the queue.
+  // A* with lazy edges: an entry is a candidate leg parent -> v, tested when it comes off the
+  // queue.
   struct Entry {
     double f, g;
     int v, parent;

@@ -1,14 +1,12 @@
 #include "ompl_problem.hpp"
 
+#include <ompl/base/spaces/RealVectorBounds.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <mutex>
-
-#include <ompl/base/spaces/RealVectorBounds.h>
-
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
@@ -114,8 +112,8 @@ void configure_ompl_once() {
   });
 }
 
-ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed, double length_m,
-                                   Corridor corridor)
+ShipStateSampler::ShipStateSampler(const ob::StateSpace* space, std::uint_fast32_t seed,
+                                   double length_m, Corridor corridor)
     : ob::StateSampler(space), length_m_(length_m), corridor_(std::move(corridor)) {
   rng_.setLocalSeed(seed);
   double along = 0.0;
@@ -135,7 +133,8 @@ void ShipStateSampler::sampleUniform(ob::State* s) {
   c->as<ob::SO2StateSpace::StateType>(kHeading)->value = rng_.uniformReal(-units::kPi, units::kPi);
   auto* r = c->as<ob::RealVectorStateSpace::StateType>(kRest);
   for (unsigned i = 0; i < kRestDims; ++i) r->values[i] = rng_.uniformReal(rb.low[i], rb.high[i]);
-  if (cumulative_m_.size() >= 2 && cumulative_m_.back() > 0.0 && rng_.uniform01() < corridor_.share) {
+  if (cumulative_m_.size() >= 2 && cumulative_m_.back() > 0.0 &&
+      rng_.uniform01() < corridor_.share) {
     // A point along the corridor, then a normal spread about it.
     const double at = rng_.uniformReal(0.0, cumulative_m_.back());
     const std::size_t i = static_cast<std::size_t>(
@@ -143,7 +142,8 @@ void ShipStateSampler::sampleUniform(ob::State* s) {
     const std::size_t k = std::clamp<std::size_t>(i, 1, cumulative_m_.size() - 1);
     const double seg = cumulative_m_[k] - cumulative_m_[k - 1];
     const double f = seg > 0.0 ? (at - cumulative_m_[k - 1]) / seg : 0.0;
-    const Eigen::Vector2d q = corridor_.polyline_W[k - 1] + f * (corridor_.polyline_W[k] - corridor_.polyline_W[k - 1]);
+    const Eigen::Vector2d q =
+        corridor_.polyline_W[k - 1] + f * (corridor_.polyline_W[k] - corridor_.polyline_W[k - 1]);
     for (unsigned j = 0; j < 2; ++j) {
       p->values[j] = std::clamp(rng_.gaussian(q[j], corridor_.sigma_m), pb.low[j], pb.high[j]);
     }
@@ -165,9 +165,11 @@ void ShipStateSampler::sampleUniformNear(ob::State* s, const ob::State* near, do
   auto* c = s->as<ob::CompoundState>();
   auto* p = c->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const auto* q = n->as<ob::RealVectorStateSpace::StateType>(kPosition);
-  for (unsigned i = 0; i < 2; ++i) p->values[i] = q->values[i] + rng_.uniformReal(-distance, distance);
+  for (unsigned i = 0; i < 2; ++i)
+    p->values[i] = q->values[i] + rng_.uniformReal(-distance, distance);
   c->as<ob::SO2StateSpace::StateType>(kHeading)->value =
-      n->as<ob::SO2StateSpace::StateType>(kHeading)->value + rng_.uniformReal(-distance, distance) / length_m_;
+      n->as<ob::SO2StateSpace::StateType>(kHeading)->value +
+      rng_.uniformReal(-distance, distance) / length_m_;
   clamp_rest(s);
 }
 
@@ -183,16 +185,19 @@ void ShipStateSampler::sampleGaussian(ob::State* s, const ob::State* mean, doubl
   clamp_rest(s);
 }
 
-RudderSampler::RudderSampler(const oc::ControlSpace* space, std::uint_fast32_t seed) : oc::ControlSampler(space) {
+RudderSampler::RudderSampler(const oc::ControlSpace* space, std::uint_fast32_t seed)
+    : oc::ControlSampler(space) {
   rng_.setLocalSeed(seed);
 }
 
 void RudderSampler::sample(oc::Control* c) {
   const auto& b = space_->as<oc::RealVectorControlSpace>()->getBounds();
-  c->as<oc::RealVectorControlSpace::ControlType>()->values[0] = rng_.uniformReal(b.low[0], b.high[0]);
+  c->as<oc::RealVectorControlSpace::ControlType>()->values[0] =
+      rng_.uniformReal(b.low[0], b.high[0]);
 }
 
-CourseSampler::CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed) : oc::ControlSampler(space) {
+CourseSampler::CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed)
+    : oc::ControlSampler(space) {
   rng_.setLocalSeed(seed);
 }
 
@@ -207,33 +212,42 @@ double speed_order(ompl::RNG& rng, const oc::ControlSpace* space) {
   const auto& b = space->as<oc::RealVectorControlSpace>()->getBounds();
   const double full = b.high[1], u = rng.uniform01();
   if (b.low[1] >= full) return full;  // speed orders off
-  const double fraction = u < 0.5 ? kSpeedOrderFractions[0] : u < 0.75 ? kSpeedOrderFractions[1] : kSpeedOrderFractions[2];
+  const double fraction = u < 0.5    ? kSpeedOrderFractions[0]
+                          : u < 0.75 ? kSpeedOrderFractions[1]
+                                     : kSpeedOrderFractions[2];
   return fraction * full;
 }
 
-CourseDirectedSampler::CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps, std::uint_fast32_t seed)
+CourseDirectedSampler::CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps,
+                                             std::uint_fast32_t seed)
     : oc::DirectedControlSampler(si), speed_mps_(speed_mps) {
   rng_.setLocalSeed(seed);
 }
 
-unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const ob::State* source, ob::State* dest) {
-  const auto* a = source->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
+unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const ob::State* source,
+                                             ob::State* dest) {
+  const auto* a =
+      source->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const auto* b = dest->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const double dx = b->values[0] - a->values[0], dy = b->values[1] - a->values[1];
   auto* v = control->as<oc::RealVectorControlSpace::ControlType>()->values;
   v[0] = std::atan2(dy, dx);
-  v[1] = previous_speed_ > 0.0 && rng_.uniform01() < 0.8 ? previous_speed_ : speed_order(rng_, si_->getControlSpace().get());
+  v[1] = previous_speed_ > 0.0 && rng_.uniform01() < 0.8
+             ? previous_speed_
+             : speed_order(rng_, si_->getControlSpace().get());
   // The distance in propagation steps at the surge speed (the speed is constant in this model).
   const double step_m = std::max(0.1, speed_mps_) * si_->getPropagationStepSize();
   const unsigned lo = si_->getMinControlDuration(), hi = si_->getMaxControlDuration();
-  const unsigned steps = std::clamp(static_cast<unsigned>(std::ceil(std::hypot(dx, dy) / step_m)), lo, hi);
+  const unsigned steps =
+      std::clamp(static_cast<unsigned>(std::ceil(std::hypot(dx, dy) / step_m)), lo, hi);
   return si_->propagateWhileValid(source, control, steps, dest);
 }
 
-unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const oc::Control* previous, const ob::State* source,
-                                             ob::State* dest) {
+unsigned int CourseDirectedSampler::sampleTo(oc::Control* control, const oc::Control* previous,
+                                             const ob::State* source, ob::State* dest) {
   // The speed order mostly stays what it was (a navigator changes speed rarely).
-  previous_speed_ = previous ? previous->as<oc::RealVectorControlSpace::ControlType>()->values[1] : 0.0;
+  previous_speed_ =
+      previous ? previous->as<oc::RealVectorControlSpace::ControlType>()->values[1] : 0.0;
   const unsigned n = sampleTo(control, source, dest);
   previous_speed_ = 0.0;
   return n;
@@ -260,11 +274,15 @@ double DomainObjective::rate(const ob::State* s) const {
   return cost_rate(world_, to_ship_state(s)).rate;
 }
 
-ob::Cost DomainObjective::stateCost(const ob::State*) const { return identityCost(); }
+ob::Cost DomainObjective::stateCost(const ob::State*) const {
+  return identityCost();
+}
 
 ob::Cost DomainObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const double t1 = s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
-  const double t2 = s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
+  const double t1 =
+      s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
+  const double t2 =
+      s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kRest)->values[kT];
   return ob::Cost(0.5 * (rate(s1) + rate(s2)) * std::abs(t2 - t1));
 }
 
@@ -284,7 +302,8 @@ GoalDisk::GoalDisk(const ob::SpaceInformationPtr& si, const world::Goal& goal)
 
 double GoalDisk::distanceGoal(const ob::State* s) const {
   const auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
-  return std::max(0.0, std::hypot(p->values[0] - goal_.p_W.x(), p->values[1] - goal_.p_W.y()) - goal_.radius_m);
+  return std::max(
+      0.0, std::hypot(p->values[0] - goal_.p_W.x(), p->values[1] - goal_.p_W.y()) - goal_.radius_m);
 }
 
 bool GoalDisk::isSatisfied(const ob::State* s, double* distance) const {
@@ -299,7 +318,8 @@ void GoalDisk::sampleGoal(ob::State* s) const {
   if (!sampler_) sampler_ = si_->allocStateSampler();
   sampler_->sampleUniform(s);
   auto* p = s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
-  const double a = rng_.uniformReal(-units::kPi, units::kPi), r = goal_.radius_m * std::sqrt(rng_.uniform01());
+  const double a = rng_.uniformReal(-units::kPi, units::kPi),
+               r = goal_.radius_m * std::sqrt(rng_.uniform01());
   p->values[0] = goal_.p_W.x() + r * std::cos(a);
   p->values[1] = goal_.p_W.y() + r * std::sin(a);
 }

@@ -1,15 +1,15 @@
 #pragma once
 // The OMPL adapter (internal to src/plan): state space, propagator, validity, objective, goal.
 // State: position (R², m), heading (SO(2)), and (v, r, δ, t, u) in one real vector; control: the
-// rudder order, or the course and speed orders. One conversion pair, to_ship_state / from_ship_state.
+// rudder order, or the course and speed orders. One conversion pair, to_ship_state /
+// from_ship_state.
 #include <ompl/base/OptimizationObjective.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/DirectedControlSampler.h>
-#include <ompl/control/spaces/RealVectorControlSpace.h>
-#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
@@ -113,7 +113,8 @@ class RudderSampler : public oc::ControlSampler {
 /// second dimension's upper bound is the full speed.
 double speed_order(ompl::RNG& rng, const oc::ControlSpace* space);
 
-/// Uniform course orders and speed orders from the set (course control; what SST, KPIECE1 and PDST draw).
+/// Uniform course orders and speed orders from the set (course control; what SST, KPIECE1 and PDST
+/// draw).
 class CourseSampler : public oc::ControlSampler {
  public:
   CourseSampler(const oc::ControlSpace* space, std::uint_fast32_t seed);
@@ -123,7 +124,8 @@ class CourseSampler : public oc::ControlSampler {
 /// Directed expansion for course control (closed-loop RRT, Kuwata et al. 2009): the course order
 /// toward the target state's position, held until the ship has sailed the distance to it (in
 /// whole propagation steps, within the control-duration limits) or the motion turns invalid.
-/// RRT, EST and PDST call it (DESIGN.md §9). The target state is overwritten with the state reached.
+/// RRT, EST and PDST call it (DESIGN.md §9). The target state is overwritten with the state
+/// reached.
 class CourseDirectedSampler : public oc::DirectedControlSampler {
  public:
   CourseDirectedSampler(const oc::SpaceInformation* si, double speed_mps, std::uint_fast32_t seed);
@@ -141,7 +143,9 @@ class CourseDirectedSampler : public oc::DirectedControlSampler {
 template <class P>
 class Seeded : public P {
  public:
-  Seeded(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  Seeded(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) {
+    this->rng_.setLocalSeed(seed);
+  }
 };
 
 /// The goal disk; remembers when it was first reached (time to first solution).
@@ -155,7 +159,10 @@ class GoalDisk : public ob::GoalSampleableRegion {
   unsigned int maxSampleCount() const override { return 1u << 30; }
 
   void seed(std::uint_fast32_t s) { rng_.setLocalSeed(s); }
-  void start_clock() { start_ = std::chrono::steady_clock::now(); first_s_ = -1.0; }
+  void start_clock() {
+    start_ = std::chrono::steady_clock::now();
+    first_s_ = -1.0;
+  }
   double first_reached_s() const { return first_s_; }
 
  private:

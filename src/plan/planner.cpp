@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 
@@ -23,8 +23,8 @@
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
-#include "dqsd/units.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/option_ranges.hpp"
 #include "ompl_problem.hpp"
 
@@ -32,16 +32,23 @@ namespace dqsd::plan {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::exact: return "exact";
-    case PlanStatus::approximate: return "approximate";
-    case PlanStatus::no_solution: return "no_solution";
-    case PlanStatus::unreachable: return "unreachable";
-    case PlanStatus::failed_check: return "failed_check";
+    case PlanStatus::exact:
+      return "exact";
+    case PlanStatus::approximate:
+      return "approximate";
+    case PlanStatus::no_solution:
+      return "no_solution";
+    case PlanStatus::unreachable:
+      return "unreachable";
+    case PlanStatus::failed_check:
+      return "failed_check";
   }
   return "unknown";
 }
 
-std::vector<std::string> Planner::planner_names() { return {"sst", "rrt", "kpiece", "est", "pdst"}; }
+std::vector<std::string> Planner::planner_names() {
+  return {"sst", "rrt", "kpiece", "est", "pdst"};
+}
 
 namespace {
 
@@ -82,7 +89,8 @@ struct Route {
   VerifyResult check;
   PlanStatus status = PlanStatus::no_solution;
   int shortcuts = 0;  // waypoints removed from the route it came from
-  int violations = 0;  // COLREGs checks the route fails (colregs/evaluation.hpp), when the rules are costed
+  int violations =
+      0;  // COLREGs checks the route fails (colregs/evaluation.hpp), when the rules are costed
 };
 
 struct Planner::Impl {
@@ -108,7 +116,8 @@ struct Planner::Impl {
   /// half that on every side, so that the motion between its checks is clear as well. The dense
   /// re-check then uses the true hull, twice as densely.
   static std::unique_ptr<world::World> make_world(const world::Scenario& s) {
-    return std::make_unique<world::World>(s, kCheckSpacingOverL * s.own.ship.particulars.length_m / 2.0);
+    return std::make_unique<world::World>(
+        s, kCheckSpacingOverL * s.own.ship.particulars.length_m / 2.0);
   }
 
   PlanResult solve(const motion::ShipState& start, double deadline_s);
@@ -119,7 +128,8 @@ struct Planner::Impl {
     world::Scenario s = world->scenario();
     if (s.targets.empty() && s.encounters.empty()) return;
     s.encounters = colregs::classify_all(s, nominal);
-    world = std::make_unique<world::World>(std::move(s), *world);  // the same chart: its geometry kept
+    world =
+        std::make_unique<world::World>(std::move(s), *world);  // the same chart: its geometry kept
   }
 };
 
@@ -127,7 +137,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// The clearances the guide tries, widest first: the own domain's widest side radius (passing
 /// land abeam keeps it out of the domain), half of it, two beams, and half a beam, the least any
@@ -151,7 +163,8 @@ GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
   for (double c : guide_clearances(w, start)) {
     g = shortest_clear_path(sc.map, {start.x_W_m, start.y_W_m}, sc.goal.p_W, c);
     if (g.found) return g;
-    if (g.reason.find("inside") != std::string::npos) break;  // start or goal in an area: no clearance helps
+    if (g.reason.find("inside") != std::string::npos)
+      break;  // start or goal in an area: no clearance helps
   }
   return g;
 }
@@ -166,7 +179,8 @@ PlanStatus status_of(const VerifyResult& v) {
 int violations_of(const world::Scenario& sc, const VerifyResult& check) {
   if (!sc.colregs.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
   int n = 0;
-  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets) n += static_cast<int>(t.reasons.size());
+  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets)
+    n += static_cast<int>(t.reasons.size());
   return n;
 }
 
@@ -177,10 +191,12 @@ bool cheaper(const Route& a, const Route& b) {
 }
 
 bool better(const Route& a, const Route& b) {  // a better than b
-  if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate) return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
+  if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate)
+    return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
   if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
   if (a.status != b.status) return false;
-  return a.status == PlanStatus::exact ? cheaper(a, b) : a.check.goal_distance_m < b.check.goal_distance_m;
+  return a.status == PlanStatus::exact ? cheaper(a, b)
+                                       : a.check.goal_distance_m < b.check.goal_distance_m;
 }
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
@@ -189,7 +205,8 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
                    std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds = {}) {
   const world::Scenario& sc = w.scenario();
   Route r;
-  const auto controls = course_orders_along(loop, start, waypoints, sc.goal, sc.own.ship.particulars.length_m, speeds);
+  const auto controls = course_orders_along(loop, start, waypoints, sc.goal,
+                                            sc.own.ship.particulars.length_m, speeds);
   if (!controls) return r;
   VerifyOptions screen;
   screen.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
@@ -203,8 +220,10 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
   return r;
 }
 
-std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                                std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds = {}) {
+std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop,
+                                const motion::ShipState& start,
+                                std::vector<Eigen::Vector2d> waypoints,
+                                std::vector<double> speeds = {}) {
   Route r = screen_route(w, loop, start, std::move(waypoints), std::move(speeds));
   if (r.status != PlanStatus::exact) return std::nullopt;
   return r;
@@ -231,7 +250,8 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 /// either side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's
 /// side radius out; the cheapest clear one is kept, else the one whose first contact comes
 /// latest is repaired again (at most four repairs).
-std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
+                              const motion::ShipState& start,
                               std::vector<Eigen::Vector2d> waypoints, double side_m) {
   Route r = screen_route(w, loop, start, waypoints);
   for (int attempt = 0; attempt < 4; ++attempt) {
@@ -248,15 +268,18 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, con
       if (cand.status == PlanStatus::exact) {
         if (!best_clear || cheaper(cand, *best_clear)) best_clear = std::move(cand);
       } else if (cand.status == PlanStatus::failed_check &&
-                 cand.check.contact_time_s.value_or(0.0) > furthest.check.contact_time_s.value_or(0.0)) {
+                 cand.check.contact_time_s.value_or(0.0) >
+                     furthest.check.contact_time_s.value_or(0.0)) {
         furthest = std::move(cand);
       }
     };
     std::vector<double> speeds = r.leg_speeds_mps;
     speeds.resize(r.waypoints_W.size() - 1, loop.speed_orders_mps.front());
-    for (std::size_t k = 1; w.scenario().planner.speed_orders && k < loop.speed_orders_mps.size(); ++k) {
+    for (std::size_t k = 1; w.scenario().planner.speed_orders && k < loop.speed_orders_mps.size();
+         ++k) {
       std::vector<double> slower = speeds;
-      for (std::size_t i = 0; i <= leg; ++i) slower[i] = std::min(slower[i], loop.speed_orders_mps[k]);
+      for (std::size_t i = 0; i <= leg; ++i)
+        slower[i] = std::min(slower[i], loop.speed_orders_mps[k]);
       consider_candidate(screen_route(w, loop, start, r.waypoints_W, slower));
     }
     for (double k : {2.0, 4.0, 8.0}) {
@@ -269,7 +292,8 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, con
       }
       if (best_clear) return best_clear;
     }
-    if (furthest.check.contact_time_s.value_or(0.0) <= r.check.contact_time_s.value_or(0.0)) return std::nullopt;  // no progress
+    if (furthest.check.contact_time_s.value_or(0.0) <= r.check.contact_time_s.value_or(0.0))
+      return std::nullopt;  // no progress
     r = furthest;
   }
   return r.status == PlanStatus::exact ? std::optional<Route>(r) : std::nullopt;
@@ -278,8 +302,8 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop, con
 /// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
 /// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
 /// single waypoints, until nothing improves or the time is up.
-int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start, Route* best,
-             const ChartClearance& chart, const std::function<bool()>& stop) {
+int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
+             Route* best, const ChartClearance& chart, const std::function<bool()>& stop) {
   // A direct leg must keep at least the beam from the chart before it is worth sailing.
   const double need = w.scenario().own.ship.particulars.beam_m;
   int removed = 0;
@@ -291,12 +315,16 @@ int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipSt
     for (std::size_t span = n - 1; span >= 2 && !improved && !stop(); --span) {
       for (std::size_t i = 0; i + span < n && !improved && !stop(); ++i) {
         if (!chart.segment_clear(best->waypoints_W[i], best->waypoints_W[i + span], need)) continue;
-        std::vector<Eigen::Vector2d> wp(best->waypoints_W.begin(), best->waypoints_W.begin() + static_cast<long>(i) + 1);
-        wp.insert(wp.end(), best->waypoints_W.begin() + static_cast<long>(i + span), best->waypoints_W.end());
+        std::vector<Eigen::Vector2d> wp(best->waypoints_W.begin(),
+                                        best->waypoints_W.begin() + static_cast<long>(i) + 1);
+        wp.insert(wp.end(), best->waypoints_W.begin() + static_cast<long>(i + span),
+                  best->waypoints_W.end());
         std::vector<double> sp;  // leg i takes over its own speed; the later legs keep theirs
         if (!best->leg_speeds_mps.empty()) {
-          sp.assign(best->leg_speeds_mps.begin(), best->leg_speeds_mps.begin() + static_cast<long>(i) + 1);
-          sp.insert(sp.end(), best->leg_speeds_mps.begin() + static_cast<long>(i + span), best->leg_speeds_mps.end());
+          sp.assign(best->leg_speeds_mps.begin(),
+                    best->leg_speeds_mps.begin() + static_cast<long>(i) + 1);
+          sp.insert(sp.end(), best->leg_speeds_mps.begin() + static_cast<long>(i + span),
+                    best->leg_speeds_mps.end());
         }
         auto r = sail_route(w, loop, start, wp, sp);
         if (r && cheaper(*r, *best)) {
@@ -320,11 +348,13 @@ struct PathLegs {
 PathLegs legs_of(const oc::PathControl& path, const world::Goal& goal) {
   PathLegs out;
   for (unsigned i = 0; i < static_cast<unsigned>(path.getStateCount()); ++i) {
-    const auto* p = path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
+    const auto* p =
+        path.getState(i)->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0);
     const Eigen::Vector2d q(p->values[0], p->values[1]);
     if (!out.waypoints.empty() && (q - out.waypoints.back()).norm() <= 1.0) continue;
     if (!out.waypoints.empty()) {
-      out.speeds.push_back(path.getControl(i - 1)->as<oc::RealVectorControlSpace::ControlType>()->values[1]);
+      out.speeds.push_back(
+          path.getControl(i - 1)->as<oc::RealVectorControlSpace::ControlType>()->values[1]);
     }
     out.waypoints.push_back(q);
   }
@@ -387,11 +417,13 @@ struct AlterationPoint {
   std::vector<double> sides;  // +1 starboard, -1 port
 };
 
-std::optional<AlterationPoint> alteration_point(const world::Scenario& sc, const world::Encounter& e,
+std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
+                                                const world::Encounter& e,
                                                 const colregs::Track& nominal) {
   const world::OwnRole role = world::role_of(e.situation);
   if (role == world::OwnRole::none || e.target >= sc.targets.size()) return std::nullopt;
-  const bool either = e.situation == world::Situation::overtaking || e.situation == world::Situation::overtaken;
+  const bool either =
+      e.situation == world::Situation::overtaking || e.situation == world::Situation::overtaken;
   AlterationPoint a;
   a.course_rad = e.reference_course_rad;
   a.sides = either ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0};
@@ -405,8 +437,10 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc, const
     const world::TargetPose tp = t.at(s.t_s);
     const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
     if ((tp.p_W - p).norm() > 0.9 * sc.colregs.stand_on_action_range_m) continue;
-    const colregs::Cpa cpa = colregs::closest_approach(p, colregs::velocity_W(s), tp.p_W, colregs::velocity_W(tp));
-    if (cpa.tcpa_s <= 0.0 || cpa.dcpa_m >= sc.colregs.safe_passing_m) return std::nullopt;  // it keeps clear, or passed
+    const colregs::Cpa cpa =
+        colregs::closest_approach(p, colregs::velocity_W(s), tp.p_W, colregs::velocity_W(tp));
+    if (cpa.tcpa_s <= 0.0 || cpa.dcpa_m >= sc.colregs.safe_passing_m)
+      return std::nullopt;  // it keeps clear, or passed
     a.course_rad = s.psi_rad;
     return a;
   }
@@ -417,7 +451,8 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc, const
 /// calls for one (alteration_point): from that point a new course 30°, 45°, 60° or 90° off,
 /// held for 1, 2 or 3 nautical miles, then on to the guide's next waypoint. Empty if the guide
 /// meets no such encounter.
-std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc, const GuideResult& guide,
+std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc,
+                                                          const GuideResult& guide,
                                                           const colregs::Track& nominal) {
   std::vector<std::vector<Eigen::Vector2d>> out;
   const auto& wp = guide.waypoints_W;
@@ -434,7 +469,8 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
           const double course = a->course_rad + side * units::deg(deg);
           std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);
           if ((turn - w.back()).norm() > length) w.push_back(turn);
-          w.push_back(w.back() + nm * units::kNauticalMile_m * Eigen::Vector2d(std::cos(course), std::sin(course)));
+          w.push_back(w.back() + nm * units::kNauticalMile_m *
+                                     Eigen::Vector2d(std::cos(course), std::sin(course)));
           w.insert(w.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
           out.push_back(std::move(w));
         }
@@ -466,7 +502,8 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   };
   colregs::Track nominal;
   if (out.guide.found) {
-    nominal = colregs::nominal_track(out.guide.waypoints_W, world->scenario().own.speed_mps, start.t_s, 10.0);
+    nominal = colregs::nominal_track(out.guide.waypoints_W, world->scenario().own.speed_mps,
+                                     start.t_s, 10.0);
     classify_encounters(nominal);
   }
   stage_done("guide and encounters");
@@ -493,8 +530,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   cb.setLow(0, course ? -units::kPi : -part.rudder.max_rad);
   cb.setHigh(0, course ? units::kPi : part.rudder.max_rad);
   if (course) {
-    cb.setLow(1, sc.planner.speed_orders ? kSpeedOrderFractions[std::size(kSpeedOrderFractions) - 1] * sc.own.speed_mps
-                                         : sc.own.speed_mps);
+    cb.setLow(1, sc.planner.speed_orders
+                     ? kSpeedOrderFractions[std::size(kSpeedOrderFractions) - 1] * sc.own.speed_mps
+                     : sc.own.speed_mps);
     cb.setHigh(1, sc.own.speed_mps);
   }
   cspace->setBounds(cb);
@@ -502,14 +540,17 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   auto seeds = std::make_shared<SeedStream>(seed);
   const double length = part.length_m;
   Corridor corridor;
-  if (use_guide) corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * length), 0.5};
-  space->setStateSamplerAllocator([seeds, length, corridor](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<ShipStateSampler>(s, seeds->next(), length, corridor);
-  });
-  cspace->setControlSamplerAllocator([seeds, course](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
-    if (course) return std::make_shared<CourseSampler>(c, seeds->next());
-    return std::make_shared<RudderSampler>(c, seeds->next());
-  });
+  if (use_guide)
+    corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * length), 0.5};
+  space->setStateSamplerAllocator(
+      [seeds, length, corridor](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+        return std::make_shared<ShipStateSampler>(s, seeds->next(), length, corridor);
+      });
+  cspace->setControlSamplerAllocator(
+      [seeds, course](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
+        if (course) return std::make_shared<CourseSampler>(c, seeds->next());
+        return std::make_shared<RudderSampler>(c, seeds->next());
+      });
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   const double speed = sc.own.speed_mps;
   const motion::SwayYawModel model = own_model(sc, speed);
@@ -521,34 +562,38 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   if (course) {
     // Legs from a ship length to 20 (6 km for a VLCC).
     si->setMinMaxControlDuration(4, 80);
-    si->setDirectedControlSamplerAllocator([speed, seeds](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
-      return std::make_shared<CourseDirectedSampler>(s, speed, seeds->next());
-    });
-    si->setStatePropagator([&loop](const ob::State* from, const oc::Control* c, double duration, ob::State* to) {
-      motion::ShipState s = to_ship_state(from);
-      const double* v = c->as<oc::RealVectorControlSpace::ControlType>()->values;
-      const int n = std::max(1, static_cast<int>(std::lround(duration / loop.period_s)));
-      for (int i = 0; i < n; ++i) s = loop.step(s, v[0], nullptr, v[1]);
-      from_ship_state(s, to);
-    });
+    si->setDirectedControlSamplerAllocator(
+        [speed, seeds](const oc::SpaceInformation* s) -> oc::DirectedControlSamplerPtr {
+          return std::make_shared<CourseDirectedSampler>(s, speed, seeds->next());
+        });
+    si->setStatePropagator(
+        [&loop](const ob::State* from, const oc::Control* c, double duration, ob::State* to) {
+          motion::ShipState s = to_ship_state(from);
+          const double* v = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+          const int n = std::max(1, static_cast<int>(std::lround(duration / loop.period_s)));
+          for (int i = 0; i < n; ++i) s = loop.step(s, v[0], nullptr, v[1]);
+          from_ship_state(s, to);
+        });
   } else {
     si->setMinMaxControlDuration(1, 8);
-    si->setStatePropagator([&model](const ob::State* from, const oc::Control* c, double duration,
-                                           ob::State* to) {
-      motion::ShipState s = to_ship_state(from);
-      const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
-      s = motion::propagate(model, s, order, duration, 1.0);
-      from_ship_state(s, to);
-    });
+    si->setStatePropagator(
+        [&model](const ob::State* from, const oc::Control* c, double duration, ob::State* to) {
+          motion::ShipState s = to_ship_state(from);
+          const double order = c->as<oc::RealVectorControlSpace::ControlType>()->values[0];
+          s = motion::propagate(model, s, order, duration, 1.0);
+          from_ship_state(s, to);
+        });
   }
-  si->setStateValidityChecker(std::make_shared<ShipValidityChecker>(si, *world, sc.planner.domain_hard));
+  si->setStateValidityChecker(
+      std::make_shared<ShipValidityChecker>(si, *world, sc.planner.domain_hard));
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start_state(space);
   from_ship_state(start, start_state.get());
   if (!si->isValid(start_state.get())) {
-    out.diagnostics.push_back("the start state is not valid (hull contact, or out of the map's bounds)");
+    out.diagnostics.push_back(
+        "the start state is not valid (hull contact, or out of the map's bounds)");
     out.planning_time_s = seconds_since(t0);
     return out;
   }
@@ -617,11 +662,13 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
       if (best.status == PlanStatus::no_solution) {
         best.status = PlanStatus::failed_check;
         out.diagnostics.push_back("a planner's path touches '" + r.check.contact_id + "' at t = " +
-                                  std::to_string(r.check.contact_time_s.value_or(0.0)) + " s in the dense re-check");
+                                  std::to_string(r.check.contact_time_s.value_or(0.0)) +
+                                  " s in the dense re-check");
       }
       return;
     }
-    if (!out.first_solution_time_s && r.status == PlanStatus::exact) out.first_solution_time_s = seconds_since(t0);
+    if (!out.first_solution_time_s && r.status == PlanStatus::exact)
+      out.first_solution_time_s = seconds_since(t0);
     if (better(r, best)) best = std::move(r);
   };
 
@@ -633,9 +680,12 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
       bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
       for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
       consider(*seeded);  // the first solution
-      out.diagnostics.push_back(best.status != PlanStatus::exact ? "the guide, sailed by the autopilot, failed the dense re-check"
-                                : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for traffic, is clear: the first route"
-                                           : "the guide, sailed by the autopilot, is clear: the first route");
+      out.diagnostics.push_back(
+          best.status != PlanStatus::exact
+              ? "the guide, sailed by the autopilot, failed the dense re-check"
+          : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for "
+                       "traffic, is clear: the first route"
+                     : "the guide, sailed by the autopilot, is clear: the first route");
       // Shortened within half the time (or budget), leaving the rest for other routes.
       const std::function<bool()> half = [&] {
         if (budget > 0) {
@@ -644,9 +694,12 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
         }
         return time_up(0.5, finish_s);
       };
-      if (!first_only && shortcut(*world, loop, start, &*seeded, chart, half) > 0) consider(std::move(*seeded));
+      if (!first_only && shortcut(*world, loop, start, &*seeded, chart, half) > 0)
+        consider(std::move(*seeded));
     } else {
-      out.diagnostics.push_back("the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): searching");
+      out.diagnostics.push_back(
+          "the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): "
+          "searching");
     }
     stage_done("the guide sailed and shortened");
     // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear
@@ -658,7 +711,8 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
         if (r && (!pick || cheaper(*r, *pick))) pick = std::move(r);
       }
       if (pick) {
-        out.diagnostics.push_back("a standard alteration for an encounter, sailed by the autopilot, is clear");
+        out.diagnostics.push_back(
+            "a standard alteration for an encounter, sailed by the autopilot, is clear");
         consider(*pick);
         const std::function<bool()> share = [&] {
           if (budget > 0) {
@@ -667,7 +721,8 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
           }
           return time_up(0.75, finish_s);
         };
-        if (!first_only && shortcut(*world, loop, start, &*pick, chart, share) > 0) consider(std::move(*pick));
+        if (!first_only && shortcut(*world, loop, start, &*pick, chart, share) > 0)
+          consider(std::move(*pick));
       }
       stage_done("standard alterations");
     }
@@ -675,14 +730,17 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   goal->start_clock();
   while (!limit() && !(first_only && best.status == PlanStatus::exact)) {
     goal->start_clock();
-    const ob::PlannerTerminationCondition ptc([&limit, &goal] { return limit() || goal->first_reached_s() >= 0.0; });
+    const ob::PlannerTerminationCondition ptc(
+        [&limit, &goal] { return limit() || goal->first_reached_s() >= 0.0; });
     pdef->clearSolutionPaths();
     ob::PlannerPtr planner = make_planner();
     planner->setProblemDefinition(pdef);
     planner->setup();
     const ob::PlannerStatus status = planner->solve(ptc);
     ++passes;
-    if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION) continue;
+    if (status != ob::PlannerStatus::EXACT_SOLUTION &&
+        status != ob::PlannerStatus::APPROXIMATE_SOLUTION)
+      continue;
     auto path = pdef->getSolutionPath()->as<oc::PathControl>();
     Route r;
     if (course && status == ob::PlannerStatus::EXACT_SOLUTION) {
@@ -698,9 +756,12 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     }
     if (r.controls.empty()) {
       for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
-        const double* v = path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
-        if (course) r.controls.push_back({0.0, path->getControlDuration(i), v[0], v[1]});
-        else r.controls.push_back({v[0], path->getControlDuration(i), std::nullopt, std::nullopt});
+        const double* v =
+            path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+        if (course)
+          r.controls.push_back({0.0, path->getControlDuration(i), v[0], v[1]});
+        else
+          r.controls.push_back({v[0], path->getControlDuration(i), std::nullopt, std::nullopt});
       }
     }
     consider(std::move(r));
@@ -723,22 +784,26 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   } else {
     out.status = best.status;
   }
-  out.quality = route_quality(out.trajectory, part.length_m, reference_length_m(out.guide, sc.goal));
+  out.quality =
+      route_quality(out.trajectory, part.length_m, reference_length_m(out.guide, sc.goal));
   out.colregs = colregs::evaluate(sc, states_of(out.trajectory));
   stage_done("route evaluation");
   std::string times = "time (ms):";
-  for (const auto& [what, t] : stage_s) times += " " + std::string(what) + " " + std::to_string(std::lround(1e3 * t)) + ";";
+  for (const auto& [what, t] : stage_s)
+    times += " " + std::string(what) + " " + std::to_string(std::lround(1e3 * t)) + ";";
   times.pop_back();
   out.diagnostics.push_back(times);
-  out.diagnostics.push_back(std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
-                            world::to_string(sc.planner.control) + " control), " + std::to_string(failed_checks) +
-                            " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
-                            " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
+  out.diagnostics.push_back(
+      std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
+      world::to_string(sc.planner.control) + " control), " + std::to_string(failed_checks) +
+      " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
+      " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
   if (out.status != PlanStatus::exact) {
-    out.diagnostics.push_back(out.status == PlanStatus::approximate
-                                  ? "no route reaches the goal disk in the time; the closest ends " +
-                                        std::to_string(static_cast<long>(out.goal_distance_m)) + " m from it"
-                                  : "no clear route was found in the time (traffic or narrow water); try a longer time");
+    out.diagnostics.push_back(
+        out.status == PlanStatus::approximate
+            ? "no route reaches the goal disk in the time; the closest ends " +
+                  std::to_string(static_cast<long>(out.goal_distance_m)) + " m from it"
+            : "no clear route was found in the time (traffic or narrow water); try a longer time");
   }
   out.planning_time_s = seconds_since(t0);
   return out;
@@ -747,7 +812,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
 Planner::Planner(world::Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
 Planner::~Planner() = default;
 
-const world::Scenario& Planner::scenario() const { return impl_->world->scenario(); }
+const world::Scenario& Planner::scenario() const {
+  return impl_->world->scenario();
+}
 
 PlanResult Planner::plan(double deadline_s) {
   return impl_->solve(start_state(impl_->world->scenario()), deadline_s);
@@ -761,7 +828,9 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   double t = impl_->last_start_t;
   for (const ControlSegment& c : impl_->last_controls) {
     const double end = t + c.duration_s;
-    if (end > own.t_s + 1e-9) remaining.push_back({c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad, c.speed_order_mps});
+    if (end > own.t_s + 1e-9)
+      remaining.push_back(
+          {c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad, c.speed_order_mps});
     t = end;
   }
   world::Scenario sc = impl_->world->scenario();
@@ -782,7 +851,8 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - seconds_since(t0)));
   if (kept_check) {
     const VerifyResult& kept = *kept_check;
-    if (kept.clear && kept.goal_distance_m <= 0.0 && (!fresh.has_route() || kept.cost < fresh.cost)) {
+    if (kept.clear && kept.goal_distance_m <= 0.0 &&
+        (!fresh.has_route() || kept.cost < fresh.cost)) {
       fresh.status = PlanStatus::exact;
       fresh.cost = kept.cost;
       fresh.trajectory = kept.trajectory;
@@ -791,7 +861,8 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
       fresh.goal_distance_m = 0.0;
       fresh.duration_s = duration_s(kept.trajectory);
       fresh.length_m = path_length_m(kept.trajectory);
-      fresh.diagnostics.push_back("kept the remaining part of the previous route (still clear, cheaper)");
+      fresh.diagnostics.push_back(
+          "kept the remaining part of the previous route (still clear, cheaper)");
       impl_->last_controls = remaining;
       impl_->last_start_t = own.t_s;
     }

@@ -10,13 +10,16 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 
-double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec& a, const Vec& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Proper crossing of segments ab and cd (touching ends do not count).
 bool cross_properly(const Vec& a, const Vec& b, const Vec& c, const Vec& d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+  return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) &&
+         ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
 }
 
 int count_self_intersections(const std::vector<Vec>& p) {
@@ -26,7 +29,8 @@ int count_self_intersections(const std::vector<Vec>& p) {
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   const auto lo = [&](std::size_t i) { return std::min(p[i].x(), p[i + 1].x()); };
   const auto hi = [&](std::size_t i) { return std::max(p[i].x(), p[i + 1].x()); };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo(a) < lo(b); });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return lo(a) < lo(b); });
   int count = 0;
   for (std::size_t a = 0; a < n; ++a) {
     const std::size_t i = order[a];
@@ -40,8 +44,8 @@ int count_self_intersections(const std::vector<Vec>& p) {
 }
 
 struct Polyline {
-  std::vector<Vec> p;                 // positions, repeated ones (< 1 m) dropped
-  std::vector<std::size_t> source;    // index of each kept position in the input
+  std::vector<Vec> p;                  // positions, repeated ones (< 1 m) dropped
+  std::vector<std::size_t> source;     // index of each kept position in the input
   std::vector<double> course, length;  // per segment; course unwrapped
 };
 
@@ -61,7 +65,8 @@ Polyline polyline_of(const std::vector<Vec>& path_W) {
   for (std::size_t i = 1; i < l.p.size(); ++i) {
     const Vec d = l.p[i] - l.p[i - 1];
     double c = std::atan2(d.y(), d.x());
-    if (!l.course.empty()) c = l.course.back() + std::remainder(c - l.course.back(), 2.0 * units::kPi);
+    if (!l.course.empty())
+      c = l.course.back() + std::remainder(c - l.course.back(), 2.0 * units::kPi);
     l.course.push_back(c);
     l.length.push_back(d.norm());
   }
@@ -90,12 +95,16 @@ std::vector<Run> legs_of(const Polyline& l, double L) {
       ++j;
     }
     if (run >= kLegMinLengthOverL * L) {
-      std::vector<double> c(l.course.begin() + static_cast<long>(i), l.course.begin() + static_cast<long>(j));
+      std::vector<double> c(l.course.begin() + static_cast<long>(i),
+                            l.course.begin() + static_cast<long>(j));
       std::nth_element(c.begin(), c.begin() + static_cast<long>(c.size() / 2), c.end());
       Run r{i, j, run, c[c.size() / 2], i, j};
       const double tol = units::deg(0.25);
-      while (r.core_first + 1 < j && std::abs(l.course[r.core_first] - r.course_rad) > tol) ++r.core_first;
-      while (r.core_last > r.core_first + 1 && std::abs(l.course[r.core_last - 1] - r.course_rad) > tol) --r.core_last;
+      while (r.core_first + 1 < j && std::abs(l.course[r.core_first] - r.course_rad) > tol)
+        ++r.core_first;
+      while (r.core_last > r.core_first + 1 &&
+             std::abs(l.course[r.core_last - 1] - r.course_rad) > tol)
+        --r.core_last;
       legs.push_back(r);
     }
     i = j;
@@ -105,7 +114,8 @@ std::vector<Run> legs_of(const Polyline& l, double L) {
 
 }  // namespace
 
-RouteQuality route_quality(const std::vector<Vec>& path_W, double L, std::optional<double> shortest_m) {
+RouteQuality route_quality(const std::vector<Vec>& path_W, double L,
+                           std::optional<double> shortest_m) {
   RouteQuality q;
   const Polyline l = polyline_of(path_W);
   const std::vector<double>& course = l.course;
@@ -157,10 +167,13 @@ std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
   };
   const std::size_t last_vertex = l.p.size() - 1;
   // The start: the course and speed of the first stretch (a leg if it starts there).
-  const std::size_t first_end = legs.empty() ? last_vertex : std::max<std::size_t>(legs.front().last, 1);
+  const std::size_t first_end =
+      legs.empty() ? last_vertex : std::max<std::size_t>(legs.front().last, 1);
   const Vec d0 = l.p[std::min(first_end, last_vertex)] - l.p[0];
-  const double c0 = legs.empty() || legs.front().first > 0 ? std::atan2(d0.y(), d0.x()) : legs.front().course_rad;
-  out.push_back({l.p[0], state_at(0).t_s, c0, mean_speed(0, std::min(first_end, last_vertex)), 0.0});
+  const double c0 =
+      legs.empty() || legs.front().first > 0 ? std::atan2(d0.y(), d0.x()) : legs.front().course_rad;
+  out.push_back(
+      {l.p[0], state_at(0).t_s, c0, mean_speed(0, std::min(first_end, last_vertex)), 0.0});
   for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
     const Run& a = legs[k];
     const Run& b = legs[k + 1];
@@ -189,7 +202,8 @@ std::vector<LegWaypoint> leg_waypoints(const Trajectory& route, double L) {
     }
     if (!std::isfinite(radius)) radius = 0.0;
     const std::size_t mid = (a.core_last + b.core_first) / 2;
-    out.push_back({wp, state_at(mid).t_s, std::remainder(b.course_rad, 2.0 * units::kPi), mean_speed(b.first, b.last), radius});
+    out.push_back({wp, state_at(mid).t_s, std::remainder(b.course_rad, 2.0 * units::kPi),
+                   mean_speed(b.first, b.last), radius});
   }
   const Vec dn = l.p[last_vertex] - l.p[last_vertex > 0 ? last_vertex - 1 : 0];
   out.push_back({l.p[last_vertex], state_at(last_vertex).t_s, std::atan2(dn.y(), dn.x()),

@@ -25,7 +25,8 @@ std::vector<Eigen::Vector2d> route_waypoints(const Trajectory& route, double min
   return wp;
 }
 
-motion::TrackKeepingResult sail(const world::Scenario& sc, const Trajectory& route, SailModel which) {
+motion::TrackKeepingResult sail(const world::Scenario& sc, const Trajectory& route,
+                                SailModel which) {
   if (route.size() < 2) return {};
   const std::vector<Eigen::Vector2d> wp = route_waypoints(route, sc.own.ship.particulars.length_m);
   if (wp.size() < 2) return {};
@@ -50,7 +51,9 @@ motion::TrackKeepingResult sail_waypoints(const world::Scenario& sc, motion::Shi
   const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, start.u_mps));
   start.v_mps = start.r_radps = start.delta_rad = 0.0;
   opt.ship_length_m = p.L;
-  const motion::StepFunction step = [&mmg](const motion::ShipState& s, double d, double dt) { return mmg.rk4_step(s, d, dt); };
+  const motion::StepFunction step = [&mmg](const motion::ShipState& s, double d, double dt) {
+    return mmg.rk4_step(s, d, dt);
+  };
   return motion::keep_track(step, start, wp, opt);
 }
 

@@ -9,7 +9,8 @@ namespace dqsd::plan {
 double path_length_m(const Trajectory& t) {
   double s = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i) {
-    s += std::hypot(t[i].state.x_W_m - t[i - 1].state.x_W_m, t[i].state.y_W_m - t[i - 1].state.y_W_m);
+    s += std::hypot(t[i].state.x_W_m - t[i - 1].state.x_W_m,
+                    t[i].state.y_W_m - t[i - 1].state.y_W_m);
   }
   return s;
 }
@@ -29,7 +30,9 @@ int rudder_reversals(const Trajectory& t) {
   constexpr double kDeadband_rad = units::kDegree_rad;  // orders within ±1° count as midships
   int reversals = 0, side = 0;
   for (const auto& p : t) {
-    const int s = p.rudder_order_rad > kDeadband_rad ? 1 : p.rudder_order_rad < -kDeadband_rad ? -1 : 0;
+    const int s = p.rudder_order_rad > kDeadband_rad    ? 1
+                  : p.rudder_order_rad < -kDeadband_rad ? -1
+                                                        : 0;
     if (s != 0) {
       if (side != 0 && s != side) ++reversals;
       side = s;

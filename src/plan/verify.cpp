@@ -87,7 +87,8 @@ class ExactChecks {
       const double g = box_gap(hb, boxes_[a]);
       if (g < nearest_gap) nearest_gap = g, nearest = a;
     }
-    double best = areas.empty() ? std::numeric_limits<double>::infinity() : world::distance(hull, areas[nearest]);
+    double best = areas.empty() ? std::numeric_limits<double>::infinity()
+                                : world::distance(hull, areas[nearest]);
     for (std::size_t a = 0; a < areas.size(); ++a) {
       if (a == nearest || box_gap(hb, boxes_[a]) >= best) continue;
       best = std::min(best, world::distance(hull, areas[a]));
@@ -117,9 +118,12 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const world::Scenario& sc = world.scenario();
   const auto& part = sc.own.ship.particulars;
   const double speed = start.u_mps;
-  const motion::SwayYawModel model = own_model(sc, sc.own.speed_mps);  // the engine at the service speed
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
-  const double spacing = options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
+  const motion::SwayYawModel model =
+      own_model(sc, sc.own.speed_mps);  // the engine at the service speed
+  const ClosedLoop loop =
+      closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
+  const double spacing =
+      options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
   const double check_dt = spacing / (speed / 0.9);
 
@@ -160,7 +164,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     const double rate = visit(s);
     r.cost += 0.5 * (rate + last_rate) * (s.t_s - t0);
     last_rate = rate;
-    if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 || last_of_segment) {
+    if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 ||
+        last_of_segment) {
       r.trajectory.push_back({s, order, speed_order});
       last_knot_t = s.t_s;
     }
@@ -169,7 +174,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   const auto advance = [&](double order, double h, bool last_of_segment) {
     commit(order, motion::propagate(model, s, order, h, options.max_rk4_step_s), last_of_segment);
   };
-  const auto advance_closed = [&](double course, std::optional<double> speed_order, bool last_of_segment) {
+  const auto advance_closed = [&](double course, std::optional<double> speed_order,
+                                  bool last_of_segment) {
     double order = 0.0;
     const motion::ShipState next = loop.step(s, course, &order, speed_order);
     commit(order, next, last_of_segment, speed_order);
@@ -178,7 +184,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     if (!options.exact && !r.clear) break;
     if (c.course_order_rad) {
       const int n = std::max(1, static_cast<int>(std::lround(c.duration_s / loop.period_s)));
-      for (int i = 0; i < n; ++i) advance_closed(*c.course_order_rad, c.speed_order_mps, i + 1 == n);
+      for (int i = 0; i < n; ++i)
+        advance_closed(*c.course_order_rad, c.speed_order_mps, i + 1 == n);
       continue;
     }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_s / check_dt - 1e-9)));
@@ -188,7 +195,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     visit(s);
     r.trajectory.push_back({s, 0.0});
   }
-  r.goal_distance_m = std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
+  r.goal_distance_m =
+      std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
   return r;
 }
 
@@ -221,7 +229,8 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
   }
   if (!states.empty()) {
     const motion::ShipState& s = states.back().state;
-    r.goal_distance_m = std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
+    r.goal_distance_m =
+        std::max(0.0, (Eigen::Vector2d(s.x_W_m, s.y_W_m) - sc.goal.p_W).norm() - sc.goal.radius_m);
   }
   return r;
 }

@@ -28,8 +28,9 @@ using namespace dqsd;
 namespace {
 
 /// The columns of a track array, in order.
-constexpr const char* kTrackColumns[] = {"t_s",   "x_m",    "y_m",       "psi_rad",          "u_mps",
-                                         "v_mps", "r_radps", "delta_rad", "rudder_order_rad", "speed_order_mps"};
+constexpr const char* kTrackColumns[] = {
+    "t_s",   "x_m",     "y_m",       "psi_rad",          "u_mps",
+    "v_mps", "r_radps", "delta_rad", "rudder_order_rad", "speed_order_mps"};
 constexpr py::ssize_t kTrackWidth = 10;
 
 /// A trajectory as an (N, 10) float array (columns kTrackColumns; speed_order_mps NaN where the
@@ -39,9 +40,16 @@ py::array_t<double> track_array(const plan::Trajectory& t) {
   auto m = a.mutable_unchecked<2>();
   for (std::size_t i = 0; i < t.size(); ++i) {
     const motion::ShipState& s = t[i].state;
-    const double row[kTrackWidth] = {s.t_s,     s.x_W_m,   s.y_W_m,     s.psi_rad,
-                                     s.u_mps,   s.v_mps,   s.r_radps,   s.delta_rad,
-                                     t[i].rudder_order_rad, t[i].speed_order_mps.value_or(std::nan(""))};
+    const double row[kTrackWidth] = {s.t_s,
+                                     s.x_W_m,
+                                     s.y_W_m,
+                                     s.psi_rad,
+                                     s.u_mps,
+                                     s.v_mps,
+                                     s.r_radps,
+                                     s.delta_rad,
+                                     t[i].rudder_order_rad,
+                                     t[i].speed_order_mps.value_or(std::nan(""))};
     for (py::ssize_t j = 0; j < kTrackWidth; ++j) m(static_cast<py::ssize_t>(i), j) = row[j];
   }
   return a;
@@ -57,7 +65,9 @@ py::array_t<double> points_array(const std::vector<Eigen::Vector2d>& p) {
   return a;
 }
 
-py::tuple xy(const Eigen::Vector2d& p) { return py::make_tuple(p.x(), p.y()); }
+py::tuple xy(const Eigen::Vector2d& p) {
+  return py::make_tuple(p.x(), p.y());
+}
 
 /// The scenario's options checked as the file reader checks them (ValueError naming every key).
 world::Scenario checked(world::Scenario sc) {
@@ -77,11 +87,14 @@ py::dict domain_at(double speed_kn, double rudder_deg, const std::vector<double>
   auto require = [](bool ok, const std::string& what) {
     if (!ok) throw py::value_error(what);
   };
-  require(std::isfinite(speed_kn) && speed_kn > 0.0 && speed_kn <= 50.0, "speed_kn must be in (0, 50] kn");
+  require(std::isfinite(speed_kn) && speed_kn > 0.0 && speed_kn <= 50.0,
+          "speed_kn must be in (0, 50] kn");
   require(human.size() == 3, "human must be (skill, physical, mental)");
   require(env.size() == 4, "env must be (visibility, wind, wave, congestion)");
-  for (double h : human) require(std::isfinite(h) && h >= -1.0 && h <= 0.0, "human values must be in [-1, 0]");
-  for (double e : env) require(std::isfinite(e) && e >= 0.0 && e <= 1.0, "env values must be in [0, 1]");
+  for (double h : human)
+    require(std::isfinite(h) && h >= -1.0 && h <= 0.0, "human values must be in [-1, 0]");
+  for (double e : env)
+    require(std::isfinite(e) && e >= 0.0 && e <= 1.0, "env values must be in [0, 1]");
   require(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "alpha must be in (0, 1]");
   const ship::Ship ship = io::load_ship(ship_name);
   const double max_deg = units::to_deg(ship.particulars.rudder.max_rad);
@@ -104,8 +117,8 @@ py::dict domain_at(double speed_kn, double rudder_deg, const std::vector<double>
   out["Q_aft_m"] = q.aft_m;
   out["Q_starb_m"] = q.starb_m;
   out["Q_port_m"] = q.port_m;
-  out["C"] = p.C;  // eq. (24)
-  out["k"] = p.k;  // eq. (21)
+  out["C"] = p.C;              // eq. (24)
+  out["k"] = p.k;              // eq. (21)
   out["R_fore_m"] = r.fore_m;  // C·Q, eq. (6)
   out["R_aft_m"] = r.aft_m;
   out["R_starb_m"] = r.starb_m;
@@ -122,7 +135,8 @@ py::dict domain_at(double speed_kn, double rudder_deg, const std::vector<double>
 }
 
 void bind_scenario(py::module_& m) {
-  py::class_<world::PlannerOptions>(m, "PlannerOptions", "The scenario's `planner:` section (SI units)")
+  py::class_<world::PlannerOptions>(m, "PlannerOptions",
+                                    "The scenario's `planner:` section (SI units)")
       .def_readwrite("name", &world::PlannerOptions::name)
       .def_readwrite("time_s", &world::PlannerOptions::time_s)
       .def_property(
@@ -157,52 +171,64 @@ void bind_scenario(py::module_& m) {
              if (!(std::isfinite(x_m) && std::isfinite(y_m) && std::isfinite(course_rad)) ||
                  !(speed_mps >= 0.0 && speed_mps < 30.0) || !(length_m > 0.0 && beam_m > 0.0) ||
                  !std::isfinite(length_m) || !std::isfinite(beam_m)) {
-               throw py::value_error("Target '" + t.id + "': finite position and course, speed in [0, 30) m/s, "
+               throw py::value_error("Target '" + t.id +
+                                     "': finite position and course, speed in [0, 30) m/s, "
                                      "positive length and beam are needed");
              }
              return t;
            }),
-           py::arg("id"), py::arg("x_m"), py::arg("y_m"), py::arg("course_rad"), py::arg("speed_mps"),
-           py::arg("length_m"), py::arg("beam_m"))
+           py::arg("id"), py::arg("x_m"), py::arg("y_m"), py::arg("course_rad"),
+           py::arg("speed_mps"), py::arg("length_m"), py::arg("beam_m"))
       .def_readonly("id", &world::TargetShip::id)
       .def_property_readonly("position", [](const world::TargetShip& t) { return xy(t.start_W); })
       .def_readonly("course_rad", &world::TargetShip::course_rad)
       .def_readonly("speed_mps", &world::TargetShip::speed_mps)
       .def_readonly("length_m", &world::TargetShip::length_m)
       .def_readonly("beam_m", &world::TargetShip::beam_m)
-      .def("at", [](const world::TargetShip& t, double t_s) {
-        const world::TargetPose p = t.at(t_s);
-        return py::make_tuple(p.p_W.x(), p.p_W.y(), p.psi_rad);
-      }, py::arg("t_s"), "(x_m, y_m, course_rad) at time t_s");
+      .def(
+          "at",
+          [](const world::TargetShip& t, double t_s) {
+            const world::TargetPose p = t.at(t_s);
+            return py::make_tuple(p.p_W.x(), p.p_W.y(), p.psi_rad);
+          },
+          py::arg("t_s"), "(x_m, y_m, course_rad) at time t_s");
 
   py::class_<world::Scenario>(m, "Scenario", "A planning problem, as read from a scenario file")
       .def_readonly("name", &world::Scenario::name)
       .def_readonly("source", &world::Scenario::source)
       .def_property_readonly("start", [](const world::Scenario& s) { return xy(s.own.start_W); })
-      .def_property_readonly("heading_rad", [](const world::Scenario& s) { return s.own.heading_rad; })
+      .def_property_readonly("heading_rad",
+                             [](const world::Scenario& s) { return s.own.heading_rad; })
       .def_property_readonly("speed_mps", [](const world::Scenario& s) { return s.own.speed_mps; })
       .def_property_readonly("goal", [](const world::Scenario& s) { return xy(s.goal.p_W); })
-      .def_property_readonly("goal_radius_m", [](const world::Scenario& s) { return s.goal.radius_m; })
-      .def_property_readonly("ship_length_m", [](const world::Scenario& s) { return s.own.ship.particulars.length_m; })
-      .def_property_readonly("ship_beam_m", [](const world::Scenario& s) { return s.own.ship.particulars.beam_m; })
+      .def_property_readonly("goal_radius_m",
+                             [](const world::Scenario& s) { return s.goal.radius_m; })
+      .def_property_readonly(
+          "ship_length_m", [](const world::Scenario& s) { return s.own.ship.particulars.length_m; })
+      .def_property_readonly("ship_beam_m",
+                             [](const world::Scenario& s) { return s.own.ship.particulars.beam_m; })
       .def_readwrite("targets", &world::Scenario::targets)
       .def_readwrite("planner", &world::Scenario::planner)
       .def_readwrite("smoothing", &world::Scenario::smoothing)
       .def("copy", [](const world::Scenario& s) { return world::Scenario(s); })
       .def("__repr__", [](const world::Scenario& s) {
-        return "<dqsd.Scenario '" + s.name + "' with " + std::to_string(s.targets.size()) + " targets>";
+        return "<dqsd.Scenario '" + s.name + "' with " + std::to_string(s.targets.size()) +
+               " targets>";
       });
 
   m.def("read_scenario", &io::read_scenario, py::arg("path"),
-        "Reads a scenario file (YAML); bad input raises ValueError naming the file, line, key and value");
+        "Reads a scenario file (YAML); bad input raises ValueError naming the file, line, key and "
+        "value");
   m.def("scenario_from_dict", &scenario_from_dict, py::arg("scenario"), py::arg("base_dir") = ".",
-        "A scenario from a dict with the scenario file's keys; map and ship files relative to base_dir");
+        "A scenario from a dict with the scenario file's keys; map and ship files relative to "
+        "base_dir");
 }
 
 void bind_results(py::module_& m) {
-  py::class_<motion::ShipState>(m, "ShipState", "The own ship's state (world frame: x north, y east, SI)")
-      .def(py::init([](double t_s, double x_m, double y_m, double psi_rad, double u_mps, double v_mps,
-                       double r_radps, double delta_rad) {
+  py::class_<motion::ShipState>(m, "ShipState",
+                                "The own ship's state (world frame: x north, y east, SI)")
+      .def(py::init([](double t_s, double x_m, double y_m, double psi_rad, double u_mps,
+                       double v_mps, double r_radps, double delta_rad) {
              return motion::ShipState{t_s, x_m, y_m, psi_rad, u_mps, v_mps, r_radps, delta_rad};
            }),
            py::arg("t_s"), py::arg("x_m"), py::arg("y_m"), py::arg("psi_rad"), py::arg("u_mps"),
@@ -216,7 +242,8 @@ void bind_results(py::module_& m) {
       .def_readwrite("r_radps", &motion::ShipState::r_radps)
       .def_readwrite("delta_rad", &motion::ShipState::delta_rad);
 
-  py::class_<plan::RouteQuality>(m, "RouteQuality", "How a navigator would judge the route's shape (DESIGN §9)")
+  py::class_<plan::RouteQuality>(m, "RouteQuality",
+                                 "How a navigator would judge the route's shape (DESIGN §9)")
       .def_readonly("length_m", &plan::RouteQuality::length_m)
       .def_readonly("length_ratio", &plan::RouteQuality::length_ratio)
       .def_readonly("course_reversals", &plan::RouteQuality::course_reversals)
@@ -225,27 +252,35 @@ void bind_results(py::module_& m) {
       .def_readonly("straight_fraction", &plan::RouteQuality::straight_fraction)
       .def_readonly("total_turn_deg", &plan::RouteQuality::total_turn_deg);
 
-  py::class_<colregs::TargetEvaluation>(m, "TargetEvaluation", "One target's COLREGs judgement on the route")
+  py::class_<colregs::TargetEvaluation>(m, "TargetEvaluation",
+                                        "One target's COLREGs judgement on the route")
       .def_readonly("target", &colregs::TargetEvaluation::target)
-      .def_property_readonly("situation", [](const colregs::TargetEvaluation& e) { return to_string(e.encounter.situation); })
+      .def_property_readonly(
+          "situation",
+          [](const colregs::TargetEvaluation& e) { return to_string(e.encounter.situation); })
       .def_readonly("rules", &colregs::TargetEvaluation::rules)
       .def_readonly("dcpa_m", &colregs::TargetEvaluation::dcpa_m)
       .def_readonly("tcpa_s", &colregs::TargetEvaluation::tcpa_s)
-      .def_property_readonly("verdict", [](const colregs::TargetEvaluation& e) { return to_string(e.verdict); })
-      .def_property_readonly("reasons", [](const colregs::TargetEvaluation& e) {
-        std::vector<std::pair<std::string, std::string>> r;
-        for (const colregs::Check& c : e.reasons) r.emplace_back(c.check, c.detail);
-        return r;
-      })
+      .def_property_readonly(
+          "verdict", [](const colregs::TargetEvaluation& e) { return to_string(e.verdict); })
+      .def_property_readonly("reasons",
+                             [](const colregs::TargetEvaluation& e) {
+                               std::vector<std::pair<std::string, std::string>> r;
+                               for (const colregs::Check& c : e.reasons)
+                                 r.emplace_back(c.check, c.detail);
+                               return r;
+                             })
       .def_readonly("notes", &colregs::TargetEvaluation::notes);
-  py::class_<colregs::Evaluation>(m, "ColregsEvaluation", "The route's COLREGs evaluation (colregs/evaluation.hpp)")
+  py::class_<colregs::Evaluation>(m, "ColregsEvaluation",
+                                  "The route's COLREGs evaluation (colregs/evaluation.hpp)")
       .def_readonly("targets", &colregs::Evaluation::targets)
       .def_readonly("compliance", &colregs::Evaluation::compliance)
       .def_readonly("least_dcpa_m", &colregs::Evaluation::least_dcpa_m)
       .def_readonly("violations", &colregs::Evaluation::violations);
 
   py::class_<plan::PlanResult>(m, "PlanResult", "What the planner found (plan/planner.hpp)")
-      .def_property_readonly("status", [](const plan::PlanResult& r) { return to_string(r.status); })
+      .def_property_readonly("status",
+                             [](const plan::PlanResult& r) { return to_string(r.status); })
       .def_property_readonly("has_route", &plan::PlanResult::has_route)
       .def_readonly("planner", &plan::PlanResult::planner)
       .def_readonly("seed", &plan::PlanResult::seed)
@@ -262,43 +297,58 @@ void bind_results(py::module_& m) {
       .def_readonly("quality", &plan::PlanResult::quality)
       .def_readonly("colregs", &plan::PlanResult::colregs)
       .def_readonly("diagnostics", &plan::PlanResult::diagnostics)
-      .def_property_readonly("track", [](const plan::PlanResult& r) { return track_array(r.trajectory); },
-                             "(N, 10) array, columns dqsd.TRACK_COLUMNS")
-      .def_property_readonly("waypoints", [](const plan::PlanResult& r) { return points_array(r.waypoints_W); },
-                             "(M, 2) array of the turning points (x_m, y_m); empty for rudder control");
+      .def_property_readonly(
+          "track", [](const plan::PlanResult& r) { return track_array(r.trajectory); },
+          "(N, 10) array, columns dqsd.TRACK_COLUMNS")
+      .def_property_readonly(
+          "waypoints", [](const plan::PlanResult& r) { return points_array(r.waypoints_W); },
+          "(M, 2) array of the turning points (x_m, y_m); empty for rudder control");
 
   py::class_<smooth::FinalRoute>(m, "FinalRoute", "Planned, smoothed, and the route to sail picked")
       .def_readonly("plan", &smooth::FinalRoute::plan)
       .def_property_readonly("has_route", &smooth::FinalRoute::has_route)
       .def_property_readonly("smoothed", &smooth::FinalRoute::smoothed)
-      .def_property_readonly("smoothing_status", [](const smooth::FinalRoute& f) { return to_string(f.smoothing.status); })
+      .def_property_readonly(
+          "smoothing_status",
+          [](const smooth::FinalRoute& f) { return to_string(f.smoothing.status); })
       .def_property_readonly("cost", &smooth::FinalRoute::cost)
       .def_property_readonly("min_clearance_m", &smooth::FinalRoute::min_clearance_m)
       .def_property_readonly("max_intrusion_degree", &smooth::FinalRoute::max_intrusion_degree)
-      .def_property_readonly("track", [](const smooth::FinalRoute& f) { return track_array(f.route()); },
-                             "(N, 10) array of the route to sail, columns dqsd.TRACK_COLUMNS");
+      .def_property_readonly(
+          "track", [](const smooth::FinalRoute& f) { return track_array(f.route()); },
+          "(N, 10) array of the route to sail, columns dqsd.TRACK_COLUMNS");
 }
 
 void bind_planning(py::module_& m) {
-  py::class_<plan::Planner>(m, "Planner", "One planning problem and its state between calls (plan/planner.hpp)")
-      .def(py::init([](const world::Scenario& s) { return std::make_unique<plan::Planner>(checked(s)); }),
+  py::class_<plan::Planner>(m, "Planner",
+                            "One planning problem and its state between calls (plan/planner.hpp)")
+      .def(py::init([](const world::Scenario& s) {
+             return std::make_unique<plan::Planner>(checked(s));
+           }),
            py::arg("scenario"))
-      .def(py::init([](const std::string& path) { return std::make_unique<plan::Planner>(io::read_scenario(path)); }),
+      .def(py::init([](const std::string& path) {
+             return std::make_unique<plan::Planner>(io::read_scenario(path));
+           }),
            py::arg("path"))
-      .def("plan", &plan::Planner::plan, py::arg("deadline_s"), py::call_guard<py::gil_scoped_release>(),
-           "Plans from the scenario's start within deadline_s of wall-clock time (anytime)")
-      .def("replan", &plan::Planner::replan, py::arg("own"), py::arg("traffic"), py::arg("deadline_s"),
+      .def("plan", &plan::Planner::plan, py::arg("deadline_s"),
            py::call_guard<py::gil_scoped_release>(),
-           "Plans again from a new own state (ShipState, t_s on the first plan's clock) with the traffic "
-           "(list of Target, each placed where it was at t = 0 on that clock: Target.at(own.t_s) is now)")
+           "Plans from the scenario's start within deadline_s of wall-clock time (anytime)")
+      .def("replan", &plan::Planner::replan, py::arg("own"), py::arg("traffic"),
+           py::arg("deadline_s"), py::call_guard<py::gil_scoped_release>(),
+           "Plans again from a new own state (ShipState, t_s on the first plan's clock) with the "
+           "traffic "
+           "(list of Target, each placed where it was at t = 0 on that clock: Target.at(own.t_s) "
+           "is now)")
       .def_property_readonly("scenario", &plan::Planner::scenario, py::return_value_policy::copy);
-  m.def("plan_route", [](const world::Scenario& s, double deadline_s) {
-          world::Scenario sc = s;
-          py::gil_scoped_release release;
-          return smooth::plan_final_route(std::move(sc), deadline_s);
-        },
-        py::arg("scenario"), py::arg("deadline_s"),
-        "Plans, smooths and picks the route within one deadline (what `dqsd plan` does)");
+  m.def(
+      "plan_route",
+      [](const world::Scenario& s, double deadline_s) {
+        world::Scenario sc = s;
+        py::gil_scoped_release release;
+        return smooth::plan_final_route(std::move(sc), deadline_s);
+      },
+      py::arg("scenario"), py::arg("deadline_s"),
+      "Plans, smooths and picks the route within one deadline (what `dqsd plan` does)");
   m.def("planner_names", &plan::Planner::planner_names);
 }
 
@@ -318,9 +368,10 @@ PYBIND11_MODULE(dqsd, m) {
   bind_scenario(m);
   bind_results(m);
   bind_planning(m);
-  m.def("domain", &domain_at, py::arg("speed_kn"), py::arg("rudder_deg"),
-        py::arg("human") = std::vector<double>{0.0, 0.0, 0.0},
-        py::arg("env") = std::vector<double>{1.0, 0.0, 0.0, 0.0}, py::arg("ship") = ship::default_preset_name(),
-        py::arg("alpha") = 0.75,
-        "The DQSD of one ship at one instant (eq. 6): a dict of Q (eq. 15), C, k and the radii C·Q");
+  m.def(
+      "domain", &domain_at, py::arg("speed_kn"), py::arg("rudder_deg"),
+      py::arg("human") = std::vector<double>{0.0, 0.0, 0.0},
+      py::arg("env") = std::vector<double>{1.0, 0.0, 0.0, 0.0},
+      py::arg("ship") = ship::default_preset_name(), py::arg("alpha") = 0.75,
+      "The DQSD of one ship at one instant (eq. 6): a dict of Q (eq. 15), C, k and the radii C·Q");
 }

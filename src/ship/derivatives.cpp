@@ -9,9 +9,12 @@ namespace dqsd::ship {
 
 std::string to_string(DerivativeMethod method) {
   switch (method) {
-    case DerivativeMethod::explicit_values: return "explicit";
-    case DerivativeMethod::kijima1990: return "kijima1990";
-    case DerivativeMethod::clarke1983: return "clarke1983";
+    case DerivativeMethod::explicit_values:
+      return "explicit";
+    case DerivativeMethod::kijima1990:
+      return "kijima1990";
+    case DerivativeMethod::clarke1983:
+      return "clarke1983";
   }
   return "unknown";
 }
@@ -94,8 +97,9 @@ void validate(const Derivatives& d, const std::string& ship_name) {
                                 std::to_string(value) + " is invalid (" + rule + ")");
   };
   const std::pair<const char*, double> all[] = {
-      {"m", d.m},   {"mx", d.mx}, {"my", d.my}, {"Izz", d.Izz}, {"Jzz", d.Jzz}, {"Yv", d.Yv},
-      {"Yr", d.Yr}, {"Nv", d.Nv}, {"Nr", d.Nr}, {"Ydelta", d.Ydelta}, {"Ndelta", d.Ndelta}};
+      {"m", d.m},     {"mx", d.mx},         {"my", d.my},        {"Izz", d.Izz},
+      {"Jzz", d.Jzz}, {"Yv", d.Yv},         {"Yr", d.Yr},        {"Nv", d.Nv},
+      {"Nr", d.Nr},   {"Ydelta", d.Ydelta}, {"Ndelta", d.Ndelta}};
   for (const auto& [field, value] : all) {
     if (!std::isfinite(value)) fail(field, value, "must be finite");
   }

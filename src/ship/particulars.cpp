@@ -33,7 +33,8 @@ void validate(const Particulars& p) {
   require_positive(p, "rudder.area_m2", p.rudder.area_m2);
   require_positive(p, "rudder.height_m", p.rudder.height_m);
   require_positive(p, "rudder.max", p.rudder.max_rad);
-  require(p.rudder.max_rad < 0.5 * units::kPi, p, "rudder.max (rad)", p.rudder.max_rad, "must be < 90°");
+  require(p.rudder.max_rad < 0.5 * units::kPi, p, "rudder.max (rad)", p.rudder.max_rad,
+          "must be < 90°");
   require_positive(p, "rudder.rate", p.rudder.rate_rad_s);
   require_positive(p, "rudder.time_constant_s", p.rudder.time_constant_s);
 }

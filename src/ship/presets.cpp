@@ -24,8 +24,12 @@ Ship make_ship(const Particulars& particulars, DerivativeMethod method, RudderSh
   s.particulars = particulars;
   s.method = method;
   switch (method) {
-    case DerivativeMethod::kijima1990: s.derivatives = kijima1990(particulars); break;
-    case DerivativeMethod::clarke1983: s.derivatives = clarke1983(particulars); break;
+    case DerivativeMethod::kijima1990:
+      s.derivatives = kijima1990(particulars);
+      break;
+    case DerivativeMethod::clarke1983:
+      s.derivatives = clarke1983(particulars);
+      break;
     case DerivativeMethod::explicit_values:
       throw std::invalid_argument("make_ship: explicit derivatives must be given, not computed");
   }
@@ -42,7 +46,8 @@ void complete_ship(Ship& s, RudderShare share) {
   validate(s.propulsion, p.name);
   const OperatingPoint op = straight_operating_point(p, s.propulsion, s.surge, p.design_speed_mps);
   if (!(op.revolutions_rps > 0.0) || !std::isfinite(op.rudder_inflow_mps)) {
-    throw std::invalid_argument("ship '" + p.name + "': no propeller revolutions hold the design speed " +
+    throw std::invalid_argument("ship '" + p.name +
+                                "': no propeller revolutions hold the design speed " +
                                 "(check propulsion.kt0..kt2 and surge.R0)");
   }
   const double ratio = op.rudder_inflow_mps / p.design_speed_mps;
@@ -58,8 +63,9 @@ void complete_ship(Ship& s, RudderShare share) {
   d.Yr -= d.rudder.Yr;
   d.Nv -= d.rudder.Nv;
   d.Nr -= d.rudder.Nr;
-  d.rudder = share == RudderShare::with_rudder ? rudder_damping(d.Ydelta, d.Ndelta, s.propulsion, s.rudder_inflow_ratio)
-                                               : RudderDamping{};
+  d.rudder = share == RudderShare::with_rudder
+                 ? rudder_damping(d.Ydelta, d.Ndelta, s.propulsion, s.rudder_inflow_ratio)
+                 : RudderDamping{};
   d.Yv += d.rudder.Yv;
   d.Yr += d.rudder.Yr;
   d.Nv += d.rudder.Nv;
@@ -82,19 +88,22 @@ void validate_rudder_sign(const Ship& s) {
         ", derivatives.Ndelta = " + std::to_string(d.Ndelta) +
         ": a positive rudder angle would turn this ship to port; the documented convention (MMG, "
         "DESIGN.md §6) is that δ > 0 turns the ship to starboard, so a normal stern rudder has "
-        "Ydelta < 0 and Ndelta > 0 (derivatives written in the other sign convention must be converted)");
+        "Ydelta < 0 and Ndelta > 0 (derivatives written in the other sign convention must be "
+        "converted)");
   }
 }
 
-std::vector<std::string> preset_names() { return {"esso-osaka", "esso-osaka-crane1979"}; }
+std::vector<std::string> preset_names() {
+  return {"esso-osaka", "esso-osaka-crane1979"};
+}
 
 Ship preset(const std::string& name) {
   if (name == "esso-osaka") {
     // The paper's Table 1 (the Van Berlekom & Goddard 1972 tanker particulars, DESIGN.md §5.8).
     // Table 1 lacks the rudder: area from Crane (1979) trials ship, 119.8 m² (estimate); height
     // 0.76 d, the KVLCC2 ratio H_R/d = 15.8/20.8 (Yasukawa & Yoshimura 2015) (estimate).
-    Particulars p{"esso-osaka", 304.8, 47.17, 18.46, 220000.0, 0.83, 16.0 * kKnot,
-                  paper_gear(119.8, 0.76 * 18.46)};
+    Particulars p{"esso-osaka", 304.8, 47.17,        18.46,
+                  220000.0,     0.83,  16.0 * kKnot, paper_gear(119.8, 0.76 * 18.46)};
     Ship s = make_ship(p, DerivativeMethod::kijima1990);
     s.estimated.insert(s.estimated.begin(), {"rudder.area_m2 = 119.8 (Crane 1979 trials ship)",
                                              "rudder.height_m = 0.76 d (KVLCC2 ratio)"});
@@ -104,10 +113,11 @@ Ship preset(const std::string& name) {
     // Crane (1979) full-scale trials ship: L 325 m, B 53 m, d 21.73 m, C_b 0.831, A_R 119.8 m².
     // ∇ = C_b L B d; 16 kn approach speed as in the paper; rudder height 0.76 d (estimate).
     const double L = 325.0, B = 53.0, d = 21.73, cb = 0.831;
-    Particulars p{"esso-osaka-crane1979", L, B, d, cb * L * B * d, cb, 16.0 * kKnot,
+    Particulars p{"esso-osaka-crane1979",     L, B, d, cb * L * B * d, cb, 16.0 * kKnot,
                   paper_gear(119.8, 0.76 * d)};
     Ship s = make_ship(p, DerivativeMethod::kijima1990);
-    s.estimated.insert(s.estimated.begin(), {"displacement_m3 = C_b L B d", "rudder.height_m = 0.76 d (KVLCC2 ratio)"});
+    s.estimated.insert(s.estimated.begin(),
+                       {"displacement_m3 = C_b L B d", "rudder.height_m = 0.76 d (KVLCC2 ratio)"});
     return s;
   }
   std::string names;

@@ -10,11 +10,11 @@ namespace {
 
 // KVLCC2 tank-test values (Yasukawa & Yoshimura 2015, Table 3), used as the estimates for a
 // full-form single-screw ship that has no propulsion data of its own.
-constexpr double kDiameterOverDraft = 9.86 / 20.8;   // D_P / d
-constexpr double kThrustOverWake = 0.220 / 0.40;     // t_P / w_P0
+constexpr double kDiameterOverDraft = 9.86 / 20.8;  // D_P / d
+constexpr double kThrustOverWake = 0.220 / 0.40;    // t_P / w_P0
 constexpr double kKt0 = 0.2931, kKt1 = -0.2753, kKt2 = -0.1385;
 constexpr double kEpsilon = 1.09, kKappa = 0.50, kRudderDrag_tR = 0.387, kHullRudder_aH = 0.312;
-constexpr double kGammaR = 0.5 * (0.395 + 0.640);    // the mean of YY2015's two sides
+constexpr double kGammaR = 0.5 * (0.395 + 0.640);  // the mean of YY2015's two sides
 constexpr double kLeverR = -0.710;
 constexpr double kFormFactor = 1.2;  // 1 + k (Holtrop & Mennen 1982: 1.1-1.3 for full hulls)
 
@@ -59,7 +59,9 @@ Propulsion estimated_propulsion(const Particulars& p, std::vector<std::string>* 
     estimated->push_back("propulsion.diameter_m = 0.474 d (KVLCC2 ratio)");
     estimated->push_back("propulsion.wake_fraction = 0.5 C_b - 0.05 (Taylor 1910)");
     estimated->push_back("propulsion.thrust_deduction = 0.55 w_P0 (KVLCC2 ratio)");
-    estimated->push_back("propulsion K_T(J), epsilon, kappa, t_R, a_H, gamma_R, l_R: KVLCC2 (Yasukawa & Yoshimura 2015)");
+    estimated->push_back(
+        "propulsion K_T(J), epsilon, kappa, t_R, a_H, gamma_R, l_R: KVLCC2 (Yasukawa & Yoshimura "
+        "2015)");
   }
   return q;
 }
@@ -69,28 +71,33 @@ double rudder_inflow_mps(const Particulars& p, const Propulsion& q, double u, do
   const double D = q.diameter_m;
   const double J = n > 0.0 ? ua / (n * D) : 0.0;
   const double kt = q.kt0 + q.kt1 * J + q.kt2 * J * J;
-  const double slip = std::sqrt(std::max(0.0, ua * ua + 8.0 * kt * n * n * D * D / units::kPi));  // actuator disc
+  const double slip =
+      std::sqrt(std::max(0.0, ua * ua + 8.0 * kt * n * n * D * D / units::kPi));  // actuator disc
   const double eta = D / p.rudder.height_m;
   const double with_slip = ua + q.slipstream_factor * (slip - ua);
   return q.rudder_wake_ratio * std::sqrt(eta * with_slip * with_slip + (1.0 - eta) * ua * ua);
 }
 
-OperatingPoint straight_operating_point(const Particulars& p, const Propulsion& q, const SurgeDerivatives& s,
-                                        double u) {
+OperatingPoint straight_operating_point(const Particulars& p, const Propulsion& q,
+                                        const SurgeDerivatives& s, double u) {
   const double rho = kSeaWaterDensity, D = q.diameter_m;
-  const double thrust = s.R0 * 0.5 * rho * p.length_m * p.draft_m * u * u / (1.0 - q.thrust_deduction);
+  const double thrust =
+      s.R0 * 0.5 * rho * p.length_m * p.draft_m * u * u / (1.0 - q.thrust_deduction);
   const double ua = u * (1.0 - q.wake_fraction);
   // ρ D⁴ (k0 n² + k1 (u_a/D) n + k2 (u_a/D)²) = T, a quadratic in n; the larger root.
-  const double a = q.kt0, b = q.kt1 * ua / D, c = q.kt2 * ua * ua / (D * D) - thrust / (rho * std::pow(D, 4));
+  const double a = q.kt0, b = q.kt1 * ua / D,
+               c = q.kt2 * ua * ua / (D * D) - thrust / (rho * std::pow(D, 4));
   OperatingPoint op;
   op.revolutions_rps = (-b + std::sqrt(std::max(0.0, b * b - 4.0 * a * c))) / (2.0 * a);
   op.advance_ratio = op.revolutions_rps > 0.0 ? ua / (op.revolutions_rps * D) : 0.0;
-  op.thrust_coefficient = q.kt0 + q.kt1 * op.advance_ratio + q.kt2 * op.advance_ratio * op.advance_ratio;
+  op.thrust_coefficient =
+      q.kt0 + q.kt1 * op.advance_ratio + q.kt2 * op.advance_ratio * op.advance_ratio;
   op.rudder_inflow_mps = rudder_inflow_mps(p, q, u, op.revolutions_rps);
   return op;
 }
 
-RudderDamping rudder_damping(double Ydelta, double Ndelta, const Propulsion& q, double inflow_ratio) {
+RudderDamping rudder_damping(double Ydelta, double Ndelta, const Propulsion& q,
+                             double inflow_ratio) {
   RudderDamping r;
   const double g = q.flow_straightening / inflow_ratio;  // γ_R U / u_R
   r.Yv = Ydelta * g;
@@ -103,22 +110,24 @@ RudderDamping rudder_damping(double Ydelta, double Ndelta, const Propulsion& q, 
 void validate(const Propulsion& q, const std::string& ship_name) {
   const auto check = [&](const char* field, double value, bool ok, const char* rule) {
     if (!std::isfinite(value) || !ok) {
-      throw std::invalid_argument("ship '" + ship_name + "': propulsion." + field + " = " + std::to_string(value) +
-                                  " is invalid (" + rule + ")");
+      throw std::invalid_argument("ship '" + ship_name + "': propulsion." + field + " = " +
+                                  std::to_string(value) + " is invalid (" + rule + ")");
     }
   };
   check("diameter_m", q.diameter_m, q.diameter_m > 0.0, "must be > 0");
-  check("wake_fraction", q.wake_fraction, q.wake_fraction >= 0.0 && q.wake_fraction < 1.0, "must be in [0, 1)");
-  check("thrust_deduction", q.thrust_deduction, q.thrust_deduction >= 0.0 && q.thrust_deduction < 1.0,
+  check("wake_fraction", q.wake_fraction, q.wake_fraction >= 0.0 && q.wake_fraction < 1.0,
         "must be in [0, 1)");
+  check("thrust_deduction", q.thrust_deduction,
+        q.thrust_deduction >= 0.0 && q.thrust_deduction < 1.0, "must be in [0, 1)");
   check("kt0", q.kt0, q.kt0 > 0.0, "the bollard thrust coefficient must be > 0");
   check("kt1", q.kt1, true, "must be finite");
   check("kt2", q.kt2, true, "must be finite");
   check("rudder_wake_ratio", q.rudder_wake_ratio, q.rudder_wake_ratio > 0.0, "must be > 0");
   check("slipstream_factor", q.slipstream_factor, q.slipstream_factor >= 0.0, "must be >= 0");
-  check("rudder_drag_deduction", q.rudder_drag_deduction, q.rudder_drag_deduction >= 0.0 && q.rudder_drag_deduction < 1.0,
-        "must be in [0, 1)");
-  check("hull_rudder_interaction", q.hull_rudder_interaction, q.hull_rudder_interaction > -1.0, "must be > -1");
+  check("rudder_drag_deduction", q.rudder_drag_deduction,
+        q.rudder_drag_deduction >= 0.0 && q.rudder_drag_deduction < 1.0, "must be in [0, 1)");
+  check("hull_rudder_interaction", q.hull_rudder_interaction, q.hull_rudder_interaction > -1.0,
+        "must be > -1");
   check("flow_straightening", q.flow_straightening, q.flow_straightening >= 0.0, "must be >= 0");
   check("rudder_lever", q.rudder_lever, true, "must be finite");
 }

@@ -13,7 +13,8 @@ double deadline_for(const world::Scenario& sc, double planning_s) {
 }
 
 FinalRoute plan_final_route(world::Scenario scenario, double deadline_s) {
-  if (!(deadline_s > 0.0)) throw std::invalid_argument("plan_final_route: the deadline must be > 0 s");
+  if (!(deadline_s > 0.0))
+    throw std::invalid_argument("plan_final_route: the deadline must be > 0 s");
   world::require_valid(scenario);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
@@ -28,11 +29,13 @@ FinalRoute plan_final_route(world::Scenario scenario, double deadline_s) {
   out.world = std::make_shared<const world::World>(std::move(checked));
   if (out.plan.has_route() && smoothing_on) {
     out.smoothing = smooth(*out.world, out.plan.trajectory);
-    if (out.smoothing.status == SmoothStatus::skipped) out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
+    if (out.smoothing.status == SmoothStatus::skipped)
+      out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
   } else {
     out.smoothing.trajectory = out.plan.trajectory;
     out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
-    out.smoothing.rudder_reversals_before = out.smoothing.rudder_reversals_after = plan::rudder_reversals(out.plan.trajectory);
+    out.smoothing.rudder_reversals_before = out.smoothing.rudder_reversals_after =
+        plan::rudder_reversals(out.plan.trajectory);
   }
   return out;
 }

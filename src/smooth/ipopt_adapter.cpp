@@ -15,7 +15,8 @@ class Adapter : public Ipopt::TNLP {
  public:
   Adapter(const NlpEvaluator& nlp, const IpoptSettings& s) : nlp_(nlp), settings_(s) {}
 
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
     n = nlp_.variables();
     m = nlp_.constraints();
     nnz_jac = nlp_.jacobian_nonzeros();
@@ -23,7 +24,8 @@ class Adapter : public Ipopt::TNLP {
     style = C_STYLE;
     return true;
   }
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     std::vector<double> xl, xu, gl, gu;
     nlp_.bounds(&xl, &xu, &gl, &gu);
     std::copy(xl.begin(), xl.end(), x_l);
@@ -32,8 +34,8 @@ class Adapter : public Ipopt::TNLP {
     std::copy(gu.begin(), gu.end(), g_u);
     return static_cast<Index>(xl.size()) == n && static_cast<Index>(gl.size()) == m;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
-                          Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
     if (!init_x || init_z || init_lambda) return false;
     const std::vector<double> x0 = nlp_.starting_point();
     std::copy(x0.begin(), x0.end(), x);
@@ -60,7 +62,8 @@ class Adapter : public Ipopt::TNLP {
     nlp_.constraint_values(x, g);
     return true;
   }
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* rows, Index* cols, Number* values) override {
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index nele, Index* rows, Index* cols,
+                  Number* values) override {
     if (values == nullptr) {
       for (Index e = 0; e < nele; ++e) {
         rows[e] = nlp_.jacobian_rows()[static_cast<std::size_t>(e)];
@@ -71,8 +74,8 @@ class Adapter : public Ipopt::TNLP {
     }
     return true;
   }
-  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool, Index nele, Index* rows,
-              Index* cols, Number* values) override {
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index, const Number* lambda, bool,
+              Index nele, Index* rows, Index* cols, Number* values) override {
     if (values == nullptr) {
       for (Index e = 0; e < nele; ++e) {
         rows[e] = nlp_.hessian_rows()[static_cast<std::size_t>(e)];
@@ -83,14 +86,14 @@ class Adapter : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     x_.assign(x, x + n);
     objective_ = obj;
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number,
-                             Number, Number, Index, const Ipopt::IpoptData*,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
+                             Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     return std::chrono::steady_clock::now() < settings_.deadline;  // false stops Ipopt
@@ -107,22 +110,38 @@ class Adapter : public Ipopt::TNLP {
 
 const char* to_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "solve_succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved_to_acceptable_level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible_problem_detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search_direction_becomes_too_small";
-    case Ipopt::Diverging_Iterates: return "diverging_iterates";
-    case Ipopt::User_Requested_Stop: return "stopped_at_deadline";
-    case Ipopt::Feasible_Point_Found: return "feasible_point_found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum_iterations_exceeded";
-    case Ipopt::Restoration_Failed: return "restoration_failed";
-    case Ipopt::Error_In_Step_Computation: return "error_in_step_computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "maximum_cputime_exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not_enough_degrees_of_freedom";
-    case Ipopt::Invalid_Problem_Definition: return "invalid_problem_definition";
-    case Ipopt::Invalid_Option: return "invalid_option";
-    case Ipopt::Invalid_Number_Detected: return "invalid_number_detected";
-    default: return "internal_error";
+    case Ipopt::Solve_Succeeded:
+      return "solve_succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "solved_to_acceptable_level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible_problem_detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "search_direction_becomes_too_small";
+    case Ipopt::Diverging_Iterates:
+      return "diverging_iterates";
+    case Ipopt::User_Requested_Stop:
+      return "stopped_at_deadline";
+    case Ipopt::Feasible_Point_Found:
+      return "feasible_point_found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "maximum_iterations_exceeded";
+    case Ipopt::Restoration_Failed:
+      return "restoration_failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "error_in_step_computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "maximum_cputime_exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "not_enough_degrees_of_freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "invalid_problem_definition";
+    case Ipopt::Invalid_Option:
+      return "invalid_option";
+    case Ipopt::Invalid_Number_Detected:
+      return "invalid_number_detected";
+    default:
+      return "internal_error";
   }
 }
 
@@ -152,11 +171,13 @@ IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
   // all 8 agreed to the bit. Determinism is a requirement (issue #9), so AMD.
   app->Options()->SetIntegerValue("mumps_pivot_order", 0);
   IpoptOutcome out;
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {  // "": never read an ipopt.opt from the working directory
+  if (app->Initialize("") !=
+      Ipopt::Solve_Succeeded) {  // "": never read an ipopt.opt from the working directory
     out.status = "initialisation_failed";
     return out;
   }
-  const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(adapter)));
+  const Ipopt::ApplicationReturnStatus st =
+      app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(adapter)));
   out.status = to_text(st);
   out.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
   out.iterations = adapter->iterations_;

@@ -21,7 +21,7 @@ struct IpoptOutcome {
   std::string status;      ///< Ipopt's ApplicationReturnStatus, as text
   int iterations = 0;
   double objective = 0.0;
-  std::vector<double> x;   ///< the last iterate (empty if Ipopt never evaluated one)
+  std::vector<double> x;  ///< the last iterate (empty if Ipopt never evaluated one)
 };
 
 IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings);

@@ -166,11 +166,13 @@ template <int N, int Offset, int M>
 Jet2<N> embed(const Jet2<M>& a) {
   static_assert(Offset + M <= N, "embedding out of range");
   Jet2<N> o(a.v);
-  for (int i = 0; i < M; ++i) o.g[static_cast<std::size_t>(i + Offset)] = a.g[static_cast<std::size_t>(i)];
+  for (int i = 0; i < M; ++i)
+    o.g[static_cast<std::size_t>(i + Offset)] = a.g[static_cast<std::size_t>(i)];
   std::size_t k = 0;
   for (int i = 0; i < M; ++i) {
     const int I = i + Offset;
-    for (int j = 0; j <= i; ++j, ++k) o.h[static_cast<std::size_t>(I * (I + 1) / 2 + j + Offset)] = a.h[k];
+    for (int j = 0; j <= i; ++j, ++k)
+      o.h[static_cast<std::size_t>(I * (I + 1) / 2 + j + Offset)] = a.h[k];
   }
   return o;
 }
@@ -182,8 +184,10 @@ Jet2<N> compose(const Jet2<M>& f, const Jet2<N>* u) {
   Jet2<N> o(f.v);
   for (int a = 0; a < M; ++a) {
     const double fa = f.g[static_cast<std::size_t>(a)];
-    for (int i = 0; i < N; ++i) o.g[static_cast<std::size_t>(i)] += fa * u[a].g[static_cast<std::size_t>(i)];
-    for (int k = 0; k < Jet2<N>::kTri; ++k) o.h[static_cast<std::size_t>(k)] += fa * u[a].h[static_cast<std::size_t>(k)];
+    for (int i = 0; i < N; ++i)
+      o.g[static_cast<std::size_t>(i)] += fa * u[a].g[static_cast<std::size_t>(i)];
+    for (int k = 0; k < Jet2<N>::kTri; ++k)
+      o.h[static_cast<std::size_t>(k)] += fa * u[a].h[static_cast<std::size_t>(k)];
   }
   for (int a = 0; a < M; ++a) {
     for (int b = 0; b < M; ++b) {
@@ -201,8 +205,12 @@ Jet2<N> compose(const Jet2<M>& f, const Jet2<N>* u) {
 }
 
 /// The smoother's lift: dynamics jets over (ψ, v, r, δ, u, δc, h) into jets over (x, y, ψ, ..., h).
-inline Jet2<9> lift(const Jet2<7>& a) { return embed<9, 2>(a); }
-inline double lift(double a) { return a; }
+inline Jet2<9> lift(const Jet2<7>& a) {
+  return embed<9, 2>(a);
+}
+inline double lift(double a) {
+  return a;
+}
 
 /// g(a) for a scalar function given by its value and first two derivatives at a's value: the
 /// chain rule for jets, the value itself for doubles.
@@ -210,12 +218,16 @@ template <int N>
 Jet2<N> apply(const Jet2<N>& a, double f, double d1, double d2) {
   return detail::chain(a, f, d1, d2);
 }
-inline double apply(double /*a*/, double f, double /*d1*/, double /*d2*/) { return f; }
+inline double apply(double /*a*/, double f, double /*d1*/, double /*d2*/) {
+  return f;
+}
 
 template <int N>
 double value_of(const Jet2<N>& a) {
   return a.v;
 }
-inline double value_of(double a) { return a; }
+inline double value_of(double a) {
+  return a;
+}
 
 }  // namespace dqsd::smooth

@@ -56,7 +56,9 @@ NlpEvaluator::NlpEvaluator(const SmoothingProblem& problem) : P_(problem) {
   for (int k = 0; k < N; ++k) {
     std::size_t e = 0;
     for (int a = 0; a < kIntervalInputs; ++a) {
-      for (int b = 0; b <= a; ++b, ++e) hess_slot_[static_cast<std::size_t>(k)][e] = slot_of(global_of_local(k, a), global_of_local(k, b));
+      for (int b = 0; b <= a; ++b, ++e)
+        hess_slot_[static_cast<std::size_t>(k)][e] =
+            slot_of(global_of_local(k, a), global_of_local(k, b));
     }
   }
   goal_slot_x_ = slot_of(state_index(N, 0), state_index(N, 0));
@@ -70,8 +72,8 @@ NlpEvaluator::NlpEvaluator(const SmoothingProblem& problem) : P_(problem) {
   jet_offset_.push_back(offset);
 }
 
-void NlpEvaluator::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, std::vector<double>* g_lo,
-                          std::vector<double>* g_hi) const {
+void NlpEvaluator::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi,
+                          std::vector<double>* g_lo, std::vector<double>* g_hi) const {
   const int N = P_.intervals;
   x_lo->assign(static_cast<std::size_t>(n_), -1e20);
   x_hi->assign(static_cast<std::size_t>(n_), 1e20);
@@ -81,7 +83,9 @@ void NlpEvaluator::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, 
     const auto ku = static_cast<std::size_t>(k);
     if (k == 0) {
       for (int j = 0; j < kStateSize; ++j) {
-        (*x_lo)[static_cast<std::size_t>(state_index(0, j))] = (*x_hi)[static_cast<std::size_t>(state_index(0, j))] = P_.knots[0][static_cast<std::size_t>(j)];
+        (*x_lo)[static_cast<std::size_t>(state_index(0, j))] =
+            (*x_hi)[static_cast<std::size_t>(state_index(0, j))] =
+                P_.knots[0][static_cast<std::size_t>(j)];
       }
     } else {
       (*x_lo)[static_cast<std::size_t>(state_index(k, 0))] = P_.box_lo_W[ku].x();
@@ -90,7 +94,8 @@ void NlpEvaluator::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, 
       (*x_hi)[static_cast<std::size_t>(state_index(k, 1))] = P_.box_hi_W[ku].y();
       (*x_lo)[static_cast<std::size_t>(state_index(k, kRudder))] = -P_.max_rudder_rad;
       (*x_hi)[static_cast<std::size_t>(state_index(k, kRudder))] = P_.max_rudder_rad;
-      (*x_lo)[static_cast<std::size_t>(state_index(k, kSurge))] = 0.05 * P_.speed_mps;  // ahead, never astern
+      (*x_lo)[static_cast<std::size_t>(state_index(k, kSurge))] =
+          0.05 * P_.speed_mps;  // ahead, never astern
       (*x_hi)[static_cast<std::size_t>(state_index(k, kSurge))] = 2.0 * P_.speed_mps;
     }
     if (k < N) {
@@ -118,9 +123,11 @@ std::vector<double> NlpEvaluator::starting_point() const {
   x[0] = P_.h0_s;
   for (int k = 0; k <= P_.intervals; ++k) {
     for (int j = 0; j < kStateSize; ++j) {
-      x[static_cast<std::size_t>(state_index(k, j))] = P_.knots[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)];
+      x[static_cast<std::size_t>(state_index(k, j))] =
+          P_.knots[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)];
     }
-    if (k < P_.intervals) x[static_cast<std::size_t>(order_index(k))] = P_.orders[static_cast<std::size_t>(k)];
+    if (k < P_.intervals)
+      x[static_cast<std::size_t>(order_index(k))] = P_.orders[static_cast<std::size_t>(k)];
   }
   return x;
 }
@@ -182,8 +189,10 @@ void NlpEvaluator::objective_gradient(const double* x, double* grad) const {
   std::fill(grad, grad + n_, 0.0);
   const auto& js = jets(x);
   for (int k = 0; k < P_.intervals; ++k) {
-    const J& cost = js[static_cast<std::size_t>(jet_offset_[static_cast<std::size_t>(k)] + kStateSize)];
-    for (int i = 0; i < kIntervalInputs; ++i) grad[global_of_local(k, i)] += cost.g[static_cast<std::size_t>(i)];
+    const J& cost =
+        js[static_cast<std::size_t>(jet_offset_[static_cast<std::size_t>(k)] + kStateSize)];
+    for (int i = 0; i < kIntervalInputs; ++i)
+      grad[global_of_local(k, i)] += cost.g[static_cast<std::size_t>(i)];
   }
 }
 
@@ -200,14 +209,16 @@ void NlpEvaluator::jacobian_values(const double* x, double* values) const {
     values[e++] = 1.0;
     values[e++] = -1.0;
     for (int p = 0, np = P_.plane_count(k); p < np; ++p) {
-      for (int i = 0; i < kIntervalInputs; ++i) values[e++] = out[kStateSize + 1 + p].g[static_cast<std::size_t>(i)];
+      for (int i = 0; i < kIntervalInputs; ++i)
+        values[e++] = out[kStateSize + 1 + p].g[static_cast<std::size_t>(i)];
     }
   }
   values[e++] = 2.0 * (x[state_index(N, 0)] - P_.goal_W.x());
   values[e++] = 2.0 * (x[state_index(N, 1)] - P_.goal_W.y());
 }
 
-void NlpEvaluator::hessian_values(const double* x, double sigma, const double* lambda, double* values) const {
+void NlpEvaluator::hessian_values(const double* x, double sigma, const double* lambda,
+                                  double* values) const {
   std::fill(values, values + hess_row_.size(), 0.0);
   const auto& js = jets(x);
   for (int k = 0; k < P_.intervals; ++k) {
@@ -220,7 +231,8 @@ void NlpEvaluator::hessian_values(const double* x, double sigma, const double* l
     };
     for (int j = 0; j < kStateSize; ++j) add(out[j], lambda[r + j]);
     add(out[kStateSize], sigma);
-    for (int p = 0, np = P_.plane_count(k); p < np; ++p) add(out[kStateSize + 1 + p], lambda[r + kStateSize + 1 + p]);
+    for (int p = 0, np = P_.plane_count(k); p < np; ++p)
+      add(out[kStateSize + 1 + p], lambda[r + kStateSize + 1 + p]);
     const auto& slots = hess_slot_[static_cast<std::size_t>(k)];
     for (std::size_t e = 0; e < h.size(); ++e) values[slots[e]] += h[e];
   }
@@ -228,13 +240,15 @@ void NlpEvaluator::hessian_values(const double* x, double sigma, const double* l
   values[goal_slot_y_] += 2.0 * lambda[m_ - 1];
 }
 
-void NlpEvaluator::scaling(double* objective, std::vector<double>* x_scale, std::vector<double>* g_scale) const {
+void NlpEvaluator::scaling(double* objective, std::vector<double>* x_scale,
+                           std::vector<double>* g_scale) const {
   const double L = P_.length_m, U = P_.speed_mps;
   const double state[kStateSize] = {1.0 / L, 1.0 / L, 1.0, 1.0 / U, L / U, 1.0, 1.0 / U};
   x_scale->assign(static_cast<std::size_t>(n_), 1.0);
   (*x_scale)[0] = 1.0 / P_.h0_s;
   for (int k = 0; k <= P_.intervals; ++k) {
-    for (int j = 0; j < kStateSize; ++j) (*x_scale)[static_cast<std::size_t>(state_index(k, j))] = state[j];
+    for (int j = 0; j < kStateSize; ++j)
+      (*x_scale)[static_cast<std::size_t>(state_index(k, j))] = state[j];
   }
   g_scale->assign(static_cast<std::size_t>(m_), 1.0 / L);  // half-planes, in metres
   for (int k = 0; k < P_.intervals; ++k) {
@@ -252,7 +266,8 @@ void NlpEvaluator::unpack(const double* x, std::vector<std::array<double, kState
   orders->assign(static_cast<std::size_t>(P_.intervals), 0.0);
   *h = x[0];
   for (int k = 0; k <= P_.intervals; ++k) {
-    for (int j = 0; j < kStateSize; ++j) (*knots)[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] = x[state_index(k, j)];
+    for (int j = 0; j < kStateSize; ++j)
+      (*knots)[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] = x[state_index(k, j)];
     if (k < P_.intervals) (*orders)[static_cast<std::size_t>(k)] = x[order_index(k)];
   }
 }

@@ -51,8 +51,8 @@ class NlpEvaluator {
               std::vector<double>* orders, double* h) const;
 
  private:
-  using J = Jet2<kIntervalInputs>;   // outputs: over (x, y, ψ, v, r, δ, u, δc, h) of the interval
-  using JD = Jet2<kDynamicInputs>;   // the dynamics: over (ψ, v, r, δ, u, δc, h)
+  using J = Jet2<kIntervalInputs>;  // outputs: over (x, y, ψ, v, r, δ, u, δc, h) of the interval
+  using JD = Jet2<kDynamicInputs>;  // the dynamics: over (ψ, v, r, δ, u, δc, h)
   const SmoothingProblem& P_;
   int n_ = 0, m_ = 0;
   std::vector<int> row_of_interval_;  // first constraint row of interval k

@@ -1,13 +1,12 @@
 #include "dqsd/smooth/smoother.hpp"
 
-#include "dqsd/colregs/evaluation.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -18,11 +17,16 @@ namespace dqsd::smooth {
 
 const char* to_string(SmoothStatus s) {
   switch (s) {
-    case SmoothStatus::smoothed: return "smoothed";
-    case SmoothStatus::not_better: return "not_better";
-    case SmoothStatus::solver_failed: return "solver_failed";
-    case SmoothStatus::check_failed: return "check_failed";
-    case SmoothStatus::skipped: return "skipped";
+    case SmoothStatus::smoothed:
+      return "smoothed";
+    case SmoothStatus::not_better:
+      return "not_better";
+    case SmoothStatus::solver_failed:
+      return "solver_failed";
+    case SmoothStatus::check_failed:
+      return "check_failed";
+    case SmoothStatus::skipped:
+      return "skipped";
   }
   return "unknown";
 }
@@ -39,7 +43,8 @@ State7 pack(const motion::ShipState& s) {
 std::vector<plan::ControlSegment> controls_of(const plan::Trajectory& t) {
   std::vector<plan::ControlSegment> c;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    c.push_back({t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s, std::nullopt, std::nullopt});
+    c.push_back(
+        {t[i].rudder_order_rad, t[i + 1].state.t_s - t[i].state.t_s, std::nullopt, std::nullopt});
   }
   return c;
 }
@@ -64,7 +69,8 @@ std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route) {
 
 /// The state at time t by linear interpolation (clamped to the ends).
 State7 state_at(const std::vector<motion::ShipState>& s, double t) {
-  const auto it = std::lower_bound(s.begin(), s.end(), t, [](const motion::ShipState& a, double x) { return a.t_s < x; });
+  const auto it = std::lower_bound(s.begin(), s.end(), t,
+                                   [](const motion::ShipState& a, double x) { return a.t_s < x; });
   if (it == s.begin()) return pack(s.front());
   if (it == s.end()) return pack(s.back());
   const motion::ShipState& a = *(it - 1);
@@ -102,7 +108,8 @@ Eigen::Vector2d to_body(const Eigen::Vector2d& origin_W, double psi, const Eigen
   const double c = std::cos(psi), s = std::sin(psi);
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
-Eigen::Vector2d to_world_point(const Eigen::Vector2d& origin_W, double psi, const Eigen::Vector2d& q_B) {
+Eigen::Vector2d to_world_point(const Eigen::Vector2d& origin_W, double psi,
+                               const Eigen::Vector2d& q_B) {
   const double c = std::cos(psi), s = std::sin(psi);
   return origin_W + Eigen::Vector2d(c * q_B.x() - s * q_B.y(), s * q_B.x() + c * q_B.y());
 }
@@ -142,7 +149,9 @@ Eigen::Vector2d centroid(const domain::Polygon& p) {
 HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
   const Closest c = closest_points(hull_W, obstacle_W);
   HalfPlane hp;
-  Eigen::Vector2d n = c.distance_m > 1e-6 ? Eigen::Vector2d(c.on_a - c.on_b) : Eigen::Vector2d(centroid(hull_W) - centroid(obstacle_W));
+  Eigen::Vector2d n = c.distance_m > 1e-6
+                          ? Eigen::Vector2d(c.on_a - c.on_b)
+                          : Eigen::Vector2d(centroid(hull_W) - centroid(obstacle_W));
   hp.n_W = n.normalized();
   hp.b_m = -std::numeric_limits<double>::infinity();
   for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
@@ -155,7 +164,8 @@ HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacl
 struct RudderFit {
   domain::Radii base, slope;
 };
-RudderFit fit_rudder(const world::World& w, const world::OwnPose& pose, double small_rudder, double max_rudder) {
+RudderFit fit_rudder(const world::World& w, const world::OwnPose& pose, double small_rudder,
+                     double max_rudder) {
   // The objective's δ₀ is the navigator's evasive rudder (plan/objective.hpp, DESIGN.md §5.5),
   // not the order of the moment: both ends of the fit take it, so the slopes come out zero and
   // the NLP's domains are the re-check's. (The fit stays for a δ₀ schedule that may vary.)
@@ -204,7 +214,8 @@ constexpr double kMinTrustOverL = 0.1;
 /// h may change by this fraction either way: knot k's time moves by at most this times k h.
 constexpr double kTimeShift = 0.3;
 
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                           const Eigen::Vector2d& b) {
   const Eigen::Vector2d e = b - a;
   const double t = std::clamp((p - a).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
   return (p - (a + t * e)).norm();
@@ -215,7 +226,8 @@ struct Settings {
 };
 
 SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
-                               const motion::ShipState& start, const Reference& ref, const Settings& st) {
+                               const motion::ShipState& start, const Reference& ref,
+                               const Settings& st) {
   const world::Scenario& sc = world.scenario();
   const auto& part = sc.own.ship.particulars;
   SmoothingProblem P;
@@ -244,11 +256,13 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
     P.box_lo_W.emplace_back(k[0] - st.trust_m, k[1] - st.trust_m);
     P.box_hi_W.emplace_back(k[0] + st.trust_m, k[1] + st.trust_m);
   }
-  P.sub.assign(static_cast<std::size_t>(P.intervals), std::vector<SubPoint>(static_cast<std::size_t>(P.substeps)));
+  P.sub.assign(static_cast<std::size_t>(P.intervals),
+               std::vector<SubPoint>(static_cast<std::size_t>(P.substeps)));
 
   const auto& coll = world.collision();
   const double own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
-  const double reach = st.trust_m + 0.5 * part.length_m;  // obstacles farther than this cannot be met
+  const double reach =
+      st.trust_m + 0.5 * part.length_m;  // obstacles farther than this cannot be met
   for (int k = 0; k < P.intervals; ++k) {
     // The reference's sub-points: poses of the clear route the round starts from.
     const double order = P.orders[static_cast<std::size_t>(k)];
@@ -275,8 +289,8 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         const world::TargetPose tp = tg.at(t);
         const Eigen::Vector2d v_T = 0.5 * (tg.at(t + 1.0).p_W - tg.at(t - 1.0).p_W);
         const domain::Polygon th = world.target_hull_W(ti, tp);
-        const double gap = distance_to_segment(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) - own_half -
-                           0.5 * std::hypot(tg.length_m, tg.beam_m);
+        const double gap = distance_to_segment(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) -
+                           own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
         if (gap <= reach) {
           HalfPlane hp = separate(hull, th, t);
           hp.b_rate_mps = hp.n_W.dot(v_T);
@@ -286,14 +300,16 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         // Own hull in the target's domain, and the target's hull in the own domain.
         const domain::Qsd theirs = world.target_domain(ti, t);
         const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
-        const double far = std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
-                                     theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
-                                     own.radii().starb_m, own.radii().port_m});
+        const double far =
+            std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
+                      theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
+                      own.radii().starb_m, own.radii().port_m});
         if (gap > kTermGauge * far + st.trust_m) continue;
         // The intruding point is frozen on its own body at the reference's argmin (the intruder's
         // centre if the reference is outside the domain's bounding box).
-        const auto add_term = [&](TermKind kind, const domain::Qsd& q, const domain::Polygon& poly_W,
-                                  const Eigen::Vector2d& frame_p, double frame_psi) {
+        const auto add_term = [&](TermKind kind, const domain::Qsd& q,
+                                  const domain::Polygon& poly_W, const Eigen::Vector2d& frame_p,
+                                  double frame_psi) {
           domain::Polygon poly_B;
           for (const auto& c : poly_W) poly_B.push_back(to_body(frame_p, frame_psi, c));
           Eigen::Vector2d arg = Eigen::Vector2d::Zero();
@@ -302,7 +318,8 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
           if (kind == TermKind::target_in_own) set_rudder_radii(&d, own_fit);
           if (std::isfinite(f)) {
             const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
-            d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W) : to_body(tp.p_W, tp.psi_rad, arg_W);
+            d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W)
+                                                      : to_body(tp.p_W, tp.psi_rad, arg_W);
           }
           d.target_p_W = tp.p_W;
           d.target_v_W = v_T;
@@ -317,16 +334,20 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       // Areas in the own domain: per area, the piece nearest in the gauge.
       const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
       const auto& R = own.radii();
-      const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
-      std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
-      for (std::size_t piece : coll.pieces_near(p - Eigen::Vector2d(far, far), p + Eigen::Vector2d(far, far))) {
+      const double far =
+          kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
+      std::map<std::size_t, std::pair<double, Eigen::Vector2d>>
+          nearest;  // area -> (gauge, point W)
+      for (std::size_t piece :
+           coll.pieces_near(p - Eigen::Vector2d(far, far), p + Eigen::Vector2d(far, far))) {
         domain::Polygon poly_B;
         for (const auto& c : coll.piece(piece)) poly_B.push_back(to_body(p, psi, c));
         Eigen::Vector2d arg = Eigen::Vector2d::Zero();
         const double g = std::pow(world::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
         if (!(g < kTermGauge)) continue;
         auto it = nearest.find(coll.area_of_piece(piece));
-        if (it == nearest.end() || g < it->second.first) nearest[coll.area_of_piece(piece)] = {g, to_world_point(p, psi, arg)};
+        if (it == nearest.end() || g < it->second.first)
+          nearest[coll.area_of_piece(piece)] = {g, to_world_point(p, psi, arg)};
       }
       for (const auto& [area, gp] : nearest) {
         DomainTerm d = domain_term(TermKind::area_in_own, own);
@@ -363,9 +384,12 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     return finish();
   }
   for (const auto& k : route) {
-    if (k.speed_order_mps && std::abs(*k.speed_order_mps - sc.own.speed_mps) > 1e-9 * sc.own.speed_mps) {
+    if (k.speed_order_mps &&
+        std::abs(*k.speed_order_mps - sc.own.speed_mps) > 1e-9 * sc.own.speed_mps) {
       // The NLP's propeller turns at the service revolutions: a route with speed orders is kept.
-      r.diagnostics.push_back("the route gives speed orders; the smoothing NLP has the engine at the service order only, so it is kept as planned");
+      r.diagnostics.push_back(
+          "the route gives speed orders; the smoothing NLP has the engine at the service order "
+          "only, so it is kept as planned");
       return finish();
     }
   }
@@ -385,12 +409,14 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   }
 
   const double T = plan::duration_s(route);
-  const double h_pref = o.knot_spacing_s > 0.0 ? o.knot_spacing_s : 0.5 * part.length_m / start.u_mps;
+  const double h_pref =
+      o.knot_spacing_s > 0.0 ? o.knot_spacing_s : 0.5 * part.length_m / start.u_mps;
   const int N = std::clamp(static_cast<int>(std::ceil(T / h_pref)), 4, o.max_knots);
   Reference ref = resample(route, N);
   Settings st;
   st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : part.length_m;
-  st.margin_m = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * part.length_m);
+  st.margin_m =
+      o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * part.length_m);
   st.substep_s = o.substep_s;
   const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
   IpoptSettings ipopt;
@@ -399,7 +425,8 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   // With an iteration budget for the planner, smoothing too stops on its own counts only, so that
   // the same seed and budget give the same route on any machine (DESIGN.md, determinism).
   if (sc.planner.iterations <= 0) {
-    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_s));
+    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(o.time_s));
   }
 
   double best_cost = before.cost;
@@ -408,7 +435,8 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   // A round is not started unless the last one's duration still fits before the deadline: the
   // overrun is then at most one round's linearisation and re-check (deadline_benchmark).
   Clock::duration last_round{0};
-  for (int round = 0; round < o.rounds && Clock::now() + (round > 0 ? last_round : Clock::duration{0}) < ipopt.deadline;
+  for (int round = 0; round < o.rounds &&
+                      Clock::now() + (round > 0 ? last_round : Clock::duration{0}) < ipopt.deadline;
        ++round) {
     const auto round_start = Clock::now();
     struct RoundClock {
@@ -436,31 +464,38 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     double dev = 0.0;
     std::size_t k = 1;
     for (const auto& p : check.trajectory) {
-      if (k < sol.knots.size() && std::abs(p.state.t_s - (start.t_s + static_cast<double>(k) * sol.h_s)) < 1e-6) {
-        dev = std::max(dev, std::hypot(p.state.x_W_m - sol.knots[k][0], p.state.y_W_m - sol.knots[k][1]));
+      if (k < sol.knots.size() &&
+          std::abs(p.state.t_s - (start.t_s + static_cast<double>(k) * sol.h_s)) < 1e-6) {
+        dev = std::max(
+            dev, std::hypot(p.state.x_W_m - sol.knots[k][0], p.state.y_W_m - sol.knots[k][1]));
         ++k;
       }
     }
-    const std::string round_text = "round " + std::to_string(round + 1) + ": Ipopt " + out.status + " after " +
-                                   std::to_string(out.iterations) + " iterations, " + std::to_string(P.intervals) +
-                                   " knots";
-    if (!out.converged && out.status != "stopped_at_deadline" && out.status != "maximum_iterations_exceeded") {
+    const std::string round_text = "round " + std::to_string(round + 1) + ": Ipopt " + out.status +
+                                   " after " + std::to_string(out.iterations) + " iterations, " +
+                                   std::to_string(P.intervals) + " knots";
+    if (!out.converged && out.status != "stopped_at_deadline" &&
+        out.status != "maximum_iterations_exceeded") {
       r.diagnostics.push_back(round_text);
       failure = SmoothStatus::solver_failed;
       st.trust_m *= 0.5;
       continue;
     }
     if (!check.clear || check.goal_distance_m > 0.0 || dev > max_dev) {
-      r.diagnostics.push_back(round_text + "; re-check failed (" +
-                              (!check.clear ? "touches '" + check.contact_id + "'"
-                                            : check.goal_distance_m > 0.0 ? "misses the goal by " + std::to_string(check.goal_distance_m) + " m"
-                                                                          : "deviates " + std::to_string(dev) + " m") + ")");
+      r.diagnostics.push_back(
+          round_text + "; re-check failed (" +
+          (!check.clear ? "touches '" + check.contact_id + "'"
+           : check.goal_distance_m > 0.0
+               ? "misses the goal by " + std::to_string(check.goal_distance_m) + " m"
+               : "deviates " + std::to_string(dev) + " m") +
+          ")");
       if (!any_accepted) failure = SmoothStatus::check_failed;
       st.trust_m *= 0.5;
       st.margin_m *= 2.0;
       continue;
     }
-    r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " + std::to_string(dev) + " m");
+    r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " +
+                            std::to_string(dev) + " m");
     // A round the route would be worse for in a navigator's eyes is not kept, however cheap; the
     // next one tries closer to the reference (false: the trust region is used up, stop).
     const auto not_kept = [&](const std::string& why) {
@@ -469,17 +504,22 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       st.trust_m *= 0.5;
       return st.trust_m >= kMinTrustOverL * part.length_m;
     };
-    // Weaving: a round that adds course reversals to the route it started from (plan/route_quality).
+    // Weaving: a round that adds course reversals to the route it started from
+    // (plan/route_quality).
     const int reversals = plan::route_quality(check.trajectory, part.length_m).course_reversals;
     if (reversals > input_reversals) {
-      if (!not_kept(std::to_string(reversals) + " course reversals, the route had " + std::to_string(input_reversals))) break;
+      if (!not_kept(std::to_string(reversals) + " course reversals, the route had " +
+                    std::to_string(input_reversals)))
+        break;
       continue;
     }
     // A broken rule the route kept: the NLP models the domains, not the COLREGs terms, so the
     // evaluation (colregs/evaluation) is the judge.
     const int violations = colregs::evaluate(sc, plan::states_of(check.trajectory)).violations;
     if (violations > input_violations) {
-      if (!not_kept(std::to_string(violations) + " COLREGs violations, the route had " + std::to_string(input_violations))) break;
+      if (!not_kept(std::to_string(violations) + " COLREGs violations, the route had " +
+                    std::to_string(input_violations)))
+        break;
       continue;
     }
     if (check.cost >= best_cost) {

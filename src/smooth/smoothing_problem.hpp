@@ -30,12 +30,13 @@
 
 namespace dqsd::smooth {
 
-constexpr int kStateSize = 7;    // x, y, ψ, v, r, δ, u
+constexpr int kStateSize = 7;       // x, y, ψ, v, r, δ, u
 constexpr int kIntervalInputs = 9;  // s_k, δc_k, h
 constexpr int kDynamicInputs = 7;   // ψ_k, v_k, r_k, δ_k, u_k, δc_k, h (not x_k, y_k)
 constexpr int kRudder = 5;          // δ's index in the state
 constexpr int kSurge = 6;           // u's index in the state
-constexpr int kKnotSize = kStateSize + 1;  // a knot's variables: the state and the order held after it
+constexpr int kKnotSize =
+    kStateSize + 1;  // a knot's variables: the state and the order held after it
 
 /// |a| made smooth: sqrt(a² + ε²), never below |a| (so the hull support stays conservative).
 constexpr double kSmoothAbsEpsilon = 1e-3;
@@ -45,8 +46,8 @@ constexpr double kSmoothHingeEpsilon = 0.02;
 /// One half-plane constraint at a sub-point.
 struct HalfPlane {
   Eigen::Vector2d n_W = Eigen::Vector2d::UnitX();  ///< unit normal, pointing away from the obstacle
-  double b_m = 0.0;        ///< support of the obstacle along n at t_ref
-  double b_rate_mps = 0.0; ///< n · the target's velocity (0 for land)
+  double b_m = 0.0;                                ///< support of the obstacle along n at t_ref
+  double b_rate_mps = 0.0;                         ///< n · the target's velocity (0 for land)
   double t_ref_s = 0.0;
 };
 
@@ -84,14 +85,15 @@ struct SmoothingProblem {
   int intervals = 0;  ///< N
   int substeps = 1;   ///< m RK4 steps per interval
   double margin_m = 0.0;
-  double small_rudder_rad = 5.0 * M_PI / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
+  double small_rudder_rad =
+      5.0 * M_PI / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
   Eigen::Vector2d goal_W = Eigen::Vector2d::Zero();
   double goal_radius_m = 0.0;
   Weights w;
   /// Bounds of h and the trust box of each knot's position (knot 0 is the fixed start).
   double h_lo_s = 0.0, h_hi_s = 0.0;
   std::vector<Eigen::Vector2d> box_lo_W, box_hi_W;  ///< N + 1
-  std::vector<std::vector<SubPoint>> sub;           ///< [interval][substep 0..m-1] (sub-points 1..m)
+  std::vector<std::vector<SubPoint>> sub;  ///< [interval][substep 0..m-1] (sub-points 1..m)
   /// The starting point: knots and orders.
   std::vector<std::array<double, kStateSize>> knots;  ///< N + 1
   std::vector<double> orders;                         ///< N
@@ -126,11 +128,13 @@ T smooth_hinge(const T& a) {
 struct HullSupport {
   double value, d1, d2;
 };
-inline HullSupport hull_support(const Eigen::Vector2d& n, double cos_psi, double sin_psi, double L2, double B2) {
+inline HullSupport hull_support(const Eigen::Vector2d& n, double cos_psi, double sin_psi, double L2,
+                                double B2) {
   const double A = n.x() * cos_psi + n.y() * sin_psi, C = -n.x() * sin_psi + n.y() * cos_psi;
   const double e2 = kSmoothAbsEpsilon * kSmoothAbsEpsilon, SA = smooth_abs(A), SC = smooth_abs(C);
   return {L2 * SA + B2 * SC, L2 * (A / SA) * C - B2 * (C / SC) * A,
-          L2 * (e2 / (SA * SA * SA) * C * C - A * A / SA) + B2 * (e2 / (SC * SC * SC) * A * A - C * C / SC)};
+          L2 * (e2 / (SA * SA * SA) * C * C - A * A / SA) +
+              B2 * (e2 / (SC * SC * SC) * A * A - C * C / SC)};
 }
 
 /// The gauge f_k^(1/k) of eq. (2) at a body-frame point, with |·| smoothed; inv_rudder is
@@ -150,7 +154,8 @@ template <class T>
 T inverse_effective_rudder(const T& order, double small_rudder_rad) {
   using std::sqrt;
   const T a = smooth_abs(order);
-  const T eff = 0.5 * (a + small_rudder_rad + sqrt((a - small_rudder_rad) * (a - small_rudder_rad) + 1e-6));
+  const T eff =
+      0.5 * (a + small_rudder_rad + sqrt((a - small_rudder_rad) * (a - small_rudder_rad) + 1e-6));
   return 1.0 / eff;
 }
 
@@ -175,16 +180,19 @@ void state_rate(const SmoothingProblem& P, const T* s, T* ds) {
 
 /// The intrusion degree of one term for the own ship at (x, y, ψ) and time t.
 template <class T>
-T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& sn, const T& t, const T& inv_rudder) {
+T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& sn, const T& t,
+              const T& inv_rudder) {
   using std::cos;
   using std::sin;
   const T dt = t - d.t_ref_s;
-  const T tx = d.target_p_W.x() + d.target_v_W.x() * dt, ty = d.target_p_W.y() + d.target_v_W.y() * dt;
+  const T tx = d.target_p_W.x() + d.target_v_W.x() * dt,
+          ty = d.target_p_W.y() + d.target_v_W.y() * dt;
   const double tc = std::cos(d.target_psi_rad), ts = std::sin(d.target_psi_rad);
   T bx, by;  // the intruding point in the domain's body frame
   if (d.kind == TermKind::own_in_target) {
     // own body point -> W -> target body
-    const T px = x + c * d.point.x() - sn * d.point.y(), py = y + sn * d.point.x() + c * d.point.y();
+    const T px = x + c * d.point.x() - sn * d.point.y(),
+            py = y + sn * d.point.x() + c * d.point.y();
     const T ex = px - tx, ey = py - ty;
     bx = tc * ex + ts * ey;
     by = -ts * ex + tc * ey;
@@ -205,9 +213,10 @@ T term_degree(const DomainTerm& d, const T& x, const T& y, const T& c, const T& 
 }
 
 /// Σ of the sub-point's intrusion degrees for the own ship at (x, y, ψ), time t, rudder order.
-inline double domain_degrees(const SubPoint& sp, double small_rudder_rad, double x, double y, double psi, double t,
-                             double order) {
-  const double c = std::cos(psi), sn = std::sin(psi), inv = inverse_effective_rudder(order, small_rudder_rad);
+inline double domain_degrees(const SubPoint& sp, double small_rudder_rad, double x, double y,
+                             double psi, double t, double order) {
+  const double c = std::cos(psi), sn = std::sin(psi),
+               inv = inverse_effective_rudder(order, small_rudder_rad);
   double sum = 0.0;
   for (const DomainTerm& d : sp.terms) sum += term_degree(d, x, y, c, sn, t, inv);
   return sum;
@@ -215,11 +224,14 @@ inline double domain_degrees(const SubPoint& sp, double small_rudder_rad, double
 /// The same for jets: the degrees depend on five quantities only, so they are summed in a jet over
 /// those five and composed once with the five's jets over the interval's inputs.
 template <int N>
-Jet2<N> domain_degrees(const SubPoint& sp, double small_rudder_rad, const Jet2<N>& x, const Jet2<N>& y,
-                       const Jet2<N>& psi, const Jet2<N>& t, const Jet2<N>& order) {
+Jet2<N> domain_degrees(const SubPoint& sp, double small_rudder_rad, const Jet2<N>& x,
+                       const Jet2<N>& y, const Jet2<N>& psi, const Jet2<N>& t,
+                       const Jet2<N>& order) {
   using J5 = Jet2<5>;
-  const J5 X = J5::variable(x.v, 0), Y = J5::variable(y.v, 1), P = J5::variable(psi.v, 2), Tt = J5::variable(t.v, 3);
-  const J5 c = cos(P), sn = sin(P), inv = inverse_effective_rudder(J5::variable(order.v, 4), small_rudder_rad);
+  const J5 X = J5::variable(x.v, 0), Y = J5::variable(y.v, 1), P = J5::variable(psi.v, 2),
+           Tt = J5::variable(t.v, 3);
+  const J5 c = cos(P), sn = sin(P),
+           inv = inverse_effective_rudder(J5::variable(order.v, 4), small_rudder_rad);
   J5 sum(0.0);
   for (const DomainTerm& d : sp.terms) sum = sum + term_degree(d, X, Y, c, sn, Tt, inv);
   const Jet2<N> inner[5] = {x, y, psi, t, order};
@@ -233,8 +245,8 @@ Jet2<N> domain_degrees(const SubPoint& sp, double small_rudder_rad, const Jet2<N
 /// 7-input jet along the RK4 steps instead of a 9-input one. Writes the end state, the running
 /// cost and the half-plane values (>= 0 is feasible) in the order of sub[k][i].planes.
 template <class T, class U>
-void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y0, const T* q, U* end, U* cost,
-                       U* planes) {
+void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y0, const T* q,
+                       U* end, U* cost, U* planes) {
   using std::cos;
   using std::sin;
   const int m = P.substeps;
@@ -269,7 +281,8 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     for (int j : kIntegrated) tmp[j] = s[j] + dt * k3[j];
     tmp[kRudder] = d_full;
     state_rate(P, tmp, k4);
-    for (int j : kIntegrated) s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    for (int j : kIntegrated)
+      s[j] = s[j] + (dt * (1.0 / 6.0)) * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
     s[kRudder] = d_full;
     // The sub-point at time t0 + (k + (i+1)/m) h.
     const T t = P.t0_s + h * (k + (i + 1.0) / m);
@@ -277,7 +290,8 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     const double psi = value_of(s[2]), cos_psi = std::cos(psi), sin_psi = std::sin(psi);
     for (const HalfPlane& hp : sp.planes) {
       const HullSupport hull = hull_support(hp.n_W, cos_psi, sin_psi, L2, B2);
-      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] - apply(s[2], hull.value, hull.d1, hull.d2) -
+      const T rest = hp.n_W.x() * s[0] + hp.n_W.y() * s[1] -
+                     apply(s[2], hull.value, hull.d1, hull.d2) -
                      (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)) - P.margin_m;
       planes[plane++] = lift(rest) + hp.n_W.x() * x0 + hp.n_W.y() * y0;
     }
@@ -285,8 +299,8 @@ void evaluate_interval(const SmoothingProblem& P, int k, const U& x0, const U& y
     const T rate = (order - s[kRudder]) * (1.0 / (P.gear_time_constant_s * P.max_rate_radps));
     cost_dyn = cost_dyn + dt * (P.w.time + P.w.rudder * rud * rud + P.w.rate * rate * rate);
     if (P.w.domain > 0.0 && !sp.terms.empty()) {
-      const U degrees = domain_degrees(sp, P.small_rudder_rad, x0 + lift(s[0]), y0 + lift(s[1]), lift(s[2]), lift(t),
-                                       lift(order));
+      const U degrees = domain_degrees(sp, P.small_rudder_rad, x0 + lift(s[0]), y0 + lift(s[1]),
+                                       lift(s[2]), lift(t), lift(order));
       cost_domain = cost_domain + lift(dt) * (P.w.domain * degrees);
     }
   }

@@ -1,13 +1,12 @@
 #include "dqsd/world/collision_world.hpp"
 
-#include <algorithm>
-
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "dqsd/world/polygon_ops.hpp"
@@ -152,8 +151,14 @@ std::vector<std::size_t> CollisionWorld::pieces_near(const Eigen::Vector2d& lo_W
   return data.hits;
 }
 
-std::size_t CollisionWorld::piece_count() const { return impl_->pieces.size(); }
-const domain::Polygon& CollisionWorld::piece(std::size_t i) const { return impl_->pieces[i].polygon; }
-std::size_t CollisionWorld::area_of_piece(std::size_t i) const { return impl_->pieces[i].area; }
+std::size_t CollisionWorld::piece_count() const {
+  return impl_->pieces.size();
+}
+const domain::Polygon& CollisionWorld::piece(std::size_t i) const {
+  return impl_->pieces[i].polygon;
+}
+std::size_t CollisionWorld::area_of_piece(std::size_t i) const {
+  return impl_->pieces[i].area;
+}
 
 }  // namespace dqsd::world

@@ -4,9 +4,12 @@ namespace dqsd::world {
 
 const char* to_string(AreaKind kind) {
   switch (kind) {
-    case AreaKind::land: return "land";
-    case AreaKind::shoal: return "shoal";
-    case AreaKind::restricted: return "restricted";
+    case AreaKind::land:
+      return "land";
+    case AreaKind::shoal:
+      return "shoal";
+    case AreaKind::restricted:
+      return "restricted";
   }
   return "unknown";
 }

@@ -24,14 +24,17 @@ std::string number_text(double v) {
 
 }  // namespace
 
-std::string to_string(const OptionProblem& p) { return p.key + " = " + p.value + ": " + p.problem; }
+std::string to_string(const OptionProblem& p) {
+  return p.key + " = " + p.value + ": " + p.problem;
+}
 
 std::optional<std::string> range_problem(double v, double lo, double hi, bool lo_open, bool whole) {
   if (!std::isfinite(v)) return std::string("must be finite");
   if (lo_open && hi == kInf) {
     if (!(v > lo)) return "must be > " + number_text(lo);
   } else if (v < lo || v > hi || (lo_open && v == lo)) {
-    return "must be in " + std::string(lo_open ? "(" : "[") + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    return "must be in " + std::string(lo_open ? "(" : "[") + std::to_string(lo) + ", " +
+           std::to_string(hi) + "]";
   }
   if (whole && v != std::floor(v)) return std::string("must be a whole number");
   return std::nullopt;
@@ -41,22 +44,28 @@ std::optional<std::string> range_problem(double v, double lo, double hi, bool lo
 const std::vector<NumberOption<PlannerOptions>>& planner_number_options() {
   using O = PlannerOptions;
   static const std::vector<NumberOption<O>> t = {
-      {"time_s", 0.0, kInf, true, false, 1.0, false, [](const O& o) { return o.time_s; }, [](O& o, double v) { o.time_s = v; }},
-      {"seed", 0.0, 4294967295.0, false, true, 1.0, false, [](const O& o) { return static_cast<double>(o.seed); },
+      {"time_s", 0.0, kInf, true, false, 1.0, false, [](const O& o) { return o.time_s; },
+       [](O& o, double v) { o.time_s = v; }},
+      {"seed", 0.0, 4294967295.0, false, true, 1.0, false,
+       [](const O& o) { return static_cast<double>(o.seed); },
        [](O& o, double v) {
          o.seed = static_cast<unsigned>(v);
          o.seed_given = true;
        }},
-      {"iterations", 1.0, 1e9, false, true, 1.0, true, [](const O& o) { return static_cast<double>(o.iterations); },
+      {"iterations", 1.0, 1e9, false, true, 1.0, true,
+       [](const O& o) { return static_cast<double>(o.iterations); },
        [](O& o, double v) { o.iterations = static_cast<int>(v); }},
-      {"w_time", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_time; }, [](O& o, double v) { o.w_time = v; }},
+      {"w_time", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_time; },
+       [](O& o, double v) { o.w_time = v; }},
       {"w_domain", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_domain; },
        [](O& o, double v) { o.w_domain = v; }},
       {"w_rudder", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_rudder; },
        [](O& o, double v) { o.w_rudder = v; }},
-      {"evasive_rudder_deg", 5.0, 45.0, false, false, kDeg, false, [](const O& o) { return o.evasive_rudder_rad; },
+      {"evasive_rudder_deg", 5.0, 45.0, false, false, kDeg, false,
+       [](const O& o) { return o.evasive_rudder_rad; },
        [](O& o, double v) { o.evasive_rudder_rad = v; }},
-      {"autopilot_rudder_deg", 5.0, 45.0, false, false, kDeg, false, [](const O& o) { return o.autopilot_rudder_rad; },
+      {"autopilot_rudder_deg", 5.0, 45.0, false, false, kDeg, false,
+       [](const O& o) { return o.autopilot_rudder_rad; },
        [](O& o, double v) { o.autopilot_rudder_rad = v; }},
   };
   return t;
@@ -65,26 +74,32 @@ const std::vector<NumberOption<PlannerOptions>>& planner_number_options() {
 const std::vector<NumberOption<SmoothingOptions>>& smoothing_number_options() {
   using O = SmoothingOptions;
   static const std::vector<NumberOption<O>> t = {
-      {"time_s", 0.0, kInf, true, false, 1.0, false, [](const O& o) { return o.time_s; }, [](O& o, double v) { o.time_s = v; }},
-      {"max_knots", 4.0, 5000.0, false, true, 1.0, false, [](const O& o) { return static_cast<double>(o.max_knots); },
+      {"time_s", 0.0, kInf, true, false, 1.0, false, [](const O& o) { return o.time_s; },
+       [](O& o, double v) { o.time_s = v; }},
+      {"max_knots", 4.0, 5000.0, false, true, 1.0, false,
+       [](const O& o) { return static_cast<double>(o.max_knots); },
        [](O& o, double v) { o.max_knots = static_cast<int>(v); }},
-      {"knot_spacing_s", 0.0, kInf, true, false, 1.0, true, [](const O& o) { return o.knot_spacing_s; },
-       [](O& o, double v) { o.knot_spacing_s = v; }},
+      {"knot_spacing_s", 0.0, kInf, true, false, 1.0, true,
+       [](const O& o) { return o.knot_spacing_s; }, [](O& o, double v) { o.knot_spacing_s = v; }},
       {"substep_s", 0.0, kInf, true, false, 1.0, false, [](const O& o) { return o.substep_s; },
        [](O& o, double v) { o.substep_s = v; }},
-      {"w_rate", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_rate; }, [](O& o, double v) { o.w_rate = v; }},
-      {"trust_radius_m", 0.0, kInf, true, false, 1.0, true, [](const O& o) { return o.trust_radius_m; },
-       [](O& o, double v) { o.trust_radius_m = v; }},
-      {"clearance_margin_m", 0.0, 1e5, false, false, 1.0, false, [](const O& o) { return o.clearance_margin_m; },
+      {"w_rate", 0.0, 1e9, false, false, 1.0, false, [](const O& o) { return o.w_rate; },
+       [](O& o, double v) { o.w_rate = v; }},
+      {"trust_radius_m", 0.0, kInf, true, false, 1.0, true,
+       [](const O& o) { return o.trust_radius_m; }, [](O& o, double v) { o.trust_radius_m = v; }},
+      {"clearance_margin_m", 0.0, 1e5, false, false, 1.0, false,
+       [](const O& o) { return o.clearance_margin_m; },
        [](O& o, double v) { o.clearance_margin_m = v; }},
-      {"rounds", 1.0, 100.0, false, true, 1.0, false, [](const O& o) { return static_cast<double>(o.rounds); },
+      {"rounds", 1.0, 100.0, false, true, 1.0, false,
+       [](const O& o) { return static_cast<double>(o.rounds); },
        [](O& o, double v) { o.rounds = static_cast<int>(v); }},
-      {"max_iterations", 1.0, 1e6, false, true, 1.0, false, [](const O& o) { return static_cast<double>(o.max_iterations); },
+      {"max_iterations", 1.0, 1e6, false, true, 1.0, false,
+       [](const O& o) { return static_cast<double>(o.max_iterations); },
        [](O& o, double v) { o.max_iterations = static_cast<int>(v); }},
       {"tolerance", 1e-12, 1.0, false, false, 1.0, false, [](const O& o) { return o.tolerance; },
        [](O& o, double v) { o.tolerance = v; }},
-      {"max_deviation_m", 0.0, kInf, true, false, 1.0, true, [](const O& o) { return o.max_deviation_m; },
-       [](O& o, double v) { o.max_deviation_m = v; }},
+      {"max_deviation_m", 0.0, kInf, true, false, 1.0, true,
+       [](const O& o) { return o.max_deviation_m; }, [](O& o, double v) { o.max_deviation_m = v; }},
   };
   return t;
 }
@@ -92,8 +107,11 @@ const std::vector<NumberOption<SmoothingOptions>>& smoothing_number_options() {
 const std::vector<NumberOption<ColregsOptions>>& colregs_number_options() {
   using O = ColregsOptions;
   // The distance, angle and time fields; the weights below.
-#define DQSD_RANGE(key, lo, hi, unit, field) \
-  {key, lo, hi, false, false, unit, false, [](const O& o) { return o.field; }, [](O& o, double v) { o.field = v; }}
+#define DQSD_RANGE(key, lo, hi, unit, field)                                    \
+  {                                                                             \
+    key, lo, hi, false, false, unit, false, [](const O& o) { return o.field; }, \
+        [](O& o, double v) { o.field = v; }                                     \
+  }
   static const std::vector<NumberOption<O>> t = {
       DQSD_RANGE("activation_range_nm", 0.1, 100.0, kNm, activation_range_m),
       DQSD_RANGE("observation_range_nm", 0.1, 100.0, kNm, observation_range_m),
@@ -124,13 +142,16 @@ const std::vector<NumberOption<ColregsOptions>>& colregs_number_options() {
 std::vector<OptionProblem> colregs_relation_problems(const ColregsOptions& o) {
   std::vector<OptionProblem> out;
   if (o.safe_passing_m > o.risk_dcpa_m) {
-    out.push_back({"safe_passing_nm", number_text(o.safe_passing_m / kNm), "must not exceed risk_dcpa_nm"});
+    out.push_back(
+        {"safe_passing_nm", number_text(o.safe_passing_m / kNm), "must not exceed risk_dcpa_nm"});
   }
   if (o.observation_range_m < o.activation_range_m) {
-    out.push_back({"observation_range_nm", number_text(o.observation_range_m / kNm), "must not be below activation_range_nm"});
+    out.push_back({"observation_range_nm", number_text(o.observation_range_m / kNm),
+                   "must not be below activation_range_nm"});
   }
   if (o.stand_on_action_range_m > o.activation_range_m) {
-    out.push_back({"stand_on_action_range_nm", number_text(o.stand_on_action_range_m / kNm), "must not exceed activation_range_nm"});
+    out.push_back({"stand_on_action_range_nm", number_text(o.stand_on_action_range_m / kNm),
+                   "must not exceed activation_range_nm"});
   }
   return out;
 }
@@ -138,8 +159,8 @@ std::vector<OptionProblem> colregs_relation_problems(const ColregsOptions& o) {
 namespace {
 
 template <class T>
-void check_section(const T& o, const std::vector<NumberOption<T>>& table, const std::string& section,
-                   std::vector<OptionProblem>* out) {
+void check_section(const T& o, const std::vector<NumberOption<T>>& table,
+                   const std::string& section, std::vector<OptionProblem>* out) {
   for (const NumberOption<T>& n : table) {
     const double si = n.get(o);
     if (n.zero_derived && si == 0.0) continue;
@@ -147,14 +168,19 @@ void check_section(const T& o, const std::vector<NumberOption<T>>& table, const 
     // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
     if (n.to_si != 1.0) {
       for (double bound : {n.lo, n.hi}) {
-        if (std::isfinite(bound) && std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v))) v = bound;
+        if (std::isfinite(bound) &&
+            std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v)))
+          v = bound;
       }
     }
-    if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole)) out->push_back({section + "." + n.key, number_text(v), *p});
+    if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
+      out->push_back({section + "." + n.key, number_text(v), *p});
   }
 }
 
-bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool finite(const Eigen::Vector2d& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y());
+}
 
 }  // namespace
 
@@ -172,10 +198,12 @@ std::vector<OptionProblem> validate(const Scenario& sc) {
   if (const auto p = range_problem(sc.own.speed_mps / kn, 0.0, 50.0, true, false)) {
     out.push_back({"own_ship.start.speed_kn", number_text(sc.own.speed_mps / kn), *p});
   }
-  if (!std::isfinite(sc.own.heading_rad)) out.push_back({"own_ship.start.heading_deg", "", "must be finite"});
+  if (!std::isfinite(sc.own.heading_rad))
+    out.push_back({"own_ship.start.heading_deg", "", "must be finite"});
   const auto& part = sc.own.ship.particulars;
   if (!(part.length_m > 0.0) || !(part.beam_m > 0.0)) {
-    out.push_back({"own_ship", number_text(part.length_m) + " x " + number_text(part.beam_m), "the hull's length and beam must be > 0"});
+    out.push_back({"own_ship", number_text(part.length_m) + " x " + number_text(part.beam_m),
+                   "the hull's length and beam must be > 0"});
   }
   if (!finite(sc.goal.p_W)) out.push_back({"goal", "", "must be finite"});
   if (const auto p = range_problem(sc.goal.radius_m, 0.0, kInf, true, false)) {
@@ -184,12 +212,15 @@ std::vector<OptionProblem> validate(const Scenario& sc) {
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     const TargetShip& t = sc.targets[i];
     const std::string key = "targets[" + std::to_string(i) + "]";
-    if (!finite(t.start_W) || !std::isfinite(t.course_rad)) out.push_back({key + ".position", "", "must be finite"});
+    if (!finite(t.start_W) || !std::isfinite(t.course_rad))
+      out.push_back({key + ".position", "", "must be finite"});
     if (const auto p = range_problem(t.speed_mps / kn, 0.0, 50.0, false, false)) {
       out.push_back({key + ".speed_kn", number_text(t.speed_mps / kn), *p});
     }
-    if (const auto p = range_problem(t.length_m, 0.0, kInf, true, false)) out.push_back({key + ".length_m", number_text(t.length_m), *p});
-    if (const auto p = range_problem(t.beam_m, 0.0, kInf, true, false)) out.push_back({key + ".beam_m", number_text(t.beam_m), *p});
+    if (const auto p = range_problem(t.length_m, 0.0, kInf, true, false))
+      out.push_back({key + ".length_m", number_text(t.length_m), *p});
+    if (const auto p = range_problem(t.beam_m, 0.0, kInf, true, false))
+      out.push_back({key + ".beam_m", number_text(t.beam_m), *p});
   }
   return out;
 }
@@ -198,7 +229,8 @@ void require_valid(const Scenario& sc) {
   const std::vector<OptionProblem> problems = validate(sc);
   if (problems.empty()) return;
   std::string what = "scenario '" + sc.name + "': ";
-  for (std::size_t i = 0; i < problems.size(); ++i) what += (i ? "; " : "") + to_string(problems[i]);
+  for (std::size_t i = 0; i < problems.size(); ++i)
+    what += (i ? "; " : "") + to_string(problems[i]);
   throw std::invalid_argument(what);
 }
 

@@ -2,8 +2,8 @@
 
 #include <geos_c.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -42,12 +42,13 @@ GEOSGeometry* make_ring(GEOSContextHandle_t ctx, const domain::Polygon& ring) {
 }
 
 GeomPtr make_polygon(GEOSContextHandle_t ctx, const MapPolygon& area) {
-  if (area.outer.size() < 3) throw std::invalid_argument("polygon '" + area.id + "' has < 3 vertices");
+  if (area.outer.size() < 3)
+    throw std::invalid_argument("polygon '" + area.id + "' has < 3 vertices");
   GEOSGeometry* shell = make_ring(ctx, area.outer);
   std::vector<GEOSGeometry*> holes;
   for (const auto& h : area.holes) holes.push_back(make_ring(ctx, h));
-  GEOSGeometry* poly = GEOSGeom_createPolygon_r(ctx, shell, holes.data(),
-                                                static_cast<unsigned>(holes.size()));
+  GEOSGeometry* poly =
+      GEOSGeom_createPolygon_r(ctx, shell, holes.data(), static_cast<unsigned>(holes.size()));
   return GeomPtr(poly, GeomDeleter{ctx});
 }
 
@@ -67,7 +68,9 @@ domain::Polygon ring_of(GEOSContextHandle_t ctx, const GEOSGeometry* polygon) {
 }
 
 using Key = std::pair<double, double>;
-Key key(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+Key key(const Eigen::Vector2d& p) {
+  return {p.x(), p.y()};
+}
 
 /// Merges two CCW convex pieces a, b sharing the directed edge a[i]->a[i+1] (= b[j+1]->b[j]).
 domain::Polygon merged(const domain::Polygon& a, std::size_t i, const domain::Polygon& b,

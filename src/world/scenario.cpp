@@ -7,16 +7,24 @@
 
 namespace dqsd::world {
 
-const char* to_string(ControlMode m) { return m == ControlMode::course ? "course" : "rudder"; }
+const char* to_string(ControlMode m) {
+  return m == ControlMode::course ? "course" : "rudder";
+}
 
 const char* to_string(Situation s) {
   switch (s) {
-    case Situation::head_on: return "head_on";
-    case Situation::crossing_give_way: return "crossing_give_way";
-    case Situation::crossing_stand_on: return "crossing_stand_on";
-    case Situation::overtaking: return "overtaking";
-    case Situation::overtaken: return "overtaken";
-    case Situation::none: break;
+    case Situation::head_on:
+      return "head_on";
+    case Situation::crossing_give_way:
+      return "crossing_give_way";
+    case Situation::crossing_stand_on:
+      return "crossing_stand_on";
+    case Situation::overtaking:
+      return "overtaking";
+    case Situation::overtaken:
+      return "overtaken";
+    case Situation::none:
+      break;
   }
   return "none";
 }
@@ -29,15 +37,20 @@ OwnRole role_of(Situation s) {
   switch (s) {
     case Situation::head_on:
     case Situation::crossing_give_way:
-    case Situation::overtaking: return OwnRole::give_way;
+    case Situation::overtaking:
+      return OwnRole::give_way;
     case Situation::crossing_stand_on:
-    case Situation::overtaken: return OwnRole::stand_on;
-    case Situation::none: break;
+    case Situation::overtaken:
+      return OwnRole::stand_on;
+    case Situation::none:
+      break;
   }
   return OwnRole::none;
 }
 
-double default_under_keel_clearance_m(double draft_m) { return std::max(1.0, 0.1 * draft_m); }
+double default_under_keel_clearance_m(double draft_m) {
+  return std::max(1.0, 0.1 * draft_m);
+}
 
 double safety_depth_m(const OwnShip& own) {
   const double d = own.ship.particulars.draft_m;
@@ -46,11 +59,14 @@ double safety_depth_m(const OwnShip& own) {
 
 std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetShip& t) {
   const auto& part = sc.own.ship.particulars;
-  const domain::Polygon own = domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m), sc.own.start_W,
-                                               sc.own.heading_rad);
+  const domain::Polygon own = domain::to_world(domain::hull_rectangle(part.length_m, part.beam_m),
+                                               sc.own.start_W, sc.own.heading_rad);
   const TargetPose tp = t.at(0.0);
-  const domain::Polygon hull = domain::to_world(domain::hull_rectangle(t.length_m, t.beam_m), tp.p_W, tp.psi_rad);
-  if (rings_overlap(own, hull)) return TargetConflict{false, "the own hull at the start touches target '" + t.id + "' (at t = 0)"};
+  const domain::Polygon hull =
+      domain::to_world(domain::hull_rectangle(t.length_m, t.beam_m), tp.p_W, tp.psi_rad);
+  if (rings_overlap(own, hull))
+    return TargetConflict{false,
+                          "the own hull at the start touches target '" + t.id + "' (at t = 0)"};
   if (t.speed_mps <= 0.0 && domain::contains(hull, sc.goal.p_W)) {
     return TargetConflict{true, "the goal lies inside target '" + t.id + "' (at t = 0)"};
   }

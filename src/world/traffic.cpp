@@ -19,7 +19,8 @@ TargetPose TargetShip::at(double t_s) const {
     const double len = leg.norm();
     const bool last = i + 2 == waypoints_W.size();
     if (remaining <= len || last) {
-      const Eigen::Vector2d dir = len > 0.0 ? Eigen::Vector2d(leg / len) : Eigen::Vector2d(1.0, 0.0);
+      const Eigen::Vector2d dir =
+          len > 0.0 ? Eigen::Vector2d(leg / len) : Eigen::Vector2d(1.0, 0.0);
       pose.p_W = waypoints_W[i] + remaining * dir;
       pose.psi_rad = std::atan2(dir.y(), dir.x());
       return pose;

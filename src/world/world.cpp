@@ -29,15 +29,20 @@ Eigen::Vector2d to_body(const Eigen::Vector2d& p_W, double psi, const Eigen::Vec
 
 using domain::to_world;
 
-domain::Polygon rectangle(double length, double beam) { return domain::hull_rectangle(length, beam); }
+domain::Polygon rectangle(double length, double beam) {
+  return domain::hull_rectangle(length, beam);
+}
 
 }  // namespace
 
 const char* to_string(IntrusionKind kind) {
   switch (kind) {
-    case IntrusionKind::area_in_own_domain: return "area_in_own_domain";
-    case IntrusionKind::target_in_own_domain: return "target_in_own_domain";
-    case IntrusionKind::own_in_target_domain: return "own_in_target_domain";
+    case IntrusionKind::area_in_own_domain:
+      return "area_in_own_domain";
+    case IntrusionKind::target_in_own_domain:
+      return "target_in_own_domain";
+    case IntrusionKind::own_in_target_domain:
+      return "own_in_target_domain";
   }
   return "unknown";
 }
@@ -54,7 +59,8 @@ double ClearanceReport::sum_of_degrees() const {
   return s;
 }
 
-double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B, Eigen::Vector2d* argmin_B) {
+double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B,
+                          Eigen::Vector2d* argmin_B) {
   if (domain::contains(poly_B, Eigen::Vector2d::Zero())) {
     if (argmin_B) *argmin_B = Eigen::Vector2d::Zero();
     return 0.0;
@@ -91,7 +97,7 @@ double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B,
     const double k = qsd.k();
     const auto slope = [&](double t) {
       const Eigen::Vector2d p = a + t * d;
-      const double rx = p.x() >= 0.0 ? R.fore_m : -R.aft_m;   // signed radius: |x|/R = x/rx
+      const double rx = p.x() >= 0.0 ? R.fore_m : -R.aft_m;  // signed radius: |x|/R = x/rx
       const double ry = p.y() >= 0.0 ? R.starb_m : -R.port_m;
       const double u = p.x() / rx, v = p.y() / ry;
       return k * (std::pow(u, k - 1.0) * d.x() / rx + std::pow(v, k - 1.0) * d.y() / ry);
@@ -105,11 +111,13 @@ double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B,
         const double st = slope(t);
         t_min = t;
         if (st > 0.0) {
-          hi = t; s_hi = st;
+          hi = t;
+          s_hi = st;
           if (side == -1) s_lo *= 0.5;
           side = -1;
         } else if (st < 0.0) {
-          lo = t; s_lo = st;
+          lo = t;
+          s_lo = st;
           if (side == 1) s_hi *= 0.5;
           side = 1;
         } else {
@@ -138,7 +146,8 @@ double intrusion_degree(const domain::Qsd& qsd, const Eigen::Vector2d& p_W, doub
 World::World(Scenario scenario, double hull_margin_m)
     : scenario_(std::move(scenario)), hull_margin_m_(hull_margin_m) {
   if (!(hull_margin_m >= 0.0) || !std::isfinite(hull_margin_m)) {
-    throw std::invalid_argument("hull margin must be finite and >= 0, got " + std::to_string(hull_margin_m));
+    throw std::invalid_argument("hull margin must be finite and >= 0, got " +
+                                std::to_string(hull_margin_m));
   }
   own_model_ = std::make_shared<const DqsdModel>(ShipSubmodel(scenario_.own.ship));
   const auto& p = scenario_.own.ship.particulars;
@@ -163,14 +172,18 @@ bool same_map(const Map& a, const Map& b) {
 }  // namespace
 
 World::World(Scenario scenario, const World& statics)
-    : scenario_(std::move(scenario)), hull_margin_m_(statics.hull_margin_m_), own_model_(statics.own_model_),
+    : scenario_(std::move(scenario)),
+      hull_margin_m_(statics.hull_margin_m_),
+      own_model_(statics.own_model_),
       collision_(statics.collision_) {
   const auto &p = scenario_.own.ship.particulars, &q = statics.scenario_.own.ship.particulars;
   if (p.name != q.name || p.length_m != q.length_m || p.beam_m != q.beam_m) {
-    throw std::invalid_argument("World: the own ship differs from the one the shared geometry was built for");
+    throw std::invalid_argument(
+        "World: the own ship differs from the one the shared geometry was built for");
   }
   if (!same_map(scenario_.map, statics.scenario_.map)) {
-    throw std::invalid_argument("World: the map differs from the one the shared geometry was built for");
+    throw std::invalid_argument(
+        "World: the map differs from the one the shared geometry was built for");
   }
   build_traffic();
 }
@@ -195,7 +208,8 @@ void World::build_traffic() {
     parts.Q = target_models_[i] ? target_models_[i]->ship_submodel().evaluate(speed, 0.0).Q
                                 : domain::wang_radii(t.length_m, speed / kKnot);  // eq. (4)-(5)
     parts.k = human_.k(t.navigator);
-    parts.reach_bound_m = kMaxZoom * std::max({parts.Q.fore_m, parts.Q.aft_m, parts.Q.starb_m, parts.Q.port_m});
+    parts.reach_bound_m =
+        kMaxZoom * std::max({parts.Q.fore_m, parts.Q.aft_m, parts.Q.starb_m, parts.Q.port_m});
     target_parts_.push_back(parts);
   }
 }
@@ -247,9 +261,11 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
   }
   if (scenario_.targets.empty()) return true;
   const auto& part = scenario_.own.ship.particulars;
-  const domain::Polygon hull = to_world(rectangle(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_),
-                                        pose.p_W, pose.psi_rad);
-  const double own_reach = 0.5 * std::hypot(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_);
+  const domain::Polygon hull =
+      to_world(rectangle(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_),
+               pose.p_W, pose.psi_rad);
+  const double own_reach =
+      0.5 * std::hypot(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_);
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const TargetShip& t = scenario_.targets[i];
     const TargetPose tp = t.at(pose.t_s);
@@ -273,7 +289,8 @@ ClearanceReport World::query(const OwnPose& pose) const {
     const TargetShip& t = scenario_.targets[i];
     const TargetPose tp = t.at(pose.t_s);
     // Bounding circles give a lower bound; the exact distance only where it could be smaller.
-    const double lower = (tp.p_W - pose.p_W).norm() - own_half - 0.5 * std::hypot(t.length_m, t.beam_m);
+    const double lower =
+        (tp.p_W - pose.p_W).norm() - own_half - 0.5 * std::hypot(t.length_m, t.beam_m);
     if (lower < r.min_clearance_m) {
       r.min_clearance_m = std::min(r.min_clearance_m, distance(hull, target_hull_W(i, tp)));
     }
@@ -295,7 +312,8 @@ ClearanceReport World::intrusions(const OwnPose& pose) const {
 
   // Areas in the own domain: FCL's broad phase finds the convex pieces near the domain's bounding
   // box (W-aligned box around the rotated body box); the exact gauge minimisation decides.
-  const domain::Polygon box_B{{R.fore_m, R.starb_m}, {-R.aft_m, R.starb_m}, {-R.aft_m, -R.port_m}, {R.fore_m, -R.port_m}};
+  const domain::Polygon box_B{
+      {R.fore_m, R.starb_m}, {-R.aft_m, R.starb_m}, {-R.aft_m, -R.port_m}, {R.fore_m, -R.port_m}};
   Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   for (const auto& c : to_world(box_B, pose.p_W, pose.psi_rad)) {
     lo = lo.cwiseMin(c);
@@ -310,7 +328,8 @@ ClearanceReport World::intrusions(const OwnPose& pose) const {
     }
   }
   for (const auto& [area, degree] : area_degree) {
-    r.intrusions.push_back({IntrusionKind::area_in_own_domain, scenario_.map.polygons[area].id, degree});
+    r.intrusions.push_back(
+        {IntrusionKind::area_in_own_domain, scenario_.map.polygons[area].id, degree});
   }
   // Targets: bounding-circle culling, then exact tests.
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {

@@ -1,7 +1,9 @@
-// `dqsd bench` end to end (issue #7): a tiny benchmark (2 planners x 2 scenarios x 2 runs, iteration
-// budgets), every output file checked: the OMPL logs parse with ompl_benchmark_statistics (from
-// the ompl-demos package) into the database Planner Arena reads, the CSV has the runs, the summary
-// agrees with the CSV; and two shards merged equal the single run.
+// `dqsd bench` end to end (issue #7): a tiny benchmark (2 planners x 2 scenarios x 2 runs,
+// iteration budgets), every output file checked: the OMPL logs parse with ompl_benchmark_statistics
+// (from the ompl-demos package) into the database Planner Arena reads, the CSV has the runs, the
+// summary agrees with the CSV; and two shards merged equal the single run.
+#include "dqsd/bench/bench.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +17,6 @@
 #include <string>
 #include <vector>
 
-#include "dqsd/bench/bench.hpp"
 #include "run_command.hpp"
 #include "test_tier.hpp"
 
@@ -24,14 +25,18 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = dqsd::testing::CommandResult;
-Result sh(const std::string& cmd) { return dqsd::testing::run_command(cmd + " 2>&1"); }
+Result sh(const std::string& cmd) {
+  return dqsd::testing::run_command(cmd + " 2>&1");
+}
 
 // Smoothing is 96 % of this benchmark's time (Release: 24 s with it, 1 s without); under the
 // sanitizers (fast tier) the runs are not smoothed: the smoother has its own tests there, and no
 // check here reads a smoothing column.
-const std::string kArgs = std::string(" bench --scenarios open-sea-head-on,open-sea-crossing-port --planners sst,grid-astar "
-                                      "--runs 2 --iterations 3000 --seed-base 5") +
-                          (dqsd::testing::fast_tier() ? " --no-smooth" : "");
+const std::string kArgs =
+    std::string(
+        " bench --scenarios open-sea-head-on,open-sea-crossing-port --planners sst,grid-astar "
+        "--runs 2 --iterations 3000 --seed-base 5") +
+    (dqsd::testing::fast_tier() ? " --no-smooth" : "");
 
 fs::path fresh(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("dqsd_bench_test_" + name);
@@ -58,10 +63,12 @@ std::vector<std::vector<std::string>> without_times(std::vector<std::vector<std:
   const auto& header = rows.front();
   std::vector<std::size_t> drop;
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == "time_s" || header[i] == "first_solution_s" || header[i] == "smoothing_time_s") drop.push_back(i);
+    if (header[i] == "time_s" || header[i] == "first_solution_s" || header[i] == "smoothing_time_s")
+      drop.push_back(i);
   }
   for (auto& r : rows) {
-    for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + static_cast<long>(*it));
+    for (auto it = drop.rbegin(); it != drop.rend(); ++it)
+      r.erase(r.begin() + static_cast<long>(*it));
   }
   return rows;
 }
@@ -70,7 +77,9 @@ void csv_has_one_row_per_run(const fs::path& dir_) {
   const auto rows = csv_rows(dir_ / "runs.csv");
   ASSERT_EQ(rows.size(), 1u + 8u);
   const auto& h = rows.front();
-  const auto col = [&h](const std::string& n) { return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin()); };
+  const auto col = [&h](const std::string& n) {
+    return static_cast<std::size_t>(std::find(h.begin(), h.end(), n) - h.begin());
+  };
   std::map<std::string, int> per_pair;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), h.size());
@@ -83,7 +92,8 @@ void csv_has_one_row_per_run(const fs::path& dir_) {
     const int violations = std::stoi(rows[i][col("colregs_violations")]);
     std::set<std::string> targets;
     std::stringstream ss(reasons);
-    for (std::string item; violations > 0 && std::getline(ss, item, ';');) targets.insert(item.substr(0, item.find(':')));
+    for (std::string item; violations > 0 && std::getline(ss, item, ';');)
+      targets.insert(item.substr(0, item.find(':')));
     EXPECT_EQ(reasons == "-", violations == 0) << reasons;
     EXPECT_EQ(static_cast<int>(targets.size()), violations) << reasons;
   }
@@ -120,7 +130,8 @@ void summary_agrees_with_the_csv(const fs::path& dir_) {
         const double median = costs.size() == 2 ? 0.5 * (costs[0] + costs[1]) : costs[0];
         char b[32];
         std::snprintf(b, sizeof b, "%.4g", median);
-        EXPECT_NE(line.find(std::string("| ") + b + " ["), std::string::npos) << line << " lacks median cost " << b;
+        EXPECT_NE(line.find(std::string("| ") + b + " ["), std::string::npos)
+            << line << " lacks median cost " << b;
       }
     }
   }
@@ -129,14 +140,16 @@ void summary_agrees_with_the_csv(const fs::path& dir_) {
 void ompl_logs_parse_into_the_planner_arena_database(const fs::path& dir_) {
   const fs::path db = fs::temp_directory_path() / "dqsd_bench_test.db";
   fs::remove(db);
-  const Result r = sh("ompl_benchmark_statistics -d " + db.string() + " " + (dir_ / "open-sea-head-on.log").string() + " " +
+  const Result r = sh("ompl_benchmark_statistics -d " + db.string() + " " +
+                      (dir_ / "open-sea-head-on.log").string() + " " +
                       (dir_ / "open-sea-crossing-port.log").string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const Result q = sh("python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
-                      "'); print(c.execute('select count(*) from runs').fetchone()[0], "
-                      "c.execute('select count(*) from experiments').fetchone()[0], "
-                      "c.execute('select count(*) from plannerConfigs').fetchone()[0], "
-                      "c.execute('select count(*) from runs where best_cost is not null').fetchone()[0])\"");
+  const Result q =
+      sh("python3 -c \"import sqlite3; c = sqlite3.connect('" + db.string() +
+         "'); print(c.execute('select count(*) from runs').fetchone()[0], "
+         "c.execute('select count(*) from experiments').fetchone()[0], "
+         "c.execute('select count(*) from plannerConfigs').fetchone()[0], "
+         "c.execute('select count(*) from runs where best_cost is not null').fetchone()[0])\"");
   ASSERT_EQ(q.code, 0) << q.out;
   std::istringstream s(q.out);
   int runs = 0, experiments = 0, planners = 0, with_cost = 0;
@@ -154,19 +167,28 @@ void two_shards_merged_equal_the_single_run(const fs::path& dir_) {
   const fs::path a = fresh("shard1"), b = fresh("shard2"), m = fresh("merged");
   ASSERT_EQ(sh(std::string(DQSD_BINARY) + kArgs + " --shard 1/2 --out " + a.string()).code, 0);
   ASSERT_EQ(sh(std::string(DQSD_BINARY) + kArgs + " --shard 2/2 --out " + b.string()).code, 0);
-  EXPECT_EQ(csv_rows(a / "runs.csv").size() + csv_rows(b / "runs.csv").size(), 2u + 8u);  // disjoint halves
-  const Result r = sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + b.string() + " --out " + m.string());
+  EXPECT_EQ(csv_rows(a / "runs.csv").size() + csv_rows(b / "runs.csv").size(),
+            2u + 8u);  // disjoint halves
+  const Result r = sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + b.string() +
+                      " --out " + m.string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(without_times(csv_rows(m / "runs.csv")), without_times(csv_rows(dir_ / "runs.csv")));
   std::ifstream ma(m / "manifest.json"), mb(dir_ / "manifest.json");
   EXPECT_EQ(std::string((std::istreambuf_iterator<char>(ma)), std::istreambuf_iterator<char>()),
             std::string((std::istreambuf_iterator<char>(mb)), std::istreambuf_iterator<char>()));
   // A shard missing, or given twice, is an error.
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " --out " + fresh("m2").string()).code, 2);
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + a.string() + " --out " + fresh("m3").string()).code, 2);
+  EXPECT_EQ(
+      sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " --out " + fresh("m2").string())
+          .code,
+      2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench merge " + a.string() + " " + a.string() +
+               " --out " + fresh("m3").string())
+                .code,
+            2);
 }
 
-// One benchmark run feeds every check (under CTest each test is its own process: one run, not four).
+// One benchmark run feeds every check (under CTest each test is its own process: one run, not
+// four).
 TEST(Bench, TinyBenchmarkEndToEnd) {
   const fs::path dir = fresh("full");
   const Result r = sh(std::string(DQSD_BINARY) + kArgs + " --out " + dir.string());
@@ -190,10 +212,23 @@ TEST(Bench, TinyBenchmarkEndToEnd) {
 }
 
 TEST(Bench, BadOptionsExitWith2) {
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --all --scenarios x --out " + fresh("bad1").string()).code, 2);
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios no-such-map --out " + fresh("bad2").string()).code, 2);
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --planners sst,warp --out " + fresh("bad3").string()).code, 2);
-  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --shard 3/2 --out " + fresh("bad4").string()).code, 2);
+  EXPECT_EQ(
+      sh(std::string(DQSD_BINARY) + " bench --all --scenarios x --out " + fresh("bad1").string())
+          .code,
+      2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios no-such-map --out " +
+               fresh("bad2").string())
+                .code,
+            2);
+  EXPECT_EQ(
+      sh(std::string(DQSD_BINARY) +
+         " bench --scenarios open-sea-head-on --planners sst,warp --out " + fresh("bad3").string())
+          .code,
+      2);
+  EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --shard 3/2 --out " +
+               fresh("bad4").string())
+                .code,
+            2);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ const std::string kSample = std::string(DQSD_MAPS) + "/ais/open-sea-traffic.nmea
 const std::string kScenario = std::string(DQSD_MAPS) + "/open-sea-crossing-starboard.yaml";
 
 TEST(CliAis, ListsTheSampleVesselsAndWhatWasSkipped) {
-  const CliRun r = run_dqsd("ais " + kSample + " --scenario " + kScenario + " --time 2026-12-15T21:30:00Z --json", false);
+  const CliRun r = run_dqsd(
+      "ais " + kSample + " --scenario " + kScenario + " --time 2026-12-15T21:30:00Z --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["counts"]["bad_checksum"], 1);
@@ -59,7 +60,9 @@ TEST(CliAis, PlansAmongTheAisTargets) {
   const std::string out = "/tmp/dqsd_cli_ais_plan";
   std::filesystem::remove_all(out);
   const CliRun r = run_dqsd("plan " + kScenario + " --ais " + kSample +
-                                " --ais-time 2026-12-15T21:30:00Z --ais-replace --iterations 20000 --no-smooth --no-track --json --out " + out,
+                                " --ais-time 2026-12-15T21:30:00Z --ais-replace --iterations 20000 "
+                                "--no-smooth --no-track --json --out " +
+                                out,
                             false);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
@@ -69,7 +72,8 @@ TEST(CliAis, PlansAmongTheAisTargets) {
   EXPECT_GT(j["min_clearance_m"].get<double>(), 0.0);
   // The COLREGs evaluation judges the AIS targets (the scenario's own were replaced).
   int ais_targets = 0;
-  for (const auto& t : j["colregs"]["targets"]) ais_targets += t["target"].get<std::string>().find("(5") != std::string::npos;
+  for (const auto& t : j["colregs"]["targets"])
+    ais_targets += t["target"].get<std::string>().find("(5") != std::string::npos;
   EXPECT_EQ(ais_targets, 2);  // the two named ones; the anchored tanker has no static report
 }
 

@@ -1,11 +1,11 @@
 // The dqsd executable: golden keys, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -21,9 +21,21 @@ TEST(CliDomain, JsonHasExactlyTheDocumentedKeys) {
   const CliRun r = run_dqsd("domain --speed-kn 16 --rudder-deg 35 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  const std::vector<std::string> keys = {"R_fore_m", "R_aft_m", "R_starb_m", "R_port_m", "C", "k",
-                                         "K_per_s", "T1_s", "T2_s", "T3_s", "course_stable",
-                                         "advance_m", "turning_diameter_m", "t1_s", "method"};
+  const std::vector<std::string> keys = {"R_fore_m",
+                                         "R_aft_m",
+                                         "R_starb_m",
+                                         "R_port_m",
+                                         "C",
+                                         "k",
+                                         "K_per_s",
+                                         "T1_s",
+                                         "T2_s",
+                                         "T3_s",
+                                         "course_stable",
+                                         "advance_m",
+                                         "turning_diameter_m",
+                                         "t1_s",
+                                         "method"};
   EXPECT_EQ(j.size(), keys.size());
   for (const auto& k : keys) EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_FALSE(j["course_stable"].get<bool>());  // the Table 1 tanker (DESIGN.md §5.7)
@@ -34,7 +46,8 @@ TEST(CliDomain, JsonHasExactlyTheDocumentedKeys) {
 }
 
 TEST(CliDomain, HumanAndEnvironmentOptionsReachTheModel) {
-  const CliRun r = run_dqsd("domain --speed-kn 15 --rudder-deg 20 --human -0.2,-0.2,-0.2 --env 0,1,1,1 --json");
+  const CliRun r =
+      run_dqsd("domain --speed-kn 15 --rudder-deg 20 --human -0.2,-0.2,-0.2 --env 0,1,1,1 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["k"].get<double>(), 1.198738, 1e-6);
@@ -68,7 +81,8 @@ TEST(CliDomain, BadInputExitsWith2AndNamesTheOptionAndValue) {
   for (const Case& c : cases) {
     const CliRun r = run_dqsd(c.args);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
-    for (const char* f : c.fragments) EXPECT_NE(r.out.find(f), std::string::npos) << c.args << "\n" << r.out;
+    for (const char* f : c.fragments)
+      EXPECT_NE(r.out.find(f), std::string::npos) << c.args << "\n" << r.out;
   }
 }
 
@@ -76,9 +90,11 @@ TEST(CliDomain, ShipFileWithANegativeFieldExitsWith2) {
   const std::string path = "/tmp/dqsd_cli_bad_ship.yaml";
   FILE* f = fopen(path.c_str(), "w");
   ASSERT_NE(f, nullptr);
-  fputs("name: bad\nlength_m: -175\nbeam_m: 25\ndraft_m: 9\ndisplacement_m3: 20000\n"
-        "block_coefficient: 0.6\ndesign_speed_kn: 20\nrudder: {area_m2: 30, max_deg: 35, "
-        "rate_deg_s: 3, time_constant_s: 2.5}\nderivatives: {method: clarke1983}\n", f);
+  fputs(
+      "name: bad\nlength_m: -175\nbeam_m: 25\ndraft_m: 9\ndisplacement_m3: 20000\n"
+      "block_coefficient: 0.6\ndesign_speed_kn: 20\nrudder: {area_m2: 30, max_deg: 35, "
+      "rate_deg_s: 3, time_constant_s: 2.5}\nderivatives: {method: clarke1983}\n",
+      f);
   fclose(f);
   const CliRun r = run_dqsd("domain --speed-kn 10 --rudder-deg 10 --ship " + path);
   EXPECT_EQ(r.code, 2) << r.out;
@@ -92,7 +108,8 @@ TEST(CliHelp, DocumentsEveryOption) {
   EXPECT_NE(top.out.find("domain"), std::string::npos);
   const CliRun r = run_dqsd("domain --help");
   EXPECT_EQ(r.code, 0);
-  for (const char* opt : {"--ship", "--speed-kn", "--rudder-deg", "--human", "--env", "--alpha", "--json"}) {
+  for (const char* opt :
+       {"--ship", "--speed-kn", "--rudder-deg", "--human", "--env", "--alpha", "--json"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   }
 }
@@ -114,11 +131,13 @@ std::string fresh_dir(const std::string& name) {
 
 TEST(CliPlan, WritesTheRouteFilesAndAJsonSummary) {
   const std::string out = fresh_dir("plan_ok");
-  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 30000 --first-solution --json --out " + out);
+  const CliRun r =
+      run_dqsd("plan " + std::string(DQSD_MAPS) +
+               "/open-sea-head-on.yaml --iterations 30000 --first-solution --json --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"status", "planner", "seed", "planning_time_s", "cost", "duration_s", "length_m",
-                        "min_clearance_m", "max_intrusion_degree", "output_dir"}) {
+  for (const char* k : {"status", "planner", "seed", "planning_time_s", "cost", "duration_s",
+                        "length_m", "min_clearance_m", "max_intrusion_degree", "output_dir"}) {
     EXPECT_TRUE(j.contains(k)) << k;
   }
   EXPECT_EQ(j["status"], "exact");
@@ -140,14 +159,17 @@ TEST(CliPlan, WritesTheRouteFilesAndAJsonSummary) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t_s,lat_deg,lon_deg", 0), 0u);
   const std::string rtz = slurp(out + "/route.rtz");
-  EXPECT_NE(rtz.find("<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">"), std::string::npos) << rtz;
+  EXPECT_NE(rtz.find("<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">"),
+            std::string::npos)
+      << rtz;
   EXPECT_NE(rtz.find("<scheduleElement waypointId=\"1\" etd="), std::string::npos) << rtz;
 }
 
 TEST(CliPlan, NeverWritesIntoANonEmptyDirectoryWithoutForce) {
   const std::string out = fresh_dir("plan_exists");
   std::system(("mkdir -p " + out + " && echo mine > " + out + "/notes.txt").c_str());
-  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 100 --out " + out);
+  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) +
+                            "/open-sea-head-on.yaml --iterations 100 --out " + out);
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("--force"), std::string::npos) << r.out;
   std::ifstream notes(out + "/notes.txt");
@@ -161,8 +183,12 @@ TEST(CliPlan, StartOnLandGoalOnLandAndUnreachableGoal) {
   std::system(("mkdir -p " + dir + " && cp " DQSD_TEST_DATA "/closed-bay.* " + dir).c_str());
   const std::string base = dir + "/closed-bay.yaml";
   // Start on the ring of land (4.5 km south of its centre) and goal on it.
-  std::system(("sed 's/^  start: {lat: [0-9.]*/  start: {lat: 1.2593/' " + base + " > " + dir + "/start-on-land.yaml").c_str());
-  std::system(("sed 's/^goal: {lat: [0-9.]*/goal: {lat: 1.2593/' " + base + " > " + dir + "/goal-on-land.yaml").c_str());
+  std::system(("sed 's/^  start: {lat: [0-9.]*/  start: {lat: 1.2593/' " + base + " > " + dir +
+               "/start-on-land.yaml")
+                  .c_str());
+  std::system(("sed 's/^goal: {lat: [0-9.]*/goal: {lat: 1.2593/' " + base + " > " + dir +
+               "/goal-on-land.yaml")
+                  .c_str());
   CliRun r = run_dqsd("plan " + dir + "/start-on-land.yaml --out " + dir + "/o1");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("own_ship.start"), std::string::npos) << r.out;
@@ -184,13 +210,16 @@ TEST(CliInspect, CountsAndAPoseReport) {
   EXPECT_GE(j["polygons"]["land"].get<int>() + j["polygons"]["shoal"].get<int>(), 30);
   EXPECT_TRUE(j["start_clear"].get<bool>());
   EXPECT_TRUE(j["goal_clear"].get<bool>());
-  r = run_dqsd("inspect " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --at-time 600 --pose 1.2,103.84,90 --speed-kn 12 --rudder-deg 10 --json");
+  r = run_dqsd("inspect " + std::string(DQSD_MAPS) +
+               "/strait-crossing.yaml --at-time 600 --pose 1.2,103.84,90 --speed-kn 12 "
+               "--rudder-deg 10 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j.contains("hull_contact"));
   EXPECT_TRUE(j.contains("min_clearance_m"));
   EXPECT_TRUE(j["intrusions"].is_array());
-  r = run_dqsd("inspect " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --at-time 0 --pose 95,103.84,90");
+  r = run_dqsd("inspect " + std::string(DQSD_MAPS) +
+               "/strait-crossing.yaml --at-time 0 --pose 95,103.84,90");
   EXPECT_EQ(r.code, 2) << r.out;
   r = run_dqsd("inspect /nonexistent.yaml");
   EXPECT_EQ(r.code, 2) << r.out;
@@ -204,14 +233,17 @@ TEST(CliManeuver, TurnAndZigZagJsonKeys) {
   CliRun r = run_dqsd("maneuver turn --speed-kn 16 --rudder-deg 35 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
-  for (const char* k : {"advance_m", "transfer_m", "tactical_diameter_m", "steady_diameter_m"}) EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"advance_m", "transfer_m", "tactical_diameter_m", "steady_diameter_m"})
+    EXPECT_TRUE(j.contains(k)) << k;
   // IMO MSC.137(76) for the default tanker at 16 kn and 35°.
   EXPECT_LE(j["advance_m"].get<double>(), 4.5 * 304.8);
   EXPECT_LE(j["tactical_diameter_m"].get<double>(), 5.0 * 304.8);
-  r = run_dqsd("maneuver zigzag --speed-kn 16 --rudder-deg 10 --json --csv /tmp/dqsd_cli_zigzag.csv");
+  r = run_dqsd(
+      "maneuver zigzag --speed-kn 16 --rudder-deg 10 --json --csv /tmp/dqsd_cli_zigzag.csv");
   ASSERT_EQ(r.code, 0) << r.out;
   j = nlohmann::json::parse(r.out);
-  for (const char* k : {"overshoot1_deg", "overshoot2_deg", "initial_turning_time_s"}) EXPECT_TRUE(j.contains(k)) << k;
+  for (const char* k : {"overshoot1_deg", "overshoot2_deg", "initial_turning_time_s"})
+    EXPECT_TRUE(j.contains(k)) << k;
   std::ifstream csv("/tmp/dqsd_cli_zigzag.csv");
   std::string header;
   std::getline(csv, header);
@@ -249,8 +281,9 @@ TEST(CliManeuver, TurnThatDoesNotComeRoundOrWrongRudderSignIsNotReportedAsZero) 
   EXPECT_NE(r.out.find("did not reach a heading change of 180 deg"), std::string::npos) << r.out;
   std::ifstream in(DQSD_TEST_DATA "/explicit_ship.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (const auto& [from, to] : {std::pair<std::string, std::string>{"Ydelta: -0.06", "Ydelta: 0.06"},
-                                 {"Ndelta: 0.03", "Ndelta: -0.03"}}) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"Ydelta: -0.06", "Ydelta: 0.06"},
+        {"Ndelta: 0.03", "Ndelta: -0.03"}}) {
     text.replace(text.find(from), from.size(), to);
   }
   const std::string path = "/tmp/dqsd_cli_wrong_rudder.yaml";
@@ -269,8 +302,9 @@ namespace {
 TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
   const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b");
   // The RTZ schedule's departure is an input (default: the time of planning), fixed here.
-  const std::string args = "plan " + std::string(DQSD_MAPS) +
-                           "/strait-crossing.yaml --seed 7 --iterations 20000 --departure 2026-12-15T21:30:00Z --out ";
+  const std::string args =
+      "plan " + std::string(DQSD_MAPS) +
+      "/strait-crossing.yaml --seed 7 --iterations 20000 --departure 2026-12-15T21:30:00Z --out ";
   ASSERT_EQ(run_dqsd(args + a).code, 0);
   ASSERT_EQ(run_dqsd(args + b).code, 0);
   for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz"}) {
@@ -286,14 +320,17 @@ namespace {
 
 TEST(CliTrack, SailsAPlannedRouteOnBothModels) {
   const std::string out = fresh_dir("track");
-  ASSERT_EQ(run_dqsd("plan " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --iterations 20000 --first-solution --out " + out).code, 0);
+  ASSERT_EQ(run_dqsd("plan " + std::string(DQSD_MAPS) +
+                     "/open-sea-head-on.yaml --iterations 20000 --first-solution --out " + out)
+                .code,
+            0);
   for (const char* model : {"nomoto", "reference"}) {
     const CliRun r = run_dqsd("track " + out + "/route.geojson --model " + model + " --scenario " +
                               std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --json");
     ASSERT_EQ(r.code, 0) << r.out;
     const auto j = nlohmann::json::parse(r.out);
-    for (const char* k : {"max_cross_track_m", "rms_cross_track_m", "time_error_s", "mean_abs_rudder_deg",
-                          "rudder_reversals", "stayed_clear", "completed"}) {
+    for (const char* k : {"max_cross_track_m", "rms_cross_track_m", "time_error_s",
+                          "mean_abs_rudder_deg", "rudder_reversals", "stayed_clear", "completed"}) {
       EXPECT_TRUE(j.contains(k)) << k;
     }
     EXPECT_TRUE(j["stayed_clear"].get<bool>());
@@ -301,7 +338,8 @@ TEST(CliTrack, SailsAPlannedRouteOnBothModels) {
   }
   // The same route from its RTZ file (waypoints at the course changes, speed and times from the
   // schedule): sailed to the end, clear, and within the planned time by a few minutes.
-  const CliRun rtz = run_dqsd("track " + out + "/route.rtz --scenario " + std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --json");
+  const CliRun rtz = run_dqsd("track " + out + "/route.rtz --scenario " + std::string(DQSD_MAPS) +
+                              "/open-sea-head-on.yaml --json");
   ASSERT_EQ(rtz.code, 0) << rtz.out;
   const auto j = nlohmann::json::parse(rtz.out);
   EXPECT_TRUE(j["completed"].get<bool>());
@@ -320,14 +358,16 @@ namespace {
 TEST(CliColregs, EvaluatesTheWrittenRouteAsPlanReportedIt) {
   const std::string out = fresh_dir("colregs_roundtrip");
   const std::string scenario = std::string(DQSD_MAPS) + "/open-sea-crossing-starboard.yaml";
-  const CliRun p = run_dqsd("plan " + scenario + " --iterations 20000 --no-track --json --out " + out);
+  const CliRun p =
+      run_dqsd("plan " + scenario + " --iterations 20000 --no-track --json --out " + out);
   ASSERT_EQ(p.code, 0) << p.out;
   const auto planned = nlohmann::json::parse(p.out);
   ASSERT_TRUE(planned.contains("colregs"));
   ASSERT_TRUE(planned.contains("colregs_compliance"));
   const auto& targets = planned["colregs"]["targets"];
   ASSERT_EQ(targets.size(), 1u);
-  for (const char* k : {"target", "situation", "own_role", "rules", "dcpa_m", "tcpa_s", "verdict", "reasons"}) {
+  for (const char* k :
+       {"target", "situation", "own_role", "rules", "dcpa_m", "tcpa_s", "verdict", "reasons"}) {
     EXPECT_TRUE(targets[0].contains(k)) << k;
   }
   EXPECT_EQ(targets[0]["situation"], "crossing_give_way");
@@ -344,7 +384,8 @@ TEST(CliColregs, EvaluatesTheWrittenRouteAsPlanReportedIt) {
 
   const CliRun text = run_dqsd("colregs " + out + "/route.geojson --scenario " + scenario);
   ASSERT_EQ(text.code, 0) << text.out;
-  EXPECT_NE(text.out.find("from-starboard: crossing_give_way (give_way)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("from-starboard: crossing_give_way (give_way)"), std::string::npos)
+      << text.out;
 }
 
 TEST(CliColregs, BadRouteFilesExitWith2AndNameTheField) {
@@ -355,16 +396,20 @@ TEST(CliColregs, BadRouteFilesExitWith2AndNameTheField) {
     std::ofstream(dir + "/" + name) << text;
     return dir + "/" + name;
   };
-  const CliRun not_json = run_dqsd("colregs " + write("a.geojson", "{oops") + " --scenario " + scenario);
+  const CliRun not_json =
+      run_dqsd("colregs " + write("a.geojson", "{oops") + " --scenario " + scenario);
   EXPECT_EQ(not_json.code, 2) << not_json.out;
   EXPECT_NE(not_json.out.find("a.geojson"), std::string::npos) << not_json.out;
-  const CliRun no_route = run_dqsd("colregs " + write("b.geojson", R"({"type": "FeatureCollection", "features": []})") +
-                                   " --scenario " + scenario);
+  const CliRun no_route =
+      run_dqsd("colregs " + write("b.geojson", R"({"type": "FeatureCollection", "features": []})") +
+               " --scenario " + scenario);
   EXPECT_EQ(no_route.code, 2);
   EXPECT_NE(no_route.out.find("kind"), std::string::npos) << no_route.out;
   const CliRun short_column = run_dqsd(
       "colregs " +
-      write("c.geojson", R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"kind": "route",
+      write(
+          "c.geojson",
+          R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"kind": "route",
         "t_s": [0, 10], "heading_deg": [0], "speed_kn": [12, 12]}, "geometry": {"type": "LineString",
         "coordinates": [[103.8, 1.2], [103.8, 1.201]]}}]})") +
       " --scenario " + scenario);
@@ -372,7 +417,9 @@ TEST(CliColregs, BadRouteFilesExitWith2AndNameTheField) {
   EXPECT_NE(short_column.out.find("heading_deg"), std::string::npos) << short_column.out;
   const CliRun nan_time = run_dqsd(
       "colregs " +
-      write("d.geojson", R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"kind": "route",
+      write(
+          "d.geojson",
+          R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {"kind": "route",
         "t_s": [10, 5], "heading_deg": [0, 0], "speed_kn": [12, 12]}, "geometry": {"type": "LineString",
         "coordinates": [[103.8, 1.2], [103.8, 1.201]]}}]})") +
       " --scenario " + scenario);

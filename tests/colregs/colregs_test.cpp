@@ -29,13 +29,15 @@ world::TargetShip target(double x_nm, double y_nm, double course_deg, double spe
 
 /// The own ship from the origin at speed V, heading north, then each (time, heading) change
 /// applied instantly; a state every 5 s for `duration_s`.
-Track sail(std::vector<std::pair<double, double>> changes_deg, double duration_s = 3600.0, double speed = V) {
+Track sail(std::vector<std::pair<double, double>> changes_deg, double duration_s = 3600.0,
+           double speed = V) {
   Track out;
   motion::ShipState s;
   s.u_mps = speed;
   std::size_t next = 0;
   for (double t = 0.0; t <= duration_s; t += 5.0) {
-    while (next < changes_deg.size() && changes_deg[next].first <= t) s.psi_rad = deg(changes_deg[next++].second);
+    while (next < changes_deg.size() && changes_deg[next].first <= t)
+      s.psi_rad = deg(changes_deg[next++].second);
     s.t_s = t;
     out.push_back(s);
     s.x_W_m += 5.0 * speed * std::cos(s.psi_rad);
@@ -76,24 +78,29 @@ TEST(Colregs, ClosestApproachMatchesTheClosedForm) {
 }
 
 TEST(Colregs, RelativeBearingIsClockwiseFromTheBow) {
-  EXPECT_NEAR(relative_bearing({0, 0}, 0.0, {1, 1}), deg(45), 1e-12);    // NE of a ship heading N: starboard bow
-  EXPECT_NEAR(relative_bearing({0, 0}, deg(90), {1, 0}), deg(-90), 1e-12);  // N of a ship heading E: port beam
+  EXPECT_NEAR(relative_bearing({0, 0}, 0.0, {1, 1}), deg(45),
+              1e-12);  // NE of a ship heading N: starboard bow
+  EXPECT_NEAR(relative_bearing({0, 0}, deg(90), {1, 0}), deg(-90),
+              1e-12);  // N of a ship heading E: port beam
   EXPECT_NEAR(std::abs(relative_bearing({0, 0}, 0.0, {-1, 0})), units::kPi, 1e-12);
 }
 
 TEST(Colregs, EachSituationIsClassified) {
   const Track straight = sail({});
   const world::ColregsOptions o;
-  const auto situation = [&](const world::TargetShip& t) { return classify(o, t, 0, straight).situation; };
+  const auto situation = [&](const world::TargetShip& t) {
+    return classify(o, t, 0, straight).situation;
+  };
   EXPECT_EQ(situation(target(12, 0, 180)), Situation::head_on);
-  EXPECT_EQ(situation(target(6, 6, 270)), Situation::crossing_give_way);   // from starboard
-  EXPECT_EQ(situation(target(6, -6, 90)), Situation::crossing_stand_on);   // from port
-  EXPECT_EQ(situation(target(1.8, 0, 0, 0.7 * V)), Situation::overtaking);  // slower, ahead
+  EXPECT_EQ(situation(target(6, 6, 270)), Situation::crossing_give_way);      // from starboard
+  EXPECT_EQ(situation(target(6, -6, 90)), Situation::crossing_stand_on);      // from port
+  EXPECT_EQ(situation(target(1.8, 0, 0, 0.7 * V)), Situation::overtaking);    // slower, ahead
   EXPECT_EQ(situation(target(-1.5, 0.1, 0, 1.5 * V)), Situation::overtaken);  // faster, astern
-  EXPECT_EQ(situation(target(12, 3, 180)), Situation::none);               // passes 3 nm off
+  EXPECT_EQ(situation(target(12, 3, 180)), Situation::none);                  // passes 3 nm off
   // On a collision course at the point (6, 0) nm, fine on the bow (6°) but 12° off reciprocal,
   // outside the head-on sector: a crossing.
-  EXPECT_EQ(situation(target(6 + 6 * std::cos(deg(12)), 6 * std::sin(deg(12)), 180 + 12)), Situation::crossing_give_way);
+  EXPECT_EQ(situation(target(6 + 6 * std::cos(deg(12)), 6 * std::sin(deg(12)), 180 + 12)),
+            Situation::crossing_give_way);
   // Never within the activation range: none, and not in range.
   const world::Encounter far = classify(o, target(40, 40, 0), 0, straight);
   EXPECT_FALSE(far.in_range);
@@ -146,7 +153,8 @@ TEST(Colregs, APortTurnForACrossingShipOnTheStarboardBowIsAViolation) {
   EXPECT_TRUE(has(t, "turned_to_port"));
   // Turning to starboard instead, early and by 45°: it passes astern, compliant.
   const Evaluation good = evaluate(with({target(6, 6, 270)}), sail({{60.0, 45.0}, {1500.0, 0.0}}));
-  EXPECT_EQ(good.targets[0].verdict, Verdict::compliant) << (good.targets[0].reasons.empty() ? "" : good.targets[0].reasons[0].detail);
+  EXPECT_EQ(good.targets[0].verdict, Verdict::compliant)
+      << (good.targets[0].reasons.empty() ? "" : good.targets[0].reasons[0].detail);
   // Holding course and speed: the own ship crosses close ahead of it.
   const Evaluation ahead = evaluate(with({target(6, 6.3, 270)}), sail({}));
   EXPECT_TRUE(has(ahead.targets[0], "crossed_ahead"));
@@ -180,7 +188,8 @@ TEST(Colregs, APortTurnCountsForAStandOnShipOnlyWhileTheOtherIsOnThePortSide) {
   EXPECT_TRUE(has(before.targets[0], "turned_to_port"));
   const Evaluation after = evaluate(sc, sail({{1260.0, -20.0}}));
   EXPECT_FALSE(has(after.targets[0], "turned_to_port"));
-  EXPECT_EQ(after.targets[0].verdict, Verdict::compliant) << (after.targets[0].reasons.empty() ? "" : after.targets[0].reasons[0].detail);
+  EXPECT_EQ(after.targets[0].verdict, Verdict::compliant)
+      << (after.targets[0].reasons.empty() ? "" : after.targets[0].reasons[0].detail);
 }
 
 TEST(Colregs, GivingWayToOneShipExcusesAStandOnChange) {
@@ -197,7 +206,8 @@ TEST(Colregs, OvertakingMustPassWellClear) {
   const Evaluation close = evaluate(with({target(1.8, 0.2, 0, 0.7 * V)}), sail({}));
   EXPECT_EQ(close.targets[0].encounter.situation, Situation::overtaking);
   EXPECT_TRUE(has(close.targets[0], "not_well_clear"));
-  const Evaluation wide = evaluate(with({target(1.8, 0.0, 0, 0.7 * V)}), sail({{30.0, 30.0}, {900.0, 0.0}}));
+  const Evaluation wide =
+      evaluate(with({target(1.8, 0.0, 0, 0.7 * V)}), sail({{30.0, 30.0}, {900.0, 0.0}}));
   EXPECT_EQ(wide.targets[0].verdict, Verdict::compliant);
 }
 
@@ -248,7 +258,7 @@ TEST(Colregs, CrossingAheadCostsAndPassingAsternDoesNot) {
   s.u_mps = V;
   s.psi_rad = deg(-10);  // heading to cross ahead of it
   EXPECT_GT(rule_cost_rate(sc, s).crossing_ahead, 0.0);
-  s.psi_rad = deg(60);   // toward its stern
+  s.psi_rad = deg(60);  // toward its stern
   EXPECT_EQ(rule_cost_rate(sc, s).crossing_ahead, 0.0);
 }
 
@@ -259,7 +269,8 @@ TEST(Colregs, NominalTrackSailsTheWaypointsAtTheSpeed) {
   EXPECT_NEAR(t.back().t_s - t.front().t_s, 200.0, 10.0);
   EXPECT_NEAR(t.back().y_W_m, 1000.0, 1e-9);
   for (std::size_t i = 1; i + 1 < t.size(); ++i) {
-    EXPECT_NEAR(std::hypot(t[i].x_W_m - t[i - 1].x_W_m, t[i].y_W_m - t[i - 1].y_W_m), 100.0, 1e-6 + 100.0 * (t[i].psi_rad != t[i - 1].psi_rad));
+    EXPECT_NEAR(std::hypot(t[i].x_W_m - t[i - 1].x_W_m, t[i].y_W_m - t[i - 1].y_W_m), 100.0,
+                1e-6 + 100.0 * (t[i].psi_rad != t[i - 1].psi_rad));
   }
 }
 

@@ -30,7 +30,8 @@ inline CommandResult run_command(const std::string& cmd) {
 #ifdef DQSD_BINARY
 /// `dqsd ARGS`, stderr with stdout (or dropped, for output that must parse as JSON).
 inline CommandResult run_dqsd(const std::string& args, bool with_stderr = true) {
-  return run_command(std::string(DQSD_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null"));
+  return run_command(std::string(DQSD_BINARY) + " " + args +
+                     (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 #endif
 

@@ -17,18 +17,22 @@ inline bool fast_tier() {
 }
 
 /// The iteration budget of a test: `full` in the full tier, `fast` in the fast one.
-inline int tier_iterations(int full, int fast) { return fast_tier() ? fast : full; }
+inline int tier_iterations(int full, int fast) {
+  return fast_tier() ? fast : full;
+}
 
 }  // namespace dqsd::testing
 
 /// Skips the current test in the fast tier (it runs in the Release stage), saying so.
-#define DQSD_SKIP_IN_FAST_TIER(why)                                                   \
-  do {                                                                               \
+#define DQSD_SKIP_IN_FAST_TIER(why)                                                        \
+  do {                                                                                     \
     if (::dqsd::testing::fast_tier()) GTEST_SKIP() << "fast tier (sanitizers): " << (why); \
   } while (0)
 
-/// Skips the current test in the fast tier when `cond` holds (a parameter the Release stage covers).
-#define DQSD_SKIP_IN_FAST_TIER_IF(cond, why)                                               \
-  do {                                                                                      \
-    if ((cond) && ::dqsd::testing::fast_tier()) GTEST_SKIP() << "fast tier (sanitizers): " << (why); \
+/// Skips the current test in the fast tier when `cond` holds (a parameter the Release stage
+/// covers).
+#define DQSD_SKIP_IN_FAST_TIER_IF(cond, why)               \
+  do {                                                     \
+    if ((cond) && ::dqsd::testing::fast_tier())            \
+      GTEST_SKIP() << "fast tier (sanitizers): " << (why); \
   } while (0)

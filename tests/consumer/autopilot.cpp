@@ -18,17 +18,20 @@ int main(int argc, char** argv) {
   try {
     dqsd::world::Scenario sc = dqsd::io::read_scenario(argv[1]);
     if (argc > 2) {
-      const dqsd::io::AisTargetCounts c =
-          dqsd::io::add_ais_targets(&sc, dqsd::io::read_ais_file(argv[2]), {}, /*replace=*/true, argv[2]);
+      const dqsd::io::AisTargetCounts c = dqsd::io::add_ais_targets(
+          &sc, dqsd::io::read_ais_file(argv[2]), {}, /*replace=*/true, argv[2]);
       std::printf("AIS: %d targets of %d vessels\n", c.targets, c.vessels);
     }
     sc.planner.iterations = 20000;  // repeatable; an autopilot would plan to its deadline
-    const dqsd::smooth::FinalRoute r = dqsd::smooth::plan_final_route(std::move(sc), /*deadline_s=*/15.0);
-    std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n", dqsd::plan::to_string(r.plan.status), r.plan.length_m,
-                r.plan.duration_s, r.min_clearance_m());
+    const dqsd::smooth::FinalRoute r =
+        dqsd::smooth::plan_final_route(std::move(sc), /*deadline_s=*/15.0);
+    std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n",
+                dqsd::plan::to_string(r.plan.status), r.plan.length_m, r.plan.duration_s,
+                r.min_clearance_m());
     if (!r.has_route()) return 1;
-    std::printf("smoothing: %s, cost %.1f -> %.1f; %zu knots to sail\n", dqsd::smooth::to_string(r.smoothing.status),
-                r.smoothing.cost_before, r.smoothing.cost_after, r.route().size());
+    std::printf("smoothing: %s, cost %.1f -> %.1f; %zu knots to sail\n",
+                dqsd::smooth::to_string(r.smoothing.status), r.smoothing.cost_before,
+                r.smoothing.cost_after, r.route().size());
     return 0;
   } catch (const dqsd::io::InputError& e) {  // a bad file
     std::fprintf(stderr, "autopilot: %s\n", e.what());

@@ -40,8 +40,8 @@ TEST(Dqsd, EveryDomainPolygonIsConvexAndContainsTheOwnHull) {
   for (double kn : {5.0, 15.0, 25.0}) {
     for (double deg : {0.0, 10.0, 35.0}) {
       for (double xi : {0.0, -0.2, -1.0}) {
-        for (const Circumstances omega :
-             {Circumstances{1, 0, 0, 0}, Circumstances{0, 1, 1, 1}, Circumstances{0.5, 0.5, 0.5, 0.5}}) {
+        for (const Circumstances omega : {Circumstances{1, 0, 0, 0}, Circumstances{0, 1, 1, 1},
+                                          Circumstances{0.5, 0.5, 0.5, 0.5}}) {
           DqsdInputs in{kn * kKnot, deg * kDeg, {xi, xi, xi}, omega};
           const domain::Qsd q = tanker_model().evaluate(in).domain();
           for (int n : {16, 64}) {
@@ -62,7 +62,7 @@ TEST(Dqsd, Section4SignalsAtTimeZero) {
   EXPECT_NEAR(in.rudder_order_rad, 0.0, 1e-12);
   EXPECT_NEAR(in.navigator.skill, -0.5, 1e-12);
   const DqsdParameters p = tanker_model().evaluate(in);
-  EXPECT_NEAR(p.C, 1.0, 1e-12);                 // Ω = (0.5, 0.5, 0.5, 0.5)
+  EXPECT_NEAR(p.C, 1.0, 1e-12);  // Ω = (0.5, 0.5, 0.5, 0.5)
   EXPECT_NEAR(p.k, tanker_model().human_submodel().k({-0.5, -0.5, -0.5}), 1e-12);
   // t = 2.5 s: sin(0.2π t) = 1, so V = 25 kn; δ₀ = 35 sin(0.25π) deg.
   const DqsdInputs later = signal(2.5);

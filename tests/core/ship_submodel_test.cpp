@@ -13,7 +13,9 @@ namespace {
 constexpr double kKnot = 1852.0 / 3600.0;
 constexpr double kDeg = M_PI / 180.0;
 
-ship::Ship stable_ship() { return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"); }
+ship::Ship stable_ship() {
+  return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml");
+}
 
 // Eq. (11)-(12) are the 1-DOF (yaw only) reading of the Nomoto model: the turn starts after the
 // delay T1 + T2 - T3 + t₁/2 and runs at radius V/(Kδ₀). The simulated turn of the same linear
@@ -33,9 +35,11 @@ TEST(ShipSubmodel, Eq11And12AgreeWithASimulatedTurnOnACourseStableShip) {
       const auto n = ship::nomoto_parameters(s.derivatives, s.particulars.length_m, V);
       const double path_speed_factor = std::hypot(1.0, n.Kv_mps * d0 / V);
       EXPECT_NEAR(simulated.turning_diameter_m / (analytic.turning_diameter_m * path_speed_factor),
-                  1.0, 1e-6) << kn << " kn " << deg << " deg";
+                  1.0, 1e-6)
+          << kn << " kn " << deg << " deg";
       EXPECT_NEAR(simulated.turning_diameter_m / analytic.turning_diameter_m, 1.0,
-                  deg <= 22.0 ? 0.03 : 0.075) << kn << " kn " << deg << " deg";
+                  deg <= 22.0 ? 0.03 : 0.075)
+          << kn << " kn " << deg << " deg";
       const double advance_tolerance = (deg >= 15.0 && deg <= 20.0)   ? 0.02
                                        : (deg >= 12.0 && deg <= 22.0) ? 0.03
                                                                       : 0.105;

@@ -34,11 +34,11 @@ TEST(Goodwin1975, SectorRadiiByRelativeBearing) {
     const double b = bearing_deg * M_PI / 180.0;
     return Eigen::Vector2d(r * std::cos(b), r * std::sin(b));  // clockwise from ahead
   };
-  EXPECT_TRUE(d->contains(at(45.0, 0.84 * kNm)));    // starboard bow
+  EXPECT_TRUE(d->contains(at(45.0, 0.84 * kNm)));  // starboard bow
   EXPECT_FALSE(d->contains(at(45.0, 0.86 * kNm)));
-  EXPECT_TRUE(d->contains(at(180.0, 0.44 * kNm)));   // astern
+  EXPECT_TRUE(d->contains(at(180.0, 0.44 * kNm)));  // astern
   EXPECT_FALSE(d->contains(at(180.0, 0.46 * kNm)));
-  EXPECT_TRUE(d->contains(at(300.0, 0.69 * kNm)));   // port bow
+  EXPECT_TRUE(d->contains(at(300.0, 0.69 * kNm)));  // port bow
   EXPECT_FALSE(d->contains(at(300.0, 0.71 * kNm)));
   EXPECT_FALSE(d->is_convex());
 }

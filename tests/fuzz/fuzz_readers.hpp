@@ -15,7 +15,8 @@ namespace dqsd::fuzz {
 
 inline std::string write_input(const uint8_t* data, size_t size, const char* suffix) {
   const std::string path = "/tmp/dqsd_fuzz_" + std::to_string(getpid()) + suffix;
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

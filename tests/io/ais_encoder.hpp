@@ -13,7 +13,8 @@ namespace dqsd::testing {
 class AisBits {
  public:
   AisBits& put(std::int64_t value, int len) {
-    for (int i = len - 1; i >= 0; --i) bits_.push_back(static_cast<int>((static_cast<std::uint64_t>(value) >> i) & 1u));
+    for (int i = len - 1; i >= 0; --i)
+      bits_.push_back(static_cast<int>((static_cast<std::uint64_t>(value) >> i) & 1u));
     return *this;
   }
   AisBits& text(const std::string& s, int chars) {
@@ -54,21 +55,23 @@ inline std::string with_checksum(const std::string& body) {
 /// "!AIVDM,1,1,,A,<payload>,<fill>*hh" (or AIVDO), optionally with a tag block carrying c:time.
 inline std::string ais_sentence(const AisBits& bits, bool own = false, long long tag_time = -1) {
   int fill = 0;
-  const std::string line =
-      "!" + with_checksum(std::string(own ? "AIVDO" : "AIVDM") + ",1,1,,A," + bits.payload(&fill) + "," + std::to_string(fill));
+  const std::string line = "!" + with_checksum(std::string(own ? "AIVDO" : "AIVDM") + ",1,1,,A," +
+                                               bits.payload(&fill) + "," + std::to_string(fill));
   return tag_time < 0 ? line : "\\" + with_checksum("c:" + std::to_string(tag_time)) + "\\" + line;
 }
 
 /// The message in parts of at most `chars` payload characters, sequential id `seq`, as a
 /// transponder sends a long message (the fill bits on the last part).
-inline std::vector<std::string> ais_sentences(const AisBits& bits, int seq, std::size_t chars = 60) {
+inline std::vector<std::string> ais_sentences(const AisBits& bits, int seq,
+                                              std::size_t chars = 60) {
   int fill = 0;
   const std::string payload = bits.payload(&fill);
   const std::size_t parts = (payload.size() + chars - 1) / chars;
   std::vector<std::string> out;
   for (std::size_t i = 0; i < parts; ++i) {
-    out.push_back("!" + with_checksum("AIVDM," + std::to_string(parts) + "," + std::to_string(i + 1) + "," +
-                                      std::to_string(seq) + ",A," + payload.substr(i * chars, chars) + "," +
+    out.push_back("!" + with_checksum("AIVDM," + std::to_string(parts) + "," +
+                                      std::to_string(i + 1) + "," + std::to_string(seq) + ",A," +
+                                      payload.substr(i * chars, chars) + "," +
                                       std::to_string(i + 1 == parts ? fill : 0)));
   }
   return out;
@@ -85,18 +88,47 @@ struct Type1 {
 
 inline AisBits type1_bits(const Type1& r) {
   AisBits b;
-  b.put(1, 6).put(0, 2).put(r.mmsi, 30).put(r.status, 4).put(-128, 8).put(r.sog_tenths, 10).put(0, 1);
+  b.put(1, 6)
+      .put(0, 2)
+      .put(r.mmsi, 30)
+      .put(r.status, 4)
+      .put(-128, 8)
+      .put(r.sog_tenths, 10)
+      .put(0, 1);
   b.put(static_cast<std::int64_t>(std::llround(r.lon_deg * 600000.0)), 28);
   b.put(static_cast<std::int64_t>(std::llround(r.lat_deg * 600000.0)), 27);
-  b.put(r.cog_tenths, 12).put(r.heading, 9).put(r.second, 6).put(0, 2).put(0, 3).put(0, 1).put(0, 19);
+  b.put(r.cog_tenths, 12)
+      .put(r.heading, 9)
+      .put(r.second, 6)
+      .put(0, 2)
+      .put(0, 3)
+      .put(0, 1)
+      .put(0, 19);
   return b;  // 168 bits
 }
 
 /// A type 5 message with the name and the dimensions A, B, C, D.
-inline AisBits type5_bits(std::uint32_t mmsi, const std::string& name, int a, int b_, int c, int d) {
+inline AisBits type5_bits(std::uint32_t mmsi, const std::string& name, int a, int b_, int c,
+                          int d) {
   AisBits b;
-  b.put(5, 6).put(0, 2).put(mmsi, 30).put(0, 2).put(1234567, 30).text("TEST", 7).text(name, 20).put(70, 8);
-  b.put(a, 9).put(b_, 9).put(c, 6).put(d, 6).put(1, 4).put(0, 4).put(0, 5).put(24, 5).put(60, 6).put(85, 8);
+  b.put(5, 6)
+      .put(0, 2)
+      .put(mmsi, 30)
+      .put(0, 2)
+      .put(1234567, 30)
+      .text("TEST", 7)
+      .text(name, 20)
+      .put(70, 8);
+  b.put(a, 9)
+      .put(b_, 9)
+      .put(c, 6)
+      .put(d, 6)
+      .put(1, 4)
+      .put(0, 4)
+      .put(0, 5)
+      .put(24, 5)
+      .put(60, 6)
+      .put(85, 8);
   b.text("SINGAPORE", 20).put(0, 1).put(0, 1);
   return b;  // 424 bits
 }

@@ -116,7 +116,8 @@ TEST(AisWorkedExamples, ClassAPositionReports) {
 
 TEST(AisWorkedExamples, TwoSentenceStaticAndVoyageData) {
   AisDecoder d;
-  EXPECT_FALSE(d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
+  EXPECT_FALSE(
+      d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
   const std::optional<AisMessage> m = d.feed("!AIVDM,2,2,1,A,88888888880,2*25");
   ASSERT_TRUE(m);
   EXPECT_EQ(m->type, 5);
@@ -149,7 +150,8 @@ TEST(AisWorkedExamples, ClassBPositionAndStaticReports) {
     EXPECT_EQ(m.position->utc_second, 49);
   }
   {
-    const AisMessage m = one("!AIVDM,1,1,,B,C5N3SRgPEnJGEBT>NhWAwwo862PaLELTBJ:V00000000S0D:R220,0*0B");
+    const AisMessage m =
+        one("!AIVDM,1,1,,B,C5N3SRgPEnJGEBT>NhWAwwo862PaLELTBJ:V00000000S0D:R220,0*0B");
     EXPECT_EQ(m.type, 19);
     EXPECT_EQ(m.mmsi, 367059850u);
     EXPECT_DOUBLE_EQ(*m.position->sog_kn, 8.7);
@@ -184,8 +186,10 @@ TEST(AisWorkedExamples, ClassBPositionAndStaticReports) {
 TEST(AisSentences, InterleavedMultiSentenceMessagesOnTwoChannelsBothComplete) {
   // gpsd's channel multiplexing case: two type 5 messages, their parts interleaved.
   AisDecoder d;
-  EXPECT_FALSE(d.feed("!AIVDM,2,1,6,B,542M92h00001@<7;?G0PD4i@R0<tqA8tj37>220o0h:2240Ht50000000000,0*3B"));
-  EXPECT_FALSE(d.feed("!AIVDM,2,1,2,A,542M92h00001@<7;?G0PD4i@R0<tqA8tj37>220o0h:2240Ht500000000000000,0*3C"));
+  EXPECT_FALSE(
+      d.feed("!AIVDM,2,1,6,B,542M92h00001@<7;?G0PD4i@R0<tqA8tj37>220o0h:2240Ht50000000000,0*3B"));
+  EXPECT_FALSE(d.feed(
+      "!AIVDM,2,1,2,A,542M92h00001@<7;?G0PD4i@R0<tqA8tj37>220o0h:2240Ht500000000000000,0*3C"));
   const auto a = d.feed("!AIVDM,2,2,2,A,0000002,2*24");
   const auto b = d.feed("!AIVDM,2,2,6,B,00000000000,2*21");
   ASSERT_TRUE(a);
@@ -198,13 +202,14 @@ TEST(AisSentences, InterleavedMultiSentenceMessagesOnTwoChannelsBothComplete) {
 
 TEST(AisSentences, BadInputIsCountedAndSkipped) {
   AisDecoder d;
-  EXPECT_FALSE(d.feed("AIVDM,2,2,1,B,00000000000,2*26"));                    // no start character
-  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4B"));   // checksum off by one
-  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0"));      // no checksum
-  EXPECT_FALSE(d.feed("!AIVDM,2,2,7,A,88888888880,2*23"));                   // a part 2 without part 1
-  EXPECT_FALSE(d.feed("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47"));  // other NMEA
-  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0P,0*57"));                        // a type 1 of 48 bits
-  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,403OviQuMGCqWrRO9>E6fE700@GO,0*4D"));    // type 4: not supported
+  EXPECT_FALSE(d.feed("AIVDM,2,2,1,B,00000000000,2*26"));                   // no start character
+  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0*4B"));  // checksum off by one
+  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0PAso;90TKcjM8h6g208CQ,0"));     // no checksum
+  EXPECT_FALSE(d.feed("!AIVDM,2,2,7,A,88888888880,2*23"));  // a part 2 without part 1
+  EXPECT_FALSE(
+      d.feed("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47"));  // other NMEA
+  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,15RTgt0P,0*57"));                      // a type 1 of 48 bits
+  EXPECT_FALSE(d.feed("!AIVDM,1,1,,A,403OviQuMGCqWrRO9>E6fE700@GO,0*4D"));  // type 4: not supported
   const AisCounts& c = d.counts();
   EXPECT_EQ(c.lines, 7);
   EXPECT_EQ(c.malformed, 2);
@@ -221,8 +226,10 @@ TEST(AisSentences, BadInputIsCountedAndSkipped) {
 
 TEST(AisSentences, AStartedMessageReplacedByANewFirstPartDropsItsParts) {
   AisDecoder d;
-  EXPECT_FALSE(d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
-  EXPECT_FALSE(d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
+  EXPECT_FALSE(
+      d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
+  EXPECT_FALSE(
+      d.feed("!AIVDM,2,1,1,A,55?MbV02;H;s<HtKR20EHE:0@T4@Dn2222222216L961O5Gf0NSQEp6ClRp8,0*1C"));
   EXPECT_TRUE(d.feed("!AIVDM,2,2,1,A,88888888880,2*25"));
   EXPECT_EQ(d.counts().fragments_dropped, 1);
 }
@@ -282,19 +289,21 @@ TEST(AisTargets, DeadReckonedAtCogAndSogWithSizesFromTheStaticReport) {
   r.mmsi = 563000001;
   r.lat_deg = 1.2;
   r.lon_deg = 103.8;
-  r.sog_tenths = 100;   // 10 kn
-  r.cog_tenths = 900;   // east
+  r.sog_tenths = 100;  // 10 kn
+  r.cog_tenths = 900;  // east
   r.heading = 90;
   AisTraffic traffic;
   traffic.feed(at(r, kT0));
   // The 71-character type 5 in two sentences, as a transponder sends it.
-  const auto parts = testing::ais_sentences(testing::type5_bits(563000001, "PACIFIC STAR", 150, 50, 12, 20), 3);
+  const auto parts =
+      testing::ais_sentences(testing::type5_bits(563000001, "PACIFIC STAR", 150, 50, 12, 20), 3);
   ASSERT_EQ(parts.size(), 2u);
   for (const std::string& line : parts) traffic.feed(line);
   AisTargetOptions o;
   o.planning_time_unix_s = kT0 + 60.0;
   AisTargetCounts c;
-  const auto targets = traffic.targets(proj, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(10000.0, 0.0), o, &c);
+  const auto targets =
+      traffic.targets(proj, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(10000.0, 0.0), o, &c);
   ASSERT_EQ(targets.size(), 1u);
   const world::TargetShip& t = targets[0];
   EXPECT_EQ(t.id, "PACIFIC STAR (563000001)");
@@ -342,7 +351,8 @@ TEST(AisTargets, OwnShipAnchoredStaleAndFarVesselsAreHandledAsDocumented) {
   AisTargetOptions o;
   o.own_mmsi = 1002;
   AisTargetCounts c;
-  const auto targets = traffic.targets(proj, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(5000.0, 0.0), o, &c);
+  const auto targets =
+      traffic.targets(proj, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(5000.0, 0.0), o, &c);
   EXPECT_EQ(c.vessels, 7);
   EXPECT_EQ(c.own, 2);
   EXPECT_EQ(c.stale, 1);
@@ -376,7 +386,9 @@ TEST(AisFiles, AFileWithNothingUsableIsRefusedNamingItAndTheCounts) {
     EXPECT_NE(what.find("no usable AIS position report"), std::string::npos) << what;
     EXPECT_NE(what.find("1 bad checksums"), std::string::npos) << what;
   }
-  EXPECT_THROW(read_ais_file((std::filesystem::temp_directory_path() / "no-such-file.nmea").string()), InputError);
+  EXPECT_THROW(
+      read_ais_file((std::filesystem::temp_directory_path() / "no-such-file.nmea").string()),
+      InputError);
 }
 
 TEST(AisTime, Iso8601ToUnixSeconds) {

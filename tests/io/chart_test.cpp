@@ -45,24 +45,59 @@ Ring rect(double lon0, double lat0, double lon1, double lat1) {
 /// GeoPackage whose layers are the primitive and object-class layers GDAL's writer takes.
 class S57Cell {
  public:
-  void area(const std::string& objclass, int objl, const Ring& ring, json attributes = json::object()) {
+  void area(const std::string& objclass, int objl, const Ring& ring,
+            json attributes = json::object()) {
     const int id = next_++;
-    nodes_.push_back(feature({{"RCNM", 120}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", ring[0]}}));
+    nodes_.push_back(
+        feature({{"RCNM", 120}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", ring[0]}}));
     json line = json::array();
     for (std::size_t i = 1; i < ring.size(); ++i) line.push_back(ring[i]);
-    edges_.push_back(feature({{"RCNM", 130}, {"RCID", id}, {"NAME_RCNM_0", 120}, {"NAME_RCID_0", id}, {"ORNT_0", 255},
-                              {"USAG_0", 255}, {"TOPI_0", 1}, {"MASK_0", 255}, {"NAME_RCNM_1", 120}, {"NAME_RCID_1", id},
-                              {"ORNT_1", 255}, {"USAG_1", 255}, {"TOPI_1", 2}, {"MASK_1", 255}},
+    edges_.push_back(feature({{"RCNM", 130},
+                              {"RCID", id},
+                              {"NAME_RCNM_0", 120},
+                              {"NAME_RCID_0", id},
+                              {"ORNT_0", 255},
+                              {"USAG_0", 255},
+                              {"TOPI_0", 1},
+                              {"MASK_0", 255},
+                              {"NAME_RCNM_1", 120},
+                              {"NAME_RCID_1", id},
+                              {"ORNT_1", 255},
+                              {"USAG_1", 255},
+                              {"TOPI_1", 2},
+                              {"MASK_1", 255}},
                              {{"type", "LineString"}, {"coordinates", line}}));
-    attributes.update({{"RCID", id}, {"PRIM", 3}, {"GRUP", 1}, {"OBJL", objl}, {"AGEN", 550}, {"FIDN", id}, {"FIDS", 1},
-                       {"NAME_RCNM", {130}}, {"NAME_RCID", {id}}, {"ORNT", {1}}, {"USAG", {1}}, {"MASK", {2}}});
+    attributes.update({{"RCID", id},
+                       {"PRIM", 3},
+                       {"GRUP", 1},
+                       {"OBJL", objl},
+                       {"AGEN", 550},
+                       {"FIDN", id},
+                       {"FIDS", 1},
+                       {"NAME_RCNM", {130}},
+                       {"NAME_RCID", {id}},
+                       {"ORNT", {1}},
+                       {"USAG", {1}},
+                       {"MASK", {2}}});
     objects_[objclass].push_back(feature(attributes, nullptr));
   }
-  void point(const std::string& objclass, int objl, double lon, double lat, json attributes = json::object()) {
+  void point(const std::string& objclass, int objl, double lon, double lat,
+             json attributes = json::object()) {
     const int id = next_++;
-    isolated_.push_back(feature({{"RCNM", 110}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", {lon, lat}}}));
-    attributes.update({{"RCID", id}, {"PRIM", 1}, {"GRUP", 2}, {"OBJL", objl}, {"AGEN", 550}, {"FIDN", id}, {"FIDS", 1},
-                       {"NAME_RCNM", {110}}, {"NAME_RCID", {id}}, {"ORNT", {255}}, {"USAG", {255}}, {"MASK", {255}}});
+    isolated_.push_back(
+        feature({{"RCNM", 110}, {"RCID", id}}, {{"type", "Point"}, {"coordinates", {lon, lat}}}));
+    attributes.update({{"RCID", id},
+                       {"PRIM", 1},
+                       {"GRUP", 2},
+                       {"OBJL", objl},
+                       {"AGEN", 550},
+                       {"FIDN", id},
+                       {"FIDS", 1},
+                       {"NAME_RCNM", {110}},
+                       {"NAME_RCID", {id}},
+                       {"ORNT", {255}},
+                       {"USAG", {255}},
+                       {"MASK", {255}}});
     objects_[objclass].push_back(feature(attributes, nullptr));
   }
   /// Writes the cell; returns its path.
@@ -73,7 +108,8 @@ class S57Cell {
       if (features.empty()) return;
       const fs::path gj = dir / (name + "-" + lname + ".geojson");
       std::ofstream(gj) << json{{"type", "FeatureCollection"}, {"features", features}}.dump();
-      ogr2ogr(std::string(first ? "" : "-update ") + "-f GPKG " + gpkg.string() + " " + gj.string() + " -nln " + lname);
+      ogr2ogr(std::string(first ? "" : "-update ") + "-f GPKG " + gpkg.string() + " " +
+              gj.string() + " -nln " + lname);
       first = false;
     };
     layer("IsolatedNode", isolated_);
@@ -87,7 +123,9 @@ class S57Cell {
 
  private:
   static json feature(json properties, json geometry) {
-    return {{"type", "Feature"}, {"properties", std::move(properties)}, {"geometry", std::move(geometry)}};
+    return {{"type", "Feature"},
+            {"properties", std::move(properties)},
+            {"geometry", std::move(geometry)}};
   }
   int next_ = 1;
   json nodes_ = json::array(), isolated_ = json::array(), edges_ = json::array();
@@ -119,13 +157,15 @@ std::vector<const world::MapPolygon*> of_kind(const world::Map& m, world::AreaKi
 
 S57Cell sample_cell() {
   S57Cell c;
-  c.area("LNDARE", 71, rect(103.82, 1.19, 103.83, 1.21));                          // an island
-  c.area("DEPARE", 42, rect(103.84, 1.19, 103.85, 1.21), {{"DRVAL1", 5.0}, {"DRVAL2", 10.0}});  // 5 m
-  c.area("DEPARE", 42, rect(103.86, 1.19, 103.87, 1.21), {{"DRVAL1", 30.0}, {"DRVAL2", 50.0}}); // deep
+  c.area("LNDARE", 71, rect(103.82, 1.19, 103.83, 1.21));  // an island
+  c.area("DEPARE", 42, rect(103.84, 1.19, 103.85, 1.21),
+         {{"DRVAL1", 5.0}, {"DRVAL2", 10.0}});  // 5 m
+  c.area("DEPARE", 42, rect(103.86, 1.19, 103.87, 1.21),
+         {{"DRVAL1", 30.0}, {"DRVAL2", 50.0}});  // deep
   c.area("RESARE", 112, rect(103.88, 1.19, 103.89, 1.21));
-  c.point("OBSTRN", 86, 103.835, 1.23, {{"VALSOU", 3.0}});   // a 3 m obstruction
-  c.point("WRECKS", 159, 103.845, 1.23, {{"VALSOU", 40.0}}); // a deep wreck
-  c.point("UWTROC", 153, 103.855, 1.23);                     // a rock of unknown depth
+  c.point("OBSTRN", 86, 103.835, 1.23, {{"VALSOU", 3.0}});    // a 3 m obstruction
+  c.point("WRECKS", 159, 103.845, 1.23, {{"VALSOU", 40.0}});  // a deep wreck
+  c.point("UWTROC", 153, 103.855, 1.23);                      // a rock of unknown depth
   return c;
 }
 
@@ -147,8 +187,10 @@ TEST(Chart, S57ObjectClassesBecomeLandShoalAndRestricted) {
   // nor the 40 m wreck.
   ASSERT_EQ(shoal.size(), 3u);
   EXPECT_EQ(m.chart->features_used, 5u);
-  EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)), 1e-6 * area_of(*land[0]));
-  EXPECT_NEAR(area_of(*restricted[0]), projected_area(rect(103.88, 1.19, 103.89, 1.21)), 1e-6 * area_of(*restricted[0]));
+  EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)),
+              1e-6 * area_of(*land[0]));
+  EXPECT_NEAR(area_of(*restricted[0]), projected_area(rect(103.88, 1.19, 103.89, 1.21)),
+              1e-6 * area_of(*restricted[0]));
   // A point hazard is a 32-gon inscribed in a 50 m circle: area 16 r² sin(π/16), centred on it.
   int disks = 0;
   for (const auto* s : shoal) {
@@ -157,11 +199,13 @@ TEST(Chart, S57ObjectClassesBecomeLandShoalAndRestricted) {
     EXPECT_NEAR(area_of(*s), 16.0 * 50.0 * 50.0 * std::sin(M_PI / 16.0), 1e-6);
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& p : s->outer) c += p / 32.0;
-    const Eigen::Vector2d a = kProjection.to_local({1.23, 103.835}), b = kProjection.to_local({1.23, 103.855});
+    const Eigen::Vector2d a = kProjection.to_local({1.23, 103.835}),
+                          b = kProjection.to_local({1.23, 103.855});
     EXPECT_LT(std::min((c - a).norm(), (c - b).norm()), 1e-6);
   }
   EXPECT_EQ(disks, 2);
-  for (const auto& p : m.polygons) EXPECT_GT(domain::signed_area(p.outer), 0.0) << p.id;  // outer rings CCW
+  for (const auto& p : m.polygons)
+    EXPECT_GT(domain::signed_area(p.outer), 0.0) << p.id;  // outer rings CCW
 
   // A safety depth of 4 m: the 5 m area is no longer a shoal, the 3 m obstruction still is.
   o.safety_depth_m = 4.0;
@@ -174,14 +218,17 @@ TEST(Chart, ClippedToTheExtentAndCountedBeforeAndAfter) {
   ChartOptions o;
   o.safety_depth_m = 22.0;
   // A box through the middle of the island (lat 1.20), everything east of lon 103.835 outside.
-  const Eigen::Vector2d lo = kProjection.to_local({1.15, 103.70}), hi = kProjection.to_local({1.20, 103.835});
+  const Eigen::Vector2d lo = kProjection.to_local({1.15, 103.70}),
+                        hi = kProjection.to_local({1.20, 103.835});
   o.clip_W = std::make_pair(lo, hi);
   const world::Map m = read_chart(cell, kProjection, o);
   ASSERT_TRUE(m.chart);
   EXPECT_EQ(m.polygons.size(), 1u);  // the southern half of the island
   ASSERT_EQ(of_kind(m, world::AreaKind::land).size(), 1u);
-  EXPECT_NEAR(area_of(m.polygons[0]), projected_area(rect(103.82, 1.19, 103.83, 1.20)), 1e-3 * area_of(m.polygons[0]));
-  EXPECT_EQ(m.chart->polygons_before, 5u);  // the deep area and the deep wreck are not read as areas
+  EXPECT_NEAR(area_of(m.polygons[0]), projected_area(rect(103.82, 1.19, 103.83, 1.20)),
+              1e-3 * area_of(m.polygons[0]));
+  EXPECT_EQ(m.chart->polygons_before,
+            5u);  // the deep area and the deep wreck are not read as areas
   EXPECT_EQ(m.chart->polygons_after, 1u);
   EXPECT_GT(m.chart->positions_before, m.chart->positions_after);
 }
@@ -193,7 +240,8 @@ TEST(Chart, SimplifiedWithinTheTolerance) {
   const Eigen::Vector2d centre = kProjection.to_local({1.25, 103.85});
   for (int i = 0; i < 2000; ++i) {
     const double a = 2.0 * M_PI * i / 2000.0;
-    const world::GeoPoint g = kProjection.to_geo(centre + 2000.0 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    const world::GeoPoint g =
+        kProjection.to_geo(centre + 2000.0 * Eigen::Vector2d(std::cos(a), std::sin(a)));
     circle.push_back({g.lon_deg, g.lat_deg});
   }
   c.area("LNDARE", 71, circle);
@@ -237,11 +285,19 @@ TEST(Chart, AFolderOfCellsReadsEveryCell) {
 
 /// GeoJSON with a `type` attribute, turned by ogr2ogr into another format (and CRS).
 std::string gis_file(const fs::path& dir, const std::string& name, const std::string& args) {
-  const json features = json::array({
-      {{"type", "Feature"}, {"properties", {{"type", "rock"}}},
-       {"geometry", {{"type", "Polygon"}, {"coordinates", {{{103.82, 1.19}, {103.83, 1.19}, {103.83, 1.21}, {103.82, 1.21}, {103.82, 1.19}}}}}}},
-      {{"type", "Feature"}, {"properties", {{"type", "reef"}}},
-       {"geometry", {{"type", "Polygon"}, {"coordinates", {{{103.84, 1.19}, {103.85, 1.19}, {103.85, 1.21}, {103.84, 1.21}, {103.84, 1.19}}}}}}}});
+  const json features = json::array(
+      {{{"type", "Feature"},
+        {"properties", {{"type", "rock"}}},
+        {"geometry",
+         {{"type", "Polygon"},
+          {"coordinates",
+           {{{103.82, 1.19}, {103.83, 1.19}, {103.83, 1.21}, {103.82, 1.21}, {103.82, 1.19}}}}}}},
+       {{"type", "Feature"},
+        {"properties", {{"type", "reef"}}},
+        {"geometry",
+         {{"type", "Polygon"},
+          {"coordinates",
+           {{{103.84, 1.19}, {103.85, 1.19}, {103.85, 1.21}, {103.84, 1.21}, {103.84, 1.19}}}}}}}});
   const fs::path src = dir / "coast.geojson";
   std::ofstream(src) << json{{"type", "FeatureCollection"}, {"features", features}}.dump();
   const fs::path out = dir / name;
@@ -252,7 +308,8 @@ std::string gis_file(const fs::path& dir, const std::string& name, const std::st
 TEST(Chart, ShapefilesAndGeoPackagesReadThroughTheLayerMapping) {
   const fs::path dir = temp_dir();
   ChartOptions o;
-  o.layers = {{"coast", world::AreaKind::land, "type = 'rock'"}, {"coast", world::AreaKind::shoal, "type = 'reef'"}};
+  o.layers = {{"coast", world::AreaKind::land, "type = 'rock'"},
+              {"coast", world::AreaKind::shoal, "type = 'reef'"}};
   for (const std::string& file : {gis_file(dir, "coast.shp", "-f \"ESRI Shapefile\""),
                                   gis_file(dir, "coast-utm.gpkg", "-f GPKG -t_srs EPSG:32648")}) {
     SCOPED_TRACE(file);
@@ -265,35 +322,45 @@ TEST(Chart, ShapefilesAndGeoPackagesReadThroughTheLayerMapping) {
     double nearest = INFINITY;
     for (const auto& p : land[0]->outer) nearest = std::min(nearest, (p - corner).norm());
     EXPECT_LT(nearest, 1e-3);
-    EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)), 1e-6 * area_of(*land[0]));
+    EXPECT_NEAR(area_of(*land[0]), projected_area(rect(103.82, 1.19, 103.83, 1.21)),
+                1e-6 * area_of(*land[0]));
   }
 }
 
-void expect_input_error(const std::function<void()>& f, std::initializer_list<const char*> fragments) {
+void expect_input_error(const std::function<void()>& f,
+                        std::initializer_list<const char*> fragments) {
   try {
     f();
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    for (const char* s : fragments) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+    for (const char* s : fragments)
+      EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
   }
 }
 
 TEST(Chart, BadChartsAndMappingsNameTheFileKeyAndValue) {
   const fs::path dir = temp_dir();
   const std::string shp = gis_file(dir, "coast.shp", "-f \"ESRI Shapefile\"");
-  expect_input_error([&] { read_chart(shp, kProjection, ChartOptions{}); }, {"coast.shp", "layers", "coast"});
+  expect_input_error([&] { read_chart(shp, kProjection, ChartOptions{}); },
+                     {"coast.shp", "layers", "coast"});
   ChartOptions unknown;
   unknown.layers = {{"coastline", world::AreaKind::land, ""}};
-  expect_input_error([&] { read_chart(shp, kProjection, unknown); }, {"layers[0].layer", "coastline", "no such layer"});
+  expect_input_error([&] { read_chart(shp, kProjection, unknown); },
+                     {"layers[0].layer", "coastline", "no such layer"});
   ChartOptions bad_filter;
   bad_filter.layers = {{"coast", world::AreaKind::land, "type === rock"}};
-  expect_input_error([&] { read_chart(shp, kProjection, bad_filter); }, {"layers[0].where", "type === rock"});
+  expect_input_error([&] { read_chart(shp, kProjection, bad_filter); },
+                     {"layers[0].where", "type === rock"});
   const fs::path junk = dir / "junk.000";
   std::ofstream(junk) << "not a chart";
-  expect_input_error([&] { read_chart(junk.string(), kProjection, ChartOptions{}); }, {"junk.000", "GDAL cannot open"});
-  expect_input_error([&] { read_chart((dir / "nothing.000").string(), kProjection, ChartOptions{}); }, {"not found"});
+  expect_input_error([&] { read_chart(junk.string(), kProjection, ChartOptions{}); },
+                     {"junk.000", "GDAL cannot open"});
+  expect_input_error(
+      [&] { read_chart((dir / "nothing.000").string(), kProjection, ChartOptions{}); },
+      {"not found"});
   fs::create_directories(dir / "empty");
-  expect_input_error([&] { read_chart((dir / "empty").string(), kProjection, ChartOptions{}); }, {"no S-57 cells"});
+  expect_input_error([&] { read_chart((dir / "empty").string(), kProjection, ChartOptions{}); },
+                     {"no S-57 cells"});
 }
 
 TEST(Chart, AScenarioNamesACellAndItsSafetyDepth) {
@@ -320,7 +387,8 @@ chart: {point_buffer_m: 100, margin_m: 20000}
   const double d = own.ship.particulars.draft_m;
   EXPECT_DOUBLE_EQ(world::safety_depth_m(own), d + std::max(1.0, 0.1 * d));
   // dqsd inspect reports the safety depth and the counts.
-  const dqsd::testing::CommandResult r = dqsd::testing::run_dqsd("inspect " + (dir / "chart.yaml").string() + " --json", false);
+  const dqsd::testing::CommandResult r =
+      dqsd::testing::run_dqsd("inspect " + (dir / "chart.yaml").string() + " --json", false);
   ASSERT_EQ(r.code, 0) << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["chart"]["driver"], "S57");
@@ -328,7 +396,8 @@ chart: {point_buffer_m: 100, margin_m: 20000}
   EXPECT_EQ(j["chart"]["polygons_after"], 4);
   // A layers mapping is refused for an S-57 cell, with the key named.
   std::ofstream(dir / "bad.yaml") << yaml << "layers: [{layer: LNDARE, kind: land}]\n";
-  expect_input_error([&] { read_scenario((dir / "bad.yaml").string()); }, {"layers", "object class"});
+  expect_input_error([&] { read_scenario((dir / "bad.yaml").string()); },
+                     {"layers", "object class"});
 }
 
 }  // namespace

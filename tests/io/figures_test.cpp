@@ -33,7 +33,8 @@ std::size_t colour_count(cairo_surface_t* s) {
   const unsigned char* d = cairo_image_surface_get_data(s);
   std::set<uint32_t> c;
   for (int y = 0; y < h; y += 2) {
-    for (int x = 0; x < w; x += 2) c.insert(*reinterpret_cast<const uint32_t*>(d + y * stride + 4 * x));
+    for (int x = 0; x < w; x += 2)
+      c.insert(*reinterpret_cast<const uint32_t*>(d + y * stride + 4 * x));
   }
   return c.size();
 }
@@ -66,7 +67,8 @@ TEST(Figures, ComparisonMatchesItsGoldenImage) {
   const fs::path dir = temp("golden");
   write_figure(model(), "comparison", dir.string(), FigureOptions{0.25, false});
   const std::string golden = DQSD_TEST_DATA "/golden_comparison.png";
-  if (std::getenv("DQSD_UPDATE_GOLDEN")) fs::copy_file(dir / "comparison.png", golden, fs::copy_options::overwrite_existing);
+  if (std::getenv("DQSD_UPDATE_GOLDEN"))
+    fs::copy_file(dir / "comparison.png", golden, fs::copy_options::overwrite_existing);
   cairo_surface_t* a = cairo_image_surface_create_from_png((dir / "comparison.png").c_str());
   cairo_surface_t* b = cairo_image_surface_create_from_png(golden.c_str());
   ASSERT_EQ(cairo_surface_status(b), CAIRO_STATUS_SUCCESS) << golden;

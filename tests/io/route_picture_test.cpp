@@ -44,7 +44,8 @@ TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
   const unsigned char* data = cairo_image_surface_get_data(png);
   std::set<uint32_t> colours;
   for (int y = 0; y < h; y += 3) {
-    for (int x = 0; x < 600; x += 3) colours.insert(*reinterpret_cast<const uint32_t*>(data + y * stride + 4 * x));
+    for (int x = 0; x < 600; x += 3)
+      colours.insert(*reinterpret_cast<const uint32_t*>(data + y * stride + 4 * x));
   }
   cairo_surface_destroy(png);
   EXPECT_GT(colours.size(), 20u) << "a blank or nearly blank picture";
@@ -55,7 +56,9 @@ TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
   const std::string text = ss.str();
   EXPECT_NE(text.find("<svg"), std::string::npos);
   std::size_t paths = 0;
-  for (std::size_t at = text.find("<path"); at != std::string::npos; at = text.find("<path", at + 1)) ++paths;
+  for (std::size_t at = text.find("<path"); at != std::string::npos;
+       at = text.find("<path", at + 1))
+    ++paths;
   EXPECT_GT(paths, 30u);  // coasts, shoal, anchorage, fog zone, tracks, domains, route, legend
   EXPECT_FALSE(std::filesystem::exists(dir / ".route.png.tmp"));
 }

@@ -75,7 +75,8 @@ std::string attr(const xmlNode* n, const char* name) {
 
 const xmlNode* child(const xmlNode* n, const char* name) {
   for (const xmlNode* c = n->children; c; c = c->next) {
-    if (c->type == XML_ELEMENT_NODE && std::string(reinterpret_cast<const char*>(c->name)) == name) return c;
+    if (c->type == XML_ELEMENT_NODE && std::string(reinterpret_cast<const char*>(c->name)) == name)
+      return c;
   }
   return nullptr;
 }
@@ -92,21 +93,23 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
   const std::string path = write_temp("written.rtz", text);
 
   // The schema's structure, on libxml2's own tree.
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(xmlReadMemory(text.data(), static_cast<int>(text.size()), "x.rtz", nullptr, 0),
-                                                    &xmlFreeDoc);
+  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
+      xmlReadMemory(text.data(), static_cast<int>(text.size()), "x.rtz", nullptr, 0), &xmlFreeDoc);
   ASSERT_TRUE(doc);
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   EXPECT_STREQ(reinterpret_cast<const char*>(root->name), "route");
   ASSERT_TRUE(root->ns);
   EXPECT_STREQ(reinterpret_cast<const char*>(root->ns->href), "http://www.cirm.org/RTZ/1/1");
   EXPECT_EQ(attr(root, "version"), "1.1");
-  EXPECT_EQ(element_children(root), (std::vector<std::string>{"routeInfo", "waypoints", "schedules"}));
+  EXPECT_EQ(element_children(root),
+            (std::vector<std::string>{"routeInfo", "waypoints", "schedules"}));
   const xmlNode* info = child(root, "routeInfo");
   EXPECT_EQ(attr(info, "routeName"), o.route_name);
   EXPECT_EQ(attr(info, "vesselName"), "esso-osaka");
   EXPECT_EQ(attr(info, "vesselMMSI"), "563000100");
   const xmlNode* wps = child(root, "waypoints");
-  const std::vector<plan::LegWaypoint> expected = plan::leg_waypoints(route, w.scenario().own.ship.particulars.length_m);
+  const std::vector<plan::LegWaypoint> expected =
+      plan::leg_waypoints(route, w.scenario().own.ship.particulars.length_m);
   ASSERT_GE(expected.size(), 3u);  // start, the turn, end
   int index = 0;
   for (const xmlNode* wp = wps->children; wp; wp = wp->next) {
@@ -120,7 +123,8 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
                                                       : std::vector<std::string>{"position", "leg"};
     EXPECT_EQ(element_children(wp), parts);
     const xmlNode* pos = child(wp, "position");
-    const world::GeoPoint g = w.scenario().projection.to_geo(expected[static_cast<std::size_t>(index)].p_W);
+    const world::GeoPoint g =
+        w.scenario().projection.to_geo(expected[static_cast<std::size_t>(index)].p_W);
     EXPECT_NEAR(std::stod(attr(pos, "lat")), g.lat_deg, 1e-8);
     EXPECT_NEAR(std::stod(attr(pos, "lon")), g.lon_deg, 1e-8);
     if (const xmlNode* leg = child(wp, "leg")) {
@@ -135,7 +139,8 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
     ++index;
   }
   EXPECT_EQ(index, static_cast<int>(expected.size()));
-  // The quarter circle's radius, 900 m = 0.486 nm, on the turn's waypoint (to a ship length's window).
+  // The quarter circle's radius, 900 m = 0.486 nm, on the turn's waypoint (to a ship length's
+  // window).
   const xmlNode* turn = wps->children;
   while (turn && (turn->type != XML_ELEMENT_NODE || attr(turn, "id") != "2")) turn = turn->next;
   ASSERT_TRUE(turn);
@@ -152,7 +157,8 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
     EXPECT_NEAR(back[i].position.lat_deg, g.lat_deg, 1e-8);
     EXPECT_NEAR(back[i].position.lon_deg, g.lon_deg, 1e-8);
     ASSERT_TRUE(back[i].eta_unix_s);
-    EXPECT_NEAR(*back[i].eta_unix_s, o.departure_unix_s + expected[i].t_s, 0.5);  // written to the second
+    EXPECT_NEAR(*back[i].eta_unix_s, o.departure_unix_s + expected[i].t_s,
+                0.5);  // written to the second
     ASSERT_TRUE(back[i].speed_kn);
     EXPECT_NEAR(*back[i].speed_kn, expected[i].speed_mps / (1852.0 / 3600.0), 0.05);
   }
@@ -160,7 +166,8 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
 }
 
 TEST(Rtz, AHandWrittenFileInTheStandardsLayoutReads) {
-  const std::vector<RouteWaypoint> r = read_route_rtz(std::string(DQSD_TEST_DATA) + "/rtz/hand-written-1.1.rtz");
+  const std::vector<RouteWaypoint> r =
+      read_route_rtz(std::string(DQSD_TEST_DATA) + "/rtz/hand-written-1.1.rtz");
   ASSERT_EQ(r.size(), 3u);
   EXPECT_EQ(r[0].name, "Start");
   EXPECT_DOUBLE_EQ(r[1].position.lat_deg, 1.25);
@@ -175,7 +182,8 @@ TEST(Rtz, AHandWrittenFileInTheStandardsLayoutReads) {
 }
 
 TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
-  const auto rejected = [](const std::string& name, const std::string& text, std::initializer_list<const char*> fragments) {
+  const auto rejected = [](const std::string& name, const std::string& text,
+                           std::initializer_list<const char*> fragments) {
     const std::string path = write_temp(name, text);
     try {
       read_route_rtz(path);
@@ -186,26 +194,36 @@ TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
       for (const char* f : fragments) EXPECT_NE(what.find(f), std::string::npos) << what;
     }
   };
-  const std::string head = "<?xml version=\"1.0\"?>\n<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">\n"
-                           "<routeInfo routeName=\"x\"/>\n<waypoints>\n";
+  const std::string head =
+      "<?xml version=\"1.0\"?>\n<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">\n"
+      "<routeInfo routeName=\"x\"/>\n<waypoints>\n";
   const std::string wp1 = "<waypoint id=\"1\"><position lat=\"1.2\" lon=\"103.8\"/></waypoint>\n";
   const std::string wp2 = "<waypoint id=\"2\"><position lat=\"1.3\" lon=\"103.8\"/></waypoint>\n";
   rejected("notxml.rtz", "this is not <xml", {"well-formed"});
   rejected("gpx.rtz", "<?xml version=\"1.0\"?><gpx/>", {"<route>"});
   rejected("one.rtz", head + wp1 + "</waypoints></route>", {"at least two waypoints"});
-  rejected("lat.rtz", head + wp1 + "<waypoint id=\"2\"><position lat=\"95\" lon=\"103.8\"/></waypoint></waypoints></route>",
-           {"position.lat", "95"});
-  rejected("noid.rtz", head + wp1 + "<waypoint><position lat=\"1.3\" lon=\"103.8\"/></waypoint></waypoints></route>",
-           {"waypoint.id", "missing"});
+  rejected(
+      "lat.rtz",
+      head + wp1 +
+          "<waypoint id=\"2\"><position lat=\"95\" lon=\"103.8\"/></waypoint></waypoints></route>",
+      {"position.lat", "95"});
+  rejected(
+      "noid.rtz",
+      head + wp1 + "<waypoint><position lat=\"1.3\" lon=\"103.8\"/></waypoint></waypoints></route>",
+      {"waypoint.id", "missing"});
   rejected("dup.rtz", head + wp1 + wp1 + "</waypoints></route>", {"waypoint.id", "used twice"});
-  rejected("sched.rtz",
-           head + wp1 + wp2 + "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"7\" "
-                              "eta=\"2026-12-15T08:00:00Z\"/></calculated></schedule></schedules></route>",
-           {"scheduleElement.waypointId", "7"});
-  rejected("eta.rtz",
-           head + wp1 + wp2 + "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"1\" "
-                              "eta=\"tomorrow\"/></calculated></schedule></schedules></route>",
-           {"scheduleElement.eta", "tomorrow"});
+  rejected(
+      "sched.rtz",
+      head + wp1 + wp2 +
+          "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"7\" "
+          "eta=\"2026-12-15T08:00:00Z\"/></calculated></schedule></schedules></route>",
+      {"scheduleElement.waypointId", "7"});
+  rejected(
+      "eta.rtz",
+      head + wp1 + wp2 +
+          "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"1\" "
+          "eta=\"tomorrow\"/></calculated></schedule></schedules></route>",
+      {"scheduleElement.eta", "tomorrow"});
   EXPECT_THROW(read_route_rtz("/no/such/file.rtz"), InputError);
 }
 

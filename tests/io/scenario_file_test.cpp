@@ -101,10 +101,12 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
 TEST(Scenario, ReadsTheSmoothingOptions) {
   write("island.geojson", kIsland);
   const world::Scenario s = read_scenario(write(
-      "smooth.yaml", replace(kScenario, "smoothing: {enabled: false}",
-                             "smoothing: {enabled: true, time_s: 2, max_knots: 50, knot_spacing_s: 15, substep_s: 2, "
-                             "w_rate: 0.5, trust_radius_m: 200, clearance_margin_m: 5, rounds: 2, max_iterations: 80, "
-                             "tolerance: 1e-5, max_deviation_m: 20}")));
+      "smooth.yaml",
+      replace(
+          kScenario, "smoothing: {enabled: false}",
+          "smoothing: {enabled: true, time_s: 2, max_knots: 50, knot_spacing_s: 15, substep_s: 2, "
+          "w_rate: 0.5, trust_radius_m: 200, clearance_margin_m: 5, rounds: 2, max_iterations: 80, "
+          "tolerance: 1e-5, max_deviation_m: 20}")));
   const world::SmoothingOptions& o = s.smoothing;
   EXPECT_TRUE(o.enabled);
   EXPECT_EQ(o.time_s, 2.0);
@@ -120,16 +122,19 @@ TEST(Scenario, ReadsTheSmoothingOptions) {
   EXPECT_EQ(o.max_deviation_m, 20.0);
   expect_rejected(replace(kScenario, "smoothing: {enabled: false}", "smoothing: {substep_s: -1}"),
                   {"smoothing.substep_s", "-1"});
-  expect_rejected(replace(kScenario, "smoothing: {enabled: false}", "smoothing: {rounds: 0}"), {"smoothing.rounds", "0"});
+  expect_rejected(replace(kScenario, "smoothing: {enabled: false}", "smoothing: {rounds: 0}"),
+                  {"smoothing.rounds", "0"});
 }
 
 TEST(Scenario, ReadsTheColregsSection) {
   write("island.geojson", kIsland);
   const world::Scenario s = read_scenario(write(
-      "colregs.yaml", kScenario + std::string("colregs: {costs: false, activation_range_nm: 6, observation_range_nm: 10, "
-                                              "head_on_sector_deg: 6, risk_dcpa_nm: 1.5, risk_tcpa_min: 40, "
-                                              "safe_passing_nm: 0.8, apparent_course_change_deg: 20, "
-                                              "stand_on_action_range_nm: 3, w_port_turn: 50}\n")));
+      "colregs.yaml",
+      kScenario +
+          std::string("colregs: {costs: false, activation_range_nm: 6, observation_range_nm: 10, "
+                      "head_on_sector_deg: 6, risk_dcpa_nm: 1.5, risk_tcpa_min: 40, "
+                      "safe_passing_nm: 0.8, apparent_course_change_deg: 20, "
+                      "stand_on_action_range_nm: 3, w_port_turn: 50}\n")));
   const world::ColregsOptions& o = s.colregs;
   EXPECT_FALSE(o.costs);
   EXPECT_DOUBLE_EQ(o.activation_range_m, 6 * 1852.0);
@@ -142,10 +147,14 @@ TEST(Scenario, ReadsTheColregsSection) {
   EXPECT_DOUBLE_EQ(o.stand_on_action_range_m, 3 * 1852.0);
   EXPECT_EQ(o.w_port_turn, 50.0);
   EXPECT_EQ(o.w_stand_on, world::ColregsOptions{}.w_stand_on);
-  expect_rejected(kScenario + std::string("colregs: {head_on_sector: 10}\n"), {"colregs.head_on_sector", "unknown key"});
-  expect_rejected(kScenario + std::string("colregs: {risk_dcpa_nm: -1}\n"), {"colregs.risk_dcpa_nm", "-1"});
-  expect_rejected(kScenario + std::string("colregs: {safe_passing_nm: 2}\n"), {"colregs.safe_passing_nm", "risk_dcpa_nm"});
-  expect_rejected(kScenario + std::string("colregs: {w_stand_on: .nan}\n"), {"colregs.w_stand_on", "finite"});
+  expect_rejected(kScenario + std::string("colregs: {head_on_sector: 10}\n"),
+                  {"colregs.head_on_sector", "unknown key"});
+  expect_rejected(kScenario + std::string("colregs: {risk_dcpa_nm: -1}\n"),
+                  {"colregs.risk_dcpa_nm", "-1"});
+  expect_rejected(kScenario + std::string("colregs: {safe_passing_nm: 2}\n"),
+                  {"colregs.safe_passing_nm", "risk_dcpa_nm"});
+  expect_rejected(kScenario + std::string("colregs: {w_stand_on: .nan}\n"),
+                  {"colregs.w_stand_on", "finite"});
 }
 
 // The Imazu problems as shipped: 1-3 targets each, every one passing the origin when the own ship
@@ -161,7 +170,8 @@ TEST(Scenario, ImazuProblemsMeetAtTheOrigin) {
     const Eigen::Vector2d origin = 0.5 * (s.own.start_W + s.goal.p_W);
     const double t_meet = (origin - s.own.start_W).norm() / s.own.speed_mps;
     EXPECT_NEAR((origin - s.own.start_W).norm(), 6 * 1852.0, 2.0) << name;
-    for (const auto& t : s.targets) EXPECT_LT((t.at(t_meet).p_W - origin).norm(), 5.0) << name << " " << t.id;
+    for (const auto& t : s.targets)
+      EXPECT_LT((t.at(t_meet).p_W - origin).norm(), 5.0) << name << " " << t.id;
   }
 }
 
@@ -173,17 +183,22 @@ TEST(Scenario, UnknownKeysNameTheKeyAndLine) {
 }
 
 TEST(Scenario, BadValuesNameTheKeyAndValue) {
-  expect_rejected(replace(kScenario, "speed_kn: 12", "speed_kn: -3"), {"own_ship.start.speed_kn", "-3"});
-  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 91, lon: 103.86"), {"goal.lat", "91"});
+  expect_rejected(replace(kScenario, "speed_kn: 12", "speed_kn: -3"),
+                  {"own_ship.start.speed_kn", "-3"});
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 91, lon: 103.86"),
+                  {"goal.lat", "91"});
   expect_rejected(replace(kScenario, "wind: 0.2", "wind: .nan"), {"conditions.wind", "finite"});
-  expect_rejected(replace(kScenario, "skill: -0.2", "skill: 0.5"), {"own_ship.navigator.skill", "0.5"});
+  expect_rejected(replace(kScenario, "skill: -0.2", "skill: 0.5"),
+                  {"own_ship.navigator.skill", "0.5"});
   expect_rejected(replace(kScenario, "length_m: 120", "length_m: 0"), {"targets[0].length_m", "0"});
   expect_rejected(replace(kScenario, "radius_m: 500", "radius_m: abc"), {"goal.radius_m", "abc"});
   expect_rejected(replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{domain: squishy}"),
                   {"planner.domain", "squishy"});
-  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 56300.5\n  start"),
+  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start",
+                          "  preset: esso-osaka\n  mmsi: 56300.5\n  start"),
                   {"own_ship.mmsi", "whole number"});
-  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 0\n  start"),
+  expect_rejected(replace(kScenario, "  preset: esso-osaka\n  start",
+                          "  preset: esso-osaka\n  mmsi: 0\n  start"),
                   {"own_ship.mmsi", "0"});
 }
 
@@ -216,16 +231,20 @@ TEST(Scenario, TextInMemoryReadsAsTheFileAndNamesItsSource) {
 TEST(Scenario, OwnShipMmsiIsRead) {
   write("island.geojson", kIsland);
   const world::Scenario s =
-      read_scenario(write("ok.yaml", replace(kScenario, "  preset: esso-osaka\n  start", "  preset: esso-osaka\n  mmsi: 563000100\n  start")));
+      read_scenario(write("ok.yaml", replace(kScenario, "  preset: esso-osaka\n  start",
+                                             "  preset: esso-osaka\n  mmsi: 563000100\n  start")));
   ASSERT_TRUE(s.own.mmsi);
   EXPECT_EQ(*s.own.mmsi, 563000100u);
 }
 
 TEST(Scenario, StartOnLandGoalOnLandAndMissingMap) {
-  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.80, heading_deg", "lat: 1.20, lon: 103.825, heading_deg"),
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.80, heading_deg",
+                          "lat: 1.20, lon: 103.825, heading_deg"),
                   {"own_ship.start", "rock"});
-  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 1.20, lon: 103.825"), {"goal", "rock"});
-  expect_rejected(replace(kScenario, "map: island.geojson", "map: nowhere.geojson"), {"map", "nowhere.geojson"});
+  expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.86", "lat: 1.20, lon: 103.825"),
+                  {"goal", "rock"});
+  expect_rejected(replace(kScenario, "map: island.geojson", "map: nowhere.geojson"),
+                  {"map", "nowhere.geojson"});
 }
 
 TEST(GeoJson, RejectsDegenerateGeometryWithTheFeatureNamed) {
@@ -239,26 +258,37 @@ TEST(GeoJson, RejectsDegenerateGeometryWithTheFeatureNamed) {
       EXPECT_NE(std::string(e.what()).find("m.geojson"), std::string::npos) << e.what();
     }
   };
-  const std::string head = R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": "Polygon", "coordinates": [)";
+  const std::string head =
+      R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": "Polygon", "coordinates": [)";
   rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.8, 1.2]]]}})", "at least 4");
-  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.21]]]}})", "not closed");
-  rejected(head + R"([[103.8, 1.2], [103.81, 1.21], [103.81, 1.2], [103.8, 1.215], [103.8, 1.2]]]}})", "Self-intersection");
-  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.2]]]}})", "repeats");
+  rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.21]]]}})",
+           "not closed");
+  rejected(
+      head + R"([[103.8, 1.2], [103.81, 1.21], [103.81, 1.2], [103.8, 1.215], [103.8, 1.2]]]}})",
+      "Self-intersection");
+  rejected(
+      head + R"([[103.8, 1.2], [103.81, 1.2], [103.81, 1.2], [103.81, 1.21], [103.8, 1.2]]]}})",
+      "repeats");
   rejected(head + R"([[103.8, 1.2], [193.81, 1.2], [103.81, 1.21], [103.8, 1.2]]]}})", "longitude");
   rejected(head + R"([[103.8, 1.2], [103.81, 1.2], [103.82, 1.2], [103.8, 1.2]]]}})", "zero area");
-  rejected(R"({"type": "Feature", "properties": {"kind": "lava"}, "geometry": {"type": "Point", "coordinates": [1, 2]}})", "lava");
+  rejected(
+      R"({"type": "Feature", "properties": {"kind": "lava"}, "geometry": {"type": "Point", "coordinates": [1, 2]}})",
+      "lava");
   rejected(R"({"hello": "world"})", "not GeoJSON");
   rejected("{not json", "not valid JSON");
 }
 
 TEST(GeoJson, EmptyMapIsOpenSeaAndMultiPolygonsWithHolesAreRead) {
   const world::LocalProjection proj({1.2, 103.8});
-  EXPECT_TRUE(parse_geojson_map(R"({"type": "FeatureCollection", "features": []})", "e", proj).polygons.empty());
-  const world::Map m = parse_geojson_map(R"({"type": "Feature", "id": "pair", "properties": {"kind": "shoal"},
+  EXPECT_TRUE(parse_geojson_map(R"({"type": "FeatureCollection", "features": []})", "e", proj)
+                  .polygons.empty());
+  const world::Map m =
+      parse_geojson_map(R"({"type": "Feature", "id": "pair", "properties": {"kind": "shoal"},
     "geometry": {"type": "MultiPolygon", "coordinates": [
       [[[103.80, 1.20], [103.82, 1.20], [103.82, 1.22], [103.80, 1.22], [103.80, 1.20]],
        [[103.805, 1.205], [103.805, 1.215], [103.815, 1.215], [103.815, 1.205], [103.805, 1.205]]],
-      [[[103.90, 1.20], [103.91, 1.20], [103.91, 1.21], [103.90, 1.20]]]]}})", "mp", proj);
+      [[[103.90, 1.20], [103.91, 1.20], [103.91, 1.21], [103.90, 1.20]]]]}})",
+                        "mp", proj);
   ASSERT_EQ(m.polygons.size(), 2u);
   EXPECT_EQ(m.polygons[0].id, "pair#0");
   EXPECT_EQ(m.polygons[0].holes.size(), 1u);
@@ -279,14 +309,23 @@ TEST(FuzzRegression, GeoJsonNumberOverflowIsAnInputError) {
   std::ifstream in(DQSD_TEST_DATA "/fuzz/geojson-number-overflow.json");
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_THROW(parse_geojson_map(ss.str(), "f.geojson", world::LocalProjection({1.2, 103.8})), InputError);
+  EXPECT_THROW(parse_geojson_map(ss.str(), "f.geojson", world::LocalProjection({1.2, 103.8})),
+               InputError);
 }
 
 TEST(FuzzRegression, UnexpectedJsonTypesAreInputErrors) {
   const world::LocalProjection p({1.2, 103.8});
   EXPECT_THROW(parse_geojson_map(R"({"type": 5})", "f", p), InputError);
-  EXPECT_THROW(parse_geojson_map(R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": ["Polygon"], "coordinates": []}})", "f", p), InputError);
-  EXPECT_THROW(parse_geojson_map(R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": 3, "geometry": {}}]})", "f", p), InputError);
+  EXPECT_THROW(
+      parse_geojson_map(
+          R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": ["Polygon"], "coordinates": []}})",
+          "f", p),
+      InputError);
+  EXPECT_THROW(
+      parse_geojson_map(
+          R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": 3, "geometry": {}}]})",
+          "f", p),
+      InputError);
 }
 
 TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
@@ -304,8 +343,9 @@ namespace {
 // The ranges have one home (world/option_ranges): a scenario built in memory is refused with the
 // same key as its file would be.
 TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
-  expect_rejected(replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{name: sst, w_domain: -1}"),
-                  {"planner.w_domain", "-1", "must be in ["});
+  expect_rejected(
+      replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{name: sst, w_domain: -1}"),
+      {"planner.w_domain", "-1", "must be in ["});
   write("island.geojson", kIsland);
   world::Scenario sc = read_scenario(write("ok.yaml", kScenario));
   EXPECT_TRUE(world::validate(sc).empty());
@@ -332,7 +372,8 @@ TEST(OptionRanges, EveryShippedScenarioAndTheDefaultsAreValid) {
   for (const auto& entry : fs::directory_iterator(DQSD_MAPS)) {
     if (entry.path().extension() != ".yaml") continue;
     const world::Scenario sc = read_scenario(entry.path().string());
-    for (const auto& p : world::validate(sc)) ADD_FAILURE() << entry.path() << ": " << world::to_string(p);
+    for (const auto& p : world::validate(sc))
+      ADD_FAILURE() << entry.path() << ": " << world::to_string(p);
   }
   // A unit that does not divide exactly (degrees) is not refused at its bound.
   world::Scenario sc;

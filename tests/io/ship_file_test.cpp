@@ -15,7 +15,8 @@ namespace {
 std::string write_temp(const std::string& name, const std::string& text) {
   // Named after the test: CTest runs the tests of this file in parallel processes.
   const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const auto path = std::filesystem::temp_directory_path() / ("dqsd_test_" + test + "_" + name + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("dqsd_test_" + test + "_" + name + ".yaml");
   std::ofstream(path) << text;
   return path.string();
 }

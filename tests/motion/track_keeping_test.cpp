@@ -20,13 +20,16 @@ struct Case {
 };
 
 std::vector<Case> ships() {
-  return {{ship::preset("esso-osaka"), 12 * kKnot}, {io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"), 16 * kKnot}};
+  return {{ship::preset("esso-osaka"), 12 * kKnot},
+          {io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"), 16 * kKnot}};
 }
 
 TEST(TrackKeeping, ConvergesToAStraightLineFromAnOffset) {
   for (const Case& c : ships()) {
     const SwayYawModel m(c.ship, c.speed_mps, SwayYawModel::terms_for(c.ship, c.speed_mps));
-    const StepFunction step = [&m](const ShipState& s, double d, double dt) { return rk4_step(m, s, d, dt); };
+    const StepFunction step = [&m](const ShipState& s, double d, double dt) {
+      return rk4_step(m, s, d, dt);
+    };
     ShipState s;
     s.u_mps = c.speed_mps;
     s.y_W_m = 300.0;  // 300 m east of a northbound line
@@ -47,8 +50,11 @@ TEST(TrackKeeping, ConvergesToAStraightLineFromAnOffset) {
 TEST(TrackKeeping, FollowsACircleOfFeasibleRadius) {
   for (const Case& c : ships()) {
     const SwayYawModel m(c.ship, c.speed_mps, SwayYawModel::terms_for(c.ship, c.speed_mps));
-    const StepFunction step = [&m](const ShipState& s, double d, double dt) { return rk4_step(m, s, d, dt); };
-    const double R = 6.0 * c.ship.particulars.length_m;  // well above the ~1.9 L steady radius at 35°
+    const StepFunction step = [&m](const ShipState& s, double d, double dt) {
+      return rk4_step(m, s, d, dt);
+    };
+    const double R =
+        6.0 * c.ship.particulars.length_m;  // well above the ~1.9 L steady radius at 35°
     std::vector<Eigen::Vector2d> wp;
     for (int i = 0; i <= 72; ++i) {
       const double a = M_PI * i / 72.0;  // a half circle, starboard turn, from (0, 0) heading north
@@ -74,7 +80,9 @@ TEST(TrackKeeping, TheMmgReferenceCanBeSailedToo) {
   const MmgParameters p = MmgParameters::kvlcc2();
   const double V = 15.5 * kKnot;
   const MmgModel m(p, MmgModel::propeller_for_speed(p, V));
-  const StepFunction step = [&m](const ShipState& s, double d, double dt) { return m.rk4_step(s, d, dt); };
+  const StepFunction step = [&m](const ShipState& s, double d, double dt) {
+    return m.rk4_step(s, d, dt);
+  };
   ShipState s;
   s.u_mps = V;
   TrackKeepingOptions o;

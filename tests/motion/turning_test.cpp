@@ -15,7 +15,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kKnot = 1852.0 / 3600.0;
 
-ship::Ship stable_ship() { return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"); }
+ship::Ship stable_ship() {
+  return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml");
+}
 
 TEST(Propagate, StraightAheadWithMidshipsRudder) {
   const SwayYawModel model(stable_ship(), 8.0, YawTerms::linear);

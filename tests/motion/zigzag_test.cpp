@@ -29,7 +29,8 @@ TEST(ZigZag, ReproducibleAndComplete) {
 }
 
 TEST(ZigZag, OvershootsRiseWithSpeedAndRudder) {
-  for (const ship::Ship& s : {ship::preset("esso-osaka"), io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml")}) {
+  for (const ship::Ship& s :
+       {ship::preset("esso-osaka"), io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml")}) {
     double last = 0.0;
     for (double kn : {6.0, 10.0, 14.0, 18.0}) {
       const ZigZag z = run(s, kn, 10);

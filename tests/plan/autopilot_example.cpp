@@ -32,8 +32,9 @@ int main() {
 
   // Plan, smooth and pick the route to sail within one deadline.
   const smooth::FinalRoute route = smooth::plan_final_route(s, /*deadline_s=*/10.0);
-  std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m; smoothing: %s\n", plan::to_string(route.plan.status),
-              route.plan.length_m, route.plan.duration_s, route.min_clearance_m(), smooth::to_string(route.smoothing.status));
+  std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m; smoothing: %s\n",
+              plan::to_string(route.plan.status), route.plan.length_m, route.plan.duration_s,
+              route.min_clearance_m(), smooth::to_string(route.smoothing.status));
   if (!route.has_route()) return 1;
 
   // The planner itself, for replanning as the traffic changes.
@@ -50,7 +51,8 @@ int main() {
   }();
   ferry.start_W = ferry.start_W + 600.0 * ferry.speed_mps * Eigen::Vector2d(0.0, -1.0);
   ferry.course_rad = M_PI * 1.75;
-  ferry.start_W -= 600.0 * ferry.speed_mps * Eigen::Vector2d(std::cos(ferry.course_rad), std::sin(ferry.course_rad));
+  ferry.start_W -= 600.0 * ferry.speed_mps *
+                   Eigen::Vector2d(std::cos(ferry.course_rad), std::sin(ferry.course_rad));
   const plan::PlanResult again = planner.replan(now, {ferry}, /*deadline_s=*/5.0);
   std::printf("replan at t = %.0f s: %s, %.0f m to go\n", now.t_s, plan::to_string(again.status),
               again.length_m);

@@ -13,7 +13,9 @@
 namespace dqsd::plan {
 namespace {
 
-world::Scenario open_sea() { return io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml"); }
+world::Scenario open_sea() {
+  return io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
+}
 
 motion::ShipState at_rest_heading(double psi, double u) {
   motion::ShipState s;
@@ -36,7 +38,8 @@ TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
       s = loop.step(s, order, &o);
       max_rudder = std::max(max_rudder, std::abs(o));
     }
-    EXPECT_NEAR(std::remainder(s.psi_rad - order, 2.0 * M_PI), 0.0, 0.5 * M_PI / 180.0) << order_deg;
+    EXPECT_NEAR(std::remainder(s.psi_rad - order, 2.0 * M_PI), 0.0, 0.5 * M_PI / 180.0)
+        << order_deg;
     EXPECT_NEAR(s.r_radps, 0.0, 1e-4);
     EXPECT_LE(max_rudder, sc.planner.autopilot_rudder_rad + 1e-12);
   }
@@ -49,10 +52,12 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
   const world::World w(sc);
   const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
   const motion::ShipState start = at_rest_heading(sc.own.heading_rad, sc.own.speed_mps);
-  const std::vector<ControlSegment> legs = {{0.0, 40 * loop.period_s, 0.5, std::nullopt}, {0.0, 60 * loop.period_s, -0.3, std::nullopt}};
+  const std::vector<ControlSegment> legs = {{0.0, 40 * loop.period_s, 0.5, std::nullopt},
+                                            {0.0, 60 * loop.period_s, -0.3, std::nullopt}};
   motion::ShipState s = start;
   for (const auto& c : legs) {
-    for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i) s = loop.step(s, *c.course_order_rad);
+    for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i)
+      s = loop.step(s, *c.course_order_rad);
   }
   VerifyOptions vo;
   vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
@@ -60,10 +65,13 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
   ASSERT_EQ(r.trajectory.size(), 101u);
   EXPECT_EQ(r.trajectory.back().state.x_W_m, s.x_W_m);
   EXPECT_EQ(r.trajectory.back().state.psi_rad, s.psi_rad);
-  // Each knot holds the order the autopilot gave there: re-running them open loop is the same route.
+  // Each knot holds the order the autopilot gave there: re-running them open loop is the same
+  // route.
   std::vector<ControlSegment> open_loop;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
-    open_loop.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt, std::nullopt});
+    open_loop.push_back({r.trajectory[i].rudder_order_rad,
+                         r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
+                         std::nullopt});
   }
   const VerifyResult again = verify(w, start, open_loop, vo);
   EXPECT_NEAR(again.trajectory.back().state.x_W_m, s.x_W_m, 1e-6);
@@ -90,7 +98,9 @@ TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
   EXPECT_LT(max_off_first_leg, 1.0);  // on the first leg's line, which starts at the ship
   // A waypoint the ship cannot reach in twice the time (inside its turning circle, abeam) fails.
   const std::vector<Eigen::Vector2d> tight = {{0.0, 0.0}, {10.0, 50.0}, {20.0, 100.0}};
-  EXPECT_FALSE(course_orders_along(loop, start, tight, world::Goal{{20.0, 100.0}, 1.0}, sc.own.ship.particulars.length_m).has_value());
+  EXPECT_FALSE(course_orders_along(loop, start, tight, world::Goal{{20.0, 100.0}, 1.0},
+                                   sc.own.ship.particulars.length_m)
+                   .has_value());
 }
 
 // A speed order: from full to half speed on a straight course. Sway, yaw and rudder stay zero, so
@@ -111,8 +121,11 @@ TEST(ClosedLoop, SpeedOrderActsThroughTheSurgeEquation) {
   const double mass = half * (ship.derivatives.m + ship.derivatives.mx);
   const auto udot = [&](double u) {
     const double J = u * (1.0 - q.wake_fraction) / (n * q.diameter_m);
-    const double thrust = rho * n * n * std::pow(q.diameter_m, 4) * (q.kt0 + q.kt1 * J + q.kt2 * J * J);
-    return ((1.0 - q.thrust_deduction) * thrust - ship.surge.R0 * 0.5 * rho * p.length_m * p.draft_m * u * u) / mass;
+    const double thrust =
+        rho * n * n * std::pow(q.diameter_m, 4) * (q.kt0 + q.kt1 * J + q.kt2 * J * J);
+    return ((1.0 - q.thrust_deduction) * thrust -
+            ship.surge.R0 * 0.5 * rho * p.length_m * p.draft_m * u * u) /
+           mass;
   };
   motion::ShipState s = at_rest_heading(0.0, u0);
   double u = u0, t = 0.0, last = u0;

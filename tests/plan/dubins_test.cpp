@@ -16,7 +16,8 @@ TEST(Dubins, ShortestWordEndsAtTheGoalPose) {
   for (int i = 0; i < 20000; ++i) {
     const Pose2 a{1000 * u(rng), 1000 * u(rng), M_PI * u(rng)};
     Pose2 b{1000 * u(rng), 1000 * u(rng), M_PI * u(rng)};
-    if (i % 4 == 0) b.theta = std::atan2(b.y - a.y, b.x - a.x);  // along the line: OMPL's abort case
+    if (i % 4 == 0)
+      b.theta = std::atan2(b.y - a.y, b.x - a.x);  // along the line: OMPL's abort case
     const double rho = 50.0 + 200.0 * std::abs(u(rng));
     const DubinsPath p = shortest_dubins(a, b, rho);
     ASSERT_TRUE(p.valid);

@@ -34,7 +34,8 @@ double clearance_of(const GuideResult& g, double a) {
   for (std::size_t i = 1; i < g.waypoints_W.size(); ++i) {
     for (int k = 0; k <= 2000; ++k) {
       const Vec p = g.waypoints_W[i - 1] + (k / 2000.0) * (g.waypoints_W[i] - g.waypoints_W[i - 1]);
-      for (std::size_t j = 0; j < 4; ++j) best = std::min(best, seg_point(p, sq[j], sq[(j + 1) % 4]));
+      for (std::size_t j = 0; j < 4; ++j)
+        best = std::min(best, seg_point(p, sq[j], sq[(j + 1) % 4]));
     }
   }
   return best;
@@ -85,7 +86,8 @@ TEST(Guide, GoalInALakeOrTooNarrowAPassageIsNotFound) {
   world::MapPolygon ring;
   ring.id = "ring";
   ring.outer = {Vec(-3000, -3000), Vec(3000, -3000), Vec(3000, 3000), Vec(-3000, 3000)};
-  ring.holes = {{Vec(-1000, -1000), Vec(-1000, 1000), Vec(1000, 1000), Vec(1000, -1000)}};  // clockwise
+  ring.holes = {
+      {Vec(-1000, -1000), Vec(-1000, 1000), Vec(1000, 1000), Vec(1000, -1000)}};  // clockwise
   m.polygons.push_back(ring);
   GuideResult g = shortest_clear_path(m, {0.0, 0.0}, {9000.0, 0.0}, 10.0);
   EXPECT_FALSE(g.found);

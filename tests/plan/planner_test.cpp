@@ -30,7 +30,8 @@ world::Scenario load(const std::string& name, int iterations) {
 void expect_dense_knots(const world::Scenario& sc, const Trajectory& t) {
   const double L = sc.own.ship.particulars.length_m;
   for (std::size_t i = 1; i < t.size(); ++i) {
-    const double d = std::hypot(t[i].state.x_W_m - t[i - 1].state.x_W_m, t[i].state.y_W_m - t[i - 1].state.y_W_m);
+    const double d = std::hypot(t[i].state.x_W_m - t[i - 1].state.x_W_m,
+                                t[i].state.y_W_m - t[i - 1].state.y_W_m);
     EXPECT_LE(d, 0.25 * L + 1e-6);
   }
 }
@@ -54,7 +55,8 @@ TEST_P(ShippedMap, RouteIsFoundClearAndWithinTheRuddersLimits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
-                         ::testing::Values("open-sea-head-on.yaml", "open-sea-crossing-starboard.yaml",
+                         ::testing::Values("open-sea-head-on.yaml",
+                                           "open-sea-crossing-starboard.yaml",
                                            "open-sea-multi-ship.yaml", "strait-crossing.yaml",
                                            "archipelago.yaml"));
 
@@ -84,7 +86,8 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   ASSERT_TRUE(r_on.has_route());
   ASSERT_TRUE(r_off.has_route());
   const world::World w(on);
-  const double e_on = domain_exposure(w, r_on.trajectory), e_off = domain_exposure(w, r_off.trajectory);
+  const double e_on = domain_exposure(w, r_on.trajectory),
+               e_off = domain_exposure(w, r_off.trajectory);
   RecordProperty("exposure_on", std::to_string(e_on));
   RecordProperty("exposure_off", std::to_string(e_off));
   EXPECT_LT(e_on, 0.5 * e_off) << "on " << e_on << " s, off " << e_off << " s";
@@ -105,7 +108,8 @@ TEST(Planner, UnreachableGoalIsReportedAsUnreachable) {
     EXPECT_EQ(r.status, PlanStatus::unreachable);
     EXPECT_FALSE(r.guide.found);
     ASSERT_FALSE(r.diagnostics.empty());
-    EXPECT_NE(r.diagnostics.front().find("cannot be reached"), std::string::npos) << r.diagnostics.front();
+    EXPECT_NE(r.diagnostics.front().find("cannot be reached"), std::string::npos)
+        << r.diagnostics.front();
   }
 }
 
@@ -125,7 +129,8 @@ TEST(Planner, CourseControlRoutesAreLegs) {
   EXPECT_GE(r.quality.straight_fraction, 0.6);
   ASSERT_TRUE(r.quality.length_ratio.has_value());
   EXPECT_LT(*r.quality.length_ratio, 1.15);
-  EXPECT_GT(*r.quality.length_ratio, 0.95);  // the guide is the shortest clear path: a route can't beat it by much
+  EXPECT_GT(*r.quality.length_ratio,
+            0.95);  // the guide is the shortest clear path: a route can't beat it by much
   const world::World w(planner.scenario());
   expect_clear_by_brute_force(w, r.trajectory);
   expect_within_rudder_limits(planner.scenario(), r.trajectory);
@@ -188,7 +193,8 @@ PlanResult expect_compliant_plan(const char* name, int iterations) {
   if (r.colregs.targets.size() != 1u) return r;
   const auto& t = r.colregs.targets[0];
   EXPECT_NE(t.encounter.situation, world::Situation::none) << name;
-  EXPECT_EQ(t.verdict, colregs::Verdict::compliant) << name << ": " << (t.reasons.empty() ? "" : t.reasons[0].check + " " + t.reasons[0].detail);
+  EXPECT_EQ(t.verdict, colregs::Verdict::compliant)
+      << name << ": " << (t.reasons.empty() ? "" : t.reasons[0].check + " " + t.reasons[0].detail);
   return r;
 }
 
@@ -198,7 +204,9 @@ PlanResult expect_compliant_plan(const char* name, int iterations) {
 // its course to the rule 17(a)(ii) point and turns to starboard, but its way back to the goal turns
 // 5.9° to port at 0.85 nm while the other ship is still on its port side (rule 17(c)). Kept visible
 // as a disabled test until the planner's stand-on manoeuvre is a round turn or a stop.
-TEST(Planner, DISABLED_StandOnRouteKeepsCourseAndSpeed) { expect_compliant_plan("open-sea-crossing-port.yaml", 30000); }
+TEST(Planner, DISABLED_StandOnRouteKeepsCourseAndSpeed) {
+  expect_compliant_plan("open-sea-crossing-port.yaml", 30000);
+}
 
 // The rule costs at work on the shipped COLREGs scenarios: the give-way routes are compliant by the
 // evaluation, and the rule costs change the give-way route (without them it is not compliant).
@@ -219,7 +227,8 @@ TEST(Planner, RoutesFollowTheRulesOfTheRoad) {
 // with the same seed agree (every OMPL generator is seeded per Planner, not per process). Run
 // under ThreadSanitizer in CI as well.
 TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
-  std::vector<world::Scenario> sc = {load("open-sea-head-on.yaml", 8000), load("open-sea-crossing-port.yaml", 8000),
+  std::vector<world::Scenario> sc = {load("open-sea-head-on.yaml", 8000),
+                                     load("open-sea-crossing-port.yaml", 8000),
                                      load("open-sea-head-on.yaml", 8000)};
   // The seed check needs routes that only the OMPL search finds (without the guide: no seed route
   // or standard alteration that any seed would pick alike).
@@ -228,10 +237,12 @@ TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
   std::vector<PlanResult> sequential, parallel(sc.size()), again(sc.size());
   for (const auto& s : sc) sequential.push_back(Planner(s).plan(60.0));
   std::vector<std::thread> threads;
-  for (std::size_t i = 0; i < sc.size(); ++i) threads.emplace_back([&, i] { parallel[i] = Planner(sc[i]).plan(60.0); });
+  for (std::size_t i = 0; i < sc.size(); ++i)
+    threads.emplace_back([&, i] { parallel[i] = Planner(sc[i]).plan(60.0); });
   for (auto& t : threads) t.join();
   threads.clear();
-  for (std::size_t i = 0; i < sc.size(); ++i) threads.emplace_back([&, i] { again[i] = Planner(sc[i]).plan(60.0); });
+  for (std::size_t i = 0; i < sc.size(); ++i)
+    threads.emplace_back([&, i] { again[i] = Planner(sc[i]).plan(60.0); });
   for (auto& t : threads) t.join();
   for (std::size_t i = 0; i < sc.size(); ++i) {
     ASSERT_TRUE(sequential[i].has_route()) << i;

@@ -16,7 +16,8 @@ inline void expect_clear_by_brute_force(const world::World& w, const Trajectory&
   for (const auto& k : t) {
     const domain::Polygon hull = w.own_hull_W({k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad);
     for (const auto& area : sc.map.polygons) {
-      ASSERT_FALSE(world::overlaps(hull, area)) << "touches " << area.id << " at t = " << k.state.t_s;
+      ASSERT_FALSE(world::overlaps(hull, area))
+          << "touches " << area.id << " at t = " << k.state.t_s;
     }
     for (std::size_t i = 0; i < sc.targets.size(); ++i) {
       ASSERT_FALSE(world::rings_overlap(hull, w.target_hull_W(i, sc.targets[i].at(k.state.t_s))))
@@ -32,7 +33,8 @@ inline void expect_within_rudder_limits(const world::Scenario& sc, const Traject
     EXPECT_LE(std::abs(t[i].rudder_order_rad), r.max_rad + 1e-12);
     if (i > 0) {
       const double dt = t[i].state.t_s - t[i - 1].state.t_s;
-      EXPECT_LE(std::abs(t[i].state.delta_rad - t[i - 1].state.delta_rad), r.rate_rad_s * dt + 1e-9);
+      EXPECT_LE(std::abs(t[i].state.delta_rad - t[i - 1].state.delta_rad),
+                r.rate_rad_s * dt + 1e-9);
     }
   }
 }

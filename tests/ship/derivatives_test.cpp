@@ -16,7 +16,13 @@ namespace {
 // J'_z = 0.011. A regression is a fit over many hulls: agreement within its scatter is expected,
 // not equality. The tolerances below are what each formula achieves on this hull.
 Particulars kvlcc2() {
-  return {"kvlcc2", 320.0, 58.0, 20.8, 312600.0, 0.810, 15.5 * 1852.0 / 3600.0,
+  return {"kvlcc2",
+          320.0,
+          58.0,
+          20.8,
+          312600.0,
+          0.810,
+          15.5 * 1852.0 / 3600.0,
           {136.7, 15.8, 35.0 * M_PI / 180.0, 2.32 * M_PI / 180.0, 2.5}};
 }
 

@@ -17,7 +17,9 @@ namespace {
 constexpr double kKnot = 1852.0 / 3600.0;
 constexpr double kDeg = M_PI / 180.0;
 
-ship::Ship stable_ship() { return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml"); }
+ship::Ship stable_ship() {
+  return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml");
+}
 
 TEST(Nomoto, TheTestShipIsCourseStableAndTheTankerIsNot) {
   const ship::Ship s175 = stable_ship();
@@ -65,8 +67,10 @@ TEST(Nomoto, TransferFunctionsOfEq10MatchASimulationOfEq8) {
       t += 10.0;
       const double r = step_response(n.K_per_s * d0, n.T1_s, n.T2_s, n.T3_s, t);
       const double v = step_response(n.Kv_mps * d0, n.T1_s, n.T2_s, n.T3v_s, t);
-      EXPECT_NEAR(st.r_radps, r, 1e-7 * std::max(1e-3, std::abs(r))) << s.particulars.name << " t=" << t;
-      EXPECT_NEAR(st.v_mps, v, 1e-7 * std::max(1.0, std::abs(v))) << s.particulars.name << " t=" << t;
+      EXPECT_NEAR(st.r_radps, r, 1e-7 * std::max(1e-3, std::abs(r)))
+          << s.particulars.name << " t=" << t;
+      EXPECT_NEAR(st.v_mps, v, 1e-7 * std::max(1.0, std::abs(v)))
+          << s.particulars.name << " t=" << t;
     }
   }
 }

@@ -20,12 +20,14 @@ constexpr double kKnot = 1852.0 / 3600.0;
 // not given: the paper's Table 1 lists 80 rpm for the tanker at that speed.
 TEST(Propulsion, TankerRevolutionsAgreeWithTable1) {
   const Ship s = preset("esso-osaka");
-  const OperatingPoint op = straight_operating_point(s.particulars, s.propulsion, s.surge, 16.0 * kKnot);
+  const OperatingPoint op =
+      straight_operating_point(s.particulars, s.propulsion, s.surge, 16.0 * kKnot);
   EXPECT_NEAR(op.revolutions_rps * 60.0, 80.0, 0.05 * 80.0);
   EXPECT_GT(op.advance_ratio, 0.0);
   EXPECT_GT(op.thrust_coefficient, 0.0);
   // n ∝ u on a straight course (R and T both ∝ u² at a fixed J), so u_R / u does not change.
-  const OperatingPoint half = straight_operating_point(s.particulars, s.propulsion, s.surge, 8.0 * kKnot);
+  const OperatingPoint half =
+      straight_operating_point(s.particulars, s.propulsion, s.surge, 8.0 * kKnot);
   EXPECT_NEAR(half.revolutions_rps / op.revolutions_rps, 0.5, 1e-12);
   EXPECT_NEAR(half.rudder_inflow_mps / (8.0 * kKnot), s.rudder_inflow_ratio, 1e-12);
 }
@@ -35,7 +37,8 @@ TEST(Propulsion, TankerRevolutionsAgreeWithTable1) {
 TEST(Propulsion, ThrustHoldsTheSpeedOnAStraightCourse) {
   const Ship s = preset("esso-osaka");
   for (const double kn : {16.0, 12.0, 6.0}) {
-    const motion::SwayYawModel m(s, kn * kKnot, motion::YawTerms::with_nonlinear, motion::SurgeMode::free);
+    const motion::SwayYawModel m(s, kn * kKnot, motion::YawTerms::with_nonlinear,
+                                 motion::SurgeMode::free);
     motion::ShipState st;
     st.u_mps = kn * kKnot;
     EXPECT_NEAR(m.rate(st, 0.0).u_mps2, 0.0, 1e-12) << kn;
@@ -53,7 +56,8 @@ TEST(Propulsion, RudderDampingMatchesTheMmgRudderForce) {
   const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, V));
   const Ship lin = mmg.linearised_ship(V);
   const Derivatives& d = lin.derivatives;
-  const RudderDamping r = rudder_damping(d.Ydelta, d.Ndelta, lin.propulsion, lin.rudder_inflow_ratio);
+  const RudderDamping r =
+      rudder_damping(d.Ydelta, d.Ndelta, lin.propulsion, lin.rudder_inflow_ratio);
   EXPECT_NEAR(r.Yv / d.rudder.Yv, 1.0, 1e-3);
   EXPECT_NEAR(r.Yr / d.rudder.Yr, 1.0, 1e-3);
   EXPECT_NEAR(r.Nv / d.rudder.Nv, 1.0, 1e-3);
@@ -69,7 +73,9 @@ TEST(Propulsion, RudderDampingMatchesTheMmgRudderForce) {
 TEST(Propulsion, RudderShareMakesTheTankerCourseStable) {
   const Particulars p = preset("esso-osaka").particulars;
   EXPECT_LT(make_ship(p, DerivativeMethod::kijima1990).derivatives.stability_index(), 0.0);
-  EXPECT_GT(make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder).derivatives.stability_index(), 0.0);
+  EXPECT_GT(make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder)
+                .derivatives.stability_index(),
+            0.0);
   Ship twice = make_ship(p, DerivativeMethod::kijima1990, RudderShare::with_rudder);
   const double yv = twice.derivatives.Yv;
   complete_ship(twice, RudderShare::with_rudder);

@@ -23,7 +23,8 @@ double step_for(int index) {
   return steps[(index - 1) % kKnotSize];
 }
 
-double derivative(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x, int i) {
+double derivative(const std::function<double(const std::vector<double>&)>& f, std::vector<double> x,
+                  int i) {
   const auto d = [&](double e) {
     const double x0 = x[static_cast<std::size_t>(i)];
     x[static_cast<std::size_t>(i)] = x0 + e;
@@ -60,8 +61,8 @@ class NlpDerivatives : public ::testing::TestWithParam<motion::YawTerms> {};
 // QSD switches radii at its body axes (eq. 3), where (|x|/R)^k's second derivative jumps. Finite
 // differences of the gradient are meaningless where the stencil straddles such a kink; this is the
 // change of the exact Hessian entry across the stencil (a jump shows up as a large change).
-double hessian_jumps(const NlpEvaluator& nlp, std::vector<double> x, double sigma, const std::vector<double>& lambda,
-                     int a, int b, int along) {
+double hessian_jumps(const NlpEvaluator& nlp, std::vector<double> x, double sigma,
+                     const std::vector<double>& lambda, int a, int b, int along) {
   const auto entry = [&](double shift) {
     std::vector<double> y = x;
     y[static_cast<std::size_t>(along)] += shift;
@@ -80,86 +81,94 @@ TEST_P(NlpDerivatives, MatchFiniteDifferences) {
   const ship::Ship ship = ship::preset("esso-osaka");
   int hessian_entries = 0, kinks = 0;
   for (const motion::SurgeMode surge : {motion::SurgeMode::held, motion::SurgeMode::free}) {
-  SCOPED_TRACE(surge == motion::SurgeMode::free ? "surge free" : "surge held");
-  const motion::SwayYawModel model(ship, 7.0, GetParam(), surge);
-  for (unsigned seed = 1; seed <= 4; ++seed) {
-    const SmoothingProblem P = testing::random_problem(model, ship.particulars, 3, 2, seed);
-    const NlpEvaluator nlp(P);
-    std::mt19937 rng(seed);
-    for (int point = 0; point < 3; ++point) {
-      const std::vector<double> x = random_point(nlp, rng);
-      const int n = nlp.variables(), m = nlp.constraints();
-      // Gradient of the objective.
-      std::vector<double> grad(static_cast<std::size_t>(n));
-      nlp.objective_gradient(x.data(), grad.data());
-      const auto f = [&nlp](const std::vector<double>& y) { return nlp.objective(y.data()); };
-      for (int i = 0; i < n; ++i) expect_close(grad[static_cast<std::size_t>(i)], derivative(f, x, i), 0.0, "df/dx" + std::to_string(i));
-      // Jacobian, entry by entry (dense copy of the sparse one).
-      std::vector<double> jv(static_cast<std::size_t>(nlp.jacobian_nonzeros()));
-      nlp.jacobian_values(x.data(), jv.data());
-      std::vector<double> J(static_cast<std::size_t>(n * m), 0.0);
-      for (std::size_t e = 0; e < jv.size(); ++e) {
-        J[static_cast<std::size_t>(nlp.jacobian_rows()[e] * n + nlp.jacobian_cols()[e])] += jv[e];
-      }
-      for (int r = 0; r < m; ++r) {
-        const auto g = [&nlp, r, m](const std::vector<double>& y) {
-          std::vector<double> out(static_cast<std::size_t>(m));
-          nlp.constraint_values(y.data(), out.data());
-          return out[static_cast<std::size_t>(r)];
-        };
-        for (int i = 0; i < n; ++i) {
-          expect_close(J[static_cast<std::size_t>(r * n + i)], derivative(g, x, i), 0.0,
-                       "dg" + std::to_string(r) + "/dx" + std::to_string(i));
+    SCOPED_TRACE(surge == motion::SurgeMode::free ? "surge free" : "surge held");
+    const motion::SwayYawModel model(ship, 7.0, GetParam(), surge);
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      const SmoothingProblem P = testing::random_problem(model, ship.particulars, 3, 2, seed);
+      const NlpEvaluator nlp(P);
+      std::mt19937 rng(seed);
+      for (int point = 0; point < 3; ++point) {
+        const std::vector<double> x = random_point(nlp, rng);
+        const int n = nlp.variables(), m = nlp.constraints();
+        // Gradient of the objective.
+        std::vector<double> grad(static_cast<std::size_t>(n));
+        nlp.objective_gradient(x.data(), grad.data());
+        const auto f = [&nlp](const std::vector<double>& y) { return nlp.objective(y.data()); };
+        for (int i = 0; i < n; ++i)
+          expect_close(grad[static_cast<std::size_t>(i)], derivative(f, x, i), 0.0,
+                       "df/dx" + std::to_string(i));
+        // Jacobian, entry by entry (dense copy of the sparse one).
+        std::vector<double> jv(static_cast<std::size_t>(nlp.jacobian_nonzeros()));
+        nlp.jacobian_values(x.data(), jv.data());
+        std::vector<double> J(static_cast<std::size_t>(n * m), 0.0);
+        for (std::size_t e = 0; e < jv.size(); ++e) {
+          J[static_cast<std::size_t>(nlp.jacobian_rows()[e] * n + nlp.jacobian_cols()[e])] += jv[e];
         }
-      }
-      // Hessian of the Lagrangian: finite differences of its exact gradient.
-      std::uniform_real_distribution<double> u(-1.0, 1.0);
-      std::vector<double> lambda(static_cast<std::size_t>(m));
-      for (auto& l : lambda) l = u(rng);
-      const double sigma = 0.7;
-      std::vector<double> hv(static_cast<std::size_t>(nlp.hessian_nonzeros()));
-      nlp.hessian_values(x.data(), sigma, lambda.data(), hv.data());
-      std::vector<double> H(static_cast<std::size_t>(n * n), 0.0);
-      for (std::size_t e = 0; e < hv.size(); ++e) {
-        EXPECT_GE(nlp.hessian_rows()[e], nlp.hessian_cols()[e]);  // lower triangle
-        H[static_cast<std::size_t>(nlp.hessian_rows()[e] * n + nlp.hessian_cols()[e])] += hv[e];
-      }
-      // ∂(∇L)_a/∂x_b for b <= a; by symmetry, differentiate along whichever variable has the
-      // larger step (the yaw rate's small step would let rounding dominate).
-      const auto lagrangian_gradient = [&](int a, const std::vector<double>& y) {
-        std::vector<double> gf(static_cast<std::size_t>(n)), jy(jv.size());
-        nlp.objective_gradient(y.data(), gf.data());
-        nlp.jacobian_values(y.data(), jy.data());
-        double s = sigma * gf[static_cast<std::size_t>(a)];
-        for (std::size_t e = 0; e < jy.size(); ++e) {
-          if (nlp.jacobian_cols()[e] == a) s += lambda[static_cast<std::size_t>(nlp.jacobian_rows()[e])] * jy[e];
-        }
-        return s;
-      };
-      for (int a = 0; a < n; ++a) {
-        for (int b = 0; b <= a; ++b) {
-          const bool along_b = step_for(b) >= step_for(a);
-          const int row = along_b ? a : b, col = along_b ? b : a;
-          const auto grad_row = [&lagrangian_gradient, row](const std::vector<double>& y) { return lagrangian_gradient(row, y); };
-          const double exact = H[static_cast<std::size_t>(a * n + b)], fd = derivative(grad_row, x, col);
-          ++hessian_entries;
-          if (std::abs(exact - fd) > kRelTol * std::max(1.0, std::abs(fd)) &&
-              hessian_jumps(nlp, x, sigma, lambda, a, b, col) > std::abs(exact - fd)) {
-            ++kinks;  // the stencil straddles one of those kinks: FD invalid there
-            continue;
+        for (int r = 0; r < m; ++r) {
+          const auto g = [&nlp, r, m](const std::vector<double>& y) {
+            std::vector<double> out(static_cast<std::size_t>(m));
+            nlp.constraint_values(y.data(), out.data());
+            return out[static_cast<std::size_t>(r)];
+          };
+          for (int i = 0; i < n; ++i) {
+            expect_close(J[static_cast<std::size_t>(r * n + i)], derivative(g, x, i), 0.0,
+                         "dg" + std::to_string(r) + "/dx" + std::to_string(i));
           }
-          expect_close(exact, fd, 0.0, "H(" + std::to_string(a) + "," + std::to_string(b) + ")");
+        }
+        // Hessian of the Lagrangian: finite differences of its exact gradient.
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        std::vector<double> lambda(static_cast<std::size_t>(m));
+        for (auto& l : lambda) l = u(rng);
+        const double sigma = 0.7;
+        std::vector<double> hv(static_cast<std::size_t>(nlp.hessian_nonzeros()));
+        nlp.hessian_values(x.data(), sigma, lambda.data(), hv.data());
+        std::vector<double> H(static_cast<std::size_t>(n * n), 0.0);
+        for (std::size_t e = 0; e < hv.size(); ++e) {
+          EXPECT_GE(nlp.hessian_rows()[e], nlp.hessian_cols()[e]);  // lower triangle
+          H[static_cast<std::size_t>(nlp.hessian_rows()[e] * n + nlp.hessian_cols()[e])] += hv[e];
+        }
+        // ∂(∇L)_a/∂x_b for b <= a; by symmetry, differentiate along whichever variable has the
+        // larger step (the yaw rate's small step would let rounding dominate).
+        const auto lagrangian_gradient = [&](int a, const std::vector<double>& y) {
+          std::vector<double> gf(static_cast<std::size_t>(n)), jy(jv.size());
+          nlp.objective_gradient(y.data(), gf.data());
+          nlp.jacobian_values(y.data(), jy.data());
+          double s = sigma * gf[static_cast<std::size_t>(a)];
+          for (std::size_t e = 0; e < jy.size(); ++e) {
+            if (nlp.jacobian_cols()[e] == a)
+              s += lambda[static_cast<std::size_t>(nlp.jacobian_rows()[e])] * jy[e];
+          }
+          return s;
+        };
+        for (int a = 0; a < n; ++a) {
+          for (int b = 0; b <= a; ++b) {
+            const bool along_b = step_for(b) >= step_for(a);
+            const int row = along_b ? a : b, col = along_b ? b : a;
+            const auto grad_row = [&lagrangian_gradient, row](const std::vector<double>& y) {
+              return lagrangian_gradient(row, y);
+            };
+            const double exact = H[static_cast<std::size_t>(a * n + b)],
+                         fd = derivative(grad_row, x, col);
+            ++hessian_entries;
+            if (std::abs(exact - fd) > kRelTol * std::max(1.0, std::abs(fd)) &&
+                hessian_jumps(nlp, x, sigma, lambda, a, b, col) > std::abs(exact - fd)) {
+              ++kinks;  // the stencil straddles one of those kinks: FD invalid there
+              continue;
+            }
+            expect_close(exact, fd, 0.0, "H(" + std::to_string(a) + "," + std::to_string(b) + ")");
+          }
         }
       }
     }
   }
-  }
   // Kinks are rare: almost every entry is compared.
-  EXPECT_LE(kinks, hessian_entries / 100) << kinks << " of " << hessian_entries << " Hessian entries at a kink";
+  EXPECT_LE(kinks, hessian_entries / 100)
+      << kinks << " of " << hessian_entries << " Hessian entries at a kink";
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, NlpDerivatives,
-                         ::testing::Values(motion::YawTerms::linear, motion::YawTerms::with_nonlinear));
+                         ::testing::Values(motion::YawTerms::linear,
+                                           motion::YawTerms::with_nonlinear));
 
 // The jet's own arithmetic against closed forms: f = x² y + sin(x) / y at (1.3, 0.7).
 TEST(Jet2, ClosedFormDerivatives) {

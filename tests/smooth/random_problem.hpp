@@ -8,8 +8,9 @@
 
 namespace dqsd::smooth::testing {
 
-inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const ship::Particulars& part,
-                                       int intervals, int substeps, unsigned seed) {
+inline SmoothingProblem random_problem(const motion::SwayYawModel& model,
+                                       const ship::Particulars& part, int intervals, int substeps,
+                                       unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   SmoothingProblem P;
@@ -29,7 +30,8 @@ inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const 
   P.h0_s = 20.0;
   P.h_lo_s = 10.0;
   P.h_hi_s = 30.0;
-  P.sub.assign(static_cast<std::size_t>(intervals), std::vector<SubPoint>(static_cast<std::size_t>(substeps)));
+  P.sub.assign(static_cast<std::size_t>(intervals),
+               std::vector<SubPoint>(static_cast<std::size_t>(substeps)));
   for (int k = 0; k <= intervals; ++k) {
     const double x = k * P.h0_s * P.speed_mps;
     P.knots.push_back({x, 10.0 * u(rng), 0.2 * u(rng), 0.3 * u(rng), 0.003 * u(rng), 0.3 * u(rng),
@@ -51,7 +53,8 @@ inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const 
         hp.t_ref_s = t;
         sp.planes.push_back(hp);
       }
-      for (TermKind kind : {TermKind::area_in_own, TermKind::target_in_own, TermKind::own_in_target}) {
+      for (TermKind kind :
+           {TermKind::area_in_own, TermKind::target_in_own, TermKind::own_in_target}) {
         DomainTerm d;
         d.kind = kind;
         d.fore_m = 1500.0 + 500.0 * u(rng);
@@ -66,8 +69,12 @@ inline SmoothingProblem random_problem(const motion::SwayYawModel& model, const 
           d.port_slope = 15.0 + 5.0 * u(rng);
         }
         // Intruders beside the path, never at a domain's centre (there the gauge is a cone, not
-        // differentiable; in a real problem that would be a collision, which the constraints exclude).
-        const auto beside = [&]() { const double a = u(rng); return (a >= 0.0 ? 1.0 : -1.0) * (400.0 + 300.0 * std::abs(a)); };
+        // differentiable; in a real problem that would be a collision, which the constraints
+        // exclude).
+        const auto beside = [&]() {
+          const double a = u(rng);
+          return (a >= 0.0 ? 1.0 : -1.0) * (400.0 + 300.0 * std::abs(a));
+        };
         d.target_p_W = Eigen::Vector2d(x + 300.0 * u(rng), beside());
         d.target_v_W = Eigen::Vector2d(4.0 * u(rng), 4.0 * u(rng));
         d.target_psi_rad = 3.0 * u(rng);

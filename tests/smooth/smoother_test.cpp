@@ -2,7 +2,6 @@
 // reversals, re-simulation within L/10 of the NLP's knots, clear by the brute-force geometry; and
 // when it cannot do better, the planner's route comes back unchanged.
 #include "dqsd/smooth/smoother.hpp"
-#include "dqsd/smooth/final_route.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +9,9 @@
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
-#include "dqsd/plan/verify.hpp"
 #include "dqsd/plan/route_quality.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/smooth/final_route.hpp"
 #include "route_checks.hpp"
 #include "test_tier.hpp"
 
@@ -26,7 +26,8 @@ world::Scenario load(const std::string& name) {
   // the machine's speed (or a sanitizer's slowdown).
   s.smoothing.time_s = 1e6;
   s.smoothing.rounds = 2;  // the default 4 would double the time (most under the sanitizers)
-  s.planner.speed_orders = false;  // the NLP holds the speed; routes with speed orders are kept as planned
+  s.planner.speed_orders =
+      false;  // the NLP holds the speed; routes with speed orders are kept as planned
   return s;
 }
 
@@ -36,7 +37,8 @@ class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 // already; the smoother then may find nothing better (not_better), and must then hand back the
 // planner's route unchanged. When it smooths, the route is cheaper, no more weaving, and clear.
 TEST_P(SmoothedMap, CheaperSmootherAndClear) {
-  DQSD_SKIP_IN_FAST_TIER_IF(std::string(GetParam()) == "large.yaml", "the large map runs in the Release stage");
+  DQSD_SKIP_IN_FAST_TIER_IF(std::string(GetParam()) == "large.yaml",
+                            "the large map runs in the Release stage");
   plan::Planner planner(load(GetParam()));
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route()) << GetParam();
@@ -65,7 +67,9 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   // Its cost as the planner's dense re-check computes it from its orders.
   std::vector<plan::ControlSegment> controls;
   for (std::size_t i = 0; i + 1 < r.trajectory.size(); ++i) {
-    controls.push_back({r.trajectory[i].rudder_order_rad, r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt, std::nullopt});
+    controls.push_back({r.trajectory[i].rudder_order_rad,
+                        r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
+                        std::nullopt});
   }
   plan::VerifyOptions vo;
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * L;
@@ -77,13 +81,15 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedMaps, SmoothedMap,
                          ::testing::Values("strait-crossing.yaml", "archipelago.yaml", "large.yaml",
-                                           "open-sea-crossing-port.yaml", "open-sea-crossing-starboard.yaml",
+                                           "open-sea-crossing-port.yaml",
+                                           "open-sea-crossing-starboard.yaml",
                                            "open-sea-head-on.yaml", "open-sea-overtaking.yaml",
                                            "open-sea-multi-ship.yaml"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            n = n.substr(0, n.find('.'));
-                           for (auto& c : n) if (c == '-') c = '_';
+                           for (auto& c : n)
+                             if (c == '-') c = '_';
                            return n;
                          });
 
@@ -149,7 +155,8 @@ TEST(Smoother, StraightensARudderControlRoute) {
   ASSERT_EQ(r.status, SmoothStatus::smoothed) << r.solver_status;
   EXPECT_LT(r.cost_after, r.cost_before);
   const double L = sc.own.ship.particulars.length_m;
-  EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals, plan::route_quality(planned.trajectory, L).course_reversals);
+  EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals,
+            plan::route_quality(planned.trajectory, L).course_reversals);
   plan::testing::expect_clear_by_brute_force(w, r.trajectory);
 }
 
@@ -162,7 +169,8 @@ TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
   const world::World w(sc);
   const motion::ShipState start = plan::start_state(sc);
   const std::vector<plan::ControlSegment> controls = {
-      {0.0, 600.0, sc.own.heading_rad, 0.5 * sc.own.speed_mps}, {0.0, 600.0, sc.own.heading_rad, std::nullopt}};
+      {0.0, 600.0, sc.own.heading_rad, 0.5 * sc.own.speed_mps},
+      {0.0, 600.0, sc.own.heading_rad, std::nullopt}};
   const plan::Trajectory route = plan::verify(w, start, controls).trajectory;
   double lo = INFINITY, hi = 0.0;
   for (const auto& k : route) {

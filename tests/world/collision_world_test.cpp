@@ -45,19 +45,22 @@ void run_contract(const std::string& scenario, int random_poses, int grazing_pos
   double lo_n = INFINITY, hi_n = -INFINITY, lo_e = INFINITY, hi_e = -INFINITY;
   for (const auto& a : sc.map.polygons) {
     for (const auto& p : a.outer) {
-      lo_n = std::min(lo_n, p.x()); hi_n = std::max(hi_n, p.x());
-      lo_e = std::min(lo_e, p.y()); hi_e = std::max(hi_e, p.y());
+      lo_n = std::min(lo_n, p.x());
+      hi_n = std::max(hi_n, p.x());
+      lo_e = std::min(lo_e, p.y());
+      hi_e = std::max(hi_e, p.y());
     }
   }
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> un(lo_n, hi_n), ue(lo_e, hi_e), ua(-M_PI, M_PI), u01(0.0, 1.0);
+  std::uniform_real_distribution<double> un(lo_n, hi_n), ue(lo_e, hi_e), ua(-M_PI, M_PI),
+      u01(0.0, 1.0);
   int contacts = 0;
   const auto check = [&](const Eigen::Vector2d& p, double psi, const char* what) {
     const domain::Polygon hull_W = place(hull_B, p, psi);
     const Reference ref = brute_force(sc.map, hull_W);
     const bool fcl_contact = cw.hull_contact(p, psi) >= 0;
-    ASSERT_EQ(fcl_contact, ref.contact) << what << " at " << p.transpose() << " psi " << psi
-                                        << " exact distance " << ref.distance;
+    ASSERT_EQ(fcl_contact, ref.contact)
+        << what << " at " << p.transpose() << " psi " << psi << " exact distance " << ref.distance;
     contacts += ref.contact;
     if (!ref.contact) {
       EXPECT_NEAR(cw.clearance_m(p, psi), ref.distance, 1e-3 + 1e-6 * ref.distance) << what;
@@ -91,9 +94,15 @@ void run_contract(const std::string& scenario, int random_poses, int grazing_pos
   EXPECT_GT(contacts, 0) << "the sample must include contacts";
 }
 
-TEST(CollisionWorldContract, ArchipelagoWithAnAtollHole) { run_contract("archipelago.yaml", 4000, 1000); }
-TEST(CollisionWorldContract, StraitWithNonConvexCoasts) { run_contract("strait-crossing.yaml", 3000, 1000); }
-TEST(CollisionWorldContract, LargeMap) { run_contract("large.yaml", 1500, 500); }
+TEST(CollisionWorldContract, ArchipelagoWithAnAtollHole) {
+  run_contract("archipelago.yaml", 4000, 1000);
+}
+TEST(CollisionWorldContract, StraitWithNonConvexCoasts) {
+  run_contract("strait-crossing.yaml", 3000, 1000);
+}
+TEST(CollisionWorldContract, LargeMap) {
+  run_contract("large.yaml", 1500, 500);
+}
 
 TEST(CollisionWorld, EmptyMapIsOpenSea) {
   const CollisionWorld cw(Map{}, domain::hull_rectangle(100, 20));

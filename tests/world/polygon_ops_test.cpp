@@ -14,11 +14,15 @@ namespace {
 //         |  +--+ (4,1)
 //   (0,0) +-----+ (4,0)
 MapPolygon c_shape() {
-  return {"c", AreaKind::land, {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {4, 3}, {4, 4}, {0, 4}}, {}};
+  return {
+      "c", AreaKind::land, {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {4, 3}, {4, 4}, {0, 4}}, {}};
 }
 
 MapPolygon square_with_hole() {
-  return {"donut", AreaKind::land, {{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{{3, 3}, {3, 7}, {7, 7}, {7, 3}}}};
+  return {"donut",
+          AreaKind::land,
+          {{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+          {{{3, 3}, {3, 7}, {7, 7}, {7, 3}}}};
 }
 
 double total_area(const std::vector<domain::Polygon>& pieces) {
@@ -52,7 +56,9 @@ TEST(ConvexDecomposition, NonConvexPolygonIsCoveredExactly) {
   EXPECT_LE(convex_decomposition(c_shape()).size(), 4u);  // triangles merged (6 triangles before)
 }
 
-TEST(ConvexDecomposition, HolesAreRespected) { expect_exact_cover(square_with_hole()); }
+TEST(ConvexDecomposition, HolesAreRespected) {
+  expect_exact_cover(square_with_hole());
+}
 
 TEST(ConvexDecomposition, RandomStarShapedIslands) {
   std::mt19937 rng(9);
@@ -72,12 +78,14 @@ TEST(InvalidReason, DegenerateAndSelfIntersectingPolygons) {
   EXPECT_EQ(invalid_reason(c_shape()), "");
   EXPECT_EQ(invalid_reason(square_with_hole()), "");
   const MapPolygon bow_tie{"bow", AreaKind::land, {{0, 0}, {4, 0}, {0, 3}, {5, 5}}, {}};
-  EXPECT_NE(invalid_reason(bow_tie).find("Self-intersection"), std::string::npos) << invalid_reason(bow_tie);
+  EXPECT_NE(invalid_reason(bow_tie).find("Self-intersection"), std::string::npos)
+      << invalid_reason(bow_tie);
   const MapPolygon two{"two", AreaKind::land, {{0, 0}, {1, 1}}, {}};
   EXPECT_NE(invalid_reason(two), "");
   const MapPolygon flat{"flat", AreaKind::land, {{0, 0}, {1, 0}, {2, 0}}, {}};
   EXPECT_NE(invalid_reason(flat), "");
-  const MapPolygon hole_outside{"h", AreaKind::land, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{5, 5}, {5, 6}, {6, 6}}}};
+  const MapPolygon hole_outside{
+      "h", AreaKind::land, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{{5, 5}, {5, 6}, {6, 6}}}};
   EXPECT_NE(invalid_reason(hole_outside), "");
 }
 

@@ -107,7 +107,8 @@ TEST(World, TrafficAlongWaypointsAndOnAConstantCourse) {
 
 TEST(World, ConditionsScaleTheOwnDomain) {
   Scenario s = open_sea_with({});
-  s.conditions.zones.push_back({"fog", {{-1000, -1000}, {1000, -1000}, {1000, 1000}, {-1000, 1000}}, {}});
+  s.conditions.zones.push_back(
+      {"fog", {{-1000, -1000}, {1000, -1000}, {1000, 1000}, {-1000, 1000}}, {}});
   s.conditions.zones.back().values.visibility = 0.0;
   const World w(s);
   OwnPose in, out;
@@ -139,7 +140,8 @@ namespace {
 // built from scratch for the same scenario does, and a different chart or ship is refused.
 TEST(World, NewTrafficOnTheKeptGeometryAnswersAsAFreshWorld) {
   Scenario s = open_sea_with({small_target("a", {3000, 200}, 0.0)});
-  s.map.polygons.push_back({"rock", AreaKind::land, {{5000, 400}, {5200, 400}, {5200, 600}, {5000, 600}}, {}});
+  s.map.polygons.push_back(
+      {"rock", AreaKind::land, {{5000, 400}, {5200, 400}, {5200, 600}, {5000, 600}}, {}});
   const World base(s, 5.0);
   Scenario moved = s;
   moved.targets = {small_target("b", {3500, -150}, 1.0), small_target("c", {6000, 300}, 2.0)};

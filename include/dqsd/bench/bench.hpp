@@ -11,13 +11,14 @@ namespace dqsd::bench {
 
 struct BenchConfig {
   std::vector<std::string> scenarios;  ///< scenario files
-  std::vector<std::string> planners;   ///< Planner::planner_names() (NAME-rudder: open-loop rudder control) and plan::baseline_names()
+  std::vector<std::string> planners;   ///< Planner::planner_names() (NAME-rudder: open-loop rudder
+                                       ///< control) and plan::baseline_names()
   int runs = 10;                       ///< seeds seed_base .. seed_base + runs - 1
   double time_s = 5.0;                 ///< per run, when iterations == 0
   int iterations = 0;                  ///< > 0: an iteration budget per run instead (deterministic)
   unsigned seed_base = 1;
-  bool smooth = true;                  ///< smooth the DQSD planners' routes
-  int shard_index = 1;                 ///< this shard, 1-based
+  bool smooth = true;   ///< smooth the DQSD planners' routes
+  int shard_index = 1;  ///< this shard, 1-based
   int shard_count = 1;
 };
 
@@ -28,16 +29,16 @@ struct RunRecord {
   std::string planner;
   int run = 0;
   unsigned seed = 0;
-  std::string status;     ///< plan::PlanStatus as text
-  double time_s = 0.0;    ///< planning (and smoothing) wall-clock time
+  std::string status;   ///< plan::PlanStatus as text
+  double time_s = 0.0;  ///< planning (and smoothing) wall-clock time
   double first_solution_s = 0.0;
-  double cost = 0.0;      ///< the DQSD objective of the final route (dense re-check)
+  double cost = 0.0;  ///< the DQSD objective of the final route (dense re-check)
   double duration_s = 0.0, length_m = 0.0, min_clearance_m = 0.0, max_intrusion_degree = 0.0;
   std::string smoothing_status;
   double smoothing_time_s = 0.0;
-  double smoothing_gain = 0.0;  ///< 1 - cost after / cost before
+  double smoothing_gain = 0.0;                              ///< 1 - cost after / cost before
   double cross_track_max_m = 0.0, cross_track_rms_m = 0.0;  ///< autopilot on the own model
-  double cross_track_mmg_max_m = 0.0;                        ///< autopilot on the MMG reference
+  double cross_track_mmg_max_m = 0.0;                       ///< autopilot on the MMG reference
   int rudder_reversals = 0;
   // Route-quality figures (plan/route_quality.hpp); length_ratio against the planner's guide.
   double length_ratio = 0.0;
@@ -57,12 +58,14 @@ std::size_t run_count(const BenchConfig& c);
 bool in_shard(const BenchConfig& c, std::size_t index);
 
 /// Runs this shard's part; progress(done, total, record) after each run.
-std::vector<RunRecord> run_benchmark(const BenchConfig& config,
-                                     const std::function<void(std::size_t, std::size_t, const RunRecord&)>& progress = {});
+std::vector<RunRecord> run_benchmark(
+    const BenchConfig& config,
+    const std::function<void(std::size_t, std::size_t, const RunRecord&)>& progress = {});
 
 /// Writes runs.csv, summary.md, one OMPL log per scenario (<scenario>.log) and manifest.json into
 /// dir (which prepare_output_dir has made ready).
-void write_results(const std::string& dir, const BenchConfig& config, const std::vector<RunRecord>& records);
+void write_results(const std::string& dir, const BenchConfig& config,
+                   const std::vector<RunRecord>& records);
 
 /// Reads what write_results wrote (manifest.json and runs.csv); throws io::InputError naming the
 /// file, line and field on anything malformed.
@@ -75,7 +78,8 @@ void merge(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 /// The Markdown summary and the OMPL log of one scenario, as text.
 std::string summary_markdown(const BenchConfig& config, const std::vector<RunRecord>& records);
-std::string ompl_log(const BenchConfig& config, const std::string& scenario, const std::vector<RunRecord>& records);
+std::string ompl_log(const BenchConfig& config, const std::string& scenario,
+                     const std::vector<RunRecord>& records);
 
 /// Median and quartiles (linear interpolation between order statistics), NaN if empty.
 struct Quartiles {

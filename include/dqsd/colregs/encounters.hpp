@@ -19,8 +19,8 @@ struct Cpa {
   double dcpa_m = 0.0;
   double tcpa_s = 0.0;
 };
-Cpa closest_approach(const Eigen::Vector2d& p_own, const Eigen::Vector2d& v_own, const Eigen::Vector2d& p_target,
-                     const Eigen::Vector2d& v_target);
+Cpa closest_approach(const Eigen::Vector2d& p_own, const Eigen::Vector2d& v_own,
+                     const Eigen::Vector2d& p_target, const Eigen::Vector2d& v_target);
 
 /// The velocity over ground of a state, W frame: R(ψ) (u, v).
 Eigen::Vector2d velocity_W(const motion::ShipState& s);
@@ -45,19 +45,21 @@ world::Situation situation_at(const world::ColregsOptions& o, const motion::Ship
 /// within the observation range, a situation other than none, and a straight-line DCPA below
 /// safe_passing_m (a marginal DCPA near risk_dcpa_m, as a leg of the passage plan may show for a
 /// moment, is not one).
-bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target, const motion::ShipState& s);
+bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target,
+                const motion::ShipState& s);
 
 /// One target's encounter along a track: classified at the first state within the activation
 /// range (the first state if already inside); if that is none, at the first earlier state with an
 /// early_risk, if any; not in range at all: situation none.
-world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target, std::size_t index,
-                          const Track& track);
+world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
+                          std::size_t index, const Track& track);
 
 /// Every target of the scenario against the track.
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track);
 
 /// A nominal track: the waypoints sailed at constant speed with the heading of each leg, a
 /// state every step_s (the route a ship would sail without traffic; the planner's guide).
-Track nominal_track(const std::vector<Eigen::Vector2d>& waypoints_W, double speed_mps, double t0_s, double step_s);
+Track nominal_track(const std::vector<Eigen::Vector2d>& waypoints_W, double speed_mps, double t0_s,
+                    double step_s);
 
 }  // namespace dqsd::colregs

@@ -6,7 +6,8 @@
 // action removed the risk before the activation range) and the straight-line CPA is still ahead.
 //
 // Give-way (head-on, crossing give-way, overtaking):
-//   collision risk   w_collision_risk · (max(0, 1 - DCPA/risk_dcpa) + 3 max(0, 1 - DCPA/safe_passing)):
+//   collision risk   w_collision_risk · (max(0, 1 - DCPA/risk_dcpa) + 3 max(0, 1 -
+//   DCPA/safe_passing)):
 //                    the straight-line DCPA on the present course and speed; it rewards early,
 //                    substantial action (rules 8, 16)
 //   not apparent     w_not_apparent · (1 - min(1, max(|Δψ|/apparent course change, speed loss /
@@ -17,7 +18,8 @@
 //                    while, head-on, the target is forward of the beam, crossing, still on the own
 //                    starboard side (stricter than the evaluation, which asks for a risk as well)
 //   crossing ahead   w_crossing_ahead · max(0, 1 - BCR/bow_crossing_range): the relative motion
-//                    crosses the target's bow line ahead of it at the bow crossing range BCR (rule 15)
+//                    crosses the target's bow line ahead of it at the bow crossing range BCR (rule
+//                    15)
 //   passing side     w_passing_side: head-on, the predicted CPA has the target on the own
 //                    starboard side (rule 14: port to port)
 // Stand-on (crossing stand-on, overtaken), unless a give-way encounter with another target is open

@@ -9,10 +9,10 @@ namespace dqsd {
 
 /// Everything the DQSD depends on at one instant.
 struct DqsdInputs {
-  double speed_mps = 0.0;        ///< V, Θ_Dyn
-  double rudder_order_rad = 0.0; ///< δ₀, Θ_Dyn
-  NavigatorState navigator;      ///< Ξ
-  Circumstances conditions;      ///< Ω
+  double speed_mps = 0.0;         ///< V, Θ_Dyn
+  double rudder_order_rad = 0.0;  ///< δ₀, Θ_Dyn
+  NavigatorState navigator;       ///< Ξ
+  Circumstances conditions;       ///< Ω
 };
 
 struct DqsdParameters {

@@ -18,23 +18,23 @@ enum class ManoeuvreMethod {
 std::string to_string(ManoeuvreMethod method);
 
 struct ShipSubmodelOutput {
-  domain::Radii Q;                 ///< eq. (15), before the zoom C
-  double advance_m = 0.0;          ///< A_d
-  double turning_diameter_m = 0.0; ///< D
-  double t1_s = 0.0;               ///< t₁ of eq. (12) at the rudder used
-  double rudder_used_rad = 0.0;    ///< max(|δ₀|, Δ), clamped to the rudder limit (§5.5)
-  ship::NomotoParameters nomoto;   ///< eq. (10) at this speed
+  domain::Radii Q;                  ///< eq. (15), before the zoom C
+  double advance_m = 0.0;           ///< A_d
+  double turning_diameter_m = 0.0;  ///< D
+  double t1_s = 0.0;                ///< t₁ of eq. (12) at the rudder used
+  double rudder_used_rad = 0.0;     ///< max(|δ₀|, Δ), clamped to the rudder limit (§5.5)
+  ship::NomotoParameters nomoto;    ///< eq. (10) at this speed
   ManoeuvreMethod method = ManoeuvreMethod::analytic;
 };
 
 struct ShipSubmodelOptions {
-  double alpha = 0.75;                       ///< COLREGs factor of eq. (15), DESIGN.md §5.6
+  double alpha = 0.75;                           ///< COLREGs factor of eq. (15), DESIGN.md §5.6
   double small_rudder_rad = 5.0 * M_PI / 180.0;  ///< Δ of §3.1 and DESIGN.md §5.5
   /// Grid of the simulated-turn table (course-unstable ships): speeds and rudder angles.
   double table_min_speed_mps = 2.0 * 1852.0 / 3600.0;
   double table_max_speed_mps = 32.0 * 1852.0 / 3600.0;
   int table_speed_count = 16;
-  int table_rudder_count = 13;   ///< from the rudder limit to Δ, uniform in 1/|δ₀|
+  int table_rudder_count = 13;  ///< from the rudder limit to Δ, uniform in 1/|δ₀|
   double simulation_step_s = 0.5;
 };
 

@@ -15,7 +15,8 @@ InputSignal constant_signal(const DqsdInputs& inputs);
 /// The time-varying signals of the paper's Section 4 (t in seconds, as printed there):
 ///   Ξ(t) = [-0.5 sin(0.1πt) - 0.5, 0.5 sin(0.5πt) - 0.5, -0.5 sin(0.4πt) - 0.5],
 ///   V(t) = 15 + 10 sin(0.2πt) kn,  δ₀(t) = 35 sin(0.1πt) deg,
-///   Ω(t) = [0.5 sin(0.5πt) + 0.5, -0.5 sin(0.4πt) + 0.5, 0.5 sin(0.3πt) + 0.5, -0.5 sin(0.2πt) + 0.5].
+///   Ω(t) = [0.5 sin(0.5πt) + 0.5, -0.5 sin(0.4πt) + 0.5, 0.5 sin(0.3πt) + 0.5, -0.5 sin(0.2πt) +
+///   0.5].
 InputSignal paper_section4_signal();
 
 }  // namespace dqsd

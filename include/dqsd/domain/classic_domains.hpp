@@ -9,8 +9,8 @@
 
 namespace dqsd::domain {
 
-/// A domain described by its gauge about the ship (Minkowski functional). contains, intrusion degree
-/// and the polygon follow from the gauge; subclasses give the gauge, the area and convexity.
+/// A domain described by its gauge about the ship (Minkowski functional). contains, intrusion
+/// degree and the polygon follow from the gauge; subclasses give the gauge, the area and convexity.
 class GaugeDomain : public Domain {
  public:
   /// g(p_B) >= 0, with g = 1 on the boundary and g homogeneous of degree 1.
@@ -67,14 +67,16 @@ std::unique_ptr<Domain> goodwin_1975();
 /// Coldwell (1983), J. Navigation 36(3), restricted waters: an ellipse of semi-axes 6.1 L x 3.9 L
 /// for head-on encounters and 6.0 L x 1.75 L for overtaking. Coldwell places the ship off the
 /// ellipse's centre towards port in the head-on case; the offset's value could not be confirmed
-/// from the source here, so it is a parameter (default 0, the centred ellipse), not a number we invent.
+/// from the source here, so it is a parameter (default 0, the centred ellipse), not a number we
+/// invent.
 std::unique_ptr<Domain> coldwell_1983_head_on(double length_m, double lateral_offset_m = 0.0);
 std::unique_ptr<Domain> coldwell_1983_overtaking(double length_m);
 
 /// Davis, Dove & Stockel (1980), J. Navigation 33(2): Goodwin's sectors smoothed into a circle with
 /// the ship off its centre. Its radius and offset could not be confirmed from the source here, so
 /// they are parameters with no defaults (README, "Classic domains").
-std::unique_ptr<Domain> davis_1980(double radius_m, const Eigen::Vector2d& ship_offset_from_centre_B);
+std::unique_ptr<Domain> davis_1980(double radius_m,
+                                   const Eigen::Vector2d& ship_offset_from_centre_B);
 
 /// Kijima & Furukawa (2001/2003) blocking area: two semi-ellipses, fore and aft, with the radii of
 /// eq. (4)-(5) (which Wang 2010 adopted for the QSD), i.e. a QSD with k = 2. The watching area's

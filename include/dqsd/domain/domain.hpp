@@ -24,7 +24,8 @@ class Domain {
   virtual double intrusion_degree(const Eigen::Vector2d& p_B) const = 0;
 
   /// The boundary sampled at `vertex_count` points, counter-clockwise in (x, y). Every vertex lies
-  /// on the boundary; for a convex domain the polygon is convex and inscribed (so inside the domain).
+  /// on the boundary; for a convex domain the polygon is convex and inscribed (so inside the
+  /// domain).
   virtual Polygon boundary_polygon(int vertex_count) const = 0;
 
   /// Exact area in m².

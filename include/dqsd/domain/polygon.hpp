@@ -5,11 +5,12 @@
 
 namespace dqsd::domain {
 
-/// A polygon as its vertices in order (counter-clockwise in the x-y plane of the frame they live in),
-/// without repeating the first vertex at the end.
+/// A polygon as its vertices in order (counter-clockwise in the x-y plane of the frame they live
+/// in), without repeating the first vertex at the end.
 using Polygon = std::vector<Eigen::Vector2d>;
 
-/// Signed area by the shoelace formula; positive for counter-clockwise vertices (x, y axes as given).
+/// Signed area by the shoelace formula; positive for counter-clockwise vertices (x, y axes as
+/// given).
 double signed_area(const Polygon& polygon);
 
 /// True when every turn has the same sign (collinear vertices allowed) and the polygon is simple

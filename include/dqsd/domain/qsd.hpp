@@ -7,7 +7,8 @@
 
 namespace dqsd::domain {
 
-/// The scale quaternion Q of eq. (1): radii of the domain fore, aft, to starboard and to port, metres.
+/// The scale quaternion Q of eq. (1): radii of the domain fore, aft, to starboard and to port,
+/// metres.
 struct Radii {
   double fore_m = 0.0;
   double aft_m = 0.0;

@@ -2,9 +2,9 @@
 // AIS traffic over NMEA 0183 (IEC 61162-1 sentences !AIVDM / !AIVDO carrying ITU-R M.1371-5
 // messages). Two layers:
 //   AisDecoder  sentences -> messages: checksum, multi-sentence assembly, the 6-bit armouring with
-//               its fill bits, and the fields of message types 1, 2, 3 (class A position), 5 (static
-//               and voyage), 18, 19 (class B position) and 24 (class B static). Other types are
-//               counted and skipped; a bad sentence is counted, never thrown.
+//               its fill bits, and the fields of message types 1, 2, 3 (class A position), 5
+//               (static and voyage), 18, 19 (class B position) and 24 (class B static). Other types
+//               are counted and skipped; a bad sentence is counted, never thrown.
 //   AisTraffic  messages -> the latest state of every vessel, and from it the scenario's targets,
 //               dead-reckoned to the planning time. This is the library entry for an autopilot
 //               that feeds sentences as they arrive.
@@ -31,8 +31,8 @@ struct AisPosition {
   std::optional<double> sog_kn;
   std::optional<double> cog_deg;
   std::optional<int> heading_deg;
-  int nav_status = 15;      ///< types 1-3 (0 under way, 1 at anchor, 5 moored, ..., 15 undefined)
-  int utc_second = 60;      ///< 0-59, or 60+ not available
+  int nav_status = 15;  ///< types 1-3 (0 under way, 1 at anchor, 5 moored, ..., 15 undefined)
+  int utc_second = 60;  ///< 0-59, or 60+ not available
   std::optional<double> rot_deg_per_min;  ///< types 1-3, decoded as ROT_AIS = 4.733 sqrt(ROT)
 };
 
@@ -61,16 +61,16 @@ struct AisMessage {
 
 /// What the decoder saw. Every line lands in exactly one of the sentence counts.
 struct AisCounts {
-  long lines = 0;            ///< non-empty lines fed
-  long sentences = 0;        ///< well-formed AIVDM/AIVDO sentences with a good checksum
+  long lines = 0;      ///< non-empty lines fed
+  long sentences = 0;  ///< well-formed AIVDM/AIVDO sentences with a good checksum
   long bad_checksum = 0;
-  long malformed = 0;        ///< not an AIVDM/AIVDO sentence, or fields that do not parse
-  long other_sentences = 0;  ///< well-formed NMEA of another kind ($GPGGA, ...), ignored
-  long fragments_dropped = 0;  ///< parts of multi-sentence messages that never completed
-  long messages = 0;         ///< complete messages
-  long decoded = 0;          ///< of them, of a supported type and long enough
-  long too_short = 0;        ///< supported type, payload shorter than the fields need
-  long other_types = 0;      ///< complete messages of an unsupported type (counted, skipped)
+  long malformed = 0;           ///< not an AIVDM/AIVDO sentence, or fields that do not parse
+  long other_sentences = 0;     ///< well-formed NMEA of another kind ($GPGGA, ...), ignored
+  long fragments_dropped = 0;   ///< parts of multi-sentence messages that never completed
+  long messages = 0;            ///< complete messages
+  long decoded = 0;             ///< of them, of a supported type and long enough
+  long too_short = 0;           ///< supported type, payload shorter than the fields need
+  long other_types = 0;         ///< complete messages of an unsupported type (counted, skipped)
   std::map<int, long> by_type;  ///< complete messages per type
 };
 
@@ -107,12 +107,12 @@ unsigned nmea_checksum(std::string_view body);
 /// The latest state of one vessel.
 struct AisVessel {
   std::uint32_t mmsi = 0;
-  bool own = false;         ///< seen in !AIVDO
-  bool class_b = false;     ///< last position from type 18 or 19
+  bool own = false;      ///< seen in !AIVDO
+  bool class_b = false;  ///< last position from type 18 or 19
   AisPosition position;
   bool has_position = false;
   std::optional<double> position_time_unix_s;  ///< when the last position was received
-  long position_line = 0;   ///< the line of the last position report (for messages)
+  long position_line = 0;  ///< the line of the last position report (for messages)
   AisStatic statics;
   bool has_statics = false;
 };
@@ -138,7 +138,8 @@ struct AisTargetOptions {
 /// Why vessels were left out, counted.
 struct AisTargetCounts {
   int vessels = 0, targets = 0;
-  int own = 0, no_position = 0, stale = 0, out_of_range = 0, default_size = 0, stopped_by_status = 0;
+  int own = 0, no_position = 0, stale = 0, out_of_range = 0, default_size = 0,
+      stopped_by_status = 0;
   int no_course = 0;  ///< moving but without COG or heading: taken as stopped, counted
 };
 
@@ -155,8 +156,10 @@ class AisTraffic {
   /// The vessels as targets in the world frame of `projection`, dead-reckoned at constant COG
   /// and SOG from their report time to the planning time; at anchor or moored (status 1, 5)
   /// means speed 0. start_W and goal_W give the line the range filter measures from.
-  std::vector<world::TargetShip> targets(const world::LocalProjection& projection, const Eigen::Vector2d& start_W,
-                                         const Eigen::Vector2d& goal_W, const AisTargetOptions& options,
+  std::vector<world::TargetShip> targets(const world::LocalProjection& projection,
+                                         const Eigen::Vector2d& start_W,
+                                         const Eigen::Vector2d& goal_W,
+                                         const AisTargetOptions& options,
                                          AisTargetCounts* counts = nullptr,
                                          std::vector<std::uint32_t>* mmsis = nullptr) const;
 
@@ -172,8 +175,8 @@ class AisTraffic {
 /// to the goal. A target whose hull touches the own hull at the start, or that lies stopped on
 /// the goal, is refused with an InputError naming `source`, the line of its last report and its
 /// MMSI (it is most likely the own ship's echo: give own_ship.mmsi).
-AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic, AisTargetOptions options, bool replace,
-                                const std::string& source);
+AisTargetCounts add_ais_targets(world::Scenario* sc, const AisTraffic& traffic,
+                                AisTargetOptions options, bool replace, const std::string& source);
 
 /// Reads a file of sentences (one per line; blank lines and lines starting with '#' skipped).
 /// Throws InputError if the file cannot be read or holds no decodable position report.

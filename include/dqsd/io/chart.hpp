@@ -31,8 +31,9 @@ struct ChartLayer {
 
 struct ChartOptions {
   double safety_depth_m = 0.0;  ///< depths shallower than this are shoal (S-57)
-  double point_buffer_m = 50.0; ///< radius of a point hazard's disk (S-57 OBSTRN, WRECKS, UWTROC, LNDARE)
-  double simplify_m = 0.0;      ///< Douglas-Peucker tolerance, topology preserved; 0: none
+  double point_buffer_m =
+      50.0;  ///< radius of a point hazard's disk (S-57 OBSTRN, WRECKS, UWTROC, LNDARE)
+  double simplify_m = 0.0;  ///< Douglas-Peucker tolerance, topology preserved; 0: none
   /// The part of the chart kept, in local metres (lower and upper corners); none: all of it.
   std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> clip_W;
   std::vector<ChartLayer> layers;  ///< required for non-S-57 datasets, not allowed for S-57
@@ -42,7 +43,8 @@ struct ChartOptions {
 /// datasets, unknown layers or filters, a non-S-57 dataset without `layers`, or more than
 /// 2 000 000 positions after clipping throw InputError naming `path` and the reason. The map's
 /// `chart` summary has the counts before and after clipping and simplification.
-world::Map read_chart(const std::string& path, const world::LocalProjection& projection, const ChartOptions& options);
+world::Map read_chart(const std::string& path, const world::LocalProjection& projection,
+                      const ChartOptions& options);
 
 /// True if the path names a GeoJSON file (.geojson or .json): the project's own map format, with
 /// a `kind` property per feature (io/geojson.hpp), read without GDAL.

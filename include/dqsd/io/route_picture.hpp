@@ -8,9 +8,9 @@
 namespace dqsd::io {
 
 struct PictureOptions {
-  int width_px = 1400;                  ///< the height follows the scene's aspect ratio
-  double domain_interval_s = 600.0;     ///< own and target domains drawn every this many seconds
-  plan::Trajectory before_smoothing;    ///< if not empty: the planner's route, drawn dashed beneath
+  int width_px = 1400;                ///< the height follows the scene's aspect ratio
+  double domain_interval_s = 600.0;   ///< own and target domains drawn every this many seconds
+  plan::Trajectory before_smoothing;  ///< if not empty: the planner's route, drawn dashed beneath
 };
 
 /// Draws land, shoals, restricted areas, condition zones, target ships with their predicted tracks

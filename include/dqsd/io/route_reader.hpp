@@ -11,6 +11,7 @@ namespace dqsd::io {
 
 /// The route's states in the projection's local frame (x north, y east): time, position, heading
 /// and the speed as surge (the sway is not written). Bad input: an InputError naming the field.
-std::vector<motion::ShipState> read_route_geojson(const std::string& path, const world::LocalProjection& projection);
+std::vector<motion::ShipState> read_route_geojson(const std::string& path,
+                                                  const world::LocalProjection& projection);
 
 }  // namespace dqsd::io

@@ -17,7 +17,8 @@ struct RtzOptions {
   std::string route_name;
   std::string vessel_name;
   std::optional<std::uint32_t> vessel_mmsi;
-  double departure_unix_s = 0.0;  ///< the ETD at the first waypoint; the ETAs follow the route's times
+  double departure_unix_s =
+      0.0;  ///< the ETD at the first waypoint; the ETAs follow the route's times
 };
 
 /// The route as RTZ 1.1: routeInfo (route and vessel names), waypoints at the start, at every
@@ -42,6 +43,5 @@ struct RouteWaypoint {
 /// waypoints, a position out of range, a schedule naming an unknown waypoint) is an InputError
 /// naming the file, line and element.
 std::vector<RouteWaypoint> read_route_rtz(const std::string& path);
-
 
 }  // namespace dqsd::io

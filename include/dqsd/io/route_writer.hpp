@@ -23,7 +23,8 @@ std::string trajectory_csv(const world::World& w, const plan::Trajectory& t);
 
 /// Writes `contents` to dir/name through a temporary file and a rename, so a file is either
 /// complete or absent.
-void write_file_atomically(const std::string& dir, const std::string& name, const std::string& contents);
+void write_file_atomically(const std::string& dir, const std::string& name,
+                           const std::string& contents);
 
 /// Makes an output directory. An existing non-empty directory is an InputError unless force.
 void prepare_output_dir(const std::string& dir, bool force);

@@ -13,8 +13,8 @@
 namespace dqsd::motion {
 
 struct HeadingAutopilot {
-  double kp = 2.0;            ///< rad of rudder per rad of heading error
-  double kd_s = 0.0;          ///< yaw-rate gain, s
+  double kp = 2.0;    ///< rad of rudder per rad of heading error
+  double kd_s = 0.0;  ///< yaw-rate gain, s
   double max_rudder_rad = 35.0 * units::kDegree_rad;
 
   /// Gains for a ship of length L at speed V: kd = 1.6 L / V, about the yaw time constant of

@@ -18,8 +18,8 @@ struct MmgParameters {
   double Yv = 0, Yr = 0, Yvvv = 0, Yvvr = 0, Yvrr = 0, Yrrr = 0;
   double Nv = 0, Nr = 0, Nvvv = 0, Nvvr = 0, Nvrr = 0, Nrrr = 0;
   double t_P = 0, w_P0 = 0, x_P = 0, k0 = 0, k1 = 0, k2 = 0, C1 = 0, C2_pos = 0, C2_neg = 0;
-  double t_R = 0, a_H = 0, x_H = 0, gamma_R_neg = 0, gamma_R_pos = 0, l_R = 0, epsilon = 0, kappa = 0,
-         f_alpha = 0, x_R = 0;
+  double t_R = 0, a_H = 0, x_H = 0, gamma_R_neg = 0, gamma_R_pos = 0, l_R = 0, epsilon = 0,
+         kappa = 0, f_alpha = 0, x_R = 0;
   ship::SteeringGear gear;
 
   /// KVLCC2 at full scale, Yasukawa & Yoshimura (2015), Tables 1-3.

@@ -28,10 +28,10 @@ enum class SurgeMode { held, free };
 
 /// Immutable model whose propeller holds speed_mps on a straight course. With U the speed,
 /// v' = v/U, r' = r L/U, and the forces on ½ρL²d (sway, surge) and ½ρL⁴d (yaw):
-///   M (v̇, ṙ) = (F_Y, F_N),  M = [m'+m'_y, x'_G m' L; x'_G m'/L, I'_zz+J'_zz+x'_G² m']   eq. (8) + x_G
-///   F_Y = (U²/L) [Y'_v,h v' + Y'_r,h r' + Y'_NL] + Y_R - (m' + m'_x) u r
-///   F_N = (U²/L²) [N'_v,h v' + N'_r,h r' + N'_NL] + N_R - (x'_G m'/L) u r
-///   (m' + m'_x) u̇ = (U²/L) X'_H(v', r') + X_P + X_R + (m' + m'_y) v r + x'_G m' L r²   (free only)
+///   M (v̇, ṙ) = (F_Y, F_N),  M = [m'+m'_y, x'_G m' L; x'_G m'/L, I'_zz+J'_zz+x'_G² m']   eq. (8) +
+///   x_G F_Y = (U²/L) [Y'_v,h v' + Y'_r,h r' + Y'_NL] + Y_R - (m' + m'_x) u r F_N = (U²/L²) [N'_v,h
+///   v' + N'_r,h r' + N'_NL] + N_R - (x'_G m'/L) u r (m' + m'_x) u̇ = (U²/L) X'_H(v', r') + X_P +
+///   X_R + (m' + m'_y) v r + x'_G m' L r²   (free only)
 /// The rudder's forces go with its inflow u_R (propulsion.hpp), q = u_R / u_R0 its ratio to the
 /// straight-course inflow at the model's speed U0:
 ///   Y_R = (U0² q² Y'_δ δ + U0 q U (Y'_vR v' + Y'_rR r')) / L, N_R likewise over L²,
@@ -42,28 +42,32 @@ enum class SurgeMode { held, free };
 /// ẋ = u cos ψ - v sin ψ,  ẏ = u sin ψ + v cos ψ,  ψ̇ = r,  δ̇ from eq. (13).
 class SwayYawModel {
  public:
-  SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms, SurgeMode surge = SurgeMode::held);
+  SwayYawModel(const ship::Ship& ship, double speed_mps, YawTerms terms,
+               SurgeMode surge = SurgeMode::held);
 
   StateRate rate(const ShipState& s, double delta_order_rad) const {
     return rate(s, delta_order_rad, std::cos(s.psi_rad), std::sin(s.psi_rad));
   }
   /// The same with cos ψ and sin ψ given (the propagator computes them once per step).
   StateRate rate(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const {
-    return surge_ == SurgeMode::free ? rate_of<SurgeMode::free>(s, delta_order_rad, cos_psi, sin_psi)
-                                     : rate_of<SurgeMode::held>(s, delta_order_rad, cos_psi, sin_psi);
+    return surge_ == SurgeMode::free
+               ? rate_of<SurgeMode::free>(s, delta_order_rad, cos_psi, sin_psi)
+               : rate_of<SurgeMode::held>(s, delta_order_rad, cos_psi, sin_psi);
   }
   /// The same for a known surge mode (the propagator's inner loop is compiled once for each).
   /// GCC 12 inlines the held model's and calls the free model's out of line (the definition's
   /// always_inline is not honoured without the attribute on this declaration too; with it, the
   /// RK4 step measured slower for both modes: 57/77/117 ns against 45/60/115 ns).
   template <SurgeMode M>
-  StateRate rate_of(const ShipState& s, double delta_order_rad, double cos_psi, double sin_psi) const;
+  StateRate rate_of(const ShipState& s, double delta_order_rad, double cos_psi,
+                    double sin_psi) const;
 
   /// The terms a ship needs: with the surge free, always the nonlinear ones (speed loss makes r'
   /// large in every hard turn, where the linear model alone would spin the ship on the spot);
   /// with the surge held, linear if the linear model is course-stable at this speed, else with
   /// the nonlinear terms.
-  static YawTerms terms_for(const ship::Ship& ship, double speed_mps, SurgeMode surge = SurgeMode::held);
+  static YawTerms terms_for(const ship::Ship& ship, double speed_mps,
+                            SurgeMode surge = SurgeMode::held);
 
   /// The ship's model at speed_mps with the terms of terms_for().
   static SwayYawModel of(const ship::Ship& ship, double speed_mps, SurgeMode surge) {
@@ -79,13 +83,14 @@ class SwayYawModel {
   /// The sway and yaw accelerations of the held model (with the Kijima terms if selected),
   /// written once for any scalar: double here, the smoother's derivative scalar in src/smooth.
   template <class T>
-  void accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2, T* r_radps2) const;
+  void accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2,
+                     T* r_radps2) const;
 
   /// The free model's surge, sway and yaw accelerations (header), for any scalar: double here,
   /// the smoother's derivative scalar in src/smooth.
   template <class T>
-  void free_rates(const T& u_mps, const T& v_mps, const T& r_radps, const T& delta_rad, T* u_mps2, T* v_mps2,
-                  T* r_radps2) const;
+  void free_rates(const T& u_mps, const T& v_mps, const T& r_radps, const T& delta_rad, T* u_mps2,
+                  T* v_mps2, T* r_radps2) const;
 
  private:
   double speed_, length_;
@@ -93,7 +98,8 @@ class SwayYawModel {
   SurgeMode surge_;
   ship::SteeringGear gear_;
   ship::Derivatives d_;
-  double inv_speed_, inv_length_, length_over_speed_, inv_time_constant_;  // divisions kept off the hot path
+  double inv_speed_, inv_length_, length_over_speed_,
+      inv_time_constant_;  // divisions kept off the hot path
   // M⁻¹ times the force scales of the held model: v̇ = a11 Y' + a12 N', ṙ = a21 Y' + a22 N'.
   double a11_, a12_, a21_, a22_;
   // The free model: M⁻¹, hull-only linear terms, rudder, propeller and surge constants.
@@ -108,11 +114,12 @@ class SwayYawModel {
 };
 
 template <class T>
-[[gnu::always_inline]] inline void SwayYawModel::accelerations(const T& v_mps, const T& r_radps, const T& delta_rad, T* v_mps2,
-                                 T* r_radps2) const {
+[[gnu::always_inline]] inline void SwayYawModel::accelerations(const T& v_mps, const T& r_radps,
+                                                               const T& delta_rad, T* v_mps2,
+                                                               T* r_radps2) const {
   using std::abs;
-  const T vp = v_mps * inv_speed_;              // v'
-  const T rp = r_radps * length_over_speed_;    // r'
+  const T vp = v_mps * inv_speed_;            // v'
+  const T rp = r_radps * length_over_speed_;  // r'
   T Y = d_.Yv * vp + (d_.Yr - d_.m - d_.mx) * rp + d_.Ydelta * delta_rad;
   T N = d_.Nv * vp + (d_.Nr - d_.xG * d_.m) * rp + d_.Ndelta * delta_rad;
   if (terms_ == YawTerms::with_nonlinear) {
@@ -129,7 +136,8 @@ template <class T>
 // Forced inline: the propagator's inner loop (benchmarks/motion); left to itself, GCC 12 calls
 // it out of line and the RK4 step takes twice as long.
 template <SurgeMode M>
-[[gnu::always_inline]] inline StateRate SwayYawModel::rate_of(const ShipState& s, double delta_order_rad, double c,
+[[gnu::always_inline]] inline StateRate SwayYawModel::rate_of(const ShipState& s,
+                                                              double delta_order_rad, double c,
                                                               double sn) const {
   StateRate out;
   out.x_W_mps = s.u_mps * c - s.v_mps * sn;
@@ -151,18 +159,21 @@ template <SurgeMode M>
 // where it must: U in the linear hull terms, 1/U in Kijima's cubic ones, 1/U² in X'_vvvv. U = √U²
 // and 1/U² are independent (the square root and the division overlap in the pipeline).
 template <class T>
-[[gnu::always_inline]] inline void SwayYawModel::free_rates(const T& u, const T& v, const T& r, const T& delta, T* u_mps2, T* v_mps2,
-                              T* r_radps2) const {
+[[gnu::always_inline]] inline void SwayYawModel::free_rates(const T& u, const T& v, const T& r,
+                                                            const T& delta, T* u_mps2, T* v_mps2,
+                                                            T* r_radps2) const {
   using std::abs;
   using std::sqrt;
   const double L = length_, inv_L = inv_length_, inv_L2 = inv_length_ * inv_length_;
   const T U2 = u * u + v * v + 1e-12;  // never 0 (a ship at rest), 1e-16 of U² at sea
   const T U = sqrt(U2), inv_U2 = 1.0 / U2;
   const T Lr = L * r;
-  T Yh = U * (Yv_h_ * v + Yr_h_ * Lr), Nh = U * (Nv_h_ * v + Nr_h_ * Lr);  // U² × (linear in v', r')
+  T Yh = U * (Yv_h_ * v + Yr_h_ * Lr),
+    Nh = U * (Nv_h_ * v + Nr_h_ * Lr);  // U² × (linear in v', r')
   if (terms_ == YawTerms::with_nonlinear) {
     const ship::NonlinearDerivatives& n = d_.nonlinear;
-    const T vv = v * abs(v), rr = Lr * abs(Lr), cross = (-1.0 * v) * Lr * (U * inv_U2);  // U² β r' / U
+    const T vv = v * abs(v), rr = Lr * abs(Lr),
+            cross = (-1.0 * v) * Lr * (U * inv_U2);  // U² β r' / U
     Yh = Yh - n.Y_bb * vv + n.Y_rr * rr + (n.Y_brr * Lr - n.Y_bbr * v) * cross;
     Nh = Nh - n.N_bb * vv + n.N_rr * rr + (n.N_brr * Lr - n.N_bbr * v) * cross;
   }
@@ -185,7 +196,8 @@ template <class T>
   // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag (F_N = -Y_R / (1 + a_H)),
   // centrifugal; sin δ by its Taylor series to δ⁵ (error < 1e-5 up to 40°).
   const T v2 = v * v;
-  const T XH = inv_L * (x_.Xvv * v2 + x_.Xvr * v * Lr + x_.Xrr * Lr * Lr + x_.Xvvvv * v2 * v2 * inv_U2 - x_.R0 * U2);
+  const T XH = inv_L * (x_.Xvv * v2 + x_.Xvr * v * Lr + x_.Xrr * Lr * Lr +
+                        x_.Xvvvv * v2 * v2 * inv_U2 - x_.R0 * U2);
   const T d2 = delta * delta;
   const T sin_delta = delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0)));
   *u_mps2 = surge_mass_inv_ * (XH + thrust_scale_ * kt + surge_vr_ * v * r + surge_rr_ * r * r) +
@@ -201,6 +213,5 @@ template <class T>
     *u_mps2 = *u_mps2 + (surge_mass_inv_ * rudder_drag_) * (YRl * sin_delta);
   }
 }
-
 
 }  // namespace dqsd::motion

@@ -9,10 +9,10 @@
 namespace dqsd::motion {
 
 struct TrackKeepingOptions {
-  double lookahead_m = 0.0;       ///< LOS lookahead Δ; 0: two ship lengths
-  double ship_length_m = 0.0;     ///< for the default lookahead and the switching radius
-  double kp = 2.0;                ///< heading gain, rad of rudder per rad of heading error
-  double kd_s = 0.0;              ///< yaw-rate gain, s; 0: 1.6 L/V (about the yaw time constant)
+  double lookahead_m = 0.0;    ///< LOS lookahead Δ; 0: two ship lengths
+  double ship_length_m = 0.0;  ///< for the default lookahead and the switching radius
+  double kp = 2.0;             ///< heading gain, rad of rudder per rad of heading error
+  double kd_s = 0.0;           ///< yaw-rate gain, s; 0: 1.6 L/V (about the yaw time constant)
   double max_rudder_rad = 35.0 * 3.141592653589793 / 180.0;
   double step_s = 0.5;
   double max_time_s = 6.0 * 3600.0;
@@ -21,12 +21,12 @@ struct TrackKeepingOptions {
 struct TrackKeepingResult {
   double max_cross_track_m = 0.0;
   double rms_cross_track_m = 0.0;
-  double duration_s = 0.0;            ///< time to reach the last waypoint's normal
+  double duration_s = 0.0;  ///< time to reach the last waypoint's normal
   double mean_abs_rudder_rad = 0.0;
   int rudder_reversals = 0;
   bool completed = false;
   std::vector<ShipState> track;
-  std::vector<double> orders;         ///< the autopilot's rudder order at each state of the track
+  std::vector<double> orders;  ///< the autopilot's rudder order at each state of the track
 };
 
 /// Sails from `start` along waypoints_W (x north, y east): the desired course is the leg's course

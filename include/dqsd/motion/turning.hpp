@@ -13,10 +13,10 @@ struct TurningCircle {
   double time_to_90_s = 0.0;         ///< from the rudder order to 90° heading change
   double time_to_180_s = 0.0;        ///< and to 180°
   double steady_yaw_rate_radps = 0.0;
-  double steady_speed_mps = 0.0;     ///< √(u² + v²) in the steady turn
-  double speed_loss_ratio = 1.0;     ///< steady speed over the approach speed (1 with surge held)
-  bool reached_90 = false;           ///< false if 90° was not reached within max_time_s
-  bool completed = false;            ///< false if 180° was not reached within max_time_s
+  double steady_speed_mps = 0.0;  ///< √(u² + v²) in the steady turn
+  double speed_loss_ratio = 1.0;  ///< steady speed over the approach speed (1 with surge held)
+  bool reached_90 = false;        ///< false if 90° was not reached within max_time_s
+  bool completed = false;         ///< false if 180° was not reached within max_time_s
 };
 
 struct TurningOptions {

@@ -11,12 +11,12 @@
 namespace dqsd::motion {
 
 struct ZigZag {
-  double overshoot1_rad = 0.0;         ///< heading beyond +ψ_s after the first rudder reversal
-  double overshoot2_rad = 0.0;         ///< heading beyond -ψ_s after the second reversal
-  double initial_turning_time_s = 0.0; ///< from the first order to a heading change of ψ_s
-  bool completed = false;              ///< false if the second overshoot was not reached in time
-  std::vector<ShipState> track;        ///< the states every step (for CSV output)
-  std::vector<double> orders_rad;      ///< the rudder order at each state
+  double overshoot1_rad = 0.0;          ///< heading beyond +ψ_s after the first rudder reversal
+  double overshoot2_rad = 0.0;          ///< heading beyond -ψ_s after the second reversal
+  double initial_turning_time_s = 0.0;  ///< from the first order to a heading change of ψ_s
+  bool completed = false;               ///< false if the second overshoot was not reached in time
+  std::vector<ShipState> track;         ///< the states every step (for CSV output)
+  std::vector<double> orders_rad;       ///< the rudder order at each state
 };
 
 ZigZag simulate_zigzag(const SwayYawModel& model, double rudder_rad, double switch_heading_rad,

@@ -26,10 +26,12 @@ struct BaselineResult {
 
 /// RRT* (Karaman & Frazzoli 2011) on Dubins curves (Dubins 1957); the turning radius is the own
 /// ship's steady turn at full rudder. Uses the scenario's seed and iteration budget or deadline.
-BaselineResult plan_dubins_rrtstar(const world::Scenario& scenario, double deadline_s, const BaselineOptions& options = {});
+BaselineResult plan_dubins_rrtstar(const world::Scenario& scenario, double deadline_s,
+                                   const BaselineOptions& options = {});
 
 /// A* (Hart, Nilsson & Raphael 1968) on an 8-connected grid, then line-of-sight shortcuts.
-BaselineResult plan_grid_astar(const world::Scenario& scenario, const BaselineOptions& options = {});
+BaselineResult plan_grid_astar(const world::Scenario& scenario,
+                               const BaselineOptions& options = {});
 
 /// The baseline names accepted by the benchmark, next to Planner::planner_names().
 std::vector<std::string> baseline_names();

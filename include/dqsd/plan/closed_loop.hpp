@@ -28,19 +28,22 @@ struct ClosedLoop {
   motion::HeadingAutopilot pilot;
   std::vector<motion::SwayYawModel> speed_models;  ///< at each of kSpeedOrderFractions
   std::vector<double> speed_orders_mps;            ///< the speeds of kSpeedOrderFractions
-  double period_s = 1.0;     ///< autopilot sampling period (= the dense re-check's spacing in time)
+  double period_s = 1.0;  ///< autopilot sampling period (= the dense re-check's spacing in time)
   double max_rk4_step_s = 1.0;
-  double turn_radius_m = 0.0;  ///< steady turn at the autopilot's rudder limit (for wheel-over points)
+  double turn_radius_m =
+      0.0;  ///< steady turn at the autopilot's rudder limit (for wheel-over points)
 
   /// One autopilot period from s under a course order (and a speed order, one of
   /// speed_orders_mps; none: the service speed); *order gets the rudder order it held.
-  motion::ShipState step(const motion::ShipState& s, double course_order_rad, double* order = nullptr,
+  motion::ShipState step(const motion::ShipState& s, double course_order_rad,
+                         double* order = nullptr,
                          std::optional<double> speed_order_mps = std::nullopt) const;
 };
 
 /// The loop for a scenario at its speed: the period is the time to sail the dense re-check's
 /// spacing (kDenseCheckSpacingOverL · L at 0.9 V, i.e. drift angles up to 25°), which is about a
-/// tenth of the yaw time constant; the autopilot's rudder limit is PlannerOptions::autopilot_rudder_rad.
+/// tenth of the yaw time constant; the autopilot's rudder limit is
+/// PlannerOptions::autopilot_rudder_rad.
 ClosedLoop closed_loop_for(const world::Scenario& scenario, double speed_mps);
 
 /// Course orders that sail from `start` along the legs between waypoints_W (the first is the
@@ -50,9 +53,9 @@ ClosedLoop closed_loop_for(const world::Scenario& scenario, double speed_mps);
 /// entering the goal disk (1 % of its radius inside). None when the
 /// ship cannot follow them (a waypoint inside the turning circle, say) within twice the time.
 /// leg_speeds_mps, if not empty, gives the speed order of each leg (one per waypoint but the last).
-std::optional<std::vector<ControlSegment>> course_orders_along(const ClosedLoop& loop, const motion::ShipState& start,
-                                                               const std::vector<Eigen::Vector2d>& waypoints_W,
-                                                               const world::Goal& goal, double ship_length_m,
-                                                               const std::vector<double>& leg_speeds_mps = {});
+std::optional<std::vector<ControlSegment>> course_orders_along(
+    const ClosedLoop& loop, const motion::ShipState& start,
+    const std::vector<Eigen::Vector2d>& waypoints_W, const world::Goal& goal, double ship_length_m,
+    const std::vector<double>& leg_speeds_mps = {});
 
 }  // namespace dqsd::plan

@@ -26,10 +26,10 @@ struct GuideResult {
   bool found = false;
   std::vector<Eigen::Vector2d> waypoints_W;  ///< from the start to the goal's centre
   double length_m = 0.0;
-  double clearance_m = 0.0;                  ///< the clearance this path keeps
-  int corner_nodes = 0;                      ///< graph size (offset corner vertices kept)
-  int edges_tested = 0;                      ///< visibility tests made
-  std::string reason;                        ///< why there is none, when not found
+  double clearance_m = 0.0;  ///< the clearance this path keeps
+  int corner_nodes = 0;      ///< graph size (offset corner vertices kept)
+  int edges_tested = 0;      ///< visibility tests made
+  std::string reason;        ///< why there is none, when not found
 };
 
 /// The shortest path from `from_W` to `to_W` that keeps clearance_m from every area of the map.
@@ -50,7 +50,8 @@ class ChartClearance {
 
   /// True when the segment keeps required_m (at most the reach) from every area edge; a segment
   /// with an end inside an area is not clear only if it also comes within required_m of an edge.
-  bool segment_clear(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W, double required_m) const;
+  bool segment_clear(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W,
+                     double required_m) const;
 
  private:
   struct Impl;

@@ -21,10 +21,10 @@ namespace dqsd::plan {
 world::OwnPose objective_pose(const world::Scenario& scenario, const motion::ShipState& s);
 
 struct CostRate {
-  double rate = 0.0;          ///< cost per second
+  double rate = 0.0;  ///< cost per second
   double sum_of_degrees = 0.0;
   double max_degree = 0.0;
-  double rules = 0.0;         ///< the COLREGs terms' share of the rate
+  double rules = 0.0;  ///< the COLREGs terms' share of the rate
 };
 
 /// The cost rate at a state (per second of the route).

@@ -2,10 +2,9 @@
 // Kinodynamic route planning: the library API for route planners and autopilots. No OMPL, FCL or
 // Ipopt types here; OMPL lives in src/plan only.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <optional>
 
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/plan/guide.hpp"
@@ -20,7 +19,7 @@ enum class PlanStatus {
   approximate,  ///< the closest the planner came, verified clear, but outside the goal region
   no_solution,  ///< nothing clear was found in the time
   unreachable,  ///< the goal cannot be reached from the start on the static chart (see diagnostics)
-  failed_check, ///< the planner's path failed the dense re-check (never reported as a route)
+  failed_check,  ///< the planner's path failed the dense re-check (never reported as a route)
 };
 const char* to_string(PlanStatus s);
 
@@ -31,20 +30,20 @@ struct PlanResult {
   unsigned seed = 0;
   double planning_time_s = 0.0;
   std::optional<double> first_solution_time_s;
-  double planner_cost = 0.0;            ///< the planner's own estimate (states at segment ends)
-  double cost = 0.0;                    ///< the same objective integrated on the dense re-check
+  double planner_cost = 0.0;  ///< the planner's own estimate (states at segment ends)
+  double cost = 0.0;          ///< the same objective integrated on the dense re-check
   double duration_s = 0.0;
   double length_m = 0.0;
-  double min_clearance_m = 0.0;         ///< hull to land, shoal, restricted areas and target hulls
+  double min_clearance_m = 0.0;  ///< hull to land, shoal, restricted areas and target hulls
   double max_intrusion_degree = 0.0;
-  double goal_distance_m = 0.0;         ///< from the last state to the goal region (0 inside)
-  Trajectory trajectory;                ///< knots at every propagation step
+  double goal_distance_m = 0.0;  ///< from the last state to the goal region (0 inside)
+  Trajectory trajectory;         ///< knots at every propagation step
   /// The waypoints the route was sailed along (course control): the start, the turning points and
   /// the end; empty for rudder control.
   std::vector<Eigen::Vector2d> waypoints_W;
-  GuideResult guide;                    ///< the chart-wide guide (found = false if not used)
-  RouteQuality quality;                 ///< the route's shape, length_ratio against the guide
-  int shortcuts = 0;                    ///< waypoints removed by the shortcut search
+  GuideResult guide;     ///< the chart-wide guide (found = false if not used)
+  RouteQuality quality;  ///< the route's shape, length_ratio against the guide
+  int shortcuts = 0;     ///< waypoints removed by the shortcut search
   /// The encounters the rule costs used (classified along the guide sailed at service speed)
   /// and the route's own COLREGs evaluation (classified on the route, colregs/evaluation.hpp).
   std::vector<world::Encounter> planned_encounters;

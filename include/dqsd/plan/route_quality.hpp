@@ -19,12 +19,13 @@ inline constexpr double kLegCourseBandDeg = 2.0;
 
 struct RouteQuality {
   double length_m = 0.0;
-  std::optional<double> length_ratio;  ///< length over the guide's (the shortest clear path); none without a guide
-  int course_reversals = 0;            ///< changes of turn direction after swings of ≥ 5°
-  int self_intersections = 0;          ///< crossings of the route with itself
-  int legs = 0;                        ///< straight runs of ≥ 3 L within ±2° of one course
-  double straight_fraction = 0.0;      ///< share of the length sailed on legs
-  double total_turn_deg = 0.0;         ///< summed absolute course change
+  std::optional<double>
+      length_ratio;  ///< length over the guide's (the shortest clear path); none without a guide
+  int course_reversals = 0;        ///< changes of turn direction after swings of ≥ 5°
+  int self_intersections = 0;      ///< crossings of the route with itself
+  int legs = 0;                    ///< straight runs of ≥ 3 L within ±2° of one course
+  double straight_fraction = 0.0;  ///< share of the length sailed on legs
+  double total_turn_deg = 0.0;     ///< summed absolute course change
 };
 
 /// The figures of a polyline; shortest_m, if given, is the reference length of length_ratio.
@@ -37,8 +38,8 @@ RouteQuality route_quality(const std::vector<Eigen::Vector2d>& path_W, double sh
 /// course change). The first is the start, the last the route's end (turn radius 0 at both).
 struct LegWaypoint {
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
-  double t_s = 0.0;           ///< when the sailed track passes the turn's middle
-  double course_rad = 0.0;    ///< course over ground of the leg that follows (the last: arriving)
+  double t_s = 0.0;         ///< when the sailed track passes the turn's middle
+  double course_rad = 0.0;  ///< course over ground of the leg that follows (the last: arriving)
   double speed_mps = 0.0;
   double turn_radius_m = 0.0;
 };

@@ -16,11 +16,13 @@ std::vector<Eigen::Vector2d> route_waypoints(const Trajectory& route, double min
 
 /// Sails `route` from its first state at its speed. A route with
 /// fewer than two knots gives a result with completed = false.
-motion::TrackKeepingResult sail(const world::Scenario& scenario, const Trajectory& route, SailModel model);
+motion::TrackKeepingResult sail(const world::Scenario& scenario, const Trajectory& route,
+                                SailModel model);
 
 /// Sails from `start` along waypoints (at least two) at start's surge speed.
 motion::TrackKeepingResult sail_waypoints(const world::Scenario& scenario, motion::ShipState start,
-                                          const std::vector<Eigen::Vector2d>& waypoints_W, SailModel model);
+                                          const std::vector<Eigen::Vector2d>& waypoints_W,
+                                          SailModel model);
 
 /// A sailed track as a trajectory (the autopilot's orders held from state to state).
 Trajectory to_trajectory(const motion::TrackKeepingResult& sailed);

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "dqsd/plan/trajectory.hpp"
 #include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::plan {
@@ -38,12 +38,12 @@ struct VerifyOptions {
 };
 
 struct VerifyResult {
-  bool clear = true;           ///< no hull contact with an area or a target anywhere
-  std::string contact_id;      ///< first contact, if any
+  bool clear = true;       ///< no hull contact with an area or a target anywhere
+  std::string contact_id;  ///< first contact, if any
   std::optional<double> contact_time_s;
   double min_clearance_m = 0.0;
   double max_intrusion_degree = 0.0;
-  double cost = 0.0;           ///< the objective (plan/objective.hpp), trapezoid over the checks
+  double cost = 0.0;  ///< the objective (plan/objective.hpp), trapezoid over the checks
   double goal_distance_m = 0.0;
   Trajectory trajectory;
 };

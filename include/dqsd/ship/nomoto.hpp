@@ -13,15 +13,15 @@ namespace dqsd::ship {
 ///   T_3v  = (L/V) Y'_δ (I'_zz + J'_zz) / (N'_δ (Y'_r - (m' + m'_x)) - Y'_δ N'_r).
 /// The printed eq. (10) lost the factor N'_δ and writes V/L for a sway velocity.
 struct NomotoParameters {
-  double K_per_s = 0.0;        ///< K [1/s]: steady yaw rate per radian of rudder
-  double T1T2_s2 = 0.0;        ///< T1 T2 [s²]
-  double T1_plus_T2_s = 0.0;   ///< T1 + T2 [s]
-  double T1_s = 0.0;           ///< larger root time constant (valid when real_time_constants)
-  double T2_s = 0.0;           ///< smaller root time constant
-  double T3_s = 0.0;           ///< T3 [s]
-  double Kv_mps = 0.0;         ///< K_v [m/s per rad]
-  double T3v_s = 0.0;          ///< T_3v [s]
-  double stability_index = 0.0;  ///< C' of eq. (10)
+  double K_per_s = 0.0;             ///< K [1/s]: steady yaw rate per radian of rudder
+  double T1T2_s2 = 0.0;             ///< T1 T2 [s²]
+  double T1_plus_T2_s = 0.0;        ///< T1 + T2 [s]
+  double T1_s = 0.0;                ///< larger root time constant (valid when real_time_constants)
+  double T2_s = 0.0;                ///< smaller root time constant
+  double T3_s = 0.0;                ///< T3 [s]
+  double Kv_mps = 0.0;              ///< K_v [m/s per rad]
+  double T3v_s = 0.0;               ///< T_3v [s]
+  double stability_index = 0.0;     ///< C' of eq. (10)
   bool real_time_constants = true;  ///< T1, T2 real (the characteristic roots are real)
 
   /// Linear course stability: both characteristic roots in the left half-plane, i.e.

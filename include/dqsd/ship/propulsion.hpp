@@ -18,16 +18,16 @@ struct SurgeDerivatives {
 
 /// The propeller at fixed revolutions and the hull-propeller-rudder interaction (YY2015 §2.4-2.5).
 struct Propulsion {
-  double diameter_m = 0.0;             ///< D_P
-  double wake_fraction = 0.0;          ///< w_P0 (straight course)
-  double thrust_deduction = 0.0;       ///< t_P
+  double diameter_m = 0.0;                 ///< D_P
+  double wake_fraction = 0.0;              ///< w_P0 (straight course)
+  double thrust_deduction = 0.0;           ///< t_P
   double kt0 = 0.0, kt1 = 0.0, kt2 = 0.0;  ///< open-water thrust K_T(J) = k0 + k1 J + k2 J²
-  double rudder_wake_ratio = 0.0;      ///< ε = (1 - w_R) / (1 - w_P)
-  double slipstream_factor = 0.0;      ///< κ (the slipstream's growth at the rudder)
-  double rudder_drag_deduction = 0.0;  ///< t_R (X_R = -(1 - t_R) F_N sin δ)
-  double hull_rudder_interaction = 0.0;  ///< a_H (Y_R = -(1 + a_H) F_N cos δ)
-  double flow_straightening = 0.0;     ///< γ_R (a mean of both sides: the model is symmetric)
-  double rudder_lever = 0.0;           ///< l'_R, effective longitudinal lever of the rudder inflow / L
+  double rudder_wake_ratio = 0.0;          ///< ε = (1 - w_R) / (1 - w_P)
+  double slipstream_factor = 0.0;          ///< κ (the slipstream's growth at the rudder)
+  double rudder_drag_deduction = 0.0;      ///< t_R (X_R = -(1 - t_R) F_N sin δ)
+  double hull_rudder_interaction = 0.0;    ///< a_H (Y_R = -(1 + a_H) F_N cos δ)
+  double flow_straightening = 0.0;         ///< γ_R (a mean of both sides: the model is symmetric)
+  double rudder_lever = 0.0;  ///< l'_R, effective longitudinal lever of the rudder inflow / L
 };
 
 /// Linear rudder terms added to the hull's Y'_v, Y'_r, N'_v, N'_r (derivatives.hpp) when the
@@ -47,24 +47,25 @@ inline constexpr double kSeaWaterViscosity = 1.19e-6;
 double ittc1957_resistance_N(const Particulars& p, double speed_mps);
 
 /// Surge derivatives for a hull without data: R'_0 from ittc1957_resistance_N at the design speed,
-/// and the regressions of Yoshimura & Masumoto (2012, MARSIM) in C_b B/L and C_b d/B (propulsion.cpp).
-/// my is the sway added mass m'_y (X'_vr carries it).
+/// and the regressions of Yoshimura & Masumoto (2012, MARSIM) in C_b B/L and C_b d/B
+/// (propulsion.cpp). my is the sway added mass m'_y (X'_vr carries it).
 SurgeDerivatives yoshimura2012_surge(const Particulars& p, double my);
 
 /// Propulsion of a full-form single-screw ship without data (propulsion.cpp lists each estimate);
 /// `estimated` gets one line per estimated value.
-Propulsion estimated_propulsion(const Particulars& p, std::vector<std::string>* estimated = nullptr);
+Propulsion estimated_propulsion(const Particulars& p,
+                                std::vector<std::string>* estimated = nullptr);
 
 /// The straight-course operating point at speed u: the revolutions at which the propeller's
 /// thrust (1 - t_P) T holds the resistance R'_0 ½ρLdu², and the rudder inflow there.
 struct OperatingPoint {
-  double revolutions_rps = 0.0;   ///< n
-  double advance_ratio = 0.0;     ///< J = u (1 - w_P) / (n D_P)
+  double revolutions_rps = 0.0;     ///< n
+  double advance_ratio = 0.0;       ///< J = u (1 - w_P) / (n D_P)
   double thrust_coefficient = 0.0;  ///< K_T(J)
   double rudder_inflow_mps = 0.0;   ///< u_R (YY2015 eq. 31-32)
 };
-OperatingPoint straight_operating_point(const Particulars& p, const Propulsion& prop, const SurgeDerivatives& surge,
-                                        double speed_mps);
+OperatingPoint straight_operating_point(const Particulars& p, const Propulsion& prop,
+                                        const SurgeDerivatives& surge, double speed_mps);
 
 /// u_R of YY2015 eq. (31)-(32), with the slipstream written as the actuator disc's
 /// u_a √(1 + 8 K_T / (π J²)) = √(u_a² + 8 K_T n² D_P² / π), u_a = u (1 - w_P), η = D_P / H_R.
@@ -74,7 +75,8 @@ double rudder_inflow_mps(const Particulars& p, const Propulsion& prop, double u_
 /// angle of attack δ - γ_R (U/u_R)(β - l'_R r'), β = -v', so with Y'_δ, N'_δ the rudder
 /// derivatives at inflow u_R:
 ///   Y'_vR = Y'_δ γ_R U/u_R,  Y'_rR = Y'_vR l'_R,  N'_vR = N'_δ γ_R U/u_R,  N'_rR = N'_vR l'_R.
-RudderDamping rudder_damping(double Ydelta, double Ndelta, const Propulsion& prop, double inflow_ratio);
+RudderDamping rudder_damping(double Ydelta, double Ndelta, const Propulsion& prop,
+                             double inflow_ratio);
 
 /// Throws std::invalid_argument naming the field when a value is not finite or out of range.
 void validate(const Propulsion& prop, const std::string& ship_name);

@@ -22,8 +22,8 @@ struct Ship {
 };
 
 /// Whether the rudder's linear share of the damping (ship::rudder_damping) is added to the hull's
-/// derivatives. Off by default: with it, the Kijima and Clarke hulls of the shipped tankers come out
-/// course-stable, which the full-scale trials of the Esso Osaka contradict (README, "Surge and
+/// derivatives. Off by default: with it, the Kijima and Clarke hulls of the shipped tankers come
+/// out course-stable, which the full-scale trials of the Esso Osaka contradict (README, "Surge and
 /// speed loss", gives both configurations' numbers).
 enum class RudderShare { hull_only, with_rudder };
 
@@ -51,6 +51,8 @@ std::vector<std::string> preset_names();
 Ship preset(const std::string& name);
 
 /// The default ship of the CLI and the paper: "esso-osaka".
-inline const char* default_preset_name() { return "esso-osaka"; }
+inline const char* default_preset_name() {
+  return "esso-osaka";
+}
 
 }  // namespace dqsd::ship

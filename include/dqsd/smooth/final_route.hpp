@@ -18,10 +18,16 @@ struct FinalRoute {
   bool has_route() const { return plan.has_route(); }
   bool smoothed() const { return smoothing.status == SmoothStatus::smoothed; }
   /// The route to sail: the smoothed one if smoothing won, else the planner's.
-  const plan::Trajectory& route() const { return smoothed() ? smoothing.trajectory : plan.trajectory; }
+  const plan::Trajectory& route() const {
+    return smoothed() ? smoothing.trajectory : plan.trajectory;
+  }
   double cost() const { return smoothed() ? smoothing.cost_after : plan.cost; }
-  double min_clearance_m() const { return smoothed() ? smoothing.min_clearance_m : plan.min_clearance_m; }
-  double max_intrusion_degree() const { return smoothed() ? smoothing.max_intrusion_degree : plan.max_intrusion_degree; }
+  double min_clearance_m() const {
+    return smoothed() ? smoothing.min_clearance_m : plan.min_clearance_m;
+  }
+  double max_intrusion_degree() const {
+    return smoothed() ? smoothing.max_intrusion_degree : plan.max_intrusion_degree;
+  }
 };
 
 /// Plans (plan::Planner), smooths (smooth()) when the scenario enables it, and picks the route,

@@ -28,10 +28,10 @@ struct SmoothResult {
   double max_resim_deviation_m = 0.0;  ///< re-simulated track vs the NLP's knots (accepted round)
   int rudder_reversals_before = 0;
   int rudder_reversals_after = 0;
-  int knots = 0;             ///< shooting intervals of the last round
-  int rounds = 0;            ///< linearise-solve-check rounds run
-  int solver_iterations = 0; ///< Ipopt iterations, all rounds
-  std::string solver_status; ///< Ipopt's status in the last round
+  int knots = 0;                      ///< shooting intervals of the last round
+  int rounds = 0;                     ///< linearise-solve-check rounds run
+  int solver_iterations = 0;          ///< Ipopt iterations, all rounds
+  std::string solver_status;          ///< Ipopt's status in the last round
   double min_clearance_m = 0.0;       ///< of the returned trajectory
   double max_intrusion_degree = 0.0;  ///< of the returned trajectory
   plan::Trajectory trajectory;        ///< smoothed if status == smoothed, else the input route

@@ -32,7 +32,8 @@ class CollisionWorld {
 
   /// The convex pieces whose bounding boxes overlap the box [lo_W, hi_W] (FCL's broad phase only;
   /// no allocation of shapes per query).
-  std::vector<std::size_t> pieces_near(const Eigen::Vector2d& lo_W, const Eigen::Vector2d& hi_W) const;
+  std::vector<std::size_t> pieces_near(const Eigen::Vector2d& lo_W,
+                                       const Eigen::Vector2d& hi_W) const;
 
   std::size_t piece_count() const;
   const domain::Polygon& piece(std::size_t i) const;

@@ -28,45 +28,50 @@ OwnRole role_of(Situation s);
 /// the defaults are in README.md ("COLREGs"); angles in rad, distances in m, times in s.
 struct ColregsOptions {
   bool costs = true;  ///< the rule costs are part of the planner's objective
-  double activation_range_m = 5.0 * units::kNauticalMile_m;  ///< classify when the target comes this close
+  double activation_range_m =
+      5.0 * units::kNauticalMile_m;  ///< classify when the target comes this close
   /// Earlier states within this range are looked at when the situation at the activation range is
   /// none: an own ship that acted before the activation range is judged from the first state at
   /// which the straight-line CPA was a risk (an early turn to port must not hide as "no risk").
   double observation_range_m = 12.0 * units::kNauticalMile_m;
-  double head_on_sector_rad = units::deg(10.0);     ///< half-width: bearing and reciprocal course
-  double overtaking_sector_rad = units::deg(112.5); ///< from the bow: more than 22.5° abaft the beam
-  double risk_dcpa_m = 1.0 * units::kNauticalMile_m;  ///< straight-line DCPA beyond it: no risk
-  double risk_tcpa_s = 3600.0;                       ///< straight-line TCPA beyond it: no risk
+  double head_on_sector_rad = units::deg(10.0);  ///< half-width: bearing and reciprocal course
+  double overtaking_sector_rad =
+      units::deg(112.5);  ///< from the bow: more than 22.5° abaft the beam
+  double risk_dcpa_m = 1.0 * units::kNauticalMile_m;     ///< straight-line DCPA beyond it: no risk
+  double risk_tcpa_s = 3600.0;                           ///< straight-line TCPA beyond it: no risk
   double safe_passing_m = 0.5 * units::kNauticalMile_m;  ///< give-way: the least passing distance
   double bow_crossing_range_m = 2.0 * units::kNauticalMile_m;  ///< crossing ahead closer than this
-  double apparent_course_change_rad = units::deg(30.0);  ///< rule 8(b): readily apparent
-  double apparent_speed_change = 0.5;                ///< rule 8(b): a fraction of the speed
-  double late_action_tcpa_s = 480.0;                 ///< give-way: act with at least this to the CPA
-  double port_turn_tolerance_rad = units::deg(5.0);  ///< a turn to port beyond this counts
+  double apparent_course_change_rad = units::deg(30.0);        ///< rule 8(b): readily apparent
+  double apparent_speed_change = 0.5;  ///< rule 8(b): a fraction of the speed
+  double late_action_tcpa_s = 480.0;   ///< give-way: act with at least this to the CPA
+  double port_turn_tolerance_rad = units::deg(5.0);         ///< a turn to port beyond this counts
   double stand_on_course_tolerance_rad = units::deg(10.0);  ///< rule 17(a)(i): course kept
-  double stand_on_speed_tolerance = 0.1;             ///< rule 17(a)(i): speed kept (fraction)
-  double stand_on_action_range_m = 3.0 * units::kNauticalMile_m;  ///< rule 17(a)(ii): may act inside
+  double stand_on_speed_tolerance = 0.1;  ///< rule 17(a)(i): speed kept (fraction)
+  double stand_on_action_range_m =
+      3.0 * units::kNauticalMile_m;  ///< rule 17(a)(ii): may act inside
   // Weights of the rule costs, per second (as PlannerOptions' w_time = 1).
   double w_collision_risk = 10.0;  ///< give-way: predicted DCPA below risk_dcpa_m (rules 8, 16)
-  double w_not_apparent = 10.0;   ///< give-way (not overtaking): course change below the apparent one (rule 8(b))
-  double w_port_turn = 30.0;      ///< give-way or head-on: a turn to port (rules 14, 15, 17(c))
+  double w_not_apparent =
+      10.0;  ///< give-way (not overtaking): course change below the apparent one (rule 8(b))
+  double w_port_turn = 30.0;       ///< give-way or head-on: a turn to port (rules 14, 15, 17(c))
   double w_crossing_ahead = 10.0;  ///< crossing give-way: heading to pass ahead (rule 15)
-  double w_passing_side = 10.0;   ///< head-on: heading to pass starboard to starboard (rule 14)
-  double w_stand_on = 30.0;       ///< stand-on: course or speed changed too early (rule 17)
+  double w_passing_side = 10.0;    ///< head-on: heading to pass starboard to starboard (rule 14)
+  double w_stand_on = 30.0;        ///< stand-on: course or speed changed too early (rule 17)
 };
 
 /// One target's encounter as classified from the own ship's track: at the first time the target
 /// is within the activation range (or t = 0 if it already is).
 struct Encounter {
-  std::size_t target = 0;           ///< index into Scenario::targets
+  std::size_t target = 0;  ///< index into Scenario::targets
   Situation situation = Situation::none;
-  bool in_range = false;            ///< the target came within the activation range at all
-  bool before_activation = false;   ///< classified before the activation range (see observation_range_m)
+  bool in_range = false;  ///< the target came within the activation range at all
+  bool before_activation =
+      false;  ///< classified before the activation range (see observation_range_m)
   double t_activation_s = 0.0;
   double reference_course_rad = 0.0;  ///< the own course at activation (what the rules refer to)
   double reference_speed_mps = 0.0;
-  double predicted_dcpa_m = 0.0;    ///< straight lines from the activation
-  double predicted_tcpa_s = 0.0;    ///< from the activation
+  double predicted_dcpa_m = 0.0;      ///< straight lines from the activation
+  double predicted_tcpa_s = 0.0;      ///< from the activation
   double relative_bearing_rad = 0.0;  ///< of the target from the own bow, + starboard
   double aspect_rad = 0.0;            ///< of the own ship from the target's bow, + starboard
 };

@@ -24,13 +24,14 @@ struct MapPolygon {
 
 /// What a chart read through GDAL held, and what was kept (io/chart.hpp); none for GeoJSON maps.
 struct ChartSummary {
-  std::string driver;                 ///< GDAL's driver name: S57, ESRI Shapefile, GPKG, GeoJSON, …
-  std::size_t datasets = 0;           ///< files read (the cells of a folder)
-  std::size_t features_used = 0;      ///< features that became areas
-  std::size_t features_ignored = 0;   ///< other classes or layers, lines, depths at or below the safety depth
+  std::string driver;             ///< GDAL's driver name: S57, ESRI Shapefile, GPKG, GeoJSON, …
+  std::size_t datasets = 0;       ///< files read (the cells of a folder)
+  std::size_t features_used = 0;  ///< features that became areas
+  std::size_t features_ignored =
+      0;  ///< other classes or layers, lines, depths at or below the safety depth
   std::size_t polygons_before = 0, positions_before = 0;  ///< as read
   std::size_t polygons_after = 0, positions_after = 0;    ///< clipped and simplified
-  std::size_t polygons_dropped = 0;   ///< left invalid even after GEOS's MakeValid (not used)
+  std::size_t polygons_dropped = 0;  ///< left invalid even after GEOS's MakeValid (not used)
   double safety_depth_m = 0.0;
   double simplify_m = 0.0;
 };

@@ -24,13 +24,13 @@ std::string to_string(const OptionProblem& p);  ///< "planner.w_domain = -1: mus
 template <class T>
 struct NumberOption {
   const char* key;
-  double lo, hi;      ///< the range in the file's unit
-  bool lo_open;       ///< (lo, hi] instead of [lo, hi]
-  bool whole;         ///< must be a whole number
-  double to_si;       ///< file unit to SI (nm -> m, deg -> rad, min -> s; 1 if the same)
-  bool zero_derived;  ///< 0 inside means "derived from the ship" (never written in a file)
-  double (*get)(const T&);   ///< in SI
-  void (*set)(T&, double);   ///< from SI
+  double lo, hi;            ///< the range in the file's unit
+  bool lo_open;             ///< (lo, hi] instead of [lo, hi]
+  bool whole;               ///< must be a whole number
+  double to_si;             ///< file unit to SI (nm -> m, deg -> rad, min -> s; 1 if the same)
+  bool zero_derived;        ///< 0 inside means "derived from the ship" (never written in a file)
+  double (*get)(const T&);  ///< in SI
+  void (*set)(T&, double);  ///< from SI
 };
 
 const std::vector<NumberOption<PlannerOptions>>& planner_number_options();
@@ -38,7 +38,8 @@ const std::vector<NumberOption<SmoothingOptions>>& smoothing_number_options();
 const std::vector<NumberOption<ColregsOptions>>& colregs_number_options();
 
 /// What is wrong with `file_value` (in the file's unit) for the option, if anything.
-std::optional<std::string> range_problem(double file_value, double lo, double hi, bool lo_open, bool whole);
+std::optional<std::string> range_problem(double file_value, double lo, double hi, bool lo_open,
+                                         bool whole);
 
 /// The COLREGs options' relations between fields (safe passing within the risk distance, ...),
 /// keyed by the field a file would have to change.

@@ -21,7 +21,8 @@ struct OwnShip {
   double speed_mps = 0.0;
   NavigatorSchedule navigator;
   std::optional<std::uint32_t> mmsi;  ///< its AIS identity (scenario key own_ship.mmsi)
-  std::optional<double> safety_depth_m;  ///< scenario key own_ship.safety_depth_m; none: safety_depth_m()
+  std::optional<double>
+      safety_depth_m;  ///< scenario key own_ship.safety_depth_m; none: safety_depth_m()
 };
 
 /// The under-keel clearance added to the draught for the default safety depth: 10 % of the
@@ -45,7 +46,6 @@ struct Goal {
 enum class ControlMode { course, rudder };
 const char* to_string(ControlMode m);
 
-
 struct PlannerOptions {
   std::string name = "rrt";
   ControlMode control = ControlMode::course;
@@ -55,8 +55,8 @@ struct PlannerOptions {
   double w_time = 1.0;
   double w_domain = 600.0;
   double w_rudder = 0.1;
-  bool domain_hard = false;   ///< any domain intrusion makes a state invalid
-  int iterations = 0;         ///< > 0: an iteration budget instead of the wall-clock limit
+  bool domain_hard = false;  ///< any domain intrusion makes a state invalid
+  int iterations = 0;        ///< > 0: an iteration budget instead of the wall-clock limit
   bool stop_at_first_solution = false;  ///< stop when the goal is first reached (not anytime)
   /// δ₀ of the own DQSD when planning (DESIGN.md §5.5): the rudder the navigator would put on to
   /// avoid, independent of the rudder of the moment, so that the objective never rewards turning.
@@ -72,17 +72,18 @@ struct PlannerOptions {
 /// route, then a re-simulation and the dense re-check. Zeros mean "derived from the ship".
 struct SmoothingOptions {
   bool enabled = true;
-  double time_s = 5.0;             ///< wall-clock limit (not used with a planner iteration budget), s
-  int max_knots = 2000;            ///< shooting intervals at most
-  double knot_spacing_s = 0.0;     ///< wanted interval; 0: the time to sail half a ship length
-  double substep_s = 1.0;          ///< RK4 step inside an interval, at most (the propagator's: the NLP integrates what the re-check re-simulates)
-  double w_rate = 0.1;             ///< cost of a second at the full rudder rate (as w_rudder)
-  double trust_radius_m = 0.0;     ///< knots stay this close to the route they start from; 0: L
-  double clearance_margin_m = 0.0; ///< extra clearance asked of the NLP; 0: max(2 m, L/100)
-  int rounds = 4;                  ///< linearise, solve, re-check: at most this many times
-  int max_iterations = 300;        ///< Ipopt iterations per round
-  double tolerance = 1e-6;         ///< Ipopt's tol
-  double max_deviation_m = 0.0;    ///< largest accepted re-simulation deviation; 0: L/10
+  double time_s = 5.0;          ///< wall-clock limit (not used with a planner iteration budget), s
+  int max_knots = 2000;         ///< shooting intervals at most
+  double knot_spacing_s = 0.0;  ///< wanted interval; 0: the time to sail half a ship length
+  double substep_s = 1.0;       ///< RK4 step inside an interval, at most (the propagator's: the NLP
+                                ///< integrates what the re-check re-simulates)
+  double w_rate = 0.1;          ///< cost of a second at the full rudder rate (as w_rudder)
+  double trust_radius_m = 0.0;  ///< knots stay this close to the route they start from; 0: L
+  double clearance_margin_m = 0.0;  ///< extra clearance asked of the NLP; 0: max(2 m, L/100)
+  int rounds = 4;                   ///< linearise, solve, re-check: at most this many times
+  int max_iterations = 300;         ///< Ipopt iterations per round
+  double tolerance = 1e-6;          ///< Ipopt's tol
+  double max_deviation_m = 0.0;     ///< largest accepted re-simulation deviation; 0: L/10
 };
 
 struct Scenario {

@@ -28,8 +28,8 @@ struct TargetShip {
   std::vector<Eigen::Vector2d> waypoints_W;  ///< empty: constant course; else start_W is the first
   double length_m = 0.0;
   double beam_m = 0.0;
-  NavigatorState navigator;                  ///< the navigator state assumed for its domain
-  std::optional<ship::Ship> ship;            ///< preset or ship file; without one, Wang's QSD radii
+  NavigatorState navigator;        ///< the navigator state assumed for its domain
+  std::optional<ship::Ship> ship;  ///< preset or ship file; without one, Wang's QSD radii
 
   TargetPose at(double t_s) const;
 };

@@ -35,9 +35,9 @@ struct Intrusion {
 
 struct ClearanceReport {
   bool hull_contact = false;
-  std::string contact_id;        ///< what the hull touches (area or target id)
-  double min_clearance_m = 0.0;  ///< hull to nearest area or target hull (0 in contact)
-  double area_clearance_m = 0.0; ///< hull to nearest area
+  std::string contact_id;         ///< what the hull touches (area or target id)
+  double min_clearance_m = 0.0;   ///< hull to nearest area or target hull (0 in contact)
+  double area_clearance_m = 0.0;  ///< hull to nearest area
   std::vector<Intrusion> intrusions;
 
   double max_degree() const;
@@ -90,7 +90,7 @@ class World {
   std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
   std::shared_ptr<const CollisionWorld> collision_;
   struct TargetDomainParts {
-    domain::Radii Q;             ///< before the zoom C
+    domain::Radii Q;  ///< before the zoom C
     double k = 1.0;
     double reach_bound_m = 0.0;  ///< max radius times the largest C: no intrusion beyond it
   };
