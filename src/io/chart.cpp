@@ -96,6 +96,7 @@ struct Reader {
   const ChartOptions& options;
   world::ChartSummary summary;
   world::Map map;
+  std::size_t features_in_extent = 0;  ///< of any class, with a geometry
 
   [[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& value,
                          const std::string& what) const {
@@ -223,15 +224,27 @@ struct Reader {
     map.polygons.push_back(std::move(mp));
   }
 
+  /// The extent as a longitude/latitude box (its corners' bounds), for "is anything there".
+  std::optional<OGREnvelope> extent_lonlat() const {
+    if (!options.clip_W) return std::nullopt;
+    const auto& [lo, hi] = *options.clip_W;
+    OGREnvelope e;
+    for (const Eigen::Vector2d& c :
+         {lo, hi, Eigen::Vector2d(lo.x(), hi.y()), Eigen::Vector2d(hi.x(), lo.y())}) {
+      const world::GeoPoint g = projection.to_geo(c);
+      e.Merge(g.lon_deg, g.lat_deg);
+    }
+    return e;
+  }
+
   void read_layer(OGRLayer& layer, const std::string& file, bool s57, const ChartLayer* rule) {
     const ToLonLat to_lonlat(layer.GetSpatialRef());
     const std::string name = layer.GetName();
+    const std::optional<OGREnvelope> extent = extent_lonlat();
     layer.ResetReading();
     for (auto& feature : layer) {
       const OGRGeometry* g = feature->GetGeometryRef();
-      std::optional<world::AreaKind> kind =
-          rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
-      if (!kind || !g) {
+      if (!g) {
         ++summary.features_ignored;
         continue;
       }
@@ -239,6 +252,15 @@ struct Reader {
       if (to_lonlat.needed() && lonlat->transform(to_lonlat.get()) != OGRERR_NONE) {
         fail(file, "map", name,
              "cannot transform the layer's coordinates to WGS 84" + gdal_message());
+      }
+      OGREnvelope envelope;
+      lonlat->getEnvelope(&envelope);
+      if (!extent || envelope.Intersects(*extent)) ++features_in_extent;
+      const std::optional<world::AreaKind> kind =
+          rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
+      if (!kind) {
+        ++summary.features_ignored;
+        continue;
       }
       std::string id = name + ":" + std::to_string(feature->GetFID());
       if (s57) {
@@ -320,10 +342,16 @@ world::Map read_chart(const std::string& path, const world::LocalProjection& pro
   if (!fs::exists(path)) throw InputError(path, 0, "map", "", "chart not found");
   register_drivers();
   const QuietGdal quiet;
-  Reader r{path, projection, options, {}, {}};
+  Reader r{path, projection, options, {}, {}, 0};
   r.summary.safety_depth_m = options.safety_depth_m;
   r.summary.simplify_m = options.simplify_m;
   for (const std::string& file : datasets_of(path)) r.read_dataset(file);
+  if (r.features_in_extent == 0) {
+    throw InputError(path, 0, "map", "",
+                     options.clip_W ? "no chart feature lies inside the scenario's extent (start, "
+                                      "goal and targets plus chart.margin_m): a chart of other waters?"
+                                    : "the chart has no features with a geometry");
+  }
   if (r.summary.positions_after > kMaxPositions) {
     throw InputError(path, 0, "map", std::to_string(r.summary.positions_after),
                      "more than 2000000 positions after clipping and simplification");

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "dqsd/io/input_error.hpp"
@@ -361,6 +362,43 @@ TEST(Chart, BadChartsAndMappingsNameTheFileKeyAndValue) {
   fs::create_directories(dir / "empty");
   expect_input_error([&] { read_chart((dir / "empty").string(), kProjection, ChartOptions{}); },
                      {"no S-57 cells"});
+}
+
+TEST(Chart, AChartOfOtherWatersAndACorruptCellExitWith2) {
+  const fs::path dir = temp_dir();
+  const std::string cell = sample_cell().write(dir, "TEST0005");
+  ChartOptions far;  // a box 100 km north of every feature
+  far.clip_W = std::make_pair(kProjection.to_local({2.10, 103.70}), kProjection.to_local({2.20, 103.90}));
+  expect_input_error([&] { read_chart(cell, kProjection, far); },
+                     {"TEST0005.000", "no chart feature lies inside the scenario's extent"});
+  // Through the command line: exit 2 with the file and the reason, for both.
+  const std::string scenario = R"(name: s
+map: MAP
+own_ship: {start: {lat: LAT, lon: 103.80, heading_deg: 90, speed_kn: 12}}
+goal: {lat: LAT, lon: 103.81, radius_m: 300}
+)";
+  const auto write_scenario = [&](const std::string& name, const std::string& map, const std::string& lat) {
+    std::string text = scenario;
+    text.replace(text.find("MAP"), 3, map);
+    for (std::size_t at; (at = text.find("LAT")) != std::string::npos;) text.replace(at, 3, lat);
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const dqsd::testing::CommandResult other =
+      dqsd::testing::run_dqsd("inspect " + write_scenario("other.yaml", "TEST0005.000", "2.5"));
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("TEST0005.000"), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("no chart feature lies inside"), std::string::npos) << other.out;
+  std::string bytes;
+  {
+    std::ifstream in(cell, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::ofstream(dir / "CORRUPT1.000", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+  const dqsd::testing::CommandResult corrupt =
+      dqsd::testing::run_dqsd("inspect " + write_scenario("corrupt.yaml", "CORRUPT1.000", "1.17"));
+  EXPECT_EQ(corrupt.code, 2) << corrupt.out;
+  EXPECT_NE(corrupt.out.find("CORRUPT1.000"), std::string::npos) << corrupt.out;
 }
 
 TEST(Chart, AScenarioNamesACellAndItsSafetyDepth) {
