@@ -24,3 +24,5 @@ target_link_libraries(ais_benchmark PRIVATE dqsd_io benchmark::benchmark_main dq
 add_executable(receding_horizon_benchmark planner/receding_horizon_benchmark.cpp)
 target_link_libraries(receding_horizon_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
 target_compile_definitions(receding_horizon_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
+add_executable(chart_benchmark io/chart_benchmark.cpp)
+target_link_libraries(chart_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)

@@ -127,6 +127,7 @@ int run(const InspectOptions& o) {
                   {"datasets", c.datasets},
                   {"features_used", c.features_used},
                   {"features_ignored", c.features_ignored},
+                  {"features_outside", c.features_outside},
                   {"polygons_before", c.polygons_before},
                   {"positions_before", c.positions_before},
                   {"polygons_after", c.polygons_after},
@@ -152,10 +153,10 @@ int run(const InspectOptions& o) {
       const world::ChartSummary& c = *s.map.chart;
       std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset"
                 << (c.datasets == 1 ? "" : "s") << "): " << c.features_used << " features used, "
-                << c.features_ignored << " ignored; " << c.polygons_before << " polygons / "
-                << c.positions_before << " positions read, " << c.polygons_after << " / "
-                << c.positions_after << " after clipping and simplifying to " << c.simplify_m
-                << " m";
+                << c.features_outside << " outside the extent, " << c.features_ignored
+                << " ignored; " << c.polygons_before << " polygons / " << c.positions_before
+                << " positions read, " << c.polygons_after << " / " << c.positions_after
+                << " after clipping and simplifying to " << c.simplify_m << " m";
       if (c.polygons_dropped > 0)
         std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
       std::cout << "\n";

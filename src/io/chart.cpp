@@ -19,6 +19,7 @@
 #include <mutex>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/polygon_ops.hpp"
 
 namespace dqsd::io {
@@ -162,6 +163,47 @@ struct Reader {
     }
   }
 
+  /// A feature's lon/lat envelope grown by the point buffer (a disk around a point just outside
+  /// the extent may reach into it).
+  OGREnvelope envelope_with_buffer(OGREnvelope e) const {
+    const double mid_lat = 0.5 * (e.MinY + e.MaxY) * units::kDegree_rad;
+    const double dlat = options.point_buffer_m / 100000.0;  // 1° of latitude is more than 110 km
+    const double dlon = dlat / std::max(std::cos(mid_lat), 0.01);
+    e.MinX -= dlon, e.MaxX += dlon, e.MinY -= dlat, e.MaxY += dlat;
+    return e;
+  }
+
+  /// Counts a geometry's areas as read (polygons_before, positions_before); false if it has none.
+  bool count_areas(const OGRGeometry& g) {
+    switch (wkbFlatten(g.getGeometryType())) {
+      case wkbPolygon: {
+        const OGRPolygon& poly = *g.toPolygon();
+        for (int r = -1; r < poly.getNumInteriorRings(); ++r) {
+          const OGRLinearRing* ring = r < 0 ? poly.getExteriorRing() : poly.getInteriorRing(r);
+          if (ring) summary.positions_before += static_cast<std::size_t>(ring->getNumPoints());
+        }
+        ++summary.polygons_before;
+        return true;
+      }
+      case wkbPoint:
+        if (options.point_buffer_m <= 0.0) return false;
+        ++summary.polygons_before;
+        ++summary.positions_before;
+        return true;
+      case wkbMultiPolygon:
+      case wkbMultiPoint:
+      case wkbGeometryCollection: {
+        bool any = false;
+        const OGRGeometryCollection& c = *g.toGeometryCollection();
+        for (int i = 0; i < c.getNumGeometries(); ++i)
+          any = count_areas(*c.getGeometryRef(i)) || any;
+        return any;
+      }
+      default:
+        return false;
+    }
+  }
+
   /// Clips, simplifies and repairs one feature's areas and adds them to the map.
   void add_areas(OGRMultiPolygon& areas, world::AreaKind kind, const std::string& id) {
     GeometryPtr g(areas.clone(), OGRGeometryFactory::destroyGeometry);
@@ -268,6 +310,15 @@ struct Reader {
         if (lnam >= 0 && feature->IsFieldSetAndNotNull(lnam))
           id = name + ":" + feature->GetFieldAsString(lnam);
       }
+      if (extent && !envelope_with_buffer(envelope).Intersects(*extent)) {
+        // Outside the extent: counted as read, not projected, buffered nor clipped.
+        if (count_areas(*lonlat)) {
+          ++summary.features_outside;
+        } else {
+          ++summary.features_ignored;
+        }
+        continue;
+      }
       OGRMultiPolygon areas;
       // Point hazards and islets are disks; a point in a mapped layer too.
       if (!add_local(*lonlat, true, areas, file, id)) {
@@ -348,9 +399,10 @@ world::Map read_chart(const std::string& path, const world::LocalProjection& pro
   for (const std::string& file : datasets_of(path)) r.read_dataset(file);
   if (r.features_in_extent == 0) {
     throw InputError(path, 0, "map", "",
-                     options.clip_W ? "no chart feature lies inside the scenario's extent (start, "
-                                      "goal and targets plus chart.margin_m): a chart of other waters?"
-                                    : "the chart has no features with a geometry");
+                     options.clip_W
+                         ? "no chart feature lies inside the scenario's extent (start, "
+                           "goal and targets plus chart.margin_m): a chart of other waters?"
+                         : "the chart has no features with a geometry");
   }
   if (r.summary.positions_after > kMaxPositions) {
     throw InputError(path, 0, "map", std::to_string(r.summary.positions_after),

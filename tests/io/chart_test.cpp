@@ -368,7 +368,8 @@ TEST(Chart, AChartOfOtherWatersAndACorruptCellExitWith2) {
   const fs::path dir = temp_dir();
   const std::string cell = sample_cell().write(dir, "TEST0005");
   ChartOptions far;  // a box 100 km north of every feature
-  far.clip_W = std::make_pair(kProjection.to_local({2.10, 103.70}), kProjection.to_local({2.20, 103.90}));
+  far.clip_W =
+      std::make_pair(kProjection.to_local({2.10, 103.70}), kProjection.to_local({2.20, 103.90}));
   expect_input_error([&] { read_chart(cell, kProjection, far); },
                      {"TEST0005.000", "no chart feature lies inside the scenario's extent"});
   // Through the command line: exit 2 with the file and the reason, for both.
@@ -377,7 +378,8 @@ map: MAP
 own_ship: {start: {lat: LAT, lon: 103.80, heading_deg: 90, speed_kn: 12}}
 goal: {lat: LAT, lon: 103.81, radius_m: 300}
 )";
-  const auto write_scenario = [&](const std::string& name, const std::string& map, const std::string& lat) {
+  const auto write_scenario = [&](const std::string& name, const std::string& map,
+                                  const std::string& lat) {
     std::string text = scenario;
     text.replace(text.find("MAP"), 3, map);
     for (std::size_t at; (at = text.find("LAT")) != std::string::npos;) text.replace(at, 3, lat);

@@ -27,8 +27,10 @@ struct ChartSummary {
   std::string driver;             ///< GDAL's driver name: S57, ESRI Shapefile, GPKG, GeoJSON, …
   std::size_t datasets = 0;       ///< files read (the cells of a folder)
   std::size_t features_used = 0;  ///< features that became areas
-  std::size_t features_ignored =
-      0;  ///< other classes or layers, lines, depths at or below the safety depth
+  /// Other classes or layers, lines, depths at or below the safety depth.
+  std::size_t features_ignored = 0;
+  /// Areas entirely outside the scenario's extent: counted as read, not processed further.
+  std::size_t features_outside = 0;
   std::size_t polygons_before = 0, positions_before = 0;  ///< as read
   std::size_t polygons_after = 0, positions_after = 0;    ///< clipped and simplified
   std::size_t polygons_dropped = 0;  ///< left invalid even after GEOS's MakeValid (not used)
