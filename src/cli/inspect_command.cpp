@@ -7,9 +7,16 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "dqsd/colregs/evaluation.hpp"
+#include "dqsd/io/input_error.hpp"
 #include "dqsd/io/route_picture.hpp"
+#include "dqsd/io/route_reader.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/guide.hpp"
+#include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/route_quality.hpp"
+#include "dqsd/plan/verify.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::cli {
@@ -27,6 +34,7 @@ struct InspectOptions {
   bool json = false;
   std::string out;
   bool force = false;
+  std::string route;
 };
 
 nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
@@ -43,10 +51,71 @@ nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
   return j;
 }
 
+/// `--route FILE`: a route (route.geojson or RTZ) measured against the scenario: contact,
+/// clearance and intrusions at every L/4 of travel (the planner's exact re-check), its shape, and
+/// its COLREGs evaluation.
+int inspect_route(const InspectOptions& o, const world::World& w) {
+  const world::Scenario& s = w.scenario();
+  const double L = s.own.ship.particulars.length_m;
+  const double spacing = plan::kDenseCheckSpacingOverL * L;
+  const std::vector<motion::ShipState> states =
+      io::read_route(o.route, s.projection, s.own.speed_mps, spacing);
+  if (states.size() < 2)
+    throw io::InputError(o.route, 0, "", "", "a route needs at least two positions");
+  plan::Trajectory t;
+  for (const motion::ShipState& st : states) t.push_back({st, 0.0});
+  const plan::VerifyResult m = plan::measure(w, t, spacing);
+  const plan::GuideResult guide = plan::chart_guide(s);
+  const Eigen::Vector2d end(states.back().x_W_m, states.back().y_W_m);
+  const double to_goal = std::max(0.0, (end - s.goal.p_W).norm() - s.goal.radius_m);
+  // The length ratio compares routes to the goal with the shortest clear path there.
+  const plan::RouteQuality q = plan::route_quality(
+      t, L, to_goal > 0.0 ? std::nullopt : plan::reference_length_m(guide, s.goal));
+  const colregs::Evaluation e = colregs::evaluate(s, states);
+  nlohmann::ordered_json j;
+  j["route"] = o.route;
+  j["states"] = states.size();
+  j["length_m"] = q.length_m;
+  j["duration_s"] = states.back().t_s - states.front().t_s;
+  j["clear"] = m.clear;
+  if (!m.clear) j["contact"] = {{"id", m.contact_id}, {"t_s", m.contact_time_s.value_or(0.0)}};
+  j["min_clearance_m"] = m.min_clearance_m;
+  j["max_intrusion_degree"] = m.max_intrusion_degree;
+  j["goal_distance_m"] = to_goal;
+  j["quality"] = {
+      {"length_ratio", q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json()},
+      {"legs", q.legs},
+      {"course_reversals", q.course_reversals},
+      {"self_intersections", q.self_intersections},
+      {"straight_fraction", q.straight_fraction}};
+  j["colregs"] = {
+      {"compliance", e.compliance ? nlohmann::json(*e.compliance) : nlohmann::json()},
+      {"violations", e.violations},
+      {"least_dcpa_m", e.least_dcpa_m ? nlohmann::json(*e.least_dcpa_m) : nlohmann::json()}};
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "route " << o.route << ": " << q.length_m << " m in "
+              << j["duration_s"].get<double>() << " s, "
+              << (m.clear ? "clear" : "TOUCHES '" + m.contact_id + "'") << ", least clearance "
+              << m.min_clearance_m << " m, largest domain intrusion " << m.max_intrusion_degree
+              << "\n";
+    std::cout << "ends " << to_goal << " m from the goal region; " << q.legs << " legs, "
+              << q.course_reversals << " course reversals";
+    if (q.length_ratio) std::cout << ", " << *q.length_ratio << " x the shortest clear path";
+    std::cout << "\nCOLREGs: " << e.violations << " failed checks";
+    if (e.compliance) std::cout << ", compliance " << *e.compliance;
+    if (e.least_dcpa_m) std::cout << ", least distance to a target " << *e.least_dcpa_m << " m";
+    std::cout << "\n";
+  }
+  return m.clear ? kDone : kNoRoute;
+}
+
 int run(const InspectOptions& o) {
   world::Scenario sc = io::read_scenario(o.scenario);
   const world::World w(std::move(sc));
   const world::Scenario& s = w.scenario();
+  if (!o.route.empty()) return inspect_route(o, w);
   if (!o.pose.empty() || std::isfinite(o.at_time_s)) {
     if (o.pose.size() != 3) throw UsageError("--pose needs LAT,LON,HEADING_DEG");
     if (!std::isfinite(o.at_time_s) || o.at_time_s < 0.0)
@@ -186,6 +255,9 @@ Action add_inspect_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->add_option("--out", o->out, "Also draw the scenario into DIR/route.png and DIR/route.svg");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
+  cmd->add_option("--route", o->route,
+                  "Measure a route (route.geojson of dqsd plan, or RTZ) against the scenario: "
+                  "contact, clearance, intrusions, shape, COLREGs (exit 1 if it touches anything)");
   return [o] { return run(*o); };
 }
 

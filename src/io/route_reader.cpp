@@ -1,11 +1,13 @@
 #include "dqsd/io/route_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/io/route_rtz.hpp"
 #include "dqsd/units.hpp"
 
 namespace dqsd::io {
@@ -97,6 +99,55 @@ std::vector<motion::ShipState> read_route_geojson(const std::string& path,
   if (out.size() < 2)
     throw InputError(path, 0, where + ".geometry.coordinates", "",
                      "a route needs at least 2 positions");
+  return out;
+}
+
+namespace {
+
+bool is_rtz(const std::string& path) {
+  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 ||
+                             path.compare(path.size() - 4, 4, ".RTZ") == 0);
+}
+
+}  // namespace
+
+std::vector<motion::ShipState> read_route(const std::string& path,
+                                          const world::LocalProjection& projection,
+                                          double speed_mps, double spacing_m) {
+  if (!is_rtz(path)) return read_route_geojson(path, projection);
+  const std::vector<RouteWaypoint> wps = read_route_rtz(path);
+  bool all_etas = true;
+  for (const RouteWaypoint& w : wps) all_etas = all_etas && w.eta_unix_s.has_value();
+  std::vector<motion::ShipState> out;
+  double t = 0.0;
+  for (std::size_t i = 0; i + 1 < wps.size(); ++i) {
+    const Eigen::Vector2d a = projection.to_local(wps[i].position);
+    const Eigen::Vector2d b = projection.to_local(wps[i + 1].position);
+    const double length = (b - a).norm();
+    double leg_s = length / speed_mps;
+    if (all_etas) {
+      leg_s = *wps[i + 1].eta_unix_s - *wps[i].eta_unix_s;
+    } else if (wps[i].speed_kn && *wps[i].speed_kn > 0.0) {
+      leg_s = length / (*wps[i].speed_kn * units::kKnot_mps);
+    }
+    if (!(leg_s > 0.0) && length > 0.0) {
+      throw InputError(path, 0, "schedule", wps[i + 1].name,
+                       "the ETAs do not increase along the route");
+    }
+    const double course = std::atan2(b.y() - a.y(), b.x() - a.x());
+    const int n = std::max(1, static_cast<int>(std::ceil(length / spacing_m)));
+    for (int k = (i == 0 ? 0 : 1); k <= n; ++k) {
+      const double f = static_cast<double>(k) / n;
+      motion::ShipState s;
+      s.t_s = t + f * leg_s;
+      s.x_W_m = a.x() + f * (b.x() - a.x());
+      s.y_W_m = a.y() + f * (b.y() - a.y());
+      s.psi_rad = course;
+      s.u_mps = leg_s > 0.0 ? length / leg_s : speed_mps;
+      out.push_back(s);
+    }
+    t += std::max(0.0, leg_s);
+  }
   return out;
 }
 

@@ -428,3 +428,45 @@ TEST(CliColregs, BadRouteFilesExitWith2AndNameTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+// `dqsd inspect --route`: a planned route read back from both of its files measures as planned;
+// a route across land is reported with what it touches and exit 1.
+TEST(CliInspect, ARouteReadBackFromGeoJsonAndRtzMeasuresAsPlanned) {
+  const std::string out = fresh_dir("inspect_route");
+  const std::string scenario = std::string(DQSD_MAPS) + "/strait-crossing.yaml";
+  const CliRun planned =
+      run_dqsd("plan " + scenario + " --iterations 3000 --no-smooth --json --out " + out, false);
+  ASSERT_EQ(planned.code, 0) << planned.out;
+  const auto p = nlohmann::json::parse(planned.out);
+  for (const char* file : {"/route.geojson", "/route.rtz"}) {
+    SCOPED_TRACE(file);
+    const CliRun r = run_dqsd("inspect " + scenario + " --route " + out + file + " --json", false);
+    ASSERT_EQ(r.code, 0) << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["clear"].get<bool>());
+    EXPECT_EQ(j["goal_distance_m"].get<double>(), 0.0);
+    // The GeoJSON holds the planned states; the RTZ its legs, sailed straight through the turns.
+    const double tol =
+        std::string(file) == "/route.geojson" ? 1.0 : 0.02 * p["min_clearance_m"].get<double>();
+    EXPECT_NEAR(j["min_clearance_m"].get<double>(), p["min_clearance_m"].get<double>(), tol);
+    EXPECT_NEAR(j["length_m"].get<double>(), p["length_m"].get<double>(),
+                0.01 * p["length_m"].get<double>());
+  }
+  // tests/data/rtz/hand-written-1.1.rtz runs north from the strait's start into the north coast.
+  const CliRun aground =
+      run_dqsd("inspect " + scenario + " --route " + std::string(DQSD_TEST_DATA) +
+                   "/rtz/hand-written-1.1.rtz --json",
+               false);
+  EXPECT_EQ(aground.code, 1) << aground.out;
+  const auto a = nlohmann::json::parse(aground.out);
+  EXPECT_FALSE(a["clear"].get<bool>());
+  EXPECT_EQ(a["contact"]["id"], "north-coast");
+  EXPECT_TRUE(a["quality"]["length_ratio"].is_null());  // it does not reach the goal
+  const CliRun missing = run_dqsd("inspect " + scenario + " --route " + out + "/no-such.rtz");
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("no-such.rtz"), std::string::npos) << missing.out;
+}
+
+}  // namespace

@@ -14,4 +14,13 @@ namespace dqsd::io {
 std::vector<motion::ShipState> read_route_geojson(const std::string& path,
                                                   const world::LocalProjection& projection);
 
+/// A route file of either kind as states: a route.geojson as above, or an RTZ file (.rtz) whose
+/// legs are sailed straight (rhumb lines are straight in the local frame to well under a metre
+/// over a scenario's extent) with a state every spacing_m, the heading the leg's course and the
+/// times from the schedule's ETAs when every waypoint has one, else from its leg speeds, else
+/// from speed_mps.
+std::vector<motion::ShipState> read_route(const std::string& path,
+                                          const world::LocalProjection& projection,
+                                          double speed_mps, double spacing_m);
+
 }  // namespace dqsd::io
