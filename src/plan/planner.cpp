@@ -100,7 +100,8 @@ struct Planner::Impl {
   std::vector<ControlSegment> last_controls;  // of the last reported route
   double last_start_t = 0.0;
 
-  explicit Impl(world::Scenario s) : scenario(std::move(s)) {
+  /// statics: a world whose chart geometry and own model to share, or none to build them.
+  Impl(world::Scenario s, const world::World* statics) : scenario(std::move(s)) {
     world::require_valid(scenario);  // an in-memory scenario is refused as its file would be
     const auto& names = planner_names();
     if (std::find(names.begin(), names.end(), scenario.planner.name) == names.end()) {
@@ -109,7 +110,7 @@ struct Planner::Impl {
     }
     configure_ompl_once();
     seed = scenario.planner.seed == 0 ? 1 : scenario.planner.seed;
-    world = make_world(scenario);
+    world = statics ? std::make_unique<world::World>(scenario, *statics) : make_world(scenario);
   }
 
   /// The planner checks states a quarter ship length apart; it plans with the hull inflated by
@@ -809,7 +810,10 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   return out;
 }
 
-Planner::Planner(world::Scenario scenario) : impl_(std::make_unique<Impl>(std::move(scenario))) {}
+Planner::Planner(world::Scenario scenario)
+    : impl_(std::make_unique<Impl>(std::move(scenario), nullptr)) {}
+Planner::Planner(world::Scenario scenario, const Planner& same_chart)
+    : impl_(std::make_unique<Impl>(std::move(scenario), same_chart.impl_->world.get())) {}
 Planner::~Planner() = default;
 
 const world::Scenario& Planner::scenario() const {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "dqsd/world/polygon_ops.hpp"
 
@@ -76,15 +77,32 @@ bool collect_candidates(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void
   return false;
 }
 
+struct CollisionWorld::Probe::Impl {
+  std::unique_ptr<fcl::CollisionObjectd> hull;
+  std::shared_ptr<fcl::Boxd> box = std::make_shared<fcl::Boxd>(1.0, 1.0, 2.0 * kHalfHeight);
+  std::unique_ptr<fcl::CollisionObjectd> box_object = std::make_unique<fcl::CollisionObjectd>(box);
+};
+
+CollisionWorld::Probe::Probe(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+CollisionWorld::Probe::~Probe() = default;
+CollisionWorld::Probe::Probe(Probe&&) noexcept = default;
+CollisionWorld::Probe& CollisionWorld::Probe::operator=(Probe&&) noexcept = default;
+
 struct CollisionWorld::Impl {
   std::vector<Piece> pieces;
   std::vector<std::size_t> indices;  // user data of each piece object
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
-  std::unique_ptr<fcl::CollisionObjectd> hull;
-  std::shared_ptr<fcl::Boxd> box = std::make_shared<fcl::Boxd>(1.0, 1.0, 2.0 * kHalfHeight);
-  std::unique_ptr<fcl::CollisionObjectd> box_object;
+  domain::Polygon hull_B;          // each probe builds its own hull shape (FCL's constructor
+                                   // writes into the shape, so probes share none)
+  std::optional<Probe> own_probe;  // for the queries without a probe
 };
+
+CollisionWorld::Probe CollisionWorld::make_probe() const {
+  auto p = std::make_unique<Probe::Impl>();
+  p->hull = std::make_unique<fcl::CollisionObjectd>(prism(impl_->hull_B));
+  return Probe(std::move(p));
+}
 
 CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
     : impl_(std::make_unique<Impl>()) {
@@ -103,28 +121,38 @@ CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
   }
   impl_->manager.registerObjects(raw);
   impl_->manager.setup();
-  impl_->hull = std::make_unique<fcl::CollisionObjectd>(prism(hull_B));
-  impl_->box_object = std::make_unique<fcl::CollisionObjectd>(impl_->box);
+  impl_->hull_B = hull_B;
+  impl_->own_probe = make_probe();
 }
 
 CollisionWorld::~CollisionWorld() = default;
 
 int CollisionWorld::hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const {
-  impl_->hull->setTransform(pose(p_W, psi_rad));
-  impl_->hull->computeAABB();
+  return hull_contact(*impl_->own_probe, p_W, psi_rad);
+}
+
+int CollisionWorld::hull_contact(Probe& probe, const Eigen::Vector2d& p_W, double psi_rad) const {
+  fcl::CollisionObjectd& hull = *probe.impl_->hull;
+  hull.setTransform(pose(p_W, psi_rad));
+  hull.computeAABB();
   OverlapData data;
   data.first_only = true;
-  impl_->manager.collide(impl_->hull.get(), &data, collect_overlaps);
+  impl_->manager.collide(&hull, &data, collect_overlaps);
   return data.hits.empty() ? -1 : static_cast<int>(impl_->pieces[data.hits.front()].area);
 }
 
 double CollisionWorld::clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const {
+  return clearance_m(*impl_->own_probe, p_W, psi_rad);
+}
+
+double CollisionWorld::clearance_m(Probe& probe, const Eigen::Vector2d& p_W, double psi_rad) const {
   if (impl_->pieces.empty()) return std::numeric_limits<double>::infinity();
-  impl_->hull->setTransform(pose(p_W, psi_rad));
-  impl_->hull->computeAABB();
+  fcl::CollisionObjectd& hull = *probe.impl_->hull;
+  hull.setTransform(pose(p_W, psi_rad));
+  hull.computeAABB();
   fcl::DefaultDistanceData<double> data;
   data.request.gjk_solver_type = fcl::GST_INDEP;
-  impl_->manager.distance(impl_->hull.get(), &data, fcl::DefaultDistanceFunction<double>);
+  impl_->manager.distance(&hull, &data, fcl::DefaultDistanceFunction<double>);
   return std::max(0.0, data.result.min_distance);
 }
 
@@ -139,14 +167,20 @@ std::vector<std::size_t> CollisionWorld::pieces_overlapping(const domain::Polygo
 
 std::vector<std::size_t> CollisionWorld::pieces_near(const Eigen::Vector2d& lo_W,
                                                      const Eigen::Vector2d& hi_W) const {
-  impl_->box->side = fcl::Vector3d(hi_W.x() - lo_W.x(), hi_W.y() - lo_W.y(), 2.0 * kHalfHeight);
-  impl_->box->computeLocalAABB();
+  return pieces_near(*impl_->own_probe, lo_W, hi_W);
+}
+
+std::vector<std::size_t> CollisionWorld::pieces_near(Probe& probe, const Eigen::Vector2d& lo_W,
+                                                     const Eigen::Vector2d& hi_W) const {
+  Probe::Impl& q = *probe.impl_;
+  q.box->side = fcl::Vector3d(hi_W.x() - lo_W.x(), hi_W.y() - lo_W.y(), 2.0 * kHalfHeight);
+  q.box->computeLocalAABB();
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.translation() = fcl::Vector3d(0.5 * (lo_W.x() + hi_W.x()), 0.5 * (lo_W.y() + hi_W.y()), 0.0);
-  impl_->box_object->setTransform(tf);
-  impl_->box_object->computeAABB();
+  q.box_object->setTransform(tf);
+  q.box_object->computeAABB();
   OverlapData data;
-  impl_->manager.collide(impl_->box_object.get(), &data, collect_candidates);
+  impl_->manager.collide(q.box_object.get(), &data, collect_candidates);
   std::sort(data.hits.begin(), data.hits.end());  // FCL's order follows memory addresses
   return data.hits;
 }

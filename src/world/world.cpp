@@ -153,6 +153,7 @@ World::World(Scenario scenario, double hull_margin_m)
   const auto& p = scenario_.own.ship.particulars;
   collision_ = std::make_shared<const CollisionWorld>(
       scenario_.map, rectangle(p.length_m + 2.0 * hull_margin_m_, p.beam_m + 2.0 * hull_margin_m_));
+  probe_ = std::make_unique<CollisionWorld::Probe>(collision_->make_probe());
   build_traffic();
 }
 
@@ -175,7 +176,8 @@ World::World(Scenario scenario, const World& statics)
     : scenario_(std::move(scenario)),
       hull_margin_m_(statics.hull_margin_m_),
       own_model_(statics.own_model_),
-      collision_(statics.collision_) {
+      collision_(statics.collision_),
+      probe_(std::make_unique<CollisionWorld::Probe>(collision_->make_probe())) {
   const auto &p = scenario_.own.ship.particulars, &q = statics.scenario_.own.ship.particulars;
   if (p.name != q.name || p.length_m != q.length_m || p.beam_m != q.beam_m) {
     throw std::invalid_argument(
@@ -254,7 +256,7 @@ domain::Qsd World::target_domain(std::size_t i, double t_s) const {
 }
 
 bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
-  const int area = collision_->hull_contact(pose.p_W, pose.psi_rad);
+  const int area = collision_->hull_contact(*probe_, pose.p_W, pose.psi_rad);
   if (area >= 0) {
     if (contact_id) *contact_id = scenario_.map.polygons[static_cast<std::size_t>(area)].id;
     return false;
@@ -280,7 +282,7 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
 
 ClearanceReport World::query(const OwnPose& pose) const {
   ClearanceReport r = intrusions(pose);
-  r.area_clearance_m = collision_->clearance_m(pose.p_W, pose.psi_rad);
+  r.area_clearance_m = collision_->clearance_m(*probe_, pose.p_W, pose.psi_rad);
   r.min_clearance_m = r.area_clearance_m;
   const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
   const double own_half = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
@@ -320,7 +322,7 @@ ClearanceReport World::intrusions(const OwnPose& pose) const {
     hi = hi.cwiseMax(c);
   }
   std::map<std::size_t, double> area_degree;
-  for (std::size_t piece : collision_->pieces_near(lo, hi)) {
+  for (std::size_t piece : collision_->pieces_near(*probe_, lo, hi)) {
     const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, collision_->piece(piece));
     if (d > 0.0) {
       double& best = area_degree[collision_->area_of_piece(piece)];

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include "dqsd/io/scenario_file.hpp"
@@ -251,6 +252,33 @@ TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
   }
   // A different seed is a different route (the seed reaches the generators).
   EXPECT_NE(sequential[0].cost, sequential[2].cost);
+}
+
+// Several planners on one chart share its geometry (Planner(scenario, same_chart)) and plan from
+// separate threads: the routes are those of planners that built their own.
+TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
+  const world::Scenario base = load("archipelago.yaml", dqsd::testing::tier_iterations(6000, 2000));
+  std::vector<world::Scenario> sc(3, base);
+  sc[1].planner.seed = 5;
+  sc[2].targets.clear();  // other traffic on the same chart
+  std::vector<PlanResult> separate;
+  for (const auto& s : sc) separate.push_back(Planner(s).plan(60.0));
+  const Planner first(sc[0]);
+  std::vector<std::unique_ptr<Planner>> sharing;
+  for (const auto& s : sc) sharing.push_back(std::make_unique<Planner>(s, first));
+  std::vector<PlanResult> parallel(sc.size());
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < sc.size(); ++i)
+    threads.emplace_back([&, i] { parallel[i] = sharing[i]->plan(60.0); });
+  for (auto& t : threads) t.join();
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    ASSERT_TRUE(separate[i].has_route()) << i;
+    expect_same_route(separate[i], parallel[i]);
+  }
+  // Another chart is refused.
+  world::Scenario other = base;
+  other.map.polygons.pop_back();
+  EXPECT_THROW(Planner(other, first), std::invalid_argument);
 }
 
 }  // namespace

@@ -63,6 +63,12 @@ GuideResult chart_guide(const world::Scenario& scenario);
 class Planner {
  public:
   explicit Planner(world::Scenario scenario);
+  /// A planner on the same chart and own ship as `same_chart` (its own traffic, conditions, goal,
+  /// options), sharing that planner's chart geometry (convex decomposition, FCL tree) and own ship
+  /// model instead of building them again. The two may then plan from separate threads.
+  /// Construct it while `same_chart` is not planning. A different map or own ship:
+  /// std::invalid_argument.
+  Planner(world::Scenario scenario, const Planner& same_chart);
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;

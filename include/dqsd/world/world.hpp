@@ -53,9 +53,10 @@ class World {
   explicit World(Scenario scenario, double hull_margin_m = 0.0);
   /// A world for an updated scenario that keeps `statics`'s chart geometry (the convex
   /// decomposition and FCL tree) and own ship model, rebuilding only what the traffic, conditions
-  /// and encounters change: for replanning. The map, the own ship and the hull margin must be
-  /// those of `statics` (checked: std::invalid_argument otherwise). The two worlds share the
-  /// geometry's scratch objects, so use them from one thread.
+  /// and encounters change: for replanning, and for several planners on one chart. The map, the
+  /// own ship and the hull margin must be those of `statics` (checked: std::invalid_argument
+  /// otherwise). Each world has its own query objects, so worlds sharing one geometry may be used
+  /// from separate threads (constructing one reads `statics` only).
   World(Scenario scenario, const World& statics);
   ~World();
 
@@ -89,6 +90,8 @@ class World {
   std::shared_ptr<const DqsdModel> own_model_;
   std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
   std::shared_ptr<const CollisionWorld> collision_;
+  std::unique_ptr<CollisionWorld::Probe>
+      probe_;  ///< this world's own: worlds sharing collision_ may run in parallel
   struct TargetDomainParts {
     domain::Radii Q;  ///< before the zoom C
     double k = 1.0;
