@@ -39,7 +39,7 @@ struct PlanOptions {
       ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
   bool ais_replace = false;
   AisCliOptions ais_targets;
-  std::string departure;  ///< ISO 8601 ETD for the RTZ schedule; default --ais-time, else now
+  std::string departure;  ///< ISO 8601 ETD for route.rtz; default --ais-time, time:, now
 };
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
@@ -78,13 +78,15 @@ int run(const PlanOptions& o) {
   if (o.no_smooth) sc.smoothing.enabled = false;
   if (o.first_solution) sc.planner.stop_at_first_solution = true;
   std::optional<io::AisTargetCounts> ais;
-  const io::AisTargetOptions ais_options = ais_target_options(o.ais_targets, "ais-");
+  io::AisTargetOptions ais_options = ais_target_options(o.ais_targets, "ais-");
+  const bool ais_time_given = ais_options.planning_time_unix_s.has_value();
+  if (!ais_time_given) ais_options.planning_time_unix_s = sc.time_unix_s;
   if (!o.ais.empty()) {
     ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), ais_options, o.ais_replace, o.ais);
-  } else if (o.ais_replace || ais_options.planning_time_unix_s) {
+  } else if (o.ais_replace || ais_time_given) {
     throw UsageError("--ais-replace and --ais-time need --ais FILE");
   }
-  // The RTZ schedule's ETD: --departure, else the AIS planning time, else now.
+  // The RTZ schedule's ETD: --departure, else --ais-time, else the scenario's time:, else now.
   std::optional<double> departure = ais_options.planning_time_unix_s;
   if (!o.departure.empty()) {
     departure = io::parse_iso8601_utc(o.departure);
@@ -270,7 +272,8 @@ Action add_plan_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option(
       "--departure", o->departure,
-      "ETD of route.rtz's schedule (ISO 8601; default: --ais-time, else the time of planning)");
+      "ETD of route.rtz's schedule (ISO 8601; default: --ais-time, else the scenario's time:, else "
+      "the time of planning)");
   cmd->add_flag("--ais-replace", o->ais_replace,
                 "The AIS targets replace the scenario's (default: added to them)");
   add_ais_target_options(cmd, &o->ais_targets, "ais-");

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dqsd/io/ais.hpp"
 #include "dqsd/io/chart.hpp"
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -291,6 +293,22 @@ void check_start_and_goal(const YAML::Node& root, const std::string& path,
   }
 }
 
+/// `ais:` targets from a file of NMEA 0183 sentences (io/ais.hpp), added to the scenario's list or,
+/// with `replace: true`, instead of it; dead-reckoned to the scenario's `time:` (else to the latest
+/// report in the file). `range_nm` and `max_age_s` filter as `dqsd plan --ais` does.
+void read_ais(Mapping& a, const std::filesystem::path& dir, world::Scenario& sc) {
+  const std::string file = (dir / a.text("file")).string();
+  if (!std::filesystem::exists(file)) a.fail("file", "AIS file not found: " + file);
+  AisTargetOptions o;
+  o.planning_time_unix_s = sc.time_unix_s;
+  o.own_mmsi = sc.own.mmsi;
+  if (a.has("range_nm")) o.range_m = a.positive("range_nm") * units::kNauticalMile_m;
+  if (a.has("max_age_s")) o.max_age_s = a.positive("max_age_s");
+  const bool replace = a.has("replace") && a.boolean("replace");
+  a.finish();
+  add_ais_targets(&sc, read_ais_file(file), o, replace, file);
+}
+
 /// The part of a chart kept: the box around the start, the goal, the targets' starts, waypoints
 /// and their positions after 1.5 times the own ship's straight passage, plus margin_m.
 std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& sc,
@@ -361,6 +379,11 @@ world::Scenario scenario_from(const YAML::Node& root, const std::string& path,
   world::Scenario sc;
   sc.source = path;
   sc.name = top.text("name");
+  if (top.has("time")) {
+    const std::string t = top.text("time");
+    sc.time_unix_s = parse_iso8601_utc(t);
+    if (!sc.time_unix_s) top.fail("time", "expected ISO 8601 UTC like 2026-12-15T21:30:00Z");
+  }
 
   // Own ship first: the default origin is its start.
   const OwnStart start = read_own_ship(top, path, dir, sc.own);
@@ -392,6 +415,10 @@ world::Scenario scenario_from(const YAML::Node& root, const std::string& path,
       Mapping t(list[i], path, at);
       sc.targets.push_back(read_target(t, path, at, dir, sc));
     }
+  }
+  if (top.has("ais")) {
+    Mapping a = top.child("ais");
+    read_ais(a, dir, sc);
   }
   // After the targets: a chart is clipped to the extent they and the start and goal span.
   if (top.has("map")) sc.map = read_map(top, path, dir, sc);

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -75,6 +77,32 @@ TEST(CliAis, PlansAmongTheAisTargets) {
   for (const auto& t : j["colregs"]["targets"])
     ais_targets += t["target"].get<std::string>().find("(5") != std::string::npos;
   EXPECT_EQ(ais_targets, 2);  // the two named ones; the anchored tanker has no static report
+}
+
+// The shipped real coast (Natural Earth through GDAL) with the traffic of the AIS file its
+// scenario names: planned clear, and the two encounters the file sets up are judged.
+TEST(CliAis, TheGibraltarScenarioPlansAmongTheTrafficItNames) {
+  const std::string out = "/tmp/dqsd_cli_ais_gibraltar";
+  std::filesystem::remove_all(out);
+  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) +
+                                "/gibraltar-strait.yaml --iterations 20000 --no-smooth --no-track "
+                                "--json --out " +
+                                out,
+                            false);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_GT(j["min_clearance_m"].get<double>(), 0.0);
+  std::map<std::string, std::string> situation;
+  for (const auto& t : j["colregs"]["targets"])
+    situation[t["target"].get<std::string>()] = t["situation"].get<std::string>();
+  EXPECT_EQ(situation.size(), 5u);
+  EXPECT_EQ(situation["ESTRECHO EXPRESS (242000400)"], "crossing_give_way");
+  EXPECT_EQ(situation["MED CARRIER (224000300)"], "overtaking");
+  // route.rtz's schedule departs at the scenario's time:.
+  std::ifstream rtz(out + "/route.rtz");
+  const std::string text((std::istreambuf_iterator<char>(rtz)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("2026-12-17T08:00:00Z"), std::string::npos);
 }
 
 TEST(CliAis, BadAisInputExitsWith2AndSaysWhy) {

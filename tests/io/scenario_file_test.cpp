@@ -237,6 +237,61 @@ TEST(Scenario, OwnShipMmsiIsRead) {
   EXPECT_EQ(*s.own.mmsi, 563000100u);
 }
 
+// The shipped real-coast scenario: Natural Earth land through GDAL's layers: mapping, and its
+// traffic from the AIS file it names, dead-reckoned to its time:.
+TEST(Scenario, TimeAndAisKeysGiveTheTrafficAtThatTime) {
+  const world::Scenario s = read_scenario(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml");
+  ASSERT_TRUE(s.time_unix_s);
+  EXPECT_EQ(*s.time_unix_s, 1797494400.0);  // 2026-12-17T08:00:00Z
+  ASSERT_TRUE(s.map.chart);
+  EXPECT_EQ(s.map.chart->driver, "GeoJSON");
+  EXPECT_EQ(s.map.polygons.size(), 2u);  // Europe and Africa, clipped to the box
+  // Five vessels besides the own ship's !AIVDO; the ferry's report was 2 s before time:.
+  ASSERT_EQ(s.targets.size(), 5u);
+  const world::TargetShip* ferry = nullptr;
+  for (const auto& t : s.targets)
+    if (t.id == "ESTRECHO EXPRESS (242000400)") ferry = &t;
+  ASSERT_NE(ferry, nullptr);
+  const double v = 15.0 * 1852.0 / 3600.0, course = 30.0 * M_PI / 180.0;
+  const Eigen::Vector2d reported = s.projection.to_local({35.8517, -5.7125});
+  const Eigen::Vector2d expected =
+      reported + 2.0 * v * Eigen::Vector2d(std::cos(course), std::sin(course));
+  EXPECT_NEAR((ferry->start_W - expected).norm(), 0.0, 0.5);  // the encoder's rounding: 0.19 m
+  EXPECT_NEAR(ferry->speed_mps, v, 0.01 * 1852.0 / 3600.0);
+  EXPECT_EQ(ferry->length_m, 100.0);  // A + B of its type 5 report
+  EXPECT_EQ(ferry->beam_m, 20.0);     // C + D
+}
+
+TEST(Scenario, BadTimeAndAisKeysNameTheKey) {
+  const std::string sample = std::string(DQSD_MAPS) + "/ais/open-sea-traffic.nmea";
+  expect_rejected(replace(kScenario, "name: test", "name: test\ntime: yesterday"),
+                  {"time", "yesterday", "ISO 8601"});
+  expect_rejected(replace(kScenario, "name: test", "name: test\nais: {file: nowhere.nmea}"),
+                  {"ais.file", "nowhere.nmea", "not found"});
+  expect_rejected(
+      replace(kScenario, "name: test", "name: test\nais: {file: " + sample + ", rnage_nm: 3}"),
+      {"ais.rnage_nm", "unknown key"});
+  expect_rejected(
+      replace(kScenario, "name: test", "name: test\nais: {file: " + sample + ", range_nm: -3}"),
+      {"ais.range_nm", "-3"});
+  // A file of nothing usable names the AIS file.
+  const std::string junk = write("junk.nmea", "hello\n");
+  expect_rejected(replace(kScenario, "name: test", "name: test\nais: {file: " + junk + "}"),
+                  {"junk.nmea", "no usable AIS position report"});
+  // replace: true leaves only the AIS targets (the sample's three, its own ship's !AIVDO aside).
+  write("island.geojson", kIsland);
+  const world::Scenario added = read_scenario(
+      write("added.yaml", replace(kScenario, "name: test",
+                                  "name: test\ntime: 2026-12-15T21:30:00Z\nais: {file: " + sample +
+                                      ", range_nm: 30}")));
+  const world::Scenario replaced = read_scenario(write(
+      "replaced.yaml", replace(kScenario, "name: test",
+                               "name: test\ntime: 2026-12-15T21:30:00Z\nais: {file: " + sample +
+                                   ", range_nm: 30, replace: true}")));
+  EXPECT_EQ(added.targets.size(), replaced.targets.size() + 2u);
+  EXPECT_EQ(replaced.targets.size(), 3u);
+}
+
 TEST(Scenario, StartOnLandGoalOnLandAndMissingMap) {
   expect_rejected(replace(kScenario, "lat: 1.20, lon: 103.80, heading_deg",
                           "lat: 1.20, lon: 103.825, heading_deg"),

@@ -98,6 +98,9 @@ struct Scenario {
   PlannerOptions planner;
   SmoothingOptions smoothing;
   ColregsOptions colregs;
+  /// The UTC time of t = 0, Unix s, when the scenario names one (`time:`): the planning time its
+  /// AIS traffic is dead-reckoned to, and the default departure of route.rtz's schedule.
+  std::optional<double> time_unix_s;
   /// The encounters the rule costs refer to (one per target), classified by the planner along
   /// its guide (plan/planner); empty: no rule costs.
   std::vector<Encounter> encounters;
