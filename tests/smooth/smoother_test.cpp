@@ -39,7 +39,11 @@ class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   DQSD_SKIP_IN_FAST_TIER_IF(std::string(GetParam()) == "large.yaml",
                             "the large map runs in the Release stage");
-  plan::Planner planner(load(GetParam()));
+  world::Scenario sc = load(GetParam());
+  // The large map's 1688 knots take about two minutes a round in Release; measured with two
+  // rounds, neither was kept (each added course reversals). One round takes the same path.
+  if (std::string(GetParam()) == "large.yaml") sc.smoothing.rounds = 1;
+  plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route()) << GetParam();
   const world::World world(planner.scenario());
