@@ -9,6 +9,7 @@
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/units.hpp"
 
 namespace {
 
@@ -47,7 +48,7 @@ dqsd::world::Map thousand_km_chart() {
       const int k = 8 + static_cast<int>(7 * u(gen));
       const double r = 300.0 + 1200.0 * u(gen);
       for (int v = 0; v < k; ++v) {  // counter-clockwise
-        const double a = 2.0 * M_PI * v / k;
+        const double a = 2.0 * dqsd::units::kPi * v / k;
         const double rr = r * (0.7 + 0.3 * u(gen));
         p.outer.emplace_back(c.x() + rr * std::cos(a), c.y() + rr * std::sin(a));
       }

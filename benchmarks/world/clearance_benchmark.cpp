@@ -4,6 +4,7 @@
 #include <random>
 
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace {
@@ -14,7 +15,8 @@ std::vector<dqsd::world::OwnPose> poses(const dqsd::world::World& w, int n) {
   // Poses scattered along the straight line from start to goal (where a planner looks), with
   // random headings; the same sequence for every map size.
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0), a(-M_PI, M_PI), off(-3000.0, 3000.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0), a(-dqsd::units::kPi, dqsd::units::kPi),
+      off(-3000.0, 3000.0);
   const auto& s = w.scenario();
   std::vector<dqsd::world::OwnPose> out;
   while (static_cast<int>(out.size()) < n) {

@@ -9,12 +9,13 @@
 #include "commands.hpp"
 #include "dqsd/core/dqsd.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::cli {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 struct DomainOptions {
   std::string ship = ship::default_preset_name();

@@ -17,13 +17,14 @@
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::cli {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 struct InspectOptions {
   std::string scenario;

@@ -13,13 +13,14 @@
 #include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/motion/track_keeping.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 
 namespace dqsd::cli {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 struct TrackOptions {
   std::string route;

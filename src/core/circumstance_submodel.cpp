@@ -1,6 +1,8 @@
 #include "dqsd/core/circumstance_submodel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -89,6 +91,12 @@ double CircumstanceSubmodel::C(const Circumstances& omega) const {
     den += phi;
   }
   return num / den;
+}
+
+double CircumstanceSubmodel::max_C() const {
+  double c = -std::numeric_limits<double>::infinity();
+  for (const FuzzyRule& rule : base_.rules) c = std::max(c, rule.consequent);
+  return c;
 }
 
 }  // namespace dqsd

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd {
 
 InputSignal constant_signal(const DqsdInputs& inputs) {
@@ -10,9 +12,9 @@ InputSignal constant_signal(const DqsdInputs& inputs) {
 
 InputSignal paper_section4_signal() {
   return [](double t) {
-    constexpr double kKnot = 1852.0 / 3600.0;
-    constexpr double kDeg = M_PI / 180.0;
-    const auto s = [t](double f) { return std::sin(f * M_PI * t); };
+    constexpr double kKnot = units::kKnot_mps;
+    constexpr double kDeg = units::kDegree_rad;
+    const auto s = [t](double f) { return std::sin(f * units::kPi * t); };
     DqsdInputs in;
     in.navigator = {-0.5 * s(0.1) - 0.5, 0.5 * s(0.5) - 0.5, -0.5 * s(0.4) - 0.5};
     in.speed_mps = (15.0 + 10.0 * s(0.2)) * kKnot;

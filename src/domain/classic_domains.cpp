@@ -6,6 +6,7 @@
 
 #include "dqsd/domain/qsd.hpp"
 #include "dqsd/domain/wang_qsd.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::domain {
 namespace {
@@ -21,7 +22,7 @@ void require_positive(double value, const std::string& what) {
 /// Bearing clockwise from ahead in [0, 2π): body y is to starboard, so atan2(y, x) is clockwise.
 double relative_bearing(const Eigen::Vector2d& p_B) {
   const double b = std::atan2(p_B.y(), p_B.x());
-  return b < 0.0 ? b + 2.0 * M_PI : b;
+  return b < 0.0 ? b + 2.0 * units::kPi : b;
 }
 
 }  // namespace
@@ -38,7 +39,7 @@ Polygon GaugeDomain::boundary_polygon(int vertex_count) const {
   Polygon polygon;
   polygon.reserve(static_cast<std::size_t>(vertex_count));
   for (int i = 0; i < vertex_count; ++i) {
-    const double theta = 2.0 * M_PI * i / vertex_count;
+    const double theta = 2.0 * units::kPi * i / vertex_count;
     const Eigen::Vector2d direction(std::cos(theta), std::sin(theta));
     polygon.push_back(direction / gauge(direction));
   }
@@ -70,7 +71,7 @@ double EllipseDomain::gauge(const Eigen::Vector2d& p_B) const {
 }
 
 double EllipseDomain::area_m2() const {
-  return M_PI * a_ * b_;
+  return units::kPi * a_ * b_;
 }
 
 SectorDomain::SectorDomain(std::string name, double starboard_m, double astern_m, double port_m)
@@ -81,7 +82,7 @@ SectorDomain::SectorDomain(std::string name, double starboard_m, double astern_m
 }
 
 double SectorDomain::gauge(const Eigen::Vector2d& p_B) const {
-  const double bearing_deg = relative_bearing(p_B) * 180.0 / M_PI;
+  const double bearing_deg = relative_bearing(p_B) * 180.0 / units::kPi;
   const double radius = bearing_deg < 112.5   ? starboard_m_
                         : bearing_deg < 247.5 ? astern_m_
                                               : port_m_;
@@ -90,7 +91,7 @@ double SectorDomain::gauge(const Eigen::Vector2d& p_B) const {
 
 double SectorDomain::area_m2() const {
   // Sector area ½ R² Δθ: 112.5°, 135° and 112.5°.
-  const double deg = M_PI / 180.0;
+  const double deg = units::kPi / 180.0;
   return 0.5 * (starboard_m_ * starboard_m_ * 112.5 * deg + astern_m_ * astern_m_ * 135.0 * deg +
                 port_m_ * port_m_ * 112.5 * deg);
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::domain {
 
 double signed_area(const Polygon& polygon) {
@@ -33,7 +35,7 @@ bool is_convex(const Polygon& polygon) {
     }
     turning += std::atan2(cross, e0.dot(e1));
   }
-  return sign != 0 && std::abs(std::abs(turning) - 2.0 * M_PI) < 1e-6;
+  return sign != 0 && std::abs(std::abs(turning) - 2.0 * units::kPi) < 1e-6;
 }
 
 bool contains(const Polygon& polygon, const Eigen::Vector2d& p) {

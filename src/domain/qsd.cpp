@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::domain {
 namespace {
 
@@ -69,7 +71,7 @@ Polygon Qsd::boundary_polygon(int vertex_count) const {
   polygon.reserve(static_cast<std::size_t>(vertex_count));
   const double e = 2.0 / k_;
   for (int i = 0; i < vertex_count; ++i) {
-    const double theta = 2.0 * M_PI * i / vertex_count;
+    const double theta = 2.0 * units::kPi * i / vertex_count;
     const double c = std::cos(theta);
     const double s = std::sin(theta);
     const double x = c >= 0.0 ? radii_.fore_m * std::pow(c, e) : -radii_.aft_m * std::pow(-c, e);

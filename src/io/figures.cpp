@@ -6,13 +6,14 @@
 #include "dqsd/core/signals.hpp"
 #include "dqsd/domain/classic_domains.hpp"
 #include "dqsd/domain/wang_qsd.hpp"
+#include "dqsd/units.hpp"
 #include "plot.hpp"
 
 namespace dqsd::io {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 /// A body-frame domain polygon in plot axes: x to starboard (right), y forward (up), metres.
 domain::Polygon for_plot(const domain::Polygon& poly_B, double dx = 0.0) {

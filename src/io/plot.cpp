@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io::plot {
 namespace {
@@ -96,7 +97,7 @@ void axes(cairo_t* cr, const Style& s, const Panel& p, const std::string& xlabel
   text_at(cr, p.x_px + p.w_px / 2, p.y_px + p.h_px + 32, xlabel, 11, 0.5);
   cairo_save(cr);
   cairo_translate(cr, p.x_px - 38, p.y_px + p.h_px / 2);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -units::kPi / 2);
   text_at(cr, 0, 0, ylabel, 11, 0.5);
   cairo_restore(cr);
   text_at(cr, p.x_px + p.w_px / 2, p.y_px - 8, panel_title, 12, 0.5, true);

@@ -13,6 +13,7 @@
 
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/plan/objective.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -186,14 +187,14 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   // Start and goal.
   set(cr, kStart);
   cairo_new_sub_path(cr);
-  cairo_arc(cr, view.u(sc.own.start_W), view.v(sc.own.start_W), 6.0, 0, 2 * M_PI);
+  cairo_arc(cr, view.u(sc.own.start_W), view.v(sc.own.start_W), 6.0, 0, 2 * units::kPi);
   cairo_fill(cr);
   text(cr, view.u(sc.own.start_W) + 8, view.v(sc.own.start_W) + 16, "start", 12.0, true);
   set(cr, kGoal);
   cairo_set_line_width(cr, 2.0);
   cairo_new_sub_path(cr);
   cairo_arc(cr, view.u(sc.goal.p_W), view.v(sc.goal.p_W),
-            std::max(4.0, sc.goal.radius_m * view.scale), 0, 2 * M_PI);
+            std::max(4.0, sc.goal.radius_m * view.scale), 0, 2 * units::kPi);
   cairo_stroke(cr);
   text(cr, view.u(sc.goal.p_W) + 8, view.v(sc.goal.p_W) - 8, "goal", 12.0, true);
   cairo_new_path(cr);

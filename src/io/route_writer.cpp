@@ -10,12 +10,13 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/plan/route_quality.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 /// The pose of the objective (δ₀ = the evasive rudder): the domains written are the ones planned
 /// with.

@@ -18,8 +18,8 @@
 namespace dqsd::io {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = units::kKnot_mps;
+constexpr double kDeg = units::kDegree_rad;
 
 world::GeoPoint geo_point(Mapping& m) {
   return {m.in_range("lat", -90.0, 90.0), m.in_range("lon", -180.0, 180.0)};

@@ -18,6 +18,7 @@
 #include "dqsd/motion/turning.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
 #include "dubins.hpp"
 #include "ompl_problem.hpp"
 
@@ -113,20 +114,20 @@ class Se2Sampler : public ob::StateSampler {
     const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
     auto* q = s->as<ob::SE2StateSpace::StateType>();
     q->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
-    q->setYaw(rng_.uniformReal(-M_PI, M_PI));
+    q->setYaw(rng_.uniformReal(-units::kPi, units::kPi));
   }
   void sampleUniformNear(ob::State* s, const ob::State* near, double d) override {
     const auto* n = near->as<ob::SE2StateSpace::StateType>();
     auto* q = s->as<ob::SE2StateSpace::StateType>();
     q->setXY(n->getX() + rng_.uniformReal(-d, d), n->getY() + rng_.uniformReal(-d, d));
-    q->setYaw(n->getYaw() + rng_.uniformReal(-M_PI, M_PI));
+    q->setYaw(n->getYaw() + rng_.uniformReal(-units::kPi, units::kPi));
     space_->enforceBounds(s);
   }
   void sampleGaussian(ob::State* s, const ob::State* mean, double sd) override {
     const auto* n = mean->as<ob::SE2StateSpace::StateType>();
     auto* q = s->as<ob::SE2StateSpace::StateType>();
     q->setXY(rng_.gaussian(n->getX(), sd), rng_.gaussian(n->getY(), sd));
-    q->setYaw(rng_.uniformReal(-M_PI, M_PI));
+    q->setYaw(rng_.uniformReal(-units::kPi, units::kPi));
     space_->enforceBounds(s);
   }
 };

@@ -3,12 +3,14 @@
 #include <cmath>
 #include <limits>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::plan::detail {
 namespace {
 
 double mod2pi(double x) {
-  const double r = std::fmod(x, 2.0 * M_PI);
-  return r < 0.0 ? r + 2.0 * M_PI : r;
+  const double r = std::fmod(x, 2.0 * units::kPi);
+  return r < 0.0 ? r + 2.0 * units::kPi : r;
 }
 
 DubinsPath word(char a, char b, char c, double t, double p, double q) {
@@ -69,7 +71,7 @@ DubinsPath shortest_dubins(const Pose2& a, const Pose2& b, double rho) {
   {  // RLR
     const double c = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb)) / 8.0;
     if (std::abs(c) <= 1.0) {
-      const double p = mod2pi(2.0 * M_PI - std::acos(c));
+      const double p = mod2pi(2.0 * units::kPi - std::acos(c));
       const double t = mod2pi(al - std::atan2(ca - cb, d - sa + sb) + 0.5 * p);
       consider(word('R', 'L', 'R', t, p, mod2pi(al - be - t + p)));
     }
@@ -77,7 +79,7 @@ DubinsPath shortest_dubins(const Pose2& a, const Pose2& b, double rho) {
   {  // LRL
     const double c = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sb - sa)) / 8.0;
     if (std::abs(c) <= 1.0) {
-      const double p = mod2pi(2.0 * M_PI - std::acos(c));
+      const double p = mod2pi(2.0 * units::kPi - std::acos(c));
       const double t = mod2pi(-al - std::atan2(ca - cb, d + sa - sb) + 0.5 * p);
       consider(word('L', 'R', 'L', t, p, mod2pi(be - al - t + p)));
     }
@@ -107,7 +109,7 @@ Pose2 dubins_point(const Pose2& a, const DubinsPath& path, double rho, double s_
         y += v * std::sin(th);
     }
   }
-  return {a.x + rho * x, a.y + rho * y, std::remainder(th, 2.0 * M_PI)};
+  return {a.x + rho * x, a.y + rho * y, std::remainder(th, 2.0 * units::kPi)};
 }
 
 }  // namespace dqsd::plan::detail

@@ -9,6 +9,7 @@
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "ipopt_adapter.hpp"
 #include "nlp_evaluator.hpp"
@@ -62,7 +63,8 @@ std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route) {
   std::vector<motion::ShipState> s;
   for (const auto& p : route) s.push_back(p.state);
   for (std::size_t i = 1; i < s.size(); ++i) {
-    s[i].psi_rad = s[i - 1].psi_rad + std::remainder(s[i].psi_rad - s[i - 1].psi_rad, 2.0 * M_PI);
+    s[i].psi_rad =
+        s[i - 1].psi_rad + std::remainder(s[i].psi_rad - s[i - 1].psi_rad, 2.0 * units::kPi);
   }
   return s;
 }

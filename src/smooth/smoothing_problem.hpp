@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/units.hpp"
 #include "jet.hpp"
 
 namespace dqsd::smooth {
@@ -86,7 +87,7 @@ struct SmoothingProblem {
   int substeps = 1;   ///< m RK4 steps per interval
   double margin_m = 0.0;
   double small_rudder_rad =
-      5.0 * M_PI / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
+      5.0 * units::kPi / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
   Eigen::Vector2d goal_W = Eigen::Vector2d::Zero();
   double goal_radius_m = 0.0;
   Weights w;

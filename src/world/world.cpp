@@ -7,19 +7,18 @@
 #include <stdexcept>
 
 #include "dqsd/domain/wang_qsd.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 
 namespace dqsd::world {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kKnot = units::kKnot_mps;
 // Automatic congestion (ConditionField): N targets within this radius give ω₄ = min(1, N / 10).
 constexpr double kCongestionRadius_m = 3.0 * 1852.0;
 constexpr double kCongestionSaturation = 10.0;
 // Lowest speed at which a domain is evaluated: eq. (5) and eq. (11) are singular at V = 0.
 constexpr double kMinDomainSpeed_mps = 1.0 * kKnot;
-// The largest zoom C of the default rule base (B_5 = 1.4, §3.3): bounds a domain's reach.
-constexpr double kMaxZoom = 1.4;
 
 Eigen::Vector2d to_body(const Eigen::Vector2d& p_W, double psi, const Eigen::Vector2d& q_W) {
   const double c = std::cos(psi), s = std::sin(psi);
@@ -210,8 +209,8 @@ void World::build_traffic() {
     parts.Q = target_models_[i] ? target_models_[i]->ship_submodel().evaluate(speed, 0.0).Q
                                 : domain::wang_radii(t.length_m, speed / kKnot);  // eq. (4)-(5)
     parts.k = human_.k(t.navigator);
-    parts.reach_bound_m =
-        kMaxZoom * std::max({parts.Q.fore_m, parts.Q.aft_m, parts.Q.starb_m, parts.Q.port_m});
+    parts.reach_bound_m = circumstance_.max_C() * std::max({parts.Q.fore_m, parts.Q.aft_m,
+                                                            parts.Q.starb_m, parts.Q.port_m});
     target_parts_.push_back(parts);
   }
 }

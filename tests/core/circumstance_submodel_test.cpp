@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dqsd {
@@ -53,6 +54,26 @@ TEST(CircumstanceSubmodel, TheRuleTableIsReplaceableData) {
   EXPECT_NEAR(CircumstanceSubmodel(base).C({0.3, 0.9, 0.1, 0.5}), 1.1, 1e-12);
   base.rules[0].antecedent[2] = 5;  // a set that does not exist
   EXPECT_THROW(CircumstanceSubmodel{base}, std::invalid_argument);
+}
+
+// max_C bounds the domains' reach (world/world.cpp): checked on a grid of Ω for the paper's
+// table and for a replaced one whose largest consequent is set by a single rule.
+TEST(CircumstanceSubmodel, MaxCBoundsEveryCOfItsRuleTable) {
+  FuzzyRuleBase wide = FuzzyRuleBase::paper_default();
+  wide.rules.back().consequent = 2.5;  // the all-adverse rule
+  for (const FuzzyRuleBase& base : {FuzzyRuleBase::paper_default(), wide}) {
+    const CircumstanceSubmodel c(base);
+    double largest = 0.0;
+    for (int i = 0; i <= 10; ++i)
+      for (int j = 0; j <= 10; ++j)
+        for (int k = 0; k <= 10; ++k)
+          for (int l = 0; l <= 10; ++l)
+            largest = std::max(largest, c.C({0.1 * i, 0.1 * j, 0.1 * k, 0.1 * l}));
+    EXPECT_LE(largest, c.max_C());
+    EXPECT_GT(largest, 0.95 * c.max_C());  // approached at the all-adverse corner: a tight bound
+  }
+  EXPECT_EQ(CircumstanceSubmodel().max_C(), 1.4);
+  EXPECT_EQ(CircumstanceSubmodel(wide).max_C(), 2.5);
 }
 
 TEST(CircumstanceSubmodel, RejectsInputsOutsideTheUnitInterval) {

@@ -7,12 +7,13 @@
 
 #include "dqsd/core/signals.hpp"
 #include "dqsd/domain/polygon.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
+constexpr double kDeg = dqsd::units::kDegree_rad;
 
 const DqsdModel& tanker_model() {
   static const DqsdModel model{ShipSubmodel(ship::preset("esso-osaka"))};

@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
+constexpr double kDeg = dqsd::units::kDegree_rad;
 
 ship::Ship stable_ship() {
   return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml");

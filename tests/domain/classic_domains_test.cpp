@@ -9,6 +9,7 @@
 
 #include "dqsd/domain/qsd.hpp"
 #include "dqsd/domain/wang_qsd.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::domain {
 namespace {
@@ -22,7 +23,7 @@ TEST(FujiiTanaka1971, EllipseOf8LBy3Point2LInOpenSea) {
   EXPECT_FALSE(d->contains({8.0 * kL + 1.0, 0.0}));
   EXPECT_TRUE(d->contains({0.0, -3.2 * kL + 1.0}));
   EXPECT_FALSE(d->contains({0.0, 3.2 * kL + 1.0}));
-  EXPECT_NEAR(d->area_m2(), M_PI * 8.0 * kL * 3.2 * kL, 1e-6);
+  EXPECT_NEAR(d->area_m2(), dqsd::units::kPi * 8.0 * kL * 3.2 * kL, 1e-6);
   const auto narrow = fujii_tanaka_1971(kL, Waters::restricted);
   EXPECT_FALSE(narrow->contains({6.0 * kL + 1.0, 0.0}));
   EXPECT_TRUE(narrow->contains({0.0, 1.6 * kL - 1.0}));
@@ -31,7 +32,7 @@ TEST(FujiiTanaka1971, EllipseOf8LBy3Point2LInOpenSea) {
 TEST(Goodwin1975, SectorRadiiByRelativeBearing) {
   const auto d = goodwin_1975();
   const auto at = [](double bearing_deg, double r) {
-    const double b = bearing_deg * M_PI / 180.0;
+    const double b = bearing_deg * dqsd::units::kPi / 180.0;
     return Eigen::Vector2d(r * std::cos(b), r * std::sin(b));  // clockwise from ahead
   };
   EXPECT_TRUE(d->contains(at(45.0, 0.84 * kNm)));  // starboard bow
@@ -45,9 +46,9 @@ TEST(Goodwin1975, SectorRadiiByRelativeBearing) {
 
 TEST(Coldwell1983, HeadOnAndOvertakingEllipses) {
   const auto head_on = coldwell_1983_head_on(kL);
-  EXPECT_NEAR(head_on->area_m2(), M_PI * 6.1 * kL * 3.9 * kL, 1e-6);
+  EXPECT_NEAR(head_on->area_m2(), dqsd::units::kPi * 6.1 * kL * 3.9 * kL, 1e-6);
   const auto overtaking = coldwell_1983_overtaking(kL);
-  EXPECT_NEAR(overtaking->area_m2(), M_PI * 6.0 * kL * 1.75 * kL, 1e-6);
+  EXPECT_NEAR(overtaking->area_m2(), dqsd::units::kPi * 6.0 * kL * 1.75 * kL, 1e-6);
   // An offset ellipse: the ship 1 L to port of the centre, so 4.9 L clear to starboard.
   const auto offset = coldwell_1983_head_on(kL, 1.0 * kL);
   EXPECT_TRUE(offset->contains({0.0, 4.9 * kL - 1.0}));
@@ -62,7 +63,8 @@ TEST(KijimaFurukawa, BlockingAreaIsTheQsdOfEq4WithK2) {
   EXPECT_TRUE(d->contains({r.fore_m - 0.01, 0.0}));
   EXPECT_FALSE(d->contains({r.fore_m + 0.01, 0.0}));
   EXPECT_FALSE(d->contains({0.0, -r.port_m - 0.01}));
-  EXPECT_NEAR(d->area_m2(), M_PI / 4.0 * (r.fore_m + r.aft_m) * (r.starb_m + r.port_m), 1e-6);
+  EXPECT_NEAR(d->area_m2(), dqsd::units::kPi / 4.0 * (r.fore_m + r.aft_m) * (r.starb_m + r.port_m),
+              1e-6);
 }
 
 // The contract every domain honours, so that a planner can swap them.
@@ -83,7 +85,8 @@ TEST(DomainContract, IntrusionDegreeOneAtTheShipAndMonotoneAlongRays) {
   for (const auto& d : all_domains()) {
     EXPECT_NEAR(d->intrusion_degree({0.0, 0.0}), 1.0, 1e-12) << d->name();
     for (int a = 0; a < 64; ++a) {
-      const Eigen::Vector2d dir(std::cos(a * M_PI / 32 + 0.01), std::sin(a * M_PI / 32 + 0.01));
+      const Eigen::Vector2d dir(std::cos(a * dqsd::units::kPi / 32 + 0.01),
+                                std::sin(a * dqsd::units::kPi / 32 + 0.01));
       double last = 1.0;
       bool left = false;
       for (double s = 0.0; s < 5000.0; s += 5.0) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::domain {
 namespace {
 
@@ -37,7 +39,7 @@ TEST(Qsd, AxisPointsLieOnTheBoundary) {
 TEST(Qsd, EqualRadiiWithK2IsTheCircle) {
   const Qsd q({100.0, 100.0, 100.0, 100.0}, 2.0);
   EXPECT_NEAR(q.f({60.0, 80.0}), 1.0, 1e-12);  // 3-4-5 triangle on the circle
-  EXPECT_NEAR(q.area_m2(), M_PI * 100.0 * 100.0, 1e-9);
+  EXPECT_NEAR(q.area_m2(), dqsd::units::kPi * 100.0 * 100.0, 1e-9);
 }
 
 TEST(Qsd, GaugeIsHomogeneousOfDegreeOne) {
@@ -72,7 +74,8 @@ TEST(Qsd, IntrusionDegreeIsOneAtTheShipZeroOutsideAndMonotoneAlongRays) {
   EXPECT_DOUBLE_EQ(q.intrusion_degree({2000.0, 0.0}), 0.0);
   EXPECT_NEAR(q.intrusion_degree({450.0, 0.0}), 0.5, 1e-12);  // half way to R_fore
   for (int a = 0; a < 72; ++a) {
-    const Eigen::Vector2d dir(std::cos(a * M_PI / 36), std::sin(a * M_PI / 36));
+    const Eigen::Vector2d dir(std::cos(a * dqsd::units::kPi / 36),
+                              std::sin(a * dqsd::units::kPi / 36));
     double last = 1.0;
     for (double s = 0.0; s < 1500.0; s += 10.0) {
       const double d = q.intrusion_degree(s * dir);

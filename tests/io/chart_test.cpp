@@ -14,6 +14,7 @@
 
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/units.hpp"
 #include "run_command.hpp"
 
 namespace dqsd::io {
@@ -197,7 +198,7 @@ TEST(Chart, S57ObjectClassesBecomeLandShoalAndRestricted) {
   for (const auto* s : shoal) {
     if (s->outer.size() != 32) continue;
     ++disks;
-    EXPECT_NEAR(area_of(*s), 16.0 * 50.0 * 50.0 * std::sin(M_PI / 16.0), 1e-6);
+    EXPECT_NEAR(area_of(*s), 16.0 * 50.0 * 50.0 * std::sin(dqsd::units::kPi / 16.0), 1e-6);
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& p : s->outer) c += p / 32.0;
     const Eigen::Vector2d a = kProjection.to_local({1.23, 103.835}),
@@ -240,7 +241,7 @@ TEST(Chart, SimplifiedWithinTheTolerance) {
   Ring circle;  // a round island of 2 km radius drawn with 2000 vertices
   const Eigen::Vector2d centre = kProjection.to_local({1.25, 103.85});
   for (int i = 0; i < 2000; ++i) {
-    const double a = 2.0 * M_PI * i / 2000.0;
+    const double a = 2.0 * dqsd::units::kPi * i / 2000.0;
     const world::GeoPoint g =
         kProjection.to_geo(centre + 2000.0 * Eigen::Vector2d(std::cos(a), std::sin(a)));
     circle.push_back({g.lon_deg, g.lat_deg});

@@ -15,6 +15,7 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/route_quality.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -34,7 +35,7 @@ plan::Trajectory l_shaped_route() {
   plan::Trajectory t;
   const double V = 6.0, R = 900.0;
   double s = 0.0;
-  const double s1 = 3000.0, s2 = s1 + 0.5 * M_PI * R, s3 = s2 + 3000.0;
+  const double s1 = 3000.0, s2 = s1 + 0.5 * dqsd::units::kPi * R, s3 = s2 + 3000.0;
   for (double time = 0.0; s <= s3; time += 10.0, s = V * time) {
     plan::TrajectoryPoint k;
     k.state.t_s = time;
@@ -50,7 +51,7 @@ plan::Trajectory l_shaped_route() {
     } else {
       k.state.x_W_m = s1 + R;
       k.state.y_W_m = R + (s - s2);
-      k.state.psi_rad = 0.5 * M_PI;
+      k.state.psi_rad = 0.5 * dqsd::units::kPi;
     }
     t.push_back(k);
   }

@@ -11,6 +11,7 @@
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/option_ranges.hpp"
 
 namespace dqsd::io {
@@ -83,8 +84,8 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
   EXPECT_EQ(s.name, "test");
   EXPECT_EQ(s.map.polygons.size(), 1u);
   EXPECT_NEAR(s.own.start_W.norm(), 0.0, 1e-9);  // origin defaults to the start
-  EXPECT_NEAR(s.own.heading_rad, M_PI / 2, 1e-12);
-  EXPECT_NEAR(s.goal.p_W.y(), 0.06 * 111320 * std::cos(1.2 * M_PI / 180), 30.0);
+  EXPECT_NEAR(s.own.heading_rad, dqsd::units::kPi / 2, 1e-12);
+  EXPECT_NEAR(s.goal.p_W.y(), 0.06 * 111320 * std::cos(1.2 * dqsd::units::kPi / 180), 30.0);
   EXPECT_NEAR(s.own.navigator.at(0).mental, -0.3, 1e-12);
   EXPECT_NEAR(s.conditions.at({0, 0}, 0).visibility, 1.0, 1e-12);
   EXPECT_NEAR(s.conditions.at({0, 0}, 700).visibility, 0.4, 1e-12);  // schedule
@@ -139,11 +140,11 @@ TEST(Scenario, ReadsTheColregsSection) {
   EXPECT_FALSE(o.costs);
   EXPECT_DOUBLE_EQ(o.activation_range_m, 6 * 1852.0);
   EXPECT_DOUBLE_EQ(o.observation_range_m, 10 * 1852.0);
-  EXPECT_NEAR(o.head_on_sector_rad, 6 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(o.head_on_sector_rad, 6 * dqsd::units::kPi / 180, 1e-12);
   EXPECT_DOUBLE_EQ(o.risk_dcpa_m, 1.5 * 1852.0);
   EXPECT_DOUBLE_EQ(o.risk_tcpa_s, 2400.0);
   EXPECT_DOUBLE_EQ(o.safe_passing_m, 0.8 * 1852.0);
-  EXPECT_NEAR(o.apparent_course_change_rad, 20 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(o.apparent_course_change_rad, 20 * dqsd::units::kPi / 180, 1e-12);
   EXPECT_DOUBLE_EQ(o.stand_on_action_range_m, 3 * 1852.0);
   EXPECT_EQ(o.w_port_turn, 50.0);
   EXPECT_EQ(o.w_stand_on, world::ColregsOptions{}.w_stand_on);
@@ -252,7 +253,7 @@ TEST(Scenario, TimeAndAisKeysGiveTheTrafficAtThatTime) {
   for (const auto& t : s.targets)
     if (t.id == "ESTRECHO EXPRESS (242000400)") ferry = &t;
   ASSERT_NE(ferry, nullptr);
-  const double v = 15.0 * 1852.0 / 3600.0, course = 30.0 * M_PI / 180.0;
+  const double v = 15.0 * 1852.0 / 3600.0, course = 30.0 * dqsd::units::kPi / 180.0;
   const Eigen::Vector2d reported = s.projection.to_local({35.8517, -5.7125});
   const Eigen::Vector2d expected =
       reported + 2.0 * v * Eigen::Vector2d(std::cos(course), std::sin(course));
@@ -436,10 +437,10 @@ TEST(OptionRanges, EveryShippedScenarioAndTheDefaultsAreValid) {
   sc.goal.radius_m = 500.0;
   sc.own.ship.particulars.length_m = 100.0;
   sc.own.ship.particulars.beam_m = 16.0;
-  sc.planner.evasive_rudder_rad = 45.0 * M_PI / 180.0;
-  sc.colregs.overtaking_sector_rad = M_PI;
+  sc.planner.evasive_rudder_rad = 45.0 * dqsd::units::kPi / 180.0;
+  sc.colregs.overtaking_sector_rad = dqsd::units::kPi;
   EXPECT_TRUE(world::validate(sc).empty());
-  sc.planner.evasive_rudder_rad = 46.0 * M_PI / 180.0;
+  sc.planner.evasive_rudder_rad = 46.0 * dqsd::units::kPi / 180.0;
   ASSERT_EQ(world::validate(sc).size(), 1u);
   EXPECT_EQ(world::validate(sc)[0].key, "planner.evasive_rudder_deg");
 }

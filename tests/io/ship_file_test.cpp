@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -54,7 +55,7 @@ TEST(ShipFile, ReadsAValidFileWithARegression) {
   const ship::Ship s = read_ship_file(write_temp("valid", kValid));
   EXPECT_EQ(s.particulars.name, "t");
   EXPECT_DOUBLE_EQ(s.particulars.design_speed_mps, 20.0 * 1852.0 / 3600.0);
-  EXPECT_NEAR(s.particulars.rudder.max_rad, 35.0 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(s.particulars.rudder.max_rad, 35.0 * dqsd::units::kPi / 180.0, 1e-15);
   EXPECT_EQ(s.method, ship::DerivativeMethod::kijima1990);
   EXPECT_LT(s.derivatives.Yv, 0.0);
 }

@@ -8,12 +8,13 @@
 
 #include "dqsd/motion/zigzag.hpp"
 #include "dqsd/ship/nomoto.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
+constexpr double kDeg = dqsd::units::kDegree_rad;
 const double kV = 15.5 * kKnot;
 
 MmgModel kvlcc2() {

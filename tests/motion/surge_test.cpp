@@ -12,12 +12,13 @@
 #include "dqsd/motion/turning.hpp"
 #include "dqsd/motion/zigzag.hpp"
 #include "dqsd/ship/propulsion.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
+constexpr double kDeg = dqsd::units::kDegree_rad;
 
 // The tanker at 16 kn and 30° rudder: advance ≈ 3.31 L and tactical diameter ≈ 3.27 L for the
 // nonlinear model of the same particulars (DESIGN.md §5.8); within 15 % each, and the IMO

@@ -8,11 +8,12 @@
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/propagate.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
 
 struct Case {
   ship::Ship ship;
@@ -57,7 +58,8 @@ TEST(TrackKeeping, FollowsACircleOfFeasibleRadius) {
         6.0 * c.ship.particulars.length_m;  // well above the ~1.9 L steady radius at 35°
     std::vector<Eigen::Vector2d> wp;
     for (int i = 0; i <= 72; ++i) {
-      const double a = M_PI * i / 72.0;  // a half circle, starboard turn, from (0, 0) heading north
+      const double a =
+          dqsd::units::kPi * i / 72.0;  // a half circle, starboard turn, from (0, 0) heading north
       wp.emplace_back(R * std::sin(a), R * (1.0 - std::cos(a)));
     }
     ShipState s;

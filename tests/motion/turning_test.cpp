@@ -8,12 +8,13 @@
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/ship/nomoto.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = dqsd::units::kDegree_rad;
+constexpr double kKnot = dqsd::units::kKnot_mps;
 
 ship::Ship stable_ship() {
   return io::read_ship_file(DQSD_TEST_DATA "/s175_clarke.yaml");

@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::motion {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kDeg = dqsd::units::kDegree_rad;
+constexpr double kKnot = dqsd::units::kKnot_mps;
 
 ZigZag run(const ship::Ship& s, double kn, double deg) {
   const SwayYawModel m(s, kn * kKnot, SwayYawModel::terms_for(s, kn * kKnot));

@@ -6,10 +6,11 @@
 
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/smooth/final_route.hpp"
+#include "dqsd/units.hpp"
 
 int main() {
   using namespace dqsd;
-  constexpr double kKnot = 1852.0 / 3600.0;
+  constexpr double kKnot = dqsd::units::kKnot_mps;
 
   world::Scenario s;
   s.name = "autopilot-example";
@@ -22,7 +23,7 @@ int main() {
   world::TargetShip ferry;
   ferry.id = "ferry";
   ferry.start_W = {6000.0, 4000.0};
-  ferry.course_rad = M_PI * 1.5;  // westbound
+  ferry.course_rad = dqsd::units::kPi * 1.5;  // westbound
   ferry.speed_mps = 14.0 * kKnot;
   ferry.length_m = 120.0;
   ferry.beam_m = 20.0;
@@ -50,7 +51,7 @@ int main() {
     return first.trajectory.back().state;
   }();
   ferry.start_W = ferry.start_W + 600.0 * ferry.speed_mps * Eigen::Vector2d(0.0, -1.0);
-  ferry.course_rad = M_PI * 1.75;
+  ferry.course_rad = dqsd::units::kPi * 1.75;
   ferry.start_W -= 600.0 * ferry.speed_mps *
                    Eigen::Vector2d(std::cos(ferry.course_rad), std::sin(ferry.course_rad));
   const plan::PlanResult again = planner.replan(now, {ferry}, /*deadline_s=*/5.0);

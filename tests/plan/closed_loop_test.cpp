@@ -8,6 +8,7 @@
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/motion/propagate.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::plan {
@@ -31,14 +32,15 @@ TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
   EXPECT_GT(loop.turn_radius_m, sc.own.ship.particulars.length_m);
   for (double order_deg : {60.0, -120.0, 10.0}) {
     motion::ShipState s = at_rest_heading(0.0, sc.own.speed_mps);
-    const double order = order_deg * M_PI / 180.0;
+    const double order = order_deg * dqsd::units::kPi / 180.0;
     double max_rudder = 0.0;
     for (double t = 0.0; t < 1800.0; t += loop.period_s) {
       double o = 0.0;
       s = loop.step(s, order, &o);
       max_rudder = std::max(max_rudder, std::abs(o));
     }
-    EXPECT_NEAR(std::remainder(s.psi_rad - order, 2.0 * M_PI), 0.0, 0.5 * M_PI / 180.0)
+    EXPECT_NEAR(std::remainder(s.psi_rad - order, 2.0 * dqsd::units::kPi), 0.0,
+                0.5 * dqsd::units::kPi / 180.0)
         << order_deg;
     EXPECT_NEAR(s.r_radps, 0.0, 1e-4);
     EXPECT_LE(max_rudder, sc.planner.autopilot_rudder_rad + 1e-12);

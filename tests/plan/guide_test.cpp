@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::plan {
 namespace {
 
@@ -69,7 +71,7 @@ TEST(Guide, LargeClearanceWrapsTheCornersBetweenTheClosedForms) {
   // The guide's corner vertices circumscribe the arcs (at most 45° each): it is no shorter than
   // the true path at r and no longer than the true path at r / cos(22.5°), which contains it.
   EXPECT_GE(g.length_m, over_the_top(D, a, r) - 1e-6);
-  EXPECT_LE(g.length_m, over_the_top(D, a, r / std::cos(M_PI / 8.0)) + 1e-6);
+  EXPECT_LE(g.length_m, over_the_top(D, a, r / std::cos(dqsd::units::kPi / 8.0)) + 1e-6);
   EXPECT_GE(clearance_of(g, a), r * (1.0 - 1e-4));
   EXPECT_EQ(g.clearance_m, r);
 }

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::plan {
 namespace {
 
@@ -33,7 +35,7 @@ TEST(RouteQuality, StraightLineIsOneLegAndNoTurn) {
 // Six legs of 1000 m at ±30° off north: five turns of 60° alternating, so four reversals.
 TEST(RouteQuality, ZigZagCountsLegsReversalsAndTurns) {
   std::vector<Vec> p{{0, 0}};
-  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const double c = std::cos(dqsd::units::kPi / 6), s = std::sin(dqsd::units::kPi / 6);
   for (int k = 0; k < 6; ++k) {
     const Vec d = 1000.0 * Vec(c, k % 2 == 0 ? s : -s);
     const std::vector<Vec> seg = line(p.back(), p.back() + d, 20);
@@ -68,7 +70,7 @@ TEST(RouteQuality, LoopTurnsOneWayAndCrossesItselfOnce) {
 TEST(RouteQuality, CircleIsAllTurn) {
   std::vector<Vec> p;
   for (int i = 0; i <= 400; ++i) {
-    const double a = 2.0 * M_PI * i / 400.0;
+    const double a = 2.0 * dqsd::units::kPi * i / 400.0;
     p.emplace_back(500.0 * std::sin(a), 500.0 * (1.0 - std::cos(a)));
   }
   const RouteQuality q = route_quality(p, L);
@@ -83,7 +85,7 @@ TEST(RouteQuality, CircleIsAllTurn) {
 TEST(RouteQuality, SmallWobblesAreNeitherTurnsNorReversals) {
   std::vector<Vec> p{{0, 0}};
   for (int k = 0; k < 40; ++k) {
-    const double a = (k % 2 == 0 ? 1.5 : -1.5) * M_PI / 180.0;
+    const double a = (k % 2 == 0 ? 1.5 : -1.5) * dqsd::units::kPi / 180.0;
     p.push_back(p.back() + 100.0 * Vec(std::cos(a), std::sin(a)));
   }
   const RouteQuality q = route_quality(p, L);
@@ -97,7 +99,7 @@ TEST(RouteQuality, SmallWobblesAreNeitherTurnsNorReversals) {
 TEST(RouteQuality, LegWaypointsAreWhereTheLegsMeetWithTheSailedRadius) {
   std::vector<Vec> p = line({0, 0}, {2000, 0}, 40);
   for (int i = 1; i <= 90; ++i) {
-    const double a = (M_PI / 2.0) * i / 90.0;
+    const double a = (dqsd::units::kPi / 2.0) * i / 90.0;
     p.emplace_back(2000.0 + 800.0 * std::sin(a), 800.0 - 800.0 * std::cos(a));
   }
   const std::vector<Vec> east = line({2800, 800}, {2800, 4000}, 64);
@@ -120,7 +122,7 @@ TEST(RouteQuality, LegWaypointsAreWhereTheLegsMeetWithTheSailedRadius) {
   EXPECT_NEAR(w[0].speed_mps, 5.0, 1e-9);
   EXPECT_NEAR(w[1].p_W.x(), 2800.0, 1.0);
   EXPECT_NEAR(w[1].p_W.y(), 0.0, 1.0);
-  EXPECT_NEAR(w[1].course_rad, M_PI / 2.0, 1e-6);
+  EXPECT_NEAR(w[1].course_rad, dqsd::units::kPi / 2.0, 1e-6);
   // A ship length of chords (2 R sin(0.5°) each, 1° apart) over its course change: R within 0.1 %.
   EXPECT_NEAR(w[1].turn_radius_m, 800.0, 800.0 * 1e-3);
   EXPECT_NEAR(w[1].speed_mps, 5.0, 1e-9);

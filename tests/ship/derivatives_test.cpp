@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dqsd/ship/ship.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::ship {
 namespace {
@@ -23,7 +24,7 @@ Particulars kvlcc2() {
           312600.0,
           0.810,
           15.5 * 1852.0 / 3600.0,
-          {136.7, 15.8, 35.0 * M_PI / 180.0, 2.32 * M_PI / 180.0, 2.5}};
+          {136.7, 15.8, 35.0 * dqsd::units::kPi / 180.0, 2.32 * dqsd::units::kPi / 180.0, 2.5}};
 }
 
 void expect_within(double value, double reference, double relative, const char* what) {

@@ -10,11 +10,12 @@
 #include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/ship/ship.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::ship {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
 
 // The revolutions that hold 16 kn are computed from the resistance and the estimated propeller,
 // not given: the paper's Table 1 lists 80 rpm for the tanker at that speed.

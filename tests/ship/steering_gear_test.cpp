@@ -5,10 +5,12 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::ship {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = dqsd::units::kDegree_rad;
 const SteeringGear kGear{35.0 * kDeg, 3.0 * kDeg, 2.5};
 
 // ∫₀^∞ (1 - δ(t)/δ₀) dt by integrating eq. (13) numerically (RK4 on δ, trapezoid on the integral).

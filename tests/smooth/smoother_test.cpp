@@ -119,7 +119,8 @@ TEST(Smoother, FailureReturnsThePlannersRoute) {
 // Smoothers in two threads give what one gives alone: their Ipopt solves are serialised (MUMPS is
 // not thread-safe), everything else is per call.
 TEST(Smoother, ThreadsGiveTheSameResultAsOneAfterAnother) {
-  const world::Scenario sc = load("open-sea-crossing-port.yaml");
+  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  sc.smoothing.rounds = 1;  // three smoothings: the longest test under ThreadSanitizer (171 s)
   plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 
 namespace dqsd::world {
@@ -52,8 +53,8 @@ void run_contract(const std::string& scenario, int random_poses, int grazing_pos
     }
   }
   std::mt19937 rng(17);
-  std::uniform_real_distribution<double> un(lo_n, hi_n), ue(lo_e, hi_e), ua(-M_PI, M_PI),
-      u01(0.0, 1.0);
+  std::uniform_real_distribution<double> un(lo_n, hi_n), ue(lo_e, hi_e),
+      ua(-dqsd::units::kPi, dqsd::units::kPi), u01(0.0, 1.0);
   int contacts = 0;
   const auto check = [&](const Eigen::Vector2d& p, double psi, const char* what) {
     const domain::Polygon hull_W = place(hull_B, p, psi);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::world {
 namespace {
 
@@ -66,7 +68,7 @@ TEST(ConvexDecomposition, RandomStarShapedIslands) {
   for (int k = 0; k < 20; ++k) {
     MapPolygon a{"island", AreaKind::land, {}, {}};
     for (int i = 0; i < 16; ++i) {
-      const double t = 2 * M_PI * i / 16;
+      const double t = 2 * dqsd::units::kPi * i / 16;
       const double rr = r(rng);
       a.outer.emplace_back(5 + rr * std::cos(t), 5 + rr * std::sin(t));
     }

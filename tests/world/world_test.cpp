@@ -5,10 +5,12 @@
 
 #include <cmath>
 
+#include "dqsd/units.hpp"
+
 namespace dqsd::world {
 namespace {
 
-constexpr double kKnot = 1852.0 / 3600.0;
+constexpr double kKnot = dqsd::units::kKnot_mps;
 
 Scenario open_sea_with(std::vector<TargetShip> targets) {
   Scenario s;
@@ -75,7 +77,7 @@ TEST(World, HullContactWithATarget) {
 }
 
 TEST(World, OwnHullInTheTargetsDomain) {
-  TargetShip t = small_target("big", {3000.0, 0.0}, M_PI);  // head-on, 3 km ahead
+  TargetShip t = small_target("big", {3000.0, 0.0}, dqsd::units::kPi);  // head-on, 3 km ahead
   t.length_m = 200;
   t.beam_m = 30;
   t.speed_mps = 12 * kKnot;
@@ -98,9 +100,9 @@ TEST(World, TrafficAlongWaypointsAndOnAConstantCourse) {
   t.waypoints_W = {{0, 0}, {1000, 0}, {1000, 1000}};
   EXPECT_NEAR(t.at(50).p_W.x(), 500.0, 1e-9);
   EXPECT_NEAR(t.at(150).p_W.y(), 500.0, 1e-9);
-  EXPECT_NEAR(t.at(150).psi_rad, M_PI / 2, 1e-12);
+  EXPECT_NEAR(t.at(150).psi_rad, dqsd::units::kPi / 2, 1e-12);
   EXPECT_NEAR(t.at(300).p_W.y(), 2000.0, 1e-9);  // keeps the last leg's course
-  TargetShip c = small_target("c", {0, 0}, M_PI / 2);
+  TargetShip c = small_target("c", {0, 0}, dqsd::units::kPi / 2);
   c.speed_mps = 2.0;
   EXPECT_NEAR(c.at(100).p_W.y(), 200.0, 1e-9);
 }

@@ -51,6 +51,9 @@ class CircumstanceSubmodel {
  public:
   explicit CircumstanceSubmodel(FuzzyRuleBase rules = FuzzyRuleBase::paper_default());
   double C(const Circumstances& omega) const;
+  /// The largest C of any Ω: eq. (24) is a weighted mean of the consequents with weights
+  /// φ_l ≥ 0, so it never exceeds the largest consequent (1.4 for the paper's rule base).
+  double max_C() const;
 
  private:
   FuzzyRuleBase base_;
