@@ -1,6 +1,6 @@
 name: gibraltar-strait
 # The Strait of Gibraltar on Natural Earth's 1:10m land (public domain; charts/make_gibraltar.py),
-# read through GDAL with a layers: mapping. Coarse: coastline points about 400 m apart, a chart
+# read through GDAL with a layers: mapping. Coarse: coastline points 0.3-10 km apart (median 1.8 km), a chart
 # for trying the planner on a real coast, not for navigation.
 map: charts/gibraltar/ne-10m-land.geojson
 layers: [{layer: land, kind: land}]

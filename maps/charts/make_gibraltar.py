@@ -26,9 +26,9 @@ def clip(source):
     os.makedirs(os.path.dirname(out), exist_ok=True)
     if os.path.exists(out):
         os.remove(out)
-    subprocess.run(["ogr2ogr", "-f", "GeoJSON", "-s_srs", "EPSG:4326", "-t_srs", "EPSG:4326", "-nln", "land", "-clipsrc", *map(str, BOX),
-                    "-explodecollections", "-lco", "COORDINATE_PRECISION=6", "-lco", "RFC7946=YES",
-                    out, source, "land"], check=True)
+    subprocess.run(["ogr2ogr", "-f", "GeoJSON", "-s_srs", "EPSG:4326", "-t_srs", "EPSG:4326", "-nln", "land",
+                    "-clipsrc", *map(str, BOX), "-explodecollections", "-lco", "COORDINATE_PRECISION=6",
+                    "-lco", "RFC7946=YES", out, source, "land"], check=True)
 
 
 if len(sys.argv) > 1:

@@ -70,7 +70,12 @@ std::string fixed1(const std::optional<double>& v) {
 }
 
 int run(const AisCommandOptions& o) {
-  const io::AisTargetOptions options = ais_target_options(o.targets, "");
+  io::AisTargetOptions options = ais_target_options(o.targets, "");
+  std::optional<world::Scenario> sc;
+  if (!o.scenario.empty()) {
+    sc = io::read_scenario(o.scenario);
+    if (!options.planning_time_unix_s) options.planning_time_unix_s = sc->time_unix_s;
+  }
   const io::AisTraffic traffic = io::read_ais_file(o.file);
   const std::optional<double> now =
       options.planning_time_unix_s ? options.planning_time_unix_s : traffic.latest_time_unix_s();
@@ -79,10 +84,8 @@ int run(const AisCommandOptions& o) {
   j["counts"] = counts_json(traffic.counts());
   j["vessels"] = nlohmann::ordered_json::array();
   for (const auto& [mmsi, v] : traffic.vessels()) j["vessels"].push_back(vessel_json(v, now));
-  std::optional<world::Scenario> sc;
   io::AisTargetCounts tc;
-  if (!o.scenario.empty()) {
-    sc = io::read_scenario(o.scenario);
+  if (sc) {
     tc = io::add_ais_targets(&*sc, traffic, options, true, o.file);
     j["targets"] = nlohmann::ordered_json::array();
     for (const world::TargetShip& t : sc->targets) {

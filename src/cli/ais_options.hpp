@@ -10,7 +10,7 @@
 namespace dqsd::cli {
 
 struct AisCliOptions {
-  std::string time;  ///< ISO 8601; empty: the latest report time in the file
+  std::string time;  ///< ISO 8601; empty: the scenario's time:, else the latest report
   double range_nm = 10.0;
   double max_age_s = 600.0;
 };
@@ -18,8 +18,8 @@ struct AisCliOptions {
 /// Registers --<prefix>time, --<prefix>range-nm and --<prefix>max-age-s.
 inline void add_ais_target_options(CLI::App* cmd, AisCliOptions* o, const std::string& prefix) {
   cmd->add_option("--" + prefix + "time", o->time,
-                  "Planning time (ISO 8601, e.g. 2026-12-15T21:30:00Z; default: the latest report "
-                  "in the file)");
+                  "Planning time (ISO 8601, e.g. 2026-12-15T21:30:00Z; default: the scenario's "
+                  "time:, else the latest report in the file)");
   cmd->add_option("--" + prefix + "range-nm", o->range_nm,
                   "Keep AIS targets within this distance of the start-goal line, nm")
       ->capture_default_str();

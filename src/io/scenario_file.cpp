@@ -301,7 +301,6 @@ void read_ais(Mapping& a, const std::filesystem::path& dir, world::Scenario& sc)
   if (!std::filesystem::exists(file)) a.fail("file", "AIS file not found: " + file);
   AisTargetOptions o;
   o.planning_time_unix_s = sc.time_unix_s;
-  o.own_mmsi = sc.own.mmsi;
   if (a.has("range_nm")) o.range_m = a.positive("range_nm") * units::kNauticalMile_m;
   if (a.has("max_age_s")) o.max_age_s = a.positive("max_age_s");
   const bool replace = a.has("replace") && a.boolean("replace");

@@ -23,6 +23,16 @@ using dqsd::testing::run_dqsd;
 const std::string kSample = std::string(DQSD_MAPS) + "/ais/open-sea-traffic.nmea";
 const std::string kScenario = std::string(DQSD_MAPS) + "/open-sea-crossing-starboard.yaml";
 
+// `dqsd plan ARGS --iterations 20000 --no-smooth --no-track --json` into a fresh folder `out`;
+// exit 0 expected, the JSON summary returned.
+nlohmann::json plan_json(const std::string& args, const std::string& out) {
+  std::filesystem::remove_all(out);
+  const CliRun r = run_dqsd(
+      "plan " + args + " --iterations 20000 --no-smooth --no-track --json --out " + out, false);
+  EXPECT_EQ(r.code, 0) << r.out;
+  return r.code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
 TEST(CliAis, ListsTheSampleVesselsAndWhatWasSkipped) {
   const CliRun r = run_dqsd(
       "ais " + kSample + " --scenario " + kScenario + " --time 2026-12-15T21:30:00Z --json", false);
@@ -59,15 +69,9 @@ TEST(CliAis, ListsTheSampleVesselsAndWhatWasSkipped) {
 }
 
 TEST(CliAis, PlansAmongTheAisTargets) {
-  const std::string out = "/tmp/dqsd_cli_ais_plan";
-  std::filesystem::remove_all(out);
-  const CliRun r = run_dqsd("plan " + kScenario + " --ais " + kSample +
-                                " --ais-time 2026-12-15T21:30:00Z --ais-replace --iterations 20000 "
-                                "--no-smooth --no-track --json --out " +
-                                out,
-                            false);
-  ASSERT_EQ(r.code, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j =
+      plan_json(kScenario + " --ais " + kSample + " --ais-time 2026-12-15T21:30:00Z --ais-replace",
+                "/tmp/dqsd_cli_ais_plan");
   EXPECT_EQ(j["status"], "exact");
   EXPECT_EQ(j["ais"]["targets"], 3);
   EXPECT_EQ(j["ais"]["stopped_by_status"], 1);  // the tanker at anchor reporting 0.1 kn
@@ -83,14 +87,7 @@ TEST(CliAis, PlansAmongTheAisTargets) {
 // scenario names: planned clear, and the two encounters the file sets up are judged.
 TEST(CliAis, TheGibraltarScenarioPlansAmongTheTrafficItNames) {
   const std::string out = "/tmp/dqsd_cli_ais_gibraltar";
-  std::filesystem::remove_all(out);
-  const CliRun r = run_dqsd("plan " + std::string(DQSD_MAPS) +
-                                "/gibraltar-strait.yaml --iterations 20000 --no-smooth --no-track "
-                                "--json --out " +
-                                out,
-                            false);
-  ASSERT_EQ(r.code, 0) << r.out;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = plan_json(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml", out);
   EXPECT_EQ(j["status"], "exact");
   EXPECT_GT(j["min_clearance_m"].get<double>(), 0.0);
   std::map<std::string, std::string> situation;
@@ -99,6 +96,21 @@ TEST(CliAis, TheGibraltarScenarioPlansAmongTheTrafficItNames) {
   EXPECT_EQ(situation.size(), 5u);
   EXPECT_EQ(situation["ESTRECHO EXPRESS (242000400)"], "crossing_give_way");
   EXPECT_EQ(situation["MED CARRIER (224000300)"], "overtaking");
+  // `dqsd ais` with this scenario takes its time: too: the ferry's report, the file's latest, is
+  // 2 s old at 08:00:00 (it would be 0 s old at the latest report's time).
+  const CliRun listed =
+      run_dqsd("ais " + std::string(DQSD_MAPS) + "/ais/gibraltar-traffic.nmea --scenario " +
+                   std::string(DQSD_MAPS) + "/gibraltar-strait.yaml --json",
+               false);
+  ASSERT_EQ(listed.code, 0) << listed.out;
+  bool ferry = false;
+  const auto vessels = nlohmann::json::parse(listed.out)["vessels"];
+  for (const auto& v : vessels) {
+    if (v["mmsi"] != 242000400) continue;
+    ferry = true;
+    EXPECT_DOUBLE_EQ(v["age_s"].get<double>(), 2.0);
+  }
+  EXPECT_TRUE(ferry);
   // route.rtz's schedule departs at the scenario's time:.
   std::ifstream rtz(out + "/route.rtz");
   const std::string text((std::istreambuf_iterator<char>(rtz)), std::istreambuf_iterator<char>());
