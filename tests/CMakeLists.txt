@@ -11,7 +11,7 @@ endfunction()
 dqsd_test(domain_tests domain/qsd_test.cpp domain/classic_domains_test.cpp domain/wang_qsd_test.cpp)
 dqsd_test(ship_tests ship/nomoto_test.cpp ship/steering_gear_test.cpp ship/derivatives_test.cpp ship/propulsion_test.cpp)
 dqsd_test(motion_tests motion/turning_test.cpp motion/zigzag_test.cpp motion/mmg_model_test.cpp motion/surge_test.cpp
-          motion/track_keeping_test.cpp)
+          motion/track_keeping_test.cpp motion/lane_pair_test.cpp)
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
 dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp

@@ -6,16 +6,24 @@
 namespace dqsd::motion {
 namespace {
 
+// The state's and the rate's fields go in LanePairs: (x, y), (u, v), (r, δ) and ψ alone
+// (lane_pair.hpp: the same bits as field by field, fewer instructions).
 ShipState advanced(const ShipState& s, const StateRate& k, double h) {
   ShipState o = s;
   o.t_s += h;
-  o.x_W_m += h * k.x_W_mps;
-  o.y_W_m += h * k.y_W_mps;
+  const LanePair<double> xy =
+      LanePair<double>(s.x_W_m, s.y_W_m) + h * LanePair<double>(k.x_W_mps, k.y_W_mps);
+  const LanePair<double> uv =
+      LanePair<double>(s.u_mps, s.v_mps) + h * LanePair<double>(k.u_mps2, k.v_mps2);
+  const LanePair<double> rd =
+      LanePair<double>(s.r_radps, s.delta_rad) + h * LanePair<double>(k.r_radps2, k.delta_radps);
+  o.x_W_m = first(xy);
+  o.y_W_m = second(xy);
   o.psi_rad += h * k.psi_radps;
-  o.u_mps += h * k.u_mps2;
-  o.v_mps += h * k.v_mps2;
-  o.r_radps += h * k.r_radps2;
-  o.delta_rad += h * k.delta_radps;
+  o.u_mps = first(uv);
+  o.v_mps = second(uv);
+  o.r_radps = first(rd);
+  o.delta_rad = second(rd);
   return o;
 }
 
@@ -26,13 +34,18 @@ struct CosSin {
   double c, s;
   CosSin rotated(double a) const {
     if (std::abs(a) > 0.05) return {std::cos(std::atan2(s, c) + a), std::sin(std::atan2(s, c) + a)};
-    // Horner form; reciprocals as constants (a division costs ~10x a multiplication).
-    constexpr double i2 = 1.0 / 2, i12 = 1.0 / 12, i30 = 1.0 / 30, i56 = 1.0 / 56;
-    constexpr double i6 = 1.0 / 6, i20 = 1.0 / 20, i42 = 1.0 / 42, i72 = 1.0 / 72;
+    // Horner form, the two series as one LanePair (cos a first, sin a / a second); reciprocals
+    // as constants (a division costs ~10x a multiplication).
+    const LanePair<double> i2_6(1.0 / 2, 1.0 / 6), i12_20(1.0 / 12, 1.0 / 20);
+    const LanePair<double> i30_42(1.0 / 30, 1.0 / 42), i56_72(1.0 / 56, 1.0 / 72), one(1.0, 1.0);
     const double a2 = a * a;
-    const double ca = 1.0 - a2 * i2 * (1.0 - a2 * i12 * (1.0 - a2 * i30 * (1.0 - a2 * i56)));
-    const double sa = a * (1.0 - a2 * i6 * (1.0 - a2 * i20 * (1.0 - a2 * i42 * (1.0 - a2 * i72))));
-    return {c * ca - s * sa, s * ca + c * sa};
+    const LanePair<double> series =
+        LanePair<double>(1.0, a) *
+        (one - a2 * i2_6 * (one - a2 * i12_20 * (one - a2 * i30_42 * (one - a2 * i56_72))));
+    // (c cos a - s sin a, s cos a + c sin a)
+    const LanePair<double> out =
+        LanePair<double>(c, s) * first(series) + LanePair<double>(-s, c) * second(series);
+    return {first(out), second(out)};
   }
 };
 
@@ -47,15 +60,23 @@ ShipState rk4_step_of(const SwayYawModel& model, const ShipState& s, double delt
   const StateRate k3 = model.rate_of<M>(advanced(s, k2, 0.5 * dt_s), delta_order_rad, cs3.c, cs3.s);
   const CosSin cs4 = cs0.rotated(dt_s * k3.psi_radps);
   const StateRate k4 = model.rate_of<M>(advanced(s, k3, dt_s), delta_order_rad, cs4.c, cs4.s);
-  StateRate k;
+  // (k1 + 2 (k2 + k3) + k4) / 6, field by field.
   constexpr double i6 = 1.0 / 6.0;
-  k.x_W_mps = (k1.x_W_mps + 2.0 * (k2.x_W_mps + k3.x_W_mps) + k4.x_W_mps) * i6;
-  k.y_W_mps = (k1.y_W_mps + 2.0 * (k2.y_W_mps + k3.y_W_mps) + k4.y_W_mps) * i6;
+  const auto weighted = [&](double StateRate::*a, double StateRate::*b) {
+    const LanePair<double> p1(k1.*a, k1.*b), p2(k2.*a, k2.*b), p3(k3.*a, k3.*b), p4(k4.*a, k4.*b);
+    return (p1 + 2.0 * (p2 + p3) + p4) * i6;
+  };
+  const LanePair<double> xy = weighted(&StateRate::x_W_mps, &StateRate::y_W_mps);
+  const LanePair<double> uv = weighted(&StateRate::u_mps2, &StateRate::v_mps2);
+  const LanePair<double> rd = weighted(&StateRate::r_radps2, &StateRate::delta_radps);
+  StateRate k;
+  k.x_W_mps = first(xy);
+  k.y_W_mps = second(xy);
   k.psi_radps = (k1.psi_radps + 2.0 * (k2.psi_radps + k3.psi_radps) + k4.psi_radps) * i6;
-  k.u_mps2 = (k1.u_mps2 + 2.0 * (k2.u_mps2 + k3.u_mps2) + k4.u_mps2) * i6;
-  k.v_mps2 = (k1.v_mps2 + 2.0 * (k2.v_mps2 + k3.v_mps2) + k4.v_mps2) * i6;
-  k.r_radps2 = (k1.r_radps2 + 2.0 * (k2.r_radps2 + k3.r_radps2) + k4.r_radps2) * i6;
-  k.delta_radps = (k1.delta_radps + 2.0 * (k2.delta_radps + k3.delta_radps) + k4.delta_radps) * i6;
+  k.u_mps2 = first(uv);
+  k.v_mps2 = second(uv);
+  k.r_radps2 = first(rd);
+  k.delta_radps = second(rd);
   ShipState out = advanced(s, k, dt_s);
   // Eq. (13) bounds |δ|; RK4's weighted stages may overshoot the clamp by rounding.
   const double max = model.gear().max_rad;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dqsd/motion/lane_pair.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/ship/ship.hpp"
 #include "dqsd/ship/steering_gear.hpp"
@@ -55,9 +56,9 @@ class SwayYawModel {
                : rate_of<SurgeMode::held>(s, delta_order_rad, cos_psi, sin_psi);
   }
   /// The same for a known surge mode (the propagator's inner loop is compiled once for each).
-  /// GCC 12 inlines the held model's and calls the free model's out of line (the definition's
-  /// always_inline is not honoured without the attribute on this declaration too; with it, the
-  /// RK4 step measured slower for both modes: 57/77/117 ns against 45/60/115 ns).
+  /// Forced inline (the definition's attribute): with sway and yaw as LanePairs the RK4 step
+  /// measured 46 / 59 / 98 ns (held linear / held nonlinear / free) against 50 / 66 / 117 ns with
+  /// scalars, on the 2-core CI machine in one run (benchmarks/motion).
   template <SurgeMode M>
   StateRate rate_of(const ShipState& s, double delta_order_rad, double cos_psi,
                     double sin_psi) const;
@@ -100,16 +101,22 @@ class SwayYawModel {
   ship::Derivatives d_;
   double inv_speed_, inv_length_, length_over_speed_,
       inv_time_constant_;  // divisions kept off the hot path
-  // M⁻¹ times the force scales of the held model: v̇ = a11 Y' + a12 N', ṙ = a21 Y' + a22 N'.
-  double a11_, a12_, a21_, a22_;
-  // The free model: M⁻¹, hull-only linear terms, rudder, propeller and surge constants.
-  double mi11_, mi12_, mi21_, mi22_;
-  double Yv_h_, Yr_h_, Nv_h_, Nr_h_;
-  double centrifugal_y_, centrifugal_n_, surge_mass_inv_, surge_vr_, surge_rr_;
+  // Sway and yaw go as LanePairs (first the sway force Y or v̇, second the yaw moment N or ṙ).
+  // The Kijima coefficients and, for the held model, the linear ones with the mass terms.
+  LanePair<double> nl_bb_, nl_rr_, nl_bbr_, nl_brr_, held_v_, held_r_, held_delta_;
+  // M⁻¹'s columns times the force scales of the held model: (v̇, ṙ) = a1 Y' + a2 N'.
+  LanePair<double> a1_, a2_;
+  // The free model: M⁻¹'s columns, hull-only linear terms, 1/L and 1/L², centrifugal terms,
+  // the rudder (its force and its damping share), propeller and surge constants.
+  LanePair<double> mi1_, mi2_, hull_v_, hull_r_, inv_length_pair_, centrifugal_, rudder_vr_;
+  LanePair<double> share_v_, share_r_;
+  // K_T and the slipstream's S(u) as quadratics in u: (K_T, S) = (c2 u + c1) u + c0.
+  LanePair<double> kt_slip_u2_, kt_slip_u1_, kt_slip_u0_;
+  double surge_mass_inv_, surge_vr_, surge_rr_;
   ship::SurgeDerivatives x_;
   double n_rps_ = 0.0, wake_keep_, kappa_, thrust_scale_;
-  double kt0_, kt_u1_, kt_u2_, slip_u0_, slip_u1_, slip_u2_, q2_u0_, q2_u1_, q2_u2_, q2_us_;
-  double rudder_drag_, rudder_v_, rudder_r_, rudder_u_;
+  double q2_u0_, q2_u1_, q2_u2_, q2_us_;
+  double rudder_drag_, rudder_u_;
   bool rudder_share_ = false;
 };
 
@@ -120,17 +127,16 @@ template <class T>
   using std::abs;
   const T vp = v_mps * inv_speed_;            // v'
   const T rp = r_radps * length_over_speed_;  // r'
-  T Y = d_.Yv * vp + (d_.Yr - d_.m - d_.mx) * rp + d_.Ydelta * delta_rad;
-  T N = d_.Nv * vp + (d_.Nr - d_.xG * d_.m) * rp + d_.Ndelta * delta_rad;
+  // (Y', N') = (Y_v, N_v) v' + (Y_r - m - m_x, N_r - x_G m) r' + (Y_δ, N_δ) δ
+  LanePair<T> F = held_v_ * vp + held_r_ * rp + held_delta_ * delta_rad;
   if (terms_ == YawTerms::with_nonlinear) {
-    const ship::NonlinearDerivatives& n = d_.nonlinear;
     const T b = -1.0 * vp;  // drift angle β = -v' (Kijima's form)
     const T bb = b * abs(b), rr = rp * abs(rp);
-    Y = Y + n.Y_bb * bb + n.Y_rr * rr + (n.Y_bbr * b + n.Y_brr * rp) * b * rp;
-    N = N + n.N_bb * bb + n.N_rr * rr + (n.N_bbr * b + n.N_brr * rp) * b * rp;
+    F = F + nl_bb_ * bb + nl_rr_ * rr + (nl_bbr_ * b + nl_brr_ * rp) * b * rp;
   }
-  *v_mps2 = a11_ * Y + a12_ * N;
-  *r_radps2 = a21_ * Y + a22_ * N;
+  const LanePair<T> a = a1_ * first(F) + a2_ * second(F);
+  *v_mps2 = first(a);
+  *r_radps2 = second(a);
 }
 
 // Forced inline: the propagator's inner loop (benchmarks/motion); left to itself, GCC 12 calls
@@ -140,8 +146,10 @@ template <SurgeMode M>
                                                               double delta_order_rad, double c,
                                                               double sn) const {
   StateRate out;
-  out.x_W_mps = s.u_mps * c - s.v_mps * sn;
-  out.y_W_mps = s.u_mps * sn + s.v_mps * c;
+  const LanePair<double> xy =
+      LanePair<double>(c, sn) * s.u_mps + LanePair<double>(-sn, c) * s.v_mps;
+  out.x_W_mps = first(xy);   // u cos ψ - v sin ψ
+  out.y_W_mps = second(xy);  // u sin ψ + v cos ψ
   out.psi_radps = s.r_radps;
   if constexpr (M == SurgeMode::free) {
     free_rates(s.u_mps, s.v_mps, s.r_radps, s.delta_rad, &out.u_mps2, &out.v_mps2, &out.r_radps2);
@@ -157,42 +165,40 @@ template <SurgeMode M>
 
 // The forces of the header multiplied out (v' U = v, r' U = r L, β = -v'), so that U enters only
 // where it must: U in the linear hull terms, 1/U in Kijima's cubic ones, 1/U² in X'_vvvv. U = √U²
-// and 1/U² are independent (the square root and the division overlap in the pipeline).
+// and 1/U² are independent (the square root and the division overlap in the pipeline), and the
+// two square roots, U and the slipstream's, are one vector instruction (lane_pair.hpp).
 template <class T>
 [[gnu::always_inline]] inline void SwayYawModel::free_rates(const T& u, const T& v, const T& r,
                                                             const T& delta, T* u_mps2, T* v_mps2,
                                                             T* r_radps2) const {
   using std::abs;
   using std::sqrt;
-  const double L = length_, inv_L = inv_length_, inv_L2 = inv_length_ * inv_length_;
+  const double L = length_, inv_L = inv_length_;
   const T U2 = u * u + v * v + 1e-12;  // never 0 (a ship at rest), 1e-16 of U² at sea
-  const T U = sqrt(U2), inv_U2 = 1.0 / U2;
-  const T Lr = L * r;
-  T Yh = U * (Yv_h_ * v + Yr_h_ * Lr),
-    Nh = U * (Nv_h_ * v + Nr_h_ * Lr);  // U² × (linear in v', r')
-  if (terms_ == YawTerms::with_nonlinear) {
-    const ship::NonlinearDerivatives& n = d_.nonlinear;
-    const T vv = v * abs(v), rr = Lr * abs(Lr),
-            cross = (-1.0 * v) * Lr * (U * inv_U2);  // U² β r' / U
-    Yh = Yh - n.Y_bb * vv + n.Y_rr * rr + (n.Y_brr * Lr - n.Y_bbr * v) * cross;
-    Nh = Nh - n.N_bb * vv + n.N_rr * rr + (n.N_brr * Lr - n.N_bbr * v) * cross;
-  }
   // Propeller at n (YY2015 eq. 20-21) and the rudder inflow (eq. 31-32, actuator-disc form). With
   // u_a = u (1 - w_P) and J = u_a / (n D_P), K_T and the slipstream's u_a² + 8 K_T n² D_P² / π are
   // quadratics in u; (u_R / u_R0)² = η (ε(1-κ) u_a + κ √slipstream)² + (1-η) ε² u_a² multiplied
   // out is a quadratic in u plus a term in u √slipstream (coefficients in the constructor), so the
   // square root is the only step between u and the rudder force.
-  const T kt = (kt_u2_ * u + kt_u1_) * u + kt0_;
-  const T slip = sqrt((slip_u2_ * u + slip_u1_) * u + slip_u0_);
+  const LanePair<T> kt_slip = (kt_slip_u2_ * u + kt_slip_u1_) * u + kt_slip_u0_;
+  const T& kt = first(kt_slip);
+  const LanePair<T> roots = sqrt(LanePair<T>{U2, second(kt_slip)});  // (U, √slipstream)
+  const T U = first(roots), slip = second(roots), inv_U2 = 1.0 / U2;
+  const T Lr = L * r;
+  LanePair<T> F = U * (hull_v_ * v + hull_r_ * Lr);  // U² × (linear in v', r'), for Y and N
+  if (terms_ == YawTerms::with_nonlinear) {
+    const T vv = v * abs(v), rr = Lr * abs(Lr),
+            cross = (-1.0 * v) * Lr * (U * inv_U2);  // U² β r' / U
+    F = F - nl_bb_ * vv + nl_rr_ * rr + (nl_brr_ * Lr - nl_bbr_ * v) * cross;
+  }
   const T q2 = ((q2_u2_ * u + q2_u1_) * u + q2_u0_) + (q2_us_ * u) * slip;  // (u_R / u_R0)²
   const T ur = u * r;
   // Eq. (8) solved: M⁻¹ (hull and centrifugal forces) plus M⁻¹ (Y_R, N_R), whose rudder part is
-  // (M⁻¹ (Y'_δ, N'_δ) U0²) δ q2 (the products taken in the constructor).
-  const T FY = Yh * inv_L - centrifugal_y_ * ur;
-  const T FN = Nh * inv_L2 - centrifugal_n_ * ur;
+  // (M⁻¹ (Y'_δ, N'_δ) U0²) δ q2 (the products taken in the constructor). F / (L, L²) gives the
+  // forces per unit mass scale of M.
+  const LanePair<T> FYN = F * inv_length_pair_ - centrifugal_ * ur;
   const T dq2 = delta * q2;
-  *v_mps2 = (mi11_ * FY + mi12_ * FN) + rudder_v_ * dq2;
-  *r_radps2 = (mi21_ * FY + mi22_ * FN) + rudder_r_ * dq2;
+  LanePair<T> acc = (mi1_ * first(FYN) + mi2_ * second(FYN)) + rudder_vr_ * dq2;
   // Surge (YY2015 eq. 4 and 9): hull, propeller thrust, rudder drag (F_N = -Y_R / (1 + a_H)),
   // centrifugal; sin δ by its Taylor series to δ⁵ (error < 1e-5 up to 40°).
   const T v2 = v * v;
@@ -206,12 +212,12 @@ template <class T>
     // The rudder's damping share (the flow straightening of its inflow angle): in Y_R and N_R, and
     // in F_N, so in the rudder drag as well.
     const T lin = speed_ * sqrt(q2);  // U0 q: the rudder's damping goes with u_R U (v' U = v)
-    const T YRl = lin * (d_.rudder.Yv * v + d_.rudder.Yr * Lr) * inv_L;
-    const T NRl = lin * (d_.rudder.Nv * v + d_.rudder.Nr * Lr) * inv_L2;
-    *v_mps2 = *v_mps2 + (mi11_ * YRl + mi12_ * NRl);
-    *r_radps2 = *r_radps2 + (mi21_ * YRl + mi22_ * NRl);
-    *u_mps2 = *u_mps2 + (surge_mass_inv_ * rudder_drag_) * (YRl * sin_delta);
+    const LanePair<T> R = lin * (share_v_ * v + share_r_ * Lr) * inv_length_pair_;
+    acc = acc + (mi1_ * first(R) + mi2_ * second(R));
+    *u_mps2 = *u_mps2 + (surge_mass_inv_ * rudder_drag_) * (first(R) * sin_delta);
   }
+  *v_mps2 = first(acc);
+  *r_radps2 = second(acc);
 }
 
 }  // namespace dqsd::motion
