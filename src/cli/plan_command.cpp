@@ -178,7 +178,7 @@ int run(const PlanOptions& o) {
   j["rudder_reversals_before"] = sm.rudder_reversals_before;
   j["rudder_reversals_after"] = sm.rudder_reversals_after;
   j["smoothing_knots"] = sm.knots;
-  j["smoothing_solver_status"] = sm.solver_status;
+  j["smoothing_solver_status"] = smooth::to_string(sm.solver_status);
   if (written && !o.no_track) {
     nlohmann::ordered_json tr;
     for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {

@@ -108,40 +108,40 @@ class Adapter : public Ipopt::TNLP {
   const IpoptSettings& settings_;
 };
 
-const char* to_text(Ipopt::ApplicationReturnStatus s) {
+SolverStatus status_of(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded:
-      return "solve_succeeded";
+      return SolverStatus::solve_succeeded;
     case Ipopt::Solved_To_Acceptable_Level:
-      return "solved_to_acceptable_level";
+      return SolverStatus::solved_to_acceptable_level;
     case Ipopt::Infeasible_Problem_Detected:
-      return "infeasible_problem_detected";
+      return SolverStatus::infeasible_problem_detected;
     case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "search_direction_becomes_too_small";
+      return SolverStatus::search_direction_becomes_too_small;
     case Ipopt::Diverging_Iterates:
-      return "diverging_iterates";
+      return SolverStatus::diverging_iterates;
     case Ipopt::User_Requested_Stop:
-      return "stopped_at_deadline";
+      return SolverStatus::stopped_at_deadline;
     case Ipopt::Feasible_Point_Found:
-      return "feasible_point_found";
+      return SolverStatus::feasible_point_found;
     case Ipopt::Maximum_Iterations_Exceeded:
-      return "maximum_iterations_exceeded";
+      return SolverStatus::maximum_iterations_exceeded;
     case Ipopt::Restoration_Failed:
-      return "restoration_failed";
+      return SolverStatus::restoration_failed;
     case Ipopt::Error_In_Step_Computation:
-      return "error_in_step_computation";
+      return SolverStatus::error_in_step_computation;
     case Ipopt::Maximum_CpuTime_Exceeded:
-      return "maximum_cputime_exceeded";
+      return SolverStatus::maximum_cputime_exceeded;
     case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "not_enough_degrees_of_freedom";
+      return SolverStatus::not_enough_degrees_of_freedom;
     case Ipopt::Invalid_Problem_Definition:
-      return "invalid_problem_definition";
+      return SolverStatus::invalid_problem_definition;
     case Ipopt::Invalid_Option:
-      return "invalid_option";
+      return SolverStatus::invalid_option;
     case Ipopt::Invalid_Number_Detected:
-      return "invalid_number_detected";
+      return SolverStatus::invalid_number_detected;
     default:
-      return "internal_error";
+      return SolverStatus::internal_error;
   }
 }
 
@@ -173,12 +173,12 @@ IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
   IpoptOutcome out;
   if (app->Initialize("") !=
       Ipopt::Solve_Succeeded) {  // "": never read an ipopt.opt from the working directory
-    out.status = "initialisation_failed";
+    out.status = SolverStatus::initialisation_failed;
     return out;
   }
   const Ipopt::ApplicationReturnStatus st =
       app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(adapter)));
-  out.status = to_text(st);
+  out.status = status_of(st);
   out.converged = st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
   out.iterations = adapter->iterations_;
   out.objective = adapter->objective_;

@@ -3,9 +3,9 @@
 // solve_nlp holds a process-wide mutex for the duration of each solve: smoothers in several
 // threads work, but their Ipopt solves run one at a time (DESIGN.md §8).
 #include <chrono>
-#include <string>
 #include <vector>
 
+#include "dqsd/smooth/smoother.hpp"
 #include "nlp_evaluator.hpp"
 
 namespace dqsd::smooth {
@@ -18,7 +18,7 @@ struct IpoptSettings {
 
 struct IpoptOutcome {
   bool converged = false;  ///< Solve_Succeeded or Solved_To_Acceptable_Level
-  std::string status;      ///< Ipopt's ApplicationReturnStatus, as text
+  SolverStatus status = SolverStatus::not_run;
   int iterations = 0;
   double objective = 0.0;
   std::vector<double> x;  ///< the last iterate (empty if Ipopt never evaluated one)

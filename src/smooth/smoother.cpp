@@ -32,6 +32,48 @@ const char* to_string(SmoothStatus s) {
   return "unknown";
 }
 
+const char* to_string(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::not_run:
+      return "not_run";
+    case SolverStatus::solve_succeeded:
+      return "solve_succeeded";
+    case SolverStatus::solved_to_acceptable_level:
+      return "solved_to_acceptable_level";
+    case SolverStatus::infeasible_problem_detected:
+      return "infeasible_problem_detected";
+    case SolverStatus::search_direction_becomes_too_small:
+      return "search_direction_becomes_too_small";
+    case SolverStatus::diverging_iterates:
+      return "diverging_iterates";
+    case SolverStatus::stopped_at_deadline:
+      return "stopped_at_deadline";
+    case SolverStatus::feasible_point_found:
+      return "feasible_point_found";
+    case SolverStatus::maximum_iterations_exceeded:
+      return "maximum_iterations_exceeded";
+    case SolverStatus::restoration_failed:
+      return "restoration_failed";
+    case SolverStatus::error_in_step_computation:
+      return "error_in_step_computation";
+    case SolverStatus::maximum_cputime_exceeded:
+      return "maximum_cputime_exceeded";
+    case SolverStatus::not_enough_degrees_of_freedom:
+      return "not_enough_degrees_of_freedom";
+    case SolverStatus::invalid_problem_definition:
+      return "invalid_problem_definition";
+    case SolverStatus::invalid_option:
+      return "invalid_option";
+    case SolverStatus::invalid_number_detected:
+      return "invalid_number_detected";
+    case SolverStatus::initialisation_failed:
+      return "initialisation_failed";
+    case SolverStatus::internal_error:
+      return "internal_error";
+  }
+  return "unknown";
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -473,11 +515,11 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
         ++k;
       }
     }
-    const std::string round_text = "round " + std::to_string(round + 1) + ": Ipopt " + out.status +
-                                   " after " + std::to_string(out.iterations) + " iterations, " +
-                                   std::to_string(P.intervals) + " knots";
-    if (!out.converged && out.status != "stopped_at_deadline" &&
-        out.status != "maximum_iterations_exceeded") {
+    const std::string round_text =
+        "round " + std::to_string(round + 1) + ": Ipopt " + to_string(out.status) + " after " +
+        std::to_string(out.iterations) + " iterations, " + std::to_string(P.intervals) + " knots";
+    if (!out.converged && out.status != SolverStatus::stopped_at_deadline &&
+        out.status != SolverStatus::maximum_iterations_exceeded) {
       r.diagnostics.push_back(round_text);
       failure = SmoothStatus::solver_failed;
       st.trust_m *= 0.5;

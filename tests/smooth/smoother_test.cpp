@@ -58,7 +58,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
     EXPECT_EQ(r.cost_after, r.cost_before);
     return;
   }
-  ASSERT_EQ(r.status, SmoothStatus::smoothed) << r.solver_status;
+  ASSERT_EQ(r.status, SmoothStatus::smoothed) << to_string(r.solver_status);
   EXPECT_LE(r.cost_after, r.cost_before);
   EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals,
             plan::route_quality(planned.trajectory, L).course_reversals);
@@ -107,7 +107,17 @@ TEST(Smoother, FailureReturnsThePlannersRoute) {
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());
   const SmoothResult r = smooth(world::World(planner.scenario()), planned.trajectory);
-  EXPECT_NE(r.status, SmoothStatus::smoothed);
+  EXPECT_EQ(r.status, SmoothStatus::check_failed);
+  // Ipopt itself ended well: the round failed on the re-check, and the diagnostics say both.
+  EXPECT_TRUE(r.solver_status == SolverStatus::solve_succeeded ||
+              r.solver_status == SolverStatus::solved_to_acceptable_level)
+      << to_string(r.solver_status);
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].find(std::string("Ipopt ") + to_string(r.solver_status)),
+            std::string::npos)
+      << r.diagnostics[0];
+  EXPECT_NE(r.diagnostics[0].find("re-check failed (deviates"), std::string::npos)
+      << r.diagnostics[0];
   ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
   for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
     EXPECT_EQ(r.trajectory[i].state.x_W_m, planned.trajectory[i].state.x_W_m);
@@ -157,7 +167,7 @@ TEST(Smoother, StraightensARudderControlRoute) {
   const world::World w(planner.scenario());
   const SmoothResult r = smooth(w, planned.trajectory);
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
-  ASSERT_EQ(r.status, SmoothStatus::smoothed) << r.solver_status;
+  ASSERT_EQ(r.status, SmoothStatus::smoothed) << to_string(r.solver_status);
   EXPECT_LT(r.cost_after, r.cost_before);
   const double L = sc.own.ship.particulars.length_m;
   EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals,
@@ -194,6 +204,8 @@ TEST(Smoother, DisabledOrEmptyIsSkipped) {
   sc.smoothing.enabled = false;
   const world::World w(sc);
   EXPECT_EQ(smooth(w, {}).status, SmoothStatus::skipped);
+  EXPECT_EQ(smooth(w, {}).solver_status, SolverStatus::not_run);
+  EXPECT_STREQ(to_string(SolverStatus::not_run), "not_run");
   sc.smoothing.enabled = true;
   const world::World w2(sc);
   EXPECT_EQ(smooth(w2, {}).status, SmoothStatus::skipped);

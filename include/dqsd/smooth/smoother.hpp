@@ -20,6 +20,31 @@ enum class SmoothStatus {
 };
 const char* to_string(SmoothStatus s);
 
+/// How the last Ipopt solve ended: Ipopt's ApplicationReturnStatus, with its user stop named for
+/// what it is here (the deadline), and the two cases before Ipopt runs.
+enum class SolverStatus {
+  not_run,  ///< no solve (smoothing skipped, or the deadline fell before the first round)
+  solve_succeeded,
+  solved_to_acceptable_level,
+  infeasible_problem_detected,
+  search_direction_becomes_too_small,
+  diverging_iterates,
+  stopped_at_deadline,  ///< Ipopt's User_Requested_Stop: the deadline callback stopped it
+  feasible_point_found,
+  maximum_iterations_exceeded,
+  restoration_failed,
+  error_in_step_computation,
+  maximum_cputime_exceeded,
+  not_enough_degrees_of_freedom,
+  invalid_problem_definition,
+  invalid_option,
+  invalid_number_detected,
+  initialisation_failed,  ///< Ipopt's Initialize failed (options)
+  internal_error,
+};
+/// The status in snake case, as in the JSON summary ("solve_succeeded", ...).
+const char* to_string(SolverStatus s);
+
 struct SmoothResult {
   SmoothStatus status = SmoothStatus::skipped;
   double time_s = 0.0;
@@ -28,13 +53,13 @@ struct SmoothResult {
   double max_resim_deviation_m = 0.0;  ///< re-simulated track vs the NLP's knots (accepted round)
   int rudder_reversals_before = 0;
   int rudder_reversals_after = 0;
-  int knots = 0;                      ///< shooting intervals of the last round
-  int rounds = 0;                     ///< linearise-solve-check rounds run
-  int solver_iterations = 0;          ///< Ipopt iterations, all rounds
-  std::string solver_status;          ///< Ipopt's status in the last round
-  double min_clearance_m = 0.0;       ///< of the returned trajectory
-  double max_intrusion_degree = 0.0;  ///< of the returned trajectory
-  plan::Trajectory trajectory;        ///< smoothed if status == smoothed, else the input route
+  int knots = 0;                                       ///< shooting intervals of the last round
+  int rounds = 0;                                      ///< linearise-solve-check rounds run
+  int solver_iterations = 0;                           ///< Ipopt iterations, all rounds
+  SolverStatus solver_status = SolverStatus::not_run;  ///< Ipopt's status in the last round
+  double min_clearance_m = 0.0;                        ///< of the returned trajectory
+  double max_intrusion_degree = 0.0;                   ///< of the returned trajectory
+  plan::Trajectory trajectory;  ///< smoothed if status == smoothed, else the input route
   std::vector<std::string> diagnostics;
 };
 
