@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/baselines.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/smooth/final_route.hpp"
 
@@ -74,8 +76,8 @@ bool strip(std::string* name, const std::string& suffix) {
 }
 
 bool is_baseline(const std::string& p) {
-  const auto b = plan::baseline_names();
-  return std::find(b.begin(), b.end(), p) != b.end();
+  const plan::PlannerInfo* info = plan::find_planner(p);
+  return info != nullptr && info->kind == plan::PlannerKind::baseline;
 }
 
 /// Tracking metrics of a route on both models.
@@ -102,12 +104,12 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   r.seed = sc.planner.seed;
   const auto t0 = Clock::now();
   if (is_baseline(planner)) {
-    const plan::BaselineResult b = planner == "grid-astar"
+    const plan::BaselineResult b = plan::find_planner(planner)->id == plan::PlannerId::grid_astar
                                        ? plan::plan_grid_astar(sc)
                                        : plan::plan_dubins_rrtstar(sc, c.time_s);
     const plan::PlanResult& p = b.plan;
     r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    r.status = plan::to_string(p.status);
+    r.status = p.status;
     r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
     const bool have = !p.trajectory.empty();
     r.cost = have ? p.cost : kNaN;
@@ -146,7 +148,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   // then smoothing's own time.
   const smooth::FinalRoute fr = smooth::plan_final_route(sc, smooth::deadline_for(sc, c.time_s));
   const plan::PlanResult& p = fr.plan;
-  r.status = plan::to_string(p.status);
+  r.status = p.status;
   r.first_solution_s = p.first_solution_time_s.value_or(kNaN);
   const plan::Trajectory& route = fr.route();
   const double cost = fr.cost(), clearance = fr.min_clearance_m(),
@@ -225,15 +227,15 @@ std::string csv(const std::vector<RunRecord>& records) {
   o << "\n";
   for (const RunRecord& r : records) {
     o << r.index << "," << r.scenario << "," << r.planner << "," << r.run << "," << r.seed << ","
-      << r.status << "," << num(r.time_s) << "," << num(r.first_solution_s) << "," << num(r.cost)
-      << "," << num(r.duration_s) << "," << num(r.length_m) << "," << num(r.min_clearance_m) << ","
-      << num(r.max_intrusion_degree) << "," << r.smoothing_status << "," << num(r.smoothing_time_s)
-      << "," << num(r.smoothing_gain) << "," << num(r.cross_track_max_m) << ","
-      << num(r.cross_track_rms_m) << "," << num(r.cross_track_mmg_max_m) << ","
-      << r.rudder_reversals << "," << num(r.length_ratio) << "," << r.course_reversals << ","
-      << r.self_intersections << "," << r.legs << "," << num(r.straight_fraction) << ","
-      << num(r.total_turn_deg) << "," << r.colregs_judged << "," << r.colregs_violations << ","
-      << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
+      << plan::to_string(r.status) << "," << num(r.time_s) << "," << num(r.first_solution_s) << ","
+      << num(r.cost) << "," << num(r.duration_s) << "," << num(r.length_m) << ","
+      << num(r.min_clearance_m) << "," << num(r.max_intrusion_degree) << "," << r.smoothing_status
+      << "," << num(r.smoothing_time_s) << "," << num(r.smoothing_gain) << ","
+      << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << ","
+      << num(r.cross_track_mmg_max_m) << "," << r.rudder_reversals << "," << num(r.length_ratio)
+      << "," << r.course_reversals << "," << r.self_intersections << "," << r.legs << ","
+      << num(r.straight_fraction) << "," << num(r.total_turn_deg) << "," << r.colregs_judged << ","
+      << r.colregs_violations << "," << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
   }
   return o.str();
 }
@@ -263,16 +265,18 @@ std::vector<RunRecord> run_benchmark(
     throw std::invalid_argument("--shard " + std::to_string(c.shard_index) + "/" +
                                 std::to_string(c.shard_count) + ": expected I/N with 1 <= I <= N");
   }
-  const auto names = plan::Planner::planner_names();
   for (const auto& p : c.planners) {
     std::string base = p;
     strip(&base, "-norules");
     strip(&base, "-rudder");
-    if (std::find(names.begin(), names.end(), base) == names.end() && !is_baseline(p)) {
+    const plan::PlannerInfo* info = plan::find_planner(base);
+    const bool dqsd = info != nullptr && info->kind == plan::PlannerKind::dqsd;
+    if (!dqsd && !is_baseline(p)) {
       throw std::invalid_argument(
-          "--planners: '" + p +
-          "' is not a planner (sst, rrt, kpiece, est, pdst, each also as NAME-rudder, NAME-norules "
-          "or NAME-rudder-norules; rrtstar-dubins, grid-astar)");
+          "--planners: '" + p + "' is not a planner (" +
+          plan::planner_list(plan::PlannerKind::dqsd) +
+          ", each also as NAME-rudder, NAME-norules or NAME-rudder-norules; " +
+          plan::planner_list(plan::PlannerKind::baseline) + ")");
     }
   }
   std::vector<world::Scenario> scenarios;
@@ -359,7 +363,13 @@ std::vector<RunRecord> read_runs(const std::string& dir) {
       r.planner = f[2];
       r.run = std::stoi(f[3]);
       r.seed = static_cast<unsigned>(std::stoul(f[4]));
-      r.status = f[5];
+      const std::optional<plan::PlanStatus> status = plan::plan_status_from_string(f[5]);
+      if (!status) {
+        throw io::InputError(path, line_no, "status", f[5],
+                             "not a plan status (exact, approximate, no_solution, unreachable, "
+                             "failed_check)");
+      }
+      r.status = *status;
       r.time_s = d(6);
       r.first_solution_s = d(7);
       r.cost = d(8);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "dqsd/bench/bench.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 
 namespace dqsd::bench {
 namespace {
@@ -39,7 +40,7 @@ std::string cell(const std::vector<const RunRecord*>& runs, double RunRecord::*f
                  bool exact_only, double scale = 1.0) {
   std::vector<double> v;
   for (const RunRecord* r : runs) {
-    if (exact_only && r->status != "exact") continue;
+    if (exact_only && r->status != plan::PlanStatus::exact) continue;
     const double x = r->*field;
     if (!std::isnan(x)) v.push_back(x * scale);
   }
@@ -63,11 +64,31 @@ const char* const kStatusEnum =
     "status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|Approximate "
     "solution|"
     "Exact solution|Crash|Abort|Infeasible";
-int status_code(const std::string& s) {
-  if (s == "exact") return 6;
-  if (s == "approximate") return 5;
-  if (s == "failed_check") return 9;
-  return 4;  // no_solution within the budget: Timeout
+int status_code(plan::PlanStatus s) {
+  switch (s) {
+    case plan::PlanStatus::exact:
+      return 6;
+    case plan::PlanStatus::approximate:
+      return 5;
+    case plan::PlanStatus::failed_check:
+      return 9;
+    case plan::PlanStatus::no_solution:
+    case plan::PlanStatus::unreachable:
+      break;
+  }
+  return 4;  // no route within the budget: Timeout
+}
+
+/// The planner's name in an OMPL benchmark log: the registry's, with a variant's suffix.
+std::string log_name(const std::string& p) {
+  for (const plan::PlannerInfo& info : plan::planner_registry()) {
+    const std::string name = info.name;
+    if (p.compare(0, name.size(), name) == 0 &&
+        (p.size() == name.size() || p[name.size()] == '-')) {
+      return info.log_name + p.substr(name.size());
+    }
+  }
+  return p;
 }
 
 std::string value(double v) {
@@ -98,7 +119,7 @@ std::string cpu_info() {
 std::string compliance_cell(const std::vector<const RunRecord*>& runs) {
   int judged = 0, violations = 0;
   for (const RunRecord* r : runs) {
-    if (r->status != "exact") continue;
+    if (r->status != plan::PlanStatus::exact) continue;
     judged += r->colregs_judged;
     violations += r->colregs_violations;
   }
@@ -112,7 +133,7 @@ std::string compliance_cell(const std::vector<const RunRecord*>& runs) {
 std::string dcpa_share_cell(const std::vector<const RunRecord*>& runs, double least_m) {
   int n = 0, ok = 0;
   for (const RunRecord* r : runs) {
-    if (r->status != "exact" || std::isnan(r->least_dcpa_m)) continue;
+    if (r->status != plan::PlanStatus::exact || std::isnan(r->least_dcpa_m)) continue;
     ++n;
     ok += r->least_dcpa_m >= least_m ? 1 : 0;
   }
@@ -125,7 +146,7 @@ std::string dcpa_share_cell(const std::vector<const RunRecord*>& runs, double le
 std::string reasons_cell(const std::vector<const RunRecord*>& runs) {
   std::map<std::string, int> count;
   for (const RunRecord* r : runs) {
-    if (r->status != "exact" || r->colregs_reasons == "-") continue;
+    if (r->status != plan::PlanStatus::exact || r->colregs_reasons == "-") continue;
     std::stringstream ss(r->colregs_reasons);
     std::string item;
     while (std::getline(ss, item, ';')) ++count[item.substr(item.rfind(':') + 1)];
@@ -174,8 +195,10 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
     for (const auto& p : c.planners) {
       const auto runs = select(records, s, p);
       if (runs.empty()) continue;
-      const auto ok = static_cast<std::size_t>(std::count_if(
-          runs.begin(), runs.end(), [](const RunRecord* r) { return r->status == "exact"; }));
+      const auto ok =
+          static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](const RunRecord* r) {
+            return r->status == plan::PlanStatus::exact;
+          }));
       o << "| " << p << " | " << ok << "/" << runs.size() << " | "
         << cell(runs, &RunRecord::first_solution_s, true) << " | "
         << cell(runs, &RunRecord::time_s, false) << " | " << cell(runs, &RunRecord::cost, true)
@@ -206,8 +229,9 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
       if (r.planner == p) runs.push_back(&r);
     }
     if (runs.empty()) continue;
-    const auto ok = std::count_if(runs.begin(), runs.end(),
-                                  [](const RunRecord* r) { return r->status == "exact"; });
+    const auto ok = std::count_if(runs.begin(), runs.end(), [](const RunRecord* r) {
+      return r->status == plan::PlanStatus::exact;
+    });
     const std::string reasons = reasons_cell(runs);
     o << "| " << p << " | " << ok << "/" << runs.size() << " | " << compliance_cell(runs) << " | "
       << dcpa_share_cell(runs, 926.0) << " | " << (reasons.empty() ? "none" : reasons) << " |\n";
@@ -253,10 +277,7 @@ std::string ompl_log(const BenchConfig& c, const std::string& scenario,
   o << planners.size() << " planners\n";
   for (const auto& p : planners) {
     const auto runs = select(records, scenario, p);
-    o << (p == "grid-astar"       ? "dqsd_grid_astar"
-          : p == "rrtstar-dubins" ? "geometric_RRTstar_Dubins"
-                                  : "control_" + p)
-      << "\n"
+    o << log_name(p) << "\n"
       << "0 common properties\n"
       << "17 properties for each run\n"
       << "seed INTEGER\n"
@@ -278,8 +299,9 @@ std::string ompl_log(const BenchConfig& c, const std::string& scenario,
       << "rudder reversals INTEGER\n"
       << runs.size() << " runs\n";
     for (const RunRecord* r : runs) {
-      o << r->seed << "; " << status_code(r->status) << "; " << (r->status == "exact" ? 1 : 0)
-        << "; " << (r->status == "approximate" ? 1 : 0) << "; " << value(r->time_s) << "; "
+      o << r->seed << "; " << status_code(r->status) << "; "
+        << (r->status == plan::PlanStatus::exact ? 1 : 0) << "; "
+        << (r->status == plan::PlanStatus::approximate ? 1 : 0) << "; " << value(r->time_s) << "; "
         << value(r->first_solution_s) << "; " << value(r->cost) << "; " << value(r->duration_s)
         << "; " << value(r->length_m) << "; " << value(r->min_clearance_m) << "; "
         << value(r->max_intrusion_degree) << "; " << value(r->smoothing_time_s) << "; "

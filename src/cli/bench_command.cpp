@@ -9,15 +9,22 @@
 #include "commands.hpp"
 #include "dqsd/bench/bench.hpp"
 #include "dqsd/io/route_writer.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 
 namespace dqsd::cli {
 namespace {
 
+/// Every planner of the registry, in its order: the default of --planners.
+std::vector<std::string> all_planners() {
+  std::vector<std::string> out;
+  for (const plan::PlannerInfo& p : plan::planner_registry()) out.emplace_back(p.name);
+  return out;
+}
+
 struct BenchOptions {
   std::vector<std::string> scenarios;
   bool all = false;
-  std::vector<std::string> planners = {
-      "sst", "rrt", "kpiece", "est", "pdst", "rrtstar-dubins", "grid-astar"};
+  std::vector<std::string> planners = all_planners();
   int runs = 10;
   double time_s = 5.0;
   long long iterations = 0;
@@ -85,7 +92,7 @@ int run(const BenchOptions& o) {
     std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
               << std::string(static_cast<std::size_t>(kWidth - filled), '.') << "] " << done << "/"
               << total << "  " << r.planner << " on " << r.scenario << ", seed " << r.seed << ": "
-              << r.status << "        " << std::flush;
+              << plan::to_string(r.status) << "        " << std::flush;
   };
   const auto records = bench::run_benchmark(c, progress);
   if (tty) std::cerr << "\n";

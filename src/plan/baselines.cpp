@@ -16,6 +16,7 @@
 #include <queue>
 
 #include "dqsd/motion/turning.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/units.hpp"
@@ -196,7 +197,7 @@ double safety_of(const world::Scenario& sc, const BaselineOptions& o) {
 }  // namespace
 
 std::vector<std::string> baseline_names() {
-  return {"rrtstar-dubins", "grid-astar"};
+  return planner_names(PlannerKind::baseline);
 }
 
 BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,

@@ -23,6 +23,7 @@
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/option_ranges.hpp"
@@ -46,8 +47,16 @@ const char* to_string(PlanStatus s) {
   return "unknown";
 }
 
+std::optional<PlanStatus> plan_status_from_string(std::string_view text) {
+  for (const PlanStatus s : {PlanStatus::exact, PlanStatus::approximate, PlanStatus::no_solution,
+                             PlanStatus::unreachable, PlanStatus::failed_check}) {
+    if (text == to_string(s)) return s;
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> Planner::planner_names() {
-  return {"sst", "rrt", "kpiece", "est", "pdst"};
+  return plan::planner_names(PlannerKind::dqsd);
 }
 
 namespace {
@@ -97,17 +106,19 @@ struct Planner::Impl {
   world::Scenario scenario;
   std::unique_ptr<world::World> world;
   unsigned seed = 1;
+  PlannerId id = PlannerId::rrt;              // of scenario.planner.name, from the registry
   std::vector<ControlSegment> last_controls;  // of the last reported route
   double last_start_t = 0.0;
 
   /// statics: a world whose chart geometry and own model to share, or none to build them.
   Impl(world::Scenario s, const world::World* statics) : scenario(std::move(s)) {
     world::require_valid(scenario);  // an in-memory scenario is refused as its file would be
-    const auto& names = planner_names();
-    if (std::find(names.begin(), names.end(), scenario.planner.name) == names.end()) {
+    const PlannerInfo* info = find_planner(scenario.planner.name);
+    if (info == nullptr || info->kind != PlannerKind::dqsd) {
       throw std::invalid_argument(scenario.source + ": planner.name = '" + scenario.planner.name +
-                                  "' is not one of sst, rrt, kpiece, est, pdst");
+                                  "' is not one of " + planner_list(PlannerKind::dqsd));
     }
+    id = info->id;
     configure_ompl_once();
     seed = scenario.planner.seed == 0 ? 1 : scenario.planner.seed;
     world = statics ? std::make_unique<world::World>(scenario, *statics) : make_world(scenario);
@@ -604,23 +615,31 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, *world));
 
-  const std::string& name = sc.planner.name;
   const auto make_planner = [&]() -> ob::PlannerPtr {
-    if (name == "sst") {
-      auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds->next());
-      sst->setSelectionRadius(2.0 * part.length_m);
-      sst->setPruningRadius(0.5 * part.length_m);
-      sst->setGoalBias(0.1);
-      return sst;
+    switch (id) {
+      case PlannerId::sst: {
+        auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds->next());
+        sst->setSelectionRadius(2.0 * part.length_m);
+        sst->setPruningRadius(0.5 * part.length_m);
+        sst->setGoalBias(0.1);
+        return sst;
+      }
+      case PlannerId::rrt: {
+        auto rrt = std::make_shared<Seeded<oc::RRT>>(si, seeds->next());
+        rrt->setGoalBias(0.1);
+        return rrt;
+      }
+      case PlannerId::kpiece:
+        return std::make_shared<Seeded<oc::KPIECE1>>(si, seeds->next());
+      case PlannerId::est:
+        return std::make_shared<Seeded<oc::EST>>(si, seeds->next());
+      case PlannerId::pdst:
+        return std::make_shared<Seeded<oc::PDST>>(si, seeds->next());
+      case PlannerId::rrtstar_dubins:
+      case PlannerId::grid_astar:
+        break;  // baselines: refused by the constructor
     }
-    if (name == "rrt") {
-      auto rrt = std::make_shared<Seeded<oc::RRT>>(si, seeds->next());
-      rrt->setGoalBias(0.1);
-      return rrt;
-    }
-    if (name == "kpiece") return std::make_shared<Seeded<oc::KPIECE1>>(si, seeds->next());
-    if (name == "est") return std::make_shared<Seeded<oc::EST>>(si, seeds->next());
-    return std::make_shared<Seeded<oc::PDST>>(si, seeds->next());
+    throw std::logic_error("plan::Planner: '" + sc.planner.name + "' is not a DQSD planner");
   };
 
   // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the

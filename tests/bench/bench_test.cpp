@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "dqsd/io/input_error.hpp"
 #include "run_command.hpp"
 #include "test_tier.hpp"
 
@@ -112,7 +113,7 @@ void summary_agrees_with_the_csv(const fs::path& dir_) {
       for (const auto& r : records) {
         if (r.scenario != scenario || r.planner != planner) continue;
         ++n;
-        if (r.status == "exact") {
+        if (r.status == dqsd::plan::PlanStatus::exact) {
           ++ok;
           costs.push_back(r.cost);
         }
@@ -209,6 +210,32 @@ TEST(Bench, TinyBenchmarkEndToEnd) {
     SCOPED_TRACE("the shards");
     two_shards_merged_equal_the_single_run(dir);
   }
+  {
+    SCOPED_TRACE("a run file with an unknown status");
+    const fs::path bad = fresh("bad-status");
+    fs::create_directories(bad);
+    std::ifstream in(dir / "runs.csv");
+    std::string header, row;
+    std::getline(in, header);
+    std::getline(in, row);
+    std::vector<std::string> f;
+    std::stringstream cells(row);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GT(f.size(), 5u);
+    f[5] = "done";  // the status column
+    std::string edited;
+    for (const auto& c : f) edited += (edited.empty() ? "" : ",") + c;
+    std::ofstream(bad / "runs.csv") << header << "\n" << edited << "\n";
+    try {
+      dqsd::bench::read_runs(bad.string());
+      ADD_FAILURE() << "the unknown status was read";
+    } catch (const dqsd::io::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("runs.csv"), std::string::npos) << what;
+      EXPECT_NE(what.find("status"), std::string::npos) << what;
+      EXPECT_NE(what.find("done"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(Bench, BadOptionsExitWith2) {
@@ -220,11 +247,15 @@ TEST(Bench, BadOptionsExitWith2) {
                fresh("bad2").string())
                 .code,
             2);
-  EXPECT_EQ(
+  const Result warp =
       sh(std::string(DQSD_BINARY) +
-         " bench --scenarios open-sea-head-on --planners sst,warp --out " + fresh("bad3").string())
-          .code,
-      2);
+         " bench --scenarios open-sea-head-on --planners sst,warp --out " + fresh("bad3").string());
+  EXPECT_EQ(warp.code, 2);
+  EXPECT_NE(warp.out.find("'warp' is not a planner (sst, rrt, kpiece, est, pdst, each also as "
+                          "NAME-rudder, NAME-norules or NAME-rudder-norules; rrtstar-dubins, "
+                          "grid-astar)"),
+            std::string::npos)
+      << warp.out;
   EXPECT_EQ(sh(std::string(DQSD_BINARY) + " bench --scenarios open-sea-head-on --shard 3/2 --out " +
                fresh("bad4").string())
                 .code,

@@ -6,10 +6,12 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/objective.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "route_checks.hpp"
@@ -142,6 +144,34 @@ TEST(Planner, UnknownPlannerNameIsRejected) {
   world::Scenario sc = load("open-sea-head-on.yaml", 10);
   sc.planner.name = "astar";
   EXPECT_THROW(Planner{sc}, std::invalid_argument);
+}
+
+// The registry: one entry per name and id, lists by kind in table order, and the Planner takes
+// exactly the DQSD ones (a baseline's name is refused with the list of those it takes).
+TEST(PlannerRegistry, OneEntryPerNameAndTheKindsTheirLists) {
+  std::set<std::string> names;
+  std::set<PlannerId> ids;
+  for (const PlannerInfo& p : planner_registry()) {
+    EXPECT_TRUE(names.insert(p.name).second) << p.name;
+    EXPECT_TRUE(ids.insert(p.id).second) << p.name;
+    ASSERT_EQ(find_planner(p.name), &p);
+    EXPECT_EQ(p.uses_objective, p.id == PlannerId::sst) << p.name;
+  }
+  EXPECT_EQ(find_planner("astar"), nullptr);
+  EXPECT_EQ(planner_list(PlannerKind::dqsd), "sst, rrt, kpiece, est, pdst");
+  EXPECT_EQ(planner_list(PlannerKind::baseline), "rrtstar-dubins, grid-astar");
+  EXPECT_EQ(Planner::planner_names(), planner_names(PlannerKind::dqsd));
+  world::Scenario sc = load("open-sea-head-on.yaml", 10);
+  sc.planner.name = "grid-astar";
+  try {
+    Planner planner(sc);
+    ADD_FAILURE() << "a baseline's name was taken by the Planner";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.name = 'grid-astar' is not one of sst, rrt, "
+                                         "kpiece, est, pdst"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Planner, EveryNamedPlannerRuns) {

@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "dqsd/plan/planner.hpp"
+
 namespace dqsd::bench {
 
 struct BenchConfig {
   std::vector<std::string> scenarios;  ///< scenario files
-  std::vector<std::string> planners;   ///< Planner::planner_names() (NAME-rudder: open-loop rudder
-                                       ///< control) and plan::baseline_names()
+  std::vector<std::string> planners;   ///< names of plan::planner_registry() (a DQSD planner also
+                                       ///< as NAME-rudder, NAME-norules, NAME-rudder-norules)
   int runs = 10;                       ///< seeds seed_base .. seed_base + runs - 1
   double time_s = 5.0;                 ///< per run, when iterations == 0
   int iterations = 0;                  ///< > 0: an iteration budget per run instead (deterministic)
@@ -29,7 +31,7 @@ struct RunRecord {
   std::string planner;
   int run = 0;
   unsigned seed = 0;
-  std::string status;   ///< plan::PlanStatus as text
+  plan::PlanStatus status = plan::PlanStatus::no_solution;
   double time_s = 0.0;  ///< planning (and smoothing) wall-clock time
   double first_solution_s = 0.0;
   double cost = 0.0;  ///< the DQSD objective of the final route (dense re-check)

@@ -22,6 +22,8 @@ enum class PlanStatus {
   failed_check,  ///< the planner's path failed the dense re-check (never reported as a route)
 };
 const char* to_string(PlanStatus s);
+/// The status whose to_string is `text`, if any (for reading the benchmark's run files back).
+std::optional<PlanStatus> plan_status_from_string(std::string_view text);
 
 /// What was planned and how it measures up. Costs use the scenario's weights (PlannerOptions).
 struct PlanResult {
