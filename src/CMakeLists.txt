@@ -12,7 +12,7 @@ function(dqsd_layer name)
 endfunction()
 
 dqsd_layer(domain
-  SOURCES domain/qsd.cpp domain/polygon.cpp domain/classic_domains.cpp domain/wang_qsd.cpp
+  SOURCES domain/qsd.cpp domain/qsd_polygon.cpp domain/polygon.cpp domain/classic_domains.cpp domain/wang_qsd.cpp
   PUBLIC_DEPS Eigen3::Eigen)
 dqsd_layer(ship
   SOURCES ship/particulars.cpp ship/derivatives.cpp ship/nomoto.cpp ship/steering_gear.cpp ship/presets.cpp ship/propulsion.cpp
@@ -29,7 +29,7 @@ find_package(GEOS 3.10 REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 dqsd_layer(world
   SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
-          world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/world.cpp world/scenario.cpp
+          world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/target_domain.cpp world/world.cpp world/scenario.cpp
           world/option_ranges.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})

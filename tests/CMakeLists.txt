@@ -24,7 +24,7 @@ target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json dqsd_world)
 add_dependencies(cli_tests dqsd)
 target_compile_definitions(cli_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(world_tests world/geo_test.cpp world/polygon_ops_test.cpp world/collision_world_test.cpp
-          world/world_test.cpp)
+          world/world_test.cpp world/target_domain_test.cpp)
 target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(colregs_tests colregs/colregs_test.cpp)
 dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp plan/guide_test.cpp

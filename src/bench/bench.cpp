@@ -93,7 +93,6 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
                   const BenchConfig& c) {
   world::Scenario sc = base;
   sc.planner.seed = c.seed_base + static_cast<unsigned>(run);
-  sc.planner.seed_given = true;
   sc.planner.iterations = c.iterations;
   sc.planner.time_s = c.time_s;
   sc.planner.stop_at_first_solution = false;

@@ -52,6 +52,19 @@ bool contains(const Polygon& polygon, const Eigen::Vector2d& p) {
   return inside;
 }
 
+Eigen::Vector2d point_to_body(const Eigen::Vector2d& q_W, const Eigen::Vector2d& p_W,
+                              double psi_rad) {
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
+  const Eigen::Vector2d d = q_W - p_W;
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+Eigen::Vector2d point_to_world(const Eigen::Vector2d& q_B, const Eigen::Vector2d& p_W,
+                               double psi_rad) {
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
+  return p_W + Eigen::Vector2d(c * q_B.x() - s * q_B.y(), s * q_B.x() + c * q_B.y());
+}
+
 Polygon to_world(const Polygon& polygon_B, const Eigen::Vector2d& p_W, double psi_rad) {
   const double c = std::cos(psi_rad), s = std::sin(psi_rad);
   Polygon out;

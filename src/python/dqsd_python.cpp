@@ -139,12 +139,7 @@ void bind_scenario(py::module_& m) {
                                     "The scenario's `planner:` section (SI units)")
       .def_readwrite("name", &world::PlannerOptions::name)
       .def_readwrite("time_s", &world::PlannerOptions::time_s)
-      .def_property(
-          "seed", [](const world::PlannerOptions& o) { return o.seed; },
-          [](world::PlannerOptions& o, unsigned s) {
-            o.seed = s;
-            o.seed_given = true;
-          })
+      .def_readwrite("seed", &world::PlannerOptions::seed)
       .def_readwrite("iterations", &world::PlannerOptions::iterations)
       .def_readwrite("w_time", &world::PlannerOptions::w_time)
       .def_readwrite("w_domain", &world::PlannerOptions::w_domain)

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "dqsd/colregs/evaluation.hpp"
+#include "dqsd/domain/qsd_polygon.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/units.hpp"
@@ -147,55 +148,14 @@ Reference resample(const plan::Trajectory& route, int N) {
   return ref;
 }
 
-Eigen::Vector2d to_body(const Eigen::Vector2d& origin_W, double psi, const Eigen::Vector2d& q_W) {
-  const Eigen::Vector2d d = q_W - origin_W;
-  const double c = std::cos(psi), s = std::sin(psi);
-  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
-}
-Eigen::Vector2d to_world_point(const Eigen::Vector2d& origin_W, double psi,
-                               const Eigen::Vector2d& q_B) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  return origin_W + Eigen::Vector2d(c * q_B.x() - s * q_B.y(), s * q_B.x() + c * q_B.y());
-}
-
-/// Closest points of two disjoint convex polygons (vertex-edge pairs both ways); distance 0 if
-/// they overlap.
-struct Closest {
-  Eigen::Vector2d on_a, on_b;
-  double distance_m = 0.0;
-};
-Closest closest_points(const domain::Polygon& a, const domain::Polygon& b) {
-  Closest best{a.front(), b.front(), std::numeric_limits<double>::infinity()};
-  const auto scan = [&best](const domain::Polygon& p, const domain::Polygon& q, bool p_is_a) {
-    for (const auto& v : p) {
-      for (std::size_t i = 0, n = q.size(); i < n; ++i) {
-        const Eigen::Vector2d e0 = q[i], e = q[(i + 1) % n] - e0;
-        const double t = std::clamp((v - e0).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
-        const Eigen::Vector2d w = e0 + t * e;
-        const double d = (v - w).norm();
-        if (d < best.distance_m) best = p_is_a ? Closest{v, w, d} : Closest{w, v, d};
-      }
-    }
-  };
-  scan(a, b, true);
-  scan(b, a, false);
-  if (world::rings_overlap(a, b)) best.distance_m = 0.0;
-  return best;
-}
-
-Eigen::Vector2d centroid(const domain::Polygon& p) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& q : p) c += q;
-  return c / static_cast<double>(p.size());
-}
-
 /// The half-plane keeping the hull (at the reference) away from an obstacle polygon.
 HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
-  const Closest c = closest_points(hull_W, obstacle_W);
+  const world::ClosestPoints c = world::closest_points(hull_W, obstacle_W);
   HalfPlane hp;
-  Eigen::Vector2d n = c.distance_m > 1e-6
-                          ? Eigen::Vector2d(c.on_a - c.on_b)
-                          : Eigen::Vector2d(centroid(hull_W) - centroid(obstacle_W));
+  Eigen::Vector2d n =
+      c.distance_m > 1e-6
+          ? Eigen::Vector2d(c.on_a - c.on_b)
+          : Eigen::Vector2d(world::vertex_centroid(hull_W) - world::vertex_centroid(obstacle_W));
   hp.n_W = n.normalized();
   hp.b_m = -std::numeric_limits<double>::infinity();
   for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
@@ -258,13 +218,6 @@ constexpr double kMinTrustOverL = 0.1;
 /// h may change by this fraction either way: knot k's time moves by at most this times k h.
 constexpr double kTimeShift = 0.3;
 
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b) {
-  const Eigen::Vector2d e = b - a;
-  const double t = std::clamp((p - a).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
-  return (p - (a + t * e)).norm();
-}
-
 struct Settings {
   double trust_m = 0.0, margin_m = 0.0, substep_s = 3.0;
 };
@@ -320,7 +273,7 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       const Eigen::Vector2d box(reach + own_half, reach + own_half);
       for (std::size_t piece : coll.pieces_near(p - box, p + box)) {
         const domain::Polygon& poly = coll.piece(piece);
-        if (closest_points(hull, poly).distance_m > reach) continue;
+        if (world::closest_points(hull, poly).distance_m > reach) continue;
         sp.planes.push_back(separate(hull, poly, t));
       }
       const RudderFit own_fit =
@@ -333,8 +286,9 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
         const world::TargetPose tp = tg.at(t);
         const Eigen::Vector2d v_T = 0.5 * (tg.at(t + 1.0).p_W - tg.at(t - 1.0).p_W);
         const domain::Polygon th = world.target_hull_W(ti, tp);
-        const double gap = distance_to_segment(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) -
-                           own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
+        const double gap =
+            world::point_segment_distance(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) -
+            own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
         if (gap <= reach) {
           HalfPlane hp = separate(hull, th, t);
           hp.b_rate_mps = hp.n_W.dot(v_T);
@@ -355,15 +309,17 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
                                   const domain::Polygon& poly_W, const Eigen::Vector2d& frame_p,
                                   double frame_psi) {
           domain::Polygon poly_B;
-          for (const auto& c : poly_W) poly_B.push_back(to_body(frame_p, frame_psi, c));
+          for (const auto& c : poly_W)
+            poly_B.push_back(domain::point_to_body(c, frame_p, frame_psi));
           Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-          const double f = world::min_f_over_polygon(q, poly_B, &arg);
+          const double f = domain::min_f_over_polygon(q, poly_B, &arg);
           DomainTerm d = domain_term(kind, q);
           if (kind == TermKind::target_in_own) set_rudder_radii(&d, own_fit);
           if (std::isfinite(f)) {
-            const Eigen::Vector2d arg_W = to_world_point(frame_p, frame_psi, arg);
-            d.point = kind == TermKind::own_in_target ? to_body(p, psi, arg_W)
-                                                      : to_body(tp.p_W, tp.psi_rad, arg_W);
+            const Eigen::Vector2d arg_W = domain::point_to_world(arg, frame_p, frame_psi);
+            d.point = kind == TermKind::own_in_target
+                          ? domain::point_to_body(arg_W, p, psi)
+                          : domain::point_to_body(arg_W, tp.p_W, tp.psi_rad);
           }
           d.target_p_W = tp.p_W;
           d.target_v_W = v_T;
@@ -385,13 +341,13 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
       for (std::size_t piece :
            coll.pieces_near(p - Eigen::Vector2d(far, far), p + Eigen::Vector2d(far, far))) {
         domain::Polygon poly_B;
-        for (const auto& c : coll.piece(piece)) poly_B.push_back(to_body(p, psi, c));
+        for (const auto& c : coll.piece(piece)) poly_B.push_back(domain::point_to_body(c, p, psi));
         Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-        const double g = std::pow(world::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
+        const double g = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
         if (!(g < kTermGauge)) continue;
         auto it = nearest.find(coll.area_of_piece(piece));
         if (it == nearest.end() || g < it->second.first)
-          nearest[coll.area_of_piece(piece)] = {g, to_world_point(p, psi, arg)};
+          nearest[coll.area_of_piece(piece)] = {g, domain::point_to_world(arg, p, psi)};
       }
       for (const auto& [area, gp] : nearest) {
         DomainTerm d = domain_term(TermKind::area_in_own, own);

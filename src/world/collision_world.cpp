@@ -127,18 +127,21 @@ CollisionWorld::CollisionWorld(const Map& map, const domain::Polygon& hull_B)
 
 CollisionWorld::~CollisionWorld() = default;
 
-int CollisionWorld::hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const {
+std::optional<std::size_t> CollisionWorld::hull_contact(const Eigen::Vector2d& p_W,
+                                                        double psi_rad) const {
   return hull_contact(*impl_->own_probe, p_W, psi_rad);
 }
 
-int CollisionWorld::hull_contact(Probe& probe, const Eigen::Vector2d& p_W, double psi_rad) const {
+std::optional<std::size_t> CollisionWorld::hull_contact(Probe& probe, const Eigen::Vector2d& p_W,
+                                                        double psi_rad) const {
   fcl::CollisionObjectd& hull = *probe.impl_->hull;
   hull.setTransform(pose(p_W, psi_rad));
   hull.computeAABB();
   OverlapData data;
   data.first_only = true;
   impl_->manager.collide(&hull, &data, collect_overlaps);
-  return data.hits.empty() ? -1 : static_cast<int>(impl_->pieces[data.hits.front()].area);
+  if (data.hits.empty()) return std::nullopt;
+  return impl_->pieces[data.hits.front()].area;
 }
 
 double CollisionWorld::clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const {

@@ -11,14 +11,6 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                              const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 bool segments_intersect(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1,
                         const Eigen::Vector2d& b0, const Eigen::Vector2d& b1) {
   const double d1 = cross(a1 - a0, b0 - a0), d2 = cross(a1 - a0, b1 - a0);
@@ -121,6 +113,40 @@ double distance(const domain::Polygon& hull_W, const MapPolygon& area) {
   double best = edge_distance(hull_W, area.outer);
   for (const auto& hole : area.holes) best = std::min(best, edge_distance(hull_W, hole));
   return best;
+}
+
+
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+ClosestPoints closest_points(const domain::Polygon& a, const domain::Polygon& b) {
+  ClosestPoints best{a.front(), b.front(), std::numeric_limits<double>::infinity()};
+  const auto scan = [&best](const domain::Polygon& p, const domain::Polygon& q, bool p_is_a) {
+    for (const auto& v : p) {
+      for (std::size_t i = 0, n = q.size(); i < n; ++i) {
+        const Eigen::Vector2d e0 = q[i], e = q[(i + 1) % n] - e0;
+        const double t = std::clamp((v - e0).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
+        const Eigen::Vector2d w = e0 + t * e;
+        const double d = (v - w).norm();
+        if (d < best.distance_m) best = p_is_a ? ClosestPoints{v, w, d} : ClosestPoints{w, v, d};
+      }
+    }
+  };
+  scan(a, b, true);
+  scan(b, a, false);
+  if (rings_overlap(a, b)) best.distance_m = 0.0;
+  return best;
+}
+
+Eigen::Vector2d vertex_centroid(const domain::Polygon& p) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& q : p) c += q;
+  return c / static_cast<double>(p.size());
 }
 
 }  // namespace dqsd::world

@@ -48,10 +48,7 @@ const std::vector<NumberOption<PlannerOptions>>& planner_number_options() {
        [](O& o, double v) { o.time_s = v; }},
       {"seed", 0.0, 4294967295.0, false, true, 1.0, false,
        [](const O& o) { return static_cast<double>(o.seed); },
-       [](O& o, double v) {
-         o.seed = static_cast<unsigned>(v);
-         o.seed_given = true;
-       }},
+       [](O& o, double v) { o.seed = static_cast<unsigned>(v); }},
       {"iterations", 1.0, 1e9, false, true, 1.0, true,
        [](const O& o) { return static_cast<double>(o.iterations); },
        [](O& o, double v) { o.iterations = static_cast<int>(v); }},

@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "dqsd/domain/qsd_polygon.hpp"
 #include "dqsd/domain/wang_qsd.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -13,19 +14,11 @@
 namespace dqsd::world {
 namespace {
 
-constexpr double kKnot = units::kKnot_mps;
 // Automatic congestion (ConditionField): N targets within this radius give ω₄ = min(1, N / 10).
 constexpr double kCongestionRadius_m = 3.0 * 1852.0;
 constexpr double kCongestionSaturation = 10.0;
-// Lowest speed at which a domain is evaluated: eq. (5) and eq. (11) are singular at V = 0.
-constexpr double kMinDomainSpeed_mps = 1.0 * kKnot;
 
-Eigen::Vector2d to_body(const Eigen::Vector2d& p_W, double psi, const Eigen::Vector2d& q_W) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  const Eigen::Vector2d d = q_W - p_W;
-  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
-}
-
+using domain::intrusion_degree;
 using domain::to_world;
 
 domain::Polygon rectangle(double length, double beam) {
@@ -56,90 +49,6 @@ double ClearanceReport::sum_of_degrees() const {
   double s = 0.0;
   for (const auto& i : intrusions) s += i.degree;
   return s;
-}
-
-double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& poly_B,
-                          Eigen::Vector2d* argmin_B) {
-  if (domain::contains(poly_B, Eigen::Vector2d::Zero())) {
-    if (argmin_B) *argmin_B = Eigen::Vector2d::Zero();
-    return 0.0;
-  }
-  // The root of the derivative is bracketed to 1e-9 of the clipped edge (a micrometre on a
-  // kilometre edge); Illinois converges superlinearly, so the cap is rarely reached.
-  constexpr double kRootTolerance = 1e-9;
-  constexpr int kMaxRootIterations = 60;
-  const domain::Radii& R = qsd.radii();
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, n = poly_B.size(); i < n; ++i) {
-    const Eigen::Vector2d a = poly_B[i], d = poly_B[(i + 1) % n] - a;
-    // Clip the edge to the domain's bounding box [-R_aft, R_fore] x [-R_port, R_starb]
-    // (Liang-Barsky): outside it f > 1, so only the clipped part can intrude.
-    double t0 = 0.0, t1 = 1.0;
-    const auto clip = [&](double p, double q) {  // p t <= q
-      if (p == 0.0) return q >= 0.0;
-      const double r = q / p;
-      if (p < 0.0) {
-        if (r > t1) return false;
-        t0 = std::max(t0, r);
-      } else {
-        if (r < t0) return false;
-        t1 = std::min(t1, r);
-      }
-      return true;
-    };
-    if (!clip(-d.x(), a.x() + R.aft_m) || !clip(d.x(), R.fore_m - a.x()) ||
-        !clip(-d.y(), a.y() + R.port_m) || !clip(d.y(), R.starb_m - a.y())) {
-      continue;
-    }
-    // f_k is convex and C¹ along the edge (a convex gauge raised to k >= 1), so its minimum is
-    // at an end or where its derivative changes sign: regula falsi (Illinois) on the derivative.
-    const double k = qsd.k();
-    const auto slope = [&](double t) {
-      const Eigen::Vector2d p = a + t * d;
-      const double rx = p.x() >= 0.0 ? R.fore_m : -R.aft_m;  // signed radius: |x|/R = x/rx
-      const double ry = p.y() >= 0.0 ? R.starb_m : -R.port_m;
-      const double u = p.x() / rx, v = p.y() / ry;
-      return k * (std::pow(u, k - 1.0) * d.x() / rx + std::pow(v, k - 1.0) * d.y() / ry);
-    };
-    double lo = t0, hi = t1, s_lo = slope(t0), s_hi = slope(t1);
-    double t_min = s_lo >= 0.0 ? t0 : s_hi <= 0.0 ? t1 : 0.5 * (t0 + t1);
-    if (s_lo < 0.0 && s_hi > 0.0) {
-      int side = 0;
-      for (int it = 0; it < kMaxRootIterations && hi - lo > kRootTolerance * (t1 - t0); ++it) {
-        const double t = (lo * s_hi - hi * s_lo) / (s_hi - s_lo);
-        const double st = slope(t);
-        t_min = t;
-        if (st > 0.0) {
-          hi = t;
-          s_hi = st;
-          if (side == -1) s_lo *= 0.5;
-          side = -1;
-        } else if (st < 0.0) {
-          lo = t;
-          s_lo = st;
-          if (side == 1) s_hi *= 0.5;
-          side = 1;
-        } else {
-          break;
-        }
-      }
-    }
-    const double f = qsd.f(a + t_min * d);
-    if (f < best) {
-      best = f;
-      if (argmin_B) *argmin_B = a + t_min * d;
-    }
-  }
-  return best;
-}
-
-double intrusion_degree(const domain::Qsd& qsd, const Eigen::Vector2d& p_W, double psi_rad,
-                        const domain::Polygon& polygon_W) {
-  domain::Polygon poly_B;
-  poly_B.reserve(polygon_W.size());
-  for (const auto& q : polygon_W) poly_B.push_back(to_body(p_W, psi_rad, q));
-  const double f = min_f_over_polygon(qsd, poly_B);
-  return std::max(0.0, 1.0 - std::pow(f, 1.0 / qsd.k()));
 }
 
 World::World(Scenario scenario, double hull_margin_m)
@@ -190,28 +99,15 @@ World::World(Scenario scenario, const World& statics)
 }
 
 void World::build_traffic() {
-  std::map<std::string, std::shared_ptr<const DqsdModel>> by_ship;  // share a model per ship name
+  std::map<std::string, std::unique_ptr<const ShipSubmodel>> by_ship;  // one per ship name
   for (const TargetShip& t : scenario_.targets) {
-    if (!t.ship) {
-      target_models_.push_back(nullptr);
-      continue;
+    const ShipSubmodel* model = nullptr;
+    if (t.ship) {
+      auto& m = by_ship[t.ship->particulars.name];
+      if (!m) m = std::make_unique<const ShipSubmodel>(*t.ship);
+      model = m.get();
     }
-    auto& model = by_ship[t.ship->particulars.name];
-    if (!model) model = std::make_shared<DqsdModel>(ShipSubmodel(*t.ship));
-    target_models_.push_back(model);
-  }
-  // Targets keep their speed and navigator: Q before the zoom, k and the reach bound are fixed.
-  for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
-    const TargetShip& t = scenario_.targets[i];
-    const double speed = std::max(t.speed_mps, kMinDomainSpeed_mps);
-    // A target's rudder is unknown: δ₀ = 0, i.e. Δ of §5.5, its widest domain.
-    TargetDomainParts parts;
-    parts.Q = target_models_[i] ? target_models_[i]->ship_submodel().evaluate(speed, 0.0).Q
-                                : domain::wang_radii(t.length_m, speed / kKnot);  // eq. (4)-(5)
-    parts.k = human_.k(t.navigator);
-    parts.reach_bound_m = circumstance_.max_C() * std::max({parts.Q.fore_m, parts.Q.aft_m,
-                                                            parts.Q.starb_m, parts.Q.port_m});
-    target_parts_.push_back(parts);
+    target_domains_.emplace_back(t, model, human_, circumstance_.max_C());
   }
 }
 
@@ -251,13 +147,12 @@ DqsdParameters World::own_domain(const OwnPose& pose) const {
 domain::Qsd World::target_domain(std::size_t i, double t_s) const {
   const TargetPose pose = scenario_.targets[i].at(t_s);
   const double C = circumstance_.C(conditions_at(pose.p_W, t_s));
-  return domain::Qsd(target_parts_[i].Q.scaled(C), target_parts_[i].k);
+  return target_domains_[i].at_zoom(C);
 }
 
 bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
-  const int area = collision_->hull_contact(*probe_, pose.p_W, pose.psi_rad);
-  if (area >= 0) {
-    if (contact_id) *contact_id = scenario_.map.polygons[static_cast<std::size_t>(area)].id;
+  if (const auto area = collision_->hull_contact(*probe_, pose.p_W, pose.psi_rad)) {
+    if (contact_id) *contact_id = scenario_.map.polygons[*area].id;
     return false;
   }
   if (scenario_.targets.empty()) return true;
@@ -342,7 +237,7 @@ ClearanceReport World::intrusions(const OwnPose& pose) const {
       const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, target_hull_W(i, tp));
       if (d > 0.0) r.intrusions.push_back({IntrusionKind::target_in_own_domain, t.id, d});
     }
-    if (gap <= target_parts_[i].reach_bound_m + own_half) {
+    if (gap <= target_domains_[i].reach_bound_m() + own_half) {
       const domain::Qsd theirs = target_domain(i, pose.t_s);
       const double d = intrusion_degree(theirs, tp.p_W, tp.psi_rad, hull);
       if (d > 0.0) r.intrusions.push_back({IntrusionKind::own_in_target_domain, t.id, d});

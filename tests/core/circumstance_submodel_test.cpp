@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "expect_error.hpp"
+
 namespace dqsd {
 namespace {
 
@@ -53,7 +55,7 @@ TEST(CircumstanceSubmodel, TheRuleTableIsReplaceableData) {
   for (auto& rule : base.rules) rule.consequent = 1.1;
   EXPECT_NEAR(CircumstanceSubmodel(base).C({0.3, 0.9, 0.1, 0.5}), 1.1, 1e-12);
   base.rules[0].antecedent[2] = 5;  // a set that does not exist
-  EXPECT_THROW(CircumstanceSubmodel{base}, std::invalid_argument);
+  EXPECT_ERROR(CircumstanceSubmodel{base}, std::invalid_argument, "set 5 of input 2");
 }
 
 // max_C bounds the domains' reach (world/world.cpp): checked on a grid of Ω for the paper's
@@ -78,10 +80,10 @@ TEST(CircumstanceSubmodel, MaxCBoundsEveryCOfItsRuleTable) {
 
 TEST(CircumstanceSubmodel, RejectsInputsOutsideTheUnitInterval) {
   const CircumstanceSubmodel c;
-  EXPECT_THROW(c.C({1.2, 0, 0, 0}), std::invalid_argument);
-  EXPECT_THROW(c.C({1, -0.1, 0, 0}), std::invalid_argument);
-  EXPECT_THROW(c.C({1, 0, NAN, 0}), std::invalid_argument);
-  EXPECT_THROW(c.C({1, 0, 0, INFINITY}), std::invalid_argument);
+  EXPECT_ERROR(c.C({1.2, 0, 0, 0}), std::invalid_argument, "visibility = 1.2");
+  EXPECT_ERROR(c.C({1, -0.1, 0, 0}), std::invalid_argument, "wind = -0.1");
+  EXPECT_ERROR(c.C({1, 0, NAN, 0}), std::invalid_argument, "wave = nan");
+  EXPECT_ERROR(c.C({1, 0, 0, INFINITY}), std::invalid_argument, "congestion = inf");
 }
 
 }  // namespace

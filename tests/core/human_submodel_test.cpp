@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "expect_error.hpp"
+
 namespace dqsd {
 namespace {
 
@@ -55,10 +57,10 @@ TEST(HumanSubmodel, OnlyTheRatiosOfTheWeightsMatter) {
 
 TEST(HumanSubmodel, RejectsStatesOutsideMinusOneToZero) {
   const HumanSubmodel h;
-  EXPECT_THROW(h.k({0.5, 0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(h.k({0.0, -1.5, 0.0}), std::invalid_argument);
-  EXPECT_THROW(h.k({0.0, 0.0, NAN}), std::invalid_argument);
-  EXPECT_THROW(HumanSubmodel({0.0, 1.0, 1.0}), std::invalid_argument);
+  EXPECT_ERROR(h.k({0.5, 0.0, 0.0}), std::invalid_argument, "skill = 0.5", "[-1, 0]");
+  EXPECT_ERROR(h.k({0.0, -1.5, 0.0}), std::invalid_argument, "physical = -1.5");
+  EXPECT_ERROR(h.k({0.0, 0.0, NAN}), std::invalid_argument, "mental = nan");
+  EXPECT_ERROR(HumanSubmodel({0.0, 1.0, 1.0}), std::invalid_argument, "gamma", "got 0");
   try {
     h.k({0.0, 0.0, 0.7});
     FAIL();

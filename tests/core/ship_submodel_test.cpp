@@ -7,6 +7,7 @@
 
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd {
 namespace {
@@ -128,12 +129,12 @@ TEST(ShipSubmodel, RadiiDecreaseWithRudderAndDoNotDecreaseWithSpeed) {
 
 TEST(ShipSubmodel, RejectsBadInputs) {
   const ShipSubmodel sub(stable_ship());
-  EXPECT_THROW(sub.evaluate(-3.0, 0.1), std::invalid_argument);
-  EXPECT_THROW(sub.evaluate(NAN, 0.1), std::invalid_argument);
-  EXPECT_THROW(sub.evaluate(5.0, INFINITY), std::invalid_argument);
+  EXPECT_ERROR(sub.evaluate(-3.0, 0.1), std::invalid_argument, "speed", "got -3");
+  EXPECT_ERROR(sub.evaluate(NAN, 0.1), std::invalid_argument, "speed", "got nan");
+  EXPECT_ERROR(sub.evaluate(5.0, INFINITY), std::invalid_argument, "rudder order", "got inf");
   ShipSubmodelOptions o;
   o.alpha = 1.5;
-  EXPECT_THROW(ShipSubmodel(stable_ship(), o), std::invalid_argument);
+  EXPECT_ERROR(ShipSubmodel(stable_ship(), o), std::invalid_argument, "alpha", "got 1.5");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "dqsd/domain/qsd.hpp"
 #include "dqsd/domain/wang_qsd.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::domain {
 namespace {
@@ -54,7 +55,8 @@ TEST(Coldwell1983, HeadOnAndOvertakingEllipses) {
   EXPECT_TRUE(offset->contains({0.0, 4.9 * kL - 1.0}));
   EXPECT_FALSE(offset->contains({0.0, 4.9 * kL + 1.0}));
   EXPECT_FALSE(offset->contains({0.0, -2.9 * kL - 1.0}));
-  EXPECT_THROW(coldwell_1983_head_on(kL, 4.0 * kL), std::invalid_argument);  // ship outside
+  EXPECT_ERROR(coldwell_1983_head_on(kL, 4.0 * kL), std::invalid_argument, "inside its ellipse",
+               "800");  // ship outside
 }
 
 TEST(KijimaFurukawa, BlockingAreaIsTheQsdOfEq4WithK2) {

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "dqsd/domain/qsd_polygon.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::domain {
 namespace {
@@ -116,12 +118,13 @@ TEST(Qsd, InscribedPolygonAreaConvergesToTheGammaFunctionArea) {
 }
 
 TEST(Qsd, RejectsBadParameters) {
-  EXPECT_THROW(Qsd({-1.0, 1.0, 1.0, 1.0}, 2.0), std::invalid_argument);
-  EXPECT_THROW(Qsd({1.0, 0.0, 1.0, 1.0}, 2.0), std::invalid_argument);
-  EXPECT_THROW(Qsd({1.0, 1.0, NAN, 1.0}, 2.0), std::invalid_argument);
-  EXPECT_THROW(Qsd(kRadii, 0.9), std::invalid_argument);
-  EXPECT_THROW(Qsd(kRadii, INFINITY), std::invalid_argument);
-  EXPECT_THROW(Qsd(kRadii, 2.0).boundary_polygon(3), std::invalid_argument);
+  EXPECT_ERROR(Qsd({-1.0, 1.0, 1.0, 1.0}, 2.0), std::invalid_argument, "fore_m", "got -1");
+  EXPECT_ERROR(Qsd({1.0, 0.0, 1.0, 1.0}, 2.0), std::invalid_argument, "aft_m", "got 0");
+  EXPECT_ERROR(Qsd({1.0, 1.0, NAN, 1.0}, 2.0), std::invalid_argument, "starb_m", "nan");
+  EXPECT_ERROR(Qsd(kRadii, 0.9), std::invalid_argument, "shape index k", "got 0.9");
+  EXPECT_ERROR(Qsd(kRadii, INFINITY), std::invalid_argument, "shape index k", "got inf");
+  EXPECT_ERROR(Qsd(kRadii, 2.0).boundary_polygon(3), std::invalid_argument, "at least 4 vertices",
+               "got 3");
   try {
     Qsd({1.0, 1.0, 1.0, -5.0}, 2.0);
     FAIL();
@@ -141,6 +144,19 @@ TEST(Polygon, ShoelaceConvexityAndContainmentOnASquare) {
   EXPECT_FALSE(is_convex(dart));
   const Polygon hull = hull_rectangle(300.0, 50.0);
   EXPECT_DOUBLE_EQ(signed_area(hull), 15000.0);
+}
+
+// The gauge's least value over a triangle against dense sampling of its edges.
+TEST(QsdPolygon, MinFOverPolygonMatchesDenseSampling) {
+  const Qsd q({900, 500, 400, 300}, 1.6);
+  const Polygon tri{{600, 100}, {1000, 500}, {700, 600}};
+  double dense = INFINITY;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (int k = 0; k <= 100000; ++k) {
+      dense = std::min(dense, q.f(tri[i] + (k / 100000.0) * (tri[(i + 1) % 3] - tri[i])));
+    }
+  }
+  EXPECT_NEAR(min_f_over_polygon(q, tri), dense, 1e-8);
 }
 
 }  // namespace

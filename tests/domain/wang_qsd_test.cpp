@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "expect_error.hpp"
+
 namespace dqsd::domain {
 namespace {
 
@@ -31,8 +33,8 @@ TEST(WangQsd, RadiiOfEq4) {
   const Radii fast = wang_radii(L, 20.0);
   EXPECT_GT(fast.fore_m, r.fore_m);
   EXPECT_GT(fast.port_m, r.port_m);
-  EXPECT_THROW(wang_radii(L, 0.0), std::invalid_argument);
-  EXPECT_THROW(wang_radii(-1.0, 10.0), std::invalid_argument);
+  EXPECT_ERROR(wang_radii(L, 0.0), std::invalid_argument, "speed > 0 kn", "got 0");
+  EXPECT_ERROR(wang_radii(-1.0, 10.0), std::invalid_argument, "length > 0 m", "got -1");
 }
 
 }  // namespace

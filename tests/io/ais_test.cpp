@@ -14,6 +14,7 @@
 
 #include "ais_encoder.hpp"
 #include "dqsd/io/input_error.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -386,9 +387,9 @@ TEST(AisFiles, AFileWithNothingUsableIsRefusedNamingItAndTheCounts) {
     EXPECT_NE(what.find("no usable AIS position report"), std::string::npos) << what;
     EXPECT_NE(what.find("1 bad checksums"), std::string::npos) << what;
   }
-  EXPECT_THROW(
+  EXPECT_ERROR(
       read_ais_file((std::filesystem::temp_directory_path() / "no-such-file.nmea").string()),
-      InputError);
+      InputError, "no-such-file.nmea", "cannot open");
 }
 
 TEST(AisTime, Iso8601ToUnixSeconds) {

@@ -16,6 +16,7 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -225,7 +226,7 @@ TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
           "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"1\" "
           "eta=\"tomorrow\"/></calculated></schedule></schedules></route>",
       {"scheduleElement.eta", "tomorrow"});
-  EXPECT_THROW(read_route_rtz("/no/such/file.rtz"), InputError);
+  EXPECT_ERROR(read_route_rtz("/no/such/file.rtz"), InputError, "/no/such/file.rtz");
 }
 
 }  // namespace

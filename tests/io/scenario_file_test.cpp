@@ -13,6 +13,7 @@
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/option_ranges.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -226,7 +227,8 @@ TEST(Scenario, TextInMemoryReadsAsTheFileAndNamesItsSource) {
     EXPECT_NE(std::string(e.what()).find("<dict>"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("goal.radius_m"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_scenario_text("name: [unclosed", "<dict>", dir), InputError);
+  EXPECT_ERROR(read_scenario_text("name: [unclosed", "<dict>", dir), InputError, "<dict>:1",
+               "not valid YAML");
 }
 
 TEST(Scenario, OwnShipMmsiIsRead) {
@@ -365,29 +367,30 @@ TEST(FuzzRegression, GeoJsonNumberOverflowIsAnInputError) {
   std::ifstream in(DQSD_TEST_DATA "/fuzz/geojson-number-overflow.json");
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_THROW(parse_geojson_map(ss.str(), "f.geojson", world::LocalProjection({1.2, 103.8})),
-               InputError);
+  EXPECT_ERROR(parse_geojson_map(ss.str(), "f.geojson", world::LocalProjection({1.2, 103.8})),
+               InputError, "f.geojson", "number overflow");
 }
 
 TEST(FuzzRegression, UnexpectedJsonTypesAreInputErrors) {
   const world::LocalProjection p({1.2, 103.8});
-  EXPECT_THROW(parse_geojson_map(R"({"type": 5})", "f", p), InputError);
-  EXPECT_THROW(
+  EXPECT_ERROR(parse_geojson_map(R"({"type": 5})", "f", p), InputError,
+               "unexpected GeoJSON content", "must be string");
+  EXPECT_ERROR(
       parse_geojson_map(
           R"({"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": ["Polygon"], "coordinates": []}})",
           "f", p),
-      InputError);
-  EXPECT_THROW(
+      InputError, "unexpected GeoJSON content", "is array");
+  EXPECT_ERROR(
       parse_geojson_map(
           R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": 3, "geometry": {}}]})",
           "f", p),
-      InputError);
+      InputError, "'features[0].properties.kind'", "land, shoal or restricted");
 }
 
 TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
   write("island.geojson", kIsland);
   const std::string path = write("mapkey.yaml", std::string(kScenario) + "? [a, b]\n: 1\n");
-  EXPECT_THROW(read_scenario(path), InputError);
+  EXPECT_ERROR(read_scenario(path), InputError, "mapkey.yaml:20");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -94,7 +95,8 @@ TEST(ShipFile, WrongTypesAndNonFiniteValues) {
 }
 
 TEST(ShipFile, MissingFileAndUnknownPreset) {
-  EXPECT_THROW(read_ship_file("/nonexistent/ship.yaml"), InputError);
+  EXPECT_ERROR(read_ship_file("/nonexistent/ship.yaml"), InputError, "/nonexistent/ship.yaml",
+               "not found");
   try {
     load_ship("esso-osak");
     FAIL();

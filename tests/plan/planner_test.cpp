@@ -14,6 +14,7 @@
 #include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
+#include "expect_error.hpp"
 #include "route_checks.hpp"
 #include "test_tier.hpp"
 
@@ -143,7 +144,8 @@ TEST(Planner, CourseControlRoutesAreLegs) {
 TEST(Planner, UnknownPlannerNameIsRejected) {
   world::Scenario sc = load("open-sea-head-on.yaml", 10);
   sc.planner.name = "astar";
-  EXPECT_THROW(Planner{sc}, std::invalid_argument);
+  EXPECT_ERROR(Planner{sc}, std::invalid_argument, "planner.name = 'astar'",
+               "sst, rrt, kpiece, est, pdst");
 }
 
 // The registry: one entry per name and id, lists by kind in table order, and the Planner takes
@@ -308,7 +310,7 @@ TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
   // Another chart is refused.
   world::Scenario other = base;
   other.map.polygons.pop_back();
-  EXPECT_THROW(Planner(other, first), std::invalid_argument);
+  EXPECT_ERROR(Planner(other, first), std::invalid_argument, "the map differs");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "dqsd/ship/ship.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::ship {
 namespace {
@@ -94,7 +95,7 @@ TEST(Derivatives, BadParticularsNameTheField) {
   }
   p = kvlcc2();
   p.block_coefficient = 1.3;
-  EXPECT_THROW(clarke1983(p), std::invalid_argument);
+  EXPECT_ERROR(clarke1983(p), std::invalid_argument, "block_coefficient = 1.3", "must be <= 1");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/ship/ship.hpp"
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::ship {
 namespace {
@@ -99,7 +100,8 @@ TEST(Propulsion, WrongRudderSignIsRefusedNamingTheFields) {
   EXPECT_NO_THROW(validate_rudder_sign(preset("esso-osaka")));
   Propulsion q = s.propulsion;
   q.wake_fraction = 1.2;
-  EXPECT_THROW(validate(q, "x"), std::invalid_argument);
+  EXPECT_ERROR(validate(q, "x"), std::invalid_argument, "ship 'x'",
+               "propulsion.wake_fraction = 1.2");
 }
 
 }  // namespace

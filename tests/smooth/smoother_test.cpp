@@ -12,6 +12,7 @@
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/smooth/final_route.hpp"
+#include "expect_error.hpp"
 #include "route_checks.hpp"
 #include "test_tier.hpp"
 
@@ -244,8 +245,9 @@ TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
     EXPECT_EQ(fr.cost(), fr.plan.cost);
   }
   sc.smoothing.rounds = 0;
-  EXPECT_THROW(plan_final_route(sc, 60.0), std::invalid_argument);
-  EXPECT_THROW(plan_final_route(load("open-sea-crossing-port.yaml"), 0.0), std::invalid_argument);
+  EXPECT_ERROR(plan_final_route(sc, 60.0), std::invalid_argument, "smoothing.rounds = 0", "[1");
+  EXPECT_ERROR(plan_final_route(load("open-sea-crossing-port.yaml"), 0.0), std::invalid_argument,
+               "the deadline must be > 0 s");
 }
 
 }  // namespace

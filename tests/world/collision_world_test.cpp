@@ -59,7 +59,7 @@ void run_contract(const std::string& scenario, int random_poses, int grazing_pos
   const auto check = [&](const Eigen::Vector2d& p, double psi, const char* what) {
     const domain::Polygon hull_W = place(hull_B, p, psi);
     const Reference ref = brute_force(sc.map, hull_W);
-    const bool fcl_contact = cw.hull_contact(p, psi) >= 0;
+    const bool fcl_contact = cw.hull_contact(p, psi).has_value();
     ASSERT_EQ(fcl_contact, ref.contact)
         << what << " at " << p.transpose() << " psi " << psi << " exact distance " << ref.distance;
     contacts += ref.contact;
@@ -107,7 +107,7 @@ TEST(CollisionWorldContract, LargeMap) {
 
 TEST(CollisionWorld, EmptyMapIsOpenSea) {
   const CollisionWorld cw(Map{}, domain::hull_rectangle(100, 20));
-  EXPECT_EQ(cw.hull_contact({0, 0}, 0.0), -1);
+  EXPECT_EQ(cw.hull_contact({0, 0}, 0.0), std::nullopt);
   EXPECT_TRUE(std::isinf(cw.clearance_m({0, 0}, 0.0)));
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dqsd/units.hpp"
+#include "expect_error.hpp"
 
 namespace dqsd::world {
 namespace {
@@ -120,18 +121,6 @@ TEST(World, ConditionsScaleTheOwnDomain) {
   EXPECT_NEAR(w.own_domain(out).C, 0.614389, 1e-6);  // Ω = (1, 0, 0, 0)
 }
 
-TEST(World, MinFOverPolygonMatchesDenseSampling) {
-  const domain::Qsd q({900, 500, 400, 300}, 1.6);
-  const domain::Polygon tri{{600, 100}, {1000, 500}, {700, 600}};
-  double dense = INFINITY;
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (int k = 0; k <= 100000; ++k) {
-      dense = std::min(dense, q.f(tri[i] + (k / 100000.0) * (tri[(i + 1) % 3] - tri[i])));
-    }
-  }
-  EXPECT_NEAR(min_f_over_polygon(q, tri), dense, 1e-8);
-}
-
 }  // namespace
 }  // namespace dqsd::world
 
@@ -168,10 +157,10 @@ TEST(World, NewTrafficOnTheKeptGeometryAnswersAsAFreshWorld) {
   }
   Scenario other_chart = moved;
   other_chart.map.polygons.clear();
-  EXPECT_THROW(World(other_chart, base), std::invalid_argument);
+  EXPECT_ERROR(World(other_chart, base), std::invalid_argument, "the map differs");
   Scenario other_ship = moved;
   other_ship.own.ship.particulars.length_m += 1.0;
-  EXPECT_THROW(World(other_ship, base), std::invalid_argument);
+  EXPECT_ERROR(World(other_ship, base), std::invalid_argument, "the own ship differs");
 }
 
 }  // namespace

@@ -24,6 +24,14 @@ bool contains(const Polygon& polygon, const Eigen::Vector2d& p);
 /// frame (x north, y east, heading clockwise from north).
 Polygon to_world(const Polygon& polygon_B, const Eigen::Vector2d& p_W, double psi_rad);
 
+/// A world-frame point in the body frame of a ship at p_W with heading psi_rad.
+Eigen::Vector2d point_to_body(const Eigen::Vector2d& q_W, const Eigen::Vector2d& p_W,
+                              double psi_rad);
+
+/// A body-frame point in the world frame (the inverse of point_to_body).
+Eigen::Vector2d point_to_world(const Eigen::Vector2d& q_B, const Eigen::Vector2d& p_W,
+                               double psi_rad);
+
 /// The rectangle of a hull of length_m x beam_m centred on the origin, x forward, y to starboard.
 Polygon hull_rectangle(double length_m, double beam_m);
 

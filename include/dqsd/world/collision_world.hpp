@@ -1,6 +1,7 @@
 #pragma once
 // The static chart as collision geometry (FCL in src/world/collision_world.cpp only).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,10 @@ class CollisionWorld {
   /// A new Probe for this world's hull (one per thread).
   Probe make_probe() const;
 
-  /// Index of an area the hull at (p_W, psi) overlaps, or -1.
-  int hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const;
-  int hull_contact(Probe& probe, const Eigen::Vector2d& p_W, double psi_rad) const;
+  /// Index of an area the hull at (p_W, psi) overlaps, if any.
+  std::optional<std::size_t> hull_contact(const Eigen::Vector2d& p_W, double psi_rad) const;
+  std::optional<std::size_t> hull_contact(Probe& probe, const Eigen::Vector2d& p_W,
+                                          double psi_rad) const;
 
   /// Distance from the hull to the nearest area (0 in contact; +inf for an empty map).
   double clearance_m(const Eigen::Vector2d& p_W, double psi_rad) const;

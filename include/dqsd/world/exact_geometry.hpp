@@ -23,4 +23,21 @@ double distance(const domain::Polygon& hull_W, const MapPolygon& area);
 /// Distance between two closed polygons (0 if they overlap).
 double distance(const domain::Polygon& a, const domain::Polygon& b);
 
+/// Distance from point p to the segment [a, b].
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                              const Eigen::Vector2d& b);
+
+/// A closest pair of points of two polygons and their distance.
+struct ClosestPoints {
+  Eigen::Vector2d on_a, on_b;
+  double distance_m = 0.0;
+};
+
+/// Closest points of two polygons by their vertex-edge pairs both ways (exact for disjoint
+/// convex polygons); distance 0 if they overlap (the points are then the nearest boundary pair).
+ClosestPoints closest_points(const domain::Polygon& a, const domain::Polygon& b);
+
+/// The mean of the vertices.
+Eigen::Vector2d vertex_centroid(const domain::Polygon& p);
+
 }  // namespace dqsd::world

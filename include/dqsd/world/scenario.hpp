@@ -50,8 +50,7 @@ struct PlannerOptions {
   std::string name = "rrt";
   ControlMode control = ControlMode::course;
   double time_s = 5.0;
-  unsigned seed = 1;
-  bool seed_given = false;
+  unsigned seed = 1;  ///< 0 is taken as 1
   double w_time = 1.0;
   double w_domain = 600.0;
   double w_rudder = 0.1;

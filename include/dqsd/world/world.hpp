@@ -8,6 +8,7 @@
 #include "dqsd/core/dqsd.hpp"
 #include "dqsd/world/collision_world.hpp"
 #include "dqsd/world/scenario.hpp"
+#include "dqsd/world/target_domain.hpp"
 
 namespace dqsd::world {
 
@@ -88,31 +89,13 @@ class World {
   Scenario scenario_;
   double hull_margin_m_ = 0.0;
   std::shared_ptr<const DqsdModel> own_model_;
-  std::vector<std::shared_ptr<const DqsdModel>> target_models_;  // null: Wang's radii
   std::shared_ptr<const CollisionWorld> collision_;
   std::unique_ptr<CollisionWorld::Probe>
       probe_;  ///< this world's own: worlds sharing collision_ may run in parallel
-  struct TargetDomainParts {
-    domain::Radii Q;  ///< before the zoom C
-    double k = 1.0;
-    double reach_bound_m = 0.0;  ///< max radius times the largest C: no intrusion beyond it
-  };
-  std::vector<TargetDomainParts> target_parts_;
-  void build_traffic();  ///< the targets' models and domain parts
+  std::vector<TargetDomain> target_domains_;
+  void build_traffic();  ///< the targets' domains
   HumanSubmodel human_;
   CircumstanceSubmodel circumstance_;
 };
-
-/// Smallest value of f_k (eq. 2) of the QSD over a convex polygon given in the domain's body frame;
-/// 0 if the polygon contains the ship's reference point, and some value > 1 (or +inf) if the
-/// polygon misses the domain's bounding box. f_k is convex along each edge, so each edge (clipped
-/// to the bounding box) is minimised by root finding on its derivative. argmin_B, if given, gets
-/// the minimising point (left unchanged when the polygon misses the bounding box).
-double min_f_over_polygon(const domain::Qsd& qsd, const domain::Polygon& polygon_B,
-                          Eigen::Vector2d* argmin_B = nullptr);
-
-/// Intrusion degree of a convex polygon (W frame) into a domain at (p_W, psi): 1 - min gauge.
-double intrusion_degree(const domain::Qsd& qsd, const Eigen::Vector2d& p_W, double psi_rad,
-                        const domain::Polygon& polygon_W);
 
 }  // namespace dqsd::world
