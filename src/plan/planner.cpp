@@ -499,45 +499,105 @@ GuideResult chart_guide(const world::Scenario& sc) {
   return find_guide(w, start_state(sc));
 }
 
-PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
-  const auto t0 = Clock::now();
-  PlanResult out;
-  // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
-  out.guide = find_guide(*world, start);
-  // Where the time went, for the diagnostics (an integrator tuning a deadline wants to know).
-  std::vector<std::pair<const char*, double>> stage_s;
-  double stage_t0 = 0.0;
-  const auto stage_done = [&](const char* what) {
-    const double now = seconds_since(t0);
-    stage_s.emplace_back(what, now - stage_t0);
-    stage_t0 = now;
-  };
-  colregs::Track nominal;
-  if (out.guide.found) {
-    nominal = colregs::nominal_track(out.guide.waypoints_W, world->scenario().own.speed_mps,
-                                     start.t_s, 10.0);
-    classify_encounters(nominal);
-  }
-  stage_done("guide and encounters");
-  const world::Scenario& sc = world->scenario();
-  const auto& part = sc.own.ship.particulars;
-  const bool course = sc.planner.control == world::ControlMode::course;
-  out.planner = sc.planner.name;
-  out.seed = seed;
-  out.planned_encounters = sc.encounters;
-  if (!out.guide.found) {
-    out.status = PlanStatus::unreachable;
-    out.diagnostics.push_back("the goal cannot be reached on the chart: " + out.guide.reason);
-    out.planning_time_s = seconds_since(t0);
-    return out;
-  }
-  const bool use_guide = sc.planner.guide;
-  const ChartClearance chart(sc.map, part.beam_m);
+namespace {
 
-  const SpaceBounds b = bounds_of(sc);
-  auto space = make_state_space(b, part.length_m);
-  // Rudder control: the rudder order. Course control: the course order and the speed order.
-  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, course ? 2 : 1);
+/// Where the time of one solve went, stage by stage, for the diagnostics (an integrator tuning a
+/// deadline wants to know).
+class StageClock {
+ public:
+  explicit StageClock(Clock::time_point t0) : t0_(t0) {}
+  void done(const char* what) {
+    const double now = seconds_since(t0_);
+    stages_.emplace_back(what, now - last_);
+    last_ = now;
+  }
+  std::string text() const {
+    std::string times = "time (ms):";
+    for (const auto& [what, t] : stages_)
+      times += " " + std::string(what) + " " + std::to_string(std::lround(1e3 * t)) + ";";
+    times.pop_back();
+    return times;
+  }
+
+ private:
+  Clock::time_point t0_;
+  double last_ = 0.0;
+  std::vector<std::pair<const char*, double>> stages_;
+};
+
+/// The anytime search's allowance: an iteration budget (the same route on any machine) or a
+/// deadline. With a deadline every stage stops early enough to finish the candidate in hand:
+/// sailing it and its exact re-check, whose cost is the longest re-check seen in this call
+/// (`checked`). Without that reserve a replan on a large chart returned several hundred ms late
+/// (receding_horizon_benchmark).
+class SearchBudget {
+ public:
+  SearchBudget(int iterations, double deadline_s, Clock::time_point t0)
+      : budget_(iterations), deadline_s_(deadline_s), t0_(t0) {}
+  /// OMPL's termination test: one iteration counted, or the deadline less twice the reserve.
+  bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, 2.0 * finish_s_); }
+  /// A shortcut screening (it counts as 200 iterations) within num/den of the budget or deadline.
+  bool shortcuts_done(int num, int den) {
+    if (budget_ > 0) {
+      count_ += 200;
+      return count_ > budget_ * num / den;
+    }
+    return time_up(static_cast<double>(num) / den, finish_s_);
+  }
+  /// A re-check took `seconds`: the reserve is the longest.
+  void checked(double seconds) { finish_s_ = std::max(finish_s_, seconds); }
+
+ private:
+  bool time_up(double fraction, double reserve_s) const {
+    return seconds_since(t0_) + reserve_s > fraction * deadline_s_;
+  }
+  int budget_, count_ = 0;
+  double deadline_s_, finish_s_ = 0.0;
+  Clock::time_point t0_;
+};
+
+/// One OMPL control planner of the registry, seeded from the solve's stream.
+ob::PlannerPtr make_ompl_planner(PlannerId id, const oc::SpaceInformationPtr& si, SeedStream& seeds,
+                                 double length_m, const std::string& name) {
+  switch (id) {
+    case PlannerId::sst: {
+      auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds.next());
+      sst->setSelectionRadius(2.0 * length_m);
+      sst->setPruningRadius(0.5 * length_m);
+      sst->setGoalBias(0.1);
+      return sst;
+    }
+    case PlannerId::rrt: {
+      auto rrt = std::make_shared<Seeded<oc::RRT>>(si, seeds.next());
+      rrt->setGoalBias(0.1);
+      return rrt;
+    }
+    case PlannerId::kpiece:
+      return std::make_shared<Seeded<oc::KPIECE1>>(si, seeds.next());
+    case PlannerId::est:
+      return std::make_shared<Seeded<oc::EST>>(si, seeds.next());
+    case PlannerId::pdst:
+      return std::make_shared<Seeded<oc::PDST>>(si, seeds.next());
+    case PlannerId::rrtstar_dubins:
+    case PlannerId::grid_astar:
+      break;  // baselines: refused by the Planner's constructor
+  }
+  throw std::logic_error("plan::Planner: '" + name + "' is not a DQSD planner");
+}
+
+/// The OMPL side of one solve: state and control spaces with the ship's samplers, the propagator
+/// (the closed loop for course control, the yaw model for rudder control), the validity checker,
+/// and the problem (start, goal disk, DQSD objective). The propagators hold `loop` and `model`
+/// by reference: they must outlive the search.
+struct OmplSearch {
+  std::shared_ptr<oc::SpaceInformation> si;
+  std::shared_ptr<ob::ProblemDefinition> pdef;
+  std::shared_ptr<GoalDisk> goal;
+};
+
+/// The control bounds: the rudder order, or the course order and the speed order.
+ob::RealVectorBounds control_bounds(const world::Scenario& sc, bool course) {
+  const auto& part = sc.own.ship.particulars;
   ob::RealVectorBounds cb(course ? 2 : 1);
   cb.setLow(0, course ? -units::kPi : -part.rudder.max_rad);
   cb.setHigh(0, course ? units::kPi : part.rudder.max_rad);
@@ -547,13 +607,21 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
                      : sc.own.speed_mps);
     cb.setHigh(1, sc.own.speed_mps);
   }
-  cspace->setBounds(cb);
+  return cb;
+}
+
+/// The search, or nothing if the start state is not valid.
+std::optional<OmplSearch> make_search(const world::World& world, const motion::ShipState& start,
+                                      const Corridor& corridor,
+                                      const std::shared_ptr<SeedStream>& seeds,
+                                      const ClosedLoop& loop, const motion::SwayYawModel& model) {
+  const world::Scenario& sc = world.scenario();
+  const bool course = sc.planner.control == world::ControlMode::course;
+  const double length = sc.own.ship.particulars.length_m, speed = sc.own.speed_mps;
+  auto space = make_state_space(bounds_of(sc), length);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, course ? 2 : 1);
+  cspace->setBounds(control_bounds(sc, course));
   // Every OMPL generator of this call is seeded from its own stream (thread-independent results).
-  auto seeds = std::make_shared<SeedStream>(seed);
-  const double length = part.length_m;
-  Corridor corridor;
-  if (use_guide)
-    corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * length), 0.5};
   space->setStateSamplerAllocator(
       [seeds, length, corridor](const ob::StateSpace* s) -> ob::StateSamplerPtr {
         return std::make_shared<ShipStateSampler>(s, seeds->next(), length, corridor);
@@ -564,13 +632,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
         return std::make_shared<RudderSampler>(c, seeds->next());
       });
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
-  const double speed = sc.own.speed_mps;
-  const motion::SwayYawModel model = own_model(sc, speed);
-  const ClosedLoop loop = closed_loop_for(sc, speed);
   // Validity is checked at every propagation step: a quarter of a ship length of travel, two
   // autopilot periods (closed_loop.hpp).
-  const double step_s = 2.0 * loop.period_s;
-  si->setPropagationStepSize(step_s);
+  si->setPropagationStepSize(2.0 * loop.period_s);
   if (course) {
     // Legs from a ship length to 20 (6 km for a VLCC).
     si->setMinMaxControlDuration(4, 80);
@@ -597,227 +661,261 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
         });
   }
   si->setStateValidityChecker(
-      std::make_shared<ShipValidityChecker>(si, *world, sc.planner.domain_hard));
+      std::make_shared<ShipValidityChecker>(si, world, sc.planner.domain_hard));
   si->setup();
 
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  OmplSearch search{si, std::make_shared<ob::ProblemDefinition>(si), nullptr};
   ob::ScopedState<> start_state(space);
   from_ship_state(start, start_state.get());
-  if (!si->isValid(start_state.get())) {
+  if (!si->isValid(start_state.get())) return std::nullopt;
+  search.pdef->addStartState(start_state);
+  search.goal = std::make_shared<GoalDisk>(si, sc.goal);
+  search.goal->seed(seeds->next());
+  search.pdef->setGoal(search.goal);
+  search.pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, world));
+  return search;
+}
+
+/// The routes of one solve as they come: each is re-checked exactly (what is reported is what was
+/// checked) and the best kept (cheaper()).
+class Candidates {
+ public:
+  Candidates(const world::World& world, const motion::ShipState& start, SearchBudget& budget,
+             Clock::time_point t0, PlanResult* out)
+      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {
+    vo_.check_spacing_m = kDenseCheckSpacingOverL * world.scenario().own.ship.particulars.length_m;
+  }
+
+  void consider(Route r) {
+    const auto check_t0 = Clock::now();
+    r.check = verify(world_, start_, r.controls, vo_);
+    budget_.checked(seconds_since(check_t0));
+    r.status = status_of(r.check);
+    r.violations = r.status == PlanStatus::exact ? violations_of(world_.scenario(), r.check) : 0;
+    if (r.status == PlanStatus::failed_check) {
+      ++failed_checks_;
+      if (best_.status == PlanStatus::no_solution) {
+        best_.status = PlanStatus::failed_check;
+        out_->diagnostics.push_back(
+            "a planner's path touches '" + r.check.contact_id + "' at t = " +
+            std::to_string(r.check.contact_time_s.value_or(0.0)) + " s in the dense re-check");
+      }
+      return;
+    }
+    if (!out_->first_solution_time_s && r.status == PlanStatus::exact)
+      out_->first_solution_time_s = seconds_since(t0_);
+    if (better(r, best_)) best_ = std::move(r);
+  }
+
+  const Route& best() const { return best_; }
+  int failed_checks() const { return failed_checks_; }
+
+ private:
+  const world::World& world_;
+  const motion::ShipState& start_;
+  SearchBudget& budget_;
+  Clock::time_point t0_;
+  PlanResult* out_;
+  VerifyOptions vo_;
+  Route best_;
+  int failed_checks_ = 0;
+};
+
+/// An OMPL path as a route: for course control an exact path is re-sailed along its leg ends
+/// (simplified first) and shortened; otherwise, or if that fails, its controls as they are.
+Route route_of(const oc::PathControl& path, bool exact, const world::World& world,
+               const ClosedLoop& loop, const motion::ShipState& start, const ChartClearance& chart,
+               bool shorten, const std::function<bool()>& stop_shortcuts) {
+  const world::Scenario& sc = world.scenario();
+  const bool course = sc.planner.control == world::ControlMode::course;
+  Route r;
+  if (course && exact) {
+    const PathLegs legs = legs_of(path, sc.goal);
+    const PathLegs simple = simplified(legs, sc.own.ship.particulars.length_m);
+    auto sailed = sail_route(world, loop, start, simple.waypoints, simple.speeds);
+    if (!sailed) sailed = sail_route(world, loop, start, legs.waypoints, legs.speeds);
+    if (sailed) {
+      if (shorten) shortcut(world, loop, start, &*sailed, chart, stop_shortcuts);
+      r = std::move(*sailed);
+    }
+  }
+  if (r.controls.empty()) {
+    for (unsigned i = 0; i < static_cast<unsigned>(path.getControlCount()); ++i) {
+      const double* v = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+      if (course)
+        r.controls.push_back({0.0, path.getControlDuration(i), v[0], v[1]});
+      else
+        r.controls.push_back({v[0], path.getControlDuration(i), std::nullopt, std::nullopt});
+    }
+  }
+  return r;
+}
+
+/// The first routes, before any OMPL pass (course control with the guide): the guide sailed by
+/// the autopilot, repaired where traffic is in the way, and shortened within half the allowance;
+/// then, when the rules are costed, the standard alteration for the encounters that call for one
+/// (rules 8, 13-17) shortened within three quarters.
+void seed_routes(const world::World& world, const motion::ShipState& start,
+                 const colregs::Track& nominal, const ClosedLoop& loop, const ChartClearance& chart,
+                 SearchBudget& budget, StageClock& stages, Candidates& candidates,
+                 PlanResult& out) {
+  const world::Scenario& sc = world.scenario();
+  const auto& part = sc.own.ship.particulars;
+  const bool first_only = sc.planner.stop_at_first_solution;
+  // The seed: the guide sailed with the autopilot.
+  const domain::Radii q = world.own_domain(objective_pose(sc, start)).radii();
+  const double side = std::max({part.length_m, q.starb_m, q.port_m});
+  if (auto seeded = repaired(world, loop, start, out.guide.waypoints_W, side)) {
+    bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
+    for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
+    candidates.consider(*seeded);  // the first solution
+    out.diagnostics.push_back(
+        candidates.best().status != PlanStatus::exact
+            ? "the guide, sailed by the autopilot, failed the dense re-check"
+        : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for "
+                     "traffic, is clear: the first route"
+                   : "the guide, sailed by the autopilot, is clear: the first route");
+    // Shortened within half the time (or budget), leaving the rest for other routes.
+    const std::function<bool()> half = [&budget] { return budget.shortcuts_done(1, 2); };
+    if (!first_only && shortcut(world, loop, start, &*seeded, chart, half) > 0)
+      candidates.consider(std::move(*seeded));
+  } else {
+    out.diagnostics.push_back(
+        "the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): "
+        "searching");
+  }
+  stages.done("the guide sailed and shortened");
+  // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear one
+  // with the fewest failed rule checks, then the least cost.
+  if (!sc.colregs.costs) return;
+  std::optional<Route> pick;
+  for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
+    auto r = repaired(world, loop, start, std::move(wp), side);
+    if (r && (!pick || cheaper(*r, *pick))) pick = std::move(r);
+  }
+  if (pick) {
+    out.diagnostics.push_back(
+        "a standard alteration for an encounter, sailed by the autopilot, is clear");
+    candidates.consider(*pick);
+    const std::function<bool()> share = [&budget] { return budget.shortcuts_done(3, 4); };
+    if (!first_only && shortcut(world, loop, start, &*pick, chart, share) > 0)
+      candidates.consider(std::move(*pick));
+  }
+  stages.done("standard alterations");
+}
+
+/// The result from the best route, with the route-quality and COLREGs figures.
+void report(const Route& best, const world::Scenario& sc, PlanResult* out) {
+  if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
+    out->status = best.status;
+    out->cost = best.check.cost;
+    out->min_clearance_m = best.check.min_clearance_m;
+    out->max_intrusion_degree = best.check.max_intrusion_degree;
+    out->goal_distance_m = best.check.goal_distance_m;
+    out->trajectory = best.check.trajectory;
+    out->waypoints_W = best.waypoints_W;
+    out->shortcuts = best.shortcuts;
+    out->duration_s = duration_s(out->trajectory);
+    out->length_m = path_length_m(out->trajectory);
+    out->planner_cost = out->cost;
+  } else {
+    out->status = best.status;
+  }
+  out->quality = route_quality(out->trajectory, sc.own.ship.particulars.length_m,
+                               reference_length_m(out->guide, sc.goal));
+  out->colregs = colregs::evaluate(sc, states_of(out->trajectory));
+}
+
+}  // namespace
+
+PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
+  const auto t0 = Clock::now();
+  PlanResult out;
+  // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
+  out.guide = find_guide(*world, start);
+  StageClock stages(t0);
+  colregs::Track nominal;
+  if (out.guide.found) {
+    nominal = colregs::nominal_track(out.guide.waypoints_W, world->scenario().own.speed_mps,
+                                     start.t_s, 10.0);
+    classify_encounters(nominal);
+  }
+  stages.done("guide and encounters");
+  const world::Scenario& sc = world->scenario();
+  const auto& part = sc.own.ship.particulars;
+  const bool course = sc.planner.control == world::ControlMode::course;
+  out.planner = sc.planner.name;
+  out.seed = seed;
+  out.planned_encounters = sc.encounters;
+  if (!out.guide.found) {
+    out.status = PlanStatus::unreachable;
+    out.diagnostics.push_back("the goal cannot be reached on the chart: " + out.guide.reason);
+    out.planning_time_s = seconds_since(t0);
+    return out;
+  }
+  const bool use_guide = sc.planner.guide;
+  const ChartClearance chart(sc.map, part.beam_m);
+  auto seeds = std::make_shared<SeedStream>(seed);
+  Corridor corridor;
+  if (use_guide)
+    corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * part.length_m), 0.5};
+  const motion::SwayYawModel model = own_model(sc, sc.own.speed_mps);
+  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  std::optional<OmplSearch> search = make_search(*world, start, corridor, seeds, loop, model);
+  if (!search) {
     out.diagnostics.push_back(
         "the start state is not valid (hull contact, or out of the map's bounds)");
     out.planning_time_s = seconds_since(t0);
     return out;
   }
-  pdef->addStartState(start_state);
-  auto goal = std::make_shared<GoalDisk>(si, sc.goal);
-  goal->seed(seeds->next());
-  pdef->setGoal(goal);
-  pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, *world));
-
-  const auto make_planner = [&]() -> ob::PlannerPtr {
-    switch (id) {
-      case PlannerId::sst: {
-        auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds->next());
-        sst->setSelectionRadius(2.0 * part.length_m);
-        sst->setPruningRadius(0.5 * part.length_m);
-        sst->setGoalBias(0.1);
-        return sst;
-      }
-      case PlannerId::rrt: {
-        auto rrt = std::make_shared<Seeded<oc::RRT>>(si, seeds->next());
-        rrt->setGoalBias(0.1);
-        return rrt;
-      }
-      case PlannerId::kpiece:
-        return std::make_shared<Seeded<oc::KPIECE1>>(si, seeds->next());
-      case PlannerId::est:
-        return std::make_shared<Seeded<oc::EST>>(si, seeds->next());
-      case PlannerId::pdst:
-        return std::make_shared<Seeded<oc::PDST>>(si, seeds->next());
-      case PlannerId::rrtstar_dubins:
-      case PlannerId::grid_astar:
-        break;  // baselines: refused by the constructor
-    }
-    throw std::logic_error("plan::Planner: '" + sc.planner.name + "' is not a DQSD planner");
-  };
 
   // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the
   // limit); its route is shortened (course control) and measured with the true objective, and
   // the cheapest clear route is kept. With stop_at_first_solution, the first route found.
-  const int budget = sc.planner.iterations;
-  int count = 0;
-  // With a deadline, every stage stops early enough to finish the candidate in hand: sailing it
-  // and its exact re-check, whose cost is the longest re-check seen in this call (`finish_s`,
-  // measured by `consider`). Without that reserve a replan on a large chart returned several
-  // hundred ms late (receding_horizon_benchmark).
-  double finish_s = 0.0;
-  const auto time_up = [&](double fraction, double reserve_s) {
-    return seconds_since(t0) + reserve_s > fraction * deadline_s;
-  };
-  const ob::PlannerTerminationCondition limit(
-      budget > 0 ? ob::PlannerTerminationCondition([&count, budget] { return ++count > budget; })
-                 : ob::PlannerTerminationCondition([&] { return time_up(1.0, 2.0 * finish_s); }));
-  // Shortcut searches count against the same budget: one screening counts as 200 iterations.
-  const std::function<bool()> stop_shortcuts = [&] {
-    if (budget > 0) {
-      count += 200;
-      return count > budget;
-    }
-    return time_up(1.0, finish_s);
-  };
+  SearchBudget budget(sc.planner.iterations, deadline_s, t0);
+  const ob::PlannerTerminationCondition limit([&budget] { return budget.planner_done(); });
+  // Shortcut searches count against the same allowance.
+  const std::function<bool()> stop_shortcuts = [&budget] { return budget.shortcuts_done(1, 1); };
   const bool first_only = sc.planner.stop_at_first_solution;
-  VerifyOptions vo;
-  vo.check_spacing_m = kDenseCheckSpacingOverL * part.length_m;
-  int passes = 0, failed_checks = 0;
-  Route best;
-  const auto consider = [&](Route r) {
-    const auto check_t0 = Clock::now();
-    r.check = verify(*world, start, r.controls, vo);  // the exact re-check of what is reported
-    finish_s = std::max(finish_s, seconds_since(check_t0));
-    r.status = status_of(r.check);
-    r.violations = r.status == PlanStatus::exact ? violations_of(sc, r.check) : 0;
-    if (r.status == PlanStatus::failed_check) {
-      ++failed_checks;
-      if (best.status == PlanStatus::no_solution) {
-        best.status = PlanStatus::failed_check;
-        out.diagnostics.push_back("a planner's path touches '" + r.check.contact_id + "' at t = " +
-                                  std::to_string(r.check.contact_time_s.value_or(0.0)) +
-                                  " s in the dense re-check");
-      }
-      return;
-    }
-    if (!out.first_solution_time_s && r.status == PlanStatus::exact)
-      out.first_solution_time_s = seconds_since(t0);
-    if (better(r, best)) best = std::move(r);
-  };
-
-  // The seed: the guide sailed with the autopilot.
-  if (course && use_guide) {
-    const domain::Radii q = world->own_domain(objective_pose(sc, start)).radii();
-    const double side = std::max({part.length_m, q.starb_m, q.port_m});
-    if (auto seeded = repaired(*world, loop, start, out.guide.waypoints_W, side)) {
-      bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
-      for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
-      consider(*seeded);  // the first solution
-      out.diagnostics.push_back(
-          best.status != PlanStatus::exact
-              ? "the guide, sailed by the autopilot, failed the dense re-check"
-          : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for "
-                       "traffic, is clear: the first route"
-                     : "the guide, sailed by the autopilot, is clear: the first route");
-      // Shortened within half the time (or budget), leaving the rest for other routes.
-      const std::function<bool()> half = [&] {
-        if (budget > 0) {
-          count += 200;
-          return count > budget / 2;
-        }
-        return time_up(0.5, finish_s);
-      };
-      if (!first_only && shortcut(*world, loop, start, &*seeded, chart, half) > 0)
-        consider(std::move(*seeded));
-    } else {
-      out.diagnostics.push_back(
-          "the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): "
-          "searching");
-    }
-    stage_done("the guide sailed and shortened");
-    // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear
-    // one with the fewest failed rule checks, then the least cost.
-    if (sc.colregs.costs) {
-      std::optional<Route> pick;
-      for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
-        auto r = repaired(*world, loop, start, std::move(wp), side);
-        if (r && (!pick || cheaper(*r, *pick))) pick = std::move(r);
-      }
-      if (pick) {
-        out.diagnostics.push_back(
-            "a standard alteration for an encounter, sailed by the autopilot, is clear");
-        consider(*pick);
-        const std::function<bool()> share = [&] {
-          if (budget > 0) {
-            count += 200;
-            return count > (3 * budget) / 4;
-          }
-          return time_up(0.75, finish_s);
-        };
-        if (!first_only && shortcut(*world, loop, start, &*pick, chart, share) > 0)
-          consider(std::move(*pick));
-      }
-      stage_done("standard alterations");
-    }
-  }
-  goal->start_clock();
-  while (!limit() && !(first_only && best.status == PlanStatus::exact)) {
-    goal->start_clock();
+  Candidates candidates(*world, start, budget, t0, &out);
+  if (course && use_guide)
+    seed_routes(*world, start, nominal, loop, chart, budget, stages, candidates, out);
+  GoalDisk& goal = *search->goal;
+  goal.start_clock();
+  int passes = 0;
+  while (!limit() && !(first_only && candidates.best().status == PlanStatus::exact)) {
+    goal.start_clock();
     const ob::PlannerTerminationCondition ptc(
-        [&limit, &goal] { return limit() || goal->first_reached_s() >= 0.0; });
-    pdef->clearSolutionPaths();
-    ob::PlannerPtr planner = make_planner();
-    planner->setProblemDefinition(pdef);
+        [&limit, &goal] { return limit() || goal.first_reached_s() >= 0.0; });
+    search->pdef->clearSolutionPaths();
+    ob::PlannerPtr planner =
+        make_ompl_planner(id, search->si, *seeds, part.length_m, sc.planner.name);
+    planner->setProblemDefinition(search->pdef);
     planner->setup();
     const ob::PlannerStatus status = planner->solve(ptc);
     ++passes;
     if (status != ob::PlannerStatus::EXACT_SOLUTION &&
         status != ob::PlannerStatus::APPROXIMATE_SOLUTION)
       continue;
-    auto path = pdef->getSolutionPath()->as<oc::PathControl>();
-    Route r;
-    if (course && status == ob::PlannerStatus::EXACT_SOLUTION) {
-      // Re-sailed along its waypoints (the leg ends), then shortened.
-      const PathLegs legs = legs_of(*path, sc.goal);
-      const PathLegs simple = simplified(legs, part.length_m);
-      auto sailed = sail_route(*world, loop, start, simple.waypoints, simple.speeds);
-      if (!sailed) sailed = sail_route(*world, loop, start, legs.waypoints, legs.speeds);
-      if (sailed) {
-        if (!first_only) shortcut(*world, loop, start, &*sailed, chart, stop_shortcuts);
-        r = std::move(*sailed);
-      }
-    }
-    if (r.controls.empty()) {
-      for (unsigned i = 0; i < static_cast<unsigned>(path->getControlCount()); ++i) {
-        const double* v =
-            path->getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
-        if (course)
-          r.controls.push_back({0.0, path->getControlDuration(i), v[0], v[1]});
-        else
-          r.controls.push_back({v[0], path->getControlDuration(i), std::nullopt, std::nullopt});
-      }
-    }
-    consider(std::move(r));
+    candidates.consider(route_of(*search->pdef->getSolutionPath()->as<oc::PathControl>(),
+                                 status == ob::PlannerStatus::EXACT_SOLUTION, *world, loop, start,
+                                 chart, !first_only, stop_shortcuts));
   }
-  stage_done("OMPL passes");
+  stages.done("OMPL passes");
+  const Route& best = candidates.best();
+  report(best, sc, &out);
   if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
-    out.status = best.status;
-    out.cost = best.check.cost;
-    out.min_clearance_m = best.check.min_clearance_m;
-    out.max_intrusion_degree = best.check.max_intrusion_degree;
-    out.goal_distance_m = best.check.goal_distance_m;
-    out.trajectory = best.check.trajectory;
-    out.waypoints_W = best.waypoints_W;
-    out.shortcuts = best.shortcuts;
-    out.duration_s = duration_s(out.trajectory);
-    out.length_m = path_length_m(out.trajectory);
-    out.planner_cost = out.cost;
     last_controls = best.controls;
     last_start_t = start.t_s;
-  } else {
-    out.status = best.status;
   }
-  out.quality =
-      route_quality(out.trajectory, part.length_m, reference_length_m(out.guide, sc.goal));
-  out.colregs = colregs::evaluate(sc, states_of(out.trajectory));
-  stage_done("route evaluation");
-  std::string times = "time (ms):";
-  for (const auto& [what, t] : stage_s)
-    times += " " + std::string(what) + " " + std::to_string(std::lround(1e3 * t)) + ";";
-  times.pop_back();
-  out.diagnostics.push_back(times);
+  stages.done("route evaluation");
+  out.diagnostics.push_back(stages.text());
   out.diagnostics.push_back(
       std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
-      world::to_string(sc.planner.control) + " control), " + std::to_string(failed_checks) +
-      " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
-      " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
+      world::to_string(sc.planner.control) + " control), " +
+      std::to_string(candidates.failed_checks()) + " failed the dense re-check; guide " +
+      std::to_string(static_cast<long>(out.guide.length_m)) + " m at " +
+      std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
   if (out.status != PlanStatus::exact) {
     out.diagnostics.push_back(
         out.status == PlanStatus::approximate
