@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <string>
 
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/domain/qsd_polygon.hpp"
@@ -361,6 +363,76 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
   return P;
 }
 
+/// Why a route is returned unsmoothed before any round, if it is: smoothing disabled, no route,
+/// or speed orders (the NLP's propeller turns at the service revolutions only).
+std::optional<std::string> why_skipped(const world::Scenario& sc, const plan::Trajectory& route) {
+  if (!sc.smoothing.enabled) return "smoothing disabled";
+  if (route.size() < 2 || plan::duration_s(route) <= 0.0) return "no route to smooth";
+  for (const auto& k : route) {
+    if (k.speed_order_mps &&
+        std::abs(*k.speed_order_mps - sc.own.speed_mps) > 1e-9 * sc.own.speed_mps) {
+      return "the route gives speed orders; the smoothing NLP has the engine at the service order "
+             "only, so it is kept as planned";
+    }
+  }
+  return std::nullopt;
+}
+
+/// The first round's trust radius, clearance margin and integration substep (0 in the options:
+/// derived from the ship's length).
+Settings first_round_settings(const world::SmoothingOptions& o, double length_m) {
+  Settings st;
+  st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : length_m;
+  st.margin_m = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * length_m);
+  st.substep_s = o.substep_s;
+  return st;
+}
+
+/// Ipopt's limits. With an iteration budget for the planner, smoothing too stops on its own
+/// counts only, so that the same seed and budget give the same route on any machine (DESIGN.md,
+/// determinism); else at the smoothing deadline from `t_start`.
+IpoptSettings ipopt_settings(const world::Scenario& sc, Clock::time_point t_start) {
+  IpoptSettings ipopt;
+  ipopt.max_iterations = sc.smoothing.max_iterations;
+  ipopt.tolerance = sc.smoothing.tolerance;
+  if (sc.planner.iterations <= 0) {
+    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(sc.smoothing.time_s));
+  }
+  return ipopt;
+}
+
+/// The NLP's solution as rudder orders, each held for one interval.
+std::vector<plan::ControlSegment> controls_of(const Reference& sol) {
+  std::vector<plan::ControlSegment> controls;
+  for (double d : sol.orders) controls.push_back({d, sol.h_s, std::nullopt, std::nullopt});
+  return controls;
+}
+
+/// The largest distance between the re-simulated position at each interval's end and the NLP's
+/// knot there.
+double knot_deviation_m(const plan::VerifyResult& check, const Reference& sol, double t0_s) {
+  double dev = 0.0;
+  std::size_t k = 1;
+  for (const auto& p : check.trajectory) {
+    if (k < sol.knots.size() &&
+        std::abs(p.state.t_s - (t0_s + static_cast<double>(k) * sol.h_s)) < 1e-6) {
+      dev = std::max(dev,
+                     std::hypot(p.state.x_W_m - sol.knots[k][0], p.state.y_W_m - sol.knots[k][1]));
+      ++k;
+    }
+  }
+  return dev;
+}
+
+/// What a failed re-check of a round found.
+std::string recheck_failure(const plan::VerifyResult& check, double dev_m) {
+  if (!check.clear) return "touches '" + check.contact_id + "'";
+  if (check.goal_distance_m > 0.0)
+    return "misses the goal by " + std::to_string(check.goal_distance_m) + " m";
+  return "deviates " + std::to_string(dev_m) + " m";
+}
+
 }  // namespace
 
 SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
@@ -375,23 +447,9 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     r.time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
     return r;
   };
-  if (!o.enabled) {
-    r.diagnostics.push_back("smoothing disabled");
+  if (const std::optional<std::string> why = why_skipped(sc, route)) {
+    r.diagnostics.push_back(*why);
     return finish();
-  }
-  if (route.size() < 2 || plan::duration_s(route) <= 0.0) {
-    r.diagnostics.push_back("no route to smooth");
-    return finish();
-  }
-  for (const auto& k : route) {
-    if (k.speed_order_mps &&
-        std::abs(*k.speed_order_mps - sc.own.speed_mps) > 1e-9 * sc.own.speed_mps) {
-      // The NLP's propeller turns at the service revolutions: a route with speed orders is kept.
-      r.diagnostics.push_back(
-          "the route gives speed orders; the smoothing NLP has the engine at the service order "
-          "only, so it is kept as planned");
-      return finish();
-    }
   }
   const motion::ShipState start = route.front().state;
   const motion::SwayYawModel model = plan::own_model(sc, sc.own.speed_mps);
@@ -413,21 +471,9 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       o.knot_spacing_s > 0.0 ? o.knot_spacing_s : 0.5 * part.length_m / start.u_mps;
   const int N = std::clamp(static_cast<int>(std::ceil(T / h_pref)), 4, o.max_knots);
   Reference ref = resample(route, N);
-  Settings st;
-  st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : part.length_m;
-  st.margin_m =
-      o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * part.length_m);
-  st.substep_s = o.substep_s;
+  Settings st = first_round_settings(o, part.length_m);
   const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
-  IpoptSettings ipopt;
-  ipopt.max_iterations = o.max_iterations;
-  ipopt.tolerance = o.tolerance;
-  // With an iteration budget for the planner, smoothing too stops on its own counts only, so that
-  // the same seed and budget give the same route on any machine (DESIGN.md, determinism).
-  if (sc.planner.iterations <= 0) {
-    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(o.time_s));
-  }
+  const IpoptSettings ipopt = ipopt_settings(sc, t_start);
 
   double best_cost = before.cost;
   bool any_accepted = false;
@@ -457,20 +503,8 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     }
     Reference sol;
     nlp.unpack(out.x.data(), &sol.knots, &sol.orders, &sol.h_s);
-    std::vector<plan::ControlSegment> controls;
-    for (double d : sol.orders) controls.push_back({d, sol.h_s, std::nullopt, std::nullopt});
-    const plan::VerifyResult check = plan::verify(world, start, controls, vo);
-    // The re-simulated state at each interval's end against the NLP's knot.
-    double dev = 0.0;
-    std::size_t k = 1;
-    for (const auto& p : check.trajectory) {
-      if (k < sol.knots.size() &&
-          std::abs(p.state.t_s - (start.t_s + static_cast<double>(k) * sol.h_s)) < 1e-6) {
-        dev = std::max(
-            dev, std::hypot(p.state.x_W_m - sol.knots[k][0], p.state.y_W_m - sol.knots[k][1]));
-        ++k;
-      }
-    }
+    const plan::VerifyResult check = plan::verify(world, start, controls_of(sol), vo);
+    const double dev = knot_deviation_m(check, sol, start.t_s);
     const std::string round_text =
         "round " + std::to_string(round + 1) + ": Ipopt " + to_string(out.status) + " after " +
         std::to_string(out.iterations) + " iterations, " + std::to_string(P.intervals) + " knots";
@@ -482,13 +516,8 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       continue;
     }
     if (!check.clear || check.goal_distance_m > 0.0 || dev > max_dev) {
-      r.diagnostics.push_back(
-          round_text + "; re-check failed (" +
-          (!check.clear ? "touches '" + check.contact_id + "'"
-           : check.goal_distance_m > 0.0
-               ? "misses the goal by " + std::to_string(check.goal_distance_m) + " m"
-               : "deviates " + std::to_string(dev) + " m") +
-          ")");
+      r.diagnostics.push_back(round_text + "; re-check failed (" + recheck_failure(check, dev) +
+                              ")");
       if (!any_accepted) failure = SmoothStatus::check_failed;
       st.trust_m *= 0.5;
       st.margin_m *= 2.0;
