@@ -40,8 +40,8 @@ struct BenchOptions {
 /// A scenario given by name (a shipped map) or by path.
 std::string scenario_path(const std::string& s) {
   if (std::filesystem::exists(s)) return s;
-  const std::string shipped = std::string(DQSD_MAPS_DIR) + "/" + s +
-                              (s.size() > 5 && s.substr(s.size() - 5) == ".yaml" ? "" : ".yaml");
+  std::string shipped = std::string(DQSD_MAPS_DIR) + "/" + s +
+                        (s.size() > 5 && s.substr(s.size() - 5) == ".yaml" ? "" : ".yaml");
   if (std::filesystem::exists(shipped)) return shipped;
   throw UsageError("--scenarios: '" + s + "' is neither a file nor a shipped map (see maps/)");
 }

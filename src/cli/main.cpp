@@ -4,7 +4,9 @@
 #include "commands.hpp"
 #include "dqsd/io/input_error.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace dqsd::cli;
   CLI::App app{"dqsd: ship route planning with Dynamic Quaternion Ship Domains", "dqsd"};
   app.require_subcommand(1);
@@ -54,4 +56,19 @@ int main(int argc, char** argv) {
     std::cerr << "dqsd: internal error: " << e.what() << "\n";
     return kInternalError;
   }
+}
+
+}  // namespace
+
+// Anything thrown while the command line is set up (before run's own handlers) is an internal
+// error, reported as one: no exception leaves main.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "dqsd: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "dqsd: internal error\n";
+  }
+  return dqsd::cli::kInternalError;
 }

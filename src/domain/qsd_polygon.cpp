@@ -18,7 +18,8 @@ double min_f_over_polygon(const Qsd& qsd, const Polygon& poly_B, Eigen::Vector2d
   const Radii& R = qsd.radii();
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0, n = poly_B.size(); i < n; ++i) {
-    const Eigen::Vector2d a = poly_B[i], d = poly_B[(i + 1) % n] - a;
+    const Eigen::Vector2d& a = poly_B[i];
+    const Eigen::Vector2d d = poly_B[(i + 1) % n] - a;
     // Clip the edge to the domain's bounding box [-R_aft, R_fore] x [-R_port, R_starb]
     // (Liang-Barsky): outside it f > 1, so only the clipped part can intrude.
     double t0 = 0.0, t1 = 1.0;

@@ -33,7 +33,8 @@ void figure1(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
                   " (eq. 11-15; Xi = 0, Omega = (1,0,0,0))");
   const char* names[4] = {"R_fore (m)", "R_aft (m)", "R_starb (m)", "R_port (m)"};
   for (int i = 0; i < 4; ++i) {
-    plot::Panel p{70.0 + (i % 2) * W / 2, 70.0 + (i / 2) * 330.0, W / 2 - 170, 250, 5, 25, 5, 35};
+    const int row = i / 2;  // two panels per row
+    plot::Panel p{70.0 + (i % 2) * W / 2, 70.0 + row * 330.0, W / 2 - 170, 250, 5, 25, 5, 35};
     plot::heatmap(
         cr, s, p, 40, 30,
         [&](double v, double d) {
@@ -73,7 +74,8 @@ void figure3(cairo_t* cr, const DqsdModel& m, const plot::Style& s, double W) {
   int k = 0;
   for (int a = 0; a < 4; ++a) {
     for (int b = a + 1; b < 4; ++b, ++k) {
-      plot::Panel p{70.0 + (k % 3) * W / 3, 70.0 + (k / 3) * 330.0, W / 3 - 150, 250, 0, 1, 0, 1};
+      const int row = k / 3;  // three panels per row
+      plot::Panel p{70.0 + (k % 3) * W / 3, 70.0 + row * 330.0, W / 3 - 150, 250, 0, 1, 0, 1};
       plot::heatmap(
           cr, s, p, 30, 30,
           [&](double u, double v) {
@@ -259,8 +261,8 @@ void write_figure(const DqsdModel& model, const std::string& stem, const std::st
 
 std::vector<std::string> write_figures(const DqsdModel& model, const std::string& dir,
                                        const FigureOptions& o) {
-  const std::vector<std::string> stems = {"figure1", "figure2", "figure3",   "figure4",
-                                          "figure5", "figure6", "comparison"};
+  std::vector<std::string> stems = {"figure1", "figure2", "figure3",   "figure4",
+                                    "figure5", "figure6", "comparison"};
   for (const auto& s : stems) write_figure(model, s, dir, o);
   return stems;
 }

@@ -17,7 +17,7 @@ std::string compose(const std::string& file, int line, const std::string& field,
 }  // namespace
 
 InputError::InputError(std::string file, int line, std::string field, std::string value,
-                       std::string problem)
+                       const std::string& problem)
     : std::runtime_error(compose(file, line, field, value, problem)),
       file_(std::move(file)),
       field_(std::move(field)),

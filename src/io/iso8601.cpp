@@ -53,7 +53,9 @@ std::optional<double> parse_iso8601_utc(std::string_view s) {
   const int doy = (153 * (M + (M > 2 ? -3 : 9)) + 2) / 5 + D - 1;
   const int doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
   const long long days = static_cast<long long>(era) * 146097 + doe - 719468;
-  return static_cast<double>(days * 86400 + h * 3600 + m * 60 + sec - offset_s) + frac;
+  return static_cast<double>(days * 86400 + static_cast<long long>(h) * 3600 +
+                             static_cast<long long>(m) * 60 + sec - offset_s) +
+         frac;
 }
 
 std::string iso8601_utc(double unix_s) {

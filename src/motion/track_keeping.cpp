@@ -22,7 +22,8 @@ TrackKeepingResult keep_track(const StepFunction& step, const ShipState& start,
   double sum_e2 = 0.0, sum_rudder = 0.0;
   int n = 0, side = 0;
   while (s.t_s < o.max_time_s) {
-    const Eigen::Vector2d a = wp[leg], b = wp[leg + 1], d = b - a;
+    const Eigen::Vector2d &a = wp[leg], &b = wp[leg + 1];
+    const Eigen::Vector2d d = b - a;
     const double len = d.norm();
     const Eigen::Vector2d t = d / len;
     const Eigen::Vector2d p(s.x_W_m, s.y_W_m);

@@ -43,7 +43,8 @@ double point_clearance(const world::World& w, const Eigen::Vector2d& p, double w
     if (domain::contains(poly, p)) return 0.0;
     double d = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0, n = poly.size(); i < n; ++i) {
-      const Eigen::Vector2d a = poly[i], e = poly[(i + 1) % n] - a;
+      const Eigen::Vector2d& a = poly[i];
+      const Eigen::Vector2d e = poly[(i + 1) % n] - a;
       const double t = std::clamp((p - a).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
       d = std::min(d, (p - (a + t * e)).norm());
     }

@@ -61,7 +61,8 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
   const double speed = std::max(0.1, start.u_mps);
   const double lookahead = 2.0 * L;
   for (std::size_t leg = 0; leg + 1 < wp.size(); ++leg) {
-    const Vec a = wp[leg], b = wp[leg + 1], d = b - a;
+    const Vec &a = wp[leg], &b = wp[leg + 1];
+    const Vec d = b - a;
     const double len = d.norm();
     if (len < 1e-6) continue;
     const Vec t = d / len;

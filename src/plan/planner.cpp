@@ -17,6 +17,7 @@
 #include <functional>
 #include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "dqsd/colregs/encounters.hpp"
 #include "dqsd/colregs/evaluation.hpp"
@@ -246,7 +247,8 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
   std::size_t leg = 0;
   double nearest = INFINITY;
   for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
-    const Eigen::Vector2d a = wp[i], d = wp[i + 1] - a;
+    const Eigen::Vector2d& a = wp[i];
+    const Eigen::Vector2d d = wp[i + 1] - a;
     const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
     const double dist = (a + t * d - p).norm();
     if (dist < nearest) {
@@ -265,7 +267,7 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
                               const motion::ShipState& start,
                               std::vector<Eigen::Vector2d> waypoints, double side_m) {
-  Route r = screen_route(w, loop, start, waypoints);
+  Route r = screen_route(w, loop, start, std::move(waypoints));
   for (int attempt = 0; attempt < 4; ++attempt) {
     if (r.status == PlanStatus::exact) return r;
     if (r.status != PlanStatus::failed_check || r.check.trajectory.empty()) return std::nullopt;

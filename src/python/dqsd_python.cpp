@@ -351,13 +351,15 @@ void bind_planning(py::module_& m) {
 
 PYBIND11_MODULE(dqsd, m) {
   m.doc() = "dqsd: ship route planning with Dynamic Quaternion Ship Domains (C++ library binding)";
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const io::InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
+  // pybind11's translator type takes the exception_ptr by value.
+  py::register_exception_translator(
+      [](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
+        try {
+          if (p) std::rethrow_exception(p);
+        } catch (const io::InputError& e) {
+          PyErr_SetString(PyExc_ValueError, e.what());
+        }
+      });
   std::vector<std::string> columns(std::begin(kTrackColumns), std::end(kTrackColumns));
   m.attr("TRACK_COLUMNS") = py::tuple(py::cast(columns));
   bind_scenario(m);

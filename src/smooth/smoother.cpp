@@ -224,7 +224,9 @@ struct Settings {
   double trust_m = 0.0, margin_m = 0.0, substep_s = 3.0;
 };
 
-SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
+/// The problem's constants and the reference it starts from (knots, orders, trust boxes); the
+/// sub-points are sized, and filled by add_sub_point.
+SmoothingProblem problem_frame(const world::World& world, const motion::SwayYawModel& model,
                                const motion::ShipState& start, const Reference& ref,
                                const Settings& st) {
   const world::Scenario& sc = world.scenario();
@@ -257,108 +259,146 @@ SmoothingProblem build_problem(const world::World& world, const motion::SwayYawM
   }
   P.sub.assign(static_cast<std::size_t>(P.intervals),
                std::vector<SubPoint>(static_cast<std::size_t>(P.substeps)));
+  return P;
+}
 
-  const auto& coll = world.collision();
-  const double own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
-  const double reach =
-      st.trust_m + 0.5 * part.length_m;  // obstacles farther than this cannot be met
-  for (int k = 0; k < P.intervals; ++k) {
-    // The reference's sub-points: poses of the clear route the round starts from.
-    const double order = P.orders[static_cast<std::size_t>(k)];
-    for (int i = 0; i < P.substeps; ++i) {
-      const double t = P.t0_s + (k + (i + 1.0) / P.substeps) * P.h0_s;
-      const State7 s = state_at(ref.path, t);
-      const Eigen::Vector2d p(s[0], s[1]);
-      const double psi = s[2];
-      SubPoint& sp = P.sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
-      const domain::Polygon hull = world.own_hull_W(p, psi);
-      const Eigen::Vector2d box(reach + own_half, reach + own_half);
-      for (std::size_t piece : coll.pieces_near(p - box, p + box)) {
-        const domain::Polygon& poly = coll.piece(piece);
-        if (world::closest_points(hull, poly).distance_m > reach) continue;
-        sp.planes.push_back(separate(hull, poly, t));
-      }
-      const RudderFit own_fit =
-          fit_rudder(world, {p, psi, s[kSurge], order, t}, P.small_rudder_rad, P.max_rudder_rad);
-      // Targets: with h free, the own ship may pass here up to `shift` earlier or later, so a
-      // target counts if it comes near at any time in that window.
-      const double shift = kTimeShift * (t - P.t0_s) + P.h0_s;
-      for (std::size_t ti = 0; ti < sc.targets.size(); ++ti) {
-        const world::TargetShip& tg = sc.targets[ti];
-        const world::TargetPose tp = tg.at(t);
-        const Eigen::Vector2d v_T = 0.5 * (tg.at(t + 1.0).p_W - tg.at(t - 1.0).p_W);
-        const domain::Polygon th = world.target_hull_W(ti, tp);
-        const double gap =
-            world::point_segment_distance(p, tg.at(t - shift).p_W, tg.at(t + shift).p_W) -
-            own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
-        if (gap <= reach) {
-          HalfPlane hp = separate(hull, th, t);
-          hp.b_rate_mps = hp.n_W.dot(v_T);
-          sp.planes.push_back(hp);
-        }
-        if (P.w.domain <= 0.0) continue;
-        // Own hull in the target's domain, and the target's hull in the own domain.
-        const domain::Qsd theirs = world.target_domain(ti, t);
-        const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
-        const double far =
-            std::max({theirs.radii().fore_m, theirs.radii().aft_m, theirs.radii().starb_m,
-                      theirs.radii().port_m, own.radii().fore_m, own.radii().aft_m,
-                      own.radii().starb_m, own.radii().port_m});
-        if (gap > kTermGauge * far + st.trust_m) continue;
-        // The intruding point is frozen on its own body at the reference's argmin (the intruder's
-        // centre if the reference is outside the domain's bounding box).
-        const auto add_term = [&](TermKind kind, const domain::Qsd& q,
-                                  const domain::Polygon& poly_W, const Eigen::Vector2d& frame_p,
-                                  double frame_psi) {
-          domain::Polygon poly_B;
-          for (const auto& c : poly_W)
-            poly_B.push_back(domain::point_to_body(c, frame_p, frame_psi));
-          Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-          const double f = domain::min_f_over_polygon(q, poly_B, &arg);
-          DomainTerm d = domain_term(kind, q);
-          if (kind == TermKind::target_in_own) set_rudder_radii(&d, own_fit);
-          if (std::isfinite(f)) {
-            const Eigen::Vector2d arg_W = domain::point_to_world(arg, frame_p, frame_psi);
-            d.point = kind == TermKind::own_in_target
-                          ? domain::point_to_body(arg_W, p, psi)
-                          : domain::point_to_body(arg_W, tp.p_W, tp.psi_rad);
-          }
-          d.target_p_W = tp.p_W;
-          d.target_v_W = v_T;
-          d.target_psi_rad = tp.psi_rad;
-          d.t_ref_s = t;
-          sp.terms.push_back(d);
-        };
-        add_term(TermKind::own_in_target, theirs, hull, tp.p_W, tp.psi_rad);
-        add_term(TermKind::target_in_own, own, th, p, psi);
-      }
-      if (P.w.domain <= 0.0) continue;
-      // Areas in the own domain: per area, the piece nearest in the gauge.
-      const domain::Qsd own = world.own_domain({p, psi, s[kSurge], order, t}).domain();
-      const auto& R = own.radii();
-      const double far =
-          kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
-      std::map<std::size_t, std::pair<double, Eigen::Vector2d>>
-          nearest;  // area -> (gauge, point W)
-      for (std::size_t piece :
-           coll.pieces_near(p - Eigen::Vector2d(far, far), p + Eigen::Vector2d(far, far))) {
-        domain::Polygon poly_B;
-        for (const auto& c : coll.piece(piece)) poly_B.push_back(domain::point_to_body(c, p, psi));
-        Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-        const double g = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
-        if (!(g < kTermGauge)) continue;
-        auto it = nearest.find(coll.area_of_piece(piece));
-        if (it == nearest.end() || g < it->second.first)
-          nearest[coll.area_of_piece(piece)] = {g, domain::point_to_world(arg, p, psi)};
-      }
-      for (const auto& [area, gp] : nearest) {
-        DomainTerm d = domain_term(TermKind::area_in_own, own);
-        set_rudder_radii(&d, own_fit);
-        d.point = gp.second;
-        d.t_ref_s = t;
-        sp.terms.push_back(d);
-      }
+/// One sub-point of the reference: the own pose there and what the terms of it share.
+struct SubPose {
+  Eigen::Vector2d p;
+  double psi = 0.0, t = 0.0;
+  domain::Polygon hull;  ///< the own hull, W frame
+  RudderFit own_fit;
+  double reach_m = 0.0;   ///< obstacles farther than this cannot be met
+  double own_half = 0.0;  ///< half the own hull's diagonal
+};
+
+/// A domain term whose intruding point is frozen on its own body at the reference's argmin (the
+/// intruder's centre if the reference is outside the domain's bounding box). own_in_target: the
+/// own hull in the target's domain q (frame: the target); target_in_own: the target's hull in the
+/// own domain (frame: the own ship).
+DomainTerm frozen_term(TermKind kind, const domain::Qsd& q, const domain::Polygon& poly_W,
+                       const SubPose& at, const world::TargetPose& tp, const Eigen::Vector2d& v_T) {
+  const bool own_frame = kind == TermKind::target_in_own;
+  const Eigen::Vector2d& frame_p = own_frame ? at.p : tp.p_W;
+  const double frame_psi = own_frame ? at.psi : tp.psi_rad;
+  domain::Polygon poly_B;
+  for (const auto& c : poly_W) poly_B.push_back(domain::point_to_body(c, frame_p, frame_psi));
+  Eigen::Vector2d arg = Eigen::Vector2d::Zero();
+  const double f = domain::min_f_over_polygon(q, poly_B, &arg);
+  DomainTerm d = domain_term(kind, q);
+  if (own_frame) set_rudder_radii(&d, at.own_fit);
+  if (std::isfinite(f)) {
+    const Eigen::Vector2d arg_W = domain::point_to_world(arg, frame_p, frame_psi);
+    d.point = kind == TermKind::own_in_target ? domain::point_to_body(arg_W, at.p, at.psi)
+                                              : domain::point_to_body(arg_W, tp.p_W, tp.psi_rad);
+  }
+  d.target_p_W = tp.p_W;
+  d.target_v_W = v_T;
+  d.target_psi_rad = tp.psi_rad;
+  d.t_ref_s = at.t;
+  return d;
+}
+
+/// Targets: a separating plane for each that may come near, and the two domain terms for each
+/// near enough in the gauge (with h free, the own ship may pass here up to `shift` earlier or
+/// later, so a target counts if it comes near at any time in that window).
+void add_targets(const world::World& world, const SmoothingProblem& P, const SubPose& at,
+                 const domain::Qsd* own, const Settings& st, SubPoint* sp) {
+  const world::Scenario& sc = world.scenario();
+  const double shift = kTimeShift * (at.t - P.t0_s) + P.h0_s;
+  for (std::size_t ti = 0; ti < sc.targets.size(); ++ti) {
+    const world::TargetShip& tg = sc.targets[ti];
+    const world::TargetPose tp = tg.at(at.t);
+    const Eigen::Vector2d v_T = 0.5 * (tg.at(at.t + 1.0).p_W - tg.at(at.t - 1.0).p_W);
+    const domain::Polygon th = world.target_hull_W(ti, tp);
+    const double gap =
+        world::point_segment_distance(at.p, tg.at(at.t - shift).p_W, tg.at(at.t + shift).p_W) -
+        at.own_half - 0.5 * std::hypot(tg.length_m, tg.beam_m);
+    if (gap <= at.reach_m) {
+      HalfPlane hp = separate(at.hull, th, at.t);
+      hp.b_rate_mps = hp.n_W.dot(v_T);
+      sp->planes.push_back(hp);
     }
+    if (own == nullptr) continue;
+    // Own hull in the target's domain, and the target's hull in the own domain.
+    const domain::Qsd theirs = world.target_domain(ti, at.t);
+    const double far = std::max({theirs.radii().fore_m, theirs.radii().aft_m,
+                                 theirs.radii().starb_m, theirs.radii().port_m, own->radii().fore_m,
+                                 own->radii().aft_m, own->radii().starb_m, own->radii().port_m});
+    if (gap > kTermGauge * far + st.trust_m) continue;
+    sp->terms.push_back(frozen_term(TermKind::own_in_target, theirs, at.hull, at, tp, v_T));
+    sp->terms.push_back(frozen_term(TermKind::target_in_own, *own, th, at, tp, v_T));
+  }
+}
+
+/// Areas in the own domain: per area, the piece nearest in the gauge.
+void add_areas(const world::World& world, const SubPose& at, const domain::Qsd& own,
+               const Settings& st, SubPoint* sp) {
+  const auto& coll = world.collision();
+  const auto& R = own.radii();
+  const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
+  std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
+  for (std::size_t piece :
+       coll.pieces_near(at.p - Eigen::Vector2d(far, far), at.p + Eigen::Vector2d(far, far))) {
+    domain::Polygon poly_B;
+    for (const auto& c : coll.piece(piece))
+      poly_B.push_back(domain::point_to_body(c, at.p, at.psi));
+    Eigen::Vector2d arg = Eigen::Vector2d::Zero();
+    const double g = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
+    if (!(g < kTermGauge)) continue;
+    auto it = nearest.find(coll.area_of_piece(piece));
+    if (it == nearest.end() || g < it->second.first)
+      nearest[coll.area_of_piece(piece)] = {g, domain::point_to_world(arg, at.p, at.psi)};
+  }
+  for (const auto& [area, gp] : nearest) {
+    DomainTerm d = domain_term(TermKind::area_in_own, own);
+    set_rudder_radii(&d, at.own_fit);
+    d.point = gp.second;
+    d.t_ref_s = at.t;
+    sp->terms.push_back(d);
+  }
+}
+
+/// Sub-point i of interval k: the separating planes of the chart pieces and targets that may be
+/// met, and the domain terms (targets, then areas) when the domains are weighted.
+void add_sub_point(const world::World& world, const Reference& ref, const Settings& st, int k,
+                   int i, SmoothingProblem* P) {
+  const auto& part = world.scenario().own.ship.particulars;
+  const auto& coll = world.collision();
+  const double order = P->orders[static_cast<std::size_t>(k)];
+  SubPose at;
+  at.t = P->t0_s + (k + (i + 1.0) / P->substeps) * P->h0_s;
+  const State7 s = state_at(ref.path, at.t);
+  at.p = Eigen::Vector2d(s[0], s[1]);
+  at.psi = s[2];
+  at.hull = world.own_hull_W(at.p, at.psi);
+  at.own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
+  at.reach_m = st.trust_m + 0.5 * part.length_m;
+  SubPoint& sp = P->sub[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+  const Eigen::Vector2d box(at.reach_m + at.own_half, at.reach_m + at.own_half);
+  for (std::size_t piece : coll.pieces_near(at.p - box, at.p + box)) {
+    const domain::Polygon& poly = coll.piece(piece);
+    if (world::closest_points(at.hull, poly).distance_m > at.reach_m) continue;
+    sp.planes.push_back(separate(at.hull, poly, at.t));
+  }
+  const world::OwnPose pose{at.p, at.psi, s[kSurge], order, at.t};
+  at.own_fit = fit_rudder(world, pose, P->small_rudder_rad, P->max_rudder_rad);
+  if (P->w.domain <= 0.0) {
+    add_targets(world, *P, at, nullptr, st, &sp);
+    return;
+  }
+  const domain::Qsd own = world.own_domain(pose).domain();
+  add_targets(world, *P, at, &own, st, &sp);
+  add_areas(world, at, own, st, &sp);
+}
+
+/// The round's NLP about the reference: its frame, then every sub-point's planes and terms.
+SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
+                               const motion::ShipState& start, const Reference& ref,
+                               const Settings& st) {
+  SmoothingProblem P = problem_frame(world, model, start, ref, st);
+  for (int k = 0; k < P.intervals; ++k) {
+    for (int i = 0; i < P.substeps; ++i) add_sub_point(world, ref, st, k, i, &P);
   }
   return P;
 }

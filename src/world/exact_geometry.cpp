@@ -115,7 +115,6 @@ double distance(const domain::Polygon& hull_W, const MapPolygon& area) {
   return best;
 }
 
-
 double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                               const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
@@ -129,7 +128,8 @@ ClosestPoints closest_points(const domain::Polygon& a, const domain::Polygon& b)
   const auto scan = [&best](const domain::Polygon& p, const domain::Polygon& q, bool p_is_a) {
     for (const auto& v : p) {
       for (std::size_t i = 0, n = q.size(); i < n; ++i) {
-        const Eigen::Vector2d e0 = q[i], e = q[(i + 1) % n] - e0;
+        const Eigen::Vector2d& e0 = q[i];
+        const Eigen::Vector2d e = q[(i + 1) % n] - e0;
         const double t = std::clamp((v - e0).dot(e) / std::max(1e-12, e.squaredNorm()), 0.0, 1.0);
         const Eigen::Vector2d w = e0 + t * e;
         const double d = (v - w).norm();

@@ -6,7 +6,7 @@
 namespace dqsd::world {
 
 LocalProjection::LocalProjection(GeoPoint origin) : origin_(origin) {}
-LocalProjection::~LocalProjection() = default;
+
 LocalProjection::LocalProjection(const LocalProjection&) = default;
 LocalProjection& LocalProjection::operator=(const LocalProjection&) = default;
 

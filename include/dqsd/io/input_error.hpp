@@ -8,7 +8,8 @@ namespace dqsd::io {
 class InputError : public std::runtime_error {
  public:
   /// line is 1-based; 0 when unknown.
-  InputError(std::string file, int line, std::string field, std::string value, std::string problem);
+  InputError(std::string file, int line, std::string field, std::string value,
+             const std::string& problem);
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }

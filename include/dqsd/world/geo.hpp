@@ -17,7 +17,7 @@ struct GeoPoint {
 class LocalProjection {
  public:
   explicit LocalProjection(GeoPoint origin);
-  ~LocalProjection();
+  ~LocalProjection() = default;
   LocalProjection(const LocalProjection&);
   LocalProjection& operator=(const LocalProjection&);
 
