@@ -197,10 +197,6 @@ double safety_of(const world::Scenario& sc, const BaselineOptions& o) {
 
 }  // namespace
 
-std::vector<std::string> baseline_names() {
-  return planner_names(PlannerKind::baseline);
-}
-
 BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
                                    const BaselineOptions& o) {
   const auto t0 = Clock::now();

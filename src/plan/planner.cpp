@@ -806,9 +806,11 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   stages.done("standard alterations");
 }
 
-/// The result from the best route, with the route-quality and COLREGs figures.
-void report(const Route& best, const world::Scenario& sc, PlanResult* out) {
-  if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
+/// The result from the best route, with the route-quality and COLREGs figures; true if the best
+/// is a route to report (exact or approximate).
+bool report(const Route& best, const world::Scenario& sc, PlanResult* out) {
+  const bool routed = best.status == PlanStatus::exact || best.status == PlanStatus::approximate;
+  if (routed) {
     out->status = best.status;
     out->cost = best.check.cost;
     out->min_clearance_m = best.check.min_clearance_m;
@@ -826,6 +828,7 @@ void report(const Route& best, const world::Scenario& sc, PlanResult* out) {
   out->quality = route_quality(out->trajectory, sc.own.ship.particulars.length_m,
                                reference_length_m(out->guide, sc.goal));
   out->colregs = colregs::evaluate(sc, states_of(out->trajectory));
+  return routed;
 }
 
 }  // namespace
@@ -905,8 +908,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   }
   stages.done("OMPL passes");
   const Route& best = candidates.best();
-  report(best, sc, &out);
-  if (best.status == PlanStatus::exact || best.status == PlanStatus::approximate) {
+  if (report(best, sc, &out)) {
     last_controls = best.controls;
     last_start_t = start.t_s;
   }

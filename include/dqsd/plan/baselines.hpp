@@ -33,7 +33,4 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& scenario, double deadl
 BaselineResult plan_grid_astar(const world::Scenario& scenario,
                                const BaselineOptions& options = {});
 
-/// The baseline names accepted by the benchmark, next to Planner::planner_names().
-std::vector<std::string> baseline_names();
-
 }  // namespace dqsd::plan
