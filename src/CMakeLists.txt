@@ -30,7 +30,7 @@ find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 dqsd_layer(world
   SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
           world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/target_domain.cpp world/world.cpp world/scenario.cpp
-          world/option_ranges.cpp
+          world/validation.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 dqsd_layer(colregs

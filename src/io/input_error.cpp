@@ -3,25 +3,33 @@
 namespace dqsd::io {
 namespace {
 
-std::string compose(const std::string& file, int line, const std::string& field,
-                    const std::string& value, const std::string& problem) {
+std::string compose(const std::string& file, const InputError::Problem& p) {
   std::string where = file;
-  if (line > 0) where += ":" + std::to_string(line);
+  if (p.line > 0) where += ":" + std::to_string(p.line);
   std::string msg = where.empty() ? "" : where + ": ";
-  if (!field.empty()) msg += "'" + field + "'";
-  if (!value.empty()) msg += " = '" + value + "'";
-  if (!field.empty() || !value.empty()) msg += ": ";
-  return msg + problem;
+  if (!p.field.empty()) msg += "'" + p.field + "'";
+  if (!p.value.empty()) msg += " = '" + p.value + "'";
+  if (!p.field.empty() || !p.value.empty()) msg += ": ";
+  return msg + p.problem;
+}
+
+std::string compose(const std::string& file, const std::vector<InputError::Problem>& problems) {
+  if (problems.empty()) return compose(file, InputError::Problem{0, "", "", "bad input"});
+  std::string msg;
+  for (const InputError::Problem& p : problems) msg += (msg.empty() ? "" : "\n") + compose(file, p);
+  return msg;
 }
 
 }  // namespace
 
 InputError::InputError(std::string file, int line, std::string field, std::string value,
                        const std::string& problem)
-    : std::runtime_error(compose(file, line, field, value, problem)),
+    : InputError(std::move(file), {Problem{line, std::move(field), std::move(value), problem}}) {}
+
+InputError::InputError(std::string file, std::vector<Problem> problems)
+    : std::runtime_error(compose(file, problems)),
       file_(std::move(file)),
-      field_(std::move(field)),
-      value_(std::move(value)),
-      line_(line) {}
+      problems_(problems.empty() ? std::vector<Problem>{Problem{0, "", "", "bad input"}}
+                                 : std::move(problems)) {}
 
 }  // namespace dqsd::io

@@ -9,10 +9,11 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
-#include "dqsd/world/option_ranges.hpp"
 #include "dqsd/world/polygon_ops.hpp"
+#include "dqsd/world/validation.hpp"
 #include "yaml_mapping.hpp"
 
 namespace dqsd::io {
@@ -30,22 +31,25 @@ NavigatorState navigator_values(Mapping& m) {
           m.in_range("mental", -1.0, 0.0)};
 }
 
-world::NavigatorSchedule navigator(const YAML::Node& node, const std::string& file,
-                                   const std::string& path) {
+/// `navigator:` of the own ship: one state, or a schedule of states by time.
+world::NavigatorSchedule navigator(Mapping& own) {
+  const YAML::Node node = own.get("navigator");
+  const std::string path = own.path("navigator");
   world::NavigatorSchedule s;
   if (node.IsSequence()) {
     double last = -INFINITY;
     for (std::size_t i = 0; i < node.size(); ++i) {
-      Mapping e(node[i], file, path + "[" + std::to_string(i) + "]");
+      Mapping e = own.nested(node[i], path + "[" + std::to_string(i) + "]");
       const double t = e.number("t_s");
-      if (t < last) e.fail("t_s", "schedule times must not decrease");
+      if (t < last) e.report("t_s", "schedule times must not decrease");
       last = t;
       s.entries.push_back({t, navigator_values(e)});
       e.finish();
     }
-    if (s.entries.empty()) throw InputError(file, Mapping::line(node), path, "", "empty schedule");
+    if (s.entries.empty())
+      throw InputError(own.file(), Mapping::line(node), path, "", "empty schedule");
   } else {
-    Mapping m(node, file, path);
+    Mapping m = own.child("navigator");
     s.entries.push_back({0.0, navigator_values(m)});
     m.finish();
   }
@@ -102,15 +106,19 @@ ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir,
 }  // namespace
 
 namespace {
-/// The numeric options of a section, by the table of their keys and ranges (world/option_ranges).
+/// The numeric options of a section, by the table of their keys and ranges (world/validation).
 template <class T>
 void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& table) {
   for (const world::NumberOption<T>& n : table) {
     if (!m.has(n.key)) continue;
-    const double v = m.number(n.key);
-    if (const auto problem = world::range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
-      m.fail(n.key, *problem);
-    n.set(*o, v * n.to_si);
+    const std::optional<double> v = m.finite_number(n.key);
+    if (!v) continue;  // reported
+    // Checked before it is stored: a whole-number option is cast to its integer type.
+    if (const auto problem = world::range_problem(*v, n.lo, n.hi, n.lo_open, n.whole)) {
+      m.report(n.key, *problem);
+    } else {
+      n.set(*o, *v * n.to_si);
+    }
   }
 }
 
@@ -121,33 +129,61 @@ struct OwnStart {
   double speed_kn = 0.0;
 };
 
-OwnStart read_own_ship(Mapping& top, const std::string& path, const std::filesystem::path& dir,
-                       world::OwnShip& own_ship) {
+OwnStart read_own_ship(Mapping& top, const std::filesystem::path& dir, world::OwnShip& own_ship) {
   Mapping own = top.child("own_ship");
   own_ship.ship = ship_from(own, dir, ship::default_preset_name());
   Mapping start = own.child("start");
   OwnStart s;
   s.geo = geo_point(start);
   s.heading_deg = start.number("heading_deg");
-  s.speed_kn = start.number("speed_kn");
-  if (s.speed_kn <= 0.0 || s.speed_kn > 50.0) start.fail("speed_kn", "must be in (0, 50] kn");
+  s.speed_kn = start.number("speed_kn");  // its range: world::validate
   start.finish();
   if (own.has("navigator")) {
-    own_ship.navigator = navigator(own.get("navigator"), path, "own_ship.navigator");
+    own_ship.navigator = navigator(own);
   } else {
     own_ship.navigator.entries.push_back({0.0, NavigatorState{}});
   }
   if (own.has("safety_depth_m")) own_ship.safety_depth_m = own.positive("safety_depth_m");
   if (own.has("mmsi")) {  // the own ship's AIS identity, so that its own reports are not a target
     const double mmsi = own.in_range("mmsi", 1.0, 999999999.0);
-    if (mmsi != std::floor(mmsi)) own.fail("mmsi", "must be a whole number (9 digits)");
+    if (mmsi != std::floor(mmsi)) own.report("mmsi", "must be a whole number (9 digits)");
     own_ship.mmsi = static_cast<std::uint32_t>(mmsi);
   }
   own.finish();
   return s;
 }
 
-void read_conditions(Mapping& c, const std::string& path, world::Scenario& sc) {
+/// `time:`, the UTC time of t = 0.
+void read_time(Mapping& top, world::Scenario& sc) {
+  if (!top.has("time")) return;
+  sc.time_unix_s = parse_iso8601_utc(top.text("time"));
+  if (!sc.time_unix_s) top.report("time", "expected ISO 8601 UTC like 2026-12-15T21:30:00Z");
+}
+
+/// `origin:` of the local frame (default: the own ship's start), and the start in it.
+void read_origin(Mapping& top, const OwnStart& start, world::Scenario& sc) {
+  world::GeoPoint origin = start.geo;
+  if (top.has("origin")) {
+    Mapping o = top.child("origin");
+    origin = geo_point(o);
+    o.finish();
+  }
+  sc.projection = world::LocalProjection(origin);
+  sc.own.start_W = sc.projection.to_local(start.geo);
+  sc.own.heading_rad = start.heading_deg * kDeg;
+  sc.own.speed_mps = start.speed_kn * kKnot;
+}
+
+void read_goal(Mapping& top, world::Scenario& sc) {
+  Mapping goal = top.child("goal");
+  sc.goal.p_W = sc.projection.to_local(geo_point(goal));
+  sc.goal.radius_m = goal.number("radius_m");  // its range: world::validate
+  goal.finish();
+}
+
+void read_conditions(Mapping& top, world::Scenario& sc) {
+  if (!top.has("conditions")) return;
+  Mapping c = top.child("conditions");
   world::ConditionField& f = sc.conditions;
   if (c.has("visibility")) f.base.visibility = c.in_range("visibility", 0.0, 1.0);
   if (c.has("wind")) f.base.wind = c.in_range("wind", 0.0, 1.0);
@@ -163,7 +199,7 @@ void read_conditions(Mapping& c, const std::string& path, world::Scenario& sc) {
   if (c.has("schedule")) {
     const YAML::Node list = c.sequence("schedule");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      Mapping e(list[i], path, "conditions.schedule[" + std::to_string(i) + "]");
+      Mapping e = c.nested(list[i], "conditions.schedule[" + std::to_string(i) + "]");
       world::ConditionChange change;
       change.t_s = e.number("t_s");
       read_override(e, change.values);
@@ -175,29 +211,31 @@ void read_conditions(Mapping& c, const std::string& path, world::Scenario& sc) {
     const YAML::Node list = c.sequence("zones");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string at = "conditions.zones[" + std::to_string(i) + "]";
-      Mapping z(list[i], path, at);
+      Mapping z = c.nested(list[i], at);
       world::ConditionZone zone;
       zone.name = z.text("name");
-      zone.polygon_W = lonlat_polygon(z.get("polygon"), path, at + ".polygon", sc.projection);
+      zone.polygon_W = lonlat_polygon(z.get("polygon"), c.file(), at + ".polygon", sc.projection);
       read_override(z, zone.values);
       z.finish();
       f.zones.push_back(zone);
     }
   }
+  c.finish();
 }
 
-world::TargetShip read_target(Mapping& t, const std::string& path, const std::string& at,
-                              const std::filesystem::path& dir, const world::Scenario& sc) {
+/// One of `targets:`; its speed's and size's ranges: world::validate.
+world::TargetShip read_target(Mapping& t, const std::filesystem::path& dir,
+                              const world::Scenario& sc) {
   world::TargetShip target;
   target.id = t.text("id");
   for (const auto& other : sc.targets) {
-    if (other.id == target.id) t.fail("id", "duplicate target id");
+    if (other.id == target.id) t.report("id", "duplicate target id");
   }
   if (t.has("preset") || t.has("ship_file")) target.ship = ship_from(t, dir, "");
   Mapping pos = t.child("position");
   target.start_W = sc.projection.to_local(geo_point(pos));
   pos.finish();
-  target.speed_mps = t.in_range("speed_kn", 0.0, 50.0) * kKnot;
+  target.speed_mps = t.number("speed_kn") * kKnot;
   const bool has_course = t.has("course_deg"), has_waypoints = t.has("waypoints");
   if (has_course == has_waypoints)
     t.fail("course_deg", "give exactly one of course_deg and waypoints");
@@ -206,7 +244,7 @@ world::TargetShip read_target(Mapping& t, const std::string& path, const std::st
     const YAML::Node wps = t.sequence("waypoints");
     target.waypoints_W.push_back(target.start_W);
     for (std::size_t w = 0; w < wps.size(); ++w) {
-      Mapping wp(wps[w], path, at + ".waypoints[" + std::to_string(w) + "]");
+      Mapping wp = t.nested(wps[w], t.path("waypoints") + "[" + std::to_string(w) + "]");
       target.waypoints_W.push_back(sc.projection.to_local(geo_point(wp)));
       wp.finish();
     }
@@ -215,12 +253,9 @@ world::TargetShip read_target(Mapping& t, const std::string& path, const std::st
   if (target.ship) {
     target.length_m = target.ship->particulars.length_m;
     target.beam_m = target.ship->particulars.beam_m;
-    if (t.has("length_m")) target.length_m = t.positive("length_m");
-    if (t.has("beam_m")) target.beam_m = t.positive("beam_m");
-  } else {
-    target.length_m = t.positive("length_m");
-    target.beam_m = t.positive("beam_m");
   }
+  if (!target.ship || t.has("length_m")) target.length_m = t.number("length_m");
+  if (!target.ship || t.has("beam_m")) target.beam_m = t.number("beam_m");
   if (t.has("navigator")) {
     Mapping n = t.child("navigator");
     target.navigator = navigator_values(n);
@@ -230,35 +265,108 @@ world::TargetShip read_target(Mapping& t, const std::string& path, const std::st
   return target;
 }
 
-void read_planner(Mapping& p, world::PlannerOptions& o) {
-  if (p.has("name")) o.name = p.text("name");
+void read_targets(Mapping& top, const std::filesystem::path& dir, world::Scenario& sc) {
+  if (!top.has("targets")) return;
+  const YAML::Node list = top.sequence("targets");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Mapping t = top.nested(list[i], "targets[" + std::to_string(i) + "]");
+    sc.targets.push_back(read_target(t, dir, sc));
+  }
+}
+
+/// `ais:` targets from a file of NMEA 0183 sentences (io/ais.hpp), added to the scenario's list or,
+/// with `replace: true`, instead of it; dead-reckoned to the scenario's `time:` (else to the latest
+/// report in the file). `range_nm` and `max_age_s` filter as `dqsd plan --ais` does.
+void read_ais(Mapping& top, const std::filesystem::path& dir, world::Scenario& sc) {
+  if (!top.has("ais")) return;
+  Mapping a = top.child("ais");
+  const std::string file = (dir / a.text("file")).string();
+  if (!std::filesystem::exists(file)) a.fail("file", "AIS file not found: " + file);
+  AisTargetOptions o;
+  o.planning_time_unix_s = sc.time_unix_s;
+  if (a.has("range_nm")) o.range_m = a.positive("range_nm") * units::kNauticalMile_m;
+  if (a.has("max_age_s")) o.max_age_s = a.positive("max_age_s");
+  const bool replace = a.has("replace") && a.boolean("replace");
+  a.finish();
+  add_ais_targets(&sc, read_ais_file(file), o, replace, file);
+}
+
+void read_planner(Mapping& top, world::PlannerOptions& o) {
+  if (!top.has("planner")) return;
+  Mapping p = top.child("planner");
+  if (p.has("name")) o.name = p.text("name");  // a known one: plan::scenario_problems
   read_numbers(p, &o, world::planner_number_options());
   if (p.has("stop_at_first_solution"))
     o.stop_at_first_solution = p.boolean("stop_at_first_solution");
   if (p.has("domain")) {
     const std::string d = p.text("domain");
-    if (d != "soft" && d != "hard") p.fail("domain", "expected soft or hard");
+    if (d != "soft" && d != "hard") p.report("domain", "expected soft or hard");
     o.domain_hard = d == "hard";
   }
   if (p.has("control")) {
     const std::string c = p.text("control");
-    if (c != "course" && c != "rudder") p.fail("control", "expected course or rudder");
-    o.control = c == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+    if (c != "course" && c != "rudder") p.report("control", "expected course or rudder");
+    o.control = c == "rudder" ? world::ControlMode::rudder : world::ControlMode::course;
   }
   if (p.has("guide")) o.guide = p.boolean("guide");
   if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
+  p.finish();
 }
 
-void read_colregs(Mapping& c, world::ColregsOptions& o) {
+void read_colregs(Mapping& top, world::ColregsOptions& o) {
+  if (!top.has("colregs")) return;
+  Mapping c = top.child("colregs");
   if (c.has("costs")) o.costs = c.boolean("costs");
-  read_numbers(c, &o, world::colregs_number_options());
-  for (const world::OptionProblem& pr : world::colregs_relation_problems(o))
-    c.fail(pr.key, pr.problem);
+  read_numbers(c, &o, world::colregs_number_options());  // their relations: world::validate
+  c.finish();
 }
 
-void read_smoothing(Mapping& s, world::SmoothingOptions& o) {
+void read_smoothing(Mapping& top, world::SmoothingOptions& o) {
+  if (!top.has("smoothing")) return;
+  Mapping s = top.child("smoothing");
   if (s.has("enabled")) o.enabled = s.boolean("enabled");
   read_numbers(s, &o, world::smoothing_number_options());
+  s.finish();
+}
+
+/// The node that `key` ("targets[2].length_m", as world::validate writes it) names in the
+/// document, or the deepest one on its way there; `whole` says whether it is the key's own.
+struct Located {
+  YAML::Node node;
+  bool whole = false;
+};
+Located locate(const YAML::Node& root, const std::string& key) {
+  Located at{root, true};
+  std::size_t pos = 0;
+  while (pos < key.size()) {
+    const std::size_t end = std::min(key.find_first_of(".[", pos + 1), key.size());
+    const YAML::Node here = at.node;  // const: a lookup never adds a key
+    YAML::Node next;
+    bool found = false;
+    if (key[pos] == '[') {
+      const std::size_t i = std::stoul(key.substr(pos + 1));
+      found = here.IsSequence() && i < here.size();
+      if (found) next.reset(here[i]);
+    } else {
+      const std::size_t from = key[pos] == '.' ? pos + 1 : pos;
+      const std::string name = key.substr(from, end - from);
+      found = here.IsMap() && here[name];
+      if (found) next.reset(here[name]);
+    }
+    if (!found) return {at.node, false};
+    at.node.reset(next);
+    pos = key[pos] == '[' ? key.find(']', pos) + 1 : end;
+  }
+  return at;
+}
+
+/// The problems of world::validate and of the planner's name, with their lines in the file.
+void add_scenario_problems(const YAML::Node& root, const world::Scenario& sc, Problems& problems) {
+  for (const world::OptionProblem& p : plan::scenario_problems(sc)) {
+    const Located at = locate(root, p.key);
+    const bool text = at.whole && at.node.IsScalar();
+    problems.add({Mapping::line(at.node), p.key, text ? at.node.Scalar() : p.value, p.problem});
+  }
 }
 
 /// Start and goal must be in open water, and clear of the target ships at t = 0.
@@ -293,21 +401,6 @@ void check_start_and_goal(const YAML::Node& root, const std::string& path,
   }
 }
 
-/// `ais:` targets from a file of NMEA 0183 sentences (io/ais.hpp), added to the scenario's list or,
-/// with `replace: true`, instead of it; dead-reckoned to the scenario's `time:` (else to the latest
-/// report in the file). `range_nm` and `max_age_s` filter as `dqsd plan --ais` does.
-void read_ais(Mapping& a, const std::filesystem::path& dir, world::Scenario& sc) {
-  const std::string file = (dir / a.text("file")).string();
-  if (!std::filesystem::exists(file)) a.fail("file", "AIS file not found: " + file);
-  AisTargetOptions o;
-  o.planning_time_unix_s = sc.time_unix_s;
-  if (a.has("range_nm")) o.range_m = a.positive("range_nm") * units::kNauticalMile_m;
-  if (a.has("max_age_s")) o.max_age_s = a.positive("max_age_s");
-  const bool replace = a.has("replace") && a.boolean("replace");
-  a.finish();
-  add_ais_targets(&sc, read_ais_file(file), o, replace, file);
-}
-
 /// The part of a chart kept: the box around the start, the goal, the targets' starts, waypoints
 /// and their positions after 1.5 times the own ship's straight passage, plus margin_m.
 std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& sc,
@@ -325,118 +418,94 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& 
   return {lo - m, hi + m};
 }
 
+/// What the `map:`, `chart:` and `layers:` keys ask for; loaded once the scenario is valid.
+struct MapSource {
+  std::string path;  ///< empty: no map, open sea
+  bool geojson = false;
+  ChartOptions chart;
+  double margin_m = 5.0 * units::kNauticalMile_m;
+};
+
+ChartLayer read_layer(Mapping& l) {
+  ChartLayer layer;
+  layer.layer = l.text("layer");
+  const std::string kind = l.text("kind");
+  if (kind == "land")
+    layer.kind = world::AreaKind::land;
+  else if (kind == "shoal")
+    layer.kind = world::AreaKind::shoal;
+  else if (kind == "restricted")
+    layer.kind = world::AreaKind::restricted;
+  else
+    l.report("kind", "expected land, shoal or restricted");
+  if (l.has("where")) layer.where = l.text("where");
+  l.finish();
+  return layer;
+}
+
 /// The map: a GeoJSON file (the project's format), else a chart through GDAL (io/chart.hpp) with
 /// the `chart:` options and, for non-S-57 datasets, the `layers:` mapping.
-world::Map read_map(Mapping& top, const std::string& path, const std::filesystem::path& dir,
-                    const world::Scenario& sc) {
-  const std::string map_path = (dir / top.text("map")).string();
-  if (!std::filesystem::exists(map_path)) top.fail("map", "map file not found: " + map_path);
+MapSource read_map(Mapping& top, const std::filesystem::path& dir, const world::Scenario& sc) {
+  MapSource src;
+  if (!top.has("map")) return src;
+  src.path = (dir / top.text("map")).string();
+  if (!std::filesystem::exists(src.path)) top.fail("map", "map file not found: " + src.path);
   const bool chart_keys = top.has("layers") || top.has("chart");
-  if (is_geojson_map(map_path) && !chart_keys) return read_geojson_map(map_path, sc.projection);
-  ChartOptions o;
+  src.geojson = is_geojson_map(src.path) && !chart_keys;
+  ChartOptions& o = src.chart;
   o.safety_depth_m = world::safety_depth_m(sc.own);
   o.simplify_m = 0.1 * sc.own.ship.particulars.beam_m;
-  double margin_m = 5.0 * units::kNauticalMile_m;
   if (top.has("chart")) {
     Mapping c = top.child("chart");
     if (c.has("point_buffer_m")) o.point_buffer_m = c.in_range("point_buffer_m", 0.0, 5000.0);
     if (c.has("simplify_m"))
       o.simplify_m = c.in_range("simplify_m", 0.0, 0.5 * sc.own.ship.particulars.beam_m);
-    if (c.has("margin_m")) margin_m = c.positive("margin_m");
+    if (c.has("margin_m")) src.margin_m = c.positive("margin_m");
     c.finish();
   }
-  o.clip_W = chart_extent(sc, margin_m);
   if (top.has("layers")) {
     const YAML::Node list = top.sequence("layers");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      Mapping l(list[i], path, "layers[" + std::to_string(i) + "]");
-      ChartLayer layer;
-      layer.layer = l.text("layer");
-      const std::string kind = l.text("kind");
-      if (kind == "land")
-        layer.kind = world::AreaKind::land;
-      else if (kind == "shoal")
-        layer.kind = world::AreaKind::shoal;
-      else if (kind == "restricted")
-        layer.kind = world::AreaKind::restricted;
-      else
-        l.fail("kind", "expected land, shoal or restricted");
-      if (l.has("where")) layer.where = l.text("where");
-      l.finish();
-      o.layers.push_back(layer);
+      Mapping l = top.nested(list[i], "layers[" + std::to_string(i) + "]");
+      o.layers.push_back(read_layer(l));
     }
-    if (o.layers.empty()) top.fail("layers", "needs at least one layer");
+    if (o.layers.empty()) top.report("layers", "needs at least one layer");
   }
-  return read_chart(map_path, sc.projection, o);
+  return src;
+}
+
+world::Map load_map(MapSource src, const world::Scenario& sc) {
+  if (src.path.empty()) return {};
+  if (src.geojson) return read_geojson_map(src.path, sc.projection);
+  src.chart.clip_W = chart_extent(sc, src.margin_m);
+  return read_chart(src.path, sc.projection, src.chart);
 }
 
 /// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map
-/// and ship files.
+/// and ship files. Every value's problem is reported at once (by line), before the map is loaded.
 world::Scenario scenario_from(const YAML::Node& root, const std::string& path,
                               const std::filesystem::path& dir) {
-  Mapping top(root, path, "");
+  Problems problems(path);
+  Mapping top(root, path, "", &problems);
   world::Scenario sc;
   sc.source = path;
   sc.name = top.text("name");
-  if (top.has("time")) {
-    const std::string t = top.text("time");
-    sc.time_unix_s = parse_iso8601_utc(t);
-    if (!sc.time_unix_s) top.fail("time", "expected ISO 8601 UTC like 2026-12-15T21:30:00Z");
-  }
-
-  // Own ship first: the default origin is its start.
-  const OwnStart start = read_own_ship(top, path, dir, sc.own);
-  world::GeoPoint origin = start.geo;
-  if (top.has("origin")) {
-    Mapping o = top.child("origin");
-    origin = geo_point(o);
-    o.finish();
-  }
-  sc.projection = world::LocalProjection(origin);
-  sc.own.start_W = sc.projection.to_local(start.geo);
-  sc.own.heading_rad = start.heading_deg * kDeg;
-  sc.own.speed_mps = start.speed_kn * kKnot;
-
-  Mapping goal = top.child("goal");
-  sc.goal.p_W = sc.projection.to_local(geo_point(goal));
-  sc.goal.radius_m = goal.positive("radius_m");
-  goal.finish();
-
-  if (top.has("conditions")) {
-    Mapping c = top.child("conditions");
-    read_conditions(c, path, sc);
-    c.finish();
-  }
-  if (top.has("targets")) {
-    const YAML::Node list = top.sequence("targets");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string at = "targets[" + std::to_string(i) + "]";
-      Mapping t(list[i], path, at);
-      sc.targets.push_back(read_target(t, path, at, dir, sc));
-    }
-  }
-  if (top.has("ais")) {
-    Mapping a = top.child("ais");
-    read_ais(a, dir, sc);
-  }
-  // After the targets: a chart is clipped to the extent they and the start and goal span.
-  if (top.has("map")) sc.map = read_map(top, path, dir, sc);
-  if (top.has("planner")) {
-    Mapping p = top.child("planner");
-    read_planner(p, sc.planner);
-    p.finish();
-  }
-  if (top.has("colregs")) {
-    Mapping c = top.child("colregs");
-    read_colregs(c, sc.colregs);
-    c.finish();
-  }
-  if (top.has("smoothing")) {
-    Mapping s = top.child("smoothing");
-    read_smoothing(s, sc.smoothing);
-    s.finish();
-  }
+  read_time(top, sc);
+  const OwnStart start = read_own_ship(top, dir, sc.own);  // first: the default origin
+  read_origin(top, start, sc);
+  read_goal(top, sc);
+  read_conditions(top, sc);
+  read_targets(top, dir, sc);
+  read_ais(top, dir, sc);
+  read_planner(top, sc.planner);
+  read_colregs(top, sc.colregs);
+  read_smoothing(top, sc.smoothing);
+  const MapSource map = read_map(top, dir, sc);
   top.finish();
+  add_scenario_problems(root, sc, problems);
+  problems.throw_if_any();
+  // A chart is clipped to the extent that the targets, the start and the goal span.
+  sc.map = load_map(map, sc);
   check_start_and_goal(root, path, start.geo, sc);
   return sc;
 }

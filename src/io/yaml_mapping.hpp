@@ -2,19 +2,48 @@
 // Strict reading of YAML mappings for the io readers (internal to src/io).
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "dqsd/io/input_error.hpp"
 
 namespace dqsd::io {
 
-/// Strict access to one YAML mapping: every key read is recorded, the rest are errors.
+/// The value problems of one document (a number out of its range, an unknown key), collected so
+/// that the reader reports them all at once. Problems of structure (bad YAML, a missing field, a
+/// list where a number belongs) stop the reading where they are.
+class Problems {
+ public:
+  explicit Problems(std::string file) : file_(std::move(file)) {}
+  void add(InputError::Problem p) { list_.push_back(std::move(p)); }
+  /// Throws an InputError listing every problem so far, in the order of their lines (those of
+  /// unknown line last), if there are any.
+  void throw_if_any() const {
+    if (list_.empty()) return;
+    std::vector<InputError::Problem> sorted = list_;
+    std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+      return (a.line == 0 ? 1 << 30 : a.line) < (b.line == 0 ? 1 << 30 : b.line);
+    });
+    throw InputError(file_, std::move(sorted));
+  }
+
+ private:
+  std::string file_;
+  std::vector<InputError::Problem> list_;
+};
+
+/// Strict access to one YAML mapping: every key read is recorded, the rest are errors. With a
+/// Problems list, a value's problem is added to it and reading goes on with a stand-in value (the
+/// nearest in range, else 1); without, it throws at once.
 class Mapping {
  public:
-  Mapping(const YAML::Node& node, std::string file, std::string prefix)
-      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+  Mapping(const YAML::Node& node, std::string file, std::string prefix,
+          Problems* problems = nullptr)
+      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)), problems_(problems) {
     if (!node_.IsMap()) {
       throw InputError(file_, line(node_), prefix_.empty() ? "(top level)" : prefix_, "",
                        "expected a mapping of keys to values");
@@ -39,25 +68,25 @@ class Mapping {
     return n;
   }
 
-  double number(const std::string& key) {
+  /// The number at key; a non-finite one is reported and gives none.
+  std::optional<double> finite_number(const std::string& key) {
     const YAML::Node n = get(key);
     double value = 0.0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, value)) {
       throw InputError(file_, line(n), path(key), n.IsScalar() ? n.Scalar() : "(not a scalar)",
                        "expected a number");
     }
-    if (!std::isfinite(value)) {
-      throw InputError(file_, line(n), path(key), n.Scalar(), "must be finite");
-    }
-    return value;
+    if (std::isfinite(value)) return value;
+    report(key, "must be finite");
+    return std::nullopt;
   }
 
+  double number(const std::string& key) { return finite_number(key).value_or(1.0); }
+
   double positive(const std::string& key) {
-    const double value = number(key);
-    if (value <= 0.0) {
-      throw InputError(file_, line(node_[key]), path(key), node_[key].Scalar(), "must be > 0");
-    }
-    return value;
+    const std::optional<double> value = finite_number(key);
+    if (value && *value <= 0.0) report(key, "must be > 0");
+    return value && *value > 0.0 ? *value : 1.0;
   }
 
   std::string text(const std::string& key) {
@@ -66,7 +95,12 @@ class Mapping {
     return n.Scalar();
   }
 
-  Mapping child(const std::string& key) { return Mapping(get(key), file_, path(key)); }
+  Mapping child(const std::string& key) { return Mapping(get(key), file_, path(key), problems_); }
+
+  /// A mapping inside this one's document that is not one of its keys (a list's element).
+  Mapping nested(const YAML::Node& node, std::string prefix) const {
+    return Mapping(node, file_, std::move(prefix), problems_);
+  }
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
     const YAML::Node n = node_[key];
@@ -74,12 +108,22 @@ class Mapping {
                      n && n.IsScalar() ? n.Scalar() : "", problem);
   }
 
+  /// A value's problem: added to the Problems list, or thrown without one.
+  void report(const std::string& key, const std::string& problem) const {
+    if (problems_ == nullptr) fail(key, problem);
+    const YAML::Node n = node_[key];
+    problems_->add(
+        {n ? line(n) : line(node_), path(key), n && n.IsScalar() ? n.Scalar() : "", problem});
+  }
+
   double in_range(const std::string& key, double lo, double hi) {
-    const double value = number(key);
-    if (value < lo || value > hi) {
-      fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    const std::optional<double> value = finite_number(key);
+    if (!value) return lo;
+    if (*value < lo || *value > hi) {
+      report(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return std::clamp(*value, lo, hi);
     }
-    return value;
+    return *value;
   }
 
   bool boolean(const std::string& key) {
@@ -100,19 +144,22 @@ class Mapping {
   void finish() const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!seen_.count(key)) {
+      if (seen_.count(key)) continue;
+      if (problems_ == nullptr)
         throw InputError(file_, line(kv.first), path(key), "", "unknown key");
-      }
+      problems_->add({line(kv.first), path(key), "", "unknown key"});
     }
   }
 
   const std::string& file() const { return file_; }
   const YAML::Node& node() const { return node_; }
+  Problems* problems() const { return problems_; }
 
  private:
   YAML::Node node_;
   std::string file_, prefix_;
   std::set<std::string> seen_;
+  Problems* problems_;  ///< not owned; none: throw at the first problem
 };
 
 }  // namespace dqsd::io

@@ -27,7 +27,7 @@
 #include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/units.hpp"
-#include "dqsd/world/option_ranges.hpp"
+#include "dqsd/world/validation.hpp"
 #include "ompl_problem.hpp"
 
 namespace dqsd::plan {
@@ -113,13 +113,8 @@ struct Planner::Impl {
 
   /// statics: a world whose chart geometry and own model to share, or none to build them.
   Impl(world::Scenario s, const world::World* statics) : scenario(std::move(s)) {
-    world::require_valid(scenario);  // an in-memory scenario is refused as its file would be
-    const PlannerInfo* info = find_planner(scenario.planner.name);
-    if (info == nullptr || info->kind != PlannerKind::dqsd) {
-      throw std::invalid_argument(scenario.source + ": planner.name = '" + scenario.planner.name +
-                                  "' is not one of " + planner_list(PlannerKind::dqsd));
-    }
-    id = info->id;
+    require_plannable(scenario);  // an in-memory scenario is refused as its file would be
+    id = find_planner(scenario.planner.name)->id;
     configure_ompl_once();
     seed = scenario.planner.seed == 0 ? 1 : scenario.planner.seed;
     world = statics ? std::make_unique<world::World>(scenario, *statics) : make_world(scenario);

@@ -1,5 +1,7 @@
 #include "dqsd/plan/planner_registry.hpp"
 
+#include <stdexcept>
+
 namespace dqsd::plan {
 
 const std::vector<PlannerInfo>& planner_registry() {
@@ -44,6 +46,21 @@ std::string planner_list(PlannerKind kind) {
   std::string out;
   for (const std::string& n : planner_names(kind)) out += (out.empty() ? "" : ", ") + n;
   return out;
+}
+
+std::vector<world::OptionProblem> scenario_problems(const world::Scenario& sc) {
+  std::vector<world::OptionProblem> out = world::validate(sc);
+  const PlannerInfo* info = find_planner(sc.planner.name);
+  if (!sc.planner.name.empty() && (info == nullptr || info->kind != PlannerKind::dqsd)) {
+    out.push_back(
+        {"planner.name", sc.planner.name, "is not one of " + planner_list(PlannerKind::dqsd)});
+  }
+  return out;
+}
+
+void require_plannable(const world::Scenario& sc) {
+  const std::vector<world::OptionProblem> problems = scenario_problems(sc);
+  if (!problems.empty()) throw std::invalid_argument(world::problems_text(sc, problems));
 }
 
 }  // namespace dqsd::plan

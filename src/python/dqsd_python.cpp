@@ -18,9 +18,9 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/smooth/final_route.hpp"
 #include "dqsd/units.hpp"
-#include "dqsd/world/option_ranges.hpp"
 
 namespace py = pybind11;
 using namespace dqsd;
@@ -71,7 +71,7 @@ py::tuple xy(const Eigen::Vector2d& p) {
 
 /// The scenario's options checked as the file reader checks them (ValueError naming every key).
 world::Scenario checked(world::Scenario sc) {
-  world::require_valid(sc);
+  plan::require_plannable(sc);
   return sc;
 }
 

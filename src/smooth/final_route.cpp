@@ -4,7 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "dqsd/world/option_ranges.hpp"
+#include "dqsd/world/validation.hpp"
 
 namespace dqsd::smooth {
 

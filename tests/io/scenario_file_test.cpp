@@ -11,8 +11,9 @@
 #include "dqsd/io/geojson.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/units.hpp"
-#include "dqsd/world/option_ranges.hpp"
+#include "dqsd/world/validation.hpp"
 #include "expect_error.hpp"
 
 namespace dqsd::io {
@@ -399,7 +400,7 @@ TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
 namespace dqsd::io {
 namespace {
 
-// The ranges have one home (world/option_ranges): a scenario built in memory is refused with the
+// The ranges have one home (world/validation): a scenario built in memory is refused with the
 // same key as its file would be.
 TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
   expect_rejected(
@@ -412,11 +413,12 @@ TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
   sc.colregs.safe_passing_m = 2.0 * sc.colregs.risk_dcpa_m;
   sc.targets[0].length_m = 0.0;
   const std::vector<world::OptionProblem> problems = world::validate(sc);
-  ASSERT_EQ(problems.size(), 3u);
-  EXPECT_EQ(problems[0].key, "planner.w_domain");
-  EXPECT_EQ(problems[0].value, "-1");
-  EXPECT_EQ(problems[1].key, "colregs.safe_passing_nm");
-  EXPECT_EQ(problems[2].key, "targets[0].length_m");
+  ASSERT_EQ(problems.size(), 3u);  // in the file's order: targets, planner, colregs, smoothing
+  EXPECT_EQ(problems[0].key, "targets[0].length_m");
+  EXPECT_EQ(problems[0].value, "0");
+  EXPECT_EQ(problems[1].key, "planner.w_domain");
+  EXPECT_EQ(problems[1].value, "-1");
+  EXPECT_EQ(problems[2].key, "colregs.safe_passing_nm");
   try {
     plan::Planner planner(sc);
     ADD_FAILURE() << "the planner accepted a negative weight";
@@ -424,6 +426,101 @@ TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
     const std::string what = e.what();
     EXPECT_NE(what.find("planner.w_domain = -1: must be in ["), std::string::npos) << what;
     EXPECT_NE(what.find("targets[0].length_m = 0: must be > 0"), std::string::npos) << what;
+  }
+}
+
+// Each options struct validates itself, keyed as its section in a file.
+TEST(OptionRanges, EachOptionsStructReportsEveryProblemOfItsSection) {
+  EXPECT_TRUE(world::validate(world::PlannerOptions{}).empty());
+  EXPECT_TRUE(world::validate(world::SmoothingOptions{}).empty());
+  EXPECT_TRUE(world::validate(world::ColregsOptions{}).empty());
+
+  world::PlannerOptions p;
+  p.name.clear();
+  p.time_s = 0.0;
+  p.autopilot_rudder_rad = 60.0 * units::kDegree_rad;
+  const std::vector<world::OptionProblem> pp = world::validate(p);
+  ASSERT_EQ(pp.size(), 3u);
+  EXPECT_EQ(pp[0].key, "planner.name");
+  EXPECT_EQ(world::to_string(pp[1]), "planner.time_s = 0: must be > 0");
+  EXPECT_EQ(pp[2].key, "planner.autopilot_rudder_deg");
+  EXPECT_EQ(pp[2].value, "60");  // in the file's unit
+
+  world::SmoothingOptions s;
+  s.rounds = 0;
+  s.max_knots = 3;
+  s.knot_spacing_s = 0.0;  // 0 means "derived from the ship": not a problem
+  const std::vector<world::OptionProblem> sp = world::validate(s);
+  ASSERT_EQ(sp.size(), 2u);
+  EXPECT_EQ(sp[0].key, "smoothing.max_knots");
+  EXPECT_EQ(sp[1].key, "smoothing.rounds");
+
+  world::ColregsOptions c;
+  c.risk_tcpa_s = -60.0;
+  c.observation_range_m = 0.5 * c.activation_range_m;  // in range, below the activation range
+  const std::vector<world::OptionProblem> cp = world::validate(c);
+  ASSERT_EQ(cp.size(), 2u);
+  EXPECT_EQ(world::to_string(cp[0]),
+            "colregs.risk_tcpa_min = -1: must be in [0.100000, 1440.000000]");
+  EXPECT_EQ(cp[1].key, "colregs.observation_range_nm");
+  EXPECT_EQ(cp[1].problem, "must not be below activation_range_nm");
+
+  // The planner's name is checked where the planners are known.
+  write("island.geojson", kIsland);
+  world::Scenario sc = read_scenario(write("ok.yaml", kScenario));
+  EXPECT_TRUE(plan::scenario_problems(sc).empty());
+  sc.planner.name = "rrt-connect";
+  const std::vector<world::OptionProblem> np = plan::scenario_problems(sc);
+  ASSERT_EQ(np.size(), 1u);
+  EXPECT_EQ(world::to_string(np[0]),
+            "planner.name = rrt-connect: is not one of sst, rrt, kpiece, est, pdst");
+}
+
+// The reader reports every value's problem of a file at once, each with its line, in the file's
+// order: its own range checks, world::validate's and the planner's name alike.
+TEST(Scenario, EveryValueProblemIsReportedAtOnceWithItsLine) {
+  std::string text = replace(kScenario, "speed_kn: 12", "speed_kn: -3");              // line 5
+  text = replace(text, "skill: -0.2", "skill: 0.5");                                  // line 6
+  text = replace(text, "wind: 0.2", "wind: .nan");                                    // line 10
+  text = replace(text, "length_m: 120", "length_m: 0");                               // line 16
+  text = replace(text, "{name: sst, time_s: 5, seed: 3}", "{name: rrtx, seed: -1}");  // line 18
+  text = replace(text, "{enabled: false}", "{enabled: false, round: 2}");             // line 19
+  text += "colregs: {risk_dcpa_nm: 0.5, safe_passing_nm: 1}\n";                       // line 20
+  write("island.geojson", kIsland);
+  const std::string path = write("many.yaml", text);
+  try {
+    read_scenario(path);
+    ADD_FAILURE() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    std::vector<std::string> fields;
+    std::vector<int> lines;
+    for (const InputError::Problem& p : e.problems()) {
+      fields.push_back(p.field);
+      lines.push_back(p.line);
+    }
+    EXPECT_EQ(fields, (std::vector<std::string>{
+                          "own_ship.start.speed_kn", "own_ship.navigator.skill", "conditions.wind",
+                          "targets[0].length_m", "planner.seed", "planner.name", "smoothing.round",
+                          "colregs.safe_passing_nm"}));
+    EXPECT_EQ(lines, (std::vector<int>{5, 6, 10, 16, 18, 18, 19, 20}));
+    EXPECT_EQ(e.problems()[0].value, "-3");  // as the file writes it
+    const std::string what = e.what();
+    for (const std::string& line :
+         {path + ":5: 'own_ship.start.speed_kn' = '-3': must be in (0",
+          path + ":18: 'planner.name' = 'rrtx': is not one of sst",
+          path + ":20: 'colregs.safe_passing_nm' = '1': must not exceed risk_dcpa_nm"}) {
+      EXPECT_NE(what.find(line), std::string::npos) << what;
+    }
+    EXPECT_EQ(e.line(), 5);  // the first problem's
+  }
+  // A problem of structure stops the reading where it is: only it is reported.
+  text = replace(text, "radius_m: 500", "radius_m: [500]");
+  try {
+    read_scenario(write("many.yaml", text));
+    ADD_FAILURE() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.field(), "goal.radius_m");
   }
 }
 

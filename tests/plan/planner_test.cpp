@@ -144,7 +144,7 @@ TEST(Planner, CourseControlRoutesAreLegs) {
 TEST(Planner, UnknownPlannerNameIsRejected) {
   world::Scenario sc = load("open-sea-head-on.yaml", 10);
   sc.planner.name = "astar";
-  EXPECT_ERROR(Planner{sc}, std::invalid_argument, "planner.name = 'astar'",
+  EXPECT_ERROR(Planner{sc}, std::invalid_argument, "planner.name = astar: is not one of",
                "sst, rrt, kpiece, est, pdst");
 }
 
@@ -169,7 +169,7 @@ TEST(PlannerRegistry, OneEntryPerNameAndTheKindsTheirLists) {
     Planner planner(sc);
     ADD_FAILURE() << "a baseline's name was taken by the Planner";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("planner.name = 'grid-astar' is not one of sst, rrt, "
+    EXPECT_NE(std::string(e.what()).find("planner.name = grid-astar: is not one of sst, rrt, "
                                          "kpiece, est, pdst"),
               std::string::npos)
         << e.what();

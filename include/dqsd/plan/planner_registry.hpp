@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "dqsd/world/validation.hpp"
+
 namespace dqsd::plan {
 
 enum class PlannerId { sst, rrt, kpiece, est, pdst, rrtstar_dubins, grid_astar };
@@ -36,5 +38,13 @@ std::vector<std::string> planner_names(PlannerKind kind);
 
 /// The names of one kind for a message: "sst, rrt, kpiece, est, pdst".
 std::string planner_list(PlannerKind kind);
+
+/// Every problem of a scenario for plan::Planner: world::validate's, and a planner.name that is
+/// not one of the DQSD planners. The scenario reader reports them with their lines; the Planner
+/// refuses an in-memory scenario with them.
+std::vector<world::OptionProblem> scenario_problems(const world::Scenario& sc);
+
+/// Throws std::invalid_argument listing every problem of scenario_problems(sc), if any.
+void require_plannable(const world::Scenario& sc);
 
 }  // namespace dqsd::plan

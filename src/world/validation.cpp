@@ -1,4 +1,4 @@
-#include "dqsd/world/option_ranges.hpp"
+#include "dqsd/world/validation.hpp"
 
 #include <cmath>
 #include <limits>
@@ -136,42 +136,33 @@ const std::vector<NumberOption<ColregsOptions>>& colregs_number_options() {
   return t;
 }
 
-std::vector<OptionProblem> colregs_relation_problems(const ColregsOptions& o) {
-  std::vector<OptionProblem> out;
+namespace {
+
+/// The COLREGs options' relations between fields, keyed by the field a file would change.
+void colregs_relation_problems(const ColregsOptions& o, std::vector<OptionProblem>* out) {
   if (o.safe_passing_m > o.risk_dcpa_m) {
-    out.push_back(
-        {"safe_passing_nm", number_text(o.safe_passing_m / kNm), "must not exceed risk_dcpa_nm"});
+    out->push_back({"colregs.safe_passing_nm", number_text(o.safe_passing_m / kNm),
+                    "must not exceed risk_dcpa_nm"});
   }
   if (o.observation_range_m < o.activation_range_m) {
-    out.push_back({"observation_range_nm", number_text(o.observation_range_m / kNm),
-                   "must not be below activation_range_nm"});
+    out->push_back({"colregs.observation_range_nm", number_text(o.observation_range_m / kNm),
+                    "must not be below activation_range_nm"});
   }
   if (o.stand_on_action_range_m > o.activation_range_m) {
-    out.push_back({"stand_on_action_range_nm", number_text(o.stand_on_action_range_m / kNm),
-                   "must not exceed activation_range_nm"});
+    out->push_back({"colregs.stand_on_action_range_nm",
+                    number_text(o.stand_on_action_range_m / kNm),
+                    "must not exceed activation_range_nm"});
   }
-  return out;
 }
-
-namespace {
 
 template <class T>
 void check_section(const T& o, const std::vector<NumberOption<T>>& table,
                    const std::string& section, std::vector<OptionProblem>* out) {
   for (const NumberOption<T>& n : table) {
-    const double si = n.get(o);
-    if (n.zero_derived && si == 0.0) continue;
-    double v = si / n.to_si;
-    // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
-    if (n.to_si != 1.0) {
-      for (double bound : {n.lo, n.hi}) {
-        if (std::isfinite(bound) &&
-            std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v)))
-          v = bound;
-      }
+    if (std::optional<OptionProblem> p = option_problem(n, o)) {
+      p->key = section + "." + p->key;
+      out->push_back(std::move(*p));
     }
-    if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
-      out->push_back({section + "." + n.key, number_text(v), *p});
   }
 }
 
@@ -179,56 +170,107 @@ bool finite(const Eigen::Vector2d& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y());
 }
 
+void own_ship_problems(const OwnShip& own, std::vector<OptionProblem>* out) {
+  const double kn = units::kKnot_mps;
+  if (!finite(own.start_W)) out->push_back({"own_ship.start", "", "must be finite"});
+  if (const auto p = range_problem(own.speed_mps / kn, 0.0, 50.0, true, false))
+    out->push_back({"own_ship.start.speed_kn", number_text(own.speed_mps / kn), *p});
+  if (!std::isfinite(own.heading_rad))
+    out->push_back({"own_ship.start.heading_deg", "", "must be finite"});
+  const auto& part = own.ship.particulars;
+  if (!(part.length_m > 0.0) || !(part.beam_m > 0.0)) {
+    out->push_back({"own_ship", number_text(part.length_m) + " x " + number_text(part.beam_m),
+                    "the hull's length and beam must be > 0"});
+  }
+}
+
+void goal_problems(const Goal& goal, std::vector<OptionProblem>* out) {
+  if (!finite(goal.p_W)) out->push_back({"goal", "", "must be finite"});
+  if (const auto p = range_problem(goal.radius_m, 0.0, kInf, true, false))
+    out->push_back({"goal.radius_m", number_text(goal.radius_m), *p});
+}
+
+void target_problems(const TargetShip& t, const std::string& key, std::vector<OptionProblem>* out) {
+  const double kn = units::kKnot_mps;
+  if (!finite(t.start_W) || !std::isfinite(t.course_rad))
+    out->push_back({key + ".position", "", "must be finite"});
+  if (const auto p = range_problem(t.speed_mps / kn, 0.0, 50.0, false, false))
+    out->push_back({key + ".speed_kn", number_text(t.speed_mps / kn), *p});
+  if (const auto p = range_problem(t.length_m, 0.0, kInf, true, false))
+    out->push_back({key + ".length_m", number_text(t.length_m), *p});
+  if (const auto p = range_problem(t.beam_m, 0.0, kInf, true, false))
+    out->push_back({key + ".beam_m", number_text(t.beam_m), *p});
+}
+
 }  // namespace
+
+template <class T>
+std::optional<OptionProblem> option_problem(const NumberOption<T>& n, const T& o) {
+  const double si = n.get(o);
+  if (n.zero_derived && si == 0.0) return std::nullopt;
+  double v = si / n.to_si;
+  // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
+  if (n.to_si != 1.0) {
+    for (double bound : {n.lo, n.hi}) {
+      if (std::isfinite(bound) &&
+          std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v)))
+        v = bound;
+    }
+  }
+  if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
+    return OptionProblem{n.key, number_text(v), *p};
+  return std::nullopt;
+}
+template std::optional<OptionProblem> option_problem(const NumberOption<PlannerOptions>&,
+                                                     const PlannerOptions&);
+template std::optional<OptionProblem> option_problem(const NumberOption<SmoothingOptions>&,
+                                                     const SmoothingOptions&);
+template std::optional<OptionProblem> option_problem(const NumberOption<ColregsOptions>&,
+                                                     const ColregsOptions&);
+
+std::vector<OptionProblem> validate(const PlannerOptions& o) {
+  std::vector<OptionProblem> out;
+  if (o.name.empty()) out.push_back({"planner.name", "", "must not be empty"});
+  check_section(o, planner_number_options(), "planner", &out);
+  return out;
+}
+
+std::vector<OptionProblem> validate(const SmoothingOptions& o) {
+  std::vector<OptionProblem> out;
+  check_section(o, smoothing_number_options(), "smoothing", &out);
+  return out;
+}
+
+std::vector<OptionProblem> validate(const ColregsOptions& o) {
+  std::vector<OptionProblem> out;
+  check_section(o, colregs_number_options(), "colregs", &out);
+  colregs_relation_problems(o, &out);
+  return out;
+}
 
 std::vector<OptionProblem> validate(const Scenario& sc) {
   std::vector<OptionProblem> out;
-  check_section(sc.planner, planner_number_options(), "planner", &out);
-  check_section(sc.smoothing, smoothing_number_options(), "smoothing", &out);
-  check_section(sc.colregs, colregs_number_options(), "colregs", &out);
-  for (OptionProblem p : colregs_relation_problems(sc.colregs)) {
-    p.key = "colregs." + p.key;
-    out.push_back(p);
-  }
-  const double kn = units::kKnot_mps;
-  if (!finite(sc.own.start_W)) out.push_back({"own_ship.start", "", "must be finite"});
-  if (const auto p = range_problem(sc.own.speed_mps / kn, 0.0, 50.0, true, false)) {
-    out.push_back({"own_ship.start.speed_kn", number_text(sc.own.speed_mps / kn), *p});
-  }
-  if (!std::isfinite(sc.own.heading_rad))
-    out.push_back({"own_ship.start.heading_deg", "", "must be finite"});
-  const auto& part = sc.own.ship.particulars;
-  if (!(part.length_m > 0.0) || !(part.beam_m > 0.0)) {
-    out.push_back({"own_ship", number_text(part.length_m) + " x " + number_text(part.beam_m),
-                   "the hull's length and beam must be > 0"});
-  }
-  if (!finite(sc.goal.p_W)) out.push_back({"goal", "", "must be finite"});
-  if (const auto p = range_problem(sc.goal.radius_m, 0.0, kInf, true, false)) {
-    out.push_back({"goal.radius_m", number_text(sc.goal.radius_m), *p});
-  }
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
-    const TargetShip& t = sc.targets[i];
-    const std::string key = "targets[" + std::to_string(i) + "]";
-    if (!finite(t.start_W) || !std::isfinite(t.course_rad))
-      out.push_back({key + ".position", "", "must be finite"});
-    if (const auto p = range_problem(t.speed_mps / kn, 0.0, 50.0, false, false)) {
-      out.push_back({key + ".speed_kn", number_text(t.speed_mps / kn), *p});
-    }
-    if (const auto p = range_problem(t.length_m, 0.0, kInf, true, false))
-      out.push_back({key + ".length_m", number_text(t.length_m), *p});
-    if (const auto p = range_problem(t.beam_m, 0.0, kInf, true, false))
-      out.push_back({key + ".beam_m", number_text(t.beam_m), *p});
+  own_ship_problems(sc.own, &out);
+  goal_problems(sc.goal, &out);
+  for (std::size_t i = 0; i < sc.targets.size(); ++i)
+    target_problems(sc.targets[i], "targets[" + std::to_string(i) + "]", &out);
+  for (const std::vector<OptionProblem>& section :
+       {validate(sc.planner), validate(sc.colregs), validate(sc.smoothing)}) {
+    out.insert(out.end(), section.begin(), section.end());
   }
   return out;
 }
 
-void require_valid(const Scenario& sc) {
-  const std::vector<OptionProblem> problems = validate(sc);
-  if (problems.empty()) return;
+std::string problems_text(const Scenario& sc, const std::vector<OptionProblem>& problems) {
   std::string what = "scenario '" + sc.name + "': ";
   for (std::size_t i = 0; i < problems.size(); ++i)
     what += (i ? "; " : "") + to_string(problems[i]);
-  throw std::invalid_argument(what);
+  return what;
+}
+
+void require_valid(const Scenario& sc) {
+  const std::vector<OptionProblem> problems = validate(sc);
+  if (!problems.empty()) throw std::invalid_argument(problems_text(sc, problems));
 }
 
 }  // namespace dqsd::world
