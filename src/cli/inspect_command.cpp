@@ -1,9 +1,11 @@
 // `dqsd inspect`: what a scenario contains, and the clearance report for one pose.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -28,9 +30,9 @@ constexpr double kDeg = units::kDegree_rad;
 
 struct InspectOptions {
   std::string scenario;
-  double at_time_s = NAN;
-  std::vector<double> pose;  // lat, lon, heading_deg
-  double speed_kn = NAN;
+  std::optional<double> at_time_s;
+  std::vector<double> pose;        // lat, lon, heading_deg
+  std::optional<double> speed_kn;  ///< none: the scenario's
   double rudder_deg = 0.0;
   bool json = false;
   std::string out;
@@ -112,132 +114,156 @@ int inspect_route(const InspectOptions& o, const world::World& w) {
   return m.clear ? kDone : kNoRoute;
 }
 
+/// `--pose LAT,LON,HEADING_DEG --at-time T`: the full clearance report at that pose.
+int inspect_pose(const InspectOptions& o, const world::World& w) {
+  const world::Scenario& s = w.scenario();
+  if (o.pose.size() != 3) throw UsageError("--pose needs LAT,LON,HEADING_DEG");
+  if (!o.at_time_s || !std::isfinite(*o.at_time_s) || *o.at_time_s < 0.0)
+    throw UsageError("--at-time must be a time >= 0 s");
+  if (std::abs(o.pose[0]) > 90.0 || std::abs(o.pose[1]) > 180.0 || !std::isfinite(o.pose[2])) {
+    throw UsageError("--pose " + std::to_string(o.pose[0]) + "," + std::to_string(o.pose[1]) +
+                     ": latitude must be in [-90, 90], longitude in [-180, 180]");
+  }
+  world::OwnPose pose;
+  pose.p_W = s.projection.to_local({o.pose[0], o.pose[1]});
+  pose.psi_rad = o.pose[2] * kDeg;
+  pose.t_s = *o.at_time_s;
+  pose.speed_mps = o.speed_kn ? *o.speed_kn * kKnot : s.own.speed_mps;
+  if (!(pose.speed_mps > 0.0) || !std::isfinite(pose.speed_mps))
+    throw UsageError("--speed-kn must be > 0");
+  pose.rudder_order_rad = o.rudder_deg * kDeg;
+  const world::ClearanceReport r = w.query(pose);
+  if (o.json) {
+    std::cout << report_json(r).dump(2) << "\n";
+    return kDone;
+  }
+  std::cout << "hull contact: " << (r.hull_contact ? "yes (" + r.contact_id + ")" : "no") << "\n";
+  std::cout << "min clearance: " << r.min_clearance_m << " m\n";
+  for (const auto& i : r.intrusions) {
+    std::cout << "intrusion: " << world::to_string(i.kind) << " " << i.id << " degree " << i.degree
+              << "\n";
+  }
+  return kDone;
+}
+
+/// The map's polygons by kind and their extent in the local frame.
+struct MapSummary {
+  int land = 0, shoal = 0, restricted = 0;
+  double min_n = INFINITY, max_n = -INFINITY, min_e = INFINITY, max_e = -INFINITY;
+};
+
+MapSummary map_summary(const world::Map& map) {
+  MapSummary m;
+  for (const auto& a : map.polygons) {
+    (a.kind == world::AreaKind::land    ? m.land
+     : a.kind == world::AreaKind::shoal ? m.shoal
+                                        : m.restricted)++;
+    for (const auto& p : a.outer) {
+      m.min_n = std::min(m.min_n, p.x());
+      m.max_n = std::max(m.max_n, p.x());
+      m.min_e = std::min(m.min_e, p.y());
+      m.max_e = std::max(m.max_e, p.y());
+    }
+  }
+  return m;
+}
+
+nlohmann::ordered_json chart_json(const world::ChartSummary& c) {
+  return {{"driver", c.driver},
+          {"datasets", c.datasets},
+          {"features_used", c.features_used},
+          {"features_ignored", c.features_ignored},
+          {"features_outside", c.features_outside},
+          {"polygons_before", c.polygons_before},
+          {"positions_before", c.positions_before},
+          {"polygons_after", c.polygons_after},
+          {"positions_after", c.positions_after},
+          {"polygons_dropped", c.polygons_dropped},
+          {"safety_depth_m", c.safety_depth_m},
+          {"simplify_m", c.simplify_m}};
+}
+
+/// What the scenario holds and whether its start and goal are clear (`--json`'s object).
+nlohmann::ordered_json scenario_json(const world::World& w, const MapSummary& m,
+                                     const world::ClearanceReport& at_start, bool goal_clear) {
+  const world::Scenario& s = w.scenario();
+  nlohmann::ordered_json j;
+  j["name"] = s.name;
+  j["polygons"] = {{"land", m.land},
+                   {"shoal", m.shoal},
+                   {"restricted", m.restricted},
+                   {"convex_pieces", w.collision().piece_count()}};
+  j["targets"] = s.targets.size();
+  j["condition_zones"] = s.conditions.zones.size();
+  if (!s.map.polygons.empty()) {
+    j["extent_m"] = {{"north_min", m.min_n},
+                     {"north_max", m.max_n},
+                     {"east_min", m.min_e},
+                     {"east_max", m.max_e},
+                     {"width_east_m", m.max_e - m.min_e},
+                     {"height_north_m", m.max_n - m.min_n}};
+  }
+  j["safety_depth_m"] = world::safety_depth_m(s.own);
+  if (s.map.chart) j["chart"] = chart_json(*s.map.chart);
+  j["start_clear"] = !at_start.hull_contact;
+  j["goal_clear"] = goal_clear;
+  j["start_to_goal_m"] = (s.goal.p_W - s.own.start_W).norm();
+  j["start_report"] = report_json(at_start);
+  return j;
+}
+
+void print_scenario(const world::World& w, const MapSummary& m, const nlohmann::ordered_json& j) {
+  const world::Scenario& s = w.scenario();
+  std::cout << "scenario '" << s.name << "': " << m.land << " land, " << m.shoal << " shoal, "
+            << m.restricted << " restricted polygons (" << w.collision().piece_count()
+            << " convex pieces), " << s.targets.size() << " targets, " << s.conditions.zones.size()
+            << " condition zones\n";
+  std::cout << "safety depth " << j["safety_depth_m"].get<double>()
+            << " m (shoal: charted depths below it)\n";
+  if (s.map.chart) {
+    const world::ChartSummary& c = *s.map.chart;
+    std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset"
+              << (c.datasets == 1 ? "" : "s") << "): " << c.features_used << " features used, "
+              << c.features_outside << " outside the extent, " << c.features_ignored << " ignored; "
+              << c.polygons_before << " polygons / " << c.positions_before << " positions read, "
+              << c.polygons_after << " / " << c.positions_after
+              << " after clipping and simplifying to " << c.simplify_m << " m";
+    if (c.polygons_dropped > 0)
+      std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
+    std::cout << "\n";
+  }
+  if (!s.map.polygons.empty()) {
+    std::cout << "extent: " << (m.max_n - m.min_n) << " m north-south x " << (m.max_e - m.min_e)
+              << " m east-west\n";
+  }
+  std::cout << "start " << (j["start_clear"].get<bool>() ? "clear" : "NOT clear") << ", goal "
+            << (j["goal_clear"].get<bool>() ? "clear" : "NOT clear") << ", "
+            << j["start_to_goal_m"].get<double>() << " m apart\n";
+}
+
 int run(const InspectOptions& o) {
   world::Scenario sc = io::read_scenario(o.scenario);
   const world::World w(std::move(sc));
   const world::Scenario& s = w.scenario();
   if (!o.route.empty()) return inspect_route(o, w);
-  if (!o.pose.empty() || std::isfinite(o.at_time_s)) {
-    if (o.pose.size() != 3) throw UsageError("--pose needs LAT,LON,HEADING_DEG");
-    if (!std::isfinite(o.at_time_s) || o.at_time_s < 0.0)
-      throw UsageError("--at-time must be a time >= 0 s");
-    if (std::abs(o.pose[0]) > 90.0 || std::abs(o.pose[1]) > 180.0 || !std::isfinite(o.pose[2])) {
-      throw UsageError("--pose " + std::to_string(o.pose[0]) + "," + std::to_string(o.pose[1]) +
-                       ": latitude must be in [-90, 90], longitude in [-180, 180]");
-    }
-    world::OwnPose pose;
-    pose.p_W = s.projection.to_local({o.pose[0], o.pose[1]});
-    pose.psi_rad = o.pose[2] * kDeg;
-    pose.t_s = o.at_time_s;
-    pose.speed_mps = std::isfinite(o.speed_kn) ? o.speed_kn * kKnot : s.own.speed_mps;
-    if (!(pose.speed_mps > 0.0)) throw UsageError("--speed-kn must be > 0");
-    pose.rudder_order_rad = o.rudder_deg * kDeg;
-    const world::ClearanceReport r = w.query(pose);
-    if (o.json) {
-      std::cout << report_json(r).dump(2) << "\n";
-    } else {
-      std::cout << "hull contact: " << (r.hull_contact ? "yes (" + r.contact_id + ")" : "no")
-                << "\n";
-      std::cout << "min clearance: " << r.min_clearance_m << " m\n";
-      for (const auto& i : r.intrusions) {
-        std::cout << "intrusion: " << world::to_string(i.kind) << " " << i.id << " degree "
-                  << i.degree << "\n";
-      }
-    }
-    return kDone;
-  }
+  if (!o.pose.empty() || o.at_time_s) return inspect_pose(o, w);
   if (!o.out.empty()) {
     io::prepare_output_dir(o.out, o.force);
     io::write_route_picture(w, {}, o.out, "route", s.name + ": scenario");
-  }
-  // Summary.
-  int land = 0, shoal = 0, restricted = 0;
-  double min_n = INFINITY, max_n = -INFINITY, min_e = INFINITY, max_e = -INFINITY;
-  for (const auto& a : s.map.polygons) {
-    (a.kind == world::AreaKind::land    ? land
-     : a.kind == world::AreaKind::shoal ? shoal
-                                        : restricted)++;
-    for (const auto& p : a.outer) {
-      min_n = std::min(min_n, p.x());
-      max_n = std::max(max_n, p.x());
-      min_e = std::min(min_e, p.y());
-      max_e = std::max(max_e, p.y());
-    }
   }
   world::OwnPose start;
   start.p_W = s.own.start_W;
   start.psi_rad = s.own.heading_rad;
   start.speed_mps = s.own.speed_mps;
-  const world::ClearanceReport at_start = w.query(start);
-  const bool goal_clear = [&] {
-    for (const auto& a : s.map.polygons)
-      if (world::contains(a, s.goal.p_W)) return false;
-    return true;
-  }();
-  nlohmann::ordered_json j;
-  j["name"] = s.name;
-  j["polygons"] = {{"land", land},
-                   {"shoal", shoal},
-                   {"restricted", restricted},
-                   {"convex_pieces", w.collision().piece_count()}};
-  j["targets"] = s.targets.size();
-  j["condition_zones"] = s.conditions.zones.size();
-  if (!s.map.polygons.empty()) {
-    j["extent_m"] = {{"north_min", min_n},
-                     {"north_max", max_n},
-                     {"east_min", min_e},
-                     {"east_max", max_e},
-                     {"width_east_m", max_e - min_e},
-                     {"height_north_m", max_n - min_n}};
-  }
-  j["safety_depth_m"] = world::safety_depth_m(s.own);
-  if (s.map.chart) {
-    const world::ChartSummary& c = *s.map.chart;
-    j["chart"] = {{"driver", c.driver},
-                  {"datasets", c.datasets},
-                  {"features_used", c.features_used},
-                  {"features_ignored", c.features_ignored},
-                  {"features_outside", c.features_outside},
-                  {"polygons_before", c.polygons_before},
-                  {"positions_before", c.positions_before},
-                  {"polygons_after", c.polygons_after},
-                  {"positions_after", c.positions_after},
-                  {"polygons_dropped", c.polygons_dropped},
-                  {"safety_depth_m", c.safety_depth_m},
-                  {"simplify_m", c.simplify_m}};
-  }
-  j["start_clear"] = !at_start.hull_contact;
-  j["goal_clear"] = goal_clear;
-  j["start_to_goal_m"] = (s.goal.p_W - s.own.start_W).norm();
-  j["start_report"] = report_json(at_start);
+  const bool goal_clear =
+      std::none_of(s.map.polygons.begin(), s.map.polygons.end(),
+                   [&](const auto& a) { return world::contains(a, s.goal.p_W); });
+  const MapSummary m = map_summary(s.map);
+  const nlohmann::ordered_json j = scenario_json(w, m, w.query(start), goal_clear);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "scenario '" << s.name << "': " << land << " land, " << shoal << " shoal, "
-              << restricted << " restricted polygons (" << w.collision().piece_count()
-              << " convex pieces), " << s.targets.size() << " targets, "
-              << s.conditions.zones.size() << " condition zones\n";
-    std::cout << "safety depth " << j["safety_depth_m"].get<double>()
-              << " m (shoal: charted depths below it)\n";
-    if (s.map.chart) {
-      const world::ChartSummary& c = *s.map.chart;
-      std::cout << "chart (" << c.driver << ", " << c.datasets << " dataset"
-                << (c.datasets == 1 ? "" : "s") << "): " << c.features_used << " features used, "
-                << c.features_outside << " outside the extent, " << c.features_ignored
-                << " ignored; " << c.polygons_before << " polygons / " << c.positions_before
-                << " positions read, " << c.polygons_after << " / " << c.positions_after
-                << " after clipping and simplifying to " << c.simplify_m << " m";
-      if (c.polygons_dropped > 0)
-        std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
-      std::cout << "\n";
-    }
-    if (!s.map.polygons.empty()) {
-      std::cout << "extent: " << (max_n - min_n) << " m north-south x " << (max_e - min_e)
-                << " m east-west\n";
-    }
-    std::cout << "start " << (at_start.hull_contact ? "NOT clear" : "clear") << ", goal "
-              << (goal_clear ? "clear" : "NOT clear") << ", " << j["start_to_goal_m"].get<double>()
-              << " m apart\n";
+    print_scenario(w, m, j);
   }
   return kDone;
 }

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "dqsd/io/ship_file.hpp"
@@ -22,8 +23,8 @@ constexpr double kDeg = units::kDegree_rad;
 struct ManeuverOptions {
   std::string kind;
   std::string ship = ship::default_preset_name();
-  double speed_kn = NAN;
-  double rudder_deg = NAN;
+  std::optional<double> speed_kn;    ///< required for turn and zigzag; compare: 15.5
+  std::optional<double> rudder_deg;  ///< required for turn and zigzag
   motion::SurgeMode surge = motion::SurgeMode::free;
   double max_time_s = 7200.0;
   bool json = false;
@@ -33,7 +34,10 @@ struct ManeuverOptions {
 /// Nomoto (the project's propagator, with derivatives linearised from the MMG model) against the
 /// MMG reference itself, for KVLCC2: a Markdown table.
 int compare(const ManeuverOptions& o) {
-  const double V = (std::isnan(o.speed_kn) ? 15.5 : o.speed_kn) * kKnot;
+  const double speed_kn = o.speed_kn.value_or(15.5);
+  if (!(speed_kn > 0.0 && speed_kn <= 50.0))
+    throw UsageError("--speed-kn = " + std::to_string(speed_kn) + ": must be in (0, 50] kn");
+  const double V = speed_kn * kKnot;
   const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
   const motion::MmgModel mmg(p, motion::MmgModel::propeller_for_speed(p, V));
   const ship::Ship lin = mmg.linearised_ship(V);
@@ -93,16 +97,18 @@ int compare(const ManeuverOptions& o) {
 
 int run(const ManeuverOptions& o) {
   if (o.kind == "compare") return compare(o);
-  if (std::isnan(o.rudder_deg)) throw UsageError("--rudder-deg is required for turn and zigzag");
-  if (!(o.speed_kn > 0.0 && o.speed_kn <= 50.0))
-    throw UsageError("--speed-kn = " + std::to_string(o.speed_kn) + ": must be in (0, 50] kn");
+  if (!o.rudder_deg) throw UsageError("--rudder-deg is required for turn and zigzag");
+  if (!o.speed_kn) throw UsageError("--speed-kn is required for turn and zigzag");
+  const double speed_kn = *o.speed_kn, rudder_deg = *o.rudder_deg;
+  if (!(speed_kn > 0.0 && speed_kn <= 50.0))
+    throw UsageError("--speed-kn = " + std::to_string(speed_kn) + ": must be in (0, 50] kn");
   const ship::Ship ship = io::load_ship(o.ship);
   const double max_deg = ship.particulars.rudder.max_rad / kDeg;
-  if (!(std::abs(o.rudder_deg) > 0.0 && std::abs(o.rudder_deg) <= max_deg + 1e-9)) {
-    throw UsageError("--rudder-deg = " + std::to_string(o.rudder_deg) +
+  if (!(std::abs(rudder_deg) > 0.0 && std::abs(rudder_deg) <= max_deg + 1e-9)) {
+    throw UsageError("--rudder-deg = " + std::to_string(rudder_deg) +
                      ": must be non-zero and within +-" + std::to_string(max_deg));
   }
-  const double V = o.speed_kn * kKnot;
+  const double V = speed_kn * kKnot;
   const motion::SwayYawModel model = motion::SwayYawModel::of(ship, V, o.surge);
   const double L = ship.particulars.length_m;
   nlohmann::ordered_json j;
@@ -111,12 +117,11 @@ int run(const ManeuverOptions& o) {
   if (o.kind == "turn") {
     motion::TurningOptions opt;
     opt.max_time_s = o.max_time_s;
-    const motion::TurningCircle t =
-        motion::simulate_turning_circle(model, o.rudder_deg * kDeg, opt);
+    const motion::TurningCircle t = motion::simulate_turning_circle(model, rudder_deg * kDeg, opt);
     if (!t.completed) {
       // Never a silent zero: a turn that does not come round is an outcome, exit 1 (DESIGN.md §4).
-      std::cerr << "dqsd maneuver turn: '" << ship.particulars.name << "' at " << o.speed_kn
-                << " kn, rudder " << o.rudder_deg << " deg did not reach a heading change of "
+      std::cerr << "dqsd maneuver turn: '" << ship.particulars.name << "' at " << speed_kn
+                << " kn, rudder " << rudder_deg << " deg did not reach a heading change of "
                 << (t.reached_90 ? "180" : "90") << " deg within " << opt.max_time_s << " s";
       if (t.reached_90)
         std::cerr << " (advance " << t.advance_m << " m, transfer " << t.transfer_m
@@ -133,8 +138,8 @@ int run(const ManeuverOptions& o) {
     j["speed_loss_ratio"] = t.speed_loss_ratio;
     j["surge"] = o.surge == motion::SurgeMode::free ? "free" : "held";
     if (!o.json) {
-      std::cout << "turning circle of '" << ship.particulars.name << "' at " << o.speed_kn
-                << " kn, rudder " << o.rudder_deg << " deg:\n  advance " << t.advance_m << " m ("
+      std::cout << "turning circle of '" << ship.particulars.name << "' at " << speed_kn
+                << " kn, rudder " << rudder_deg << " deg:\n  advance " << t.advance_m << " m ("
                 << t.advance_m / L << " L), transfer " << t.transfer_m << " m, tactical diameter "
                 << t.tactical_diameter_m << " m (" << t.tactical_diameter_m / L
                 << " L), steady diameter " << t.steady_diameter_m << " m\n"
@@ -149,20 +154,19 @@ int run(const ManeuverOptions& o) {
       s.u_mps = V;
       for (double time = 0.0; time <= t.time_to_90_s * 4.0; time += 1.0) {
         track.push_back(s);
-        orders.push_back(o.rudder_deg * kDeg);
-        s = motion::propagate(model, s, o.rudder_deg * kDeg, 1.0, 0.25);
+        orders.push_back(rudder_deg * kDeg);
+        s = motion::propagate(model, s, rudder_deg * kDeg, 1.0, 0.25);
       }
     }
   } else {
-    const motion::ZigZag z =
-        motion::simulate_zigzag(model, o.rudder_deg * kDeg, o.rudder_deg * kDeg);
+    const motion::ZigZag z = motion::simulate_zigzag(model, rudder_deg * kDeg, rudder_deg * kDeg);
     if (!z.completed) throw std::runtime_error("the zig-zag did not complete within an hour");
     j["overshoot1_deg"] = z.overshoot1_rad / kDeg;
     j["overshoot2_deg"] = z.overshoot2_rad / kDeg;
     j["initial_turning_time_s"] = z.initial_turning_time_s;
     if (!o.json) {
-      std::cout << "zig-zag " << std::abs(o.rudder_deg) << "/" << std::abs(o.rudder_deg) << " of '"
-                << ship.particulars.name << "' at " << o.speed_kn << " kn: first overshoot "
+      std::cout << "zig-zag " << std::abs(rudder_deg) << "/" << std::abs(rudder_deg) << " of '"
+                << ship.particulars.name << "' at " << speed_kn << " kn: first overshoot "
                 << j["overshoot1_deg"].get<double>() << " deg, second "
                 << j["overshoot2_deg"].get<double>() << " deg, initial turning time "
                 << z.initial_turning_time_s << " s\n";

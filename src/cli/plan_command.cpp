@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "ais_options.hpp"
 #include "colregs_json.hpp"
@@ -24,9 +25,9 @@ namespace {
 struct PlanOptions {
   std::string scenario = DQSD_DEFAULT_SCENARIO;
   std::string planner;
-  double time_s = NAN;
-  long long seed = -1;
-  long long iterations = -1;
+  std::optional<double> time_s;  ///< none: the scenario's (so are the next two)
+  std::optional<long long> seed;
+  std::optional<long long> iterations;
   std::string out;
   bool no_smooth = false;
   bool no_track = false;
@@ -50,23 +51,23 @@ std::string fresh_output_dir(const std::string& name, unsigned seed) {
   return dir;
 }
 
-int run(const PlanOptions& o) {
-  world::Scenario sc = io::read_scenario(o.scenario);
+/// The command line's planner and smoothing options over the scenario's.
+void apply_options(const PlanOptions& o, world::Scenario& sc) {
   if (!o.planner.empty()) sc.planner.name = o.planner;
-  if (!std::isnan(o.time_s)) {
-    if (!(o.time_s > 0.0) || !std::isfinite(o.time_s))
-      throw UsageError("--time = " + std::to_string(o.time_s) + ": must be > 0 s");
-    sc.planner.time_s = o.time_s;
+  if (o.time_s) {
+    if (!(*o.time_s > 0.0) || !std::isfinite(*o.time_s))
+      throw UsageError("--time = " + std::to_string(*o.time_s) + ": must be > 0 s");
+    sc.planner.time_s = *o.time_s;
   }
-  if (o.seed >= 0) {
-    if (o.seed > 4294967295LL)
-      throw UsageError("--seed = " + std::to_string(o.seed) + ": must fit in 32 bits");
-    sc.planner.seed = static_cast<unsigned>(o.seed);
+  if (o.seed) {
+    if (*o.seed < 0 || *o.seed > 4294967295LL)
+      throw UsageError("--seed = " + std::to_string(*o.seed) + ": must be in [0, 4294967295]");
+    sc.planner.seed = static_cast<unsigned>(*o.seed);
   }
-  if (o.iterations >= 0) {
-    if (o.iterations == 0 || o.iterations > 1000000000LL)
-      throw UsageError("--iterations must be in [1, 1e9]");
-    sc.planner.iterations = static_cast<int>(o.iterations);
+  if (o.iterations) {
+    if (*o.iterations < 1 || *o.iterations > 1000000000LL)
+      throw UsageError("--iterations = " + std::to_string(*o.iterations) + ": must be in [1, 1e9]");
+    sc.planner.iterations = static_cast<int>(*o.iterations);
   }
   if (!o.control.empty()) {
     if (o.control != "course" && o.control != "rudder")
@@ -77,16 +78,25 @@ int run(const PlanOptions& o) {
   if (o.no_guide) sc.planner.guide = false;
   if (o.no_smooth) sc.smoothing.enabled = false;
   if (o.first_solution) sc.planner.stop_at_first_solution = true;
+}
+
+/// `--ais FILE`'s targets added to the scenario (their counts; none without --ais), and the
+/// RTZ schedule's ETD: --departure, else --ais-time, else the scenario's time:, else now.
+struct Traffic {
   std::optional<io::AisTargetCounts> ais;
+  double departure_unix_s = 0.0;
+};
+
+Traffic add_traffic(const PlanOptions& o, world::Scenario& sc) {
+  Traffic t;
   io::AisTargetOptions ais_options = ais_target_options(o.ais_targets, "ais-");
   const bool ais_time_given = ais_options.planning_time_unix_s.has_value();
   if (!ais_time_given) ais_options.planning_time_unix_s = sc.time_unix_s;
   if (!o.ais.empty()) {
-    ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), ais_options, o.ais_replace, o.ais);
+    t.ais = io::add_ais_targets(&sc, io::read_ais_file(o.ais), ais_options, o.ais_replace, o.ais);
   } else if (o.ais_replace || ais_time_given) {
     throw UsageError("--ais-replace and --ais-time need --ais FILE");
   }
-  // The RTZ schedule's ETD: --departure, else --ais-time, else the scenario's time:, else now.
   std::optional<double> departure = ais_options.planning_time_unix_s;
   if (!o.departure.empty()) {
     departure = io::parse_iso8601_utc(o.departure);
@@ -94,47 +104,110 @@ int run(const PlanOptions& o) {
       throw UsageError("--departure = '" + o.departure +
                        "': expected ISO 8601 like 2026-12-15T21:30:00Z");
   }
-  const double departure_unix_s = departure.value_or(std::floor(
+  t.departure_unix_s = departure.value_or(std::floor(
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count()));
-  const std::string name = sc.name;
-  const double deadline = sc.planner.time_s;
-  const std::string out_dir = o.out.empty() ? fresh_output_dir(name, sc.planner.seed) : o.out;
-  io::prepare_output_dir(out_dir, o.force || o.out.empty());
+  return t;
+}
 
-  const double total_deadline = smooth::deadline_for(sc, deadline);
-  // Plan, smooth (on by default; it returns the planner's route unless its own passes every
-  // check and costs less) and pick the route, in one call (smooth/final_route.hpp).
-  const smooth::FinalRoute final_route = smooth::plan_final_route(std::move(sc), total_deadline);
-  const plan::PlanResult& r = final_route.plan;
-  const smooth::SmoothResult& sm = final_route.smoothing;
-  const world::World& world = *final_route.world;
-  const bool smoothed = final_route.smoothed();
-  const plan::Trajectory& route = final_route.route();
-  const bool written = !route.empty();
-  if (written) {
-    io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
-    io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
-    io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
-    io::RtzOptions rtz;
-    rtz.route_name = name;
-    rtz.vessel_name = world.scenario().own.ship.particulars.name;
-    rtz.vessel_mmsi = world.scenario().own.mmsi;
-    rtz.departure_unix_s = departure_unix_s;
-    io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
-    if (smoothed) {  // the planner's route as well, for comparison
-      io::write_file_atomically(out_dir, "route-planned.geojson",
-                                io::route_geojson(world, r.trajectory, name + " (planner)"));
-      io::write_file_atomically(out_dir, "trajectory-planned.csv",
-                                io::trajectory_csv(world, r.trajectory));
-    }
-    io::PictureOptions po;
-    if (smoothed) po.before_smoothing = r.trajectory;
-    io::write_route_picture(world, route, out_dir, "route",
-                            name + ": " + plan::to_string(r.status) +
-                                (smoothed ? " smoothed" : "") + " route (" + r.planner + ", seed " +
-                                std::to_string(r.seed) + ")",
-                            po);
+/// route.geojson, .gpx, .rtz, trajectory.csv and the picture; with smoothing, the planner's
+/// route as well, for comparison.
+void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
+                       double departure_unix_s) {
+  const world::World& world = *f.world;
+  const plan::PlanResult& r = f.plan;
+  const plan::Trajectory& route = f.route();
+  const std::string& name = world.scenario().name;
+  const bool smoothed = f.smoothed();
+  io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
+  io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
+  io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
+  io::RtzOptions rtz;
+  rtz.route_name = name;
+  rtz.vessel_name = world.scenario().own.ship.particulars.name;
+  rtz.vessel_mmsi = world.scenario().own.mmsi;
+  rtz.departure_unix_s = departure_unix_s;
+  io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
+  if (smoothed) {
+    io::write_file_atomically(out_dir, "route-planned.geojson",
+                              io::route_geojson(world, r.trajectory, name + " (planner)"));
+    io::write_file_atomically(out_dir, "trajectory-planned.csv",
+                              io::trajectory_csv(world, r.trajectory));
   }
+  io::PictureOptions po;
+  if (smoothed) po.before_smoothing = r.trajectory;
+  io::write_route_picture(world, route, out_dir, "route",
+                          name + ": " + plan::to_string(r.status) + (smoothed ? " smoothed" : "") +
+                              " route (" + r.planner + ", seed " + std::to_string(r.seed) + ")",
+                          po);
+}
+
+/// The route's shape (plan/route_quality) and the guide's, into j.
+void add_quality(const smooth::FinalRoute& f, nlohmann::ordered_json& j) {
+  const plan::PlanResult& r = f.plan;
+  const world::Scenario& sc = f.world->scenario();
+  const plan::RouteQuality q = plan::route_quality(f.route(), sc.own.ship.particulars.length_m,
+                                                   plan::reference_length_m(r.guide, sc.goal));
+  j["length_ratio"] = q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json();
+  j["course_reversals"] = q.course_reversals;
+  j["self_intersections"] = q.self_intersections;
+  j["legs"] = q.legs;
+  j["straight_fraction"] = q.straight_fraction;
+  j["total_turn_deg"] = q.total_turn_deg;
+  j["guide_length_m"] = r.guide.found ? nlohmann::json(r.guide.length_m) : nlohmann::json();
+  j["guide_clearance_m"] = r.guide.found ? nlohmann::json(r.guide.clearance_m) : nlohmann::json();
+  j["waypoints"] = r.waypoints_W.size();
+  j["shortcuts"] = r.shortcuts;
+}
+
+void add_smoothing(const smooth::FinalRoute& f, nlohmann::ordered_json& j) {
+  const smooth::SmoothResult& sm = f.smoothing;
+  j["smoothing_status"] = !f.world->scenario().smoothing.enabled ? "skipped"
+                          : f.plan.has_route()                   ? smooth::to_string(sm.status)
+                                                                 : "skipped";
+  j["smoothing_time_s"] = sm.time_s;
+  j["cost_before"] = sm.cost_before;
+  j["cost_after"] = sm.cost_after;
+  j["max_resim_deviation_m"] =
+      f.smoothed() ? nlohmann::json(sm.max_resim_deviation_m) : nlohmann::json();
+  j["rudder_reversals_before"] = sm.rudder_reversals_before;
+  j["rudder_reversals_after"] = sm.rudder_reversals_after;
+  j["smoothing_knots"] = sm.knots;
+  j["smoothing_solver_status"] = smooth::to_string(sm.solver_status);
+}
+
+/// The route sailed by the autopilot on the own model and on the MMG reference.
+nlohmann::ordered_json tracking_json(const smooth::FinalRoute& f) {
+  nlohmann::ordered_json tr;
+  for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {
+    const motion::TrackKeepingResult t = plan::sail(f.world->scenario(), f.route(), m);
+    tr[plan::to_string(m)] = {{"completed", t.completed},
+                              {"max_cross_track_m", t.max_cross_track_m},
+                              {"rms_cross_track_m", t.rms_cross_track_m},
+                              {"rudder_reversals", t.rudder_reversals}};
+  }
+  return tr;
+}
+
+nlohmann::ordered_json ais_json(const io::AisTargetCounts& a) {
+  return {{"vessels", a.vessels},
+          {"targets", a.targets},
+          {"own", a.own},
+          {"no_position", a.no_position},
+          {"stale", a.stale},
+          {"out_of_range", a.out_of_range},
+          {"default_size", a.default_size},
+          {"stopped_by_status", a.stopped_by_status},
+          {"no_course", a.no_course}};
+}
+
+/// Everything `--json` prints (the summary's numbers come from it too).
+nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRoute& f,
+                                   const Traffic& traffic, const std::string& out_dir) {
+  const plan::PlanResult& r = f.plan;
+  const smooth::SmoothResult& sm = f.smoothing;
+  const world::World& world = *f.world;
+  const plan::Trajectory& route = f.route();
+  const bool written = !route.empty();
   nlohmann::ordered_json j;
   j["status"] = plan::to_string(r.status);
   j["planner"] = r.planner;
@@ -147,92 +220,70 @@ int run(const PlanOptions& o) {
   j["planner_cost"] = r.planner_cost;
   j["duration_s"] = plan::duration_s(route);
   j["length_m"] = plan::path_length_m(route);
-  const double clearance = smoothed ? sm.min_clearance_m : r.min_clearance_m;
+  const double clearance = f.min_clearance_m();
   j["min_clearance_m"] = std::isfinite(clearance) ? nlohmann::json(clearance) : nlohmann::json();
-  j["max_intrusion_degree"] = smoothed ? sm.max_intrusion_degree : r.max_intrusion_degree;
+  j["max_intrusion_degree"] = f.max_intrusion_degree();
   j["goal_distance_m"] = r.goal_distance_m;
   j["rudder_reversals"] = plan::rudder_reversals(route);
-  {
-    const plan::RouteQuality q =
-        plan::route_quality(route, world.scenario().own.ship.particulars.length_m,
-                            plan::reference_length_m(r.guide, world.scenario().goal));
-    j["length_ratio"] = q.length_ratio ? nlohmann::json(*q.length_ratio) : nlohmann::json();
-    j["course_reversals"] = q.course_reversals;
-    j["self_intersections"] = q.self_intersections;
-    j["legs"] = q.legs;
-    j["straight_fraction"] = q.straight_fraction;
-    j["total_turn_deg"] = q.total_turn_deg;
-    j["guide_length_m"] = r.guide.found ? nlohmann::json(r.guide.length_m) : nlohmann::json();
-    j["guide_clearance_m"] = r.guide.found ? nlohmann::json(r.guide.clearance_m) : nlohmann::json();
-    j["waypoints"] = r.waypoints_W.size();
-    j["shortcuts"] = r.shortcuts;
-  }
-  j["smoothing_status"] = !world.scenario().smoothing.enabled ? "skipped"
-                          : r.has_route()                     ? smooth::to_string(sm.status)
-                                                              : "skipped";
-  j["smoothing_time_s"] = sm.time_s;
-  j["cost_before"] = sm.cost_before;
-  j["cost_after"] = sm.cost_after;
-  j["max_resim_deviation_m"] =
-      smoothed ? nlohmann::json(sm.max_resim_deviation_m) : nlohmann::json();
-  j["rudder_reversals_before"] = sm.rudder_reversals_before;
-  j["rudder_reversals_after"] = sm.rudder_reversals_after;
-  j["smoothing_knots"] = sm.knots;
-  j["smoothing_solver_status"] = smooth::to_string(sm.solver_status);
-  if (written && !o.no_track) {
-    nlohmann::ordered_json tr;
-    for (plan::SailModel m : {plan::SailModel::own_model, plan::SailModel::mmg_reference}) {
-      const motion::TrackKeepingResult t = plan::sail(world.scenario(), route, m);
-      tr[plan::to_string(m)] = {{"completed", t.completed},
-                                {"max_cross_track_m", t.max_cross_track_m},
-                                {"rms_cross_track_m", t.rms_cross_track_m},
-                                {"rudder_reversals", t.rudder_reversals}};
-    }
-    j["tracking"] = tr;
-  }
+  add_quality(f, j);
+  add_smoothing(f, j);
+  if (written && !o.no_track) j["tracking"] = tracking_json(f);
   // COLREGs: the evaluation of the route as written (after smoothing), and the encounters the
   // planner's rule costs were classified with (along the guide).
   j["colregs"] = colregs_json(colregs::evaluate(world.scenario(), plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
-  if (ais) {
-    j["ais"] = {{"vessels", ais->vessels},
-                {"targets", ais->targets},
-                {"own", ais->own},
-                {"no_position", ais->no_position},
-                {"stale", ais->stale},
-                {"out_of_range", ais->out_of_range},
-                {"default_size", ais->default_size},
-                {"stopped_by_status", ais->stopped_by_status},
-                {"no_course", ais->no_course}};
-  }
+  if (traffic.ais) j["ais"] = ais_json(*traffic.ais);
   j["diagnostics"] = r.diagnostics;
+  return j;
+}
+
+/// The few lines `dqsd plan` prints without --json.
+void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
+                   const nlohmann::ordered_json& j, const std::string& out_dir) {
+  const plan::PlanResult& r = f.plan;
+  const smooth::SmoothResult& sm = f.smoothing;
+  std::cout << "scenario '" << f.world->scenario().name << "': " << plan::to_string(r.status)
+            << " (" << r.planner << ", seed " << r.seed << ", " << r.planning_time_s << " s)\n";
+  if (!f.route().empty()) {
+    std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>()
+              << " s, cost " << sm.cost_after << ", min clearance " << f.min_clearance_m()
+              << " m, max intrusion degree " << j["max_intrusion_degree"].get<double>()
+              << "\n  written to " << out_dir << "/\n";
+    std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost "
+              << sm.cost_before << " -> " << sm.cost_after << ", rudder reversals "
+              << sm.rudder_reversals_before << " -> " << sm.rudder_reversals_after << ", "
+              << sm.time_s << " s)\n";
+  }
+  if (const auto& a = traffic.ais) {
+    std::cout << "  AIS: " << a->targets << " targets of " << a->vessels << " vessels (" << a->own
+              << " own, " << a->no_position << " without position, " << a->stale << " stale, "
+              << a->out_of_range << " out of range; " << a->default_size << " of default size)\n";
+  }
+  for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
+  for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
+}
+
+int run(const PlanOptions& o) {
+  world::Scenario sc = io::read_scenario(o.scenario);
+  apply_options(o, sc);
+  const Traffic traffic = add_traffic(o, sc);
+  const std::string out_dir = o.out.empty() ? fresh_output_dir(sc.name, sc.planner.seed) : o.out;
+  io::prepare_output_dir(out_dir, o.force || o.out.empty());
+
+  // Plan, smooth (on by default; it returns the planner's route unless its own passes every
+  // check and costs less) and pick the route, in one call (smooth/final_route.hpp).
+  const double total_deadline = smooth::deadline_for(sc, sc.planner.time_s);
+  const smooth::FinalRoute final_route = smooth::plan_final_route(std::move(sc), total_deadline);
+  if (!final_route.route().empty())
+    write_route_files(out_dir, final_route, traffic.departure_unix_s);
+  const nlohmann::ordered_json j = result_json(o, final_route, traffic, out_dir);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "scenario '" << name << "': " << plan::to_string(r.status) << " (" << r.planner
-              << ", seed " << r.seed << ", " << r.planning_time_s << " s)\n";
-    if (written) {
-      std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>()
-                << " s, cost " << sm.cost_after << ", min clearance " << clearance
-                << " m, max intrusion degree " << j["max_intrusion_degree"].get<double>()
-                << "\n  written to " << out_dir << "/\n";
-    }
-    if (written) {
-      std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost "
-                << sm.cost_before << " -> " << sm.cost_after << ", rudder reversals "
-                << sm.rudder_reversals_before << " -> " << sm.rudder_reversals_after << ", "
-                << sm.time_s << " s)\n";
-    }
-    if (ais) {
-      std::cout << "  AIS: " << ais->targets << " targets of " << ais->vessels << " vessels ("
-                << ais->own << " own, " << ais->no_position << " without position, " << ais->stale
-                << " stale, " << ais->out_of_range << " out of range; " << ais->default_size
-                << " of default size)\n";
-    }
-    for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
-    for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
+    print_summary(final_route, traffic, j, out_dir);
   }
+  const plan::PlanResult& r = final_route.plan;
   if (!r.has_route()) {
     // Every exit 1 says why on stderr.
     std::cerr << "dqsd plan: no route (" << plan::to_string(r.status) << ")";

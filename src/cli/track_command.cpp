@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "dqsd/io/input_error.hpp"
@@ -27,7 +28,7 @@ struct TrackOptions {
   std::string model = "nomoto";
   std::string ship = ship::default_preset_name();
   std::string scenario;
-  double speed_kn = NAN;
+  std::optional<double> speed_kn;  ///< none: the route's first speed
   bool json = false;
 };
 
@@ -45,8 +46,8 @@ int run(const TrackOptions& o) {
 /// The route's waypoints, planned duration and first speed, from an RTZ file.
 struct ReadRoute {
   std::vector<world::GeoPoint> points;
-  double planned_s = NAN;
-  double speed_kn = NAN;
+  std::optional<double> planned_s;  ///< none: the route has no times
+  std::optional<double> speed_kn;
 };
 
 ReadRoute read_rtz(const std::string& path) {
@@ -106,9 +107,8 @@ int run_checked(const TrackOptions& o) {
       sc ? sc->projection : world::LocalProjection(route.points.front());
   std::vector<Eigen::Vector2d> wp;
   for (const auto& g : route.points) wp.push_back(proj.to_local(g));
-  const double planned_s = route.planned_s;
-  double speed_kn = o.speed_kn;
-  if (std::isnan(speed_kn)) speed_kn = route.speed_kn;
+  const std::optional<double> planned_s = route.planned_s;
+  const double speed_kn = o.speed_kn ? *o.speed_kn : route.speed_kn.value_or(0.0);
   if (!(speed_kn > 0.0 && speed_kn <= 50.0))
     throw UsageError("--speed-kn: give a speed in (0, 50] kn (the route has none)");
   const double V = speed_kn * kKnot;
@@ -150,8 +150,7 @@ int run_checked(const TrackOptions& o) {
   out["max_cross_track_m"] = r.max_cross_track_m;
   out["rms_cross_track_m"] = r.rms_cross_track_m;
   out["duration_s"] = r.duration_s;
-  out["time_error_s"] =
-      std::isnan(planned_s) ? nlohmann::json() : nlohmann::json(r.duration_s - planned_s);
+  out["time_error_s"] = planned_s ? nlohmann::json(r.duration_s - *planned_s) : nlohmann::json();
   out["mean_abs_rudder_deg"] = r.mean_abs_rudder_rad / kDeg;
   out["rudder_reversals"] = r.rudder_reversals;
   if (sc) {
@@ -173,7 +172,7 @@ int run_checked(const TrackOptions& o) {
     std::cout << "sailed " << o.route << " with " << out["model"].get<std::string>()
               << ": max cross-track " << r.max_cross_track_m << " m, rms " << r.rms_cross_track_m
               << " m, " << r.duration_s << " s"
-              << (std::isnan(planned_s) ? "" : " (planned " + std::to_string(planned_s) + " s)")
+              << (planned_s ? " (planned " + std::to_string(*planned_s) + " s)" : "")
               << ", mean |rudder| " << r.mean_abs_rudder_rad / kDeg << " deg, "
               << r.rudder_reversals << " rudder reversals"
               << (sc ? (out["stayed_clear"].get<bool>() ? ", clear of the chart's areas"

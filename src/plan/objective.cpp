@@ -17,7 +17,7 @@ CostRate cost_rate(const world::World& world, const motion::ShipState& s) {
   c.rate = w.w_time;
   const colregs::RuleCost rules = colregs::rule_cost_rate(sc, s);
   if (w.w_domain > 0.0) {
-    const world::ClearanceReport rep = world.intrusions(objective_pose(sc, s));
+    const world::IntrusionReport rep = world.intrusions(objective_pose(sc, s));
     c.sum_of_degrees = rep.sum_of_degrees();
     c.max_degree = rep.max_degree();
     double counted = c.sum_of_degrees;

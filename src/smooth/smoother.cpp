@@ -475,6 +475,52 @@ std::string recheck_failure(const plan::VerifyResult& check, double dev_m) {
 
 }  // namespace
 
+namespace {
+
+/// What a round's solution is judged against: the route to smooth's course reversals and COLREGs
+/// violations.
+struct InputRoute {
+  int reversals = 0;
+  int violations = 0;
+};
+
+/// One round's solution, judged in this order: the solver failed; the re-check failed (not clear,
+/// short of the goal, or too far from the solution); kept as good enough in cost but worse in a
+/// navigator's eyes (it weaves: more course reversals than the route it started from; or it
+/// breaks a rule the route kept: the NLP models the domains, not the COLREGs terms, so the
+/// evaluation is the judge); not cheaper than the best so far; else accepted.
+enum class Verdict { solver_failed, check_failed, not_kept, not_cheaper, accepted };
+
+struct Judgement {
+  Verdict verdict = Verdict::accepted;
+  std::string why_not_kept;
+};
+
+Judgement judge_round(const world::Scenario& sc, const IpoptOutcome& out,
+                      const plan::VerifyResult& check, double dev_m, double max_dev_m,
+                      const InputRoute& input, double best_cost) {
+  if (!out.converged && out.status != SolverStatus::stopped_at_deadline &&
+      out.status != SolverStatus::maximum_iterations_exceeded)
+    return {Verdict::solver_failed, ""};
+  if (!check.clear || check.goal_distance_m > 0.0 || dev_m > max_dev_m)
+    return {Verdict::check_failed, ""};
+  const double L = sc.own.ship.particulars.length_m;
+  const int reversals = plan::route_quality(check.trajectory, L).course_reversals;
+  if (reversals > input.reversals) {
+    return {Verdict::not_kept, std::to_string(reversals) + " course reversals, the route had " +
+                                   std::to_string(input.reversals)};
+  }
+  const int violations = colregs::evaluate(sc, plan::states_of(check.trajectory)).violations;
+  if (violations > input.violations) {
+    return {Verdict::not_kept, std::to_string(violations) + " COLREGs violations, the route had " +
+                                   std::to_string(input.violations)};
+  }
+  if (check.cost >= best_cost) return {Verdict::not_cheaper, ""};
+  return {Verdict::accepted, ""};
+}
+
+}  // namespace
+
 SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   const auto t_start = Clock::now();
   const world::Scenario& sc = world.scenario();
@@ -497,8 +543,8 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   vo.check_spacing_m = plan::kDenseCheckSpacingOverL * part.length_m;
   const plan::VerifyResult before = plan::verify(world, start, controls_of(route), vo);
   r.cost_before = r.cost_after = before.cost;
-  const int input_reversals = plan::route_quality(route, part.length_m).course_reversals;
-  const int input_violations = colregs::evaluate(sc, plan::states_of(route)).violations;
+  const InputRoute input{plan::route_quality(route, part.length_m).course_reversals,
+                         colregs::evaluate(sc, plan::states_of(route)).violations};
   r.min_clearance_m = before.min_clearance_m;
   r.max_intrusion_degree = before.max_intrusion_degree;
   if (!before.clear || before.goal_distance_m > 0.0) {
@@ -514,6 +560,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   Settings st = first_round_settings(o, part.length_m);
   const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
   const IpoptSettings ipopt = ipopt_settings(sc, t_start);
+  const double min_trust_m = kMinTrustOverL * part.length_m;
 
   double best_cost = before.cost;
   bool any_accepted = false;
@@ -548,14 +595,14 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     const std::string round_text =
         "round " + std::to_string(round + 1) + ": Ipopt " + to_string(out.status) + " after " +
         std::to_string(out.iterations) + " iterations, " + std::to_string(P.intervals) + " knots";
-    if (!out.converged && out.status != SolverStatus::stopped_at_deadline &&
-        out.status != SolverStatus::maximum_iterations_exceeded) {
+    const Judgement j = judge_round(sc, out, check, dev, max_dev, input, best_cost);
+    if (j.verdict == Verdict::solver_failed) {
       r.diagnostics.push_back(round_text);
       failure = SmoothStatus::solver_failed;
       st.trust_m *= 0.5;
       continue;
     }
-    if (!check.clear || check.goal_distance_m > 0.0 || dev > max_dev) {
+    if (j.verdict == Verdict::check_failed) {
       r.diagnostics.push_back(round_text + "; re-check failed (" + recheck_failure(check, dev) +
                               ")");
       if (!any_accepted) failure = SmoothStatus::check_failed;
@@ -565,37 +612,13 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     }
     r.diagnostics.push_back(round_text + "; cost " + std::to_string(check.cost) + ", deviation " +
                             std::to_string(dev) + " m");
-    // A round the route would be worse for in a navigator's eyes is not kept, however cheap; the
-    // next one tries closer to the reference (false: the trust region is used up, stop).
-    const auto not_kept = [&](const std::string& why) {
-      r.diagnostics.back() += "; not kept: " + why;
+    if (j.verdict != Verdict::accepted) {
+      // Not kept, or the linearisation did not hold this far from the reference: try closer to
+      // it, while the trust region lasts.
+      if (j.verdict == Verdict::not_kept) r.diagnostics.back() += "; not kept: " + j.why_not_kept;
       if (!any_accepted) failure = SmoothStatus::not_better;
       st.trust_m *= 0.5;
-      return st.trust_m >= kMinTrustOverL * part.length_m;
-    };
-    // Weaving: a round that adds course reversals to the route it started from
-    // (plan/route_quality).
-    const int reversals = plan::route_quality(check.trajectory, part.length_m).course_reversals;
-    if (reversals > input_reversals) {
-      if (!not_kept(std::to_string(reversals) + " course reversals, the route had " +
-                    std::to_string(input_reversals)))
-        break;
-      continue;
-    }
-    // A broken rule the route kept: the NLP models the domains, not the COLREGs terms, so the
-    // evaluation (colregs/evaluation) is the judge.
-    const int violations = colregs::evaluate(sc, plan::states_of(check.trajectory)).violations;
-    if (violations > input_violations) {
-      if (!not_kept(std::to_string(violations) + " COLREGs violations, the route had " +
-                    std::to_string(input_violations)))
-        break;
-      continue;
-    }
-    if (check.cost >= best_cost) {
-      // The linearisation did not hold this far from the reference: try closer to it.
-      if (!any_accepted) failure = SmoothStatus::not_better;
-      st.trust_m *= 0.5;
-      if (st.trust_m < kMinTrustOverL * part.length_m) break;
+      if (st.trust_m < min_trust_m) break;
       continue;
     }
     const bool small_gain = check.cost > best_cost * (1.0 - 1e-3);

@@ -39,13 +39,13 @@ const char* to_string(IntrusionKind kind) {
   return "unknown";
 }
 
-double ClearanceReport::max_degree() const {
+double IntrusionReport::max_degree() const {
   double m = 0.0;
   for (const auto& i : intrusions) m = std::max(m, i.degree);
   return m;
 }
 
-double ClearanceReport::sum_of_degrees() const {
+double IntrusionReport::sum_of_degrees() const {
   double s = 0.0;
   for (const auto& i : intrusions) s += i.degree;
   return s;
@@ -175,7 +175,8 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
 }
 
 ClearanceReport World::query(const OwnPose& pose) const {
-  ClearanceReport r = intrusions(pose);
+  ClearanceReport r;
+  static_cast<IntrusionReport&>(r) = intrusions(pose);  // then the clearances
   r.area_clearance_m = collision_->clearance_m(*probe_, pose.p_W, pose.psi_rad);
   r.min_clearance_m = r.area_clearance_m;
   const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
@@ -195,10 +196,9 @@ ClearanceReport World::query(const OwnPose& pose) const {
   return r;
 }
 
-ClearanceReport World::intrusions(const OwnPose& pose) const {
-  ClearanceReport r;
+IntrusionReport World::intrusions(const OwnPose& pose) const {
+  IntrusionReport r;
   r.hull_contact = !hull_clear(pose, &r.contact_id);
-  r.min_clearance_m = r.area_clearance_m = std::numeric_limits<double>::quiet_NaN();
   const domain::Polygon hull = own_hull_W(pose.p_W, pose.psi_rad);
   const domain::Qsd own = own_domain(pose).domain();
   const domain::Radii& R = own.radii();

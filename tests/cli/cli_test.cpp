@@ -86,6 +86,32 @@ TEST(CliDomain, BadInputExitsWith2AndNamesTheOptionAndValue) {
   }
 }
 
+// An option not given is absent (std::optional), so that no value given stands for "not given":
+// a negative seed or iteration count and a NaN time are refused, not ignored.
+TEST(CliPlan, CommandLineNumbersOutOfRangeExitWith2AndNameTheOption) {
+  struct Case {
+    const char* args;
+    std::vector<const char*> fragments;
+  };
+  const Case cases[] = {
+      {"plan --seed -1", {"--seed = -1", "must be in [0, 4294967295]"}},
+      {"plan --seed 4294967296", {"--seed = 4294967296"}},
+      {"plan --iterations -3", {"--iterations = -3", "must be in [1, 1e9]"}},
+      {"plan --iterations 0", {"--iterations = 0"}},
+      {"plan --time nan", {"--time", "must be > 0 s"}},
+      {"plan --time -5", {"--time", "must be > 0 s"}},
+      {"maneuver turn --rudder-deg 10", {"--speed-kn is required"}},
+      {"maneuver zigzag --speed-kn 12", {"--rudder-deg is required"}},
+      {"maneuver compare --speed-kn nan", {"--speed-kn = nan"}},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run_dqsd(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.out;
+    for (const char* f : c.fragments)
+      EXPECT_NE(r.out.find(f), std::string::npos) << c.args << "\n" << r.out;
+  }
+}
+
 TEST(CliDomain, ShipFileWithANegativeFieldExitsWith2) {
   const std::string path = "/tmp/dqsd_cli_bad_ship.yaml";
   FILE* f = fopen(path.c_str(), "w");

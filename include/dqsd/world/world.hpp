@@ -34,15 +34,21 @@ struct Intrusion {
   double degree = 0.0;  ///< intrusion degree in (0, 1]: 1 - the smallest gauge over the intruder
 };
 
-struct ClearanceReport {
+/// Whether the hull touches anything and what intrudes on the domains at a pose: what the
+/// planner's cost needs (World::intrusions).
+struct IntrusionReport {
   bool hull_contact = false;
-  std::string contact_id;         ///< what the hull touches (area or target id)
-  double min_clearance_m = 0.0;   ///< hull to nearest area or target hull (0 in contact)
-  double area_clearance_m = 0.0;  ///< hull to nearest area
+  std::string contact_id;  ///< what the hull touches (area or target id)
   std::vector<Intrusion> intrusions;
 
   double max_degree() const;
   double sum_of_degrees() const;
+};
+
+/// The intrusions and the clearances (World::query).
+struct ClearanceReport : IntrusionReport {
+  double min_clearance_m = 0.0;   ///< hull to nearest area or target hull (0 in contact)
+  double area_clearance_m = 0.0;  ///< hull to nearest area
 };
 
 /// Built once per scenario; queries are const but reuse scratch FCL objects, so one World per
@@ -82,8 +88,8 @@ class World {
   /// The full report: contact, clearances and every domain intrusion.
   ClearanceReport query(const OwnPose& pose) const;
 
-  /// Contact and intrusions only (the clearances are NaN): what the planner's cost needs.
-  ClearanceReport intrusions(const OwnPose& pose) const;
+  /// Contact and intrusions only: what the planner's cost needs.
+  IntrusionReport intrusions(const OwnPose& pose) const;
 
  private:
   Scenario scenario_;
