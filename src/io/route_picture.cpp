@@ -41,15 +41,28 @@ void set(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
-void ring_path(cairo_t* cr, const View& view, const domain::Polygon& ring) {
-  for (std::size_t i = 0; i < ring.size(); ++i) {
+/// An open path through the points (world frame).
+void polyline_path(cairo_t* cr, const View& view, const std::vector<Eigen::Vector2d>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == 0) {
-      cairo_move_to(cr, view.u(ring[i]), view.v(ring[i]));
+      cairo_move_to(cr, view.u(points[i]), view.v(points[i]));
     } else {
-      cairo_line_to(cr, view.u(ring[i]), view.v(ring[i]));
+      cairo_line_to(cr, view.u(points[i]), view.v(points[i]));
     }
   }
+}
+
+void ring_path(cairo_t* cr, const View& view, const domain::Polygon& ring) {
+  polyline_path(cr, view, ring);
   cairo_close_path(cr);
+}
+
+/// The route's positions, for a path.
+std::vector<Eigen::Vector2d> positions(const plan::Trajectory& route) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(route.size());
+  for (const auto& k : route) out.emplace_back(k.state.x_W_m, k.state.y_W_m);
+  return out;
 }
 
 void text(cairo_t* cr, double x, double y, const std::string& s, double size, bool bold = false) {
@@ -112,13 +125,10 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     const double dash[] = {3.0, 3.0};
     cairo_set_dash(cr, dash, 2, 0.0);
     cairo_set_line_width(cr, 1.0);
-    for (double s = 0.0; s <= t_end; s += std::max(10.0, t_end / 200.0)) {
-      const Eigen::Vector2d p = t.at(s).p_W;
-      if (s == 0.0)
-        cairo_move_to(cr, view.u(p), view.v(p));
-      else
-        cairo_line_to(cr, view.u(p), view.v(p));
-    }
+    std::vector<Eigen::Vector2d> track;
+    for (double s = 0.0; s <= t_end; s += std::max(10.0, t_end / 200.0))
+      track.push_back(t.at(s).p_W);
+    polyline_path(cr, view, track);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
     for (double s = 0.0; s <= t_end + 1e-9; s += o.domain_interval_s) {
@@ -144,13 +154,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     cairo_set_line_width(cr, 1.5);
     const double dash[] = {6.0, 4.0};
     cairo_set_dash(cr, dash, 2, 0.0);
-    for (std::size_t i = 0; i < o.before_smoothing.size(); ++i) {
-      const Eigen::Vector2d p(o.before_smoothing[i].state.x_W_m, o.before_smoothing[i].state.y_W_m);
-      if (i == 0)
-        cairo_move_to(cr, view.u(p), view.v(p));
-      else
-        cairo_line_to(cr, view.u(p), view.v(p));
-    }
+    polyline_path(cr, view, positions(o.before_smoothing));
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
@@ -175,13 +179,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
     }
     set(cr, kRoute);
     cairo_set_line_width(cr, 2.0);
-    for (std::size_t i = 0; i < route.size(); ++i) {
-      const Eigen::Vector2d p(route[i].state.x_W_m, route[i].state.y_W_m);
-      if (i == 0)
-        cairo_move_to(cr, view.u(p), view.v(p));
-      else
-        cairo_line_to(cr, view.u(p), view.v(p));
-    }
+    polyline_path(cr, view, positions(route));
     cairo_stroke(cr);
   }
   // Start and goal.
