@@ -38,89 +38,123 @@ double risk_of(double dcpa_m, const world::ColregsOptions& o) {
          (o.safe_passing_m > 0.0 ? 3.0 * std::max(0.0, 1.0 - dcpa_m / o.safe_passing_m) : 0.0);
 }
 
+/// The own ship at the state costed.
+struct OwnMotion {
+  Eigen::Vector2d p_W, v_W;
+  double speed_mps = 0.0;
+  double psi_rad = 0.0;
+};
+
+/// A target of an open encounter whose CPA is still ahead.
+struct TargetNow {
+  const world::Encounter* e = nullptr;
+  world::TargetPose pose;
+  Eigen::Vector2d v_W;
+  Cpa cpa;
+  double range_m = 0.0;
+  double bearing_rad = 0.0;  ///< from the reference course, + starboard (the evaluation's 17(c))
+};
+
+/// The give-way terms of one target: collision risk (rules 8, 16), the turn to port (14, 15),
+/// an alteration that is not apparent (8(b)), crossing ahead (15) and the passing side (14).
+void add_give_way(const OwnMotion& own, const TargetNow& t, const world::ColregsOptions& o,
+                  RuleCost& c) {
+  using world::Situation;
+  const world::Encounter& e = *t.e;
+  const Eigen::Vector2d& p = own.p_W;
+  const Eigen::Vector2d& v = own.v_W;
+  const world::TargetPose& tp = t.pose;
+  const Cpa& cpa = t.cpa;
+  const double port = -wrap(own.psi_rad - e.reference_course_rad);  // > 0: to port of the reference
+  c.collision_risk += risk_of(cpa.dcpa_m, o);
+  const double beta = relative_bearing(p, own.psi_rad, tp.p_W);
+  // Whether or not the turn has already removed the risk (the evaluation counts a turn that did).
+  if ((e.situation == Situation::head_on && std::abs(beta) < 0.5 * units::kPi) ||
+      (e.situation == Situation::crossing_give_way && beta > 0.0)) {
+    c.port_turn += ramp(port, o.port_turn_tolerance_rad, kPortSpan_rad);
+  }
+  if (e.situation != Situation::overtaking) {  // while the encounter is open, as evaluation judges
+    const double dev = std::abs(wrap(own.psi_rad - e.reference_course_rad));
+    const double slower = e.reference_speed_mps > 0.0
+                              ? std::max(0.0, 1.0 - own.speed_mps / e.reference_speed_mps)
+                              : 0.0;
+    c.not_apparent += 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad,
+                                                   slower / o.apparent_speed_change));
+  }
+  if (e.situation == Situation::crossing_give_way) {
+    const auto bcr = bow_crossing_range(p - tp.p_W, v - t.v_W, tp.psi_rad);
+    if (bcr && *bcr > 0.0) c.crossing_ahead += std::max(0.0, 1.0 - *bcr / o.bow_crossing_range_m);
+  }
+  if (e.situation == Situation::head_on) {
+    const Eigen::Vector2d r_cpa =
+        tp.p_W + cpa.tcpa_s * t.v_W - (p + cpa.tcpa_s * v);  // target from own at the CPA
+    const double side =
+        std::cos(own.psi_rad) * r_cpa.y() - std::sin(own.psi_rad) * r_cpa.x();  // + starboard
+    if (side > 0.0 && cpa.dcpa_m < 2.0 * o.risk_dcpa_m) c.passing_side += 1.0;
+  }
+}
+
+/// The stand-on terms of one target (rule 17): keep course and speed while it may give way; past
+/// the range at which the stand-on may act, the give-way risk term and no turn to port.
+void add_stand_on(const OwnMotion& own, const TargetNow& t, bool giving_way,
+                  const world::ColregsOptions& o, RuleCost& c) {
+  const world::Encounter& e = *t.e;
+  const double dev = wrap(own.psi_rad - e.reference_course_rad);
+  if (t.range_m > o.stand_on_action_range_m) {
+    if (giving_way) return;  // keeping out of another ship's way comes first
+    if (e.target < 64) c.standing_on |= std::uint64_t{1} << e.target;
+    const double ds =
+        e.reference_speed_mps > 0.0 ? std::abs(own.speed_mps / e.reference_speed_mps - 1.0) : 0.0;
+    // Full weight at the tolerance, which the evaluation counts any departure beyond: the course
+    // from half of it, the speed from any change (a speed order shows in the speed only slowly).
+    const double half = 0.5 * o.stand_on_course_tolerance_rad;
+    c.stand_on += ramp(std::abs(dev), half, std::max(half, 1e-3)) +
+                  ramp(ds, 0.0, std::max(o.stand_on_speed_tolerance, 1e-3));
+  } else {
+    // Rule 17(a)(ii), (b): past the point the stand-on may act, it must not let the other ship
+    // (which has not given way, or the CPA would not be a risk) come close: the give-way risk
+    // term.
+    c.collision_risk += risk_of(t.cpa.dcpa_m, o);
+    if (e.situation == world::Situation::crossing_stand_on &&
+        t.bearing_rad < 0.0) {  // still on the port side
+      c.port_turn += ramp(-dev, o.port_turn_tolerance_rad, kPortSpan_rad);  // rule 17(c)
+    }
+  }
+}
+
 }  // namespace
 
 RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
-  using world::Situation;
   RuleCost c;
   const world::ColregsOptions& o = sc.colregs;
   if (!o.costs || sc.encounters.empty()) return c;
-  const Eigen::Vector2d p(s.x_W_m, s.y_W_m), v = velocity_W(s);
-  const double speed = v.norm();
+  OwnMotion own;
+  own.p_W = Eigen::Vector2d(s.x_W_m, s.y_W_m);
+  own.v_W = velocity_W(s);
+  own.speed_mps = own.v_W.norm();
+  own.psi_rad = s.psi_rad;
   bool giving_way = false;
-  struct StandOn {
-    const world::Encounter* e;
-    double range;
-    double dcpa_m;
-    double bearing_rad;  // from the reference course, + starboard (the evaluation's 17(c) side)
-  };
-  std::vector<StandOn> stand_on;
+  std::vector<TargetNow> stand_on;
   for (const world::Encounter& e : sc.encounters) {
-    if (e.situation == Situation::none || e.target >= sc.targets.size()) continue;
-    const world::TargetPose tp = sc.targets[e.target].at(s.t_s);
-    const double range = (tp.p_W - p).norm();
-    if (range > o.observation_range_m) continue;  // as the evaluation looks back (encounter.hpp)
-    const Eigen::Vector2d vt = velocity_W(tp);
-    const Cpa cpa = closest_approach(p, v, tp.p_W, vt);
-    if (cpa.tcpa_s <= 0.0) continue;                                // passed
-    const double port = -wrap(s.psi_rad - e.reference_course_rad);  // > 0: to port of the reference
+    if (e.situation == world::Situation::none || e.target >= sc.targets.size()) continue;
+    TargetNow t;
+    t.e = &e;
+    t.pose = sc.targets[e.target].at(s.t_s);
+    t.range_m = (t.pose.p_W - own.p_W).norm();
+    if (t.range_m > o.observation_range_m)
+      continue;  // as the evaluation looks back (encounter.hpp)
+    t.v_W = velocity_W(t.pose);
+    t.cpa = closest_approach(own.p_W, own.v_W, t.pose.p_W, t.v_W);
+    if (t.cpa.tcpa_s <= 0.0) continue;  // passed
     if (world::role_of(e.situation) == world::OwnRole::stand_on) {
-      stand_on.push_back(
-          {&e, range, cpa.dcpa_m, relative_bearing(p, e.reference_course_rad, tp.p_W)});
+      t.bearing_rad = relative_bearing(own.p_W, e.reference_course_rad, t.pose.p_W);
+      stand_on.push_back(t);
       continue;
     }
     giving_way = true;  // open until its CPA, as the evaluation excuses stand-on changes
-    c.collision_risk += risk_of(cpa.dcpa_m, o);
-    const double beta = relative_bearing(p, s.psi_rad, tp.p_W);
-    // Whether or not the turn has already removed the risk (the evaluation counts a turn that did).
-    if ((e.situation == Situation::head_on && std::abs(beta) < 0.5 * units::kPi) ||
-        (e.situation == Situation::crossing_give_way && beta > 0.0)) {
-      c.port_turn += ramp(port, o.port_turn_tolerance_rad, kPortSpan_rad);
-    }
-    if (e.situation !=
-        Situation::overtaking) {  // for as long as the encounter is open, as the evaluation judges
-      const double dev = std::abs(wrap(s.psi_rad - e.reference_course_rad));
-      const double slower =
-          e.reference_speed_mps > 0.0 ? std::max(0.0, 1.0 - speed / e.reference_speed_mps) : 0.0;
-      c.not_apparent += 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad,
-                                                     slower / o.apparent_speed_change));
-    }
-    if (e.situation == Situation::crossing_give_way) {
-      const auto bcr = bow_crossing_range(p - tp.p_W, v - vt, tp.psi_rad);
-      if (bcr && *bcr > 0.0) c.crossing_ahead += std::max(0.0, 1.0 - *bcr / o.bow_crossing_range_m);
-    }
-    if (e.situation == Situation::head_on) {
-      const Eigen::Vector2d r_cpa =
-          tp.p_W + cpa.tcpa_s * vt - (p + cpa.tcpa_s * v);  // target from own at the CPA
-      const double side =
-          std::cos(s.psi_rad) * r_cpa.y() - std::sin(s.psi_rad) * r_cpa.x();  // + starboard
-      if (side > 0.0 && cpa.dcpa_m < 2.0 * o.risk_dcpa_m) c.passing_side += 1.0;
-    }
+    add_give_way(own, t, o, c);
   }
-  for (const StandOn& so : stand_on) {
-    const world::Encounter& e = *so.e;
-    const double dev = wrap(s.psi_rad - e.reference_course_rad);
-    if (so.range > o.stand_on_action_range_m) {
-      if (giving_way) continue;  // keeping out of another ship's way comes first
-      if (e.target < 64) c.standing_on |= std::uint64_t{1} << e.target;
-      const double ds =
-          e.reference_speed_mps > 0.0 ? std::abs(speed / e.reference_speed_mps - 1.0) : 0.0;
-      // Full weight at the tolerance, which the evaluation counts any departure beyond: the course
-      // from half of it, the speed from any change (a speed order shows in the speed only slowly).
-      const double half = 0.5 * o.stand_on_course_tolerance_rad;
-      c.stand_on += ramp(std::abs(dev), half, std::max(half, 1e-3)) +
-                    ramp(ds, 0.0, std::max(o.stand_on_speed_tolerance, 1e-3));
-    } else {
-      // Rule 17(a)(ii), (b): past the point the stand-on may act, it must not let the other ship
-      // (which has not given way, or the CPA would not be a risk) come close: the give-way risk
-      // term.
-      c.collision_risk += risk_of(so.dcpa_m, o);
-      if (e.situation == Situation::crossing_stand_on &&
-          so.bearing_rad < 0.0) {  // still on the port side
-        c.port_turn += ramp(-dev, o.port_turn_tolerance_rad, kPortSpan_rad);  // rule 17(c)
-      }
-    }
-  }
+  for (const TargetNow& t : stand_on) add_stand_on(own, t, giving_way, o, c);
   c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent +
            o.w_port_turn * c.port_turn + o.w_crossing_ahead * c.crossing_ahead +
            o.w_passing_side * c.passing_side + o.w_stand_on * c.stand_on;

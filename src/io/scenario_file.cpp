@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/chart.hpp"
@@ -329,18 +330,20 @@ void read_smoothing(Mapping& top, world::SmoothingOptions& o) {
   s.finish();
 }
 
-/// The node that `key` ("targets[2].length_m", as world::validate writes it) names in the
-/// document, or the deepest one on its way there; `whole` says whether it is the key's own.
+/// Where `key` ("targets[2].length_m", as world::validate writes it) is in the document: its
+/// line and the text the file gives it. A key the file does not write (a default) gives the line
+/// of the mapping that would hold it; one of a list element the file does not have (an AIS
+/// target) gives no line.
 struct Located {
-  YAML::Node node;
-  bool whole = false;
+  int line = 0;
+  std::optional<std::string> text;
 };
 Located locate(const YAML::Node& root, const std::string& key) {
-  Located at{root, true};
+  YAML::Node at(root);
   std::size_t pos = 0;
   while (pos < key.size()) {
     const std::size_t end = std::min(key.find_first_of(".[", pos + 1), key.size());
-    const YAML::Node here = at.node;  // const: a lookup never adds a key
+    const YAML::Node here = at;  // const: a lookup never adds a key
     YAML::Node next;
     bool found = false;
     if (key[pos] == '[') {
@@ -352,20 +355,21 @@ Located locate(const YAML::Node& root, const std::string& key) {
       const std::string name = key.substr(from, end - from);
       found = here.IsMap() && here[name];
       if (found) next.reset(here[name]);
+      if (!found && end == key.size() && pos > 0) return {Mapping::line(here), std::nullopt};
     }
-    if (!found) return {at.node, false};
-    at.node.reset(next);
+    if (!found) return {};
+    at.reset(next);
     pos = key[pos] == '[' ? key.find(']', pos) + 1 : end;
   }
-  return at;
+  return {Mapping::line(at),
+          at.IsScalar() ? std::optional<std::string>(at.Scalar()) : std::nullopt};
 }
 
 /// The problems of world::validate and of the planner's name, with their lines in the file.
 void add_scenario_problems(const YAML::Node& root, const world::Scenario& sc, Problems& problems) {
   for (const world::OptionProblem& p : plan::scenario_problems(sc)) {
     const Located at = locate(root, p.key);
-    const bool text = at.whole && at.node.IsScalar();
-    problems.add({Mapping::line(at.node), p.key, text ? at.node.Scalar() : p.value, p.problem});
+    problems.add({at.line, p.key, at.text.value_or(p.value), p.problem});
   }
 }
 

@@ -513,6 +513,16 @@ TEST(Scenario, EveryValueProblemIsReportedAtOnceWithItsLine) {
     }
     EXPECT_EQ(e.line(), 5);  // the first problem's
   }
+  // A default the file does not write is named with the line of the section that would hold it.
+  try {
+    read_scenario(write("default.yaml", kScenario + std::string("colregs: {risk_dcpa_nm: 0.2}\n")));
+    ADD_FAILURE() << "a safe passing distance beyond the risk distance was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u) << e.what();
+    EXPECT_EQ(e.field(), "colregs.safe_passing_nm");
+    EXPECT_EQ(e.value(), "0.5");  // the default, in the file's unit
+    EXPECT_EQ(e.line(), 20);
+  }
   // A problem of structure stops the reading where it is: only it is reported.
   text = replace(text, "radius_m: 500", "radius_m: [500]");
   try {

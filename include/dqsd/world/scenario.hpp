@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dqsd/ship/ship.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/conditions.hpp"
 #include "dqsd/world/encounter.hpp"
 #include "dqsd/world/geo.hpp"
@@ -59,10 +60,10 @@ struct PlannerOptions {
   bool stop_at_first_solution = false;  ///< stop when the goal is first reached (not anytime)
   /// δ₀ of the own DQSD when planning (DESIGN.md §5.5): the rudder the navigator would put on to
   /// avoid, independent of the rudder of the moment, so that the objective never rewards turning.
-  double evasive_rudder_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  double evasive_rudder_rad = 20.0 * units::kPi / 180.0;
   /// The autopilot's rudder limit for course changes (course control); a navigator turns a
   /// laden ship with 10-20° of rudder and keeps hard over for emergencies.
-  double autopilot_rudder_rad = 20.0 * 3.14159265358979323846 / 180.0;
+  double autopilot_rudder_rad = 20.0 * units::kPi / 180.0;
   bool guide = true;  ///< seed, bias and reference length from the chart-wide guide (plan/guide)
   bool speed_orders = true;  ///< course control may order 3/4 and 1/2 speed (plan/closed_loop)
 };
