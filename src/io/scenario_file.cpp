@@ -104,9 +104,6 @@ ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir,
   }
 }
 
-}  // namespace
-
-namespace {
 /// The numeric options of a section, by the table of their keys and ranges (world/validation).
 template <class T>
 void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& table) {

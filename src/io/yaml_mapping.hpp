@@ -38,7 +38,8 @@ class Problems {
 
 /// Strict access to one YAML mapping: every key read is recorded, the rest are errors. With a
 /// Problems list, a value's problem is added to it and reading goes on with a stand-in value (the
-/// nearest in range, else 1); without, it throws at once.
+/// nearest in range; 1, or the range's low end, for a non-finite number); without, it throws at
+/// once.
 class Mapping {
  public:
   Mapping(const YAML::Node& node, std::string file, std::string prefix,
@@ -153,7 +154,6 @@ class Mapping {
 
   const std::string& file() const { return file_; }
   const YAML::Node& node() const { return node_; }
-  Problems* problems() const { return problems_; }
 
  private:
   YAML::Node node_;

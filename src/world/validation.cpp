@@ -155,6 +155,25 @@ void colregs_relation_problems(const ColregsOptions& o, std::vector<OptionProble
   }
 }
 
+/// What is wrong with option n's value in `o`, if anything (the value in the file's unit, and the
+/// problem); nothing for a zero that means "derived from the ship".
+template <class T>
+std::optional<OptionProblem> option_problem(const NumberOption<T>& n, const T& o) {
+  const double si = n.get(o);
+  if (n.zero_derived && si == 0.0) return std::nullopt;
+  double v = si / n.to_si;
+  // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
+  if (n.to_si != 1.0) {
+    for (double bound : {n.lo, n.hi}) {
+      if (std::isfinite(bound) &&
+          std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v)))
+        v = bound;
+    }
+  }
+  if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
+    return OptionProblem{n.key, number_text(v), *p};
+  return std::nullopt;
+}
 template <class T>
 void check_section(const T& o, const std::vector<NumberOption<T>>& table,
                    const std::string& section, std::vector<OptionProblem>* out) {
@@ -203,30 +222,6 @@ void target_problems(const TargetShip& t, const std::string& key, std::vector<Op
 }
 
 }  // namespace
-
-template <class T>
-std::optional<OptionProblem> option_problem(const NumberOption<T>& n, const T& o) {
-  const double si = n.get(o);
-  if (n.zero_derived && si == 0.0) return std::nullopt;
-  double v = si / n.to_si;
-  // Undo the unit conversion's rounding at the bounds (45° -> rad -> 45.000000000000007°).
-  if (n.to_si != 1.0) {
-    for (double bound : {n.lo, n.hi}) {
-      if (std::isfinite(bound) &&
-          std::abs(v - bound) <= 1e-12 * std::max(std::abs(bound), std::abs(v)))
-        v = bound;
-    }
-  }
-  if (const auto p = range_problem(v, n.lo, n.hi, n.lo_open, n.whole))
-    return OptionProblem{n.key, number_text(v), *p};
-  return std::nullopt;
-}
-template std::optional<OptionProblem> option_problem(const NumberOption<PlannerOptions>&,
-                                                     const PlannerOptions&);
-template std::optional<OptionProblem> option_problem(const NumberOption<SmoothingOptions>&,
-                                                     const SmoothingOptions&);
-template std::optional<OptionProblem> option_problem(const NumberOption<ColregsOptions>&,
-                                                     const ColregsOptions&);
 
 std::vector<OptionProblem> validate(const PlannerOptions& o) {
   std::vector<OptionProblem> out;

@@ -2,9 +2,10 @@
 // Validation as a library service: every problem of a scenario or of one of its options structs,
 // keyed as the scenario file writes it. The ranges have one home, the tables below (key, range in
 // the file's unit, the factor to SI). The scenario reader (io/scenario_file.cpp) checks each
-// number it reads against its row and then calls validate() for the rest, reporting every
-// problem with its file and line; the planner, the smoother and the Python module call validate()
-// on scenarios built in memory; so both refuse the same values with the same key.
+// number it reads against its row and then calls validate() for the rest (through
+// plan::scenario_problems, which adds the planner's name), reporting every problem with its file
+// and line; the planner, the smoother and the Python module call the same functions on scenarios
+// built in memory; so both refuse the same values with the same key.
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,14 +44,9 @@ const std::vector<NumberOption<ColregsOptions>>& colregs_number_options();
 std::optional<std::string> range_problem(double file_value, double lo, double hi, bool lo_open,
                                          bool whole);
 
-/// What is wrong with option n's value in `o`, if anything (the value as the file writes it, and
-/// the problem); nothing for a zero that means "derived from the ship".
-template <class T>
-std::optional<OptionProblem> option_problem(const NumberOption<T>& n, const T& o);
-
 /// Every problem of one section's options, keyed "planner.w_domain", "smoothing.rounds",
-/// "colregs.safe_passing_nm". The planner's name is checked by plan::validate, which knows the
-/// planners; the COLREGs options' relations between fields (safe passing within the risk
+/// "colregs.safe_passing_nm". The planner's name is checked by plan::scenario_problems, which
+/// knows the planners; the COLREGs options' relations between fields (safe passing within the risk
 /// distance, ...) are keyed by the field a file would have to change.
 std::vector<OptionProblem> validate(const PlannerOptions& o);
 std::vector<OptionProblem> validate(const SmoothingOptions& o);
