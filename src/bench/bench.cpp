@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/io/input_error.hpp"
@@ -181,37 +182,6 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
 
 // --- CSV --------------------------------------------------------------------------------------
 
-const char* const kColumns[] = {"index",
-                                "scenario",
-                                "planner",
-                                "run",
-                                "seed",
-                                "status",
-                                "time_s",
-                                "first_solution_s",
-                                "cost",
-                                "duration_s",
-                                "length_m",
-                                "min_clearance_m",
-                                "max_intrusion_degree",
-                                "smoothing_status",
-                                "smoothing_time_s",
-                                "smoothing_gain",
-                                "cross_track_max_m",
-                                "cross_track_rms_m",
-                                "cross_track_mmg_max_m",
-                                "rudder_reversals",
-                                "length_ratio",
-                                "course_reversals",
-                                "self_intersections",
-                                "legs",
-                                "straight_fraction",
-                                "total_turn_deg",
-                                "colregs_judged",
-                                "colregs_violations",
-                                "least_dcpa_m",
-                                "colregs_reasons"};
-
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
   std::ostringstream o;
@@ -220,21 +190,107 @@ std::string num(double v) {
   return o.str();
 }
 
+/// One column of runs.csv: its name, how a record's field is written, and how it is read back
+/// (false: the text is not a value of the field; a number that is not one throws
+/// std::logic_error, from std::stod and its kin).
+struct Column {
+  const char* name;
+  std::string (*write)(const RunRecord&);
+  bool (*read)(const std::string&, RunRecord*);
+};
+
+template <auto Field>
+Column real(const char* name) {
+  return {name, [](const RunRecord& r) { return num(r.*Field); },
+          [](const std::string& s, RunRecord* r) {
+            r->*Field = s == "nan" ? kNaN : std::stod(s);
+            return true;
+          }};
+}
+
+template <auto Field>
+Column integer(const char* name) {
+  return {name, [](const RunRecord& r) { return std::to_string(r.*Field); },
+          [](const std::string& s, RunRecord* r) {
+            using T = std::remove_reference_t<decltype(r->*Field)>;
+            if constexpr (std::is_same_v<T, int>)
+              r->*Field = std::stoi(s);
+            else
+              r->*Field = static_cast<T>(std::stoul(s));
+            return true;
+          }};
+}
+
+template <auto Field>
+Column text(const char* name) {
+  return {name, [](const RunRecord& r) { return r.*Field; },
+          [](const std::string& s, RunRecord* r) {
+            r->*Field = s;
+            return true;
+          }};
+}
+
+Column status_column() {
+  return {"status", [](const RunRecord& r) { return std::string(plan::to_string(r.status)); },
+          [](const std::string& s, RunRecord* r) {
+            const std::optional<plan::PlanStatus> status = plan::plan_status_from_string(s);
+            if (status) r->status = *status;
+            return status.has_value();
+          }};
+}
+
+/// The columns of runs.csv, in the order written; read back by name.
+const std::vector<Column>& columns() {
+  static const std::vector<Column> c = {
+      integer<&RunRecord::index>("index"),
+      text<&RunRecord::scenario>("scenario"),
+      text<&RunRecord::planner>("planner"),
+      integer<&RunRecord::run>("run"),
+      integer<&RunRecord::seed>("seed"),
+      status_column(),
+      real<&RunRecord::time_s>("time_s"),
+      real<&RunRecord::first_solution_s>("first_solution_s"),
+      real<&RunRecord::cost>("cost"),
+      real<&RunRecord::duration_s>("duration_s"),
+      real<&RunRecord::length_m>("length_m"),
+      real<&RunRecord::min_clearance_m>("min_clearance_m"),
+      real<&RunRecord::max_intrusion_degree>("max_intrusion_degree"),
+      text<&RunRecord::smoothing_status>("smoothing_status"),
+      real<&RunRecord::smoothing_time_s>("smoothing_time_s"),
+      real<&RunRecord::smoothing_gain>("smoothing_gain"),
+      real<&RunRecord::cross_track_max_m>("cross_track_max_m"),
+      real<&RunRecord::cross_track_rms_m>("cross_track_rms_m"),
+      real<&RunRecord::cross_track_mmg_max_m>("cross_track_mmg_max_m"),
+      integer<&RunRecord::rudder_reversals>("rudder_reversals"),
+      real<&RunRecord::length_ratio>("length_ratio"),
+      integer<&RunRecord::course_reversals>("course_reversals"),
+      integer<&RunRecord::self_intersections>("self_intersections"),
+      integer<&RunRecord::legs>("legs"),
+      real<&RunRecord::straight_fraction>("straight_fraction"),
+      real<&RunRecord::total_turn_deg>("total_turn_deg"),
+      integer<&RunRecord::colregs_judged>("colregs_judged"),
+      integer<&RunRecord::colregs_violations>("colregs_violations"),
+      real<&RunRecord::least_dcpa_m>("least_dcpa_m"),
+      text<&RunRecord::colregs_reasons>("colregs_reasons")};
+  return c;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  return f;
+}
+
 std::string csv(const std::vector<RunRecord>& records) {
   std::ostringstream o;
-  for (std::size_t i = 0; i < std::size(kColumns); ++i) o << (i ? "," : "") << kColumns[i];
+  const auto& cols = columns();
+  for (std::size_t i = 0; i < cols.size(); ++i) o << (i ? "," : "") << cols[i].name;
   o << "\n";
   for (const RunRecord& r : records) {
-    o << r.index << "," << r.scenario << "," << r.planner << "," << r.run << "," << r.seed << ","
-      << plan::to_string(r.status) << "," << num(r.time_s) << "," << num(r.first_solution_s) << ","
-      << num(r.cost) << "," << num(r.duration_s) << "," << num(r.length_m) << ","
-      << num(r.min_clearance_m) << "," << num(r.max_intrusion_degree) << "," << r.smoothing_status
-      << "," << num(r.smoothing_time_s) << "," << num(r.smoothing_gain) << ","
-      << num(r.cross_track_max_m) << "," << num(r.cross_track_rms_m) << ","
-      << num(r.cross_track_mmg_max_m) << "," << r.rudder_reversals << "," << num(r.length_ratio)
-      << "," << r.course_reversals << "," << r.self_intersections << "," << r.legs << ","
-      << num(r.straight_fraction) << "," << num(r.total_turn_deg) << "," << r.colregs_judged << ","
-      << r.colregs_violations << "," << num(r.least_dcpa_m) << "," << r.colregs_reasons << "\n";
+    for (std::size_t i = 0; i < cols.size(); ++i) o << (i ? "," : "") << cols[i].write(r);
+    o << "\n";
   }
   return o.str();
 }
@@ -341,62 +397,42 @@ std::vector<RunRecord> read_runs(const std::string& dir) {
   if (!in) throw io::InputError(path, 0, "", "", "not found");
   std::string line;
   std::getline(in, line);
+  // Every column by name: where it is in this file's header.
+  const std::vector<std::string> header = split(line);
+  std::vector<std::size_t> at;
+  for (const Column& c : columns()) {
+    const auto it = std::find(header.begin(), header.end(), c.name);
+    if (it == header.end())
+      throw io::InputError(path, 1, c.name, "", "no such column in the header");
+    at.push_back(static_cast<std::size_t>(it - header.begin()));
+  }
   std::vector<RunRecord> out;
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
-    if (f.size() != std::size(kColumns)) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() != header.size()) {
       throw io::InputError(path, line_no, "", line,
-                           "expected " + std::to_string(std::size(kColumns)) + " fields");
+                           "expected " + std::to_string(header.size()) + " fields");
     }
-    try {
-      const auto d = [&](std::size_t i) { return f[i] == "nan" ? kNaN : std::stod(f[i]); };
-      RunRecord r;
-      r.index = std::stoul(f[0]);
-      r.scenario = f[1];
-      r.planner = f[2];
-      r.run = std::stoi(f[3]);
-      r.seed = static_cast<unsigned>(std::stoul(f[4]));
-      const std::optional<plan::PlanStatus> status = plan::plan_status_from_string(f[5]);
-      if (!status) {
-        throw io::InputError(path, line_no, "status", f[5],
+    RunRecord r;
+    for (std::size_t i = 0; i < columns().size(); ++i) {
+      const Column& c = columns()[i];
+      const std::string& cell = f[at[i]];
+      bool ok = false;
+      try {
+        ok = c.read(cell, &r);
+      } catch (const std::logic_error&) {
+        throw io::InputError(path, line_no, c.name, cell, "not a number");
+      }
+      if (!ok) {
+        throw io::InputError(path, line_no, c.name, cell,
                              "not a plan status (exact, approximate, no_solution, unreachable, "
                              "failed_check)");
       }
-      r.status = *status;
-      r.time_s = d(6);
-      r.first_solution_s = d(7);
-      r.cost = d(8);
-      r.duration_s = d(9);
-      r.length_m = d(10);
-      r.min_clearance_m = d(11);
-      r.max_intrusion_degree = d(12);
-      r.smoothing_status = f[13];
-      r.smoothing_time_s = d(14);
-      r.smoothing_gain = d(15);
-      r.cross_track_max_m = d(16);
-      r.cross_track_rms_m = d(17);
-      r.cross_track_mmg_max_m = d(18);
-      r.rudder_reversals = std::stoi(f[19]);
-      r.length_ratio = d(20);
-      r.course_reversals = std::stoi(f[21]);
-      r.self_intersections = std::stoi(f[22]);
-      r.legs = std::stoi(f[23]);
-      r.straight_fraction = d(24);
-      r.total_turn_deg = d(25);
-      r.colregs_judged = std::stoi(f[26]);
-      r.colregs_violations = std::stoi(f[27]);
-      r.least_dcpa_m = d(28);
-      r.colregs_reasons = f[29];
-      out.push_back(r);
-    } catch (const std::logic_error&) {
-      throw io::InputError(path, line_no, "", line, "a number field is not a number");
     }
+    out.push_back(r);
   }
   return out;
 }

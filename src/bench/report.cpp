@@ -10,6 +10,7 @@
 
 #include "dqsd/bench/bench.hpp"
 #include "dqsd/plan/planner_registry.hpp"
+#include "dqsd/units.hpp"
 
 namespace dqsd::bench {
 namespace {
@@ -211,8 +212,8 @@ std::string summary_markdown(const BenchConfig& c, const std::vector<RunRecord>&
         << cell(runs, &RunRecord::cross_track_mmg_max_m, true) << " | "
         << cell(runs, &RunRecord::length_ratio, true) << " | "
         << cell(runs, &RunRecord::straight_fraction, true) << " | " << compliance_cell(runs)
-        << " | " << cell(runs, &RunRecord::least_dcpa_m, true, 1.0 / 1852.0) << " | "
-        << dcpa_share_cell(runs, 926.0) << " |\n";
+        << " | " << cell(runs, &RunRecord::least_dcpa_m, true, 1.0 / units::kNauticalMile_m)
+        << " | " << dcpa_share_cell(runs, 926.0) << " |\n";
     }
     for (const auto& p : c.planners) {
       const std::string reasons = reasons_cell(select(records, s, p));

@@ -55,12 +55,12 @@ nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
 }
 
 /// `--route FILE`: a route (route.geojson or RTZ) measured against the scenario: contact,
-/// clearance and intrusions at every L/4 of travel (the planner's exact re-check), its shape, and
+/// clearance and intrusions at every L/8 of travel (the planner's exact re-check), its shape, and
 /// its COLREGs evaluation.
 int inspect_route(const InspectOptions& o, const world::World& w) {
   const world::Scenario& s = w.scenario();
   const double L = s.own.ship.particulars.length_m;
-  const double spacing = plan::kDenseCheckSpacingOverL * L;
+  const double spacing = plan::dense_check_spacing_m(s);
   const std::vector<motion::ShipState> states =
       io::read_route(o.route, s.projection, s.own.speed_mps, spacing);
   if (states.size() < 2)

@@ -11,7 +11,7 @@
 namespace dqsd::domain {
 namespace {
 
-constexpr double kMetresPerNauticalMile = 1852.0;
+constexpr double kMetresPerNauticalMile = units::kNauticalMile_m;
 
 void require_positive(double value, const std::string& what) {
   if (!std::isfinite(value) || value <= 0.0) {
@@ -91,7 +91,7 @@ double SectorDomain::gauge(const Eigen::Vector2d& p_B) const {
 
 double SectorDomain::area_m2() const {
   // Sector area ½ R² Δθ: 112.5°, 135° and 112.5°.
-  const double deg = units::kPi / 180.0;
+  const double deg = units::kDegree_rad;
   return 0.5 * (starboard_m_ * starboard_m_ * 112.5 * deg + astern_m_ * astern_m_ * 135.0 * deg +
                 port_m_ * port_m_ * 112.5 * deg);
 }

@@ -18,7 +18,7 @@
 namespace dqsd::io {
 namespace {
 
-constexpr double kNm = 1852.0;
+constexpr double kNm = units::kNauticalMile_m;
 
 struct Rgb {
   double r, g, b;

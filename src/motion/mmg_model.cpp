@@ -58,7 +58,7 @@ MmgParameters MmgParameters::kvlcc2() {
   p.kappa = 0.50;
   p.f_alpha = 2.747;
   p.x_R = -0.5;
-  p.gear = {35.0 * units::kPi / 180.0, 2.32 * units::kPi / 180.0, 2.5};
+  p.gear = {units::deg(35.0), units::deg(2.32), 2.5};
   return p;
 }
 

@@ -58,23 +58,6 @@ double point_clearance(const world::World& w, const Eigen::Vector2d& p, double w
   return best;
 }
 
-struct Extent {
-  Eigen::Vector2d lo, hi;
-};
-Extent extent_of(const world::Scenario& sc) {
-  Extent e{sc.own.start_W.cwiseMin(sc.goal.p_W), sc.own.start_W.cwiseMax(sc.goal.p_W)};
-  for (const auto& a : sc.map.polygons) {
-    for (const auto& q : a.outer) {
-      e.lo = e.lo.cwiseMin(q);
-      e.hi = e.hi.cwiseMax(q);
-    }
-  }
-  const double margin = std::max(3000.0, 0.2 * (e.hi - e.lo).maxCoeff());
-  e.lo.array() -= margin;
-  e.hi.array() += margin;
-  return e;
-}
-
 /// Sails the waypoints and measures the track like a planned route.
 void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>& wp,
                       BaselineResult* res) {
@@ -88,8 +71,7 @@ void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>&
   res->max_cross_track_m = sailed.max_cross_track_m;
   res->rms_cross_track_m = sailed.rms_cross_track_m;
   out->trajectory = to_trajectory(sailed);
-  const VerifyResult m =
-      measure(w, out->trajectory, kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m);
+  const VerifyResult m = measure(w, out->trajectory, dense_check_spacing_m(sc));
   out->cost = out->planner_cost = m.cost;
   out->min_clearance_m = m.min_clearance_m;
   out->max_intrusion_degree = m.max_intrusion_degree;
@@ -217,12 +199,12 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
                             std::to_string(safety) + " m");
 
   auto space = std::make_shared<DubinsSpace>(radius);
-  const Extent e = extent_of(sc);
+  const world::Extent e = world::planning_extent(sc);
   ob::RealVectorBounds b(2);
-  b.setLow(0, e.lo.x());
-  b.setLow(1, e.lo.y());
-  b.setHigh(0, e.hi.x());
-  b.setHigh(1, e.hi.y());
+  b.setLow(0, e.lo_W.x());
+  b.setLow(1, e.lo_W.y());
+  b.setHigh(0, e.hi_W.x());
+  b.setHigh(1, e.hi_W.y());
   space->setBounds(b);
   auto seeds = std::make_shared<SeedStream>(out.seed);
   space->setStateSamplerAllocator([seeds](const ob::StateSpace* s) -> ob::StateSamplerPtr {
@@ -311,12 +293,12 @@ struct Grid {
 };
 
 /// Cells of cell_m (0: half a ship length), coarser if there would be more than 4 million.
-Grid make_grid(const world::World& w, const Extent& e, double cell_m, double safety) {
+Grid make_grid(const world::World& w, const world::Extent& e, double cell_m, double safety) {
   constexpr double kMaxCells = 4e6;
   Grid grid;
-  grid.lo = e.lo;
+  grid.lo = e.lo_W;
   double cell = cell_m > 0.0 ? cell_m : 0.5 * w.scenario().own.ship.particulars.length_m;
-  const Eigen::Vector2d span = e.hi - e.lo;
+  const Eigen::Vector2d span = e.hi_W - e.lo_W;
   cell = std::max(cell, std::sqrt(span.x() * span.y() / kMaxCells));
   grid.cell = cell;
   grid.nx = static_cast<int>(std::ceil(span.x() / cell));
@@ -410,7 +392,7 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   out.seed = sc.planner.seed;
   const world::World w(sc);
   const double safety = safety_of(sc, o);
-  const Grid grid = make_grid(w, extent_of(sc), o.cell_m, safety);
+  const Grid grid = make_grid(w, world::planning_extent(sc), o.cell_m, safety);
   const auto [si, sj] = grid.cell_of(sc.own.start_W);
   out.diagnostics.push_back(std::to_string(grid.nx) + " x " + std::to_string(grid.ny) +
                             " cells of " + std::to_string(grid.cell) +

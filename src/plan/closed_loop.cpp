@@ -32,7 +32,7 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
                   motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
                   {},
                   {},
-                  kDenseCheckSpacingOverL * part.length_m / (speed_mps / 0.9),
+                  dense_check_spacing_m(sc) / (speed_mps / 0.9),
                   1.0,
                   0.0};
   // The steady turn: the rudder limit held for 40 minutes (far beyond the yaw time constant).

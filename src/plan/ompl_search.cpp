@@ -20,18 +20,9 @@ namespace {
 
 detail::SpaceBounds bounds_of(const world::Scenario& sc) {
   detail::SpaceBounds b;
-  b.lo_W = sc.own.start_W.cwiseMin(sc.goal.p_W);
-  b.hi_W = sc.own.start_W.cwiseMax(sc.goal.p_W);
-  for (const auto& a : sc.map.polygons) {
-    for (const auto& p : a.outer) {
-      b.lo_W = b.lo_W.cwiseMin(p);
-      b.hi_W = b.hi_W.cwiseMax(p);
-    }
-  }
-  // A margin of 3 km (or a fifth of the span) around everything, for routes around the edge.
-  const double margin = std::max(3000.0, 0.2 * (b.hi_W - b.lo_W).maxCoeff());
-  b.lo_W.array() -= margin;
-  b.hi_W.array() += margin;
+  const world::Extent e = world::planning_extent(sc);
+  b.lo_W = e.lo_W;
+  b.hi_W = e.hi_W;
   const double straight = (sc.goal.p_W - sc.own.start_W).norm();
   b.max_time_s = 3.0 * straight / sc.own.speed_mps + 3600.0;
   b.max_rudder_rad = sc.own.ship.particulars.rudder.max_rad;

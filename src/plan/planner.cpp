@@ -152,13 +152,11 @@ class Candidates {
  public:
   Candidates(const world::World& world, const motion::ShipState& start, SearchBudget& budget,
              Clock::time_point t0, PlanResult* out)
-      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {
-    vo_.check_spacing_m = kDenseCheckSpacingOverL * world.scenario().own.ship.particulars.length_m;
-  }
+      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {}
 
   void consider(Route r) {
     const auto check_t0 = Clock::now();
-    r.check = verify(world_, start_, r.controls, vo_);
+    r.check = verify(world_, start_, r.controls);
     budget_.checked(seconds_since(check_t0));
     r.status = status_of(r.check);
     r.violations = r.status == PlanStatus::exact ? violations_of(world_.scenario(), r.check) : 0;
@@ -186,7 +184,6 @@ class Candidates {
   SearchBudget& budget_;
   Clock::time_point t0_;
   PlanResult* out_;
-  VerifyOptions vo_;
   Route best_;
   int failed_checks_ = 0;
 };
@@ -273,10 +270,8 @@ bool report(const Route& best, const world::Scenario& sc, PlanResult* out) {
   if (routed) {
     out->status = best.status;
     out->cost = best.check.cost;
-    out->min_clearance_m = best.check.min_clearance_m;
-    out->max_intrusion_degree = best.check.max_intrusion_degree;
+    take_check(best.check, out);
     out->goal_distance_m = best.check.goal_distance_m;
-    out->trajectory = best.check.trajectory;
     out->waypoints_W = best.waypoints_W;
     out->shortcuts = best.shortcuts;
     out->duration_s = duration_s(out->trajectory);
@@ -418,9 +413,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // what is left.
   std::optional<VerifyResult> kept_check;
   if (!remaining.empty()) {
-    VerifyOptions vo;
-    vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
-    kept_check = verify(*impl_->world, own, remaining, vo);
+    kept_check = verify(*impl_->world, own, remaining);
   }
   PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - seconds_since(t0)));
   if (kept_check) {

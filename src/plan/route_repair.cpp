@@ -41,7 +41,6 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
                                             sc.own.ship.particulars.length_m, speeds);
   if (!controls) return r;
   VerifyOptions screen;
-  screen.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
   screen.exact = false;
   r.check = verify(w, start, *controls, screen);
   r.status = status_of(r.check);

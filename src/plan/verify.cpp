@@ -113,17 +113,20 @@ double exact_clearance_m(const world::World& world, const world::OwnPose& pose) 
   return ExactChecks(world).clearance_m(pose);
 }
 
+double dense_check_spacing_m(const world::Scenario& s) {
+  return kDenseCheckSpacingOverL * s.own.ship.particulars.length_m;
+}
+
 VerifyResult verify(const world::World& world, const motion::ShipState& start,
                     const std::vector<ControlSegment>& controls, const VerifyOptions& options) {
   const world::Scenario& sc = world.scenario();
-  const auto& part = sc.own.ship.particulars;
   const double speed = start.u_mps;
   const motion::SwayYawModel model =
       own_model(sc, sc.own.speed_mps);  // the engine at the service speed
   const ClosedLoop loop =
       closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
   const double spacing =
-      options.check_spacing_m > 0.0 ? options.check_spacing_m : 0.25 * part.length_m;
+      options.check_spacing_m > 0.0 ? options.check_spacing_m : dense_check_spacing_m(sc);
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
   const double check_dt = spacing / (speed / 0.9);
 

@@ -179,13 +179,6 @@ int knot_count(const world::SmoothingOptions& o, const plan::Trajectory& route, 
   return std::clamp(static_cast<int>(std::ceil(T / h_pref)), 4, o.max_knots);
 }
 
-/// The dense re-check's options (the planner's spacing).
-plan::VerifyOptions dense_check(double length_m) {
-  plan::VerifyOptions vo;
-  vo.check_spacing_m = plan::kDenseCheckSpacingOverL * length_m;
-  return vo;
-}
-
 /// The NLP's last iterate as knots, orders and interval length.
 Reference unpacked(const NlpEvaluator& nlp, const std::vector<double>& x) {
   Reference sol;
@@ -203,9 +196,7 @@ std::string round_summary(int round, const IpoptOutcome& out, int intervals) {
 void take_round(const plan::VerifyResult& check, double dev_m, SmoothResult* r) {
   r->cost_after = check.cost;
   r->max_resim_deviation_m = dev_m;
-  r->min_clearance_m = check.min_clearance_m;
-  r->max_intrusion_degree = check.max_intrusion_degree;
-  r->trajectory = check.trajectory;  // knots at every dense check, as the planner's
+  plan::take_check(check, r);  // knots at every dense check, as the planner's
   r->rudder_reversals_after = plan::rudder_reversals(r->trajectory);
 }
 
@@ -229,8 +220,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   }
   const motion::ShipState start = route.front().state;
   const motion::SwayYawModel model = plan::own_model(sc, sc.own.speed_mps);
-  const plan::VerifyOptions vo = dense_check(part.length_m);
-  const plan::VerifyResult before = plan::verify(world, start, controls_of(route), vo);
+  const plan::VerifyResult before = plan::verify(world, start, controls_of(route));
   r.cost_before = r.cost_after = before.cost;
   const InputRoute input{plan::route_quality(route, part.length_m).course_reversals,
                          colregs::evaluate(sc, plan::states_of(route)).violations};
@@ -269,7 +259,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       break;
     }
     Reference sol = unpacked(nlp, out.x);
-    const plan::VerifyResult check = plan::verify(world, start, controls_of(sol), vo);
+    const plan::VerifyResult check = plan::verify(world, start, controls_of(sol));
     const double dev = knot_deviation_m(check, sol, start.t_s);
     const std::string round_text = round_summary(round, out, P.intervals);
     const Judgement j = judge_round(sc, out, check, dev, max_dev, input, best_cost);

@@ -88,8 +88,7 @@ struct SmoothingProblem {
   int intervals = 0;  ///< N
   int substeps = 1;   ///< m RK4 steps per interval
   double margin_m = 0.0;
-  double small_rudder_rad =
-      5.0 * units::kPi / 180.0;  ///< Δ of the ship submodel (rudder-dependent radii)
+  double small_rudder_rad = units::deg(5.0);  ///< Δ of the ship submodel (rudder-dependent radii)
   Eigen::Vector2d goal_W = Eigen::Vector2d::Zero();
   double goal_radius_m = 0.0;
   Weights w;

@@ -73,4 +73,18 @@ std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetSh
   return std::nullopt;
 }
 
+Extent planning_extent(const Scenario& sc) {
+  Extent e{sc.own.start_W.cwiseMin(sc.goal.p_W), sc.own.start_W.cwiseMax(sc.goal.p_W)};
+  for (const auto& a : sc.map.polygons) {
+    for (const auto& p : a.outer) {
+      e.lo_W = e.lo_W.cwiseMin(p);
+      e.hi_W = e.hi_W.cwiseMax(p);
+    }
+  }
+  const double margin = std::max(3000.0, 0.2 * (e.hi_W - e.lo_W).maxCoeff());
+  e.lo_W.array() -= margin;
+  e.hi_W.array() += margin;
+  return e;
+}
+
 }  // namespace dqsd::world

@@ -15,7 +15,7 @@ namespace dqsd::world {
 namespace {
 
 // Automatic congestion (ConditionField): N targets within this radius give ω₄ = min(1, N / 10).
-constexpr double kCongestionRadius_m = 3.0 * 1852.0;
+constexpr double kCongestionRadius_m = 3.0 * units::kNauticalMile_m;
 constexpr double kCongestionSaturation = 10.0;
 
 using domain::intrusion_degree;

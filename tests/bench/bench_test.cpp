@@ -188,6 +188,67 @@ void two_shards_merged_equal_the_single_run(const fs::path& dir_) {
             2);
 }
 
+void write_rows(const fs::path& file, const std::vector<std::vector<std::string>>& rows) {
+  std::ofstream out(file);
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << r[i];
+    out << "\n";
+  }
+}
+
+// runs.csv is read by column name (one table of columns in src/bench/bench.cpp): the columns in
+// another order give the same records, and a file without a column names it.
+void runs_are_read_by_column_name(const fs::path& dir) {
+  const auto rows = csv_rows(dir / "runs.csv");
+  ASSERT_GE(rows.size(), 2u);
+  auto reversed = rows;
+  for (auto& r : reversed) std::reverse(r.begin(), r.end());
+  const fs::path other = fresh("reversed");
+  fs::create_directories(other);
+  write_rows(other / "runs.csv", reversed);
+  const auto a = dqsd::bench::read_runs(dir.string());
+  const auto b = dqsd::bench::read_runs(other.string());
+  ASSERT_EQ(a.size(), rows.size() - 1);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(b[i].index, a[i].index);
+    EXPECT_EQ(b[i].scenario, a[i].scenario);
+    EXPECT_EQ(b[i].planner, a[i].planner);
+    EXPECT_EQ(b[i].seed, a[i].seed);
+    EXPECT_EQ(b[i].status, a[i].status);
+    EXPECT_EQ(b[i].cost, a[i].cost);
+    EXPECT_EQ(b[i].length_m, a[i].length_m);
+    EXPECT_EQ(b[i].legs, a[i].legs);
+    EXPECT_EQ(b[i].colregs_reasons, a[i].colregs_reasons);
+    EXPECT_EQ(std::isnan(b[i].least_dcpa_m), std::isnan(a[i].least_dcpa_m));
+    if (!std::isnan(a[i].least_dcpa_m)) {
+      EXPECT_EQ(b[i].least_dcpa_m, a[i].least_dcpa_m);
+    }
+  }
+  // Written again, the records give the file's bytes back (the same table writes them).
+  const fs::path again = fresh("rewritten");
+  fs::create_directories(again);
+  dqsd::bench::write_results(again.string(), dqsd::bench::read_manifest(dir.string()), b);
+  EXPECT_EQ(csv_rows(again / "runs.csv"), rows);
+  // Without the least_dcpa_m column: an error that names the file and the column.
+  auto dropped = rows;
+  const auto at = std::find(rows.front().begin(), rows.front().end(), "least_dcpa_m");
+  ASSERT_NE(at, rows.front().end());
+  const auto column = at - rows.front().begin();
+  for (auto& r : dropped) r.erase(r.begin() + column);
+  const fs::path missing = fresh("missing-column");
+  fs::create_directories(missing);
+  write_rows(missing / "runs.csv", dropped);
+  try {
+    dqsd::bench::read_runs(missing.string());
+    ADD_FAILURE() << "a file without least_dcpa_m was read";
+  } catch (const dqsd::io::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("runs.csv"), std::string::npos) << what;
+    EXPECT_NE(what.find("least_dcpa_m"), std::string::npos) << what;
+  }
+}
+
 // One benchmark run feeds every check (under CTest each test is its own process: one run, not
 // four).
 TEST(Bench, TinyBenchmarkEndToEnd) {
@@ -209,6 +270,10 @@ TEST(Bench, TinyBenchmarkEndToEnd) {
   {
     SCOPED_TRACE("the shards");
     two_shards_merged_equal_the_single_run(dir);
+  }
+  {
+    SCOPED_TRACE("read by column name");
+    runs_are_read_by_column_name(dir);
   }
   {
     SCOPED_TRACE("a run file with an unknown status");

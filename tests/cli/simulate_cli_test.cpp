@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "dqsd/units.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -38,8 +39,8 @@ TEST(CliSimulate, WritesItsFilesAndPrintsTheSummary) {
   EXPECT_EQ(j["replans"].get<int>() + 1, static_cast<int>(j["plans"].size()));
   ASSERT_EQ(j["targets"].size(), 1u);
   EXPECT_EQ(j["targets"][0]["behaviour"], "give_way");
-  EXPECT_NEAR(j["least_distance_nm"].get<double>() * 1852.0, j["least_distance_m"].get<double>(),
-              1e-6);
+  EXPECT_NEAR(j["least_distance_nm"].get<double>() * dqsd::units::kNauticalMile_m,
+              j["least_distance_m"].get<double>(), 1e-6);
   for (const char* f : {"tracks.geojson", "tracks.csv", "route.png", "simulation.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // simulation.json is what --json printed.

@@ -16,7 +16,7 @@ namespace dqsd::domain {
 namespace {
 
 constexpr double kL = 200.0;
-constexpr double kNm = 1852.0;
+constexpr double kNm = dqsd::units::kNauticalMile_m;
 
 TEST(FujiiTanaka1971, EllipseOf8LBy3Point2LInOpenSea) {
   const auto d = fujii_tanaka_1971(kL);
@@ -33,7 +33,7 @@ TEST(FujiiTanaka1971, EllipseOf8LBy3Point2LInOpenSea) {
 TEST(Goodwin1975, SectorRadiiByRelativeBearing) {
   const auto d = goodwin_1975();
   const auto at = [](double bearing_deg, double r) {
-    const double b = bearing_deg * dqsd::units::kPi / 180.0;
+    const double b = dqsd::units::deg(bearing_deg);
     return Eigen::Vector2d(r * std::cos(b), r * std::sin(b));  // clockwise from ahead
   };
   EXPECT_TRUE(d->contains(at(45.0, 0.84 * kNm)));  // starboard bow

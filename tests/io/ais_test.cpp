@@ -14,6 +14,7 @@
 
 #include "ais_encoder.hpp"
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
 #include "expect_error.hpp"
 
 namespace dqsd::io {
@@ -308,11 +309,11 @@ TEST(AisTargets, DeadReckonedAtCogAndSogWithSizesFromTheStaticReport) {
   ASSERT_EQ(targets.size(), 1u);
   const world::TargetShip& t = targets[0];
   EXPECT_EQ(t.id, "PACIFIC STAR (563000001)");
-  EXPECT_NEAR(t.speed_mps, 10.0 * 1852.0 / 3600.0, 1e-12);
+  EXPECT_NEAR(t.speed_mps, 10.0 * dqsd::units::kKnot_mps, 1e-12);
   EXPECT_NEAR(t.course_rad, 0.5 * 3.14159265358979323846, 1e-12);
   // 60 s at 10 kn east: 308.67 m (x north, y east).
   EXPECT_NEAR(t.start_W.x(), 0.0, 1e-6);
-  EXPECT_NEAR(t.start_W.y(), 600.0 * 1852.0 / 3600.0, 1e-6);
+  EXPECT_NEAR(t.start_W.y(), 600.0 * dqsd::units::kKnot_mps, 1e-6);
   EXPECT_DOUBLE_EQ(t.length_m, 200.0);  // A + B
   EXPECT_DOUBLE_EQ(t.beam_m, 32.0);     // C + D
   EXPECT_EQ(c.default_size, 0);
@@ -394,7 +395,7 @@ TEST(AisTargets, ReportsBeyondPhysicalLimitsAreDroppedAndCounted) {
   r.mmsi = 2003;
   r.lat_deg = 1.2;
   traffic.feed(at(r, kT0));
-  r.lat_deg = 1.2 + 500.0 / 1852.0 / 60.0;  // 500 m north 60 s later
+  r.lat_deg = 1.2 + 500.0 / dqsd::units::kNauticalMile_m / 60.0;  // 500 m north 60 s later
   traffic.feed(at(r, kT0 + 60));
   EXPECT_EQ(traffic.position_jumps(), 1);
   AisTargetOptions o;
@@ -409,11 +410,11 @@ TEST(AisTargets, ReportsBeyondPhysicalLimitsAreDroppedAndCounted) {
   EXPECT_EQ(targets[0].id, "mmsi-2002");
   // The kept report of 2002 is the first (at the origin, 60 s old: 370 m east at 12 kn).
   EXPECT_NEAR(targets[0].start_W.x(), 0.0, 1.0);
-  EXPECT_NEAR(targets[0].start_W.y(), 60.0 * 12.0 * 1852.0 / 3600.0, 1.0);
+  EXPECT_NEAR(targets[0].start_W.y(), 60.0 * 12.0 * dqsd::units::kKnot_mps, 1.0);
   EXPECT_EQ(targets[1].id, "mmsi-2003");
   // 500/1852 minutes of latitude: a minute of latitude near the equator is 1842.9 m (WGS84
   // meridian radius of curvature 6 335 439 m), so 497.5 m north.
-  EXPECT_NEAR(targets[1].start_W.x(), 500.0 * 1842.9 / 1852.0, 0.2);
+  EXPECT_NEAR(targets[1].start_W.x(), 500.0 * 1842.9 / dqsd::units::kNauticalMile_m, 0.2);
   // Into a scenario: nothing refused.
   world::Scenario sc;
   sc.projection = proj;

@@ -136,7 +136,7 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
         EXPECT_GT(v, 0.0) << xtd;
         EXPECT_LT(v, 10.0) << xtd;
       }
-      EXPECT_NEAR(std::stod(attr(leg, "speedMax")), 6.0 / (1852.0 / 3600.0), 0.05);
+      EXPECT_NEAR(std::stod(attr(leg, "speedMax")), 6.0 / dqsd::units::kKnot_mps, 0.05);
     }
     ++index;
   }
@@ -146,7 +146,7 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
   const xmlNode* turn = wps->children;
   while (turn && (turn->type != XML_ELEMENT_NODE || attr(turn, "id") != "2")) turn = turn->next;
   ASSERT_TRUE(turn);
-  EXPECT_NEAR(std::stod(attr(turn, "radius")), 900.0 / 1852.0, 0.05);
+  EXPECT_NEAR(std::stod(attr(turn, "radius")), 900.0 / dqsd::units::kNauticalMile_m, 0.05);
   const xmlNode* schedule = child(child(root, "schedules"), "schedule");
   ASSERT_TRUE(schedule);
   EXPECT_EQ(element_children(schedule), std::vector<std::string>{"calculated"});
@@ -162,7 +162,7 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
     EXPECT_NEAR(*back[i].eta_unix_s, o.departure_unix_s + expected[i].t_s,
                 0.5);  // written to the second
     ASSERT_TRUE(back[i].speed_kn);
-    EXPECT_NEAR(*back[i].speed_kn, expected[i].speed_mps / (1852.0 / 3600.0), 0.05);
+    EXPECT_NEAR(*back[i].speed_kn, expected[i].speed_mps / dqsd::units::kKnot_mps, 0.05);
   }
   EXPECT_EQ(iso8601_utc(o.departure_unix_s), "2026-12-15T21:30:00Z");
 }

@@ -87,7 +87,7 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
   EXPECT_EQ(s.map.polygons.size(), 1u);
   EXPECT_NEAR(s.own.start_W.norm(), 0.0, 1e-9);  // origin defaults to the start
   EXPECT_NEAR(s.own.heading_rad, dqsd::units::kPi / 2, 1e-12);
-  EXPECT_NEAR(s.goal.p_W.y(), 0.06 * 111320 * std::cos(1.2 * dqsd::units::kPi / 180), 30.0);
+  EXPECT_NEAR(s.goal.p_W.y(), 0.06 * 111320 * std::cos(dqsd::units::deg(1.2)), 30.0);
   EXPECT_NEAR(s.own.navigator.at(0).mental, -0.3, 1e-12);
   EXPECT_NEAR(s.conditions.at({0, 0}, 0).visibility, 1.0, 1e-12);
   EXPECT_NEAR(s.conditions.at({0, 0}, 700).visibility, 0.4, 1e-12);  // schedule
@@ -140,14 +140,14 @@ TEST(Scenario, ReadsTheColregsSection) {
                       "stand_on_action_range_nm: 3, w_port_turn: 50}\n")));
   const world::ColregsOptions& o = s.colregs;
   EXPECT_FALSE(o.costs);
-  EXPECT_DOUBLE_EQ(o.activation_range_m, 6 * 1852.0);
-  EXPECT_DOUBLE_EQ(o.observation_range_m, 10 * 1852.0);
-  EXPECT_NEAR(o.head_on_sector_rad, 6 * dqsd::units::kPi / 180, 1e-12);
-  EXPECT_DOUBLE_EQ(o.risk_dcpa_m, 1.5 * 1852.0);
+  EXPECT_DOUBLE_EQ(o.activation_range_m, 6 * dqsd::units::kNauticalMile_m);
+  EXPECT_DOUBLE_EQ(o.observation_range_m, 10 * dqsd::units::kNauticalMile_m);
+  EXPECT_NEAR(o.head_on_sector_rad, dqsd::units::deg(6), 1e-12);
+  EXPECT_DOUBLE_EQ(o.risk_dcpa_m, 1.5 * dqsd::units::kNauticalMile_m);
   EXPECT_DOUBLE_EQ(o.risk_tcpa_s, 2400.0);
-  EXPECT_DOUBLE_EQ(o.safe_passing_m, 0.8 * 1852.0);
-  EXPECT_NEAR(o.apparent_course_change_rad, 20 * dqsd::units::kPi / 180, 1e-12);
-  EXPECT_DOUBLE_EQ(o.stand_on_action_range_m, 3 * 1852.0);
+  EXPECT_DOUBLE_EQ(o.safe_passing_m, 0.8 * dqsd::units::kNauticalMile_m);
+  EXPECT_NEAR(o.apparent_course_change_rad, dqsd::units::deg(20), 1e-12);
+  EXPECT_DOUBLE_EQ(o.stand_on_action_range_m, 3 * dqsd::units::kNauticalMile_m);
   EXPECT_EQ(o.w_port_turn, 50.0);
   EXPECT_EQ(o.w_stand_on, world::ColregsOptions{}.w_stand_on);
   expect_rejected(kScenario + std::string("colregs: {head_on_sector: 10}\n"),
@@ -172,7 +172,7 @@ TEST(Scenario, ImazuProblemsMeetAtTheOrigin) {
     EXPECT_EQ(s.targets.size(), n <= 4 ? 1u : n <= 11 ? 2u : 3u) << name;
     const Eigen::Vector2d origin = 0.5 * (s.own.start_W + s.goal.p_W);
     const double t_meet = (origin - s.own.start_W).norm() / s.own.speed_mps;
-    EXPECT_NEAR((origin - s.own.start_W).norm(), 6 * 1852.0, 2.0) << name;
+    EXPECT_NEAR((origin - s.own.start_W).norm(), 6 * dqsd::units::kNauticalMile_m, 2.0) << name;
     for (const auto& t : s.targets)
       EXPECT_LT((t.at(t_meet).p_W - origin).norm(), 5.0) << name << " " << t.id;
   }
@@ -331,12 +331,12 @@ TEST(Scenario, TimeAndAisKeysGiveTheTrafficAtThatTime) {
   for (const auto& t : s.targets)
     if (t.id == "ESTRECHO EXPRESS (242000400)") ferry = &t;
   ASSERT_NE(ferry, nullptr);
-  const double v = 15.0 * 1852.0 / 3600.0, course = 30.0 * dqsd::units::kPi / 180.0;
+  const double v = 15.0 * dqsd::units::kKnot_mps, course = dqsd::units::deg(30.0);
   const Eigen::Vector2d reported = s.projection.to_local({35.8517, -5.7125});
   const Eigen::Vector2d expected =
       reported + 2.0 * v * Eigen::Vector2d(std::cos(course), std::sin(course));
   EXPECT_NEAR((ferry->start_W - expected).norm(), 0.0, 0.5);  // the encoder's rounding: 0.19 m
-  EXPECT_NEAR(ferry->speed_mps, v, 0.01 * 1852.0 / 3600.0);
+  EXPECT_NEAR(ferry->speed_mps, v, 0.01 * dqsd::units::kKnot_mps);
   EXPECT_EQ(ferry->length_m, 100.0);  // A + B of its type 5 report
   EXPECT_EQ(ferry->beam_m, 20.0);     // C + D
 }
@@ -628,10 +628,10 @@ TEST(OptionRanges, EveryShippedScenarioAndTheDefaultsAreValid) {
   sc.goal.radius_m = 500.0;
   sc.own.ship.particulars.length_m = 100.0;
   sc.own.ship.particulars.beam_m = 16.0;
-  sc.planner.evasive_rudder_rad = 45.0 * dqsd::units::kPi / 180.0;
+  sc.planner.evasive_rudder_rad = dqsd::units::deg(45.0);
   sc.colregs.overtaking_sector_rad = dqsd::units::kPi;
   EXPECT_TRUE(world::validate(sc).empty());
-  sc.planner.evasive_rudder_rad = 46.0 * dqsd::units::kPi / 180.0;
+  sc.planner.evasive_rudder_rad = dqsd::units::deg(46.0);
   ASSERT_EQ(world::validate(sc).size(), 1u);
   EXPECT_EQ(world::validate(sc)[0].key, "planner.evasive_rudder_deg");
 }

@@ -55,8 +55,8 @@ void expect_error(const std::string& text, std::initializer_list<const char*> fr
 TEST(ShipFile, ReadsAValidFileWithARegression) {
   const ship::Ship s = read_ship_file(write_temp("valid", kValid));
   EXPECT_EQ(s.particulars.name, "t");
-  EXPECT_DOUBLE_EQ(s.particulars.design_speed_mps, 20.0 * 1852.0 / 3600.0);
-  EXPECT_NEAR(s.particulars.rudder.max_rad, 35.0 * dqsd::units::kPi / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(s.particulars.design_speed_mps, 20.0 * dqsd::units::kKnot_mps);
+  EXPECT_NEAR(s.particulars.rudder.max_rad, dqsd::units::deg(35.0), 1e-15);
   EXPECT_EQ(s.method, ship::DerivativeMethod::kijima1990);
   EXPECT_LT(s.derivatives.Yv, 0.0);
 }

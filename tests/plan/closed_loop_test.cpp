@@ -32,7 +32,7 @@ TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
   EXPECT_GT(loop.turn_radius_m, sc.own.ship.particulars.length_m);
   for (double order_deg : {60.0, -120.0, 10.0}) {
     motion::ShipState s = at_rest_heading(0.0, sc.own.speed_mps);
-    const double order = order_deg * dqsd::units::kPi / 180.0;
+    const double order = dqsd::units::deg(order_deg);
     double max_rudder = 0.0;
     for (double t = 0.0; t < 1800.0; t += loop.period_s) {
       double o = 0.0;
@@ -40,7 +40,7 @@ TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
       max_rudder = std::max(max_rudder, std::abs(o));
     }
     EXPECT_NEAR(std::remainder(s.psi_rad - order, 2.0 * dqsd::units::kPi), 0.0,
-                0.5 * dqsd::units::kPi / 180.0)
+                dqsd::units::deg(0.5))
         << order_deg;
     EXPECT_NEAR(s.r_radps, 0.0, 1e-4);
     EXPECT_LE(max_rudder, sc.planner.autopilot_rudder_rad + 1e-12);
@@ -61,9 +61,7 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
     for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i)
       s = loop.step(s, *c.course_order_rad);
   }
-  VerifyOptions vo;
-  vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
-  const VerifyResult r = verify(w, start, legs, vo);
+  const VerifyResult r = verify(w, start, legs);
   ASSERT_EQ(r.trajectory.size(), 101u);
   EXPECT_EQ(r.trajectory.back().state.x_W_m, s.x_W_m);
   EXPECT_EQ(r.trajectory.back().state.psi_rad, s.psi_rad);
@@ -75,7 +73,7 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
                          r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
                          std::nullopt});
   }
-  const VerifyResult again = verify(w, start, open_loop, vo);
+  const VerifyResult again = verify(w, start, open_loop);
   EXPECT_NEAR(again.trajectory.back().state.x_W_m, s.x_W_m, 1e-6);
   EXPECT_NEAR(again.cost, r.cost, 1e-9 * r.cost);
 }

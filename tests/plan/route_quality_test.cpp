@@ -85,7 +85,7 @@ TEST(RouteQuality, CircleIsAllTurn) {
 TEST(RouteQuality, SmallWobblesAreNeitherTurnsNorReversals) {
   std::vector<Vec> p{{0, 0}};
   for (int k = 0; k < 40; ++k) {
-    const double a = (k % 2 == 0 ? 1.5 : -1.5) * dqsd::units::kPi / 180.0;
+    const double a = dqsd::units::deg(k % 2 == 0 ? 1.5 : -1.5);
     p.push_back(p.back() + 100.0 * Vec(std::cos(a), std::sin(a)));
   }
   const RouteQuality q = route_quality(p, L);

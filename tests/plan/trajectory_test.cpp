@@ -15,7 +15,7 @@ TrajectoryPoint knot(double t, double x, double y, double order_deg) {
   p.state.t_s = t;
   p.state.x_W_m = x;
   p.state.y_W_m = y;
-  p.rudder_order_rad = order_deg * dqsd::units::kPi / 180.0;
+  p.rudder_order_rad = dqsd::units::deg(order_deg);
   return p;
 }
 

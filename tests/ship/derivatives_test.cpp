@@ -24,8 +24,8 @@ Particulars kvlcc2() {
           20.8,
           312600.0,
           0.810,
-          15.5 * 1852.0 / 3600.0,
-          {136.7, 15.8, 35.0 * dqsd::units::kPi / 180.0, 2.32 * dqsd::units::kPi / 180.0, 2.5}};
+          15.5 * dqsd::units::kKnot_mps,
+          {136.7, 15.8, dqsd::units::deg(35.0), dqsd::units::deg(2.32), 2.5}};
 }
 
 void expect_within(double value, double reference, double relative, const char* what) {

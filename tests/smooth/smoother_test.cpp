@@ -76,9 +76,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
                         r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
                         std::nullopt});
   }
-  plan::VerifyOptions vo;
-  vo.check_spacing_m = plan::kDenseCheckSpacingOverL * L;
-  const plan::VerifyResult again = plan::verify(world, r.trajectory.front().state, controls, vo);
+  const plan::VerifyResult again = plan::verify(world, r.trajectory.front().state, controls);
   EXPECT_TRUE(again.clear);
   EXPECT_EQ(again.goal_distance_m, 0.0);
   EXPECT_NEAR(again.cost, r.cost_after, 1e-6 * r.cost_after);

@@ -29,11 +29,11 @@ struct ShipSubmodelOutput {
 };
 
 struct ShipSubmodelOptions {
-  double alpha = 0.75;  ///< COLREGs factor of eq. (15), docs/design.md §5.6
-  double small_rudder_rad = 5.0 * units::kPi / 180.0;  ///< Δ of §3.1 and docs/design.md §5.5
+  double alpha = 0.75;                        ///< COLREGs factor of eq. (15), docs/design.md §5.6
+  double small_rudder_rad = units::deg(5.0);  ///< Δ of §3.1 and docs/design.md §5.5
   /// Grid of the simulated-turn table (course-unstable ships): speeds and rudder angles.
-  double table_min_speed_mps = 2.0 * 1852.0 / 3600.0;
-  double table_max_speed_mps = 32.0 * 1852.0 / 3600.0;
+  double table_min_speed_mps = 2.0 * units::kKnot_mps;
+  double table_max_speed_mps = 32.0 * units::kKnot_mps;
   int table_speed_count = 16;
   int table_rudder_count = 13;  ///< from the rudder limit to Δ, uniform in 1/|δ₀|
   double simulation_step_s = 0.5;

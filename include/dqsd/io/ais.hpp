@@ -125,7 +125,7 @@ struct AisTargetOptions {
   std::optional<std::uint32_t> own_mmsi;  ///< besides !AIVDO, the own ship's MMSI
   /// Targets farther than this from the own route's straight line (start to goal), at the
   /// planning time, are left out.
-  double range_m = 10.0 * 1852.0;
+  double range_m = 10.0 * units::kNauticalMile_m;
   /// Reports older than this at the planning time are left out (class A under way reports every
   /// 2-10 s and at anchor every 3 min, class B every 30 s to 3 min: ITU-R M.1371-5 Table 1).
   double max_age_s = 600.0;

@@ -14,7 +14,7 @@ struct TrackKeepingOptions {
   double ship_length_m = 0.0;  ///< for the default lookahead and the switching radius
   double kp = 2.0;             ///< heading gain, rad of rudder per rad of heading error
   double kd_s = 0.0;           ///< yaw-rate gain, s; 0: 1.6 L/V (about the yaw time constant)
-  double max_rudder_rad = 35.0 * units::kPi / 180.0;
+  double max_rudder_rad = units::deg(35.0);
   double step_s = 0.5;
   double max_time_s = 6.0 * 3600.0;
 };

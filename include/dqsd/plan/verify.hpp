@@ -16,6 +16,10 @@ namespace dqsd::plan {
 /// smoothing alike).
 inline constexpr double kDenseCheckSpacingOverL = 0.125;
 
+/// The dense re-check's spacing for a scenario's own ship: kDenseCheckSpacingOverL · L (verify's
+/// default, and the spacing measure() is given by the planner, the baselines and `dqsd inspect`).
+double dense_check_spacing_m(const world::Scenario& s);
+
 /// One control of a route: a rudder order held for a duration (open loop) or, when
 /// course_order_rad is set, a course order held by the autopilot (plan/closed_loop) for a
 /// duration that is a whole number of its periods, at speed_order_mps if set (one of the
@@ -28,9 +32,10 @@ struct ControlSegment {
 };
 
 struct VerifyOptions {
-  double check_spacing_m = 0.0;  ///< at most this far between checks (default L/4 when 0)
-  double knot_spacing_s = 0.0;   ///< knots written to the trajectory (default: every check)
-  double max_rk4_step_s = 1.0;   ///< the propagator's integration step
+  /// At most this far between checks; 0: dense_check_spacing_m (kDenseCheckSpacingOverL · L).
+  double check_spacing_m = 0.0;
+  double knot_spacing_s = 0.0;  ///< knots written to the trajectory (default: every check)
+  double max_rk4_step_s = 1.0;  ///< the propagator's integration step
   /// false: screening only, as the planner screens candidates (shortcuts): the world's FCL hull
   /// test (with its hull margin) instead of the exact polygons, no clearances, and a stop at the
   /// first contact. The cost is the same objective.
@@ -47,6 +52,16 @@ struct VerifyResult {
   double goal_distance_m = 0.0;
   Trajectory trajectory;
 };
+
+/// A dense re-check's route and figures, copied into a result that names them alike
+/// (plan::PlanResult, smooth::SmoothResult): the checked trajectory, its least clearance and its
+/// largest intrusion degree. The cost goes to each result's own cost field.
+template <class Result>
+void take_check(const VerifyResult& check, Result* result) {
+  result->min_clearance_m = check.min_clearance_m;
+  result->max_intrusion_degree = check.max_intrusion_degree;
+  result->trajectory = check.trajectory;
+}
 
 /// The own ship's state at t = 0: the scenario's start, heading and service speed, at rest in yaw.
 motion::ShipState start_state(const world::Scenario& s);

@@ -61,10 +61,10 @@ struct PlannerOptions {
   /// δ₀ of the own DQSD when planning (docs/design.md §5.5): the rudder the navigator would put on
   /// to avoid, independent of the rudder of the moment, so that the objective never rewards
   /// turning.
-  double evasive_rudder_rad = 20.0 * units::kPi / 180.0;
+  double evasive_rudder_rad = units::deg(20.0);
   /// The autopilot's rudder limit for course changes (course control); a navigator turns a
   /// laden ship with 10-20° of rudder and keeps hard over for emergencies.
-  double autopilot_rudder_rad = 20.0 * units::kPi / 180.0;
+  double autopilot_rudder_rad = units::deg(20.0);
   bool guide = true;  ///< seed, bias and reference length from the chart-wide guide (plan/guide)
   bool speed_orders = true;  ///< course control may order 3/4 and 1/2 speed (plan/closed_loop)
 };
@@ -116,5 +116,15 @@ struct TargetConflict {
   std::string problem;
 };
 std::optional<TargetConflict> target_conflict(const Scenario& sc, const TargetShip& t);
+
+/// The planning extent, the one box every planner searches (OMPL's state space, the baselines'
+/// RRT* space and A* grid): the start, the goal and every area's outer ring, widened on each side
+/// by 3 km or a fifth of the larger span, whichever is more, for routes around the edge. (The
+/// scenario reader's chart clip, io's chart_extent, is another box: it is cut before the map is
+/// read, from the start, the goal and the traffic.)
+struct Extent {
+  Eigen::Vector2d lo_W, hi_W;
+};
+Extent planning_extent(const Scenario& sc);
 
 }  // namespace dqsd::world

@@ -16,7 +16,7 @@ namespace dqsd::world {
 /// 40-45 kn service speed), below what AIS can carry (SOG up to 102.2 kn, ITU-R M.1371-5) and what
 /// SAR aircraft and racing craft report. A scenario's target above it is refused; an AIS report
 /// above it is dropped and counted (io/ais.hpp).
-constexpr double kMaxTargetSpeed_mps = 50.0 * 1852.0 / 3600.0;
+constexpr double kMaxTargetSpeed_mps = 50.0 * units::kKnot_mps;
 
 /// A target's pose at one time in the world frame W.
 struct TargetPose {
