@@ -33,7 +33,8 @@ dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_
 target_include_directories(plan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 target_compile_definitions(plan_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 set_tests_properties(${plan_tests_TESTS} PROPERTIES TIMEOUT 600)
-add_executable(autopilot_example plan/autopilot_example.cpp)
+# The examples' entry point (docs/library.md), built and run like a test.
+add_executable(autopilot_example examples/autopilot.cpp)
 target_link_libraries(autopilot_example PRIVATE dqsd_smooth dqsd_warnings)
 add_test(NAME autopilot_example COMMAND autopilot_example)
 dqsd_test(smooth_tests smooth/nlp_evaluator_test.cpp smooth/smoother_test.cpp)

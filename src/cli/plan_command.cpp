@@ -161,9 +161,7 @@ void add_quality(const smooth::FinalRoute& f, nlohmann::ordered_json& j) {
 
 void add_smoothing(const smooth::FinalRoute& f, nlohmann::ordered_json& j) {
   const smooth::SmoothResult& sm = f.smoothing;
-  j["smoothing_status"] = !f.world->scenario().smoothing.enabled ? "skipped"
-                          : f.plan.has_route()                   ? smooth::to_string(sm.status)
-                                                                 : "skipped";
+  j["smoothing_status"] = smooth::smoothing_status(f);
   j["smoothing_time_s"] = sm.time_s;
   j["cost_before"] = sm.cost_before;
   j["cost_after"] = sm.cost_after;
@@ -202,7 +200,7 @@ nlohmann::ordered_json ais_json(const io::AisTargetCounts& a) {
           {"position_jumps", a.position_jumps}};
 }
 
-/// Everything `--json` prints (the summary's numbers come from it too).
+/// Everything `--json` prints (the summary, smooth::brief_report, gives the same figures).
 nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRoute& f,
                                    const Traffic& traffic, const std::string& out_dir) {
   const plan::PlanResult& r = f.plan;
@@ -240,23 +238,12 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   return j;
 }
 
-/// The few lines `dqsd plan` prints without --json.
+/// The few lines `dqsd plan` prints without --json: the scenario's name before the route's brief
+/// report (smooth::brief_report), where the files went, the AIS counts and the notes.
 void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
-                   const nlohmann::ordered_json& j, const std::string& out_dir) {
-  const plan::PlanResult& r = f.plan;
-  const smooth::SmoothResult& sm = f.smoothing;
-  std::cout << "scenario '" << f.world->scenario().name << "': " << plan::to_string(r.status)
-            << " (" << r.planner << ", seed " << r.seed << ", " << r.planning_time_s << " s)\n";
-  if (!f.route().empty()) {
-    std::cout << "  " << j["length_m"].get<double>() << " m in " << j["duration_s"].get<double>()
-              << " s, cost " << sm.cost_after << ", min clearance " << f.min_clearance_m()
-              << " m, max intrusion degree " << j["max_intrusion_degree"].get<double>()
-              << "\n  written to " << out_dir << "/\n";
-    std::cout << "  smoothing: " << j["smoothing_status"].get<std::string>() << " (cost "
-              << sm.cost_before << " -> " << sm.cost_after << ", rudder reversals "
-              << sm.rudder_reversals_before << " -> " << sm.rudder_reversals_after << ", "
-              << sm.time_s << " s)\n";
-  }
+                   const std::string& out_dir) {
+  std::cout << "scenario '" << f.world->scenario().name << "': " << smooth::brief_report(f);
+  if (!f.route().empty()) std::cout << "  written to " << out_dir << "/\n";
   if (const auto& a = traffic.ais) {
     std::cout << "  AIS: " << a->targets << " targets of " << a->vessels << " vessels (" << a->own
               << " own, " << a->no_position << " without position, " << a->stale << " stale, "
@@ -264,8 +251,8 @@ void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
               << a->position_jumps << " position jumps dropped; " << a->default_size
               << " of default size)\n";
   }
-  for (const auto& d : r.diagnostics) std::cout << "  note: " << d << "\n";
-  for (const auto& d : sm.diagnostics) std::cout << "  smoothing note: " << d << "\n";
+  for (const auto& d : f.plan.diagnostics) std::cout << "  note: " << d << "\n";
+  for (const auto& d : f.smoothing.diagnostics) std::cout << "  smoothing note: " << d << "\n";
 }
 
 int run(const PlanOptions& o) {
@@ -285,7 +272,7 @@ int run(const PlanOptions& o) {
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    print_summary(final_route, traffic, j, out_dir);
+    print_summary(final_route, traffic, out_dir);
   }
   const plan::PlanResult& r = final_route.plan;
   if (!r.has_route()) {

@@ -299,7 +299,11 @@ void bind_results(py::module_& m) {
           "(N, 10) array, columns dqsd.TRACK_COLUMNS")
       .def_property_readonly(
           "waypoints", [](const plan::PlanResult& r) { return points_array(r.waypoints_W); },
-          "(M, 2) array of the turning points (x_m, y_m); empty for rudder control");
+          "(M, 2) array of the turning points (x_m, y_m); empty for rudder control")
+      .def(
+          "brief_report", [](const plan::PlanResult& r) { return plan::brief_report(r); },
+          "A few lines: status, length, duration, clearance, COLREGs, time (plan::brief_report)")
+      .def("__str__", [](const plan::PlanResult& r) { return plan::brief_report(r); });
 
   py::class_<smooth::FinalRoute>(m, "FinalRoute", "Planned, smoothed, and the route to sail picked")
       .def_readonly("plan", &smooth::FinalRoute::plan)
@@ -313,7 +317,11 @@ void bind_results(py::module_& m) {
       .def_property_readonly("max_intrusion_degree", &smooth::FinalRoute::max_intrusion_degree)
       .def_property_readonly(
           "track", [](const smooth::FinalRoute& f) { return track_array(f.route()); },
-          "(N, 10) array of the route to sail, columns dqsd.TRACK_COLUMNS");
+          "(N, 10) array of the route to sail, columns dqsd.TRACK_COLUMNS")
+      .def(
+          "brief_report", [](const smooth::FinalRoute& f) { return smooth::brief_report(f); },
+          "What `dqsd plan` prints of the route to sail (smooth::brief_report)")
+      .def("__str__", [](const smooth::FinalRoute& f) { return smooth::brief_report(f); });
 }
 
 void bind_planning(py::module_& m) {

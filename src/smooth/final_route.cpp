@@ -2,11 +2,39 @@
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
 #include <stdexcept>
 
+#include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/world/validation.hpp"
 
 namespace dqsd::smooth {
+
+const char* smoothing_status(const FinalRoute& f) {
+  if (!f.world->scenario().smoothing.enabled || !f.plan.has_route()) return "skipped";
+  return to_string(f.smoothing.status);
+}
+
+std::string brief_report(const FinalRoute& f) {
+  const plan::PlanResult& r = f.plan;
+  const SmoothResult& sm = f.smoothing;
+  std::ostringstream o;
+  o << plan::to_string(r.status) << " (" << r.planner << ", seed " << r.seed << ", "
+    << r.planning_time_s << " s)\n";
+  const plan::Trajectory& route = f.route();
+  if (!route.empty()) {
+    o << "  " << plan::path_length_m(route) << " m in " << plan::duration_s(route) << " s, cost "
+      << sm.cost_after << ", min clearance " << f.min_clearance_m() << " m, max intrusion degree "
+      << f.max_intrusion_degree() << "\n";
+    o << "  smoothing: " << smoothing_status(f) << " (cost " << sm.cost_before << " -> "
+      << sm.cost_after << ", rudder reversals " << sm.rudder_reversals_before << " -> "
+      << sm.rudder_reversals_after << ", " << sm.time_s << " s)\n";
+    o << "  COLREGs: "
+      << plan::colregs_brief(colregs::evaluate(f.world->scenario(), plan::states_of(route)))
+      << "\n";
+  }
+  return o.str();
+}
 
 double deadline_for(const world::Scenario& sc, double planning_s) {
   return planning_s + (sc.smoothing.enabled ? sc.smoothing.time_s : 0.0);

@@ -25,13 +25,9 @@ int main(int argc, char** argv) {
     sc.planner.iterations = 20000;  // repeatable; an autopilot would plan to its deadline
     const dqsd::smooth::FinalRoute r =
         dqsd::smooth::plan_final_route(std::move(sc), /*deadline_s=*/15.0);
-    std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m\n",
-                dqsd::plan::to_string(r.plan.status), r.plan.length_m, r.plan.duration_s,
-                r.min_clearance_m());
+    std::printf("plan: %s", dqsd::smooth::brief_report(r).c_str());  // what `dqsd plan` prints
     if (!r.has_route()) return 1;
-    std::printf("smoothing: %s, cost %.1f -> %.1f; %zu knots to sail\n",
-                dqsd::smooth::to_string(r.smoothing.status), r.smoothing.cost_before,
-                r.smoothing.cost_after, r.route().size());
+    std::printf("%zu knots to sail\n", r.route().size());
     return 0;
   } catch (const dqsd::io::InputError& e) {  // a bad file
     std::fprintf(stderr, "autopilot: %s\n", e.what());

@@ -110,6 +110,16 @@ def test_a_plan_reaches_the_goal_and_its_figures_match_the_track():
     assert [e.target for e in r.colregs.targets] == ["head-on"]
     assert 14 in r.colregs.targets[0].rules
     assert r.colregs.least_dcpa_m > 0.0
+    # The brief report (plan::brief_report) is str() and names the status and the figures.
+    report = str(r)
+    assert report == r.brief_report()
+    lines = report.splitlines()
+    assert lines[0].startswith("exact (" + r.planner + ", seed %d, " % r.seed)
+    length, duration = lines[1].split(" m in ")
+    assert float(length) == pytest.approx(r.length_m, rel=1e-5)
+    assert float(duration.split(" s,")[0]) == pytest.approx(r.duration_s, rel=1e-5)
+    assert lines[2].startswith("  COLREGs: compliance ")
+    assert "least DCPA " in lines[2]
 
 
 def test_the_same_budget_and_seed_give_the_same_route_also_from_two_threads():
@@ -166,6 +176,11 @@ def test_plan_route_smooths_or_says_why_not():
     else:
         np.testing.assert_array_equal(f.track, f.plan.track)
     assert f.track[0, 1:3] == pytest.approx(s.start, abs=1e-6)
+    # What `dqsd plan` prints (smooth::brief_report): the smoothing line names its status.
+    lines = str(f).splitlines()
+    assert lines[0].startswith("exact (")
+    assert lines[2].startswith("  smoothing: " + f.smoothing_status + " (cost ")
+    assert lines[3].startswith("  COLREGs: ")
 
 
 def test_the_domain_has_the_papers_closed_forms():

@@ -55,6 +55,20 @@ struct PlanResult {
   bool has_route() const { return status == PlanStatus::exact; }
 };
 
+/// A few lines on a result, as Ceres' Solver::Summary::BriefReport gives (the front ends' summary:
+/// `dqsd plan`, the Python module's str(), the examples), each ending in a newline:
+///   exact (sst, seed 1, 3.2 s)
+///     17100 m in 3594 s, cost 512.3, min clearance 812 m, max intrusion degree 0
+///     COLREGs: compliance 1 (2 judged, 0 violations), least DCPA 1903 m
+/// The first line is the status, the planner, the seed and the planning time; the second, the
+/// route's figures (only with a trajectory); the third, the route's own COLREGs evaluation
+/// (PlanResult::colregs). Numbers as std::ostream writes them (6 significant digits).
+std::string brief_report(const PlanResult& result);
+
+/// The COLREGs line's words: "compliance C (J judged, V violations), least DCPA D m", or
+/// "no encounter judged" without a compliance (the least DCPA is left out when there is none).
+std::string colregs_brief(const colregs::Evaluation& evaluation);
+
 /// One planning problem and its state between calls. Not thread-safe itself; separate instances
 /// may plan concurrently from separate threads (each has its own world and OMPL objects).
 /// The chart-wide guide the planner uses for a scenario's start: the shortest clear path at the

@@ -2,6 +2,7 @@
 // One call for integrators: plan, smooth, and pick the route to sail, within one deadline. What
 // `dqsd plan` and `dqsd bench` do (they call it); an autopilot calls it too.
 #include <memory>
+#include <string>
 
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/smooth/smoother.hpp"
@@ -29,6 +30,20 @@ struct FinalRoute {
     return smoothed() ? smoothing.max_intrusion_degree : plan.max_intrusion_degree;
   }
 };
+
+/// The smoothing's status as reported: smooth::to_string of it, or "skipped" when the scenario
+/// turns smoothing off or there is no route.
+const char* smoothing_status(const FinalRoute& route);
+
+/// plan::brief_report for the route to sail (the smoothed one if smoothing won), what `dqsd plan`
+/// prints: the status line; the route's length, duration, cost, least clearance and largest
+/// intrusion degree; the smoothing (status, cost and rudder reversals before -> after, time);
+/// and the COLREGs evaluation of the route to sail (plan::colregs_brief). E.g.
+///   exact (sst, seed 1, 3.2 s)
+///     17100 m in 3594 s, cost 498.1, min clearance 812 m, max intrusion degree 0
+///     smoothing: smoothed (cost 512.3 -> 498.1, rudder reversals 4 -> 2, 1.9 s)
+///     COLREGs: compliance 1 (2 judged, 0 violations), least DCPA 1903 m
+std::string brief_report(const FinalRoute& route);
 
 /// Plans (plan::Planner), smooths (smooth()) when the scenario enables it, and picks the route,
 /// all within deadline_s of wall-clock time: planning gets the deadline less the smoothing

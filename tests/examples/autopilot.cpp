@@ -1,6 +1,15 @@
-// Example: autopilot software calling dqsd as a library, with everything built in memory (no
-// files). Plans and smooths in one call (smooth/final_route.hpp), sails part of the route, then
-// replans with updated traffic. CI runs it; it exits non-zero if any step fails.
+// The examples' entry point (docs/library.md): autopilot software calling dqsd as a library.
+//
+// What it shows, in order:
+//   1. a scenario built in memory, no files: the own ship (a preset), its start, the navigator,
+//      the goal region and one target ship, in the world frame (x north, y east, metres, SI);
+//   2. plan, smooth and pick the route to sail within one deadline (smooth::plan_final_route),
+//      and its summary (smooth::brief_report, what `dqsd plan` prints);
+//   3. the planner itself (plan::Planner), kept between calls, for replanning: ten minutes into
+//      the route the ferry alters course, and Planner::replan plans again from the ship's state
+//      with the new traffic (plan::brief_report of the new result).
+// The budgets are iteration counts, so the routes are the same on any machine. CTest builds and
+// runs it (test `autopilot_example`); it exits non-zero if any step finds no route.
 #include <cmath>
 #include <cstdio>
 
@@ -33,9 +42,7 @@ int main() {
 
   // Plan, smooth and pick the route to sail within one deadline.
   const smooth::FinalRoute route = smooth::plan_final_route(s, /*deadline_s=*/10.0);
-  std::printf("plan: %s, %.0f m, %.0f s, min clearance %.0f m; smoothing: %s\n",
-              plan::to_string(route.plan.status), route.plan.length_m, route.plan.duration_s,
-              route.min_clearance_m(), smooth::to_string(route.smoothing.status));
+  std::printf("plan and smooth: %s", smooth::brief_report(route).c_str());
   if (!route.has_route()) return 1;
 
   // The planner itself, for replanning as the traffic changes.
@@ -55,7 +62,6 @@ int main() {
   ferry.start_W -= 600.0 * ferry.speed_mps *
                    Eigen::Vector2d(std::cos(ferry.course_rad), std::sin(ferry.course_rad));
   const plan::PlanResult again = planner.replan(now, {ferry}, /*deadline_s=*/5.0);
-  std::printf("replan at t = %.0f s: %s, %.0f m to go\n", now.t_s, plan::to_string(again.status),
-              again.length_m);
+  std::printf("replan at t = %.0f s: %s", now.t_s, plan::brief_report(again).c_str());
   return again.has_route() ? 0 : 1;
 }

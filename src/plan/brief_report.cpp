@@ -1,0 +1,35 @@
+#include <sstream>
+
+#include "dqsd/plan/planner.hpp"
+
+namespace dqsd::plan {
+
+std::string colregs_brief(const colregs::Evaluation& ev) {
+  std::ostringstream o;
+  if (!ev.compliance) {
+    o << "no encounter judged";
+  } else {
+    int judged = 0;
+    for (const auto& t : ev.targets)
+      judged += t.verdict != colregs::Verdict::not_applicable ? 1 : 0;
+    o << "compliance " << *ev.compliance << " (" << judged << " judged, " << ev.violations
+      << " violations)";
+  }
+  if (ev.least_dcpa_m) o << ", least DCPA " << *ev.least_dcpa_m << " m";
+  return o.str();
+}
+
+std::string brief_report(const PlanResult& r) {
+  std::ostringstream o;
+  o << to_string(r.status) << " (" << r.planner << ", seed " << r.seed << ", " << r.planning_time_s
+    << " s)\n";
+  if (!r.trajectory.empty()) {
+    o << "  " << r.length_m << " m in " << r.duration_s << " s, cost " << r.cost
+      << ", min clearance " << r.min_clearance_m << " m, max intrusion degree "
+      << r.max_intrusion_degree << "\n";
+    o << "  COLREGs: " << colregs_brief(r.colregs) << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace dqsd::plan
