@@ -29,8 +29,11 @@ target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/
 dqsd_test(colregs_tests colregs/colregs_test.cpp colregs/decision_points_test.cpp colregs/corpus_test.cpp)
 target_link_libraries(colregs_tests PRIVATE yaml-cpp)
 dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp plan/guide_test.cpp
-          plan/route_quality_test.cpp plan/closed_loop_test.cpp)
+          plan/route_quality_test.cpp plan/closed_loop_test.cpp plan/contract_test.cpp)
 target_include_directories(plan_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
+# The contract test of the OMPL state conversion includes src/plan/ompl_problem.hpp.
+find_package(ompl REQUIRED)
+target_include_directories(plan_tests SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_compile_definitions(plan_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 set_tests_properties(${plan_tests_TESTS} PROPERTIES TIMEOUT 600)
 # The examples' entry point (docs/library.md), built and run like a test.

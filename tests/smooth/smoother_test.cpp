@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
 #include <thread>
 
 #include "dqsd/io/scenario_file.hpp"
@@ -34,6 +36,21 @@ world::Scenario load(const std::string& name) {
 
 class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 
+/// The shipped maps whose planned route (load()'s budgets and seed, the full tier) the smoother
+/// must improve: status smoothed, strictly cheaper. Every other shipped map must keep the
+/// planner's route (not_better or check_failed). Measured by running this test (issue #33 item 6,
+/// at b517ce4's planner and smoother): strait-crossing 5695.8 -> 5516.5, open-sea-overtaking
+/// 10023 -> 8562, open-sea-multi-ship 17275 -> 17235; archipelago and large fail the re-check,
+/// open-sea-crossing-port, -crossing-starboard and -head-on are not_better. A change to the planner
+/// or the smoother that moves a map from one list to the other must say so here.
+const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-overtaking.yaml",
+                                             "open-sea-multi-ship.yaml"};
+/// The same in the fast tier, whose smaller budget (15 000 iterations) plans other routes (the
+/// large map is skipped there): measured, open-sea-crossing-port smooths too (25454 -> 15036).
+const std::set<std::string> kImprovedMapsFastTier = {
+    "strait-crossing.yaml", "open-sea-crossing-port.yaml", "open-sea-overtaking.yaml",
+    "open-sea-multi-ship.yaml"};
+
 // The planner's routes are legs sailed by the autopilot (course control), often near the cheapest
 // already; the smoother then may find nothing better (not_better), and must then hand back the
 // planner's route unchanged. When it smooths, the route is cheaper, no more weaving, and clear.
@@ -51,16 +68,23 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   const SmoothResult r = smooth(world, planned.trajectory);
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
   const double L = world.scenario().own.ship.particulars.length_m;
-  // Keeping the planner's route is an honest outcome here (measured: 5 of 8 maps smooth; the
-  // strait's rounds cost more than its route, the archipelago's fail the re-check, the starboard
-  // crossing's would add a course reversal). Smoothing a snake is tested below.
+  std::cout << "  status: " << to_string(r.status) << ", cost " << r.cost_before << " -> "
+            << r.cost_after << "\n";
+  // Keeping the planner's route is an honest outcome on the maps not named in kImprovedMaps;
+  // on those named, the smoother must do better. Smoothing a snake is tested below.
+  const auto& improved = dqsd::testing::fast_tier() ? kImprovedMapsFastTier : kImprovedMaps;
+  const bool must_improve = improved.count(GetParam()) > 0;
+  EXPECT_EQ(r.status == SmoothStatus::smoothed, must_improve)
+      << GetParam() << " was " << to_string(r.status)
+      << (must_improve ? "; it is named in kImprovedMaps: the smoother must improve it"
+                       : "; it is not named in kImprovedMaps: the planner's route must be kept");
   if (r.status == SmoothStatus::not_better || r.status == SmoothStatus::check_failed) {
     ASSERT_EQ(r.trajectory.size(), planned.trajectory.size());
     EXPECT_EQ(r.cost_after, r.cost_before);
     return;
   }
   ASSERT_EQ(r.status, SmoothStatus::smoothed) << to_string(r.solver_status);
-  EXPECT_LE(r.cost_after, r.cost_before);
+  EXPECT_LT(r.cost_after, r.cost_before);
   EXPECT_LE(plan::route_quality(r.trajectory, L).course_reversals,
             plan::route_quality(planned.trajectory, L).course_reversals);
   EXPECT_EQ(plan::route_quality(r.trajectory, L).self_intersections, 0);

@@ -1,0 +1,279 @@
+// Contract tests for the planning layer's seams (issue #33 item 6): the one objective
+// (plan::cost_rate, plan/objective.hpp), the dense re-check (plan::verify) against clearances known
+// in closed form, and the OMPL state conversion pair (src/plan/ompl_problem.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dqsd/colregs/rule_costs.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/objective.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
+#include "dqsd/world/world.hpp"
+#include "ompl_problem.hpp"
+
+namespace dqsd::plan {
+namespace {
+
+world::Scenario head_on() {
+  return io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
+}
+
+/// The own ship at p_W, heading psi, at the service speed, with rudder angle delta, at time t.
+motion::ShipState own_at(const world::Scenario& sc, Eigen::Vector2d p_W, double psi, double delta,
+                         double t = 0.0) {
+  motion::ShipState s;
+  s.t_s = t;
+  s.x_W_m = p_W.x();
+  s.y_W_m = p_W.y();
+  s.psi_rad = psi;
+  s.u_mps = sc.own.speed_mps;
+  s.delta_rad = delta;
+  return s;
+}
+
+/// A head-on encounter with the scenario's one target, referred to the own start (what the
+/// planner's classification along its guide gives for open-sea-head-on: rule 14).
+world::Encounter head_on_encounter(const world::Scenario& sc) {
+  world::Encounter e;
+  e.target = 0;
+  e.situation = world::Situation::head_on;
+  e.in_range = true;
+  e.reference_course_rad = sc.own.heading_rad;
+  e.reference_speed_mps = sc.own.speed_mps;
+  e.reference_x_W_m = sc.own.start_W.x();
+  e.reference_y_W_m = sc.own.start_W.y();
+  return e;
+}
+
+// --- cost_rate: cost = ∫ (w_time + w_domain · Σ degrees + w_rudder · (δ/δ_max)² + rules) dt ----
+
+// Far from every ship and area the rate is w_time plus the rudder term, exactly; at δ = 0 it is
+// w_time; the rudder term is even in δ and grows with |δ| (documented: (δ/δ_max)²).
+TEST(CostRate, AloneItIsTimePlusTheRudderSquare) {
+  world::Scenario sc = head_on();
+  sc.targets.clear();
+  const world::World w(sc);
+  const auto& p = sc.planner;
+  const double dmax = sc.own.ship.particulars.rudder.max_rad;
+  const CostRate at_zero = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, 0.0));
+  EXPECT_EQ(at_zero.rate, p.w_time);
+  EXPECT_EQ(at_zero.sum_of_degrees, 0.0);
+  EXPECT_EQ(at_zero.max_degree, 0.0);
+  EXPECT_EQ(at_zero.rules, 0.0);  // no encounters: no COLREGs terms
+  double last = at_zero.rate;
+  for (double f : {0.1, 0.25, 0.5, 0.75, 1.0}) {
+    const CostRate c = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, f * dmax));
+    const CostRate mirrored = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, -f * dmax));
+    EXPECT_DOUBLE_EQ(c.rate, p.w_time + p.w_rudder * f * f) << f;
+    EXPECT_EQ(c.rate, mirrored.rate) << f;
+    EXPECT_GT(c.rate, last) << f;
+    last = c.rate;
+  }
+}
+
+// Near the target the terms add up: the rate is w_time + w_domain · Σ degrees (the world's own
+// intrusion report at the objective's pose) + w_rudder (δ/δ_max)² + the rule costs
+// (colregs::rule_cost_rate), each computed here independently of cost_rate.
+TEST(CostRate, TheTermsAddUpAsDocumented) {
+  world::Scenario sc = head_on();
+  sc.encounters = {head_on_encounter(sc)};
+  const world::World w(sc);
+  const auto& p = sc.planner;
+  const double dmax = sc.own.ship.particulars.rudder.max_rad;
+  const Eigen::Vector2d target_W = sc.targets[0].at(600.0).p_W;
+  int with_domain = 0, with_rules = 0;
+  for (double ahead_m : {3000.0, 1500.0, 800.0}) {
+    for (double psi_deg : {0.0, -20.0, 20.0}) {
+      for (double f : {0.0, 0.4, -0.7}) {
+        const motion::ShipState s = own_at(sc, target_W - Eigen::Vector2d(ahead_m, 150.0),
+                                           units::deg(psi_deg), f * dmax, 600.0);
+        const CostRate c = cost_rate(w, s);
+        const world::IntrusionReport rep = w.intrusions(objective_pose(sc, s));
+        const colregs::RuleCost rules = colregs::rule_cost_rate(sc, s);
+        ASSERT_EQ(rules.standing_on, 0u);  // give-way: every intrusion counts
+        const double expected =
+            p.w_time + p.w_domain * rep.sum_of_degrees() + p.w_rudder * f * f + rules.rate;
+        EXPECT_NEAR(c.rate, expected, 1e-12 * expected) << ahead_m << " " << psi_deg << " " << f;
+        EXPECT_EQ(c.sum_of_degrees, rep.sum_of_degrees());
+        EXPECT_EQ(c.max_degree, rep.max_degree());
+        EXPECT_EQ(c.rules, rules.rate);
+        with_domain += c.sum_of_degrees > 0.0 ? 1 : 0;
+        with_rules += c.rules > 0.0 ? 1 : 0;
+      }
+    }
+  }
+  // The sums were not all of zeros.
+  EXPECT_GT(with_domain, 0);
+  EXPECT_GT(with_rules, 0);
+}
+
+// The domains are evaluated with δ₀ = the evasive rudder, never the rudder of the moment: only
+// the rudder term changes with the state's δ. With w_domain = 0 the domain term is zero (and not
+// evaluated); the rate grows with w_domain, linearly.
+TEST(CostRate, TheDomainTermIgnoresTheRudderOfTheMomentAndScalesWithItsWeight) {
+  world::Scenario sc = head_on();
+  const double dmax = sc.own.ship.particulars.rudder.max_rad;
+  const Eigen::Vector2d target_W = sc.targets[0].at(600.0).p_W;
+  const Eigen::Vector2d p_W = target_W - Eigen::Vector2d(800.0, 150.0);
+  const world::World w(sc);
+  const CostRate straight = cost_rate(w, own_at(sc, p_W, 0.0, 0.0, 600.0));
+  ASSERT_GT(straight.sum_of_degrees, 0.0) << "the test's pose must be inside a domain";
+  for (double f : {0.2, 0.6, 1.0}) {
+    const CostRate c = cost_rate(w, own_at(sc, p_W, 0.0, f * dmax, 600.0));
+    EXPECT_EQ(c.sum_of_degrees, straight.sum_of_degrees) << f;
+    EXPECT_NEAR(c.rate - straight.rate, sc.planner.w_rudder * f * f, 1e-9) << f;
+  }
+  double last = -1.0;
+  for (double wd : {0.0, 300.0, 600.0, 1200.0}) {
+    world::Scenario weighted = sc;
+    weighted.planner.w_domain = wd;
+    const CostRate c = cost_rate(world::World(weighted), own_at(sc, p_W, 0.0, 0.0, 600.0));
+    if (wd == 0.0) {
+      EXPECT_EQ(c.rate, sc.planner.w_time);
+      EXPECT_EQ(c.sum_of_degrees, 0.0);
+    } else {
+      EXPECT_NEAR(c.rate, sc.planner.w_time + wd * straight.sum_of_degrees, 1e-9 * c.rate);
+    }
+    EXPECT_GT(c.rate, last) << wd;
+    last = c.rate;
+  }
+}
+
+// --- verify against clearances in closed form -------------------------------------------------
+
+/// Open sea with one square island east of the track x ≥ 0, y = 0 (heading north): its west face
+/// at y = west_m, from x = south_m to x = south_m + side_m; the goal far to the north.
+world::Scenario past_an_island(double west_m, double south_m, double side_m) {
+  world::Scenario sc = head_on();
+  sc.targets.clear();
+  sc.own.start_W = {0.0, 0.0};
+  sc.own.heading_rad = 0.0;
+  sc.goal.p_W = {50000.0, 0.0};
+  world::MapPolygon island;
+  island.id = "island";
+  island.kind = world::AreaKind::land;
+  // Counter-clockwise in (x, y) (positive shoelace area), as world::MapPolygon asks.
+  island.outer = {{south_m, west_m},
+                  {south_m + side_m, west_m},
+                  {south_m + side_m, west_m + side_m},
+                  {south_m, west_m + side_m}};
+  sc.map.polygons = {island};
+  return sc;
+}
+
+/// Sails the scenario's start straight ahead (rudder amidships) for duration_s.
+VerifyResult straight_ahead(const world::Scenario& sc, double duration_s) {
+  const world::World w(sc);
+  return verify(w, start_state(sc), {{0.0, duration_s, std::nullopt, std::nullopt}});
+}
+
+double max_abs_y(const Trajectory& t) {
+  double m = 0.0;
+  for (const auto& k : t) m = std::max(m, std::abs(k.state.y_W_m));
+  return m;
+}
+
+// Alongside the island's west face the hull (a rectangle L × B about the ship's position) is
+// B/2 from the track: the least clearance is west_m - B/2, to the metre's millionth.
+TEST(VerifyClosedForm, PassingASquareIslandAlongsideClearsByItsDistanceLessHalfTheBeam) {
+  const double west_m = 400.0;
+  const world::Scenario sc = past_an_island(west_m, 3000.0, 1000.0);
+  const double B = sc.own.ship.particulars.beam_m;
+  const VerifyResult r = straight_ahead(sc, 1200.0);  // about 7.4 km at 12 kn: past the island
+  ASSERT_GT(r.trajectory.back().state.x_W_m, 4000.0 + sc.own.ship.particulars.length_m);
+  ASSERT_LT(max_abs_y(r.trajectory), 1e-9) << "rudder amidships must sail straight";
+  EXPECT_TRUE(r.clear) << r.contact_id;
+  EXPECT_NEAR(r.min_clearance_m, west_m - 0.5 * B, 1e-6);
+}
+
+// Stopping short of the island: the nearest points are the hull's starboard bow corner and the
+// island's south-west corner, hypot(south - (x_end + L/2), west - B/2) apart.
+TEST(VerifyClosedForm, StoppingShortClearsByTheCornerToCornerDistance) {
+  const double west_m = 300.0, south_m = 6000.0;
+  const world::Scenario sc = past_an_island(west_m, south_m, 1000.0);
+  const double L = sc.own.ship.particulars.length_m, B = sc.own.ship.particulars.beam_m;
+  const VerifyResult r = straight_ahead(sc, 600.0);
+  const double x_end = r.trajectory.back().state.x_W_m;
+  ASSERT_LT(x_end + 0.5 * L, south_m);
+  ASSERT_LT(max_abs_y(r.trajectory), 1e-9);
+  EXPECT_TRUE(r.clear);
+  EXPECT_NEAR(r.min_clearance_m, std::hypot(south_m - (x_end + 0.5 * L), west_m - 0.5 * B), 1e-6);
+}
+
+// An island across the track: contact, with its id, and the contact time when the bow reaches
+// its south face (x = south - L/2), to within one check's travel.
+TEST(VerifyClosedForm, AnIslandAcrossTheTrackIsAContactWhereTheBowReachesIt) {
+  const double south_m = 3000.0;
+  const world::Scenario sc = past_an_island(-500.0, south_m, 1000.0);
+  const double L = sc.own.ship.particulars.length_m;
+  const VerifyResult r = straight_ahead(sc, 1200.0);
+  EXPECT_FALSE(r.clear);
+  EXPECT_EQ(r.contact_id, "island");
+  ASSERT_TRUE(r.contact_time_s.has_value());
+  // The state at the contact time: its bow is at the face, at most one check spacing past it.
+  double x_at_contact = NAN;
+  for (const auto& k : r.trajectory) {
+    if (k.state.t_s <= *r.contact_time_s) x_at_contact = k.state.x_W_m;
+  }
+  ASSERT_FALSE(std::isnan(x_at_contact));
+  EXPECT_GE(x_at_contact + 0.5 * L, south_m - 1e-9);
+  EXPECT_LE(x_at_contact + 0.5 * L, south_m + dense_check_spacing_m(sc) + 1e-9);
+  EXPECT_EQ(r.min_clearance_m, 0.0);
+}
+
+// --- the OMPL state conversion pair --------------------------------------------------------------
+
+detail::SpaceBounds wide_bounds() {
+  detail::SpaceBounds b;
+  b.lo_W = {-1e5, -1e5};
+  b.hi_W = {1e5, 1e5};
+  b.max_time_s = 1e5;
+  b.max_rudder_rad = units::deg(35.0);
+  b.max_speed_mps = 10.0;
+  return b;
+}
+
+// ShipState -> OMPL state -> ShipState gives every field back exactly (the heading as its
+// equivalent in (-π, π], which SO(2) keeps); and OMPL state -> ShipState -> OMPL state is the same
+// OMPL state.
+TEST(OmplConversion, ShipStateRoundTripIsExact) {
+  const detail::ob::StateSpacePtr space = detail::make_state_space(wide_bounds(), 325.0);
+  detail::ob::State* s = space->allocState();
+  detail::ob::State* back = space->allocState();
+  for (double psi : {0.0, 1.0, -2.5, 3.0, 7.0, -4.0}) {
+    motion::ShipState ship;
+    ship.t_s = 1234.5;
+    ship.x_W_m = -8123.25;
+    ship.y_W_m = 40321.125;
+    ship.psi_rad = psi;
+    ship.u_mps = 6.17;
+    ship.v_mps = -0.31;
+    ship.r_radps = 0.0042;
+    ship.delta_rad = -0.2;
+    detail::from_ship_state(ship, s);
+    const motion::ShipState again = detail::to_ship_state(s);
+    EXPECT_EQ(again.t_s, ship.t_s);
+    EXPECT_EQ(again.x_W_m, ship.x_W_m);
+    EXPECT_EQ(again.y_W_m, ship.y_W_m);
+    EXPECT_EQ(again.u_mps, ship.u_mps);
+    EXPECT_EQ(again.v_mps, ship.v_mps);
+    EXPECT_EQ(again.r_radps, ship.r_radps);
+    EXPECT_EQ(again.delta_rad, ship.delta_rad);
+    EXPECT_EQ(again.psi_rad, std::remainder(psi, 2.0 * units::kPi)) << psi;
+    EXPECT_GT(again.psi_rad, -units::kPi);
+    EXPECT_LE(again.psi_rad, units::kPi);
+    EXPECT_NEAR(std::cos(again.psi_rad), std::cos(psi), 1e-12);
+    EXPECT_NEAR(std::sin(again.psi_rad), std::sin(psi), 1e-12);
+    // And back: the OMPL state made from the ShipState read from s equals s.
+    detail::from_ship_state(again, back);
+    EXPECT_TRUE(space->equalStates(s, back)) << psi;
+  }
+  space->freeState(s);
+  space->freeState(back);
+}
+
+}  // namespace
+}  // namespace dqsd::plan
