@@ -155,13 +155,11 @@ class Candidates {
  public:
   Candidates(const world::World& world, const motion::ShipState& start, SearchBudget& budget,
              Clock::time_point t0, PlanResult* out)
-      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {
-    vo_.check_spacing_m = kDenseCheckSpacingOverL * world.scenario().own.ship.particulars.length_m;
-  }
+      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {}
 
   void consider(Route r) {
     const auto check_t0 = Clock::now();
-    r.check = verify(world_, start_, r.controls, vo_);
+    r.check = verify(world_, start_, r.controls);
     budget_.checked(seconds_since(check_t0));
     r.status = status_of(r.check);
     r.violations = r.status == PlanStatus::exact ? violations_of(world_.scenario(), r.check) : 0;
@@ -189,7 +187,6 @@ class Candidates {
   SearchBudget& budget_;
   Clock::time_point t0_;
   PlanResult* out_;
-  VerifyOptions vo_;
   Route best_;
   int failed_checks_ = 0;
 };
@@ -276,10 +273,8 @@ bool report(const Route& best, const world::Scenario& sc, PlanResult* out) {
   if (routed) {
     out->status = best.status;
     out->cost = best.check.cost;
-    out->min_clearance_m = best.check.min_clearance_m;
-    out->max_intrusion_degree = best.check.max_intrusion_degree;
+    take_check(best.check, out);
     out->goal_distance_m = best.check.goal_distance_m;
-    out->trajectory = best.check.trajectory;
     out->waypoints_W = best.waypoints_W;
     out->shortcuts = best.shortcuts;
     out->duration_s = duration_s(out->trajectory);
@@ -465,10 +460,8 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     if (ahead.size() >= 2)
       kept = sail_route(*impl_->world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
   } else if (!remaining.empty()) {
-    VerifyOptions vo;
-    vo.check_spacing_m = kDenseCheckSpacingOverL * sc.own.ship.particulars.length_m;
     Route r;
-    r.check = verify(*impl_->world, own, remaining, vo);
+    r.check = verify(*impl_->world, own, remaining);
     r.status = status_of(r.check);
     r.controls = remaining;
     if (r.status == PlanStatus::exact) kept = std::move(r);
@@ -482,9 +475,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     const VerifyResult& k = kept->check;
     fresh.status = PlanStatus::exact;
     fresh.cost = k.cost;
-    fresh.trajectory = k.trajectory;
-    fresh.min_clearance_m = k.min_clearance_m;
-    fresh.max_intrusion_degree = k.max_intrusion_degree;
+    take_check(k, &fresh);
     fresh.goal_distance_m = 0.0;
     fresh.duration_s = duration_s(k.trajectory);
     fresh.length_m = path_length_m(k.trajectory);
