@@ -41,9 +41,12 @@ class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 /// planner's route (not_better or check_failed). Measured by running this test (issue #33 item 6,
 /// at b517ce4's planner and smoother): strait-crossing 5695.8 -> 5516.5, open-sea-overtaking
 /// 10023 -> 8562, open-sea-multi-ship 17275 -> 17235; archipelago and large fail the re-check,
-/// open-sea-crossing-port, -crossing-starboard and -head-on are not_better. A change to the planner
-/// or the smoother that moves a map from one list to the other must say so here.
-const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-overtaking.yaml",
+/// open-sea-crossing-starboard and -head-on are not_better. A change to the planner or the smoother
+/// that moves a map from one list to the other must say so here: the seamanship planner of issue
+/// #28 (f6e4906: holds until past and clear, the failed-check price against time) moved
+/// open-sea-crossing-port in (16374 -> 15984; it was not_better).
+const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-crossing-port.yaml",
+                                             "open-sea-overtaking.yaml",
                                              "open-sea-multi-ship.yaml"};
 /// The same in the fast tier, whose smaller budget (15 000 iterations) plans other routes (the
 /// large map is skipped there): measured, open-sea-crossing-port smooths too (25454 -> 15036).
