@@ -131,12 +131,12 @@ GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
   return g;
 }
 
-bool better(const Route& a, const Route& b, double failed_check_s) {  // a better than b
+bool better(const Route& a, const Route& b, double failed_check_price) {  // a better than b
   if (b.status != PlanStatus::exact && b.status != PlanStatus::approximate)
     return a.status == PlanStatus::exact || a.status == PlanStatus::approximate;
   if (a.status == PlanStatus::exact && b.status != PlanStatus::exact) return true;
   if (a.status != b.status) return false;
-  return a.status == PlanStatus::exact ? cheaper(a, b, failed_check_s)
+  return a.status == PlanStatus::exact ? cheaper(a, b, failed_check_price)
                                        : a.check.goal_distance_m < b.check.goal_distance_m;
 }
 
@@ -175,7 +175,7 @@ class Candidates {
     }
     if (!out_->first_solution_time_s && r.status == PlanStatus::exact)
       out_->first_solution_time_s = seconds_since(t0_);
-    if (better(r, best_, world_.scenario().colregs.failed_check_s)) best_ = std::move(r);
+    if (better(r, best_, failed_check_price(world_.scenario()))) best_ = std::move(r);
   }
 
   const Route& best() const { return best_; }
@@ -253,7 +253,7 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   std::optional<Route> pick;
   for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
     auto r = repaired(world, loop, start, std::move(wp), side);
-    if (r && (!pick || cheaper(*r, *pick, sc.colregs.failed_check_s))) pick = std::move(r);
+    if (r && (!pick || cheaper(*r, *pick, failed_check_price(sc)))) pick = std::move(r);
   }
   if (pick) {
     out.diagnostics.push_back(

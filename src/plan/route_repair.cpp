@@ -23,19 +23,23 @@ int violations_of(const world::Scenario& sc, const VerifyResult& check) {
   return n;
 }
 
-/// Between two clear routes that reach the goal: the one with fewer failed rule checks, unless it
-/// takes longer than the other by more than failed_check_s per check it avoids (issue #28: "a
-/// failed check needs a documented price against time"; a price against time, not against the
-/// objective, whose rule-cost terms are rates that a snaking route can undercut); with as many
-/// failed checks, the cheaper.
-bool cheaper(const Route& a, const Route& b, double failed_check_s) {
-  if (a.violations == b.violations) return a.check.cost < b.check.cost;
-  const bool a_fewer = a.violations < b.violations;
-  const Route& fewer = a_fewer ? a : b;
-  const Route& more = a_fewer ? b : a;
-  const double extra_s = duration_s(fewer.check.trajectory) - duration_s(more.check.trajectory);
-  const bool worth_it = extra_s <= failed_check_s * (more.violations - fewer.violations);
-  return worth_it == a_fewer;
+/// A route's rank: the objective without its COLREGs rates, plus a price per failed rule check of
+/// the evaluation (issue #28: "a failed check needs a documented price against time"). The rates
+/// shape the search toward lawful routes; the evaluation is what judges a route, and one scalar
+/// keeps the ranking a total order (comparing failed checks first and time only when they differ
+/// is not transitive: a slow route that loses to a lawful one could beat it through a fast
+/// unlawful one, and candidates come in any order). The rest of the objective (time, domain
+/// intrusions, rudder) is the seaman's price of the route itself.
+double ranked_cost(const Route& r, double failed_check_price) {
+  return r.check.cost - r.check.rule_cost + failed_check_price * r.violations;
+}
+
+bool cheaper(const Route& a, const Route& b, double failed_check_price) {
+  return ranked_cost(a, failed_check_price) < ranked_cost(b, failed_check_price);
+}
+
+double failed_check_price(const world::Scenario& sc) {
+  return sc.planner.w_time * sc.colregs.failed_check_s;
 }
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
@@ -105,7 +109,7 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
     Route furthest = r;
     const auto consider_candidate = [&](Route cand) {
       if (cand.status == PlanStatus::exact) {
-        if (!best_clear || cheaper(cand, *best_clear, w.scenario().colregs.failed_check_s))
+        if (!best_clear || cheaper(cand, *best_clear, failed_check_price(w.scenario())))
           best_clear = std::move(cand);
       } else if (cand.status == PlanStatus::failed_check &&
                  cand.check.contact_time_s.value_or(0.0) >
@@ -180,7 +184,7 @@ int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipSt
                     best->leg_speeds_mps.end());
         }
         auto r = sail_route(w, loop, start, wp, sp);
-        if (r && cheaper(*r, *best, w.scenario().colregs.failed_check_s)) {
+        if (r && cheaper(*r, *best, failed_check_price(w.scenario()))) {
           removed += static_cast<int>(span) - 1;
           r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
           *best = std::move(*r);

@@ -36,9 +36,15 @@ PlanStatus status_of(const VerifyResult& v);
 /// (else 0): the officer of the watch's first question of a route, before its cost.
 int violations_of(const world::Scenario& sc, const VerifyResult& check);
 
-/// Between two clear routes that reach the goal: fewer failed rule checks, unless that route takes
-/// longer by more than failed_check_s (ColregsOptions) per check avoided; then the cost.
-bool cheaper(const Route& a, const Route& b, double failed_check_s);
+/// The objective's price of one failed rule check: w_time × failed_check_s (the passage time an
+/// officer gives to pass as the rules ask).
+double failed_check_price(const world::Scenario& sc);
+
+/// A route's rank: its cost without the COLREGs rates, plus the price of each failed rule check.
+double ranked_cost(const Route& r, double failed_check_price);
+
+/// Between two clear routes that reach the goal: the lower ranked_cost (a total order).
+bool cheaper(const Route& a, const Route& b, double failed_check_price);
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
 /// status says how it went (failed_check: a contact, at the end of the screened trajectory).

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/plan/closed_loop.hpp"
@@ -134,7 +136,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   const ExactChecks exact(world);
   motion::ShipState s = start;
-  double last_rate = 0.0, last_knot_t = -INFINITY;
+  double last_rate = 0.0, last_rules = 0.0, last_knot_t = -INFINITY;
   bool first = true;
   // Checks a state: contact, clearance, intrusions; returns the objective's rate there.
   const auto visit = [&](const motion::ShipState& st) {
@@ -148,13 +150,13 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     if (options.exact) r.min_clearance_m = std::min(r.min_clearance_m, exact.clearance_m(pose));
     const CostRate c = cost_rate(world, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
-    return c.rate;
+    return std::pair{c.rate, c.rules};
   };
   // Moves from the current state, a knot that holds `order`, to `next`, checking it.
   const auto commit = [&](double order, const motion::ShipState& next, bool last_of_segment,
                           std::optional<double> speed_order = std::nullopt) {
     if (first) {
-      last_rate = visit(s);
+      std::tie(last_rate, last_rules) = visit(s);
       r.trajectory.push_back({s, order, speed_order});
       last_knot_t = s.t_s;
       first = false;
@@ -164,9 +166,11 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
     }
     const double t0 = s.t_s;
     s = next;
-    const double rate = visit(s);
+    const auto [rate, rules] = visit(s);
     r.cost += 0.5 * (rate + last_rate) * (s.t_s - t0);
+    r.rule_cost += 0.5 * (rules + last_rules) * (s.t_s - t0);
     last_rate = rate;
+    last_rules = rules;
     if (options.knot_spacing_s <= 0.0 || s.t_s - last_knot_t >= options.knot_spacing_s - 1e-9 ||
         last_of_segment) {
       r.trajectory.push_back({s, order, speed_order});
@@ -209,7 +213,7 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
   r.min_clearance_m = std::numeric_limits<double>::infinity();
   r.trajectory = states;
   const ExactChecks exact(world);
-  double last_rate = 0.0, last_t = 0.0;
+  double last_rate = 0.0, last_rules = 0.0, last_t = 0.0;
   Eigen::Vector2d last_p(INFINITY, INFINITY);
   for (std::size_t i = 0; i < states.size(); ++i) {
     const motion::ShipState& st = states[i].state;
@@ -225,8 +229,12 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
     const CostRate c = cost_rate(world, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     const double rate = c.rate;
-    if (std::isfinite(last_p.x())) r.cost += 0.5 * (rate + last_rate) * (st.t_s - last_t);
+    if (std::isfinite(last_p.x())) {
+      r.cost += 0.5 * (rate + last_rate) * (st.t_s - last_t);
+      r.rule_cost += 0.5 * (c.rules + last_rules) * (st.t_s - last_t);
+    }
     last_rate = rate;
+    last_rules = c.rules;
     last_t = st.t_s;
     last_p = pose.p_W;
   }

@@ -13,6 +13,7 @@
 #include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
 #include "ompl_problem.hpp"
+#include "route_repair.hpp"
 
 namespace dqsd::plan {
 namespace {
@@ -273,6 +274,65 @@ TEST(OmplConversion, ShipStateRoundTripIsExact) {
   }
   space->freeState(s);
   space->freeState(back);
+}
+
+// --- the ranking of routes (route_repair.hpp): one total order ---------------------------------
+
+detail::Route ranked(double cost, double rule_cost, int violations) {
+  detail::Route r;
+  r.status = PlanStatus::exact;
+  r.check.cost = cost;
+  r.check.rule_cost = rule_cost;
+  r.violations = violations;
+  return r;
+}
+
+// Three routes like those imazu-04 offered the planner (seed 1, at 6deab61: total costs 15825,
+// 61628 and 21586 and durations 4927, 3872 and 5927 s as measured; the split of each cost into
+// rule rates and the rest is made up here so that the rest is the duration): a lawful stand-on
+// alteration, an unlawful fast route (one failed check, large rule rates) and a slowed unlawful
+// route (one failed check, small rule rates). The old ranking (fewer failed checks first unless
+// 900 s slower per check, else the cost with its rule rates) preferred lawful over slow, fast
+// over lawful and slow over fast: a cycle, so the pick depended on the order the candidates came
+// in. The rank is the cost without the rule rates plus 900 s per failed check: fast 4772, lawful
+// 4927, slow 6827, whatever the order of comparison.
+TEST(RouteRanking, IsATotalOrderOnTheObjectiveWithoutRulesPlusAPricePerFailedCheck) {
+  const double price = 900.0;
+  const detail::Route lawful = ranked(15825.0, 15825.0 - 4927.0, 0);
+  const detail::Route fast = ranked(61628.0, 61628.0 - 3872.0, 1);
+  const detail::Route slow = ranked(21586.0, 21586.0 - 5927.0, 1);
+  EXPECT_DOUBLE_EQ(detail::ranked_cost(lawful, price), 4927.0);
+  EXPECT_DOUBLE_EQ(detail::ranked_cost(fast, price), 3872.0 + 900.0);
+  EXPECT_DOUBLE_EQ(detail::ranked_cost(slow, price), 5927.0 + 900.0);
+  EXPECT_TRUE(detail::cheaper(fast, lawful, price));
+  EXPECT_TRUE(detail::cheaper(lawful, slow, price));
+  EXPECT_TRUE(detail::cheaper(fast, slow, price));
+  EXPECT_FALSE(detail::cheaper(slow, fast, price));
+  EXPECT_FALSE(detail::cheaper(lawful, fast, price));
+  EXPECT_FALSE(detail::cheaper(slow, lawful, price));
+  // A failed check costs its price, no more: 901 s of extra time buys one check less, 899 s not.
+  EXPECT_TRUE(detail::cheaper(ranked(1000.0 + 899.0, 0.0, 0), ranked(1000.0, 0.0, 1), price));
+  EXPECT_FALSE(detail::cheaper(ranked(1000.0 + 901.0, 0.0, 0), ranked(1000.0, 0.0, 1), price));
+}
+
+// verify's rule_cost is the COLREGs rates' share of its cost: integrated alike, so that the cost
+// without it is the objective of time, domains and rudder. On the head-on scenario sailed
+// straight at the target the rule rates are positive; without encounters they are zero.
+TEST(VerifyRuleCost, IsTheRuleRatesShareOfTheCost) {
+  world::Scenario sc = head_on();
+  sc.encounters = {head_on_encounter(sc)};
+  const std::vector<ControlSegment> straight = {{0.0, 600.0, 0.0, std::nullopt}};
+  const motion::ShipState s0 = own_at(sc, sc.own.start_W, sc.own.heading_rad, 0.0);
+  const world::World with(sc);
+  const VerifyResult r = verify(with, s0, straight);
+  EXPECT_GT(r.rule_cost, 0.0);
+  EXPECT_LT(r.rule_cost, r.cost);
+  sc.encounters.clear();
+  const world::World without(sc);
+  const VerifyResult q = verify(without, s0, straight);
+  EXPECT_EQ(q.rule_cost, 0.0);
+  // Same trajectory, same checks: the costs differ by the rule share only.
+  EXPECT_NEAR(r.cost - r.rule_cost, q.cost, 1e-6 * q.cost);
 }
 
 }  // namespace

@@ -48,7 +48,8 @@ struct VerifyResult {
   std::optional<double> contact_time_s;
   double min_clearance_m = 0.0;
   double max_intrusion_degree = 0.0;
-  double cost = 0.0;  ///< the objective (plan/objective.hpp), trapezoid over the checks
+  double cost = 0.0;       ///< the objective (plan/objective.hpp), trapezoid over the checks
+  double rule_cost = 0.0;  ///< the COLREGs terms' share of cost (CostRate::rules), alike
   double goal_distance_m = 0.0;
   Trajectory trajectory;
 };
