@@ -162,7 +162,9 @@ class Candidates {
     r.check = verify(world_, start_, r.controls);
     budget_.checked(seconds_since(check_t0));
     r.status = status_of(r.check);
-    r.violations = r.status == PlanStatus::exact ? violations_of(world_.scenario(), r.check) : 0;
+    r.violations = r.status == PlanStatus::exact
+                       ? violations_of(world_.scenario(), r.check, &r.passing_shortfall)
+                       : 0;
     if (r.status == PlanStatus::failed_check) {
       ++failed_checks_;
       if (best_.status == PlanStatus::no_solution) {

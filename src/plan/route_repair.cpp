@@ -7,6 +7,16 @@
 #include "dqsd/colregs/evaluation.hpp"
 
 namespace dqsd::plan::detail {
+namespace {
+
+/// Passes at or just beyond the safe passing distance are priced as a fraction of a failed check
+/// (the project's choice): the route is sailed by an autopilot on another model, replanned from
+/// sailed states and met by ships that do not keep course exactly, so a plan that passes at the
+/// distance itself is sailed short of it (dqsd simulate, issue #28: 0.92 nm for a 1 nm plan). The
+/// fraction falls linearly from 1 at the distance to 0 at (1 + kPassingMargin) times it.
+constexpr double kPassingMargin = 0.25;
+
+}  // namespace
 
 PlanStatus status_of(const VerifyResult& v) {
   if (!v.clear) return PlanStatus::failed_check;
@@ -15,11 +25,20 @@ PlanStatus status_of(const VerifyResult& v) {
 
 /// The number of failed COLREGs checks of a route's trajectory, when the scenario costs the rules
 /// (else 0): the officer of the watch's first question of a route, before its cost.
-int violations_of(const world::Scenario& sc, const VerifyResult& check) {
+int violations_of(const world::Scenario& sc, const VerifyResult& check, double* shortfall) {
+  if (shortfall) *shortfall = 0.0;
   if (!sc.colregs.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
   int n = 0;
-  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets)
+  const double s = sc.colregs.safe_passing_m;
+  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets) {
     n += static_cast<int>(t.reasons.size());
+    if (!shortfall || s <= 0.0) continue;
+    *shortfall += std::clamp((1.0 + kPassingMargin - t.dcpa_m / s) / kPassingMargin, 0.0, 1.0);
+    // Rule 8(d): a safe distance from every ship, whether or not the rules give the own ship a
+    // role toward it (a ship that stopped, or that is not in risk of collision by the
+    // classification): passing one closer than the distance is priced as a failed check.
+    if (t.verdict == colregs::Verdict::not_applicable && t.dcpa_m < s) *shortfall += 1.0;
+  }
   return n;
 }
 
@@ -31,7 +50,8 @@ int violations_of(const world::Scenario& sc, const VerifyResult& check) {
 /// unlawful one, and candidates come in any order). The rest of the objective (time, domain
 /// intrusions, rudder) is the seaman's price of the route itself.
 double ranked_cost(const Route& r, double failed_check_price) {
-  return r.check.cost - r.check.rule_cost + failed_check_price * r.violations;
+  return r.check.cost - r.check.rule_cost +
+         failed_check_price * (r.violations + r.passing_shortfall);
 }
 
 bool cheaper(const Route& a, const Route& b, double failed_check_price) {
@@ -55,7 +75,8 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
   screen.exact = false;
   r.check = verify(w, start, *controls, screen);
   r.status = status_of(r.check);
-  if (r.status == PlanStatus::exact) r.violations = violations_of(sc, r.check);
+  if (r.status == PlanStatus::exact)
+    r.violations = violations_of(sc, r.check, &r.passing_shortfall);
   r.controls = *controls;
   r.waypoints_W = std::move(waypoints);
   r.leg_speeds_mps = std::move(speeds);

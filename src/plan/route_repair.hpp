@@ -26,6 +26,7 @@ struct Route {
   int shortcuts = 0;  // waypoints removed from the route it came from
   int violations =
       0;  // COLREGs checks the route fails (colregs/evaluation.hpp), when the rules are costed
+  double passing_shortfall = 0.0;  // violations_of's margin shortfall, priced as a fraction
 };
 
 /// A re-check's status: failed_check if not clear, else exact if it reaches the goal disk, else
@@ -34,13 +35,17 @@ PlanStatus status_of(const VerifyResult& v);
 
 /// The number of failed COLREGs checks of a route's trajectory, when the scenario costs the rules
 /// (else 0): the officer of the watch's first question of a route, before its cost.
-int violations_of(const world::Scenario& sc, const VerifyResult& check);
+/// With `shortfall`, also the sum over the judged encounters of how far each pass falls short of
+/// the safe passing distance plus a margin (0 to 1 each; route_repair.cpp's kPassingMargin).
+int violations_of(const world::Scenario& sc, const VerifyResult& check,
+                  double* shortfall = nullptr);
 
 /// The objective's price of one failed rule check: w_time × failed_check_s (the passage time an
 /// officer gives to pass as the rules ask).
 double failed_check_price(const world::Scenario& sc);
 
-/// A route's rank: its cost without the COLREGs rates, plus the price of each failed rule check.
+/// A route's rank: its cost without the COLREGs rates, plus the price of each failed rule check
+/// and that fraction of it for each pass within the margin beyond the safe passing distance.
 double ranked_cost(const Route& r, double failed_check_price);
 
 /// Between two clear routes that reach the goal: the lower ranked_cost (a total order).

@@ -3,6 +3,7 @@
 // in closed form, and the OMPL state conversion pair (src/plan/ompl_problem.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -333,6 +334,34 @@ TEST(VerifyRuleCost, IsTheRuleRatesShareOfTheCost) {
   EXPECT_EQ(q.rule_cost, 0.0);
   // Same trajectory, same checks: the costs differ by the rule share only.
   EXPECT_NEAR(r.cost - r.rule_cost, q.cost, 1e-6 * q.cost);
+}
+
+// The passing shortfall (route_repair.cpp): sailing the head-on scenario straight, offset to
+// starboard so that the target passes at d, prices each judged pass at
+// clamp((1.25 - d / s) / 0.25, 0, 1) with s the safe passing distance: 0 at 1.25 s and beyond,
+// 1 at s. The least distance d is measured here from the trajectory and the target's straight
+// track, apart from the evaluation.
+TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
+  world::Scenario sc = head_on();
+  sc.encounters = {head_on_encounter(sc)};
+  const double s = sc.colregs.safe_passing_m;
+  const Eigen::Vector2d ahead(std::cos(sc.own.heading_rad), std::sin(sc.own.heading_rad));
+  const Eigen::Vector2d starboard(-ahead.y(), ahead.x());
+  for (double offset_nm : {0.6, 1.1, 1.2, 1.6}) {
+    const Eigen::Vector2d p0 = sc.own.start_W + offset_nm * units::kNauticalMile_m * starboard;
+    const std::vector<ControlSegment> straight = {{0.0, 3600.0, sc.own.heading_rad, std::nullopt}};
+    const world::World w(sc);
+    const VerifyResult r = verify(w, own_at(sc, p0, sc.own.heading_rad, 0.0), straight);
+    double d = INFINITY;
+    for (const auto& k : r.trajectory) {
+      const world::TargetPose tp = sc.targets[0].at(k.state.t_s);
+      d = std::min(d, (tp.p_W - Eigen::Vector2d(k.state.x_W_m, k.state.y_W_m)).norm());
+    }
+    double shortfall = -1.0;
+    detail::violations_of(sc, r, &shortfall);
+    EXPECT_NEAR(shortfall, std::clamp((1.25 - d / s) / 0.25, 0.0, 1.0), 0.05)
+        << offset_nm << " nm offset, least distance " << d << " m";
+  }
 }
 
 }  // namespace

@@ -45,13 +45,14 @@ class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 /// that moves a map from one list to the other must say so here: the seamanship planner of issue
 /// #28 (f6e4906: holds until past and clear, the failed-check price against time) moved
 /// open-sea-crossing-port in (16374 -> 15984; it was not_better). Ranking the planner's routes by
-/// their cost without the rule rates plus a price per failed check (one total order) moved
-/// open-sea-crossing-starboard (11186 -> 10255) and open-sea-head-on (8690 -> 8500) in.
-const std::set<std::string> kImprovedMaps = {
-    "strait-crossing.yaml",  "open-sea-crossing-port.yaml", "open-sea-crossing-starboard.yaml",
-    "open-sea-head-on.yaml", "open-sea-overtaking.yaml",    "open-sea-multi-ship.yaml"};
+/// one total order (issue #28, second stop) moved open-sea-head-on in (8690 -> 8500); on
+/// open-sea-crossing-starboard both of Ipopt's rounds add a COLREGs violation, so it stays out.
+const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-crossing-port.yaml",
+                                             "open-sea-head-on.yaml", "open-sea-overtaking.yaml",
+                                             "open-sea-multi-ship.yaml"};
 /// The same in the fast tier, whose smaller budget (15 000 iterations) plans other routes (the
-/// large map is skipped there): measured, open-sea-crossing-port smooths too (25454 -> 15036).
+/// large map is skipped there): measured, open-sea-crossing-port smooths too (25454 -> 15036), and
+/// since the total order open-sea-crossing-starboard (11186 -> 10255) and -head-on (8690 -> 8500).
 const std::set<std::string> kImprovedMapsFastTier = {
     "strait-crossing.yaml",  "open-sea-crossing-port.yaml", "open-sea-crossing-starboard.yaml",
     "open-sea-head-on.yaml", "open-sea-overtaking.yaml",    "open-sea-multi-ship.yaml"};
