@@ -4,6 +4,9 @@ name: gibraltar-strait
 # for trying the planner on a real coast, not for navigation.
 map: charts/gibraltar/ne-10m-land.geojson
 layers: [{layer: land, kind: land}]
+# The traffic separation scheme, an approximation of the IMO-adopted one (charts/make_gibraltar_tss.py):
+# routeing objects, not obstacles; dqsd inspect --route and the route check read them.
+routeing: charts/gibraltar/tss.geojson
 time: 2026-12-17T08:00:00Z
 # The traffic is an AIS recording (ais/make_gibraltar_sample.py), dead-reckoned to time:.
 ais: {file: ais/gibraltar-traffic.nmea, range_nm: 10}

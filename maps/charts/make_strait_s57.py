@@ -24,7 +24,8 @@ def feature(props, geometry):
     return {"type": "Feature", "properties": props, "geometry": geometry}
 
 
-def main():
+def strait_areas():
+    """The strait map's areas as S-57 areas, with the deep water around them."""
     with open(os.path.join(HERE, "..", "strait.geojson")) as f:
         source = json.load(f)
     areas = []
@@ -36,7 +37,12 @@ def main():
     lats = [p[1] for a in areas for p in a[3]]
     deep = [[min(lons), min(lats)], [max(lons), min(lats)], [max(lons), max(lats)], [min(lons), max(lats)]]
     areas.append(("DEPARE", 42, {"DRVAL1": 30.0, "DRVAL2": 50.0}, deep))
+    return areas
 
+
+def write_cell(areas, cell):
+    """Writes the areas, (class, OBJL, attributes, open ring of [lon, lat]) each, as the S-57 cell
+    `cell` through GDAL's S57 writer: a node and a closed edge per area, a feature record per area."""
     nodes, edges, objects = [], [], {}
     for rcid, (cls, objl, attrs, ring) in enumerate(areas, start=1):
         nodes.append(feature({"RCNM": 120, "RCID": rcid}, {"type": "Point", "coordinates": ring[0]}))
@@ -47,9 +53,7 @@ def main():
                      NAME_RCNM=[130], NAME_RCID=[rcid], ORNT=[1], USAG=[1], MASK=[2])
         objects.setdefault(cls, []).append(feature(props, None))
 
-    out_dir = os.path.join(HERE, "strait")
-    os.makedirs(out_dir, exist_ok=True)
-    cell = os.path.join(out_dir, "DQSDST01.000")
+    os.makedirs(os.path.dirname(cell), exist_ok=True)
     if os.path.exists(cell):
         os.remove(cell)
     with tempfile.TemporaryDirectory() as tmp:
@@ -64,6 +68,10 @@ def main():
         subprocess.run(["ogr2ogr", "-f", "S57", "-dsco", "S57_ISDT=20261217", cell, gpkg], check=True,
                        stderr=subprocess.DEVNULL)
     print("wrote", os.path.relpath(cell, HERE), os.path.getsize(cell), "bytes; GDAL", shutil.which("ogr2ogr"))
+
+
+def main():
+    write_cell(strait_areas(), os.path.join(HERE, "strait", "DQSDST01.000"))
 
 
 if __name__ == "__main__":

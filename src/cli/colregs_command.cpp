@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "colregs_json.hpp"
+#include "route_check_json.hpp"
 #include "commands.hpp"
 #include "dqsd/io/route_reader.hpp"
 #include "dqsd/io/scenario_file.hpp"
@@ -19,9 +20,16 @@ struct ColregsCommandOptions {
 int run(const ColregsCommandOptions& o) {
   const world::Scenario sc = io::read_scenario(o.scenario);
   const colregs::Track route = io::read_route_geojson(o.route, sc.projection);
+  print_map_warnings(sc.map);
   const colregs::Evaluation ev = colregs::evaluate(sc, route);
+  plan::Trajectory sailed;
+  for (const motion::ShipState& st : route) sailed.push_back({st, 0.0});
+  const colregs::RouteCheck rc =
+      check_sailed_route(sc.map, sailed, sc.own.ship.particulars.length_m);
   if (o.json) {
-    std::cout << colregs_json(ev).dump(2) << "\n";
+    nlohmann::ordered_json j = colregs_json(ev);
+    j["route_check"] = route_check_json(rc, sc.projection);  // issue #29: a new member, last
+    std::cout << j.dump(2) << "\n";
     return kDone;
   }
   std::cout << "route '" << o.route << "' against scenario '" << sc.name << "': ";
@@ -43,6 +51,7 @@ int run(const ColregsCommandOptions& o) {
       std::cout << "    " << c.check << ": " << c.detail << "\n";
     for (const std::string& n : t.notes) std::cout << "    note: " << n << "\n";
   }
+  if (!sc.map.routeing.empty() || rc.failed_legs > 0) print_route_check(rc, std::cout);
   return kDone;
 }
 

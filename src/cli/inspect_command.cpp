@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "route_check_json.hpp"
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/route_picture.hpp"
@@ -75,6 +76,7 @@ int inspect_route(const InspectOptions& o, const world::World& w) {
   const plan::RouteQuality q = plan::route_quality(
       t, L, to_goal > 0.0 ? std::nullopt : plan::reference_length_m(guide, s.goal));
   const colregs::Evaluation e = colregs::evaluate(s, states);
+  const colregs::RouteCheck rc = check_sailed_route(s.map, t, L);
   nlohmann::ordered_json j;
   j["route"] = o.route;
   j["states"] = states.size();
@@ -95,6 +97,7 @@ int inspect_route(const InspectOptions& o, const world::World& w) {
       {"compliance", e.compliance ? nlohmann::json(*e.compliance) : nlohmann::json()},
       {"violations", e.violations},
       {"least_dcpa_m", e.least_dcpa_m ? nlohmann::json(*e.least_dcpa_m) : nlohmann::json()}};
+  j["route_check"] = route_check_json(rc, s.projection);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -110,6 +113,7 @@ int inspect_route(const InspectOptions& o, const world::World& w) {
     if (e.compliance) std::cout << ", compliance " << *e.compliance;
     if (e.least_dcpa_m) std::cout << ", least distance to a target " << *e.least_dcpa_m << " m";
     std::cout << "\n";
+    if (!s.map.routeing.empty() || rc.failed_legs > 0) print_route_check(rc, std::cout);
   }
   return m.clear ? kDone : kNoRoute;
 }
@@ -179,6 +183,7 @@ nlohmann::ordered_json chart_json(const world::ChartSummary& c) {
           {"polygons_after", c.polygons_after},
           {"positions_after", c.positions_after},
           {"polygons_dropped", c.polygons_dropped},
+          {"routeing_features", c.routeing_features},
           {"safety_depth_m", c.safety_depth_m},
           {"simplify_m", c.simplify_m}};
 }
@@ -193,6 +198,13 @@ nlohmann::ordered_json scenario_json(const world::World& w, const MapSummary& m,
                    {"shoal", m.shoal},
                    {"restricted", m.restricted},
                    {"convex_pieces", w.collision().piece_count()}};
+  // Ships' routeing objects by kind (issue #29); not obstacles, so not among the polygons.
+  nlohmann::ordered_json routeing = nlohmann::ordered_json::object();
+  for (const world::RouteingArea& a : s.map.routeing) {
+    const char* k = world::to_string(a.kind);
+    routeing[k] = routeing.value(k, 0) + 1;
+  }
+  j["routeing"] = routeing;
   j["targets"] = s.targets.size();
   j["condition_zones"] = s.conditions.zones.size();
   if (!s.map.polygons.empty()) {
@@ -232,6 +244,15 @@ void print_scenario(const world::World& w, const MapSummary& m, const nlohmann::
       std::cout << " (" << c.polygons_dropped << " left invalid, dropped)";
     std::cout << "\n";
   }
+  if (!s.map.routeing.empty()) {
+    std::cout << "routeing objects (not obstacles): " << s.map.routeing.size() << " (";
+    bool first = true;
+    for (const auto& [kind, n] : j["routeing"].items()) {
+      std::cout << (first ? "" : ", ") << n.get<int>() << " " << kind;
+      first = false;
+    }
+    std::cout << ")\n";
+  }
   if (!s.map.polygons.empty()) {
     std::cout << "extent: " << (m.max_n - m.min_n) << " m north-south x " << (m.max_e - m.min_e)
               << " m east-west\n";
@@ -243,6 +264,7 @@ void print_scenario(const world::World& w, const MapSummary& m, const nlohmann::
 
 int run(const InspectOptions& o) {
   world::Scenario sc = io::read_scenario(o.scenario);
+  print_map_warnings(sc.map);
   const world::World w(std::move(sc));
   const world::Scenario& s = w.scenario();
   if (!o.route.empty()) return inspect_route(o, w);

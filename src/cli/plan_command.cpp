@@ -9,6 +9,7 @@
 
 #include "ais_options.hpp"
 #include "colregs_json.hpp"
+#include "route_check_json.hpp"
 #include "commands.hpp"
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/route_picture.hpp"
@@ -232,6 +233,11 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   // planner's rule costs were classified with (along the guide).
   j["colregs"] = colregs_json(colregs::evaluate(world.scenario(), plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
+  // The ECDIS route check of the legs written (issue #29): a new member, after the others.
+  j["route_check"] = route_check_json(
+      check_sailed_route(world.scenario().map, route,
+                         world.scenario().own.ship.particulars.length_m),
+      world.scenario().projection);
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
   if (traffic.ais) j["ais"] = ais_json(*traffic.ais);
   j["diagnostics"] = r.diagnostics;
@@ -257,6 +263,7 @@ void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
 
 int run(const PlanOptions& o) {
   world::Scenario sc = io::read_scenario(o.scenario);
+  print_map_warnings(sc.map);
   apply_options(o, sc);
   const Traffic traffic = add_traffic(o, sc);
   const std::string out_dir = o.out.empty() ? fresh_output_dir(sc.name, sc.planner.seed) : o.out;

@@ -74,6 +74,24 @@ std::optional<world::AreaKind> s57_kind(const std::string& layer, const OGRFeatu
   return std::nullopt;
 }
 
+/// The routeing object of S-57 object class `layer` (IHO S-57 Appendix A, ships' routeing
+/// measures), none if it is not one.
+std::optional<world::RouteingKind> s57_routeing(const std::string& layer) {
+  using K = world::RouteingKind;
+  if (layer == "TSSLPT") return K::tss_lane;
+  if (layer == "TSSBND") return K::tss_boundary;
+  if (layer == "TSEZNE") return K::separation_zone;
+  if (layer == "TSSCRS") return K::tss_crossing;
+  if (layer == "TSSRON") return K::tss_roundabout;
+  if (layer == "PRCARE") return K::precautionary_area;
+  if (layer == "ISTZNE") return K::inshore_zone;
+  if (layer == "FAIRWY") return K::fairway;
+  if (layer == "DWRTPT") return K::deep_water_route;
+  if (layer == "RECTRC") return K::recommended_track;
+  if (layer == "TWRTPT") return K::two_way_route;
+  return std::nullopt;
+}
+
 /// Turns a layer's geometries into WGS 84 longitude/latitude, or does nothing if they already are.
 class ToLonLat {
  public:
@@ -266,6 +284,86 @@ struct Reader {
     map.polygons.push_back(std::move(mp));
   }
 
+  /// A routeing feature (world/routeing.hpp): its attributes, and its areas or lines in local
+  /// metres, unclipped (they are not obstacles and are few). ORIENT (S-57 attribute, degrees
+  /// true) outside [0, 360) is bad input; a lane (TSSLPT) without it is kept as one that may only
+  /// be crossed, with a warning. TRAFIC (S-57: 1 inbound, 2 outbound, 3 one-way, 4 two-way).
+  void add_routeing(const OGRFeature& f, const OGRGeometry& lonlat, world::RouteingKind kind,
+                    const std::string& file, const std::string& layer, const std::string& id,
+                    const std::string& orient_field) {
+    world::RouteingArea proto;
+    proto.kind = kind;
+    const int oi = f.GetFieldIndex(orient_field.c_str());
+    if (oi >= 0 && f.IsFieldSetAndNotNull(oi)) {
+      const double deg = f.GetFieldAsDouble(oi);
+      if (!std::isfinite(deg) || deg < 0.0 || deg >= 360.0) {
+        fail(file, layer + "." + orient_field, f.GetFieldAsString(oi),
+             "feature " + id + ": an orientation must be a bearing in [0, 360) degrees");
+      }
+      proto.orientation_rad = deg * units::kDegree_rad;
+    } else if (kind == world::RouteingKind::tss_lane) {
+      map.warnings.push_back(file + ": " + layer + " feature " + id + " has no " + orient_field +
+                             ": treated as a lane that may only be crossed");
+    }
+    const int ti = f.GetFieldIndex("TRAFIC");
+    const int trafic = ti >= 0 && f.IsFieldSetAndNotNull(ti) ? f.GetFieldAsInteger(ti) : 0;
+    proto.two_way = trafic == 4 || kind == world::RouteingKind::two_way_route ||
+                    (kind == world::RouteingKind::fairway && trafic != 1 && trafic != 2 &&
+                     trafic != 3);
+    int part = 0;
+    add_routeing_parts(lonlat, proto, file, id, &part);
+    ++summary.routeing_features;
+  }
+
+  void add_routeing_parts(const OGRGeometry& g, const world::RouteingArea& proto,
+                          const std::string& file, const std::string& id, int* part) {
+    const auto next = [&] {
+      world::RouteingArea a = proto;
+      a.id = *part == 0 ? id : id + "#" + std::to_string(*part);
+      ++*part;
+      return a;
+    };
+    switch (wkbFlatten(g.getGeometryType())) {
+      case wkbPolygon: {
+        const OGRPolygon& poly = *g.toPolygon();
+        world::RouteingArea a = next();
+        for (int r = -1; r < poly.getNumInteriorRings(); ++r) {
+          const OGRLinearRing* ring = r < 0 ? poly.getExteriorRing() : poly.getInteriorRing(r);
+          if (!ring) continue;
+          domain::Polygon pts;
+          for (int i = 0; i < ring->getNumPoints(); ++i) {
+            const Eigen::Vector2d p = local(ring->getX(i), ring->getY(i), file, id);
+            if (pts.empty() || p != pts.back()) pts.push_back(p);
+          }
+          if (pts.size() > 1 && pts.front() == pts.back()) pts.pop_back();
+          if (pts.size() < 3) continue;
+          if ((r < 0) != (domain::signed_area(pts) > 0.0)) std::reverse(pts.begin(), pts.end());
+          (r < 0 ? a.outer : a.holes.emplace_back()) = std::move(pts);
+        }
+        if (a.is_area()) map.routeing.push_back(std::move(a));
+        return;
+      }
+      case wkbLineString: {
+        const OGRLineString& ls = *g.toLineString();
+        world::RouteingArea a = next();
+        for (int i = 0; i < ls.getNumPoints(); ++i)
+          a.line.push_back(local(ls.getX(i), ls.getY(i), file, id));
+        if (a.line.size() >= 2) map.routeing.push_back(std::move(a));
+        return;
+      }
+      case wkbMultiPolygon:
+      case wkbMultiLineString:
+      case wkbGeometryCollection: {
+        const OGRGeometryCollection& c = *g.toGeometryCollection();
+        for (int i = 0; i < c.getNumGeometries(); ++i)
+          add_routeing_parts(*c.getGeometryRef(i), proto, file, id, part);
+        return;
+      }
+      default:
+        return;  // a point (a precautionary area's symbol): no extent to check a route against
+    }
+  }
+
   /// The extent as a longitude/latitude box (its corners' bounds), for "is anything there".
   std::optional<OGREnvelope> extent_lonlat() const {
     if (!options.clip_W) return std::nullopt;
@@ -298,17 +396,28 @@ struct Reader {
       OGREnvelope envelope;
       lonlat->getEnvelope(&envelope);
       if (!extent || envelope.Intersects(*extent)) ++features_in_extent;
-      const std::optional<world::AreaKind> kind =
-          rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
-      if (!kind) {
-        ++summary.features_ignored;
-        continue;
-      }
       std::string id = name + ":" + std::to_string(feature->GetFID());
       if (s57) {
         const int lnam = feature->GetFieldIndex("LNAM");
         if (lnam >= 0 && feature->IsFieldSetAndNotNull(lnam))
           id = name + ":" + feature->GetFieldAsString(lnam);
+      }
+      const std::optional<world::RouteingKind> routeing =
+          rule ? rule->routeing : s57 ? s57_routeing(name) : std::nullopt;
+      if (routeing) {
+        if (extent && !envelope.Intersects(*extent)) {
+          ++summary.features_outside;
+        } else {
+          add_routeing(*feature, *lonlat, *routeing, file, name, id,
+                       rule ? rule->orientation_field : "ORIENT");
+        }
+        continue;
+      }
+      const std::optional<world::AreaKind> kind =
+          rule ? std::optional(rule->kind) : s57_kind(name, *feature, options.safety_depth_m);
+      if (!kind) {
+        ++summary.features_ignored;
+        continue;
       }
       if (extent && !envelope_with_buffer(envelope).Intersects(*extent)) {
         // Outside the extent: counted as read, not projected, buffered nor clipped.

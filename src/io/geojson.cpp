@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "dqsd/io/input_error.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/polygon_ops.hpp"
 
 namespace dqsd::io {
@@ -107,15 +109,69 @@ struct Reader {
   }
 };
 
-world::AreaKind kind_of(const json& props, const Reader& r, const std::string& where) {
+/// The feature's kind: an obstacle (land, shoal, restricted) or a routeing object.
+struct FeatureKind {
+  std::optional<world::AreaKind> area;
+  std::optional<world::RouteingKind> routeing;
+};
+
+FeatureKind kind_of(const json& props, const Reader& r, const std::string& where) {
+  constexpr const char* kKinds =
+      "land, shoal, restricted, or a routeing kind (tss_lane, separation_zone, tss_crossing, "
+      "tss_roundabout, precautionary_area, inshore_zone, fairway, deep_water_route, "
+      "two_way_route, recommended_track, tss_boundary)";
   if (!props.is_object() || !props.contains("kind") || !props["kind"].is_string()) {
-    r.fail(where + ".properties.kind", "", "required: land, shoal or restricted");
+    r.fail(where + ".properties.kind", "", std::string("required: ") + kKinds);
   }
   const std::string k = props["kind"].get<std::string>();
-  if (k == "land") return world::AreaKind::land;
-  if (k == "shoal") return world::AreaKind::shoal;
-  if (k == "restricted") return world::AreaKind::restricted;
-  r.fail(where + ".properties.kind", k, "expected land, shoal or restricted");
+  if (k == "land") return {world::AreaKind::land, std::nullopt};
+  if (k == "shoal") return {world::AreaKind::shoal, std::nullopt};
+  if (k == "restricted") return {world::AreaKind::restricted, std::nullopt};
+  if (const auto rk = world::routeing_kind_from(k)) return {std::nullopt, rk};
+  r.fail(where + ".properties.kind", k, std::string("expected ") + kKinds);
+}
+
+/// A line's positions in local metres (tracks and boundaries).
+std::vector<Eigen::Vector2d> line_of(const json& positions, const Reader& r,
+                                     const std::string& where) {
+  if (!positions.is_array() || positions.size() < 2)
+    r.fail(where, "", "a LineString needs at least 2 positions");
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const json& p = positions[i];
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number())
+      r.fail(at, p.dump(), "a position must be [lon, lat] numbers");
+    const double lon = p[0].get<double>(), lat = p[1].get<double>();
+    if (!std::isfinite(lon) || std::abs(lon) > 180.0 || !std::isfinite(lat) ||
+        std::abs(lat) > 90.0)
+      r.fail(at, p.dump(), "a position outside |lon| <= 180, |lat| <= 90");
+    out.push_back(r.projection.to_local({lat, lon}));
+  }
+  return out;
+}
+
+/// The routeing attributes of a feature: orientation_deg (a true bearing in [0, 360), the
+/// general direction of traffic as S-57 ORIENT) and two_way.
+void routeing_attributes(const json& props, world::RouteingKind kind, const std::string& id,
+                         const Reader& r, const std::string& where, world::RouteingArea& a) {
+  if (props.contains("orientation_deg")) {
+    const json& v = props["orientation_deg"];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0 ||
+        v.get<double>() >= 360.0) {
+      r.fail(where + ".properties.orientation_deg", v.dump(),
+             "feature '" + id + "': an orientation must be a bearing in [0, 360) degrees");
+    }
+    a.orientation_rad = v.get<double>() * units::kDegree_rad;
+  }
+  if (props.contains("two_way")) {
+    if (!props["two_way"].is_boolean())
+      r.fail(where + ".properties.two_way", props["two_way"].dump(), "expected true or false");
+    a.two_way = props["two_way"].get<bool>();
+  }
+  // Rule 9 fairways carry traffic both ways unless the chart gives a one-way direction.
+  if (kind == world::RouteingKind::fairway && !a.orientation_rad) a.two_way = true;
+  if (kind == world::RouteingKind::two_way_route) a.two_way = true;
 }
 
 void read_feature(const json& f, std::size_t index, const Reader& r, world::Map& map) {
@@ -129,24 +185,50 @@ void read_feature(const json& f, std::size_t index, const Reader& r, world::Map&
   } else if (props.is_object() && props.contains("name") && props["name"].is_string()) {
     id = props["name"].get<std::string>();
   }
-  const world::AreaKind kind = kind_of(props, r, where);
+  const FeatureKind kind = kind_of(props, r, where);
   if (!f.contains("geometry") || !f["geometry"].is_object())
     r.fail(where + ".geometry", "", "required");
   const json& g = f["geometry"];
   const std::string type = g.value("type", "");
   if (!g.contains("coordinates")) r.fail(where + ".geometry.coordinates", "", "required");
+  // Obstacles are polygons; routeing objects are polygons or, for tracks and boundaries, lines.
+  const auto add = [&](const world::MapPolygon& p) {
+    if (kind.area) {
+      map.polygons.push_back(p);
+      return;
+    }
+    world::RouteingArea a;
+    a.id = p.id;
+    a.kind = *kind.routeing;
+    a.outer = p.outer;
+    a.holes = p.holes;
+    routeing_attributes(props, a.kind, id, r, where, a);
+    map.routeing.push_back(std::move(a));
+  };
+  const world::AreaKind as_area = kind.area.value_or(world::AreaKind::restricted);
+  const bool line_ok = kind.routeing && (*kind.routeing == world::RouteingKind::recommended_track ||
+                                         *kind.routeing == world::RouteingKind::tss_boundary);
   if (type == "Polygon") {
-    map.polygons.push_back(r.polygon(g["coordinates"], id, kind, where + ".geometry"));
+    add(r.polygon(g["coordinates"], id, as_area, where + ".geometry"));
   } else if (type == "MultiPolygon") {
     const json& parts = g["coordinates"];
     if (!parts.is_array())
       r.fail(where + ".geometry.coordinates", "", "expected an array of polygons");
     for (std::size_t p = 0; p < parts.size(); ++p) {
-      map.polygons.push_back(r.polygon(parts[p], id + "#" + std::to_string(p), kind,
-                                       where + ".geometry.coordinates[" + std::to_string(p) + "]"));
+      add(r.polygon(parts[p], id + "#" + std::to_string(p), as_area,
+                    where + ".geometry.coordinates[" + std::to_string(p) + "]"));
     }
+  } else if (type == "LineString" && line_ok) {
+    world::RouteingArea a;
+    a.id = id;
+    a.kind = *kind.routeing;
+    a.line = line_of(g["coordinates"], r, where + ".geometry.coordinates");
+    routeing_attributes(props, a.kind, id, r, where, a);
+    map.routeing.push_back(std::move(a));
   } else {
-    r.fail(where + ".geometry.type", type, "expected Polygon or MultiPolygon");
+    r.fail(where + ".geometry.type", type,
+           line_ok ? "expected Polygon, MultiPolygon or LineString"
+                   : "expected Polygon or MultiPolygon");
   }
 }
 

@@ -438,6 +438,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& 
 /// What the `map:`, `chart:` and `layers:` keys ask for; loaded once the scenario is valid.
 struct MapSource {
   std::string path;  ///< empty: no map, open sea
+  std::string routeing_path;  ///< `routeing:`, a GeoJSON file of routeing objects; empty: none
   bool geojson = false;
   ChartOptions chart;
   double margin_m = 5.0 * units::kNauticalMile_m;
@@ -453,8 +454,14 @@ ChartLayer read_layer(Mapping& l) {
     layer.kind = world::AreaKind::shoal;
   else if (kind == "restricted")
     layer.kind = world::AreaKind::restricted;
+  else if (const auto routeing = world::routeing_kind_from(kind))
+    layer.routeing = routeing;
   else
-    l.report("kind", "expected land, shoal or restricted");
+    l.report("kind",
+             "expected land, shoal, restricted or a routeing kind (tss_lane, separation_zone, "
+             "tss_crossing, tss_roundabout, precautionary_area, inshore_zone, fairway, "
+             "deep_water_route, two_way_route, recommended_track, tss_boundary)");
+  if (l.has("orientation_field")) layer.orientation_field = l.text("orientation_field");
   if (l.has("where")) layer.where = l.text("where");
   l.finish();
   return layer;
@@ -464,6 +471,11 @@ ChartLayer read_layer(Mapping& l) {
 /// the `chart:` options and, for non-S-57 datasets, the `layers:` mapping.
 MapSource read_map(Mapping& top, const std::filesystem::path& dir, const world::Scenario& sc) {
   MapSource src;
+  if (top.has("routeing")) {
+    src.routeing_path = (dir / top.text("routeing")).string();
+    if (!std::filesystem::exists(src.routeing_path))
+      top.fail("routeing", "routeing file not found: " + src.routeing_path);
+  }
   if (!top.has("map")) return src;
   src.path = (dir / top.text("map")).string();
   if (!std::filesystem::exists(src.path)) top.fail("map", "map file not found: " + src.path);
@@ -491,11 +503,28 @@ MapSource read_map(Mapping& top, const std::filesystem::path& dir, const world::
   return src;
 }
 
+/// The ships' routeing objects of a `routeing:` file (published positions of a scheme, kept apart
+/// from the chart they are drawn on), added to the map's.
+void add_routeing_file(const std::string& path, const world::Scenario& sc, world::Map& map) {
+  world::Map r = read_geojson_map(path, sc.projection);
+  if (!r.polygons.empty()) {
+    throw InputError(path, 0, "properties.kind", r.polygons.front().id,
+                     std::string("a routeing file holds routeing objects only, not ") +
+                         world::to_string(r.polygons.front().kind) + " areas: put those in the map");
+  }
+  for (world::RouteingArea& a : r.routeing) map.routeing.push_back(std::move(a));
+}
+
 world::Map load_map(MapSource src, const world::Scenario& sc) {
-  if (src.path.empty()) return {};
-  if (src.geojson) return read_geojson_map(src.path, sc.projection);
-  src.chart.clip_W = chart_extent(sc, src.margin_m);
-  return read_chart(src.path, sc.projection, src.chart);
+  world::Map map;
+  if (src.geojson) {
+    map = read_geojson_map(src.path, sc.projection);
+  } else if (!src.path.empty()) {
+    src.chart.clip_W = chart_extent(sc, src.margin_m);
+    map = read_chart(src.path, sc.projection, src.chart);
+  }
+  if (!src.routeing_path.empty()) add_routeing_file(src.routeing_path, sc, map);
+  return map;
 }
 
 /// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map

@@ -10,6 +10,10 @@
 //   OBSTRN, WRECKS, UWTROC with VALSOU < safety depth (or no VALSOU)   shoal; points are
 //                                           buffered to a disk of point_buffer_m
 //   RESARE, MIPARE                          restricted
+// Ships' routeing objects (not obstacles; world/routeing.hpp), with ORIENT and TRAFIC:
+//   TSSLPT tss_lane, TSSBND tss_boundary, TSEZNE separation_zone, TSSCRS tss_crossing,
+//   TSSRON tss_roundabout, PRCARE precautionary_area, ISTZNE inshore_zone, FAIRWY fairway,
+//   DWRTPT deep_water_route, RECTRC recommended_track, TWRTPT two_way_route
 // Everything else (DEPCNT, COALNE, soundings, aids to navigation, …) is not geometry here.
 #include <Eigen/Core>
 #include <optional>
@@ -27,6 +31,10 @@ struct ChartLayer {
   std::string layer;
   world::AreaKind kind = world::AreaKind::land;
   std::string where;
+  /// Set: the layer holds routeing objects of this kind instead of areas of `kind`.
+  std::optional<world::RouteingKind> routeing;
+  /// The field with a routeing object's orientation (degrees true, as S-57 ORIENT).
+  std::string orientation_field = "ORIENT";
 };
 
 struct ChartOptions {

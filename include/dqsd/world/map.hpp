@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dqsd/domain/polygon.hpp"
+#include "dqsd/world/routeing.hpp"
 
 namespace dqsd::world {
 
@@ -34,12 +35,18 @@ struct ChartSummary {
   std::size_t polygons_before = 0, positions_before = 0;  ///< as read
   std::size_t polygons_after = 0, positions_after = 0;    ///< clipped and simplified
   std::size_t polygons_dropped = 0;  ///< left invalid even after GEOS's MakeValid (not used)
+  std::size_t routeing_features = 0;  ///< ships' routeing objects read (world/routeing.hpp)
   double safety_depth_m = 0.0;
   double simplify_m = 0.0;
 };
 
 struct Map {
   std::vector<MapPolygon> polygons;
+  /// Ships' routeing objects (world/routeing.hpp): not obstacles, not in the collision world.
+  std::vector<RouteingArea> routeing;
+  /// What the reader noticed but did not reject (a lane without ORIENT, …), one line each,
+  /// naming the file (cell) and the feature.
+  std::vector<std::string> warnings;
   std::optional<ChartSummary> chart;
 };
 
