@@ -69,7 +69,7 @@ inline void print_route_check(const colregs::RouteCheck& rc, std::ostream& out) 
     for (const colregs::RouteFinding& f : l.findings) {
       out << "  leg " << l.leg << " (course " << units::to_deg(l.course_rad) << "°): " << f.check
           << " in " << f.area_kind << " '" << f.area_id << "', " << f.length_m << " m";
-      if (f.angle_deg) out << ", at " << *f.angle_deg << "° to its direction";
+      if (f.angle_deg) out << ", at " << *f.angle_deg << "° to its direction (or axis)";
       out << "\n";
     }
   }

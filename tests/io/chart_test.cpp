@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "dqsd/io/input_error.hpp"
@@ -471,6 +472,174 @@ TEST(Chart, TheShippedCellIsTheStraitMap) {
     }
     EXPECT_EQ(matches, 1);
   }
+}
+
+// Ships' routeing objects (issue #29): S-57 TSSLPT, TSEZNE, FAIRWY with ORIENT and TRAFIC become
+// routeing areas, not obstacles; a lane without ORIENT is kept with a warning that names the cell
+// and the feature; an ORIENT outside [0, 360) is an InputError naming both.
+TEST(Chart, S57RouteingObjectsAreReadWithTheirOrientationAndTraffic) {
+  const fs::path dir = temp_dir();
+  S57Cell c = sample_cell();
+  c.area("TSSLPT", 148, rect(103.90, 1.18, 103.95, 1.19), {{"ORIENT", 90.0}});
+  c.area("TSSLPT", 148, rect(103.90, 1.20, 103.95, 1.21));  // no ORIENT
+  c.area("TSEZNE", 150, rect(103.90, 1.19, 103.95, 1.20));
+  c.area("FAIRWY", 51, rect(103.96, 1.18, 104.00, 1.21), {{"ORIENT", 90.0}, {"TRAFIC", 4}});
+  c.area("FAIRWY", 51, rect(104.01, 1.18, 104.05, 1.21), {{"ORIENT", 270.0}, {"TRAFIC", 3}});
+  const std::string cell = c.write(dir, "TEST0010");
+  ChartOptions o;
+  o.safety_depth_m = 22.0;
+  const world::Map m = read_chart(cell, kProjection, o);
+  // The obstacles are those of sample_cell() alone.
+  EXPECT_EQ(m.polygons.size(), 5u);
+  ASSERT_EQ(m.routeing.size(), 5u);
+  ASSERT_TRUE(m.chart);
+  EXPECT_EQ(m.chart->routeing_features, 5u);
+  EXPECT_EQ(m.chart->features_used, 5u);  // as without them
+  std::map<std::string, std::vector<const world::RouteingArea*>> by_kind;
+  for (const auto& a : m.routeing) by_kind[world::to_string(a.kind)].push_back(&a);
+  ASSERT_EQ(by_kind["tss_lane"].size(), 2u);
+  ASSERT_EQ(by_kind["separation_zone"].size(), 1u);
+  ASSERT_EQ(by_kind["fairway"].size(), 2u);
+  const auto* directed = by_kind["tss_lane"][0]->orientation_rad ? by_kind["tss_lane"][0]
+                                                                  : by_kind["tss_lane"][1];
+  const auto* undirected = directed == by_kind["tss_lane"][0] ? by_kind["tss_lane"][1]
+                                                              : by_kind["tss_lane"][0];
+  ASSERT_TRUE(directed->orientation_rad);
+  EXPECT_NEAR(*directed->orientation_rad, 0.5 * dqsd::units::kPi, 1e-12);
+  EXPECT_FALSE(undirected->orientation_rad);
+  EXPECT_NEAR(std::abs(domain::signed_area(directed->outer)),
+              projected_area(rect(103.90, 1.18, 103.95, 1.19)), 1e-6 * projected_area(rect(103.90, 1.18, 103.95, 1.19)));
+  // TRAFIC 4: two-way; TRAFIC 3 (one-way) along ORIENT 270.
+  for (const auto* f : by_kind["fairway"]) {
+    ASSERT_TRUE(f->orientation_rad);
+    if (std::abs(*f->orientation_rad - 0.5 * dqsd::units::kPi) < 1e-9) {
+      EXPECT_TRUE(f->two_way);
+    } else {
+      EXPECT_NEAR(*f->orientation_rad, 1.5 * dqsd::units::kPi, 1e-12);
+      EXPECT_FALSE(f->two_way);
+    }
+  }
+  // The warning names the cell and the lane without ORIENT (its id, as the route check's).
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("TEST0010.000"), std::string::npos) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find(undirected->id), std::string::npos) << m.warnings[0];
+  EXPECT_NE(m.warnings[0].find("may only be crossed"), std::string::npos) << m.warnings[0];
+
+  S57Cell bad;
+  bad.area("LNDARE", 71, rect(103.82, 1.19, 103.83, 1.21));
+  bad.area("TSSLPT", 148, rect(103.90, 1.18, 103.95, 1.19), {{"ORIENT", 400.0}});
+  const std::string bad_cell = bad.write(dir, "TEST0011");
+  expect_input_error([&] { read_chart(bad_cell, kProjection, o); },
+                     {"TEST0011.000", "TSSLPT.ORIENT", "400", "TSSLPT:", "[0, 360)"});
+}
+
+TEST(Chart, RouteingLayersThroughTheLayerMapping) {
+  const fs::path dir = temp_dir();
+  const json features = json::array(
+      {{{"type", "Feature"},
+        {"properties", {{"type", "lane"}, {"dir", 45.0}}},
+        {"geometry",
+         {{"type", "Polygon"},
+          {"coordinates",
+           {{{103.82, 1.19}, {103.83, 1.19}, {103.83, 1.21}, {103.82, 1.21}, {103.82, 1.19}}}}}}},
+       {{"type", "Feature"},
+        {"properties", {{"type", "rock"}}},
+        {"geometry",
+         {{"type", "Polygon"},
+          {"coordinates",
+           {{{103.84, 1.19}, {103.85, 1.19}, {103.85, 1.21}, {103.84, 1.21}, {103.84, 1.19}}}}}}}});
+  const fs::path src = dir / "tss.geojson";
+  std::ofstream(src) << json{{"type", "FeatureCollection"}, {"features", features}}.dump();
+  const fs::path gpkg = dir / "tss.gpkg";
+  ogr2ogr("-f GPKG " + gpkg.string() + " " + src.string() + " -nln tss");
+  ChartOptions o;
+  o.layers = {{"tss", world::AreaKind::land, "type = 'rock'"},
+              {"tss", world::RouteingKind::tss_lane, "type = 'lane'", "dir"}};
+  const world::Map m = read_chart(gpkg.string(), kProjection, o);
+  ASSERT_EQ(m.polygons.size(), 1u);
+  ASSERT_EQ(m.routeing.size(), 1u);
+  EXPECT_EQ(m.routeing[0].kind, world::RouteingKind::tss_lane);
+  ASSERT_TRUE(m.routeing[0].orientation_rad);
+  EXPECT_NEAR(*m.routeing[0].orientation_rad, 0.25 * dqsd::units::kPi, 1e-12);
+  EXPECT_TRUE(m.warnings.empty());
+  // The default orientation field is ORIENT, which this layer lacks: a warning naming the file.
+  o.layers[1].orientation_field = "ORIENT";
+  const world::Map w = read_chart(gpkg.string(), kProjection, o);
+  ASSERT_EQ(w.warnings.size(), 1u);
+  EXPECT_NE(w.warnings[0].find("tss.gpkg"), std::string::npos) << w.warnings[0];
+  EXPECT_FALSE(w.routeing[0].orientation_rad);
+}
+
+// The shipped cell with a TSS and a fairway (charts/make_strait_tss_s57.py): its obstacles are
+// the strait's, and its routeing objects are where the script put them.
+TEST(Chart, TheShippedTssCellHasItsLanesZoneAndFairway) {
+  const world::Scenario tss =
+      read_scenario(std::string(DQSD_MAPS) + "/strait-crossing-tss-s57.yaml");
+  const world::Scenario plain = read_scenario(std::string(DQSD_MAPS) + "/strait-crossing-s57.yaml");
+  ASSERT_EQ(tss.map.polygons.size(), plain.map.polygons.size());
+  for (std::size_t i = 0; i < tss.map.polygons.size(); ++i)
+    EXPECT_EQ(tss.map.polygons[i].outer, plain.map.polygons[i].outer);
+  EXPECT_TRUE(tss.map.warnings.empty());
+  ASSERT_EQ(tss.map.routeing.size(), 4u);
+  int east = 0, west = 0, zones = 0, fairways = 0;
+  for (const auto& a : tss.map.routeing) {
+    // A point in the middle of each box the script wrote, and its orientation.
+    const auto inside = [&](double lat, double lon) {
+      return world::contains(a, tss.projection.to_local({lat, lon}));
+    };
+    if (a.kind == world::RouteingKind::tss_lane && a.orientation_rad &&
+        std::abs(*a.orientation_rad - 0.5 * dqsd::units::kPi) < 1e-9) {
+      ++east;
+      EXPECT_TRUE(inside(1.19, 103.855));
+    } else if (a.kind == world::RouteingKind::tss_lane && a.orientation_rad &&
+               std::abs(*a.orientation_rad - 1.5 * dqsd::units::kPi) < 1e-9) {
+      ++west;
+      EXPECT_TRUE(inside(1.21, 103.855));
+    } else if (a.kind == world::RouteingKind::separation_zone) {
+      ++zones;
+      EXPECT_TRUE(inside(1.20, 103.855));
+    } else if (a.kind == world::RouteingKind::fairway) {
+      ++fairways;
+      EXPECT_TRUE(a.two_way);
+      EXPECT_TRUE(inside(1.20, 103.97));
+    }
+  }
+  EXPECT_EQ(east, 1);
+  EXPECT_EQ(west, 1);
+  EXPECT_EQ(zones, 1);
+  EXPECT_EQ(fairways, 1);
+}
+
+// The approximate Gibraltar scheme (charts/make_gibraltar_tss.py, the scenario's routeing: key):
+// the AIS sample's westbound tanker is in the westbound lane, the eastbound container ship and the
+// own ship's start in the eastbound lane, each within 25° of its lane's direction.
+TEST(Chart, TheGibraltarSchemeHoldsTheSamplesShipsInTheirLanes) {
+  const world::Scenario sc = read_scenario(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml");
+  ASSERT_EQ(sc.map.routeing.size(), 3u);
+  const auto lane_at = [&](double lat, double lon) -> const world::RouteingArea* {
+    for (const auto& a : sc.map.routeing) {
+      if (world::contains(a, sc.projection.to_local({lat, lon}))) return &a;
+    }
+    return nullptr;
+  };
+  // Positions and courses from maps/ais/make_gibraltar_sample.py.
+  const struct {
+    double lat, lon, course_deg;
+  } ships[] = {{35.985, -5.50, 262.0}, {35.9390, -5.6731, 82.0}, {35.93, -5.75, 82.0}};
+  for (const auto& s : ships) {
+    SCOPED_TRACE(s.course_deg);
+    const world::RouteingArea* a = lane_at(s.lat, s.lon);
+    ASSERT_NE(a, nullptr);
+    EXPECT_EQ(a->kind, world::RouteingKind::tss_lane);
+    ASSERT_TRUE(a->orientation_rad);
+    double d = std::abs(dqsd::units::to_deg(*a->orientation_rad) - s.course_deg);
+    d = std::min(d, 360.0 - d);
+    EXPECT_LT(d, 25.0);
+  }
+  // The separation zone lies between them, on the scheme's centreline.
+  const world::RouteingArea* mid = lane_at(35.9605, -5.595);
+  ASSERT_NE(mid, nullptr);
+  EXPECT_EQ(mid->kind, world::RouteingKind::separation_zone);
 }
 
 }  // namespace

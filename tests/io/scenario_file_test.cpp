@@ -412,6 +412,77 @@ TEST(GeoJson, RejectsDegenerateGeometryWithTheFeatureNamed) {
   rejected("{not json", "not valid JSON");
 }
 
+// Ships' routeing objects in a GeoJSON map (issue #29): kept apart from the obstacles, with their
+// orientation (a true bearing in degrees → radians) and traffic; bad orientations name the feature.
+TEST(GeoJson, RouteingKindsAreReadApartFromTheObstacles) {
+  const world::LocalProjection proj({1.2, 103.8});
+  const auto feature = [](const std::string& id, const std::string& props,
+                          const std::string& geometry) {
+    return R"({"type": "Feature", "id": ")" + id + R"(", "properties": {)" + props +
+           R"(}, "geometry": )" + geometry + "}";
+  };
+  const std::string box =
+      R"({"type": "Polygon", "coordinates": [[[103.80, 1.20], [103.82, 1.20], [103.82, 1.21], [103.80, 1.21], [103.80, 1.20]]]})";
+  const std::string line =
+      R"({"type": "LineString", "coordinates": [[103.80, 1.20], [103.85, 1.20]]})";
+  const world::Map m = parse_geojson_map(
+      R"({"type": "FeatureCollection", "features": [)" +
+          feature("rock", R"("kind": "land")", box) + "," +
+          feature("lane", R"("kind": "tss_lane", "orientation_deg": 270)", box) + "," +
+          feature("zone", R"("kind": "separation_zone")", box) + "," +
+          feature("fw", R"("kind": "fairway")", box) + "," +
+          feature("fw1", R"("kind": "fairway", "orientation_deg": 0)", box) + "," +
+          feature("dw", R"("kind": "deep_water_route", "orientation_deg": 90, "two_way": true)",
+                  box) +
+          "," + feature("track", R"("kind": "recommended_track", "orientation_deg": 90.5)", line) +
+          "," + feature("pa", R"("kind": "precautionary_area")", box) + "," +
+          feature("itz", R"("kind": "inshore_zone")", box) + "]}",
+      "r.geojson", proj);
+  ASSERT_EQ(m.polygons.size(), 1u);
+  EXPECT_EQ(m.polygons[0].id, "rock");
+  ASSERT_EQ(m.routeing.size(), 8u);
+  const auto& lane = m.routeing[0];
+  EXPECT_EQ(lane.kind, world::RouteingKind::tss_lane);
+  EXPECT_EQ(lane.id, "lane");
+  ASSERT_TRUE(lane.orientation_rad);
+  EXPECT_NEAR(*lane.orientation_rad, 1.5 * dqsd::units::kPi, 1e-12);
+  EXPECT_FALSE(lane.two_way);
+  EXPECT_EQ(lane.outer, m.polygons[0].outer);  // projected as an obstacle's ring is
+  EXPECT_EQ(m.routeing[1].kind, world::RouteingKind::separation_zone);
+  EXPECT_FALSE(m.routeing[1].orientation_rad);
+  // A fairway without an orientation is two-way; with one it is one-way along it.
+  EXPECT_TRUE(m.routeing[2].two_way);
+  EXPECT_FALSE(m.routeing[3].two_way);
+  EXPECT_NEAR(*m.routeing[3].orientation_rad, 0.0, 1e-12);
+  EXPECT_TRUE(m.routeing[4].two_way);
+  // A track is a line: 0.05° of longitude at 1.2° N east of the origin.
+  const auto& track = m.routeing[5];
+  EXPECT_FALSE(track.is_area());
+  ASSERT_EQ(track.line.size(), 2u);
+  EXPECT_NEAR(track.line[1].y(), 0.05 * 111320.0 * std::cos(dqsd::units::deg(1.2)), 10.0);
+  EXPECT_NEAR(*track.orientation_rad, dqsd::units::deg(90.5), 1e-12);
+  EXPECT_EQ(m.routeing[6].kind, world::RouteingKind::precautionary_area);
+  EXPECT_EQ(m.routeing[7].kind, world::RouteingKind::inshore_zone);
+
+  const auto rejected = [&](const std::string& props, const std::string& geometry,
+                            std::initializer_list<const char*> fragments) {
+    try {
+      parse_geojson_map(feature("lane-x", props, geometry), "bad.geojson", proj);
+      ADD_FAILURE() << "accepted " << props;
+    } catch (const InputError& e) {
+      for (const char* f : fragments)
+        EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << f << ": " << e.what();
+    }
+  };
+  for (const char* bad : {"360", "-0.5", "720", "\"north\"", "null"}) {
+    rejected(std::string(R"("kind": "tss_lane", "orientation_deg": )") + bad, box,
+             {"bad.geojson", "features[0].properties.orientation_deg", "lane-x", "[0, 360)"});
+  }
+  rejected(R"("kind": "fairway", "two_way": "yes")", box, {"two_way", "true or false"});
+  rejected(R"("kind": "tss_lane")", line, {"geometry.type", "LineString"});
+  rejected(R"("kind": "tss_lanes")", box, {"tss_lanes", "tss_lane"});
+}
+
 TEST(GeoJson, EmptyMapIsOpenSeaAndMultiPolygonsWithHolesAreRead) {
   const world::LocalProjection proj({1.2, 103.8});
   EXPECT_TRUE(parse_geojson_map(R"({"type": "FeatureCollection", "features": []})", "e", proj)

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dqsd/world/geo.hpp"
@@ -28,6 +29,16 @@ namespace dqsd::io {
 /// A non-S-57 layer that holds areas of one kind; `where` is an OGR attribute filter (SQL WHERE
 /// syntax), empty for every feature of the layer.
 struct ChartLayer {
+  ChartLayer() = default;
+  ChartLayer(std::string layer_name, world::AreaKind area_kind, std::string filter = {})
+      : layer(std::move(layer_name)), kind(area_kind), where(std::move(filter)) {}
+  ChartLayer(std::string layer_name, world::RouteingKind routeing_kind, std::string filter = {},
+             std::string orientation = "ORIENT")
+      : layer(std::move(layer_name)),
+        where(std::move(filter)),
+        routeing(routeing_kind),
+        orientation_field(std::move(orientation)) {}
+
   std::string layer;
   world::AreaKind kind = world::AreaKind::land;
   std::string where;
