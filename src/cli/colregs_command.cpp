@@ -3,10 +3,10 @@
 #include <memory>
 
 #include "colregs_json.hpp"
-#include "route_check_json.hpp"
 #include "commands.hpp"
 #include "dqsd/io/route_reader.hpp"
 #include "dqsd/io/scenario_file.hpp"
+#include "route_check_json.hpp"
 
 namespace dqsd::cli {
 namespace {

@@ -9,7 +9,6 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "route_check_json.hpp"
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/route_picture.hpp"
@@ -22,6 +21,7 @@
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
+#include "route_check_json.hpp"
 
 namespace dqsd::cli {
 namespace {

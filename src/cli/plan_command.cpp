@@ -9,7 +9,6 @@
 
 #include "ais_options.hpp"
 #include "colregs_json.hpp"
-#include "route_check_json.hpp"
 #include "commands.hpp"
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/route_picture.hpp"
@@ -19,6 +18,7 @@
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/smooth/final_route.hpp"
+#include "route_check_json.hpp"
 
 namespace dqsd::cli {
 namespace {
@@ -234,10 +234,10 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   j["colregs"] = colregs_json(colregs::evaluate(world.scenario(), plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   // The ECDIS route check of the legs written (issue #29): a new member, after the others.
-  j["route_check"] = route_check_json(
-      check_sailed_route(world.scenario().map, route,
-                         world.scenario().own.ship.particulars.length_m),
-      world.scenario().projection);
+  j["route_check"] =
+      route_check_json(check_sailed_route(world.scenario().map, route,
+                                          world.scenario().own.ship.particulars.length_m),
+                       world.scenario().projection);
   j["output_dir"] = written ? nlohmann::json(out_dir) : nlohmann::json();
   if (traffic.ais) j["ais"] = ais_json(*traffic.ais);
   j["diagnostics"] = r.diagnostics;

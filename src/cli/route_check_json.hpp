@@ -26,11 +26,12 @@ inline nlohmann::ordered_json route_check_json(const colregs::RouteCheck& rc,
   for (const colregs::LegCheck& l : rc.legs) {
     nlohmann::ordered_json findings = nlohmann::ordered_json::array();
     for (const colregs::RouteFinding& f : l.findings) {
-      findings.push_back({{"check", f.check},
-                          {"area_id", f.area_id},
-                          {"area_kind", f.area_kind},
-                          {"length_m", f.length_m},
-                          {"angle_deg", f.angle_deg ? nlohmann::json(*f.angle_deg) : nlohmann::json()}});
+      findings.push_back(
+          {{"check", f.check},
+           {"area_id", f.area_id},
+           {"area_kind", f.area_kind},
+           {"length_m", f.length_m},
+           {"angle_deg", f.angle_deg ? nlohmann::json(*f.angle_deg) : nlohmann::json()}});
     }
     legs.push_back({{"leg", l.leg},
                     {"from", position(l.from_W)},

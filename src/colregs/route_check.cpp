@@ -12,7 +12,9 @@ namespace {
 using Vec = Eigen::Vector2d;
 using world::RouteingKind;
 
-double cross(const Vec& a, const Vec& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Vec& a, const Vec& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// |a − b| as an angle in [0, π].
 double angle_between(double a, double b) {
@@ -48,7 +50,7 @@ class Checker {
  public:
   Checker(const RouteCheckLimits& limits, RouteCheck& out) : lim_(limits), out_(out) {}
 
-  void obstacles(const world::Map& map, const Leg& leg, LegCheck& lc) {
+  void obstacles(const world::Map& map, const Leg& leg, LegCheck& lc) const {
     for (const world::MapPolygon& p : map.polygons) {
       const double len = total(inside_intervals(p.outer, p.holes, leg.a, leg.b)) * leg.length_m;
       if (len <= 0.0) continue;
@@ -153,9 +155,9 @@ class Checker {
 }  // namespace
 
 const std::vector<std::string>& check_names() {
-  static const std::vector<std::string> names{
-      "wrong_way_in_lane",    "in_separation_zone",     "crossing_angle",
-      "port_side_of_fairway", "safety_contour_crossed", "specified_area_entered"};
+  static const std::vector<std::string> names{"wrong_way_in_lane",      "in_separation_zone",
+                                              "crossing_angle",         "port_side_of_fairway",
+                                              "safety_contour_crossed", "specified_area_entered"};
   return names;
 }
 
@@ -218,8 +220,9 @@ RouteCheck check_route(const world::Map& map, const std::vector<Vec>& waypoints_
   for (const std::string& name : check_names()) {
     std::size_t n = 0;
     for (const LegCheck& l : out.legs) {
-      n += static_cast<std::size_t>(std::count_if(l.findings.begin(), l.findings.end(),
-                                                  [&](const RouteFinding& f) { return f.check == name; }));
+      n += static_cast<std::size_t>(
+          std::count_if(l.findings.begin(), l.findings.end(),
+                        [&](const RouteFinding& f) { return f.check == name; }));
     }
     out.counts.emplace_back(name, n);
   }

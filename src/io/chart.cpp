@@ -307,9 +307,9 @@ struct Reader {
     }
     const int ti = f.GetFieldIndex("TRAFIC");
     const int trafic = ti >= 0 && f.IsFieldSetAndNotNull(ti) ? f.GetFieldAsInteger(ti) : 0;
-    proto.two_way = trafic == 4 || kind == world::RouteingKind::two_way_route ||
-                    (kind == world::RouteingKind::fairway && trafic != 1 && trafic != 2 &&
-                     trafic != 3);
+    proto.two_way =
+        trafic == 4 || kind == world::RouteingKind::two_way_route ||
+        (kind == world::RouteingKind::fairway && trafic != 1 && trafic != 2 && trafic != 3);
     int part = 0;
     add_routeing_parts(lonlat, proto, file, id, &part);
     ++summary.routeing_features;
@@ -402,8 +402,9 @@ struct Reader {
         if (lnam >= 0 && feature->IsFieldSetAndNotNull(lnam))
           id = name + ":" + feature->GetFieldAsString(lnam);
       }
-      const std::optional<world::RouteingKind> routeing =
-          rule ? rule->routeing : s57 ? s57_routeing(name) : std::nullopt;
+      const std::optional<world::RouteingKind> routeing = rule  ? rule->routeing
+                                                          : s57 ? s57_routeing(name)
+                                                                : std::nullopt;
       if (routeing) {
         if (extent && !envelope.Intersects(*extent)) {
           ++summary.features_outside;

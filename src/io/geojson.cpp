@@ -117,7 +117,7 @@ struct FeatureKind {
 
 FeatureKind kind_of(const json& props, const Reader& r, const std::string& where) {
   constexpr const char* kKinds =
-      "land, shoal, restricted, or a routeing kind (tss_lane, separation_zone, tss_crossing, "
+      "land, shoal or restricted, or a routeing kind (tss_lane, separation_zone, tss_crossing, "
       "tss_roundabout, precautionary_area, inshore_zone, fairway, deep_water_route, "
       "two_way_route, recommended_track, tss_boundary)";
   if (!props.is_object() || !props.contains("kind") || !props["kind"].is_string()) {
@@ -143,8 +143,7 @@ std::vector<Eigen::Vector2d> line_of(const json& positions, const Reader& r,
     if (!p.is_array() || p.size() < 2 || !p[0].is_number() || !p[1].is_number())
       r.fail(at, p.dump(), "a position must be [lon, lat] numbers");
     const double lon = p[0].get<double>(), lat = p[1].get<double>();
-    if (!std::isfinite(lon) || std::abs(lon) > 180.0 || !std::isfinite(lat) ||
-        std::abs(lat) > 90.0)
+    if (!std::isfinite(lon) || std::abs(lon) > 180.0 || !std::isfinite(lat) || std::abs(lat) > 90.0)
       r.fail(at, p.dump(), "a position outside |lon| <= 180, |lat| <= 90");
     out.push_back(r.projection.to_local({lat, lon}));
   }

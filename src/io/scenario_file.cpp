@@ -437,7 +437,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> chart_extent(const world::Scenario& 
 
 /// What the `map:`, `chart:` and `layers:` keys ask for; loaded once the scenario is valid.
 struct MapSource {
-  std::string path;  ///< empty: no map, open sea
+  std::string path;           ///< empty: no map, open sea
   std::string routeing_path;  ///< `routeing:`, a GeoJSON file of routeing objects; empty: none
   bool geojson = false;
   ChartOptions chart;
@@ -458,7 +458,7 @@ ChartLayer read_layer(Mapping& l) {
     layer.routeing = routeing;
   else
     l.report("kind",
-             "expected land, shoal, restricted or a routeing kind (tss_lane, separation_zone, "
+             "expected land, shoal or restricted, or a routeing kind (tss_lane, separation_zone, "
              "tss_crossing, tss_roundabout, precautionary_area, inshore_zone, fairway, "
              "deep_water_route, two_way_route, recommended_track, tss_boundary)");
   if (l.has("orientation_field")) layer.orientation_field = l.text("orientation_field");
@@ -510,7 +510,8 @@ void add_routeing_file(const std::string& path, const world::Scenario& sc, world
   if (!r.polygons.empty()) {
     throw InputError(path, 0, "properties.kind", r.polygons.front().id,
                      std::string("a routeing file holds routeing objects only, not ") +
-                         world::to_string(r.polygons.front().kind) + " areas: put those in the map");
+                         world::to_string(r.polygons.front().kind) +
+                         " areas: put those in the map");
   }
   for (world::RouteingArea& a : r.routeing) map.routeing.push_back(std::move(a));
 }

@@ -69,8 +69,8 @@ AreaAxis area_axis(const RouteingArea& area) {
     area2 += cr;
     c += cr * (p + q);
     // ∫ p pᵀ dA over the triangle (0, p, q), whose signed area is cr/2
-    m += cr / 12.0 * (p * p.transpose() + q * q.transpose() +
-                      0.5 * (p * q.transpose() + q * p.transpose()));
+    m += cr / 12.0 *
+         (p * p.transpose() + q * q.transpose() + 0.5 * (p * q.transpose() + q * p.transpose()));
   }
   if (std::abs(area2) <= 0.0) return a;
   c /= 3.0 * area2;

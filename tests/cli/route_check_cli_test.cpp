@@ -62,10 +62,8 @@ TEST(CliRouteCheck, InspectCountsTheCellsRouteingObjects) {
   EXPECT_EQ(j["routeing"].size(), 3u);
   EXPECT_EQ(j["chart"]["routeing_features"], 4);
   // Not obstacles: the same land, shoal and restricted polygons as the cell without them.
-  const auto plain =
-      nlohmann::json::parse(run_dqsd("inspect " + std::string(DQSD_MAPS) +
-                                     "/strait-crossing-s57.yaml --json")
-                                .out);
+  const auto plain = nlohmann::json::parse(
+      run_dqsd("inspect " + std::string(DQSD_MAPS) + "/strait-crossing-s57.yaml --json").out);
   EXPECT_EQ(j["polygons"], plain["polygons"]);
   EXPECT_TRUE(plain["routeing"].empty());
   const auto text = run_dqsd("inspect " + kTss);
@@ -89,10 +87,12 @@ TEST(CliRouteCheck, HandWrittenRoutesThatBreakEachRuleAndOneThatBreaksNone) {
       {"lawful", {{1.192, 103.80}, {1.192, 104.10}}, {}},
       // The same line sailed west: the wrong way in the eastbound lane, and the fairway's port
       // half (for a westbound ship the starboard half is the northern one).
-      {"westbound", {{1.192, 104.10}, {1.192, 103.80}},
+      {"westbound",
+       {{1.192, 104.10}, {1.192, 103.80}},
        {{"wrong_way_in_lane", 1}, {"port_side_of_fairway", 1}}},
       // East at 1.2005 N: along the separation zone, and north of the fairway's centreline.
-      {"zone", {{1.2005, 103.80}, {1.2005, 104.10}},
+      {"zone",
+       {{1.2005, 103.80}, {1.2005, 104.10}},
        {{"in_separation_zone", 1}, {"port_side_of_fairway", 1}}},
       // Across the fairway on course 045 (as far north as east): 45° to its axis.
       {"oblique", {{1.190, 103.93}, {1.210, 103.95}}, {{"crossing_angle", 1}}},
@@ -131,15 +131,13 @@ TEST(CliRouteCheck, HandWrittenRoutesThatBreakEachRuleAndOneThatBreaksNone) {
   const auto text =
       run_dqsd("inspect " + kTss + " --route " + (dir / "westbound.rtz").string(), false);
   EXPECT_NE(text.out.find("leg 0 (course "), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("wrong_way_in_lane in tss_lane 'TSSLPT:"), std::string::npos)
-      << text.out;
+  EXPECT_NE(text.out.find("wrong_way_in_lane in tss_lane 'TSSLPT:"), std::string::npos) << text.out;
 }
 
 TEST(CliRouteCheck, PlanReportsTheCheckOfTheRouteItWroteAndColregsAgrees) {
   const std::string out = (temp_dir("plan") / "run").string();
-  const auto p =
-      run_dqsd("plan " + kTss + " --iterations 3000 --no-smooth --no-track --json --out " + out,
-               false);
+  const auto p = run_dqsd(
+      "plan " + kTss + " --iterations 3000 --no-smooth --no-track --json --out " + out, false);
   ASSERT_EQ(p.code, 0) << p.out;
   const auto planned = nlohmann::json::parse(p.out);
   ASSERT_TRUE(planned.contains("route_check"));
@@ -172,8 +170,8 @@ TEST(CliRouteCheck, AnOrientationOutsideZeroTo360ExitsWith2NamingTheFileAndFeatu
                                   << "goal: {lat: 1.2, lon: 103.9, radius_m: 500}\n";
     const auto r = run_dqsd("inspect " + (dir / "s.yaml").string());
     EXPECT_EQ(r.code, 2) << r.out;
-    for (const char* s : {"tss.geojson", "features[0].properties.orientation_deg", "lane-a",
-                          "[0, 360)"}) {
+    for (const char* s :
+         {"tss.geojson", "features[0].properties.orientation_deg", "lane-a", "[0, 360)"}) {
       EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
     }
   }

@@ -175,8 +175,8 @@ TEST(RouteCheck, ALaneWithoutADirectionMayOnlyBeCrossed) {
 TEST(RouteCheck, SafetyContourAndSpecifiedAreas) {
   world::Map m;
   world::MapPolygon shoal{"bank", world::AreaKind::shoal, rect(-500, 500, 4000, 5000), {}};
-  world::MapPolygon anchorage{"anchorage", world::AreaKind::restricted,
-                              rect(-500, 500, 8000, 9000), {}};
+  world::MapPolygon anchorage{
+      "anchorage", world::AreaKind::restricted, rect(-500, 500, 8000, 9000), {}};
   m.polygons = {shoal, anchorage};
   m.routeing.push_back(
       area("precautionary", RouteingKind::precautionary_area, rect(-500, 500, 12000, 13000)));
@@ -209,8 +209,8 @@ TEST(RouteCheck, SafetyContourAndSpecifiedAreas) {
 TEST(RouteCheck, InsideIntervalsHonourHoles) {
   // A 10 m square with a 2 m hole in its middle; a segment along y = 5 from x = −1 to 11 (12 m)
   // is inside from x = 0 to 4 and from 6 to 10: t in [1/12, 5/12] and [7/12, 11/12].
-  const auto in = inside_intervals(rect(0, 10, 0, 10), {{{4, 4}, {4, 6}, {6, 6}, {6, 4}}},
-                                   {-1, 5}, {11, 5});
+  const auto in =
+      inside_intervals(rect(0, 10, 0, 10), {{{4, 4}, {4, 6}, {6, 6}, {6, 4}}}, {-1, 5}, {11, 5});
   ASSERT_EQ(in.size(), 2u);
   EXPECT_NEAR(in[0].first, 1.0 / 12.0, 1e-12);
   EXPECT_NEAR(in[0].second, 5.0 / 12.0, 1e-12);
@@ -230,7 +230,9 @@ TEST(RouteCheck, AnAreasLongAxisAndCentroid) {
   EXPECT_NEAR(std::abs(a.axis_W.y()), 1.0, 1e-9);
   // A 10 km x 1 km rectangle along 045 (corners by hand): its long axis is ±(√½, √½).
   const double s = std::sqrt(0.5);
-  const domain::Polygon diag{{0, 0}, {10000 * s, 10000 * s}, {10000 * s - 1000 * s, 10000 * s + 1000 * s},
+  const domain::Polygon diag{{0, 0},
+                             {10000 * s, 10000 * s},
+                             {10000 * s - 1000 * s, 10000 * s + 1000 * s},
                              {-1000 * s, 1000 * s}};
   const world::AreaAxis b = world::area_axis(area("d", RouteingKind::fairway, diag));
   EXPECT_NEAR(std::abs(b.axis_W.x()), s, 1e-9);

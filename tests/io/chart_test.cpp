@@ -500,15 +500,16 @@ TEST(Chart, S57RouteingObjectsAreReadWithTheirOrientationAndTraffic) {
   ASSERT_EQ(by_kind["tss_lane"].size(), 2u);
   ASSERT_EQ(by_kind["separation_zone"].size(), 1u);
   ASSERT_EQ(by_kind["fairway"].size(), 2u);
-  const auto* directed = by_kind["tss_lane"][0]->orientation_rad ? by_kind["tss_lane"][0]
-                                                                  : by_kind["tss_lane"][1];
-  const auto* undirected = directed == by_kind["tss_lane"][0] ? by_kind["tss_lane"][1]
-                                                              : by_kind["tss_lane"][0];
+  const auto* directed =
+      by_kind["tss_lane"][0]->orientation_rad ? by_kind["tss_lane"][0] : by_kind["tss_lane"][1];
+  const auto* undirected =
+      directed == by_kind["tss_lane"][0] ? by_kind["tss_lane"][1] : by_kind["tss_lane"][0];
   ASSERT_TRUE(directed->orientation_rad);
   EXPECT_NEAR(*directed->orientation_rad, 0.5 * dqsd::units::kPi, 1e-12);
   EXPECT_FALSE(undirected->orientation_rad);
   EXPECT_NEAR(std::abs(domain::signed_area(directed->outer)),
-              projected_area(rect(103.90, 1.18, 103.95, 1.19)), 1e-6 * projected_area(rect(103.90, 1.18, 103.95, 1.19)));
+              projected_area(rect(103.90, 1.18, 103.95, 1.19)),
+              1e-6 * projected_area(rect(103.90, 1.18, 103.95, 1.19)));
   // TRAFIC 4: two-way; TRAFIC 3 (one-way) along ORIENT 270.
   for (const auto* f : by_kind["fairway"]) {
     ASSERT_TRUE(f->orientation_rad);

@@ -426,9 +426,8 @@ TEST(GeoJson, RouteingKindsAreReadApartFromTheObstacles) {
   const std::string line =
       R"({"type": "LineString", "coordinates": [[103.80, 1.20], [103.85, 1.20]]})";
   const world::Map m = parse_geojson_map(
-      R"({"type": "FeatureCollection", "features": [)" +
-          feature("rock", R"("kind": "land")", box) + "," +
-          feature("lane", R"("kind": "tss_lane", "orientation_deg": 270)", box) + "," +
+      R"({"type": "FeatureCollection", "features": [)" + feature("rock", R"("kind": "land")", box) +
+          "," + feature("lane", R"("kind": "tss_lane", "orientation_deg": 270)", box) + "," +
           feature("zone", R"("kind": "separation_zone")", box) + "," +
           feature("fw", R"("kind": "fairway")", box) + "," +
           feature("fw1", R"("kind": "fairway", "orientation_deg": 0)", box) + "," +

@@ -54,8 +54,9 @@ struct RouteCheck {
   /// Per check name, the number of findings (every name present, in the order of check_names()).
   std::vector<std::pair<std::string, std::size_t>> counts;
   /// The floors (#29): length of legs inside lanes with a direction, and of it the part
-  /// along (within the along tolerance) or crossing (90° ± the crossing tolerance); inside separation
-  /// zones other than crossing; inside two-way fairways, and of it on the starboard half.
+  /// along (within the along tolerance) or crossing (90° ± the crossing tolerance); inside
+  /// separation zones other than crossing; inside two-way fairways, and of it on the starboard
+  /// half.
   double lane_length_m = 0.0, lane_lawful_length_m = 0.0;
   double separation_zone_length_m = 0.0;
   double fairway_length_m = 0.0, fairway_starboard_length_m = 0.0;
@@ -65,8 +66,8 @@ struct RouteCheck {
 const std::vector<std::string>& check_names();
 
 /// Checks the legs between consecutive waypoints (world frame) against the map: its land and
-/// shoals (the safety contour: S-57 depth areas shallower than the safety depth are shoal, io/chart),
-/// its restricted areas and its routeing objects. Fewer than two waypoints: no legs.
+/// shoals (the safety contour: S-57 depth areas shallower than the safety depth are shoal,
+/// io/chart), its restricted areas and its routeing objects. Fewer than two waypoints: no legs.
 RouteCheck check_route(const world::Map& map, const std::vector<Eigen::Vector2d>& waypoints_W,
                        const RouteCheckLimits& limits = {});
 

@@ -34,7 +34,7 @@ struct ChartSummary {
   std::size_t features_outside = 0;
   std::size_t polygons_before = 0, positions_before = 0;  ///< as read
   std::size_t polygons_after = 0, positions_after = 0;    ///< clipped and simplified
-  std::size_t polygons_dropped = 0;  ///< left invalid even after GEOS's MakeValid (not used)
+  std::size_t polygons_dropped = 0;   ///< left invalid even after GEOS's MakeValid (not used)
   std::size_t routeing_features = 0;  ///< ships' routeing objects read (world/routeing.hpp)
   double safety_depth_m = 0.0;
   double simplify_m = 0.0;

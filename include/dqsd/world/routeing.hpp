@@ -17,11 +17,11 @@
 namespace dqsd::world {
 
 enum class RouteingKind {
-  tss_lane,            ///< S-57 TSSLPT: a lane part of a scheme, one-way along ORIENT
-  tss_boundary,        ///< S-57 TSSBND: the scheme's outer limit (a line)
-  separation_zone,     ///< S-57 TSEZNE: between the lanes, keep out except to cross (rule 10(b)(ii))
-  tss_crossing,        ///< S-57 TSSCRS: where lanes cross
-  tss_roundabout,      ///< S-57 TSSRON
+  tss_lane,         ///< S-57 TSSLPT: a lane part of a scheme, one-way along ORIENT
+  tss_boundary,     ///< S-57 TSSBND: the scheme's outer limit (a line)
+  separation_zone,  ///< S-57 TSEZNE: between the lanes, keep out except to cross (rule 10(b)(ii))
+  tss_crossing,     ///< S-57 TSSCRS: where lanes cross
+  tss_roundabout,   ///< S-57 TSSRON
   precautionary_area,  ///< S-57 PRCARE: navigate with particular caution
   inshore_zone,        ///< S-57 ISTZNE: between the scheme and the coast (rule 10(d))
   fairway,             ///< S-57 FAIRWY: rule 9; two-way unless TRAFIC is 1, 2 or 3
