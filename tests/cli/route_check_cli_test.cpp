@@ -177,4 +177,38 @@ TEST(CliRouteCheck, AnOrientationOutsideZeroTo360ExitsWith2NamingTheFileAndFeatu
   }
 }
 
+TEST(CliRouteCheck, ALaneWithoutAnOrientationIsNamedInAWarningAndMayOnlyBeCrossed) {
+  // A GeoJSON dataset read through GDAL with a layers: mapping (GDAL names its layer "tss"): a
+  // rock, and a lane without the orientation field.
+  const fs::path dir = temp_dir("warning");
+  std::ofstream(dir / "tss.geojson")
+      << R"({"type": "FeatureCollection", "name": "tss", "features": [
+  {"type": "Feature", "properties": {"type": "rock"}, "geometry": {"type": "Polygon", "coordinates":
+    [[[103.95, 1.25], [103.96, 1.25], [103.96, 1.26], [103.95, 1.26], [103.95, 1.25]]]}},
+  {"type": "Feature", "properties": {"type": "lane"}, "geometry": {"type": "Polygon", "coordinates":
+    [[[103.83, 1.18], [103.88, 1.18], [103.88, 1.19], [103.83, 1.19], [103.83, 1.18]]]}}]})";
+  std::ofstream(dir / "s.yaml")
+      << "name: t\nmap: tss.geojson\n"
+      << "layers: [{layer: tss, kind: land, where: \"type = 'rock'\"}, "
+         "{layer: tss, kind: tss_lane, where: \"type = 'lane'\"}]\n"
+      << "own_ship: {preset: esso-osaka, start: {lat: 1.2, lon: 103.8, heading_deg: 90, "
+         "speed_kn: 12}}\n"
+      << "goal: {lat: 1.2, lon: 103.9, radius_m: 500}\n";
+  const auto r = run_dqsd("inspect " + (dir / "s.yaml").string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* s : {"warning: ", "tss.geojson", "has no ORIENT", "may only be crossed"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  // Along it (east at 1.185 N): a crossing-angle finding; across it (north): none.
+  const std::string along = write_rtz(dir, "along", {{1.185, 103.80}, {1.185, 103.90}});
+  const std::string across = write_rtz(dir, "across", {{1.17, 103.85}, {1.20, 103.85}});
+  const auto a = nlohmann::json::parse(
+      run_dqsd("inspect " + (dir / "s.yaml").string() + " --route " + along + " --json", false)
+          .out);
+  EXPECT_EQ(counts_of(a["route_check"])["crossing_angle"], 1);
+  const auto c = nlohmann::json::parse(
+      run_dqsd("inspect " + (dir / "s.yaml").string() + " --route " + across + " --json", false)
+          .out);
+  EXPECT_EQ(c["route_check"]["failed_legs"], 0);
+}
+
 }  // namespace
