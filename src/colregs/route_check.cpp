@@ -91,9 +91,10 @@ class Checker {
         return;
       case RouteingKind::precautionary_area:
       case RouteingKind::inshore_zone:
-        // MSC.232(82) 11.3.5 with its Appendix 4: precautionary areas and inshore traffic zones
-        // are specified areas (rule 10(d): inshore zones are not normally used by through
-        // traffic).
+        // MSC.232(82) 11.3.5 and its Appendix 4 list inshore traffic zones among the areas for
+        // which special conditions exist (rule 10(d): not normally used by through traffic).
+        // Precautionary areas are reported the same way, a project choice: IMO's General
+        // Provisions on Ships' Routeing ask ships to navigate in them with particular caution.
         add("specified_area_entered", len, std::nullopt);
         return;
       default:
