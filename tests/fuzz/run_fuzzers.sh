@@ -14,7 +14,7 @@ work="$(mktemp -d)"
 mkdir -p "$work/scenario" "$work/ship" "$work/geojson" "$work/ais"
 cp maps/*.yaml tests/data/closed-bay.yaml "$work/scenario/"
 cp tests/data/s175_clarke.yaml tests/data/explicit_ship.yaml "$work/ship/"
-cp maps/strait.geojson maps/archipelago.geojson tests/data/closed-bay.geojson tests/data/fuzz/*.json "$work/geojson/"
+cp maps/strait.geojson maps/archipelago.geojson maps/charts/gibraltar/tss.geojson tests/data/closed-bay.geojson tests/data/fuzz/*.json "$work/geojson/"
 cp maps/ais/*.nmea "$work/ais/"
 export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 for t in scenario ship geojson ais; do
