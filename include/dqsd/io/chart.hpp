@@ -10,10 +10,15 @@
 //   OBSTRN, WRECKS, UWTROC with VALSOU < safety depth (or no VALSOU)   shoal; points are
 //                                           buffered to a disk of point_buffer_m
 //   RESARE, MIPARE                          restricted
+// Ships' routeing objects (not obstacles; world/routeing.hpp), with ORIENT and TRAFIC:
+//   TSSLPT tss_lane, TSSBND tss_boundary, TSEZNE separation_zone, TSSCRS tss_crossing,
+//   TSSRON tss_roundabout, PRCARE precautionary_area, ISTZNE inshore_zone, FAIRWY fairway,
+//   DWRTPT deep_water_route, RECTRC recommended_track, TWRTPT two_way_route
 // Everything else (DEPCNT, COALNE, soundings, aids to navigation, …) is not geometry here.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dqsd/world/geo.hpp"
@@ -24,9 +29,23 @@ namespace dqsd::io {
 /// A non-S-57 layer that holds areas of one kind; `where` is an OGR attribute filter (SQL WHERE
 /// syntax), empty for every feature of the layer.
 struct ChartLayer {
+  ChartLayer() = default;
+  ChartLayer(std::string layer_name, world::AreaKind area_kind, std::string filter = {})
+      : layer(std::move(layer_name)), kind(area_kind), where(std::move(filter)) {}
+  ChartLayer(std::string layer_name, world::RouteingKind routeing_kind, std::string filter = {},
+             std::string orientation = "ORIENT")
+      : layer(std::move(layer_name)),
+        where(std::move(filter)),
+        routeing(routeing_kind),
+        orientation_field(std::move(orientation)) {}
+
   std::string layer;
   world::AreaKind kind = world::AreaKind::land;
   std::string where;
+  /// Set: the layer holds routeing objects of this kind instead of areas of `kind`.
+  std::optional<world::RouteingKind> routeing;
+  /// The field with a routeing object's orientation (degrees true, as S-57 ORIENT).
+  std::string orientation_field = "ORIENT";
 };
 
 struct ChartOptions {
