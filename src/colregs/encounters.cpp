@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dqsd/colregs/restricted_visibility.hpp"
+
 namespace dqsd::colregs {
 
 Cpa closest_approach(const Eigen::Vector2d& p_own, const Eigen::Vector2d& v_own,
@@ -131,8 +133,10 @@ world::Encounter classify(const world::ColregsOptions& o, const world::TargetShi
 
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track) {
   std::vector<world::Encounter> out;
-  for (std::size_t i = 0; i < sc.targets.size(); ++i)
+  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     out.push_back(classify(sc.colregs, sc.targets[i], i, track));
+    apply_restricted_visibility(sc, sc.colregs, &out.back());
+  }
   return out;
 }
 

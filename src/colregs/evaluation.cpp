@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dqsd/colregs/decision_points.hpp"
+#include "dqsd/colregs/restricted_visibility.hpp"
 
 namespace dqsd::colregs {
 namespace {
@@ -35,6 +36,8 @@ std::vector<int> rules_of(Situation s) {
       return {8, 13, 16};
     case Situation::overtaken:
       return {13, 17};
+    case Situation::restricted_visibility:
+      return {8, 19};
     case Situation::none:
       break;
   }
@@ -80,6 +83,7 @@ struct Window {
 struct Hold {
   double t_start_s = 0.0;
   double dev_rad = 0.0;
+  std::size_t k_end = 0;  // its last state
 };
 constexpr double kSteadyBand_rad = units::deg(2.0);
 constexpr double kSteadyHold_s = 60.0;
@@ -89,7 +93,7 @@ std::vector<Hold> holds(const Track& route, std::size_t from, std::size_t to, do
   std::size_t s0 = from;
   const auto close = [&](std::size_t end) {
     if (route[end].t_s - route[s0].t_s >= kSteadyHold_s)
-      out.push_back({route[s0].t_s, wrap(route[s0].psi_rad - ref_rad)});
+      out.push_back({route[s0].t_s, wrap(route[s0].psi_rad - ref_rad), end});
   };
   for (std::size_t k = from + 1; k <= to; ++k) {
     if (std::abs(wrap(route[k].psi_rad - route[s0].psi_rad)) > kSteadyBand_rad) {
@@ -154,50 +158,26 @@ void check_crossed_ahead(const world::ColregsOptions& o, const world::TargetShip
   }
 }
 
-void check_give_way(const world::ColregsOptions& o, const world::TargetShip& target,
-                    const world::Encounter& e, const Track& route, Window w,
-                    TargetEvaluation* out) {
-  const bool crossing = e.situation == Situation::crossing_give_way;
-  const bool head_on = e.situation == Situation::head_on;
+/// Rules 8(d), 16: a pass at the safe passing distance or more.
+void check_well_clear(const world::ColregsOptions& o, TargetEvaluation* out) {
   if (out->dcpa_m < o.safe_passing_m) {
     out->reasons.push_back(
         {"not_well_clear", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
                                " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) +
                                " nm"});
   }
-  // Overtaking (rule 13): either side, but an apparent action (8(b)), well clear, not across her
-  // bow; the port-turn and resume checks are for head-on and crossing.
-  const bool overtaking = !crossing && !head_on;
-  // Until the target is past and clear (rule 8(d)), no turn to port of the reference course and no
-  // turning back from the alteration, except, crossing, toward the stern of a target that has
-  // crossed ahead (may_resume).
-  const std::size_t k_clear = clear_index(o, target, route, w.from);
-  // A resume comes back from a starboard alteration to within resume_tolerance of the reference
-  // course, or beyond it to port: a turn back to the original course. An autopilot's overshoot
-  // that settles on the ordered course (a laden tanker's 30° alteration peaks at up to 60° while it
-  // converges on the new leg) is not one.
-  double most_port = 0.0, most_starboard = 0.0;
-  std::size_t k_port = w.from;
-  std::optional<std::size_t> k_resume, k_action;
-  for (std::size_t k = w.from; !overtaking && k < k_clear; ++k) {
-    const motion::ShipState& s = route[k];
-    const double dev = wrap(s.psi_rad - e.reference_course_rad);
-    const bool allowed = may_resume(o, e, s, target.at(s.t_s));
-    if (!allowed && -dev > most_port) {
-      most_port = -dev;
-      k_port = k;
-    }
-    most_starboard = std::max(most_starboard, dev);
-    // Coming back from a starboard alteration (not from a course the passage plan was on).
-    if (!allowed && !k_resume && most_starboard > o.port_turn_tolerance_rad &&
-        most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad)
-      k_resume = k;
-  }
+}
+
+/// Rule 8(a), (b) for a ship that must act: an apparent action (a course change of the apparent
+/// angle or a speed change of the apparent fraction, an increase as well as a loss: "any
+/// alteration of course and/or speed"), in time, and not a succession of small ones.
+void check_action(const world::ColregsOptions& o, const world::TargetShip& target,
+                  const world::Encounter& e, const Track& route, Window w, TargetEvaluation* out) {
+  std::optional<std::size_t> k_action;
   for (std::size_t k = w.from; k <= w.to; ++k) {
     const motion::ShipState& s = route[k];
     const double dev = wrap(s.psi_rad - e.reference_course_rad);
     const double speed = velocity_W(s).norm();
-    // Rule 8(b): "any alteration of course and/or speed": an increase counts as well as a loss.
     const bool apparent =
         std::abs(dev) >= o.apparent_course_change_rad ||
         (e.reference_speed_mps > 0.0 &&
@@ -206,22 +186,6 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
       k_action = k;
       break;
     }
-  }
-  if (most_port > o.port_turn_tolerance_rad) {
-    out->reasons.push_back(
-        {"turned_to_port", num(units::to_deg(most_port), 1) +
-                               "° to port of the course at activation " +
-                               at_time(route[k_port].t_s, range_to(target, route[k_port])) +
-                               ", before the target was past and clear"});
-  }
-  if (k_resume) {
-    const motion::ShipState& s = route[*k_resume];
-    out->reasons.push_back({"resumed_before_clear",
-                            "came back from the alteration of " +
-                                num(units::to_deg(most_starboard), 0) + "° to " +
-                                num(units::to_deg(wrap(s.psi_rad - e.reference_course_rad)), 0) +
-                                "° off the original course " + at_time(s.t_s, range_to(target, s)) +
-                                ", before the target was past and clear (rule 8(d))"});
   }
   if (!k_action) {
     out->reasons.push_back(
@@ -243,6 +207,59 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
           o, holds(route, w.from, std::min(w.to, route.size() - 1), e.reference_course_rad))) {
     out->reasons.push_back({"small_alterations", *small + " (rule 8(b))"});
   }
+}
+
+void check_give_way(const world::ColregsOptions& o, const world::TargetShip& target,
+                    const world::Encounter& e, const Track& route, Window w,
+                    TargetEvaluation* out) {
+  const bool crossing = e.situation == Situation::crossing_give_way;
+  const bool head_on = e.situation == Situation::head_on;
+  check_well_clear(o, out);
+  // Overtaking (rule 13): either side, but an apparent action (8(b)), well clear, not across her
+  // bow; the port-turn and resume checks are for head-on and crossing.
+  const bool overtaking = !crossing && !head_on;
+  // Until the target is past and clear (rule 8(d)), no turn to port of the reference course and no
+  // turning back from the alteration, except, crossing, toward the stern of a target that has
+  // crossed ahead (may_resume).
+  const std::size_t k_clear = clear_index(o, target, route, w.from);
+  // A resume comes back from a starboard alteration to within resume_tolerance of the reference
+  // course, or beyond it to port: a turn back to the original course. An autopilot's overshoot
+  // that settles on the ordered course (a laden tanker's 30° alteration peaks at up to 60° while it
+  // converges on the new leg) is not one.
+  double most_port = 0.0, most_starboard = 0.0;
+  std::size_t k_port = w.from;
+  std::optional<std::size_t> k_resume;
+  for (std::size_t k = w.from; !overtaking && k < k_clear; ++k) {
+    const motion::ShipState& s = route[k];
+    const double dev = wrap(s.psi_rad - e.reference_course_rad);
+    const bool allowed = may_resume(o, e, s, target.at(s.t_s));
+    if (!allowed && -dev > most_port) {
+      most_port = -dev;
+      k_port = k;
+    }
+    most_starboard = std::max(most_starboard, dev);
+    // Coming back from a starboard alteration (not from a course the passage plan was on).
+    if (!allowed && !k_resume && most_starboard > o.port_turn_tolerance_rad &&
+        most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad)
+      k_resume = k;
+  }
+  if (most_port > o.port_turn_tolerance_rad) {
+    out->reasons.push_back(
+        {"turned_to_port", num(units::to_deg(most_port), 1) +
+                               "° to port of the course at activation " +
+                               at_time(route[k_port].t_s, range_to(target, route[k_port])) +
+                               ", before the target was past and clear"});
+  }
+  if (k_resume) {
+    const motion::ShipState& s = route[*k_resume];
+    out->reasons.push_back({"resumed_before_clear",
+                            "came back from the alteration of " +
+                                num(units::to_deg(most_starboard), 0) + "° to " +
+                                num(units::to_deg(wrap(s.psi_rad - e.reference_course_rad)), 0) +
+                                "° off the original course " + at_time(s.t_s, range_to(target, s)) +
+                                ", before the target was past and clear (rule 8(d))"});
+  }
+  check_action(o, target, e, route, w, out);
   if (head_on) {
     const motion::ShipState& s = route[w.to];
     if (relative_bearing(position(s), s.psi_rad, target.at(s.t_s).p_W) > 0.0) {
@@ -253,6 +270,77 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
   if (crossing || overtaking) check_crossed_ahead(o, target, route, w.from, out);
 }
 
+/// Rule 19(d) for a target of the own ship in restricted visibility (not in sight of one another):
+/// avoiding action in ample time (8(a), (b): apparent, early, not a succession of small ones),
+/// passing at a safe distance (8(d)), and, if the action is an alteration of course, (i) none to
+/// port for a ship forward of the beam other than one being overtaken and (ii) none toward a ship
+/// abeam or abaft the beam, until she is past and clear; the alteration held until then (8(d)).
+/// An alteration is a change between courses held steady (holds(), so that an autopilot's
+/// overshoot is not one), from the reference course on, judged by the target's bearing when the
+/// course before it was left, as a watch officer judges the order. The way back to the original
+/// course is an alteration too: turning back to port with the ship on the port bow is (i).
+void check_restricted_visibility(const world::ColregsOptions& o, const world::TargetShip& target,
+                                 const world::Encounter& e, const Track& route, Window w,
+                                 TargetEvaluation* out) {
+  check_well_clear(o, out);
+  const std::size_t k_clear = clear_index(o, target, route, w.from);
+  std::optional<std::size_t> k_port, k_toward, k_resume;
+  std::vector<Hold> courses = {{route[w.from].t_s, 0.0, w.from}};
+  for (const Hold& h : holds(route, w.from, route.size() - 1, e.reference_course_rad))
+    courses.push_back(h);
+  for (std::size_t i = 1; i < courses.size(); ++i) {
+    const Hold& before = courses[i - 1];
+    const double change = wrap(courses[i].dev_rad - before.dev_rad);  // + starboard
+    if (before.k_end >= k_clear || std::abs(change) <= o.port_turn_tolerance_rad) continue;
+    const motion::ShipState& at = route[before.k_end];
+    const double beta = relative_bearing(position(at), at.psi_rad, target.at(at.t_s).p_W);
+    const bool forward = std::abs(beta) < 0.5 * units::kPi;
+    if (change < 0.0 && forward && !e.own_overtaking && !k_port) k_port = before.k_end;
+    if (!forward && (beta > 0.0) == (change > 0.0) && !k_toward) k_toward = before.k_end;
+  }
+  // Coming back from the alteration (either side) to within resume_tolerance of the reference
+  // course, or beyond it, before the target is past and clear.
+  int side = 0;
+  double most = 0.0;
+  for (std::size_t k = w.from; k < k_clear && !k_resume; ++k) {
+    const double dev = wrap(route[k].psi_rad - e.reference_course_rad);
+    if (side == 0 && std::abs(dev) > o.port_turn_tolerance_rad) side = dev > 0.0 ? 1 : -1;
+    if (side == 0) continue;
+    const double along = side * dev;  // + on the side of the alteration
+    most = std::max(most, along);
+    if (most - along > o.resume_tolerance_rad && along < o.resume_tolerance_rad) k_resume = k;
+  }
+  const auto bearing_at = [&](std::size_t k) {
+    const motion::ShipState& s = route[k];
+    return num(units::to_deg(relative_bearing(position(s), s.psi_rad, target.at(s.t_s).p_W)), 0);
+  };
+  if (k_port) {
+    out->reasons.push_back(
+        {"turned_to_port", "an alteration to port " +
+                               at_time(route[*k_port].t_s, range_to(target, route[*k_port])) +
+                               ", the target " + bearing_at(*k_port) +
+                               "° from the bow, forward of the beam "
+                               "(rule 19(d)(i))"});
+  }
+  if (k_toward) {
+    out->reasons.push_back(
+        {"turned_toward", "an alteration toward the target " +
+                              at_time(route[*k_toward].t_s, range_to(target, route[*k_toward])) +
+                              ", the target " + bearing_at(*k_toward) +
+                              "° from the bow, abeam or abaft it "
+                              "(rule 19(d)(ii))"});
+  }
+  if (k_resume) {
+    const motion::ShipState& s = route[*k_resume];
+    out->reasons.push_back({"resumed_before_clear",
+                            "came back from the alteration to " +
+                                num(units::to_deg(wrap(s.psi_rad - e.reference_course_rad)), 0) +
+                                "° off the original course " + at_time(s.t_s, range_to(target, s)) +
+                                ", before the target was past and clear (rule 8(d))"});
+  }
+  check_action(o, target, e, route, w, out);
+}
+
 /// The first open give-way encounter (other than `self`) at time t, if any: from the first state
 /// within the observation range at which it was a risk (as the rule costs see it) to its CPA.
 const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all,
@@ -260,7 +348,8 @@ const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all,
                                       double t_s) {
   for (std::size_t j = 0; j < all.size(); ++j) {
     const TargetEvaluation& g = all[j];
-    if (j == self || world::role_of(g.encounter.situation) != world::OwnRole::give_way) continue;
+    const world::OwnRole role = world::role_of(g.encounter.situation);
+    if (j == self || (role != world::OwnRole::give_way && role != world::OwnRole::avoid)) continue;
     if (t_s >= std::min(from_s[j], g.encounter.t_activation_s) && t_s <= g.tcpa_s) return &g;
   }
   return nullptr;
@@ -384,6 +473,7 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
     TargetEvaluation te;
     te.target = target.id;
     te.encounter = classify(o, target, i, route);
+    apply_restricted_visibility(sc, o, &te.encounter);
     const std::size_t k_a =
         te.encounter.in_range ? index_at(route, te.encounter.t_activation_s) : 0;
     const std::size_t k_cpa = cpa_index(target, route, k_a);
@@ -436,6 +526,8 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
       const world::OwnRole role = world::role_of(te.encounter.situation);
       if (role == world::OwnRole::give_way && pass == 0)
         check_give_way(o, sc.targets[i], judged[i], route, windows[i], &te);
+      if (role == world::OwnRole::avoid && pass == 0)
+        check_restricted_visibility(o, sc.targets[i], judged[i], route, windows[i], &te);
       if (role == world::OwnRole::stand_on && pass == 1) {
         check_stand_on(o, sc.targets[i], judged[i], route, windows[i], ev.targets, obligations_from,
                        i, &te);

@@ -57,6 +57,17 @@ struct TargetNow {
   double bearing_rad = 0.0;  ///< from the reference course, + starboard (the evaluation's 17(c))
 };
 
+/// How far the own ship's course and speed are from an apparent change (rule 8(b)): 1 unchanged,
+/// 0 at the apparent course change or speed change.
+double not_apparent(const OwnMotion& own, const world::Encounter& e,
+                    const world::ColregsOptions& o) {
+  const double dev = std::abs(wrap(own.psi_rad - e.reference_course_rad));
+  const double change =
+      e.reference_speed_mps > 0.0 ? std::abs(1.0 - own.speed_mps / e.reference_speed_mps) : 0.0;
+  return 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad,
+                                      change / o.apparent_speed_change));
+}
+
 /// The give-way terms of one target: collision risk (rules 8, 16), the turn to port (14, 15),
 /// an alteration that is not apparent (8(b)), crossing ahead (15) and the passing side (14).
 void add_give_way(const OwnMotion& own, const TargetNow& t, const world::ColregsOptions& o,
@@ -75,13 +86,8 @@ void add_give_way(const OwnMotion& own, const TargetNow& t, const world::Colregs
       (e.situation == Situation::crossing_give_way && beta > 0.0)) {
     c.port_turn += ramp(port, o.port_turn_tolerance_rad, kPortSpan_rad);
   }
-  {  // while the encounter is open, as the evaluation judges (overtaking included, rule 8(b))
-    const double dev = std::abs(wrap(own.psi_rad - e.reference_course_rad));
-    const double change =
-        e.reference_speed_mps > 0.0 ? std::abs(1.0 - own.speed_mps / e.reference_speed_mps) : 0.0;
-    c.not_apparent += 1.0 - std::min(1.0, std::max(dev / o.apparent_course_change_rad,
-                                                   change / o.apparent_speed_change));
-  }
+  // while the encounter is open, as the evaluation judges (overtaking included, rule 8(b))
+  c.not_apparent += not_apparent(own, e, o);
   if (e.situation == Situation::crossing_give_way) {
     const auto bcr = bow_crossing_range(p - tp.p_W, v - t.v_W, tp.psi_rad);
     if (bcr && *bcr > 0.0) c.crossing_ahead += std::max(0.0, 1.0 - *bcr / o.bow_crossing_range_m);
@@ -93,6 +99,26 @@ void add_give_way(const OwnMotion& own, const TargetNow& t, const world::Colregs
         std::cos(own.psi_rad) * r_cpa.y() - std::sin(own.psi_rad) * r_cpa.x();  // + starboard
     if (side > 0.0 && cpa.dcpa_m < 2.0 * o.risk_dcpa_m) c.passing_side += 1.0;
   }
+}
+
+/// The terms of one target met in restricted visibility (rule 19(d)): collision risk and an
+/// alteration that is not apparent as for a give-way ship (8(a), (b), (d)); an alteration to port
+/// while the target is forward of the beam, unless the own ship overtakes it (19(d)(i)); an
+/// alteration toward it while it is abeam or abaft the beam (19(d)(ii)). Both are priced with the
+/// port-turn weight, from the same tolerance as the evaluation.
+void add_restricted_visibility(const OwnMotion& own, const TargetNow& t,
+                               const world::ColregsOptions& o, RuleCost& c) {
+  const world::Encounter& e = *t.e;
+  c.collision_risk += risk_of(t.cpa.dcpa_m, o);
+  const double dev = wrap(own.psi_rad - e.reference_course_rad);  // + starboard
+  const double beta = relative_bearing(own.p_W, own.psi_rad, t.pose.p_W);
+  if (std::abs(beta) < 0.5 * units::kPi) {
+    if (!e.own_overtaking) c.port_turn += ramp(-dev, o.port_turn_tolerance_rad, kPortSpan_rad);
+  } else {
+    const double toward = beta > 0.0 ? dev : -dev;
+    c.port_turn += ramp(toward, o.port_turn_tolerance_rad, kPortSpan_rad);
+  }
+  c.not_apparent += not_apparent(own, e, o);
 }
 
 /// The stand-on terms of one target (rule 17): keep course and speed while it may give way; past
@@ -154,7 +180,10 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
       continue;
     }
     giving_way = true;  // open until its CPA, as the evaluation excuses stand-on changes
-    add_give_way(own, t, o, c);
+    if (e.situation == world::Situation::restricted_visibility)
+      add_restricted_visibility(own, t, o, c);
+    else
+      add_give_way(own, t, o, c);
   }
   for (const TargetNow& t : stand_on) add_stand_on(own, t, giving_way, o, c);
   c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent +

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "dqsd/colregs/decision_points.hpp"
+#include "dqsd/colregs/encounters.hpp"
 #include "dqsd/units.hpp"
 #include "route_repair.hpp"
 
@@ -19,7 +20,8 @@ constexpr double kMaxHoldNm = 8.0;
 /// vessel at the activation (rules 8, 14-16: early and substantial, to starboard; either side when
 /// overtaking, rule 13); a stand-on vessel that the other ship is not keeping clear of at the
 /// rule 17(a)(ii) point (nine tenths of its range, so that the turn begins inside it), to
-/// starboard for a crossing target on the port side (rule 17(c)), either side when overtaken.
+/// starboard for a crossing target on the port side (rule 17(c)), either side when overtaken; in
+/// restricted visibility as a give-way vessel, to the side rule 19(d) leaves open.
 struct AlterationPoint {
   std::size_t k = 0;          // index into the nominal track
   double course_rad = 0.0;    // the course the alteration departs from
@@ -36,8 +38,19 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
   AlterationPoint a;
   a.course_rad = e.reference_course_rad;
   a.sides = either ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0};
-  if (role == world::OwnRole::give_way) {
+  if (role == world::OwnRole::give_way || role == world::OwnRole::avoid) {
     while (a.k + 1 < nominal.size() && nominal[a.k].t_s < e.t_activation_s) ++a.k;
+    if (role == world::OwnRole::avoid && e.target < sc.targets.size()) {
+      // Rule 19(d): to starboard for a ship forward of the beam (either side when overtaking
+      // her), away from a ship abeam or abaft the beam.
+      const motion::ShipState& s = nominal[a.k];
+      const double beta = colregs::relative_bearing({s.x_W_m, s.y_W_m}, s.psi_rad,
+                                                    sc.targets[e.target].at(s.t_s).p_W);
+      if (std::abs(beta) >= 0.5 * units::kPi)
+        a.sides = {beta > 0.0 ? -1.0 : 1.0};
+      else if (e.own_overtaking)
+        a.sides = {1.0, -1.0};
+    }
     return a;
   }
   const world::TargetShip& t = sc.targets[e.target];
@@ -55,13 +68,32 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
   return std::nullopt;
 }
 
+/// Whether the own ship at `s` (heading back) may resume toward every target whose encounter is
+/// open there (a give-way or rule 19 role, within the activation range): with two ships to keep
+/// clear of, the way back must not turn toward, or to port for, the one not yet past (rules 8(d),
+/// 19(d)).
+bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState& s) {
+  const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
+  for (const world::Encounter& o : sc.encounters) {
+    const world::OwnRole role = world::role_of(o.situation);
+    if ((role != world::OwnRole::give_way && role != world::OwnRole::avoid) ||
+        o.target >= sc.targets.size())
+      continue;
+    const world::TargetPose tp = sc.targets[o.target].at(s.t_s);
+    if ((tp.p_W - p).norm() > sc.colregs.activation_range_m) continue;
+    if (!colregs::may_resume(sc.colregs, o, s, tp)) return false;
+  }
+  return true;
+}
+
 /// How far the own ship sails on `course` from `turn` (at time t_turn_s, service speed) before she
 /// may turn back toward `back_to` (colregs::may_resume: past and clear, or a crossing's stern),
-/// in steps of a tenth of a mile up to max_m; none if not within it.
+/// in steps of a tenth of a mile up to max_m; none if not within it. With all_open, also past
+/// every other open encounter (clear_of_open_encounters).
 std::optional<double> hold_until_clear(const world::Scenario& sc, const world::Encounter& e,
                                        const Eigen::Vector2d& turn, double t_turn_s,
                                        double course_rad, const Eigen::Vector2d& back_to,
-                                       double max_m) {
+                                       double max_m, bool all_open) {
   const world::TargetShip& t = sc.targets[e.target];
   const Eigen::Vector2d dir(std::cos(course_rad), std::sin(course_rad));
   const double step = 0.1 * units::kNauticalMile_m, v = sc.own.speed_mps;
@@ -75,7 +107,8 @@ std::optional<double> hold_until_clear(const world::Scenario& sc, const world::E
     s.y_W_m = p.y();
     s.psi_rad = std::atan2(to.y(), to.x());
     s.u_mps = v;
-    if (colregs::may_resume(sc.colregs, e, s, t.at(s.t_s))) return d;
+    if (!colregs::may_resume(sc.colregs, e, s, t.at(s.t_s))) continue;
+    if (!all_open || clear_of_open_encounters(sc, s)) return d;
   }
   return std::nullopt;
 }
@@ -98,13 +131,17 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
       for (double deg : {30.0, 45.0, 60.0, 90.0}) {
         const double course = a->course_rad + side * units::deg(deg);
         // Held 1, 2 or 3 nm, and held until the target is past and clear (rule 8(d)) when that
-        // is farther: the return to the passage plan is then one turn.
+        // is farther, and until every open encounter's target is: the return to the passage
+        // plan is then one turn.
         std::vector<double> holds_m = {1.0 * units::kNauticalMile_m, 2.0 * units::kNauticalMile_m,
                                        3.0 * units::kNauticalMile_m};
-        if (const auto clear = hold_until_clear(sc, e, turn, nominal[a->k].t_s, course, wp[leg + 1],
-                                                kMaxHoldNm * units::kNauticalMile_m);
-            clear && *clear > holds_m.back())
-          holds_m.push_back(*clear);
+        for (bool all_open : {false, true}) {
+          if (const auto clear =
+                  hold_until_clear(sc, e, turn, nominal[a->k].t_s, course, wp[leg + 1],
+                                   kMaxHoldNm * units::kNauticalMile_m, all_open);
+              clear && *clear > holds_m.back())
+            holds_m.push_back(*clear);
+        }
         for (double hold_m : holds_m) {
           std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);
           if ((turn - w.back()).norm() > length) w.push_back(turn);

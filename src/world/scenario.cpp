@@ -23,6 +23,8 @@ const char* to_string(Situation s) {
       return "overtaking";
     case Situation::overtaken:
       return "overtaken";
+    case Situation::restricted_visibility:
+      return "restricted_visibility";
     case Situation::none:
       break;
   }
@@ -30,7 +32,17 @@ const char* to_string(Situation s) {
 }
 
 const char* to_string(OwnRole r) {
-  return r == OwnRole::give_way ? "give_way" : r == OwnRole::stand_on ? "stand_on" : "none";
+  switch (r) {
+    case OwnRole::give_way:
+      return "give_way";
+    case OwnRole::stand_on:
+      return "stand_on";
+    case OwnRole::avoid:
+      return "avoid";
+    case OwnRole::none:
+      break;
+  }
+  return "none";
 }
 
 OwnRole role_of(Situation s) {
@@ -42,6 +54,8 @@ OwnRole role_of(Situation s) {
     case Situation::crossing_stand_on:
     case Situation::overtaken:
       return OwnRole::stand_on;
+    case Situation::restricted_visibility:
+      return OwnRole::avoid;
     case Situation::none:
       break;
   }

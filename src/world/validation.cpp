@@ -127,6 +127,7 @@ const std::vector<NumberOption<ColregsOptions>>& colregs_number_options() {
       DQSD_RANGE("stand_on_course_tolerance_deg", 0.0, 90.0, kDeg, stand_on_course_tolerance_rad),
       DQSD_RANGE("stand_on_speed_tolerance", 0.0, 1.0, 1.0, stand_on_speed_tolerance),
       DQSD_RANGE("stand_on_action_range_nm", 0.0, 100.0, kNm, stand_on_action_range_m),
+      DQSD_RANGE("restricted_visibility_below", 0.0, 1.0, 1.0, restricted_visibility_below),
       DQSD_RANGE("failed_check_min", 0.0, 1e6, kMin, failed_check_s),
       DQSD_RANGE("w_collision_risk", 0.0, 1e9, 1.0, w_collision_risk),
       DQSD_RANGE("w_not_apparent", 0.0, 1e9, 1.0, w_not_apparent),

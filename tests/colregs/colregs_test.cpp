@@ -6,6 +6,7 @@
 
 #include "dqsd/colregs/encounters.hpp"
 #include "dqsd/colregs/evaluation.hpp"
+#include "dqsd/colregs/restricted_visibility.hpp"
 #include "dqsd/colregs/rule_costs.hpp"
 
 namespace dqsd::colregs {
@@ -288,6 +289,52 @@ TEST(Colregs, NominalTrackSailsTheWaypointsAtTheSpeed) {
     EXPECT_NEAR(std::hypot(t[i].x_W_m - t[i - 1].x_W_m, t[i].y_W_m - t[i - 1].y_W_m), 100.0,
                 1e-6 + 100.0 * (t[i].psi_rad != t[i - 1].psi_rad));
   }
+}
+
+// Rule 19: an encounter classified where the own ship is in a fog zone (visibility below 0.5) is a
+// restricted-visibility one (no stand-on or give-way ship), remembering an overtaking geometry; the
+// same encounters classified outside the zone, or in clear weather, are left as they are.
+TEST(Colregs, InAFogZoneEncountersAreRestrictedVisibility) {
+  const Track straight = sail({});
+  world::Scenario sc =
+      with({target(12, 0, 180), target(6, -6, 90), target(1.8, 0, 0, 0.7 * V), target(12, 3, 180)});
+  // A fog bank over the first 8 nm of the track (x north, y east), 2 nm either side.
+  world::ConditionZone fog;
+  fog.name = "fog";
+  fog.polygon_W = {Eigen::Vector2d(-NM, -2 * NM), Eigen::Vector2d(8 * NM, -2 * NM),
+                   Eigen::Vector2d(8 * NM, 2 * NM), Eigen::Vector2d(-NM, 2 * NM)};
+  fog.values.visibility = 0.1;
+  sc.conditions.zones = {fog};
+  const auto all = classify_all(sc, straight);
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[0].situation, Situation::restricted_visibility);  // was head-on
+  EXPECT_EQ(all[1].situation, Situation::restricted_visibility);  // was crossing, stand-on
+  EXPECT_EQ(all[2].situation, Situation::restricted_visibility);  // was overtaking
+  EXPECT_FALSE(all[0].own_overtaking);
+  EXPECT_TRUE(all[2].own_overtaking);
+  EXPECT_EQ(all[3].situation, Situation::none);  // no risk stays none
+  EXPECT_EQ(world::role_of(all[0].situation), world::OwnRole::avoid);
+  // The zone's visibility at the threshold: not restricted (below, strictly).
+  sc.conditions.zones[0].values.visibility = 0.5;
+  EXPECT_EQ(classify_all(sc, straight)[0].situation, Situation::head_on);
+  // Clear weather.
+  sc.conditions.zones.clear();
+  EXPECT_EQ(classify_all(sc, straight)[1].situation, Situation::crossing_stand_on);
+}
+
+// Rule 19(d)(i) in the rule costs: with a ship fine on the bow in fog, heading 20° to port of the
+// reference course costs, 20° to starboard does not.
+TEST(Colregs, InFogAPortTurnForAShipAheadCosts) {
+  world::Scenario sc = with({target(12, 0.05, 180)});
+  sc.conditions.base.visibility = 0.1;
+  sc.encounters = classify_all(sc, sail({}));
+  ASSERT_EQ(sc.encounters[0].situation, Situation::restricted_visibility);
+  motion::ShipState port, starboard;
+  port.u_mps = starboard.u_mps = V;
+  port.psi_rad = -deg(20);
+  starboard.psi_rad = deg(20);
+  EXPECT_GT(rule_cost_rate(sc, port).port_turn, 0.0);
+  EXPECT_EQ(rule_cost_rate(sc, starboard).port_turn, 0.0);
 }
 
 }  // namespace

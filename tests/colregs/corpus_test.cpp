@@ -28,6 +28,8 @@ constexpr double kStep_s = 1.0;
 constexpr double kSample_s = 5.0;  // the evaluation gets a state every 5 s, as a planned route
 
 const char* const kCorpus = DQSD_TEST_DATA "/colregs_corpus/cases.yaml";
+/// Rule 19's cases (restricted visibility), by a labeller of their own (the corpus README).
+const char* const kFogCorpus = DQSD_TEST_DATA "/colregs_corpus/restricted_visibility.yaml";
 
 struct Order {
   double t_s = 0.0, course_rad = 0.0, speed_mps = 0.0;
@@ -111,13 +113,25 @@ std::string fault_of(const std::string& check, world::OwnRole role) {
       {"crossed_ahead", "crossed_ahead"},
       {"starboard_to_starboard", "starboard_to_starboard"},
   };
+  static const std::map<std::string, std::string> avoid = {
+      // rule 19(d)
+      {"turned_to_port", "port_turn"},
+      {"turned_toward", "turned_toward"},
+      {"not_well_clear", "not_well_clear"},
+      {"late_action", "late_action"},
+      {"action_not_apparent", "not_substantial"},
+      {"small_alterations", "not_substantial"},
+      {"resumed_before_clear", "resumed_before_clear"},
+  };
   static const std::map<std::string, std::string> stand_on = {
       {"turned_to_port", "port_turn"},
       {"early_action", "stand_on_early_action"},
       {"close_quarters", "stand_on_no_action"},
       {"action_not_apparent", "not_substantial"},
   };
-  const auto& m = role == world::OwnRole::stand_on ? stand_on : give_way;
+  const auto& m = role == world::OwnRole::stand_on ? stand_on
+                  : role == world::OwnRole::avoid  ? avoid
+                                                   : give_way;
   const auto it = m.find(check);
   return it == m.end() ? "unmapped:" + check : it->second;
 }
@@ -134,12 +148,15 @@ std::string join(const std::set<std::string>& s) {
   return "[" + out + "]";
 }
 
-Outcome judge_corpus() {
+Outcome judge_corpus(const char* file = kCorpus) {
   Outcome r;
-  const YAML::Node root = YAML::LoadFile(kCorpus);
+  const YAML::Node root = YAML::LoadFile(file);
   for (const YAML::Node& c : root["cases"]) {
     const std::string id = c["id"].as<std::string>();
     world::Scenario sc;
+    // `visibility: restricted`: the whole case in fog (ω₁ = 0.1, below the rule 19 threshold).
+    if (c["visibility"] && c["visibility"].as<std::string>() == "restricted")
+      sc.conditions.base.visibility = 0.1;
     for (const YAML::Node& t : c["targets"]) sc.targets.push_back(target_of(t));
     const Track route = sail(c["own"], c["duration_s"].as<double>());
     const Evaluation ev = evaluate(sc, route);
@@ -199,6 +216,21 @@ TEST(ColregsCorpus, HoldsAtLeastFortyCasesWithTheIssuesFaults) {
 
 TEST(ColregsCorpus, EveryEncounterIsJudgedAsTheWatchOfficerLabelledIt) {
   const Outcome r = judge_corpus();
+  std::string all;
+  for (const auto& d : r.disagreements) all += "\n  " + d;
+  EXPECT_TRUE(r.disagreements.empty())
+      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
+  RecordProperty("agreed", r.agreed);
+  RecordProperty("judged", r.judged);
+}
+
+TEST(ColregsCorpus, RestrictedVisibilityEncountersAreJudgedAsLabelled) {
+  const YAML::Node root = YAML::LoadFile(kFogCorpus);
+  EXPECT_GE(root["cases"].size(), 14u);
+  Outcome r = judge_corpus(kFogCorpus);
+  for (const char* f : {"port_turn", "turned_toward", "not_well_clear", "not_substantial"})
+    EXPECT_GE(r.faults[f], 1) << f;
+  EXPECT_GE(r.verdicts["compliant"], 4);
   std::string all;
   for (const auto& d : r.disagreements) all += "\n  " + d;
   EXPECT_TRUE(r.disagreements.empty())

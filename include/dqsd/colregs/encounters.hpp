@@ -65,7 +65,8 @@ std::optional<std::size_t> first_early_risk(const world::ColregsOptions& o,
 world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
                           std::size_t index, const Track& track);
 
-/// Every target of the scenario against the track.
+/// Every target of the scenario against the track, rule 19 applied where the own ship is in
+/// restricted visibility (restricted_visibility.hpp).
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track);
 
 /// A nominal track: the waypoints sailed at constant speed with the heading of each leg, a

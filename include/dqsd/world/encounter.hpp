@@ -9,7 +9,7 @@
 
 namespace dqsd::world {
 
-/// The situation of one target against the own ship (COLREGs rules 13-17).
+/// The situation of one target against the own ship (COLREGs rules 13-17 in sight, 19 not).
 enum class Situation {
   none,               ///< no risk of collision (DCPA or TCPA beyond the limits), or never in range
   head_on,            ///< rule 14: both alter to starboard, pass port to port
@@ -17,8 +17,12 @@ enum class Situation {
   crossing_stand_on,  ///< rule 17: the target on the own port side
   overtaking,         ///< rule 13: the own ship overtakes (give way)
   overtaken,          ///< rule 13/17: the own ship is overtaken (stand on)
+  /// Rule 19: not in sight of one another, the own ship in restricted visibility: no stand-on or
+  /// give-way ship, each takes avoiding action in ample time (19(d)).
+  restricted_visibility,
 };
-enum class OwnRole { none, give_way, stand_on };
+/// avoid: rule 19(d), the own ship acts, as every ship that detects a risk by radar alone does.
+enum class OwnRole { none, give_way, stand_on, avoid };
 
 const char* to_string(Situation s);
 const char* to_string(OwnRole r);
@@ -57,11 +61,15 @@ struct ColregsOptions {
   double stand_on_speed_tolerance = 0.1;  ///< rule 17(a)(i): speed kept (fraction)
   double stand_on_action_range_m =
       3.0 * units::kNauticalMile_m;  ///< rule 17(a)(ii): may act inside
+  /// Rule 19 applies where the own ship's visibility (the circumstance ω₁, 1 = good, 0 = poor) is
+  /// below this: the project's choice, the point where the circumstance submodel's adverse
+  /// visibility set weighs as much as the benign one (docs/design.md §5.2).
+  double restricted_visibility_below = 0.5;
   /// The price of one failed check of the evaluation when the planner ranks its routes, in seconds
-  /// of passage time: the route with fewer failed checks is preferred unless it takes longer by
-  /// more than this per check avoided (issue #28: "a failed check needs a documented price against
-  /// time"). The project's choice, 15 min: an officer sails a quarter of an hour further to pass
-  /// as the rules ask, not an hour round an island.
+  /// of passage time, added to the objective without its rule rates (plan/route_repair.hpp;
+  /// issue #28: "a failed check needs a documented price against time"). The project's choice,
+  /// 15 min: an officer sails a quarter of an hour further to pass as the rules ask, not an hour
+  /// round an island.
   double failed_check_s = 900.0;
   // Weights of the rule costs, per second (as PlannerOptions' w_time = 1).
   double w_collision_risk = 10.0;  ///< give-way: predicted DCPA below risk_dcpa_m (rules 8, 16)
@@ -90,6 +98,9 @@ struct Encounter {
   double predicted_tcpa_s = 0.0;      ///< from the activation
   double relative_bearing_rad = 0.0;  ///< of the target from the own bow, + starboard
   double aspect_rad = 0.0;            ///< of the own ship from the target's bow, + starboard
+  /// restricted_visibility: the own ship was coming up on the target as an overtaking ship would
+  /// (rule 19(d)(i)'s exception: a port alteration for a ship being overtaken).
+  bool own_overtaking = false;
 };
 
 }  // namespace dqsd::world

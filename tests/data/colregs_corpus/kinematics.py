@@ -22,8 +22,20 @@ Motion model (the one the corpus is labelled against):
     turning instantly at each waypoint and keeping the last leg's course.
 
 Usage:  python3 kinematics.py [cases.yaml] [--case ID] [--summary]
+        python3 kinematics.py --file restricted_visibility.yaml [--case ID] [--summary]
         (the file's format and label vocabulary are checked on every run;
-        --summary prints one line per case and target)
+        --summary prints one line per case and target; --file NAME reads
+        NAME from this folder unless it is a path that exists)
+
+Cases with 'visibility: restricted' (restricted_visibility.yaml) are checked
+against the Rule 19 vocabulary and get an extra "Rule 19 view" block in the
+full report: at each own order the course change and its side, the target's
+relative bearing (forward of / abaft the beam), whether the turn is toward
+the target's side, whether own is overtaking the target (own more than
+22.5 deg abaft the target's beam), the straight-line CPA just before and
+after the order, the deviation from the original course, and whether the
+target is past and clear; then where the range first comes within 2 nm and
+when the target is first past and clear.
 """
 
 import math
@@ -524,6 +536,100 @@ def report(case, res, out=sys.stdout):
           % (en["range"], "opening" if en["opening"] else "CLOSING",
              en["rel"], "abaft beam" if en["abaft_beam"] else "FORWARD of beam"))
 
+def _own_at(own, t):
+    t = max(0, min(int(round(t)), len(own) - 1))
+    return own[t]
+
+
+def rv_report(case, res, out=sys.stdout):
+    """Extra lines for restricted-visibility cases (Rule 19(d), 8)."""
+    w = out.write
+    orders = sorted(case["own"]["orders"], key=lambda o: o["t_s"])
+    own = res["own"]
+    dur = int(case["duration_s"])
+    c0 = norm360(float(orders[0]["course_deg"]))
+    s0 = float(orders[0]["speed_kn"])
+    specs = {str(t["id"]): t for t in case.get("targets", [])}
+    for tid, m in res["targets"].items():
+        tg = Target(specs[tid])
+        rows = m["rows"]
+        w("  Rule 19 view of target %s:\n" % tid)
+        prev_c, prev_s = c0, s0
+        for o in orders[1:]:
+            t = int(o["t_s"])
+            if t > dur:
+                continue
+            new_c = norm360(float(o["course_deg"]))
+            new_s = float(o["speed_kn"])
+            (_, n, e, h, sp) = own[t]
+            rr = rows[t]
+            dc = norm180(new_c - h)
+            if o.get("turn") == "port" and dc > 0:
+                dc -= 360.0
+            elif o.get("turn") == "starboard" and dc < 0:
+                dc += 360.0
+            turn = ("starboard" if dc > 5.0 else
+                    "port" if dc < -5.0 else "none (<=5 deg)")
+            rel = norm180(rr[2])
+            tside = "starboard" if rel > 0 else "port"
+            fwd = abs(rel) < 90.0
+            toward = (turn == tside)
+            overt = 112.5 < rr[3] < 247.5
+            d0, tc0 = straight_cpa(n, e, h, sp, rr[4], rr[5], rr[6], tg.speed)
+            t_done = t + max(abs(dc) / TURN_RATE_DEG_S,
+                             abs(new_s - sp) / ACCEL_KN_S)
+            if t_done <= dur:
+                (_, n1, e1, h1, s1) = _own_at(own, t_done)
+                tn1, te1, tc1 = tg.state(t_done)
+                d1, tcp1 = straight_cpa(n1, e1, h1, s1, tn1, te1, tc1, tg.speed)
+                after = ("%.2f nm in %.1f min (at t=%d s, order complete)"
+                         % (d1, tcp1 / 60.0, int(round(t_done))))
+            else:
+                after = "n/a (order not complete before end)"
+            dev = norm180(new_c - c0)
+            opening = t > 0 and rows[t][1] > rows[t - 1][1]
+            w("    t=%5d s  course %05.1f -> %05.1f (%+.0f deg, %s), speed "
+              "%.1f -> %.1f kn (%.2f of initial)\n"
+              % (t, h, new_c, dc, turn, sp, new_s, new_s / s0 if s0 else 0))
+            w("      target at range %.2f nm, rel %.1f = %.1f deg %s, %s the beam; "
+              "turn %s\n"
+              % (rr[1], rr[2], abs(rel), tside,
+                 "FORWARD of" if fwd else "abeam/ABAFT",
+                 ("TOWARD her side" if toward else
+                  "away from her side" if turn in ("port", "starboard")
+                  else "-")))
+            w("      own bears %.1f rel from target's head (%s); range %s; "
+              "%s\n"
+              % (rr[3], "own OVERTAKING her" if overt else "not overtaking",
+                 "opening" if opening else "closing",
+                 "past and clear" if (not fwd and opening)
+                 else "NOT past and clear"))
+            w("      straight CPA before %.2f nm in %.1f min; after %s\n"
+              % (d0, tc0 / 60.0, after))
+            w("      new course %+.0f deg from original %05.1f (%s)\n"
+              % (dev, c0, "WITHIN 10 deg of original" if abs(dev) <= 10.0
+                 else "off the original course"))
+            prev_c, prev_s = new_c, new_s
+        i2 = next((i for i, r in enumerate(rows) if r[1] <= 2.0), None)
+        if i2 is not None:
+            (_, n, e, h, sp) = own[i2]
+            r = rows[i2]
+            d, tc = straight_cpa(n, e, h, sp, r[4], r[5], r[6], tg.speed)
+            w("    first within 2 nm at t=%d s: rel %.1f (%s), straight CPA then "
+              "%.2f nm in %.1f min\n"
+              % (r[0], r[2], "forward of beam" if abs(norm180(r[2])) < 90
+                 else "abaft beam", d, tc / 60.0))
+        else:
+            w("    never within 2 nm\n")
+        ipc = next((i for i in range(1, len(rows))
+                    if abs(norm180(rows[i][2])) >= 90.0
+                    and rows[i][1] > rows[i - 1][1]), None)
+        if ipc is not None:
+            w("    first past and clear (abaft beam, opening) at t=%d s, "
+              "range %.2f, rel %.1f\n" % (rows[ipc][0], rows[ipc][1], rows[ipc][2]))
+        else:
+            w("    never past and clear (abaft beam and opening)\n")
+
 
 SITUATIONS = {"head_on", "crossing_give_way", "crossing_stand_on", "overtaking",
               "overtaken", "none"}
@@ -531,6 +637,11 @@ VERDICTS = {"compliant", "violation", "not_applicable"}
 FAULTS = {"port_turn", "not_well_clear", "late_action", "not_substantial",
           "resumed_before_clear", "crossed_ahead", "starboard_to_starboard",
           "stand_on_early_action", "stand_on_no_action"}
+
+
+RV_SITUATIONS = {"restricted_visibility", "none"}
+RV_FAULTS = {"port_turn", "turned_toward", "not_well_clear", "late_action",
+             "not_substantial", "resumed_before_clear"}
 
 
 def check_format(cases):
@@ -558,13 +669,18 @@ def check_format(cases):
         if sorted(tids) != sorted(str(k) for k in c["expected"]):
             bad.append("%s: expected keys %s != targets %s"
                        % (cid, sorted(c["expected"]), tids))
+        vis = c.get("visibility")
+        if vis not in (None, "restricted"):
+            bad.append("%s: bad visibility %r" % (cid, vis))
+        sits, faults = ((RV_SITUATIONS, RV_FAULTS) if vis == "restricted"
+                        else (SITUATIONS, FAULTS))
         for tid, e in c["expected"].items():
-            if e.get("situation") not in SITUATIONS:
+            if e.get("situation") not in sits:
                 bad.append("%s/%s: bad situation" % (cid, tid))
             if e.get("verdict") not in VERDICTS:
                 bad.append("%s/%s: bad verdict" % (cid, tid))
             f = e.get("faults")
-            if not isinstance(f, list) or any(x not in FAULTS for x in f):
+            if not isinstance(f, list) or any(x not in faults for x in f):
                 bad.append("%s/%s: bad faults %r" % (cid, tid, f))
             elif (e["verdict"] == "violation") != bool(f):
                 bad.append("%s/%s: verdict/faults mismatch" % (cid, tid))
@@ -585,6 +701,10 @@ def main(argv):
             only = args.pop(0)
         elif a == "--summary":
             summary = True
+        elif a == "--file":
+            name = args.pop(0)
+            path = name if os.path.exists(name) else os.path.join(
+                os.path.dirname(os.path.abspath(__file__)), name)
         else:
             path = a
     cases = load_cases(path)
@@ -605,6 +725,8 @@ def main(argv):
                     e["situation"], e["verdict"], ",".join(e["faults"])))
         else:
             report(c, res)
+            if c.get("visibility") == "restricted":
+                rv_report(c, res)
     return 0
 
 
