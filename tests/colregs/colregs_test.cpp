@@ -325,7 +325,7 @@ TEST(Colregs, InAFogZoneEncountersAreRestrictedVisibility) {
 // Rule 19(d)(i) in the rule costs: with a ship fine on the bow in fog, heading 20° to port of the
 // reference course costs, 20° to starboard does not.
 TEST(Colregs, InFogAPortTurnForAShipAheadCosts) {
-  world::Scenario sc = with({target(12, 0.05, 180)});
+  world::Scenario sc = with({target(8, 0.05, 180)});
   sc.conditions.base.visibility = 0.1;
   sc.encounters = classify_all(sc, sail({}));
   ASSERT_EQ(sc.encounters[0].situation, Situation::restricted_visibility);
