@@ -25,5 +25,6 @@ Action add_bench_command(CLI::App& app);
 Action add_colregs_command(CLI::App& app);
 Action add_ais_command(CLI::App& app);
 Action add_simulate_command(CLI::App& app);
+Action add_helm_command(CLI::App& app);
 
 }  // namespace dqsd::cli

@@ -21,6 +21,7 @@ int run(int argc, char** argv) {
   const Action colregs = add_colregs_command(app);
   const Action ais = add_ais_command(app);
   const Action simulate = add_simulate_command(app);
+  const Action helm = add_helm_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -44,6 +45,7 @@ int run(int argc, char** argv) {
     if (app.got_subcommand("colregs")) return colregs();
     if (app.got_subcommand("ais")) return ais();
     if (app.got_subcommand("simulate")) return simulate();
+    if (app.got_subcommand("helm")) return helm();
     return kInternalError;
   } catch (const UsageError& e) {
     std::cerr << "dqsd: error: " << e.what() << "\n";
