@@ -15,7 +15,8 @@ dqsd_test(motion_tests motion/turning_test.cpp motion/zigzag_test.cpp motion/mmg
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
 dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp
-          io/figures_test.cpp io/ais_test.cpp io/route_rtz_test.cpp io/chart_test.cpp)
+          io/figures_test.cpp io/ais_test.cpp io/route_rtz_test.cpp io/chart_test.cpp
+          io/nmea_test.cpp io/nmea_transport_test.cpp)
 target_link_libraries(io_tests PRIVATE PkgConfig::CAIRO PkgConfig::LIBXML2 nlohmann_json::nlohmann_json)
 add_dependencies(io_tests dqsd)  # the chart test runs `dqsd inspect`
 target_compile_definitions(io_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
@@ -45,6 +46,8 @@ target_link_libraries(smooth_tests PRIVATE dqsd_smooth)
 target_include_directories(smooth_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/smooth ${CMAKE_CURRENT_SOURCE_DIR}/smooth ${CMAKE_CURRENT_SOURCE_DIR}/plan)
 target_compile_definitions(smooth_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 set_tests_properties(${smooth_tests_TESTS} PROPERTIES TIMEOUT 900)
+dqsd_test(helm_tests helm/helm_test.cpp)
+target_link_libraries(helm_tests PRIVATE dqsd_helm)
 dqsd_test(sim_tests sim/simulate_test.cpp)
 target_link_libraries(sim_tests PRIVATE dqsd_sim)
 target_compile_definitions(sim_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

@@ -114,6 +114,7 @@ void Helm::feed(std::string_view line, double receive_unix_s) {
     ++counts_.ais;
     ais_.feed(line, receive_unix_s);
     last_ais_unix_s_ = receive_unix_s;
+    ais_since_check_ = true;
     return;
   }
   io::OwnShipReport r;
@@ -423,8 +424,11 @@ HelmOutput Helm::step(double now) {
       run_plan(now, false, &out);
       (void)new_risk();
       last_fix_used_unix_s_ = fix_->t_unix_s;
-    } else if (!last_fix_used_unix_s_ || fix_->t_unix_s > *last_fix_used_unix_s_) {
+    } else if (ais_since_check_ || !last_fix_used_unix_s_ ||
+               fix_->t_unix_s > *last_fix_used_unix_s_) {
+      // A risk check on every new fix and after every AIS sentence.
       last_fix_used_unix_s_ = fix_->t_unix_s;
+      ais_since_check_ = false;
       if (new_risk()) run_plan(now, true, &out);
     }
   }

@@ -141,6 +141,7 @@ class Helm {
   std::optional<double> start_unix_s_;  ///< the first step's time
   std::optional<double> last_plan_unix_s_, last_output_unix_s_, last_status_unix_s_;
   std::optional<double> last_fix_used_unix_s_;  ///< the fix the last risk check used
+  bool ais_since_check_ = false;                ///< AIS came after the last risk check
   std::set<std::string> risks_;                 ///< targets whose straight-line CPA is a risk
   std::map<Alarm, double> active_;              ///< active alarms and when their ALR was sent
   bool goal_reached_ = false;

@@ -1,0 +1,278 @@
+// The helm loop (helm/helm.hpp) without sockets: a recorded head-on stream, a fix that goes stale
+// or never comes, AIS that stops, a goal that cannot be reached, bad lines counted.
+#include "dqsd/helm/helm.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dqsd/io/iso8601.hpp"
+#include "dqsd/io/nmea.hpp"
+#include "dqsd/io/scenario_file.hpp"
+#include "dqsd/units.hpp"
+
+namespace {
+
+using dqsd::helm::Alarm;
+using dqsd::helm::Helm;
+using dqsd::helm::HelmOptions;
+using dqsd::io::parse_nmea;
+
+const std::string kData = std::string(DQSD_TEST_DATA) + "/helm";
+const double kT0 = *dqsd::io::parse_iso8601_utc("2026-12-17T08:00:00Z");  // the recording's start
+constexpr double kKnot = dqsd::units::kKnot_mps;
+constexpr double kNm = dqsd::units::kNauticalMile_m;
+
+dqsd::world::Scenario head_on_scenario() {
+  dqsd::world::Scenario sc = dqsd::io::read_scenario(kData + "/head-on.yaml");
+  sc.planner.iterations = 200;  // repeatable plans
+  return sc;
+}
+
+/// Everything the helm wrote, with the helm-clock time of the step that wrote it.
+struct Written {
+  std::vector<std::pair<double, std::string>> sentences;
+  std::vector<std::string> rtz;
+  void add(double t, const dqsd::helm::HelmOutput& o) {
+    for (const std::string& s : o.sentences) sentences.emplace_back(t, s);
+    if (o.rtz) rtz.push_back(*o.rtz);
+  }
+  /// The sentences of one formatter, as parsed fields with their time.
+  std::vector<std::pair<double, std::vector<std::string>>> of(const std::string& formatter) const {
+    std::vector<std::pair<double, std::vector<std::string>>> v;
+    for (const auto& [t, s] : sentences) {
+      const auto p = parse_nmea(s);
+      if (p.status == dqsd::io::NmeaStatus::ok && p.sentence.formatter == formatter)
+        v.emplace_back(t, p.sentence.fields);
+    }
+    return v;
+  }
+};
+
+/// Feeds lines as `dqsd helm --fast` does: the clock is the latest sentence time.
+void run_lines(Helm& h, const std::vector<std::string>& lines, Written* w) {
+  std::optional<double> now;
+  for (const std::string& l : lines) {
+    h.feed(l, now.value_or(0.0));
+    now = h.sentence_time_unix_s();
+    if (now) w->add(*now, h.step(*now));
+  }
+  if (now) w->add(*now, h.finish(*now));
+}
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+/// Own-ship sentences for second t of a made-up passage: due north at 12 kn from 1.2 N 103.8 E.
+std::vector<std::string> own_ship_at(int t, bool valid) {
+  const double lat = 1.2 + 12.0 * kKnot * t / 110574.0;
+  return {dqsd::io::format_rmc("GP", kT0 + t, valid, lat, 103.8, 12.0, 0.0),
+          dqsd::io::format_hdt("HE", 0.0)};
+}
+
+double relative_deg(const std::string& heading_field) {
+  double d = std::stod(heading_field);  // the course of the recording is 000
+  if (d > 180.0) d -= 360.0;
+  return d;
+}
+
+TEST(Helm, HeadOnStreamAltersToStarboardInTime) {
+  HelmOptions o;
+  o.replan_s = 300.0;  // so that the replan the risk asks for is not the periodic one
+  Helm h(head_on_scenario(), o);
+  Written w;
+  run_lines(h, read_lines(kData + "/head-on.nmea"), &w);
+
+  // Every line written is a sentence with a good checksum.
+  ASSERT_GT(w.sentences.size(), 9000u);
+  for (const auto& [t, s] : w.sentences)
+    ASSERT_EQ(parse_nmea(s).status, dqsd::io::NmeaStatus::ok) << s;
+  // The faults in the recording, counted (make_head_on.py): one bad checksum, one line that is no
+  // sentence, two sentences the helm does not use; 175 AIS positions and 5 two-part statics.
+  EXPECT_EQ(h.counts().bad_checksum, 1);
+  EXPECT_EQ(h.counts().malformed, 1);
+  EXPECT_EQ(h.counts().unknown, 2);
+  EXPECT_EQ(h.counts().ais, 185);
+  EXPECT_EQ(h.counts().fixes, 1801 + 181);
+  EXPECT_EQ(h.ais_counts().decoded, 180);
+
+  // The tanker is first heard at t = 60 s, 7.6 nm ahead, its straight-line CPA 100 m: a new risk,
+  // and the helm replans at once, not at its next period (300 s).
+  EXPECT_GE(h.counts().risk_replans, 1);
+  double route2_t = -1.0;
+  for (const auto& [t, f] : w.of("TXT")) {
+    if (route2_t < 0.0 && f[2] == "02" && f[3].rfind("route 2:", 0) == 0) route2_t = t - kT0;
+  }
+  EXPECT_DOUBLE_EQ(route2_t, 60.0);
+  EXPECT_GE(w.rtz.size(), 2u);
+
+  // The heading to steer (APB field 13) alters to starboard of the 000° course before the CPA
+  // (t = 1200 s), at a range where the rules expect it: with at least the scenario's
+  // late_action_tcpa_s (480 s) to the CPA, i.e. 3.2 nm at the closing speed of 24 kn; and it
+  // never goes to port of the course before the CPA.
+  const auto range_nm = [](double t) { return (8.0 * kNm - 24.0 * kKnot * t) / kNm; };
+  std::optional<double> first_starboard;
+  for (const auto& [t_unix, f] : w.of("APB")) {
+    const double t = t_unix - kT0;
+    if (t >= 1200.0) break;
+    const double rel = relative_deg(f[12]);
+    EXPECT_GT(rel, -5.0) << "port at t = " << t;
+    if (!first_starboard && rel >= 10.0) first_starboard = t;
+  }
+  ASSERT_TRUE(first_starboard.has_value());
+  EXPECT_GE(*first_starboard, 60.0);  // not before the tanker was heard
+  EXPECT_GE(range_nm(*first_starboard), 480.0 * 24.0 * kKnot / kNm);
+  // Every APB's heading to steer is the line-of-sight law on its leg: the leg's course plus
+  // atan(-e / 2 L), the XTE e (nm, L or R) as written.
+  for (const auto& [t, f] : w.of("APB")) {
+    const double e = std::stod(f[2]) * kNm * (f[3] == "L" ? 1.0 : -1.0);
+    const double chi = std::stod(f[7]) + dqsd::units::to_deg(std::atan2(-e, 2.0 * 304.8));
+    const double diff = std::remainder(chi - std::stod(f[12]), 360.0);
+    ASSERT_NEAR(diff, 0.0, 0.2) << "t = " << t - kT0;
+  }
+}
+
+TEST(Helm, StaleFixHoldsTheRouteAndRaisesAnAlarm) {
+  HelmOptions o;
+  o.stale_fix_s = 10.0;
+  o.replan_s = 15.0;
+  o.ais_lost_s = 0.0;
+  Helm h(head_on_scenario(), o);
+  Written w;
+  std::vector<std::string> lines;
+  for (int t = 0; t <= 20; ++t)
+    for (auto& s : own_ship_at(t, true)) lines.push_back(s);
+  for (int t = 21; t <= 60; ++t)  // the receiver has lost its fix: RMC status V
+    for (auto& s : own_ship_at(t, false)) lines.push_back(s);
+  run_lines(h, lines, &w);
+  ASSERT_TRUE(h.route().has_value());
+  const int route = h.route()->number;
+  const long plans = h.counts().plans;
+  EXPECT_EQ(plans, 3);  // at t = 0, 15 and 30 s; none while the fix is stale
+  EXPECT_TRUE(h.alarm_active(Alarm::stale_fix));
+  // The alarm: ALR 003 active and unacknowledged once the fix (t = 20 s) was 10 s old.
+  std::optional<double> raised;
+  for (const auto& [t, f] : w.of("ALR"))
+    if (!raised && f[1] == "003" && f[2] == "A") raised = t - kT0;
+  ASSERT_TRUE(raised.has_value());
+  EXPECT_GT(*raised, 30.0);
+  EXPECT_LE(*raised, 31.0);
+  // Held: no plan while stale, and the APBs say V (do not steer on them) from then on.
+  for (const auto& [t, f] : w.of("APB")) EXPECT_EQ(f[0], (t - kT0 > 30.0) ? "V" : "A") << t - kT0;
+
+  // The fix comes back: the alarm clears, the helm plans again.
+  lines.clear();
+  for (int t = 61; t <= 90; ++t)
+    for (auto& s : own_ship_at(t, true)) lines.push_back(s);
+  Written w2;
+  run_lines(h, lines, &w2);
+  EXPECT_FALSE(h.alarm_active(Alarm::stale_fix));
+  bool cleared = false;
+  for (const auto& [t, f] : w2.of("ALR")) cleared = cleared || (f[1] == "003" && f[2] == "V");
+  EXPECT_TRUE(cleared);
+  EXPECT_GT(h.counts().plans, plans);
+  EXPECT_GE(h.route()->number, route);
+  EXPECT_EQ(w2.of("APB").back().second[0], "A");
+}
+
+TEST(Helm, NoFixAtAllIsAnAlarmNotACrash) {
+  HelmOptions o;
+  o.stale_fix_s = 5.0;
+  o.ais_lost_s = 0.0;
+  Helm h(head_on_scenario(), o);
+  Written w;
+  std::vector<std::string> lines;
+  for (int t = 0; t <= 20; ++t)
+    for (auto& s : own_ship_at(t, false)) lines.push_back(s);
+  run_lines(h, lines, &w);
+  EXPECT_TRUE(h.alarm_active(Alarm::stale_fix));
+  EXPECT_FALSE(h.route().has_value());
+  EXPECT_EQ(h.counts().plans, 0);
+  EXPECT_TRUE(w.of("APB").empty());
+  bool said = false;
+  for (const auto& [t, f] : w.of("TXT")) said = said || f[3].find("no fix received") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(Helm, AisThatStopsIsAnAlarm) {
+  HelmOptions o;
+  o.ais_lost_s = 30.0;
+  Helm h(head_on_scenario(), o);
+  Written w;
+  std::vector<std::string> lines;
+  for (int t = 0; t <= 40; ++t)
+    for (auto& s : own_ship_at(t, true)) lines.push_back(s);
+  run_lines(h, lines, &w);
+  EXPECT_TRUE(h.alarm_active(Alarm::ais_lost));
+  bool alr = false;
+  for (const auto& [t, f] : w.of("ALR")) alr = alr || (f[1] == "004" && f[2] == "A");
+  EXPECT_TRUE(alr);
+  EXPECT_FALSE(h.alarm_active(Alarm::stale_fix));
+}
+
+TEST(Helm, AnUnreachableGoalIsAnAlarm) {
+  // The goal lies in water enclosed by land (tests/data/closed-bay.yaml).
+  dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_TEST_DATA) + "/closed-bay.yaml");
+  sc.planner.iterations = 200;
+  HelmOptions o;
+  o.ais_lost_s = 0.0;
+  Helm h(sc, o);
+  Written w;
+  run_lines(h,
+            {dqsd::io::format_rmc("GP", kT0, true, 1.1914754, 103.9, 10.0, 0.0),
+             dqsd::io::format_rmc("GP", kT0 + 1, true, 1.1915, 103.9, 10.0, 0.0)},
+            &w);
+  EXPECT_TRUE(h.alarm_active(Alarm::goal_unreachable));
+  EXPECT_FALSE(h.route().has_value());
+  bool alr = false;
+  for (const auto& [t, f] : w.of("ALR")) alr = alr || (f[1] == "002" && f[2] == "A");
+  EXPECT_TRUE(alr);
+}
+
+TEST(Helm, CorruptAndUnknownLinesAreCountedAndDropped) {
+  HelmOptions o;
+  Helm h(head_on_scenario(), o);
+  h.feed("$GPHDT,74.20,T*35", 0.0);  // the checksum is 34
+  h.feed("$GPHDT,74.20,T", 0.0);     // no checksum
+  h.feed("\x01\x02 binary noise", 0.0);
+  h.feed(dqsd::io::nmea_sentence("GPGSV", {"1", "1", "01", "05", "40", "083", "46"}), 0.0);
+  h.feed("$GPHDT,abc,T*" + std::string("00"), 0.0);
+  h.feed(dqsd::io::nmea_sentence("GPHDT", {"abc", "T"}), 0.0);
+  h.feed("# a comment in a recording", 0.0);
+  h.feed("", 0.0);
+  EXPECT_EQ(h.counts().lines, 6);
+  EXPECT_EQ(h.counts().bad_checksum, 2);  // 74.20 with 35, and abc with 00
+  EXPECT_EQ(h.counts().malformed, 3);     // no checksum; noise; a heading of "abc"
+  EXPECT_EQ(h.counts().unknown, 1);       // GSV
+  EXPECT_EQ(h.counts().unknown + h.counts().malformed + h.counts().bad_checksum + h.counts().own_ship,
+            6);
+  EXPECT_NE(h.status_text().find("bad checksum 2"), std::string::npos);
+}
+
+TEST(Helm, BadOptionsNameTheOption) {
+  HelmOptions o;
+  o.replan_s = 0.0;
+  EXPECT_THROW(
+      {
+        try {
+          Helm h(head_on_scenario(), o);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("replan_s = 0"), std::string::npos);
+          throw;
+        }
+      },
+      std::invalid_argument);
+  HelmOptions t;
+  t.talker = "ecdis";
+  EXPECT_THROW(Helm(head_on_scenario(), t), std::invalid_argument);
+}
+
+}  // namespace
