@@ -20,7 +20,8 @@ dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_pict
 target_link_libraries(io_tests PRIVATE PkgConfig::CAIRO PkgConfig::LIBXML2 nlohmann_json::nlohmann_json)
 add_dependencies(io_tests dqsd)  # the chart test runs `dqsd inspect`
 target_compile_definitions(io_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
-dqsd_test(cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/ais_cli_test.cpp cli/simulate_cli_test.cpp)
+dqsd_test(cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/ais_cli_test.cpp cli/simulate_cli_test.cpp
+          cli/helm_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json dqsd_world)
 add_dependencies(cli_tests dqsd)
 target_compile_definitions(cli_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
