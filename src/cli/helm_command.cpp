@@ -22,7 +22,9 @@ namespace dqsd::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int /*signal*/) { g_stop = true; }
+extern "C" void on_signal(int /*signal*/) {
+  g_stop = true;
+}
 
 struct HelmCommandOptions {
   std::string scenario;
@@ -57,7 +59,8 @@ helm::HelmOptions helm_options(const HelmCommandOptions& o, const world::Scenari
   helm::HelmOptions h;
   h.replan_s = positive("--replan-s", o.replan_s);
   h.deadline_s = positive("--deadline-s", o.deadline_s);
-  h.first_deadline_s = positive("--first-deadline-s", o.first_deadline_s.value_or(sc.planner.time_s));
+  h.first_deadline_s =
+      positive("--first-deadline-s", o.first_deadline_s.value_or(sc.planner.time_s));
   h.stale_fix_s = positive("--stale-fix-s", o.stale_fix_s);
   h.ais_lost_s = positive("--ais-lost-s", o.ais_lost_s, true);
   h.status_s = positive("--status-s", o.status_s, true);
@@ -87,8 +90,7 @@ void write_rtz(const std::string& path, const std::string& rtz) {
 }
 
 double wall_unix_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 int run(const HelmCommandOptions& o) {
@@ -113,8 +115,7 @@ int run(const HelmCommandOptions& o) {
     throw UsageError("--rtz-out = '" + o.rtz_out +
                      "': the file exists (give --force to overwrite it)");
   if (!o.rtz_out.empty() && in_uri.kind == io::NmeaUri::Kind::file &&
-      std::filesystem::exists(o.rtz_out) &&
-      std::filesystem::equivalent(o.rtz_out, in_uri.path))
+      std::filesystem::exists(o.rtz_out) && std::filesystem::equivalent(o.rtz_out, in_uri.path))
     throw UsageError("--rtz-out = '" + o.rtz_out + "': is the input file");
   std::unique_ptr<io::NmeaInput> in = io::open_nmea_input(in_uri, "--nmea-in");
   std::unique_ptr<io::NmeaOutput> out = io::open_nmea_output(out_uri, "--nmea-out", o.force);
@@ -144,10 +145,9 @@ int run(const HelmCommandOptions& o) {
         now = h.sentence_time_unix_s();
         if (now && !first_sentence_time) first_sentence_time = now;
         if (now && !o.fast) {
-          const double ahead = (*now - *first_sentence_time) -
-                               std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                             wall_start)
-                                   .count();
+          const double ahead =
+              (*now - *first_sentence_time) -
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
           if (ahead > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
         }
       }

@@ -186,7 +186,8 @@ std::vector<world::TargetShip> Helm::traffic(double t_unix_s, const Eigen::Vecto
   counts_.ais_dropped = ais_.position_jumps() + counts.too_fast;
   for (std::size_t i = 0; i < ais.size(); ++i) {
     world::TargetShip& t = ais[i];
-    t.start_W -= t.speed_mps * since_t0 * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    t.start_W -=
+        t.speed_mps * since_t0 * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
     out.push_back(std::move(t));
     if (keys) keys->push_back("mmsi:" + std::to_string(mmsis[i]));
   }
@@ -213,14 +214,14 @@ bool Helm::new_risk() {
   std::vector<std::string> keys;
   const std::vector<world::TargetShip> targets = traffic(t, fix_->p_W, &keys);
   const double course = cog_rad_ ? *cog_rad_ : heading_rad_.value_or(scenario_.own.heading_rad);
-  const Eigen::Vector2d v_own =
-      sog_mps_.value_or(scenario_.own.speed_mps) * Eigen::Vector2d(std::cos(course), std::sin(course));
+  const Eigen::Vector2d v_own = sog_mps_.value_or(scenario_.own.speed_mps) *
+                                Eigen::Vector2d(std::cos(course), std::sin(course));
   const world::ColregsOptions& c = scenario_.colregs;
   std::set<std::string> now;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const world::TargetPose pose = targets[i].at(t - t0_unix_s_.value_or(t));
-    const colregs::Cpa cpa = colregs::closest_approach(fix_->p_W, v_own, pose.p_W,
-                                                       colregs::velocity_W(pose));
+    const colregs::Cpa cpa =
+        colregs::closest_approach(fix_->p_W, v_own, pose.p_W, colregs::velocity_W(pose));
     if (cpa.tcpa_s >= 0.0 && cpa.tcpa_s <= c.risk_tcpa_s && cpa.dcpa_m <= c.risk_dcpa_m)
       now.insert(keys[i]);
   }
@@ -241,11 +242,11 @@ void Helm::set_alarm(Alarm a, bool active, double now_unix_s, const std::string&
   } else {
     active_.erase(a);
   }
-  out->sentences.push_back(io::format_alr(o_.talker, time_of_day(now_unix_s), static_cast<int>(a),
-                                          active, false, what));
-  for (std::string& s : io::format_txt(o_.talker, kTextAlarm,
-                                       (active ? "alarm: " : "cleared: ") + what +
-                                           (detail.empty() ? "" : ": " + detail)))
+  out->sentences.push_back(
+      io::format_alr(o_.talker, time_of_day(now_unix_s), static_cast<int>(a), active, false, what));
+  for (std::string& s : io::format_txt(
+           o_.talker, kTextAlarm,
+           (active ? "alarm: " : "cleared: ") + what + (detail.empty() ? "" : ": " + detail)))
     out->sentences.push_back(std::move(s));
 }
 
@@ -326,10 +327,9 @@ void Helm::adopt(const plan::PlanResult& r, double now_unix_s, HelmOutput* out) 
       set_alarm(Alarm::no_route, true, now_unix_s, why, out);
     }
     if (route_) {
-      for (std::string& s : io::format_txt(
-               o_.talker, kTextRoute,
-               "replan " + std::string(plan::to_string(r.status)) + ": holding route " +
-                   std::to_string(route_->number)))
+      for (std::string& s : io::format_txt(o_.talker, kTextRoute,
+                                           "replan " + std::string(plan::to_string(r.status)) +
+                                               ": holding route " + std::to_string(route_->number)))
         out->sentences.push_back(std::move(s));
     }
   }
@@ -439,8 +439,8 @@ HelmOutput Helm::step(double now) {
   for (auto& [a, sent] : active_) {
     if (now - sent >= o_.alarm_repeat_s) {
       sent = now;
-      out.sentences.push_back(io::format_alr(o_.talker, time_of_day(now), static_cast<int>(a),
-                                             true, false, to_string(a)));
+      out.sentences.push_back(io::format_alr(o_.talker, time_of_day(now), static_cast<int>(a), true,
+                                             false, to_string(a)));
     }
   }
   if (o_.status_s > 0.0 && (!last_status_unix_s_ || now - *last_status_unix_s_ >= o_.status_s)) {
@@ -466,8 +466,8 @@ std::string Helm::status_text() const {
   const HelmCounts& c = counts_;
   o << "lines " << c.lines << ", own ship " << c.own_ship << " (fixes " << c.fixes << "), AIS "
     << c.ais << "; dropped: bad checksum " << c.bad_checksum << ", malformed " << c.malformed
-    << ", unknown " << c.unknown << ", AIS beyond limits " << c.ais_dropped << "; plans "
-    << c.plans << " (risk " << c.risk_replans << ", failed " << c.failed_plans << "), routes "
+    << ", unknown " << c.unknown << ", AIS beyond limits " << c.ais_dropped << "; plans " << c.plans
+    << " (risk " << c.risk_replans << ", failed " << c.failed_plans << "), routes "
     << c.route_changes << ", alarms " << c.alarms_raised;
   return o.str();
 }

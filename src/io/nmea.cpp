@@ -117,8 +117,8 @@ std::string clean_text(std::string_view text) {
     const auto u = static_cast<unsigned char>(c);
     if (c == ',') {
       c = ';';
-    } else if (u < 0x20 || u > 0x7e || c == '$' || c == '*' || c == '!' || c == '\\' ||
-               c == '^' || c == '~') {
+    } else if (u < 0x20 || u > 0x7e || c == '$' || c == '*' || c == '!' || c == '\\' || c == '^' ||
+               c == '~') {
       c = ' ';
     }
   }
@@ -174,8 +174,9 @@ NmeaParsed parse_nmea(std::string_view line) {
     }
   }
   out.sentence = std::move(s);
-  out.status = nmea_checksum(body) == static_cast<unsigned>(h1 * 16 + h2) ? NmeaStatus::ok
-                                                                           : NmeaStatus::bad_checksum;
+  out.status = nmea_checksum(body) == static_cast<unsigned>(h1 * 16 + h2)
+                   ? NmeaStatus::ok
+                   : NmeaStatus::bad_checksum;
   return out;
 }
 
@@ -257,8 +258,8 @@ OwnShipDecode decode_own_ship(const NmeaSentence& s, OwnShipReport* out) {
     in_range(r.cog_deg, 0.0, 360.0);
     if (!f[8].empty()) {
       const std::string& d = f[8];
-      const bool digits =
-          d.size() == 6 && std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; });
+      const bool digits = d.size() == 6 && std::all_of(d.begin(), d.end(),
+                                                       [](char c) { return c >= '0' && c <= '9'; });
       if (!digits) {
         bad = true;
       } else {
@@ -347,9 +348,15 @@ std::string format_rsa(std::string_view talker, double rudder_deg) {
 }
 
 namespace {
-std::string status(bool b) { return b ? "A" : "V"; }
-std::string mode(const LegSteering& s) { return std::string(1, s.valid ? s.mode : 'N'); }
-std::string steer_side(const LegSteering& s) { return s.cross_track_nm > 0.0 ? "L" : "R"; }
+std::string status(bool b) {
+  return b ? "A" : "V";
+}
+std::string mode(const LegSteering& s) {
+  return std::string(1, s.valid ? s.mode : 'N');
+}
+std::string steer_side(const LegSteering& s) {
+  return s.cross_track_nm > 0.0 ? "L" : "R";
+}
 }  // namespace
 
 std::string format_apb(std::string_view talker, const LegSteering& s) {
@@ -382,10 +389,9 @@ std::string format_xte(std::string_view talker, const LegSteering& s) {
 }
 
 std::string format_bod(std::string_view talker, const LegSteering& s) {
-  return nmea_sentence(
-      std::string(talker) + "BOD",
-      {bearing_field(s.bearing_origin_to_destination_deg), "T", "", "M", s.destination_id,
-       s.origin_id});
+  return nmea_sentence(std::string(talker) + "BOD",
+                       {bearing_field(s.bearing_origin_to_destination_deg), "T", "", "M",
+                        s.destination_id, s.origin_id});
 }
 
 std::string format_bwc(std::string_view talker, const LegSteering& s) {
@@ -407,9 +413,9 @@ std::string format_alr(std::string_view talker, double time_of_day_s, int alarm_
                        bool acknowledged, std::string_view text) {
   char id[8];
   std::snprintf(id, sizeof id, "%03d", std::clamp(alarm_id, 0, 999));
-  return nmea_sentence(std::string(talker) + "ALR",
-                       {nmea_time_field(time_of_day_s), id, status(active), status(acknowledged),
-                        clean_text(text)});
+  return nmea_sentence(
+      std::string(talker) + "ALR",
+      {nmea_time_field(time_of_day_s), id, status(active), status(acknowledged), clean_text(text)});
 }
 
 std::vector<std::string> format_txt(std::string_view talker, int text_id, std::string_view text) {

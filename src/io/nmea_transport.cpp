@@ -29,7 +29,9 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-int timeout_ms(double s) { return static_cast<int>(std::clamp(s, 0.0, 3600.0) * 1000.0); }
+int timeout_ms(double s) {
+  return static_cast<int>(std::clamp(s, 0.0, 3600.0) * 1000.0);
+}
 
 /// Bytes to lines; a line longer than kMaxLine without an end is dropped (garbage on the wire).
 class LineBuffer {
@@ -240,7 +242,8 @@ class TcpInput : public NmeaInput {
       conn_ = Fd(::accept(listener_.fd, nullptr, nullptr));
     } else {
       if (!backoff_.due()) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left_s, backoff_.wait_s())));
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(std::min(left_s, backoff_.wait_s())));
         return false;
       }
       conn_ = connect_socket(uri_, SOCK_STREAM);
@@ -317,9 +320,7 @@ class FdOutput : public NmeaOutput {
     }
     pending_.clear();
   }
-  std::string describe() const override {
-    return name_ + ": " + std::to_string(lines_) + " lines";
-  }
+  std::string describe() const override { return name_ + ": " + std::to_string(lines_) + " lines"; }
 
  private:
   Fd fd_;
@@ -465,8 +466,9 @@ NmeaUri parse_nmea_uri(const std::string& text, const std::string& option) {
   }
   const std::string port = rest.substr(colon + 1);
   if (u.host.empty()) throw std::invalid_argument(option + " = '" + text + "': no host");
-  const bool digits = !port.empty() && port.size() <= 5 &&
-                      std::all_of(port.begin(), port.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const bool digits =
+      !port.empty() && port.size() <= 5 &&
+      std::all_of(port.begin(), port.end(), [](char c) { return c >= '0' && c <= '9'; });
   const int p = digits ? std::stoi(port) : 0;
   if (p < 1 || p > 65535)
     throw std::invalid_argument(option + " = '" + text + "': port '" + port +
@@ -482,8 +484,8 @@ std::unique_ptr<NmeaInput> open_nmea_input(const NmeaUri& u, const std::string& 
     case NmeaUri::Kind::file: {
       Fd fd(::open(u.path.c_str(), O_RDONLY | O_CLOEXEC));
       if (!fd.open())
-        throw std::invalid_argument(option + " = '" + u.text + "': cannot open: " +
-                                    std::strerror(errno));
+        throw std::invalid_argument(option + " = '" + u.text +
+                                    "': cannot open: " + std::strerror(errno));
       return std::make_unique<FdInput>(std::move(fd), u.path);
     }
     case NmeaUri::Kind::tcp_connect:

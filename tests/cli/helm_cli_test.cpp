@@ -97,8 +97,9 @@ TEST(CliHelm, NeverOverwritesAFileUnasked) {
   auto r = run_dqsd("helm " + kScenario + " --nmea-in " + kStream + " --nmea-out " + out +
                     " --fast --iterations 50");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("--nmea-out = '" + out + "': the file exists (give --force to overwrite it)"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("--nmea-out = '" + out + "': the file exists (give --force to overwrite it)"),
+      std::string::npos)
       << r.out;
   r = run_dqsd("helm " + kScenario + " --nmea-in " + kStream + " --nmea-out " +
                (d / "new.nmea").string() + " --fast --iterations 50 --rtz-out " + rtz);
@@ -193,10 +194,9 @@ TEST(CliHelm, LiveOverLoopbackTcpEndsCleanlyOnSigterm) {
   for (int i = 0; i < 120 && !steering; ++i) {
     const double now =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    const std::string lines =
-        dqsd::io::format_rmc("GP", std::floor(now), true, 1.2 + i * 6.17 / 111000.0, 103.8, 12.0,
-                             0.0) +
-        "\r\n" + dqsd::io::format_hdt("HE", 0.0) + "\r\n";
+    const std::string lines = dqsd::io::format_rmc("GP", std::floor(now), true,
+                                                   1.2 + i * 6.17 / 111000.0, 103.8, 12.0, 0.0) +
+                              "\r\n" + dqsd::io::format_hdt("HE", 0.0) + "\r\n";
     ASSERT_EQ(::send(s, lines.data(), lines.size(), MSG_NOSIGNAL),
               static_cast<ssize_t>(lines.size()));
     std::this_thread::sleep_for(std::chrono::milliseconds(500));

@@ -198,7 +198,8 @@ TEST(Helm, NoFixAtAllIsAnAlarmNotACrash) {
   EXPECT_EQ(h.counts().plans, 0);
   EXPECT_TRUE(w.of("APB").empty());
   bool said = false;
-  for (const auto& [t, f] : w.of("TXT")) said = said || f[3].find("no fix received") != std::string::npos;
+  for (const auto& [t, f] : w.of("TXT"))
+    said = said || f[3].find("no fix received") != std::string::npos;
   EXPECT_TRUE(said);
 }
 
@@ -220,7 +221,8 @@ TEST(Helm, AisThatStopsIsAnAlarm) {
 
 TEST(Helm, AnUnreachableGoalIsAnAlarm) {
   // The goal lies in water enclosed by land (tests/data/closed-bay.yaml).
-  dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_TEST_DATA) + "/closed-bay.yaml");
+  dqsd::world::Scenario sc =
+      dqsd::io::read_scenario(std::string(DQSD_TEST_DATA) + "/closed-bay.yaml");
   sc.planner.iterations = 200;
   HelmOptions o;
   o.ais_lost_s = 0.0;
@@ -252,8 +254,8 @@ TEST(Helm, CorruptAndUnknownLinesAreCountedAndDropped) {
   EXPECT_EQ(h.counts().bad_checksum, 2);  // 74.20 with 35, and abc with 00
   EXPECT_EQ(h.counts().malformed, 3);     // no checksum; noise; a heading of "abc"
   EXPECT_EQ(h.counts().unknown, 1);       // GSV
-  EXPECT_EQ(h.counts().unknown + h.counts().malformed + h.counts().bad_checksum + h.counts().own_ship,
-            6);
+  EXPECT_EQ(
+      h.counts().unknown + h.counts().malformed + h.counts().bad_checksum + h.counts().own_ship, 6);
   EXPECT_NE(h.status_text().find("bad checksum 2"), std::string::npos);
 }
 

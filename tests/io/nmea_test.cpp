@@ -54,7 +54,8 @@ TEST(Nmea, ChecksumsOfPublishedSentences) {
 }
 
 TEST(Nmea, SplitsTheAddressAndFields) {
-  const auto p = parse_nmea("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n");
+  const auto p =
+      parse_nmea("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n");
   ASSERT_EQ(p.status, NmeaStatus::ok);
   EXPECT_EQ(p.sentence.start, '$');
   EXPECT_EQ(p.sentence.talker, "GP");
@@ -99,8 +100,8 @@ TEST(Nmea, DecodesTheTextbookRmcAndGga) {
 }
 
 TEST(Nmea, DecodesRecordedSentencesOfTheWesternHemisphere) {
-  const OwnShipReport r = decoded(
-      "$GPRMC,195959.00,A,1541.31258893,N,05130.51204125,W,0.26,147.44,140120,16.9,W,D*0B");
+  const OwnShipReport r =
+      decoded("$GPRMC,195959.00,A,1541.31258893,N,05130.51204125,W,0.26,147.44,140120,16.9,W,D*0B");
   EXPECT_NEAR(*r.lat_deg, 15.0 + 41.31258893 / 60.0, 1e-12);
   EXPECT_NEAR(*r.lon_deg, -(51.0 + 30.51204125 / 60.0), 1e-12);
   EXPECT_DOUBLE_EQ(*r.date_unix_s + *r.time_of_day_s,
@@ -141,7 +142,7 @@ TEST(Nmea, KnownSentencesWithBadFieldsAndUnknownOnesAreTold) {
   EXPECT_EQ(bad("GPRMC", {"123519", "A", "4867.038", "N", "01131.000", "E", "1", "1", "230394"}),
             OwnShipDecode::malformed);  // 67 minutes
   EXPECT_EQ(bad("GPRMC", {"123519", "A", "4807.038", "N", "01131.000", "E", "1", "1", "320394"}),
-            OwnShipDecode::malformed);  // 32 March
+            OwnShipDecode::malformed);                                 // 32 March
   EXPECT_EQ(bad("GPRMC", {"123519", "A"}), OwnShipDecode::malformed);  // too few fields
   EXPECT_EQ(bad("HEHDT", {"abc", "T"}), OwnShipDecode::malformed);
   EXPECT_EQ(bad("HEHDT", {"361.0", "T"}), OwnShipDecode::malformed);
@@ -159,7 +160,8 @@ TEST(Nmea, CoordinatesAndTimesRoundTrip) {
   for (double lon : {0.0, 103.8, -179.9999, 151.2152967, -51.508534}) {
     const auto f = dqsd::io::nmea_longitude_fields(lon);
     bool bad = false;
-    EXPECT_NEAR(*dqsd::io::nmea_longitude(f[0], f[1], &bad), lon, 1e-4 / 60.0 / 2.0 + 1e-12) << f[0];
+    EXPECT_NEAR(*dqsd::io::nmea_longitude(f[0], f[1], &bad), lon, 1e-4 / 60.0 / 2.0 + 1e-12)
+        << f[0];
   }
   EXPECT_EQ(dqsd::io::nmea_latitude_fields(48.1173)[0], "4807.0380");
   EXPECT_EQ(dqsd::io::nmea_longitude_fields(-11.5166667)[1], "W");
@@ -170,7 +172,8 @@ TEST(Nmea, CoordinatesAndTimesRoundTrip) {
 
 TEST(Nmea, OwnShipSentencesWrittenAreReadBack) {
   const double t = *dqsd::io::parse_iso8601_utc("2026-12-17T08:00:07Z") + 0.25;
-  const OwnShipReport r = decoded(dqsd::io::format_rmc("GP", t, true, 1.2345678, -103.8, 12.3, 359.96));
+  const OwnShipReport r =
+      decoded(dqsd::io::format_rmc("GP", t, true, 1.2345678, -103.8, 12.3, 359.96));
   EXPECT_DOUBLE_EQ(*r.date_unix_s + *r.time_of_day_s, t);
   EXPECT_NEAR(*r.lat_deg, 1.2345678, 1e-6);
   EXPECT_NEAR(*r.lon_deg, -103.8, 1e-6);
@@ -202,22 +205,22 @@ TEST(Nmea, AutopilotSentencesCarryTheLeg) {
   const auto apb = parse_nmea(dqsd::io::format_apb("EC", s));
   ASSERT_EQ(apb.status, NmeaStatus::ok);
   EXPECT_EQ(apb.sentence.formatter, "APB");
-  const std::vector<std::string> want_apb{"A",   "A", "0.250",  "R",    "N", "V", "V", "30.0",
-                                          "T",   "R02W02", "31.5", "T", "37.5", "T", "A"};
+  const std::vector<std::string> want_apb{"A", "A",      "0.250", "R", "N",    "V", "V", "30.0",
+                                          "T", "R02W02", "31.5",  "T", "37.5", "T", "A"};
   EXPECT_EQ(apb.sentence.fields, want_apb);
   const auto rmb = parse_nmea(dqsd::io::format_rmb("EC", s));
   ASSERT_EQ(rmb.status, NmeaStatus::ok);
-  const std::vector<std::string> want_rmb{"A",     "0.25",  "R",    "R02W01", "R02W02",
-                                          "0114.0700", "N", "10352.5900", "E",      "2.500",
-                                          "31.5",  "12.0",  "V",    "A"};
+  const std::vector<std::string> want_rmb{"A",         "0.25", "R",          "R02W01", "R02W02",
+                                          "0114.0700", "N",    "10352.5900", "E",      "2.500",
+                                          "31.5",      "12.0", "V",          "A"};
   EXPECT_EQ(rmb.sentence.fields, want_rmb);
   EXPECT_EQ(parse_nmea(dqsd::io::format_xte("EC", s)).sentence.fields,
             (std::vector<std::string>{"A", "A", "0.250", "R", "N", "A"}));
   EXPECT_EQ(parse_nmea(dqsd::io::format_bod("EC", s)).sentence.fields,
             (std::vector<std::string>{"30.0", "T", "", "M", "R02W02", "R02W01"}));
   EXPECT_EQ(parse_nmea(dqsd::io::format_bwc("EC", s)).sentence.fields,
-            (std::vector<std::string>{"081000.00", "0114.0700", "N", "10352.5900", "E", "31.5",
-                                      "T", "", "M", "2.500", "N", "R02W02", "A"}));
+            (std::vector<std::string>{"081000.00", "0114.0700", "N", "10352.5900", "E", "31.5", "T",
+                                      "", "M", "2.500", "N", "R02W02", "A"}));
   // Stale: status V and mode N, the autopilot must not steer on it.
   dqsd::io::LegSteering stale = s;
   stale.valid = false;

@@ -105,17 +105,17 @@ TEST(NmeaTransport, FilesEndAndAreNeverOverwrittenUnasked) {
   EXPECT_EQ(read_lines(*in, 3).size(), 2u);
   std::string line;
   EXPECT_EQ(in->read(&line, 0.1), NmeaInput::Result::end);
-  EXPECT_THROW(dqsd::io::open_nmea_input(parse_nmea_uri((dir / "none").string(), "--nmea-in"),
-                                         "--nmea-in"),
-               std::invalid_argument);
+  EXPECT_THROW(
+      dqsd::io::open_nmea_input(parse_nmea_uri((dir / "none").string(), "--nmea-in"), "--nmea-in"),
+      std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 
 TEST(NmeaTransport, TcpLoopbackAndAReconnection) {
   const int port = free_port(SOCK_STREAM);
   const std::string uri = "127.0.0.1:" + std::to_string(port);
-  auto in = dqsd::io::open_nmea_input(parse_nmea_uri("tcp-listen://" + uri, "--nmea-in"),
-                                      "--nmea-in");
+  auto in =
+      dqsd::io::open_nmea_input(parse_nmea_uri("tcp-listen://" + uri, "--nmea-in"), "--nmea-in");
   {
     auto out = dqsd::io::open_nmea_output(parse_nmea_uri("tcp://" + uri, "--nmea-out"),
                                           "--nmea-out", false);
@@ -126,8 +126,8 @@ TEST(NmeaTransport, TcpLoopbackAndAReconnection) {
     EXPECT_EQ(got[0], "$HEHDT,0.0,T*2F");
     EXPECT_EQ(got[1], "$GPHDT,74.20,T*34");
   }  // the sender closes; the server takes the next connection
-  auto again = dqsd::io::open_nmea_output(parse_nmea_uri("tcp://" + uri, "--nmea-out"),
-                                          "--nmea-out", false);
+  auto again =
+      dqsd::io::open_nmea_output(parse_nmea_uri("tcp://" + uri, "--nmea-out"), "--nmea-out", false);
   again->write("$GPHDT,74.20,T*34");
   const auto got = read_lines(*in, 1);
   ASSERT_EQ(got.size(), 1u);

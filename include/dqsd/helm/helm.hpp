@@ -25,18 +25,18 @@ class World;
 namespace dqsd::helm {
 
 struct HelmOptions {
-  double replan_s = 30.0;          ///< replan this often (helm clock)
-  double deadline_s = 1.0;         ///< wall-clock deadline of a replan (unless iterations)
-  double first_deadline_s = 5.0;   ///< wall-clock deadline of the first plan (unless iterations)
-  double stale_fix_s = 10.0;       ///< a fix older than this is stale: hold the route, alarm
-  double ais_lost_s = 120.0;       ///< no AIS sentence for this long: alarm (0: never)
-  double output_s = 1.0;           ///< steering sentences at most this often
-  double status_s = 60.0;          ///< a status TXT (the counts) this often (0: never)
-  double alarm_repeat_s = 30.0;    ///< an active alarm's ALR is repeated this often
-  double lookahead_m = 0.0;        ///< LOS lookahead for the heading to steer; 0: 2 L
-  double arrival_m = 0.0;          ///< arrival circle of a waypoint; 0: 1 L
-  std::string talker = "EC";       ///< talker of every sentence written (EC: ECDIS)
-  io::AisTargetOptions ais;        ///< range and age of AIS targets (planning time: now)
+  double replan_s = 30.0;         ///< replan this often (helm clock)
+  double deadline_s = 1.0;        ///< wall-clock deadline of a replan (unless iterations)
+  double first_deadline_s = 5.0;  ///< wall-clock deadline of the first plan (unless iterations)
+  double stale_fix_s = 10.0;      ///< a fix older than this is stale: hold the route, alarm
+  double ais_lost_s = 120.0;      ///< no AIS sentence for this long: alarm (0: never)
+  double output_s = 1.0;          ///< steering sentences at most this often
+  double status_s = 60.0;         ///< a status TXT (the counts) this often (0: never)
+  double alarm_repeat_s = 30.0;   ///< an active alarm's ALR is repeated this often
+  double lookahead_m = 0.0;       ///< LOS lookahead for the heading to steer; 0: 2 L
+  double arrival_m = 0.0;         ///< arrival circle of a waypoint; 0: 1 L
+  std::string talker = "EC";      ///< talker of every sentence written (EC: ECDIS)
+  io::AisTargetOptions ais;       ///< range and age of AIS targets (planning time: now)
 };
 
 /// The helm's alarms, with their ALR numbers.

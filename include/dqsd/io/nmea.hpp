@@ -68,8 +68,7 @@ OwnShipDecode decode_own_ship(const NmeaSentence& s, OwnShipReport* out);
 
 /// ddmm.mmmm / dddmm.mmmm with the hemisphere letter to signed degrees; empty if either is empty,
 /// and std::nullopt with *bad = true if they do not parse or are out of range.
-std::optional<double> nmea_latitude(std::string_view value, std::string_view hemisphere,
-                                    bool* bad);
+std::optional<double> nmea_latitude(std::string_view value, std::string_view hemisphere, bool* bad);
 std::optional<double> nmea_longitude(std::string_view value, std::string_view hemisphere,
                                      bool* bad);
 /// Signed degrees to the two fields ("4807.0380", "N"), four decimals of a minute (0.2 m).
