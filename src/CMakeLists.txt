@@ -60,12 +60,12 @@ dqsd_layer(sim
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/target_behaviour.cpp io/route_writer.cpp io/route_reader.cpp
           io/route_picture.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp io/iso8601.cpp io/route_rtz.cpp io/chart.cpp
-          io/nmea.cpp io/nmea_transport.cpp
+          io/nmea.cpp io/nmea_transport.cpp io/ais_encoder.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::LIBXML2 GDAL::GDAL)
 dqsd_layer(helm
-  SOURCES helm/helm.cpp
-  PUBLIC_DEPS dqsd_io dqsd_plan)
+  SOURCES helm/helm.cpp helm/nmea_ship.cpp
+  PUBLIC_DEPS dqsd_io dqsd_plan dqsd_sim)
 dqsd_layer(bench
   SOURCES bench/bench.cpp bench/report.cpp
   PUBLIC_DEPS dqsd_io dqsd_smooth

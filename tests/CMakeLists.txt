@@ -49,6 +49,7 @@ target_compile_definitions(smooth_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}
 set_tests_properties(${smooth_tests_TESTS} PROPERTIES TIMEOUT 900)
 dqsd_test(helm_tests helm/helm_test.cpp)
 target_link_libraries(helm_tests PRIVATE dqsd_helm)
+target_compile_definitions(helm_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(sim_tests sim/simulate_test.cpp)
 target_link_libraries(sim_tests PRIVATE dqsd_sim)
 target_compile_definitions(sim_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

@@ -1,10 +1,12 @@
 // The helm loop (helm/helm.hpp) without sockets: a recorded head-on stream, a fix that goes stale
 // or never comes, AIS that stops, a goal that cannot be reached, bad lines counted.
 #include "dqsd/helm/helm.hpp"
+#include "dqsd/helm/nmea_ship.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <utility>
@@ -275,6 +277,56 @@ TEST(Helm, BadOptionsNameTheOption) {
   HelmOptions t;
   t.talker = "ecdis";
   EXPECT_THROW(Helm(head_on_scenario(), t), std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+// The whole loop in one process, without sockets: the helm steers the simulated ship
+// (helm/nmea_ship.hpp) through the APBs it writes, and hears it and its traffic through the RMC,
+// HDT, ROT and AIS sentences the ship writes (the AIS encoded apart from the decoder).
+TEST(HelmLoop, HeadOnPassageSteeredOverNmea) {
+  dqsd::world::Scenario sc =
+      dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
+  sc.planner.iterations = 200;
+  dqsd::world::Scenario helm_view = sc;
+  helm_view.targets.clear();  // the helm knows the traffic only by AIS
+  HelmOptions ho;
+  ho.ais_lost_s = 0.0;
+  Helm helm(helm_view, ho);
+  dqsd::helm::NmeaShipOptions so;
+  so.start_unix_s = kT0;
+  dqsd::helm::NmeaShip ship(sc, so);
+  long helm_lines = 0;
+  while (!ship.finished()) {
+    for (const std::string& l : ship.advance(1.0)) {
+      helm.feed(l, ship.time_unix_s());
+      const auto now = helm.sentence_time_unix_s();
+      if (!now) continue;
+      for (const std::string& s : helm.step(*now).sentences) {
+        ++helm_lines;
+        ship.feed(s);
+      }
+    }
+  }
+  const dqsd::helm::NmeaShipResult& r = ship.result();
+  std::printf("loop: %s at t = %.0f s, least distance %.0f m, XTE max %.0f m rms %.0f m, %ld APBs, "
+              "%ld plans (%ld for a risk)\n",
+              dqsd::helm::to_string(r.status), r.t_s, r.least_distance_m.value_or(-1.0),
+              r.xte_max_m, r.xte_rms_m, r.apb, helm.counts().plans, helm.counts().risk_replans);
+  EXPECT_EQ(r.status, dqsd::helm::NmeaShipStatus::reached_goal) << dqsd::helm::to_string(r.status);
+  ASSERT_TRUE(r.least_distance_m.has_value());
+  EXPECT_GE(*r.least_distance_m, 0.5 * kNm);  // issue #31's floor for the loop
+  EXPECT_EQ(r.bad, 0);
+  EXPECT_GT(r.apb, 1000);
+  EXPECT_GT(r.xte, 1000);  // the cross-track error is reported, and kept small
+  EXPECT_LT(r.xte_rms_m, 0.1 * kNm);
+  EXPECT_EQ(helm.counts().bad_checksum + helm.counts().malformed + helm.counts().unknown, 0);
+  EXPECT_GE(helm.counts().risk_replans, 1);
+  EXPECT_GT(helm.ais_counts().by_type.at(1), 0);
+  EXPECT_GT(helm.ais_counts().by_type.at(5), 0);
+  EXPECT_GT(helm_lines, 0);
 }
 
 }  // namespace
