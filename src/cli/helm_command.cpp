@@ -22,7 +22,7 @@ namespace dqsd::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int /*signal*/) {
+extern "C" void helm_on_signal(int /*signal*/) {
   g_stop = true;
 }
 
@@ -46,6 +46,7 @@ struct HelmCommandOptions {
   double ais_max_age_s = 600.0;
   std::string rtz_out;
   bool force = false;
+  std::string clock;  ///< wall (default for a live input) or stream
 };
 
 double positive(const char* name, double v, bool zero_ok = false) {
@@ -109,6 +110,11 @@ int run(const HelmCommandOptions& o) {
   const io::NmeaUri in_uri = io::parse_nmea_uri(o.nmea_in, "--nmea-in");
   const io::NmeaUri out_uri = io::parse_nmea_uri(o.nmea_out, "--nmea-out");
   const bool recorded = in_uri.kind == io::NmeaUri::Kind::file;
+  if (!o.clock.empty() && o.clock != "wall" && o.clock != "stream")
+    throw UsageError("--clock = '" + o.clock + "': must be wall or stream");
+  if (recorded && o.clock == "wall")
+    throw UsageError("--clock = 'wall': a file input runs on its own times (stream)");
+  const bool stream_clock = recorded || o.clock == "stream";
   if (o.fast && !recorded)
     throw UsageError("--fast needs a file for --nmea-in (got '" + o.nmea_in + "')");
   if (!o.rtz_out.empty() && std::filesystem::exists(o.rtz_out) && !o.force)
@@ -122,8 +128,8 @@ int run(const HelmCommandOptions& o) {
   helm::Helm h(std::move(sc), options);
 
   g_stop = false;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, helm_on_signal);
+  std::signal(SIGTERM, helm_on_signal);
 
   // The clock: a recorded stream runs on its sentences' own times (RMC), as fast as it can with
   // --fast, else paced to the wall clock from its first time; a live stream runs on UTC now.
@@ -139,12 +145,12 @@ int run(const HelmCommandOptions& o) {
   while (!g_stop) {
     const io::NmeaInput::Result r = in->read(&line, 0.25);
     if (r == io::NmeaInput::Result::end) break;
-    if (recorded) {
+    if (stream_clock) {
       if (r == io::NmeaInput::Result::line) {
         h.feed(line, now.value_or(0.0));
         now = h.sentence_time_unix_s();
         if (now && !first_sentence_time) first_sentence_time = now;
-        if (now && !o.fast) {
+        if (now && recorded && !o.fast) {
           const double ahead =
               (*now - *first_sentence_time) -
               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -231,6 +237,9 @@ Action add_helm_command(CLI::App& app) {
                   "Write the route as RTZ here whenever it changes (refused if it exists, unless "
                   "--force)");
   cmd->add_flag("--force", o->force, "Overwrite an existing --nmea-out or --rtz-out file");
+  cmd->add_option("--clock", o->clock,
+                  "wall (a live input's default: UTC now) or stream (the sentences' own times, "
+                  "e.g. from a simulator running faster than real time)");
   return [o] { return run(*o); };
 }
 

@@ -11,8 +11,16 @@
 #include <optional>
 #include <sstream>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <thread>
+
 #include "colregs_json.hpp"
 #include "commands.hpp"
+#include "dqsd/helm/nmea_ship.hpp"
+#include "dqsd/io/iso8601.hpp"
+#include "dqsd/io/nmea_transport.hpp"
 #include "dqsd/io/route_picture.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
@@ -34,7 +42,15 @@ struct SimulateCommandOptions {
   std::optional<double> time_limit_s;
   std::string out;
   bool json = false;
+  // The NMEA loop (issue #31, item 3): the other end of `dqsd helm`.
+  std::string nmea_in, nmea_out;
+  double speed = 1.0;
+  std::string start;
+  bool force = false;
 };
+
+std::atomic<bool> g_stop{false};
+extern "C" void simulate_on_signal(int /*signal*/) { g_stop = true; }
 
 sim::SimulationOptions simulation_options(const SimulateCommandOptions& o) {
   sim::SimulationOptions s;
@@ -263,7 +279,100 @@ void write_outputs(const std::string& dir, const sim::SimulationResult& r,
                               std::to_string(r.seed) + ")");
 }
 
+/// `dqsd simulate --nmea-in --nmea-out`: the simulated ship steered by a helm over NMEA, paced at
+/// --speed times real time; prints what happened.
+int run_nmea(const SimulateCommandOptions& o) {
+  if (o.nmea_in.empty() || o.nmea_out.empty())
+    throw UsageError("--nmea-in and --nmea-out go together (the helm's output and input)");
+  if (o.replan_s || o.deadline_s || o.iterations || o.seed || !o.out.empty())
+    throw UsageError(
+        "--replan-s, --deadline-s, --iterations, --seed and --out are the simulator's own "
+        "planner's; with --nmea-in the helm at the other end plans");
+  if (!(o.speed > 0.0) || !std::isfinite(o.speed) || o.speed > 1000.0)
+    throw UsageError("--speed = " + std::to_string(o.speed) + ": must be in (0, 1000]");
+  const world::Scenario sc = io::read_scenario(o.scenario);
+  helm::NmeaShipOptions so;
+  if (o.time_limit_s) {
+    if (!(*o.time_limit_s > 0.0) || !std::isfinite(*o.time_limit_s))
+      throw UsageError("--time-limit-s = " + std::to_string(*o.time_limit_s) + ": must be > 0 s");
+    so.time_limit_s = *o.time_limit_s;
+  }
+  if (!o.start.empty()) {
+    const std::optional<double> t = io::parse_iso8601_utc(o.start);
+    if (!t)
+      throw UsageError("--start = '" + o.start + "': expected ISO 8601 like 2026-12-15T21:30:00Z");
+    so.start_unix_s = *t;
+  } else {
+    so.start_unix_s = sc.time_unix_s.value_or(std::floor(
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+            .count()));
+  }
+  const io::NmeaUri in_uri = io::parse_nmea_uri(o.nmea_in, "--nmea-in");
+  const io::NmeaUri out_uri = io::parse_nmea_uri(o.nmea_out, "--nmea-out");
+  std::unique_ptr<io::NmeaInput> in = io::open_nmea_input(in_uri, "--nmea-in");
+  std::unique_ptr<io::NmeaOutput> out = io::open_nmea_output(out_uri, "--nmea-out", o.force);
+  helm::NmeaShip ship(sc, so);
+  g_stop = false;
+  std::signal(SIGINT, simulate_on_signal);
+  std::signal(SIGTERM, simulate_on_signal);
+  // One simulated second at a time; its sentences go out, then the helm's lines are read until
+  // the wall clock reaches that second at --speed times real time.
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point wall0 = Clock::now();
+  bool input_ended = false;
+  std::string line;
+  while (!ship.finished() && !g_stop) {
+    for (const std::string& s : ship.advance(1.0)) out->write(s);
+    out->flush();
+    const Clock::time_point due =
+        wall0 + std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(ship.result().t_s / o.speed));
+    while (!g_stop) {
+      const double left = std::chrono::duration<double>(due - Clock::now()).count();
+      if (left <= 0.0) break;
+      if (input_ended) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(left));
+        break;
+      }
+      const io::NmeaInput::Result r = in->read(&line, left);
+      if (r == io::NmeaInput::Result::line) ship.feed(line);
+      if (r == io::NmeaInput::Result::end) input_ended = true;
+    }
+  }
+  out->flush();
+  const helm::NmeaShipResult& r = ship.result();
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.name;
+  j["status"] = g_stop && !ship.finished() ? "interrupted" : helm::to_string(r.status);
+  if (!r.contact_with.empty()) j["contact"] = r.contact_with;
+  j["t_s"] = r.t_s;
+  j["least_distance_m"] = r.least_distance_m ? nlohmann::json(*r.least_distance_m) : nlohmann::json();
+  j["least_distance_nm"] =
+      r.least_distance_m ? nlohmann::json(*r.least_distance_m / kNm) : nlohmann::json();
+  j["apb_steered"] = r.apb;
+  j["apb_invalid"] = r.apb_invalid;
+  j["xte_reports"] = r.xte;
+  j["xte_max_m"] = r.xte_max_m;
+  j["xte_rms_m"] = r.xte_rms_m;
+  j["lines_in"] = r.lines;
+  j["bad_lines_in"] = r.bad;
+  j["speed"] = o.speed;
+  j["in"] = in->describe();
+  j["out"] = out->describe();
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "scenario '" << sc.name << "' over NMEA: " << j["status"].get<std::string>()
+              << " after " << r.t_s << " s, least distance "
+              << (r.least_distance_m ? *r.least_distance_m / kNm : 0.0) << " nm, " << r.apb
+              << " APBs steered on, cross-track error max " << r.xte_max_m << " m, rms "
+              << r.xte_rms_m << " m (" << r.xte << " XTEs)\n";
+  }
+  return kDone;
+}
+
 int run(const SimulateCommandOptions& o) {
+  if (!o.nmea_in.empty() || !o.nmea_out.empty()) return run_nmea(o);
   const world::Scenario sc = io::read_scenario(o.scenario);
   const sim::SimulationOptions so = simulation_options(o);
   const unsigned seed = so.seed.value_or(sc.planner.seed);
@@ -318,6 +427,16 @@ Action add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", o->out,
                   "Output directory, new or empty (default: a new dqsd-out/NAME-simulate-seedN)");
   cmd->add_flag("--json", o->json, "Print simulation.json to stdout");
+  cmd->add_option("--nmea-in", o->nmea_in,
+                  "The other end of `dqsd helm`: read its APB/XTE from here (a file, '-', "
+                  "tcp://, tcp-listen://, udp://)");
+  cmd->add_option("--nmea-out", o->nmea_out,
+                  "... and write RMC, HDT, ROT and AIS here");
+  cmd->add_option("--speed", o->speed, "With --nmea-in: simulated seconds per wall-clock second")
+      ->capture_default_str();
+  cmd->add_option("--start", o->start,
+                  "With --nmea-in: UTC of t = 0 (ISO 8601; default the scenario's time:, else now)");
+  cmd->add_flag("--force", o->force, "With --nmea-out FILE: overwrite an existing file");
   return [o] { return run(*o); };
 }
 

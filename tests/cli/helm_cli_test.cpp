@@ -222,3 +222,69 @@ TEST(CliHelm, LiveOverLoopbackTcpEndsCleanlyOnSigterm) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Starts `dqsd ARGS...` with stdout and stderr to files; returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ::dup2(o, 1);
+  ::dup2(e, 2);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>("dqsd"));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(DQSD_BINARY, argv.data());
+  ::_exit(127);
+}
+
+// Issue #31 item 3: the whole loop over loopback sockets. `dqsd helm` serves on two ports and runs
+// on the stream's clock; `dqsd simulate --nmea-in --nmea-out` connects to both and sails the
+// passage at 40 times real time (38 simulated minutes, about a minute of wall time), the tanker
+// head-on heard only by AIS.
+TEST(CliHelm, TheWholeLoopOverLoopbackSockets) {
+  const fs::path d = fresh_dir("loop");
+  const int to_helm = free_port(), from_helm = free_port();
+  const std::string a = "127.0.0.1:" + std::to_string(to_helm),
+                    b = "127.0.0.1:" + std::to_string(from_helm);
+  const pid_t helm = spawn({"helm", kData + "/loop-helm.yaml", "--nmea-in", "tcp-listen://" + a,
+                            "--nmea-out", "tcp-listen://" + b, "--clock", "stream",
+                            "--iterations", "200", "--status-s", "0"},
+                           (d / "helm.out").string(), (d / "helm.err").string());
+  ASSERT_GT(helm, 0);
+  // The simulator connects with back-off until the helm listens; nothing here is timed.
+  const pid_t ship = spawn({"simulate", kData + "/loop-ship.yaml", "--nmea-in", "tcp://" + b,
+                            "--nmea-out", "tcp://" + a, "--speed", "40", "--json"},
+                           (d / "ship.json").string(), (d / "ship.err").string());
+  ASSERT_GT(ship, 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(ship, &status, 0), ship);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_file(d / "ship.err");
+  ::kill(helm, SIGTERM);
+  int helm_status = 0;
+  ASSERT_EQ(::waitpid(helm, &helm_status, 0), helm);
+  EXPECT_TRUE(WIFEXITED(helm_status) && WEXITSTATUS(helm_status) == 0) << read_file(d / "helm.err");
+  const std::string json = read_file(d / "ship.json");
+  // The floors: the goal reached, no contact, the least distance at least 0.5 nm, the
+  // cross-track error reported (and kept within a few cables), every line good.
+  EXPECT_NE(json.find("\"status\": \"reached_goal\""), std::string::npos) << json;
+  const auto number = [&](const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+  };
+  EXPECT_GE(number("least_distance_nm"), 0.5) << json;
+  EXPECT_GT(number("xte_reports"), 1000.0) << json;
+  EXPECT_LT(number("xte_rms_m"), 0.2 * 1852.0) << json;
+  EXPECT_EQ(number("bad_lines_in"), 0.0) << json;
+  EXPECT_GT(number("apb_steered"), 1000.0) << json;
+  const std::string he = read_file(d / "helm.err");
+  EXPECT_NE(he.find("bad checksum 0, malformed 0, unknown 0"), std::string::npos) << he;
+  EXPECT_EQ(he.find("(risk 0"), std::string::npos) << he;  // the tanker heard is a new risk
+  EXPECT_NE(he.find("(risk "), std::string::npos) << he;
+  fs::remove_all(d);
+}
+
+}  // namespace
