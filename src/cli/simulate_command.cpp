@@ -2,7 +2,10 @@
 // (sim/simulate.hpp, docs/simulate.md); writes tracks.geojson, tracks.csv, route.png and
 // simulation.json.
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,10 +13,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-
-#include <atomic>
-#include <chrono>
-#include <csignal>
 #include <thread>
 
 #include "colregs_json.hpp"
@@ -50,7 +49,9 @@ struct SimulateCommandOptions {
 };
 
 std::atomic<bool> g_stop{false};
-extern "C" void simulate_on_signal(int /*signal*/) { g_stop = true; }
+extern "C" void simulate_on_signal(int /*signal*/) {
+  g_stop = true;
+}
 
 sim::SimulationOptions simulation_options(const SimulateCommandOptions& o) {
   sim::SimulationOptions s;
@@ -346,7 +347,8 @@ int run_nmea(const SimulateCommandOptions& o) {
   j["status"] = g_stop && !ship.finished() ? "interrupted" : helm::to_string(r.status);
   if (!r.contact_with.empty()) j["contact"] = r.contact_with;
   j["t_s"] = r.t_s;
-  j["least_distance_m"] = r.least_distance_m ? nlohmann::json(*r.least_distance_m) : nlohmann::json();
+  j["least_distance_m"] =
+      r.least_distance_m ? nlohmann::json(*r.least_distance_m) : nlohmann::json();
   j["least_distance_nm"] =
       r.least_distance_m ? nlohmann::json(*r.least_distance_m / kNm) : nlohmann::json();
   j["apb_steered"] = r.apb;
@@ -430,12 +432,12 @@ Action add_simulate_command(CLI::App& app) {
   cmd->add_option("--nmea-in", o->nmea_in,
                   "The other end of `dqsd helm`: read its APB/XTE from here (a file, '-', "
                   "tcp://, tcp-listen://, udp://)");
-  cmd->add_option("--nmea-out", o->nmea_out,
-                  "... and write RMC, HDT, ROT and AIS here");
+  cmd->add_option("--nmea-out", o->nmea_out, "... and write RMC, HDT, ROT and AIS here");
   cmd->add_option("--speed", o->speed, "With --nmea-in: simulated seconds per wall-clock second")
       ->capture_default_str();
-  cmd->add_option("--start", o->start,
-                  "With --nmea-in: UTC of t = 0 (ISO 8601; default the scenario's time:, else now)");
+  cmd->add_option(
+      "--start", o->start,
+      "With --nmea-in: UTC of t = 0 (ISO 8601; default the scenario's time:, else now)");
   cmd->add_flag("--force", o->force, "With --nmea-out FILE: overwrite an existing file");
   return [o] { return run(*o); };
 }

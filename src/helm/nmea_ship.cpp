@@ -36,7 +36,9 @@ namespace {
 
 /// A target's MMSI in the simulation: 563 200 001, 563 200 002, ... (Singapore's MID, as the
 /// shipped AIS samples use).
-std::uint32_t target_mmsi(std::size_t i) { return 563200001u + static_cast<std::uint32_t>(i); }
+std::uint32_t target_mmsi(std::size_t i) {
+  return 563200001u + static_cast<std::uint32_t>(i);
+}
 
 std::string ais_name(const std::string& id) {
   std::string n;
@@ -80,7 +82,8 @@ struct NmeaShip::Impl {
     const auto& part = sc.own.ship.particulars;
     own_hull_B = domain::hull_rectangle(part.length_m, part.beam_m);
     if (o.time_limit_s <= 0.0) {
-      const double straight = std::max((sc.goal.p_W - sc.own.start_W).norm() - sc.goal.radius_m, 0.0);
+      const double straight =
+          std::max((sc.goal.p_W - sc.own.start_W).norm() - sc.goal.radius_m, 0.0);
       o.time_limit_s = 3.0 * std::max(straight / sc.own.speed_mps, 60.0);
     }
   }
@@ -115,8 +118,8 @@ struct NmeaShip::Impl {
         a.heading_deg = static_cast<int>(std::lround(course)) % 360;
         a.utc_second = static_cast<int>(std::fmod(std::floor(t_unix), 60.0));
         const bool class_b = sc.targets[i].length_m < 30.0;
-        for (std::string& l : class_b ? io::ais_type18_sentences(a, t_unix)
-                                      : io::ais_type1_sentences(a, t_unix))
+        for (std::string& l :
+             class_b ? io::ais_type18_sentences(a, t_unix) : io::ais_type1_sentences(a, t_unix))
           out->push_back(std::move(l));
       }
     }
@@ -186,7 +189,9 @@ NmeaShip::NmeaShip(world::Scenario scenario, NmeaShipOptions options)
 
 NmeaShip::~NmeaShip() = default;
 
-double NmeaShip::time_unix_s() const { return impl_->o.start_unix_s + impl_->s.t_s; }
+double NmeaShip::time_unix_s() const {
+  return impl_->o.start_unix_s + impl_->s.t_s;
+}
 
 void NmeaShip::feed(std::string_view line) {
   ++result_.lines;

@@ -18,9 +18,11 @@ class BitWriter {
   }
   void text(const std::string& s, int chars) {
     for (int i = 0; i < chars; ++i) {
-      int c = i < static_cast<int>(s.size()) ? static_cast<unsigned char>(s[static_cast<std::size_t>(i)]) : '@';
-      if (c >= 'a' && c <= 'z') c -= 32;           // the 6-bit set has no lower case
-      if (c < 32 || c > 95) c = '?';               // nor anything else
+      int c = i < static_cast<int>(s.size())
+                  ? static_cast<unsigned char>(s[static_cast<std::size_t>(i)])
+                  : '@';
+      if (c >= 'a' && c <= 'z') c -= 32;  // the 6-bit set has no lower case
+      if (c < 32 || c > 95) c = '?';      // nor anything else
       put(c >= 64 ? c - 64 : c, 6);
     }
   }
@@ -72,12 +74,14 @@ std::vector<std::string> wrap(const BitWriter& w, int sequence, std::optional<do
   return out;
 }
 
-std::int64_t scaled(double v, double scale) { return std::llround(v * scale); }
+std::int64_t scaled(double v, double scale) {
+  return std::llround(v * scale);
+}
 
 void position_fields(BitWriter& w, const AisPositionReport& r) {
   w.put(r.sog_kn ? std::min<std::int64_t>(scaled(*r.sog_kn, 10.0), 1022) : 1023, 10);
-  w.put(0, 1);                                // position accuracy: > 10 m
-  w.put(scaled(r.lon_deg, 600000.0), 28);     // 1/10 000 min
+  w.put(0, 1);                             // position accuracy: > 10 m
+  w.put(scaled(r.lon_deg, 600000.0), 28);  // 1/10 000 min
   w.put(scaled(r.lat_deg, 600000.0), 27);
   w.put(r.cog_deg ? scaled(*r.cog_deg, 10.0) % 3600 : 3600, 12);
   w.put(r.heading_deg ? *r.heading_deg % 360 : 511, 9);
@@ -110,14 +114,14 @@ std::vector<std::string> ais_type18_sentences(const AisPositionReport& r,
   w.put(r.mmsi, 30);
   w.put(0, 8);  // reserved
   position_fields(w, r);
-  w.put(0, 2);  // reserved
-  w.put(1, 1);  // CS unit
-  w.put(0, 1);  // display
-  w.put(0, 1);  // DSC
-  w.put(1, 1);  // band
-  w.put(0, 1);  // message 22
-  w.put(0, 1);  // assigned
-  w.put(0, 1);  // RAIM
+  w.put(0, 2);   // reserved
+  w.put(1, 1);   // CS unit
+  w.put(0, 1);   // display
+  w.put(0, 1);   // DSC
+  w.put(1, 1);   // band
+  w.put(0, 1);   // message 22
+  w.put(0, 1);   // assigned
+  w.put(0, 1);   // RAIM
   w.put(0, 20);  // radio status
   return wrap(w, 0, tag_time_unix_s);
 }
@@ -128,7 +132,7 @@ std::vector<std::string> ais_type5_sentences(const AisStaticReport& r, int seque
   w.put(5, 6);
   w.put(0, 2);
   w.put(r.mmsi, 30);
-  w.put(0, 2);  // AIS version
+  w.put(0, 2);   // AIS version
   w.put(0, 30);  // IMO number not available
   w.text(r.callsign, 7);
   w.text(r.name, 20);
@@ -137,8 +141,8 @@ std::vector<std::string> ais_type5_sentences(const AisStaticReport& r, int seque
   w.put(r.to_stern_m, 9);
   w.put(r.to_port_m, 6);
   w.put(r.to_starboard_m, 6);
-  w.put(1, 4);   // EPFD: GPS
-  w.put(0, 4);   // ETA month, day, hour, minute: not available
+  w.put(1, 4);  // EPFD: GPS
+  w.put(0, 4);  // ETA month, day, hour, minute: not available
   w.put(0, 5);
   w.put(24, 5);
   w.put(60, 6);

@@ -142,6 +142,24 @@ TEST(CliHelm, BadInputNamesTheOptionAndValue) {
                                    "lon: 103.8, radius_m: -600}\n";
   expect((d / "bad.yaml").string() + " --nmea-in " + kStream + out, "radius_m");
   EXPECT_FALSE(fs::exists(d / "o.nmea"));
+  // The simulator's side of the loop.
+  const std::string ship = "simulate " + kData + "/loop-ship.yaml";
+  const auto expect_sim = [&](const std::string& args, const std::string& message) {
+    const auto r = run_dqsd(ship + " " + args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << args << "\n" << r.out;
+  };
+  expect_sim("--nmea-in tcp://127.0.0.1:10111",
+             "--nmea-in and --nmea-out go together (the helm's output and input)");
+  expect_sim("--nmea-in tcp://127.0.0.1:10111 --nmea-out tcp://127.0.0.1:10110 --speed 0",
+             "--speed = 0");
+  expect_sim("--nmea-in tcp://127.0.0.1:10111 --nmea-out tcp://127.0.0.1:10110 --replan-s 30",
+             "with --nmea-in the helm at the other end plans");
+  expect_sim("--nmea-in tcp://127.0.0.1:10111 --nmea-out ftp://host:21",
+             "--nmea-out = 'ftp://host:21': unknown scheme 'ftp'");
+  expect_sim("--nmea-in tcp://127.0.0.1:10111 --nmea-out tcp://127.0.0.1:10110 --start yesterday",
+             "--start = 'yesterday': expected ISO 8601");
+  expect(kScenario + " --nmea-in " + kStream + out + " --clock sundial", "--clock = 'sundial'");
   fs::remove_all(d);
 }
 
@@ -250,10 +268,10 @@ TEST(CliHelm, TheWholeLoopOverLoopbackSockets) {
   const int to_helm = free_port(), from_helm = free_port();
   const std::string a = "127.0.0.1:" + std::to_string(to_helm),
                     b = "127.0.0.1:" + std::to_string(from_helm);
-  const pid_t helm = spawn({"helm", kData + "/loop-helm.yaml", "--nmea-in", "tcp-listen://" + a,
-                            "--nmea-out", "tcp-listen://" + b, "--clock", "stream",
-                            "--iterations", "200", "--status-s", "0"},
-                           (d / "helm.out").string(), (d / "helm.err").string());
+  const pid_t helm =
+      spawn({"helm", kData + "/loop-helm.yaml", "--nmea-in", "tcp-listen://" + a, "--nmea-out",
+             "tcp-listen://" + b, "--clock", "stream", "--iterations", "200", "--status-s", "0"},
+            (d / "helm.out").string(), (d / "helm.err").string());
   ASSERT_GT(helm, 0);
   // The simulator connects with back-off until the helm listens; nothing here is timed.
   const pid_t ship = spawn({"simulate", kData + "/loop-ship.yaml", "--nmea-in", "tcp://" + b,

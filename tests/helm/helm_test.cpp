@@ -1,7 +1,6 @@
 // The helm loop (helm/helm.hpp) without sockets: a recorded head-on stream, a fix that goes stale
 // or never comes, AIS that stops, a goal that cannot be reached, bad lines counted.
 #include "dqsd/helm/helm.hpp"
-#include "dqsd/helm/nmea_ship.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "dqsd/helm/nmea_ship.hpp"
 #include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/nmea.hpp"
 #include "dqsd/io/scenario_file.hpp"
@@ -311,10 +311,11 @@ TEST(HelmLoop, HeadOnPassageSteeredOverNmea) {
     }
   }
   const dqsd::helm::NmeaShipResult& r = ship.result();
-  std::printf("loop: %s at t = %.0f s, least distance %.0f m, XTE max %.0f m rms %.0f m, %ld APBs, "
-              "%ld plans (%ld for a risk)\n",
-              dqsd::helm::to_string(r.status), r.t_s, r.least_distance_m.value_or(-1.0),
-              r.xte_max_m, r.xte_rms_m, r.apb, helm.counts().plans, helm.counts().risk_replans);
+  std::printf(
+      "loop: %s at t = %.0f s, least distance %.0f m, XTE max %.0f m rms %.0f m, %ld APBs, "
+      "%ld plans (%ld for a risk)\n",
+      dqsd::helm::to_string(r.status), r.t_s, r.least_distance_m.value_or(-1.0), r.xte_max_m,
+      r.xte_rms_m, r.apb, helm.counts().plans, helm.counts().risk_replans);
   EXPECT_EQ(r.status, dqsd::helm::NmeaShipStatus::reached_goal) << dqsd::helm::to_string(r.status);
   ASSERT_TRUE(r.least_distance_m.has_value());
   EXPECT_GE(*r.least_distance_m, 0.5 * kNm);  // issue #31's floor for the loop

@@ -65,7 +65,7 @@ TEST(AisEncoder, Type18AndType5Decode) {
   EXPECT_NEAR(*b->position->lat_deg, -33.85, 1.0 / 600000.0);
   EXPECT_DOUBLE_EQ(*b->position->cog_deg, 359.9);
   EXPECT_FALSE(b->position->heading_deg.has_value());  // not given: 511, not available
-  EXPECT_DOUBLE_EQ(*b->time_unix_s, 1797494400.0);      // from the tag block
+  EXPECT_DOUBLE_EQ(*b->time_unix_s, 1797494400.0);     // from the tag block
 
   dqsd::io::AisStaticReport s;
   s.mmsi = 563200002;

@@ -18,10 +18,10 @@
 namespace dqsd::helm {
 
 struct NmeaShipOptions {
-  double start_unix_s = 0.0;  ///< UTC of the scenario's t = 0 (the RMC times)
-  double step_s = 0.5;        ///< model step
-  double report_s = 1.0;      ///< RMC, HDT, ROT this often
-  double ais_s = 10.0;        ///< a position report of every target this often
+  double start_unix_s = 0.0;   ///< UTC of the scenario's t = 0 (the RMC times)
+  double step_s = 0.5;         ///< model step
+  double report_s = 1.0;       ///< RMC, HDT, ROT this often
+  double ais_s = 10.0;         ///< a position report of every target this often
   double ais_static_s = 60.0;  ///< a static report (type 5) of every class A target this often
   double time_limit_s = 0.0;   ///< 0: three times the straight passage
 };
@@ -33,12 +33,12 @@ struct NmeaShipResult {
   NmeaShipStatus status = NmeaShipStatus::sailing;
   std::string contact_with;
   double t_s = 0.0;
-  std::optional<double> least_distance_m;  ///< reference point to reference point, any target
-  long apb = 0;                            ///< valid APBs steered on
-  long apb_invalid = 0;                    ///< APBs with status V (the heading held)
-  long xte = 0;                            ///< XTE sentences received
-  double xte_max_m = 0.0, xte_rms_m = 0.0;  ///< of the cross-track errors the XTEs reported
-  long lines = 0, bad = 0;                  ///< lines fed, of them not a good sentence
+  std::optional<double> least_distance_m;    ///< reference point to reference point, any target
+  long apb = 0;                              ///< valid APBs steered on
+  long apb_invalid = 0;                      ///< APBs with status V (the heading held)
+  long xte = 0;                              ///< XTE sentences received
+  double xte_max_m = 0.0, xte_rms_m = 0.0;   ///< of the cross-track errors the XTEs reported
+  long lines = 0, bad = 0;                   ///< lines fed, of them not a good sentence
   std::vector<motion::ShipState> own_track;  ///< every report_s
 };
 

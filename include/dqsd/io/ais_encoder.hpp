@@ -16,7 +16,7 @@ struct AisPositionReport {
   double lat_deg = 0.0, lon_deg = 0.0;
   std::optional<double> sog_kn, cog_deg;
   std::optional<int> heading_deg;
-  int nav_status = 0;  ///< type 1 only: 0 under way using engine
+  int nav_status = 0;   ///< type 1 only: 0 under way using engine
   int utc_second = 60;  ///< 60: not available
 };
 
