@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -201,15 +202,30 @@ void NmeaShip::feed(std::string_view line) {
     return;
   }
   const std::vector<std::string>& f = p.sentence.fields;
+  // A number field, or nothing (a bad one counted): what comes over the wire is never trusted.
+  const auto number = [&](const std::string& v) -> std::optional<double> {
+    double x = 0.0;
+    const char* end = v.data() + v.size();
+    const auto r = std::from_chars(v.data(), end, x);
+    if (v.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(x)) {
+      ++result_.bad;
+      return std::nullopt;
+    }
+    return x;
+  };
   if (p.sentence.formatter == "APB" && f.size() >= 14) {
     if (f[0] != "A" || f[12].empty()) {
       ++result_.apb_invalid;  // do not steer on it: hold the heading ordered
       return;
     }
+    const std::optional<double> heading = number(f[12]);
+    if (!heading) return;
     ++result_.apb;
-    impl_->heading_order_rad = units::deg(std::stod(f[12]));
+    impl_->heading_order_rad = units::deg(*heading);
   } else if (p.sentence.formatter == "XTE" && f.size() >= 4 && f[0] == "A" && !f[2].empty()) {
-    const double e = std::stod(f[2]) * units::kNauticalMile_m;
+    const std::optional<double> nm = number(f[2]);
+    if (!nm) return;
+    const double e = std::abs(*nm) * units::kNauticalMile_m;
     ++result_.xte;
     result_.xte_max_m = std::max(result_.xte_max_m, e);
     impl_->xte_sq_sum += e * e;

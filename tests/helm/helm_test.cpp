@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -328,6 +330,61 @@ TEST(HelmLoop, HeadOnPassageSteeredOverNmea) {
   EXPECT_GT(helm.ais_counts().by_type.at(1), 0);
   EXPECT_GT(helm.ais_counts().by_type.at(5), 0);
   EXPECT_GT(helm_lines, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HelmLoop, TheShipNeverTrustsTheWire) {
+  dqsd::world::Scenario sc = head_on_scenario();
+  dqsd::helm::NmeaShipOptions so;
+  so.start_unix_s = kT0;
+  dqsd::helm::NmeaShip ship(sc, so);
+  ship.advance(10.0);
+  // An APB whose heading to steer is no number, one with status V, an XTE of "far": counted,
+  // never steered on, never thrown.
+  ship.feed(dqsd::io::nmea_sentence("ECAPB", {"A", "A", "0.1", "L", "N", "V", "V", "30.0", "T",
+                                              "W1", "30.0", "T", "abc", "T", "A"}));
+  ship.feed(dqsd::io::nmea_sentence("ECAPB", {"V", "A", "0.1", "L", "N", "V", "V", "30.0", "T",
+                                              "W1", "30.0", "T", "90.0", "T", "N"}));
+  ship.feed(dqsd::io::nmea_sentence("ECXTE", {"A", "A", "far", "L", "N", "A"}));
+  ship.feed("$ECAPB,A,A*00");
+  EXPECT_EQ(ship.result().bad, 3);
+  EXPECT_EQ(ship.result().apb, 0);
+  EXPECT_EQ(ship.result().apb_invalid, 1);
+  EXPECT_EQ(ship.result().xte, 0);
+  // The heading ordered is still the start's: after a minute she is on 000° within a degree.
+  ship.advance(60.0);
+  const dqsd::motion::ShipState& s = ship.result().own_track.back();
+  EXPECT_NEAR(std::remainder(s.psi_rad, 2 * dqsd::units::kPi), 0.0, dqsd::units::deg(1.0));
+}
+
+TEST(Helm, RandomBytesAreDroppedAndCounted) {
+  // Lines of random printable and control characters, some with a '$' and a '*' in them: every
+  // one lands in a count, none stops the helm (run under the sanitizers in CI).
+  HelmOptions o;
+  Helm h(head_on_scenario(), o);
+  std::mt19937 rng(31);
+  std::uniform_int_distribution<int> ch(1, 126), len(1, 90);
+  long fed = 0;
+  for (int i = 0; i < 3000; ++i) {
+    std::string l;
+    if (i % 3 == 0) l = "$GP";
+    for (int k = len(rng); k > 0; --k) l.push_back(static_cast<char>(ch(rng)));
+    if (i % 5 == 0) l += "*" + std::string(1, "0123456789ABCDEF"[i % 16]) + "7";
+    h.feed(l, kT0);
+    std::string_view trimmed(l);
+    while (!trimmed.empty() &&
+           (trimmed.back() == '\r' || trimmed.back() == '\n' || trimmed.back() == ' '))
+      trimmed.remove_suffix(1);
+    if (!trimmed.empty() && trimmed.front() != '#') ++fed;
+    h.step(kT0 + i);
+  }
+  const auto& c = h.counts();
+  EXPECT_EQ(c.lines, fed);
+  EXPECT_EQ(c.bad_checksum + c.malformed + c.unknown + c.own_ship + c.ais, c.lines);
+  EXPECT_GT(c.malformed, 2000);
 }
 
 }  // namespace

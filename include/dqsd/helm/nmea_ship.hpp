@@ -33,12 +33,12 @@ struct NmeaShipResult {
   NmeaShipStatus status = NmeaShipStatus::sailing;
   std::string contact_with;
   double t_s = 0.0;
-  std::optional<double> least_distance_m;    ///< reference point to reference point, any target
-  long apb = 0;                              ///< valid APBs steered on
-  long apb_invalid = 0;                      ///< APBs with status V (the heading held)
-  long xte = 0;                              ///< XTE sentences received
-  double xte_max_m = 0.0, xte_rms_m = 0.0;   ///< of the cross-track errors the XTEs reported
-  long lines = 0, bad = 0;                   ///< lines fed, of them not a good sentence
+  std::optional<double> least_distance_m;   ///< reference point to reference point, any target
+  long apb = 0;                             ///< valid APBs steered on
+  long apb_invalid = 0;                     ///< APBs with status V (the heading held)
+  long xte = 0;                             ///< XTE sentences received
+  double xte_max_m = 0.0, xte_rms_m = 0.0;  ///< of the cross-track errors the XTEs reported
+  long lines = 0, bad = 0;  ///< lines fed; of them not a good sentence, or a field not a number
   std::vector<motion::ShipState> own_track;  ///< every report_s
 };
 
