@@ -106,7 +106,7 @@ int run(const HelmCommandOptions& o) {
       throw UsageError("--seed = " + std::to_string(*o.seed) + ": must be in [0, 4294967295]");
     sc.planner.seed = static_cast<unsigned>(*o.seed);
   }
-  const helm::HelmOptions options = helm_options(o, sc);
+  helm::HelmOptions options = helm_options(o, sc);
   const io::NmeaUri in_uri = io::parse_nmea_uri(o.nmea_in, "--nmea-in");
   const io::NmeaUri out_uri = io::parse_nmea_uri(o.nmea_out, "--nmea-out");
   const bool recorded = in_uri.kind == io::NmeaUri::Kind::file;
@@ -125,6 +125,8 @@ int run(const HelmCommandOptions& o) {
     throw UsageError("--rtz-out = '" + o.rtz_out + "': is the input file");
   std::unique_ptr<io::NmeaInput> in = io::open_nmea_input(in_uri, "--nmea-in");
   std::unique_ptr<io::NmeaOutput> out = io::open_nmea_output(out_uri, "--nmea-out", o.force);
+  // A live input is read on while the planner works; a recording plans in step (repeatable).
+  options.background_plans = !recorded;
   helm::Helm h(std::move(sc), options);
 
   g_stop = false;

@@ -8,8 +8,11 @@
 // RTZ writes (geometryType Loxodrome) on the few-nm legs the planner makes.
 #include "dqsd/helm/helm.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <future>
 #include <sstream>
 #include <stdexcept>
 
@@ -89,7 +92,6 @@ Helm::Helm(world::Scenario scenario, HelmOptions options)
   if (!o_.ais.own_mmsi) o_.ais.own_mmsi = scenario_.own.mmsi;
 }
 
-Helm::~Helm() = default;
 
 double Helm::time_of_day(double unix_s) const {
   return unix_s - 86400.0 * std::floor(unix_s / 86400.0);
@@ -250,40 +252,97 @@ void Helm::set_alarm(Alarm a, bool active, double now_unix_s, const std::string&
     out->sentences.push_back(std::move(s));
 }
 
+/// What a plan gives back: its result, and for the first plan the planner and the RTZ chart; or
+/// why the fix or the traffic made no planning problem.
+struct Helm::Outcome {
+  plan::PlanResult result;
+  std::unique_ptr<plan::Planner> planner;
+  std::unique_ptr<world::World> world;
+  std::optional<std::string> refused;
+};
+
+struct Helm::Job {
+  std::future<Outcome> outcome;
+};
+
 void Helm::run_plan(double now_unix_s, bool for_risk, HelmOutput* out) {
   last_plan_unix_s_ = now_unix_s;
   ++counts_.plans;
   if (for_risk) ++counts_.risk_replans;
   const double t = fix_->t_unix_s;
-  plan::PlanResult r;
-  try {
-    if (!planner_) {
-      // The first plan: from the fix, on a clock whose t = 0 is the fix's time.
-      t0_unix_s_ = t;
-      world::Scenario sc = scenario_;
-      sc.own.start_W = fix_->p_W;
-      sc.own.heading_rad = own_state(t).psi_rad;
-      sc.targets = traffic(t, fix_->p_W);
-      sc.time_unix_s = t;
-      planner_ = std::make_unique<plan::Planner>(std::move(sc));
-      r = planner_->plan(o_.first_deadline_s);
-      rtz_world_ = std::make_unique<world::World>(planner_->scenario());
-      (void)new_risk();  // the risks the first plan saw are not new
-    } else {
-      r = planner_->replan(own_state(t), traffic(t, fix_->p_W), o_.deadline_s);
-    }
-  } catch (const std::invalid_argument& e) {
-    // The fix or the traffic make no planning problem (the fix on land, a target on the own
+  // The work, on copies: in the background only the planner itself is shared, and nothing else
+  // touches it until the plan is adopted.
+  std::function<Outcome()> work;
+  if (!planner_) {
+    // The first plan: from the fix, on a clock whose t = 0 is the fix's time.
+    t0_unix_s_ = t;
+    world::Scenario sc = scenario_;
+    sc.own.start_W = fix_->p_W;
+    sc.own.heading_rad = own_state(t).psi_rad;
+    sc.targets = traffic(t, fix_->p_W);
+    sc.time_unix_s = t;
+    work = [sc = std::move(sc), deadline = o_.first_deadline_s]() mutable {
+      Outcome o;
+      try {
+        o.planner = std::make_unique<plan::Planner>(std::move(sc));
+        o.result = o.planner->plan(deadline);
+        o.world = std::make_unique<world::World>(o.planner->scenario());
+      } catch (const std::invalid_argument& e) {
+        o.planner.reset();
+        o.refused = e.what();
+      }
+      return o;
+    };
+  } else {
+    work = [p = planner_.get(), own = own_state(t), traffic = traffic(t, fix_->p_W),
+            deadline = o_.deadline_s]() mutable {
+      Outcome o;
+      try {
+        o.result = p->replan(own, std::move(traffic), deadline);
+      } catch (const std::invalid_argument& e) {
+        o.refused = e.what();
+      }
+      return o;
+    };
+  }
+  if (o_.background_plans) {
+    job_ = std::make_unique<Job>();
+    job_->outcome = std::async(std::launch::async, std::move(work));
+  } else {
+    finish_plan(work(), now_unix_s, out);
+  }
+}
+
+void Helm::finish_plan(Outcome o, double now_unix_s, HelmOutput* out) {
+  const bool first = o.planner != nullptr;
+  if (o.planner) planner_ = std::move(o.planner);
+  if (o.world) rtz_world_ = std::move(o.world);
+  if (!planner_) t0_unix_s_.reset();  // the first plan was refused: the next fix starts again
+  plan::PlanResult r = std::move(o.result);
+  if (o.refused) {
+    // The fix or the traffic made no planning problem (the fix on land, a target on the own
     // ship): no route this time; the next period tries again.
-    if (!rtz_world_) {
-      planner_.reset();
-      t0_unix_s_.reset();
-    }
     r = plan::PlanResult();
     r.status = plan::PlanStatus::no_solution;
-    r.diagnostics.push_back(e.what());
+    r.diagnostics.push_back(*o.refused);
   }
+  if (first) (void)new_risk();  // the risks the first plan saw are not new
   adopt(r, now_unix_s, out);
+}
+
+Helm::~Helm() {
+  if (job_ && job_->outcome.valid()) job_->outcome.wait();  // the planner outlives its work
+}
+
+HelmOutput Helm::wait_for_plan(double now_unix_s) {
+  HelmOutput out;
+  if (job_) {
+    Outcome o = job_->outcome.get();
+    job_.reset();
+    finish_plan(std::move(o), now_unix_s, &out);
+  }
+  counts_.sentences_written += static_cast<long>(out.sentences.size());
+  return out;
 }
 
 void Helm::adopt(const plan::PlanResult& r, double now_unix_s, HelmOutput* out) {
@@ -413,7 +472,12 @@ HelmOutput Helm::step(double now) {
       set_alarm(Alarm::ais_lost, false, now, "", &out);
     }
   }
-  if (fresh && !goal_reached_) {
+  if (job_ && job_->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    Outcome o = job_->outcome.get();
+    job_.reset();
+    finish_plan(std::move(o), now, &out);
+  }
+  if (fresh && !goal_reached_ && !job_) {
     if ((fix_->p_W - scenario_.goal.p_W).norm() <= scenario_.goal.radius_m) {
       goal_reached_ = true;
       for (std::string& s : io::format_txt(o_.talker, kTextRoute, "goal reached"))
@@ -453,8 +517,8 @@ HelmOutput Helm::step(double now) {
 }
 
 HelmOutput Helm::finish(double now_unix_s) {
-  HelmOutput out;
-  (void)now_unix_s;
+  HelmOutput out = wait_for_plan(now_unix_s);
+  counts_.sentences_written -= static_cast<long>(out.sentences.size());  // counted once, below
   for (std::string& s : io::format_txt(o_.talker, kTextStatus, "end: " + status_text()))
     out.sentences.push_back(std::move(s));
   counts_.sentences_written += static_cast<long>(out.sentences.size());

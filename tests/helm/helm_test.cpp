@@ -388,3 +388,36 @@ TEST(Helm, RandomBytesAreDroppedAndCounted) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Helm, PlansInTheBackgroundGiveTheRoutesOfPlansInStep) {
+  // The same recording, planned in step and in a thread of its own (waited for after each step,
+  // so that the run is repeatable): the same routes, the same plans.
+  const std::vector<std::string> lines = read_lines(kData + "/head-on.nmea");
+  HelmOptions o;
+  o.replan_s = 60.0;
+  Helm in_step(head_on_scenario(), o);
+  Written a;
+  run_lines(in_step, lines, &a);
+  o.background_plans = true;
+  Helm behind(head_on_scenario(), o);
+  Written b;
+  std::optional<double> now;
+  for (const std::string& l : lines) {
+    behind.feed(l, now.value_or(0.0));
+    now = behind.sentence_time_unix_s();
+    if (!now) continue;
+    b.add(*now, behind.step(*now));
+    if (behind.planning()) b.add(*now, behind.wait_for_plan(*now));
+  }
+  b.add(*now, behind.finish(*now));
+  EXPECT_EQ(behind.counts().plans, in_step.counts().plans);
+  EXPECT_EQ(behind.counts().risk_replans, in_step.counts().risk_replans);
+  EXPECT_EQ(behind.counts().route_changes, in_step.counts().route_changes);
+  ASSERT_EQ(b.rtz.size(), a.rtz.size());
+  for (std::size_t i = 0; i < a.rtz.size(); ++i) EXPECT_EQ(b.rtz[i], a.rtz[i]) << "route " << i + 1;
+  EXPECT_FALSE(behind.planning());
+}
+
+}  // namespace

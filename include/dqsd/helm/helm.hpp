@@ -37,6 +37,10 @@ struct HelmOptions {
   double arrival_m = 0.0;         ///< arrival circle of a waypoint; 0: 1 L
   std::string talker = "EC";      ///< talker of every sentence written (EC: ECDIS)
   io::AisTargetOptions ais;       ///< range and age of AIS targets (planning time: now)
+  /// Plan in a thread of its own: step() starts a plan and a later step() adopts it, so that a
+  /// live input is read on while the planner works. Off: step() returns when the plan is done
+  /// (recordings: the same run every time).
+  bool background_plans = false;
 };
 
 /// The helm's alarms, with their ALR numbers.
@@ -94,8 +98,11 @@ class Helm {
   HelmOutput step(double now_unix_s);
   /// The counts as one line of text (also what the status TXT says).
   std::string status_text() const;
-  /// The sentences that end a run: the status TXT.
+  /// The sentences that end a run: a plan in flight adopted, then the status TXT.
   HelmOutput finish(double now_unix_s);
+  /// Waits for a plan in flight (background_plans) and adopts it; nothing if none.
+  HelmOutput wait_for_plan(double now_unix_s);
+  bool planning() const { return job_ != nullptr; }
 
   const HelmCounts& counts() const { return counts_; }
   const io::AisCounts& ais_counts() const { return ais_.counts(); }
@@ -117,7 +124,10 @@ class Helm {
                                          std::vector<std::string>* keys = nullptr);
   motion::ShipState own_state(double now_unix_s) const;
   bool new_risk();
+  struct Outcome;
+  struct Job;
   void run_plan(double now_unix_s, bool for_risk, HelmOutput* out);
+  void finish_plan(Outcome o, double now_unix_s, HelmOutput* out);
   void adopt(const plan::PlanResult& r, double now_unix_s, HelmOutput* out);
   void steering(bool valid, HelmOutput* out);
   void set_alarm(Alarm a, bool active, double now_unix_s, const std::string& detail,
@@ -146,6 +156,9 @@ class Helm {
   std::map<Alarm, double> active_;              ///< active alarms and when their ALR was sent
   bool goal_reached_ = false;
   std::unique_ptr<world::World> rtz_world_;  ///< the chart for the RTZ writer
+  /// A plan in flight (background_plans); declared last, so destroyed (and waited for) first,
+  /// while the planner it uses still exists.
+  std::unique_ptr<Job> job_;
 };
 
 }  // namespace dqsd::helm
