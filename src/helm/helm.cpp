@@ -92,7 +92,6 @@ Helm::Helm(world::Scenario scenario, HelmOptions options)
   if (!o_.ais.own_mmsi) o_.ais.own_mmsi = scenario_.own.mmsi;
 }
 
-
 double Helm::time_of_day(double unix_s) const {
   return unix_s - 86400.0 * std::floor(unix_s / 86400.0);
 }
@@ -281,6 +280,8 @@ void Helm::run_plan(double now_unix_s, bool for_risk, HelmOutput* out) {
     sc.own.heading_rad = own_state(t).psi_rad;
     sc.targets = traffic(t, fix_->p_W);
     sc.time_unix_s = t;
+    // The risks this plan is given are not new; one heard while it is in flight will be.
+    (void)new_risk();
     work = [sc = std::move(sc), deadline = o_.first_deadline_s]() mutable {
       Outcome o;
       try {
@@ -314,7 +315,6 @@ void Helm::run_plan(double now_unix_s, bool for_risk, HelmOutput* out) {
 }
 
 void Helm::finish_plan(Outcome o, double now_unix_s, HelmOutput* out) {
-  const bool first = o.planner != nullptr;
   if (o.planner) planner_ = std::move(o.planner);
   if (o.world) rtz_world_ = std::move(o.world);
   if (!planner_) t0_unix_s_.reset();  // the first plan was refused: the next fix starts again
@@ -326,7 +326,6 @@ void Helm::finish_plan(Outcome o, double now_unix_s, HelmOutput* out) {
     r.status = plan::PlanStatus::no_solution;
     r.diagnostics.push_back(*o.refused);
   }
-  if (first) (void)new_risk();  // the risks the first plan saw are not new
   adopt(r, now_unix_s, out);
 }
 
