@@ -5,6 +5,8 @@
 // says what to steer on the active leg (APB, RMB, XTE, BOD, BWC), the route as RTZ when it
 // changes, and alarms (ALR, TXT). No sockets and no clock here: the caller feeds lines and says
 // what time it is (docs/cli.md, `dqsd helm`), so the whole helm runs in tests on recorded lines.
+// Plans run in step() or, with HelmOptions::background_plans, in a thread of their own that only
+// the planner is shared with; the Helm itself is used from one thread.
 #include <map>
 #include <memory>
 #include <optional>
@@ -93,8 +95,9 @@ class Helm {
   /// The time of the latest own-ship sentence that carries one (RMC, GGA; RMC's date needed),
   /// Unix s: the clock of a recorded stream.
   std::optional<double> sentence_time_unix_s() const { return sentence_time_; }
-  /// Does what is due at `now_unix_s`: the first plan, a replan (period or new risk), the fix's
-  /// and AIS's alarms, the steering sentences, a status TXT.
+  /// Does what is due at `now_unix_s`: a finished background plan adopted; the first plan, a
+  /// replan (period or new risk; none while one is in flight); the fix's and AIS's alarms, the
+  /// steering sentences, a status TXT.
   HelmOutput step(double now_unix_s);
   /// The counts as one line of text (also what the status TXT says).
   std::string status_text() const;
