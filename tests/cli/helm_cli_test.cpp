@@ -20,6 +20,7 @@
 #include "dqsd/io/nmea.hpp"
 #include "dqsd/io/route_rtz.hpp"
 #include "run_command.hpp"
+#include "test_tier.hpp"
 
 namespace {
 
@@ -264,6 +265,9 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out, const 
 // passage at 40 times real time (38 simulated minutes, about a minute of wall time), the tanker
 // head-on heard only by AIS.
 TEST(CliHelm, TheWholeLoopOverLoopbackSockets) {
+  // Paced at 40x real time: under the sanitizers the helm's plans lag the ship by whole legs
+  // (HelmLoop.HeadOnPassageSteeredOverNmea runs the same loop there, unpaced, in one process).
+  DQSD_SKIP_IN_FAST_TIER("paced at 40x real time");
   const fs::path d = fresh_dir("loop");
   const int to_helm = free_port(), from_helm = free_port();
   const std::string a = "127.0.0.1:" + std::to_string(to_helm),
