@@ -93,23 +93,31 @@ TEST(CliHelm, RecordedHeadOnStreamWithFast) {
 TEST(CliHelm, NeverOverwritesAFileUnasked) {
   const fs::path d = fresh_dir("files");
   const std::string out = (d / "out.nmea").string(), rtz = (d / "route.rtz").string();
+  // The first two minutes of the recording are enough here.
+  const std::string stream = (d / "short.nmea").string();
+  {
+    std::ifstream in(kStream);
+    std::ofstream o(stream);
+    std::string l;
+    for (int n = 0; n < 300 && std::getline(in, l); ++n) o << l << "\n";
+  }
   std::ofstream(out) << "a user's file\n";
   std::ofstream(rtz) << "a user's route\n";
-  auto r = run_dqsd("helm " + kScenario + " --nmea-in " + kStream + " --nmea-out " + out +
+  auto r = run_dqsd("helm " + kScenario + " --nmea-in " + stream + " --nmea-out " + out +
                     " --fast --iterations 50");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(
       r.out.find("--nmea-out = '" + out + "': the file exists (give --force to overwrite it)"),
       std::string::npos)
       << r.out;
-  r = run_dqsd("helm " + kScenario + " --nmea-in " + kStream + " --nmea-out " +
+  r = run_dqsd("helm " + kScenario + " --nmea-in " + stream + " --nmea-out " +
                (d / "new.nmea").string() + " --fast --iterations 50 --rtz-out " + rtz);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--rtz-out = '" + rtz + "': the file exists"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "new.nmea"));
   EXPECT_EQ(read_file(out), "a user's file\n");
   EXPECT_EQ(read_file(rtz), "a user's route\n");
-  r = run_dqsd("helm " + kScenario + " --nmea-in " + kStream + " --nmea-out " + out +
+  r = run_dqsd("helm " + kScenario + " --nmea-in " + stream + " --nmea-out " + out +
                " --fast --iterations 50 --rtz-out " + rtz + " --force");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(read_file(rtz).find("<route"), std::string::npos);
