@@ -30,11 +30,11 @@ find_library(GEOGRAPHICLIB_LIBRARY NAMES GeographicLib REQUIRED)
 dqsd_layer(world
   SOURCES world/geo.cpp world/map.cpp world/polygon_ops.cpp world/exact_geometry.cpp
           world/traffic.cpp world/conditions.cpp world/collision_world.cpp world/target_domain.cpp world/world.cpp world/scenario.cpp
-          world/validation.cpp world/routeing.cpp
+          world/validation.cpp world/routeing.cpp world/routeing_index.cpp
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 dqsd_layer(colregs
-  SOURCES colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/route_check.cpp
+  SOURCES colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/route_check.cpp colregs/routeing_rules.cpp
   PUBLIC_DEPS dqsd_world)
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <queue>
 
+#include "dqsd/colregs/route_check.hpp"
 #include "dqsd/units.hpp"
 
 namespace dqsd::plan {
@@ -246,6 +247,209 @@ void add_corner_nodes(const domain::Polygon& ring, double r, std::vector<Node>& 
   }
 }
 
+
+/// Rules 9 and 10 for the guide's legs (issue #29 items 2 and 3; docs/planning.md). Without them
+/// the shortest clear path runs wherever the chart is open, through separation zones and against
+/// the traffic in a lane, and the OMPL search, which grows about the guide, seldom finds the lawful
+/// way round in time. A leg (a graph edge a → b) is allowed when, for every routeing area it
+/// enters by a metre or more:
+/// - a directed lane (or one-way fairway, deep-water route): the leg is within the tolerance of
+///   its direction (rule 10(b)(i); joining or leaving from the side at a small angle, 10(b)(iii))
+///   or crosses its axis at 90° ± the tolerance (10(c));
+/// - a separation zone, a lane without an orientation, an inshore traffic zone that holds neither
+///   end of the route (10(b)(ii), 10(e), 10(d)): the leg crosses it at 90° ± the tolerance; any
+///   other leg keeps `zone_margin_m` from it (the autopilot cuts corners; the route check reports
+///   every metre inside), except a leg from the start or to the goal where that point lies in it;
+/// - a two-way fairway (rule 9(a)): the leg crosses it (90° ± the tolerance), or runs along its
+///   axis within the tolerance and keeps to the starboard half for its direction (the half to
+///   starboard of the centreline through the centroid).
+/// The tolerance is 20°, inside the route check's 25° so that the sailed track, which overshoots
+/// its legs by a few degrees, still passes the check.
+/// Vertices: on each directed lane and on each half of a two-way fairway, three lines along its
+/// direction (at a quarter, half and three quarters of its width) give a vertex near either end
+/// (a quarter of the width in from it), so that the path may enter at a lane's termination and
+/// run along it.
+class RouteingLegRules {
+ public:
+  RouteingLegRules(const world::Map& map, const Vec& from, const Vec& to, double clearance_m)
+      : from_(from), to_(to), zone_margin_m_(std::min(0.5 * clearance_m, 250.0)) {
+    for (const world::RouteingArea& r : map.routeing) {
+      if (!r.is_area()) continue;
+      Region g;
+      g.outer = r.outer;
+      g.holes = r.holes;
+      const world::AreaAxis ax = world::area_axis(r);
+      g.centroid = ax.centroid_W;
+      g.u = r.orientation_rad ? Vec(std::cos(*r.orientation_rad), std::sin(*r.orientation_rad))
+                              : ax.axis_W;
+      g.lo = g.hi = r.outer.front();
+      for (const Vec& p : r.outer) {
+        g.lo = g.lo.cwiseMin(p);
+        g.hi = g.hi.cwiseMax(p);
+      }
+      const bool directed_kind =
+          r.kind == world::RouteingKind::tss_lane ||
+          r.kind == world::RouteingKind::deep_water_route ||
+          r.kind == world::RouteingKind::fairway ||
+          r.kind == world::RouteingKind::recommended_track ||
+          r.kind == world::RouteingKind::two_way_route;
+      if (r.kind == world::RouteingKind::separation_zone ||
+          (r.kind == world::RouteingKind::tss_lane && !r.orientation_rad)) {
+        g.rule = Rule::cross_only;
+      } else if (r.kind == world::RouteingKind::inshore_zone) {
+        if (world::contains(r, from) || world::contains(r, to)) continue;  // rule 10(d)(ii)
+        g.rule = Rule::cross_only;
+      } else if (directed_kind && r.orientation_rad && !r.two_way) {
+        g.rule = Rule::directed;
+      } else if (r.kind == world::RouteingKind::fairway) {
+        g.rule = Rule::two_way;
+      } else {
+        continue;  // precautionary areas, crossings, roundabouts: priced, not constrained
+      }
+      g.exempt_from = g.rule == Rule::cross_only && world::contains(r, from);
+      g.exempt_to = g.rule == Rule::cross_only && world::contains(r, to);
+      regions_.push_back(std::move(g));
+    }
+  }
+
+  bool active() const { return !regions_.empty(); }
+
+  /// The vertices on lanes and fairway halves that are clear of the chart's areas.
+  void add_nodes(const EdgeGrid& grid, const AreaIndex& areas, double r, double slack,
+                 std::vector<Node>& nodes) const {
+    for (const Region& g : regions_) {
+      if (g.rule == Rule::directed) {
+        lines(g, g.u, -INFINITY, INFINITY, grid, areas, r, slack, nodes);
+      } else if (g.rule == Rule::two_way) {
+        // The half to starboard of the centreline for each direction: t = n·p > n·c for +u.
+        const Vec n(-g.u.y(), g.u.x());
+        const double tc = n.dot(g.centroid);
+        lines(g, g.u, tc, INFINITY, grid, areas, r, slack, nodes);
+        lines(g, -g.u, -tc, INFINITY, grid, areas, r, slack, nodes);
+      }
+    }
+  }
+
+  /// Whether the leg a → b keeps the rules; from_start / to_goal: a is the start, b the goal.
+  bool allowed(const Vec& a, const Vec& b, bool from_start, bool to_goal) const {
+    const Vec d = b - a;
+    const double len = d.norm();
+    if (len <= 0.0) return true;
+    const Vec e = d / len;
+    const Vec lo = a.cwiseMin(b).array() - zone_margin_m_, hi = a.cwiseMax(b).array() + zone_margin_m_;
+    for (const Region& g : regions_) {
+      if (hi.x() < g.lo.x() || hi.y() < g.lo.y() || lo.x() > g.hi.x() || lo.y() > g.hi.y())
+        continue;
+      const double along = e.dot(g.u);
+      const bool crossing = std::abs(along) <= kCrossSin;
+      if (crossing) continue;
+      const auto in = colregs::inside_intervals(g.outer, g.holes, a, b);
+      double inside = 0.0;
+      for (const auto& [t0, t1] : in) inside += (t1 - t0) * len;
+      switch (g.rule) {
+        case Rule::directed:
+          if (inside >= 1.0 && along < kAlongCos) return false;
+          break;
+        case Rule::cross_only:
+          if ((from_start && g.exempt_from) || (to_goal && g.exempt_to)) break;
+          if (inside >= 1.0 || near(g, a, b)) return false;
+          break;
+        case Rule::two_way: {
+          if (inside < 1.0) break;
+          if (std::abs(along) < kAlongCos) return false;  // oblique
+          const Vec u = along > 0.0 ? g.u : Vec(-g.u);
+          const Vec starboard(-u.y(), u.x());
+          double port = 0.0;
+          for (const auto& [t0, t1] : in) {
+            const double s0 = starboard.dot(a + t0 * d - g.centroid);
+            const double s1 = starboard.dot(a + t1 * d - g.centroid);
+            if (s0 < 0.0 && s1 < 0.0) {
+              port += t1 - t0;
+            } else if (s0 < 0.0 || s1 < 0.0) {
+              const double tz = t0 + (t1 - t0) * s0 / (s0 - s1);
+              port += s0 < 0.0 ? tz - t0 : t1 - tz;
+            }
+          }
+          if (port * len >= 1.0) return false;
+          break;
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  enum class Rule { directed, cross_only, two_way };
+  struct Region {
+    Rule rule = Rule::directed;
+    domain::Polygon outer;
+    std::vector<domain::Polygon> holes;
+    Vec u = Vec::UnitX(), centroid = Vec::Zero(), lo = Vec::Zero(), hi = Vec::Zero();
+    bool exempt_from = false, exempt_to = false;
+  };
+  static constexpr double kAlongCos = 0.93969262078590838;  // cos 20°
+  static constexpr double kCrossSin = 0.34202014332566873;  // sin 20°: |cos| to the axis
+
+  bool near(const Region& g, const Vec& a, const Vec& b) const {
+    const auto ring_near = [&](const domain::Polygon& ring) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        if (segment_segment_distance(a, b, ring[i], ring[(i + 1) % ring.size()]) < zone_margin_m_)
+          return true;
+      }
+      return false;
+    };
+    if (ring_near(g.outer)) return true;
+    return std::any_of(g.holes.begin(), g.holes.end(), ring_near);
+  }
+
+  bool in_region(const Region& g, const Vec& p) const {
+    if (!domain::contains(g.outer, p)) return false;
+    return std::none_of(g.holes.begin(), g.holes.end(),
+                        [&](const domain::Polygon& h) { return domain::contains(h, p); });
+  }
+
+  /// Vertices on the part of g with t = n·p in [t_min, t_max] (n to starboard of u), on the lines
+  /// at a quarter, half and three quarters of that part's width, a quarter width in from the ends.
+  void lines(const Region& g, const Vec& u, double t_min, double t_max, const EdgeGrid& grid,
+             const AreaIndex& areas, double r, double slack, std::vector<Node>& nodes) const {
+    const Vec n(-u.y(), u.x());
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Vec& p : g.outer) {
+      lo = std::min(lo, n.dot(p));
+      hi = std::max(hi, n.dot(p));
+    }
+    lo = std::max(lo, t_min);
+    hi = std::min(hi, t_max);
+    const double width = hi - lo;
+    if (!(width > 0.0)) return;
+    for (const double t : {lo + 0.25 * width, lo + 0.5 * width, hi - 0.25 * width}) {
+      double s0 = INFINITY, s1 = -INFINITY;  // the line's extent inside the outer ring
+      for (std::size_t i = 0; i < g.outer.size(); ++i) {
+        const Vec& p = g.outer[i];
+        const Vec& q = g.outer[(i + 1) % g.outer.size()];
+        const double tp = n.dot(p) - t, tq = n.dot(q) - t;
+        if ((tp < 0.0) == (tq < 0.0) || tp == tq) continue;
+        const double s = u.dot(p + (q - p) * (tp / (tp - tq)));
+        s0 = std::min(s0, s);
+        s1 = std::max(s1, s);
+      }
+      if (!(s1 > s0)) continue;
+      const double inset = std::min(0.25 * width, 0.25 * (s1 - s0));
+      for (const double s : {s0 + inset, s1 - inset}) {
+        Node node;
+        node.p_W = s * u + t * n;
+        node.clearance_m = r;
+        if (in_region(g, node.p_W) && grid.point_clear(node.p_W, r * slack) &&
+            !areas.inside_any(node.p_W))
+          nodes.push_back(node);
+      }
+    }
+  }
+
+  Vec from_, to_;
+  double zone_margin_m_;
+  std::vector<Region> regions_;
+};
 }  // namespace
 
 struct ChartClearance::Impl {
@@ -273,8 +477,10 @@ double distance_to_areas_m(const world::Map& map, const Eigen::Vector2d& p_W) {
   return best;
 }
 
-GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& from_W,
-                                const Eigen::Vector2d& to_W, double clearance_m) {
+namespace {
+
+GuideResult search_guide(const world::Map& map, const Eigen::Vector2d& from_W,
+                         const Eigen::Vector2d& to_W, double clearance_m, bool routeing_rules) {
   GuideResult out;
   out.clearance_m = clearance_m;
   const double r = clearance_m;
@@ -290,6 +496,8 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
   // Legs keep r, less a relative 1e-6 so that the circumscribing edges (exactly r) pass.
   constexpr double kSlack = 1.0 - 1e-6;
 
+  const RouteingLegRules rules = routeing_rules ? RouteingLegRules(map, from_W, to_W, r)
+                                                : RouteingLegRules(world::Map{}, from_W, to_W, r);
   std::vector<Node> nodes(2);
   nodes[0].p_W = from_W;
   nodes[1].p_W = to_W;
@@ -305,6 +513,7 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
     for (const Node& c : corners) {
       if (grid.point_clear(c.p_W, r * kSlack) && !areas.inside_any(c.p_W)) nodes.push_back(c);
     }
+    if (rules.active()) rules.add_nodes(grid, areas, r, kSlack, nodes);
   }
   out.corner_nodes = static_cast<int>(nodes.size()) - 2;
 
@@ -331,6 +540,7 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
       const double need = std::min({r, a.clearance_m, nodes[v].clearance_m}) * kSlack;
       ++out.edges_tested;
       if (!grid.segment_clear(a.p_W, nodes[v].p_W, need)) continue;
+      if (rules.active() && !rules.allowed(a.p_W, nodes[v].p_W, e.parent == 0, v == 1)) continue;
     }
     closed[v] = 1;
     parent[v] = e.parent;
@@ -358,6 +568,18 @@ GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& fr
   }
   out.found = true;
   return out;
+}
+
+}  // namespace
+
+GuideResult shortest_clear_path(const world::Map& map, const Eigen::Vector2d& from_W,
+                                const Eigen::Vector2d& to_W, double clearance_m) {
+  GuideResult g = search_guide(map, from_W, to_W, clearance_m, !map.routeing.empty());
+  // Where the routeing rules leave no way (a start facing the wrong way in a lane hemmed in by
+  // land, say), the guide keeps to the chart alone: the objective's rule terms still price it.
+  if (!g.found && !map.routeing.empty() && g.reason.find("inside") == std::string::npos)
+    g = search_guide(map, from_W, to_W, clearance_m, false);
+  return g;
 }
 
 }  // namespace dqsd::plan

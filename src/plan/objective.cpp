@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dqsd/colregs/routeing_rules.hpp"
 #include "dqsd/colregs/rule_costs.hpp"
 
 namespace dqsd::plan {
@@ -35,6 +36,12 @@ CostRate cost_rate(const world::World& world, const motion::ShipState& s) {
   c.rate += w.w_rudder * d * d;
   c.rules = rules.rate;
   c.rate += c.rules;
+  if (!world.routeing().empty()) {
+    c.routeing =
+        w.w_time *
+        colregs::routeing_rate(world.routeing(), {s.x_W_m, s.y_W_m}, s.psi_rad, sc.goal.p_W).rate;
+    c.rate += c.routeing;
+  }
   return c;
 }
 

@@ -80,6 +80,18 @@ std::optional<double> hold_until_clear(const world::Scenario& sc, const world::E
   return std::nullopt;
 }
 
+/// Whether p lies in a traffic lane, deep-water route or fairway (world/routeing.hpp), where an
+/// alteration of 30° or more leaves the lane's general direction (rule 10(b)(i)).
+bool in_lane(const world::Map& map, const Eigen::Vector2d& p) {
+  for (const world::RouteingArea& r : map.routeing) {
+    const bool lane = r.kind == world::RouteingKind::tss_lane ||
+                      r.kind == world::RouteingKind::deep_water_route ||
+                      r.kind == world::RouteingKind::fairway;
+    if (lane && world::contains(r, p)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc,
@@ -94,8 +106,14 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
     if (!a) continue;
     const Eigen::Vector2d turn(nominal[a->k].x_W_m, nominal[a->k].y_W_m);
     const std::size_t leg = nearest_leg(wp, turn);  // the guide leg the turning point is on
+    // In a lane, also 20°: inside the lane's general direction (rule 10(b)(i), the route check's
+    // 25°), so that the ranking can weigh a smaller alteration than rule 8(b) asks (a failed
+    // check) against leaving the lane's direction (the objective's rule 10 terms). Rule 10(a):
+    // the lane does not relieve the ship of rules 13-17, so the larger ones stay on offer.
+    std::vector<double> degrees{30.0, 45.0, 60.0, 90.0};
+    if (in_lane(sc.map, turn)) degrees.insert(degrees.begin(), 20.0);
     for (double side : a->sides) {
-      for (double deg : {30.0, 45.0, 60.0, 90.0}) {
+      for (double deg : degrees) {
         const double course = a->course_rad + side * units::deg(deg);
         // Held 1, 2 or 3 nm, and held until the target is past and clear (rule 8(d)) when that
         // is farther: the return to the passage plan is then one turn.

@@ -62,6 +62,7 @@ World::World(Scenario scenario, double hull_margin_m)
   collision_ = std::make_shared<const CollisionWorld>(
       scenario_.map, rectangle(p.length_m + 2.0 * hull_margin_m_, p.beam_m + 2.0 * hull_margin_m_));
   probe_ = std::make_unique<CollisionWorld::Probe>(collision_->make_probe());
+  routeing_ = std::make_shared<const RouteingIndex>(scenario_.map.routeing);
   build_traffic();
 }
 
@@ -95,6 +96,8 @@ World::World(Scenario scenario, const World& statics)
     throw std::invalid_argument(
         "World: the map differs from the one the shared geometry was built for");
   }
+  // Rebuilt, not shared: same_map compares the obstacles only, and this is cheap.
+  routeing_ = std::make_shared<const RouteingIndex>(scenario_.map.routeing);
   build_traffic();
 }
 

@@ -7,6 +7,7 @@
 
 #include "dqsd/core/dqsd.hpp"
 #include "dqsd/world/collision_world.hpp"
+#include "dqsd/world/routeing_index.hpp"
 #include "dqsd/world/scenario.hpp"
 #include "dqsd/world/target_domain.hpp"
 
@@ -70,6 +71,9 @@ class World {
   const Scenario& scenario() const { return scenario_; }
   const DqsdModel& own_model() const { return *own_model_; }
   const CollisionWorld& collision() const { return *collision_; }
+  /// The map's routeing areas prepared for point queries (empty without any): the rule 9 and 10
+  /// terms of the objective read them.
+  const RouteingIndex& routeing() const { return *routeing_; }
 
   /// The own hull (rectangle L x B about midships) at a pose, W frame (no margin).
   domain::Polygon own_hull_W(const Eigen::Vector2d& p_W, double psi_rad) const;
@@ -96,6 +100,7 @@ class World {
   double hull_margin_m_ = 0.0;
   std::shared_ptr<const DqsdModel> own_model_;
   std::shared_ptr<const CollisionWorld> collision_;
+  std::shared_ptr<const RouteingIndex> routeing_;
   std::unique_ptr<CollisionWorld::Probe>
       probe_;  ///< this world's own: worlds sharing collision_ may run in parallel
   std::vector<TargetDomain> target_domains_;
