@@ -262,7 +262,8 @@ void add_corner_nodes(const domain::Polygon& ring, double r, std::vector<Node>& 
 ///   every metre inside), except a leg from the start or to the goal where that point lies in it;
 /// - a two-way fairway (rule 9(a)): the leg crosses it (90° ± the tolerance), or runs along its
 ///   axis within the tolerance and keeps to the starboard half for its direction (the half to
-///   starboard of the centreline through the centroid).
+///   starboard of the centreline through the centroid), a quarter of the half width (at most
+///   `zone_margin_m`) off the centreline.
 /// The tolerance is 20°, inside the route check's 25° so that the sailed track, which overshoots
 /// its legs by a few degrees, still passes the check.
 /// Vertices: on each directed lane and on each half of a two-way fairway, three lines along its
@@ -305,6 +306,17 @@ class RouteingLegRules {
         g.rule = Rule::two_way;
       } else {
         continue;  // precautionary areas, crossings, roundabouts: priced, not constrained
+      }
+      if (g.rule == Rule::two_way) {
+        // Legs along it keep off the centreline by a quarter of the half width (at most the
+        // zone margin), so that the sailed track stays on the starboard half.
+        const Vec n(-g.u.y(), g.u.x());
+        double lo = INFINITY, hi = -INFINITY;
+        for (const Vec& p : r.outer) {
+          lo = std::min(lo, n.dot(p));
+          hi = std::max(hi, n.dot(p));
+        }
+        g.centre_margin_m = std::min(zone_margin_m_, 0.125 * (hi - lo));
       }
       g.exempt_from = g.rule == Rule::cross_only && world::contains(r, from);
       g.exempt_to = g.rule == Rule::cross_only && world::contains(r, to);
@@ -361,8 +373,8 @@ class RouteingLegRules {
           const Vec starboard(-u.y(), u.x());
           double port = 0.0;
           for (const auto& [t0, t1] : in) {
-            const double s0 = starboard.dot(a + t0 * d - g.centroid);
-            const double s1 = starboard.dot(a + t1 * d - g.centroid);
+            const double s0 = starboard.dot(a + t0 * d - g.centroid) - g.centre_margin_m;
+            const double s1 = starboard.dot(a + t1 * d - g.centroid) - g.centre_margin_m;
             if (s0 < 0.0 && s1 < 0.0) {
               port += t1 - t0;
             } else if (s0 < 0.0 || s1 < 0.0) {
@@ -386,6 +398,7 @@ class RouteingLegRules {
     std::vector<domain::Polygon> holes;
     Vec u = Vec::UnitX(), centroid = Vec::Zero(), lo = Vec::Zero(), hi = Vec::Zero();
     bool exempt_from = false, exempt_to = false;
+    double centre_margin_m = 0.0;  ///< two-way: how far off the centreline legs along it keep
   };
   static constexpr double kAlongCos = 0.93969262078590838;  // cos 20°
   static constexpr double kCrossSin = 0.34202014332566873;  // sin 20°: |cos| to the axis

@@ -76,6 +76,33 @@ TEST(CostRate, AloneItIsTimePlusTheRudderSquare) {
   }
 }
 
+// A state in an eastbound lane (world/routeing.hpp) heading the wrong way pays the rule 10(b)(i)
+// rate (colregs/routeing_rules.hpp: 30 per second against w_time = 1); the right way, nothing
+// more than time and rudder.
+TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
+  world::Scenario sc = head_on();
+  sc.targets.clear();
+  world::RouteingArea lane;
+  lane.id = "lane";
+  lane.kind = world::RouteingKind::tss_lane;
+  lane.orientation_rad = units::deg(90.0);  // eastbound
+  const Eigen::Vector2d c = sc.own.start_W;
+  lane.outer = {c + Eigen::Vector2d(-1000, -5000), c + Eigen::Vector2d(1000, -5000),
+                c + Eigen::Vector2d(1000, 5000), c + Eigen::Vector2d(-1000, 5000)};
+  sc.map.routeing.push_back(lane);
+  const world::World w(sc);
+  const double east = units::deg(90.0), west = units::deg(270.0);
+  const CostRate right = cost_rate(w, own_at(sc, c, east, 0.0));
+  const CostRate wrong = cost_rate(w, own_at(sc, c, west, 0.0));
+  EXPECT_EQ(right.routeing, 0.0);
+  EXPECT_EQ(right.rate, sc.planner.w_time);
+  EXPECT_EQ(wrong.routeing, 30.0 * sc.planner.w_time);
+  EXPECT_EQ(wrong.rate, sc.planner.w_time + 30.0 * sc.planner.w_time);
+  // Outside the lane the heading does not matter.
+  const Eigen::Vector2d out = c + Eigen::Vector2d(3000, 0);
+  EXPECT_EQ(cost_rate(w, own_at(sc, out, west, 0.0)).rate, sc.planner.w_time);
+}
+
 // Near the target the terms add up: the rate is w_time + w_domain · Σ degrees (the world's own
 // intrusion report at the objective's pose) + w_rudder (δ/δ_max)² + the rule costs
 // (colregs::rule_cost_rate), each computed here independently of cost_rate.

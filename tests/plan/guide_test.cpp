@@ -120,3 +120,101 @@ TEST(Guide, StartInsideAnAreaIsNotFound) {
 
 }  // namespace
 }  // namespace dqsd::plan
+
+// --- rules 9 and 10 (issue #29): the guide through a traffic separation scheme and a fairway ---
+
+namespace dqsd::plan {
+namespace {
+
+world::RouteingArea routeing(world::RouteingKind kind, domain::Polygon outer,
+                             std::optional<double> orientation_deg = std::nullopt) {
+  world::RouteingArea a;
+  a.id = world::to_string(kind);
+  a.kind = kind;
+  a.outer = std::move(outer);
+  if (orientation_deg) a.orientation_rad = units::deg(*orientation_deg);
+  return a;
+}
+
+domain::Polygon rect(double x0, double x1, double y0, double y1) {  // north [x0,x1], east [y0,y1]
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+// A two-lane scheme east-west, 10 km long: the eastbound lane (090) north 0..2000 m, a separation
+// zone 2000..2500 m, the westbound lane (270) 2500..4500 m; open sea round it.
+world::Map two_lane_scheme() {
+  world::Map m;
+  m.routeing.push_back(routeing(world::RouteingKind::tss_lane, rect(0, 2000, 0, 10000), 90.0));
+  m.routeing.push_back(routeing(world::RouteingKind::separation_zone, rect(2000, 2500, 0, 10000)));
+  m.routeing.push_back(routeing(world::RouteingKind::tss_lane, rect(2500, 4500, 0, 10000), 270.0));
+  return m;
+}
+
+// Every waypoint strictly between the ends lies in [x0, x1] north, and the legs never run inside
+// the separation zone: the zone's x-range is 2000..2500 and every leg is checked at 200 points.
+void expect_in_lane(const GuideResult& g, double x0, double x1) {
+  ASSERT_TRUE(g.found) << g.reason;
+  ASSERT_GE(g.waypoints_W.size(), 3u);  // the straight line (along the zone) is not allowed
+  for (std::size_t i = 1; i + 1 < g.waypoints_W.size(); ++i) {
+    EXPECT_GE(g.waypoints_W[i].x(), x0) << i;
+    EXPECT_LE(g.waypoints_W[i].x(), x1) << i;
+    EXPECT_GE(g.waypoints_W[i].y(), 0.0) << i;
+    EXPECT_LE(g.waypoints_W[i].y(), 10000.0) << i;
+  }
+  for (std::size_t i = 1; i < g.waypoints_W.size(); ++i) {
+    for (int k = 0; k <= 200; ++k) {
+      const Vec p = g.waypoints_W[i - 1] + (k / 200.0) * (g.waypoints_W[i] - g.waypoints_W[i - 1]);
+      const bool in_zone = p.x() > 2000.0 && p.x() < 2500.0 && p.y() > 0.0 && p.y() < 10000.0;
+      EXPECT_FALSE(in_zone) << "leg " << i << " at " << p.transpose();
+    }
+  }
+}
+
+// From 3 km west of the scheme to 3 km east of it on the zone's axis (x = 2250): eastbound, the
+// guide runs in the eastbound lane (x 0..2000); westbound, in the westbound lane (2500..4500). With
+// no routeing objects the same ends give the straight line (two waypoints).
+TEST(GuideRouteing, ThroughATwoLaneSchemeItFollowsTheLaneOfItsDirection) {
+  const world::Map m = two_lane_scheme();
+  const Vec west(2250, -3000), east(2250, 13000);
+  expect_in_lane(shortest_clear_path(m, west, east, 100.0), 0.0, 2000.0);
+  expect_in_lane(shortest_clear_path(m, east, west, 100.0), 2500.0, 4500.0);
+  const GuideResult open = shortest_clear_path(world::Map{}, west, east, 100.0);
+  ASSERT_TRUE(open.found);
+  EXPECT_EQ(open.waypoints_W.size(), 2u);
+}
+
+// Crossing the scheme from south to north at right angles is the straight line, allowed.
+TEST(GuideRouteing, CrossingASchemeAtRightAnglesIsStraight) {
+  const GuideResult g = shortest_clear_path(two_lane_scheme(), Vec(-3000, 5000), Vec(7500, 5000), 100.0);
+  ASSERT_TRUE(g.found);
+  EXPECT_EQ(g.waypoints_W.size(), 2u);
+}
+
+// A two-way fairway north −1000..1000 m, east 0..10 km (its axis east-west, centreline x = 0):
+// eastbound the guide keeps to the south half (starboard), westbound to the north half.
+TEST(GuideRouteing, InAFairwayItKeepsToTheStarboardHalf) {
+  world::Map m;
+  m.routeing.push_back(routeing(world::RouteingKind::fairway, rect(-1000, 1000, 0, 10000)));
+  const Vec west(0, -3000), east(0, 13000);
+  for (const bool eastbound : {true, false}) {
+    const GuideResult g =
+        eastbound ? shortest_clear_path(m, west, east, 100.0) : shortest_clear_path(m, east, west, 100.0);
+    ASSERT_TRUE(g.found);
+    ASSERT_GE(g.waypoints_W.size(), 3u);
+    for (std::size_t i = 1; i < g.waypoints_W.size(); ++i) {
+      for (int k = 0; k <= 200; ++k) {
+        const Vec p =
+            g.waypoints_W[i - 1] + (k / 200.0) * (g.waypoints_W[i] - g.waypoints_W[i - 1]);
+        if (p.y() <= 0.0 || p.y() >= 10000.0) continue;  // outside the fairway
+        if (eastbound) {
+          EXPECT_LE(p.x(), 0.0) << "leg " << i << " at " << p.transpose();
+        } else {
+          EXPECT_GE(p.x(), 0.0) << "leg " << i << " at " << p.transpose();
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dqsd::plan
