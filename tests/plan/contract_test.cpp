@@ -77,7 +77,7 @@ TEST(CostRate, AloneItIsTimePlusTheRudderSquare) {
 }
 
 // A state in an eastbound lane (world/routeing.hpp) heading the wrong way pays the rule 10(b)(i)
-// rate (colregs/routeing_rules.hpp: 30 per second against w_time = 1); the right way, nothing
+// rate (colregs/routeing_rules.hpp: 100 per second against w_time = 1); the right way, nothing
 // more than time and rudder.
 TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
   world::Scenario sc = head_on();
@@ -96,8 +96,8 @@ TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
   const CostRate wrong = cost_rate(w, own_at(sc, c, west, 0.0));
   EXPECT_EQ(right.routeing, 0.0);
   EXPECT_EQ(right.rate, sc.planner.w_time);
-  EXPECT_EQ(wrong.routeing, 30.0 * sc.planner.w_time);
-  EXPECT_EQ(wrong.rate, sc.planner.w_time + 30.0 * sc.planner.w_time);
+  EXPECT_EQ(wrong.routeing, 100.0 * sc.planner.w_time);
+  EXPECT_EQ(wrong.rate, sc.planner.w_time + 100.0 * sc.planner.w_time);
   // Outside the lane the heading does not matter.
   const Eigen::Vector2d out = c + Eigen::Vector2d(3000, 0);
   EXPECT_EQ(cost_rate(w, own_at(sc, out, west, 0.0)).rate, sc.planner.w_time);

@@ -34,11 +34,15 @@
 namespace dqsd::colregs {
 
 /// Rates per second (w_time = 1 is the price of one second of passage). The project's choices:
-/// a wrong-way or separation-zone second costs as much as 10 or 20 s of passage, so a lawful
-/// detour of up to that factor is preferred; the "practicable" terms cost a few seconds.
+/// the "shall" terms (wrong way, separation zone) cost 100 s of passage per second, so that nine
+/// seconds of them outweigh a failed COLREGs check (15 min, colregs.failed_check_min) in the
+/// ranking: in practice constraints, yet a route that cannot keep them (no lawful way) is still
+/// found and reported by the route check. At 10 and 30 the Gibraltar scenario left its lane at 31°
+/// to avoid a smaller alteration for an overtaking (a failed rule 8(b) check). The "practicable"
+/// terms cost a few seconds per second.
 struct RouteingWeights {
-  double wrong_way = 30.0;
-  double separation_zone = 20.0;
+  double wrong_way = 100.0;
+  double separation_zone = 100.0;
   double crossing_angle = 1.0;
   double inshore_zone = 5.0;
   double precautionary = 0.25;
