@@ -27,7 +27,7 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
   index.containing(p_W, [&](const world::IndexedRouteingArea& a) {
     const world::RouteingArea& r = a.area;
     const double to_dir = std::acos(std::clamp(h.dot(a.dir_W), -1.0, 1.0));  // [0, π]
-    const double to_axis = std::min(to_dir, units::kPi - to_dir);             // [0, π/2]
+    const double to_axis = std::min(to_dir, units::kPi - to_dir);            // [0, π/2]
     const double off_right = std::abs(to_axis - 0.5 * units::kPi);
     const bool crossing = off_right <= w.crossing_tolerance_rad;
     const double crossing_cost = [&] {

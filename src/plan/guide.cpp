@@ -247,7 +247,6 @@ void add_corner_nodes(const domain::Polygon& ring, double r, std::vector<Node>& 
   }
 }
 
-
 /// Rules 9 and 10 for the guide's legs (issue #29 items 2 and 3; docs/planning.md). Without them
 /// the shortest clear path runs wherever the chart is open, through separation zones and against
 /// the traffic in a lane, and the OMPL search, which grows about the guide, seldom finds the lawful
@@ -288,12 +287,11 @@ class RouteingLegRules {
         g.lo = g.lo.cwiseMin(p);
         g.hi = g.hi.cwiseMax(p);
       }
-      const bool directed_kind =
-          r.kind == world::RouteingKind::tss_lane ||
-          r.kind == world::RouteingKind::deep_water_route ||
-          r.kind == world::RouteingKind::fairway ||
-          r.kind == world::RouteingKind::recommended_track ||
-          r.kind == world::RouteingKind::two_way_route;
+      const bool directed_kind = r.kind == world::RouteingKind::tss_lane ||
+                                 r.kind == world::RouteingKind::deep_water_route ||
+                                 r.kind == world::RouteingKind::fairway ||
+                                 r.kind == world::RouteingKind::recommended_track ||
+                                 r.kind == world::RouteingKind::two_way_route;
       if (r.kind == world::RouteingKind::separation_zone ||
           (r.kind == world::RouteingKind::tss_lane && !r.orientation_rad)) {
         g.rule = Rule::cross_only;
@@ -348,7 +346,8 @@ class RouteingLegRules {
     const double len = d.norm();
     if (len <= 0.0) return true;
     const Vec e = d / len;
-    const Vec lo = a.cwiseMin(b).array() - zone_margin_m_, hi = a.cwiseMax(b).array() + zone_margin_m_;
+    const Vec lo = a.cwiseMin(b).array() - zone_margin_m_,
+              hi = a.cwiseMax(b).array() + zone_margin_m_;
     for (const Region& g : regions_) {
       if (hi.x() < g.lo.x() || hi.y() < g.lo.y() || lo.x() > g.hi.x() || lo.y() > g.hi.y())
         continue;

@@ -211,4 +211,27 @@ TEST(CliRouteCheck, ALaneWithoutAnOrientationIsNamedInAWarningAndMayOnlyBeCrosse
   EXPECT_EQ(c["route_check"]["failed_legs"], 0);
 }
 
+// Rules 9 and 10 in the planner (issue #29 items 2, 3): the planned routes keep the floors on the
+// shipped schemes (seed 1, 3000 iterations): no metre in a separation zone, at least 95 % of the
+// length in lanes lawful, at least 90 % of the length in a fairway on its starboard half. At the
+// commit before the planner used the lanes, the first sailed 1 554 m along the separation zone.
+TEST(CliRouteCheck, PlannedRoutesKeepTheLanesAndTheFairwaysStarboardHalf) {
+  for (const std::string& scenario : {kTss, std::string(DQSD_MAPS) + "/narrow-channel.yaml"}) {
+    SCOPED_TRACE(scenario);
+    const std::string out = (temp_dir("floors") / fs::path(scenario).stem()).string();
+    const auto p =
+        run_dqsd("plan " + scenario +
+                     " --seed 1 --iterations 3000 --no-smooth --no-track --json --out " + out,
+                 false);
+    ASSERT_EQ(p.code, 0) << p.out;
+    const auto rc = nlohmann::json::parse(p.out)["route_check"];
+    EXPECT_EQ(rc["separation_zone_length_m"].get<double>(), 0.0);
+    EXPECT_GE(rc["lane_lawful_length_m"].get<double>(), 0.95 * rc["lane_length_m"].get<double>());
+    EXPECT_GT(rc["fairway_length_m"].get<double>(), 1000.0);  // it does sail the fairway
+    EXPECT_GE(rc["fairway_starboard_length_m"].get<double>(),
+              0.90 * rc["fairway_length_m"].get<double>());
+    EXPECT_EQ(rc["counts"]["wrong_way_in_lane"], 0);
+  }
+}
+
 }  // namespace

@@ -29,8 +29,7 @@ world::RouteingArea area(RouteingKind kind, domain::Polygon outer,
 
 const Vec kFarGoal(1e6, 1e6);
 
-RouteingRate at(const world::RouteingIndex& idx, Vec p, double heading_deg,
-                Vec goal = kFarGoal) {
+RouteingRate at(const world::RouteingIndex& idx, Vec p, double heading_deg, Vec goal = kFarGoal) {
   return routeing_rate(idx, p, units::deg(heading_deg), goal);
 }
 
@@ -39,8 +38,8 @@ TEST(RouteingRules, ALaneCostsTheWrongWayAndNotTheRightWay) {
   const world::RouteingIndex idx({area(RouteingKind::tss_lane, rect(0, 2000, 0, 10000), 90.0)});
   const RouteingWeights w;
   const Vec mid(1000, 5000);
-  EXPECT_EQ(at(idx, mid, 90.0).rate, 0.0);    // along
-  EXPECT_EQ(at(idx, mid, 110.0).rate, 0.0);   // 20° off: the general direction (≤ 25°)
+  EXPECT_EQ(at(idx, mid, 90.0).rate, 0.0);   // along
+  EXPECT_EQ(at(idx, mid, 110.0).rate, 0.0);  // 20° off: the general direction (≤ 25°)
   EXPECT_EQ(at(idx, mid, 270.0).wrong_way, w.wrong_way);  // against the traffic
   EXPECT_EQ(at(idx, mid, 270.0).rate, w.wrong_way);
   EXPECT_EQ(at(idx, mid, 45.0).wrong_way, w.wrong_way);   // 45° off: neither along nor crossing
@@ -88,8 +87,9 @@ TEST(RouteingRules, InAFairwayThePortHalfCostsForTheDirectionSailed) {
 }
 
 TEST(RouteingRules, InshoreZonesUnlessBoundThereAndPrecautionaryAreas) {
-  const world::RouteingIndex idx({area(RouteingKind::inshore_zone, rect(0, 1000, 0, 10000)),
-                                  area(RouteingKind::precautionary_area, rect(5000, 6000, 0, 1000))});
+  const world::RouteingIndex idx(
+      {area(RouteingKind::inshore_zone, rect(0, 1000, 0, 10000)),
+       area(RouteingKind::precautionary_area, rect(5000, 6000, 0, 1000))});
   const RouteingWeights w;
   EXPECT_EQ(at(idx, Vec(500, 5000), 90.0).inshore_zone, w.inshore_zone);
   EXPECT_EQ(at(idx, Vec(500, 5000), 90.0, Vec(500, 9000)).rate, 0.0);  // the goal is in it

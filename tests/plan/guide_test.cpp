@@ -185,7 +185,8 @@ TEST(GuideRouteing, ThroughATwoLaneSchemeItFollowsTheLaneOfItsDirection) {
 
 // Crossing the scheme from south to north at right angles is the straight line, allowed.
 TEST(GuideRouteing, CrossingASchemeAtRightAnglesIsStraight) {
-  const GuideResult g = shortest_clear_path(two_lane_scheme(), Vec(-3000, 5000), Vec(7500, 5000), 100.0);
+  const GuideResult g =
+      shortest_clear_path(two_lane_scheme(), Vec(-3000, 5000), Vec(7500, 5000), 100.0);
   ASSERT_TRUE(g.found);
   EXPECT_EQ(g.waypoints_W.size(), 2u);
 }
@@ -197,8 +198,8 @@ TEST(GuideRouteing, InAFairwayItKeepsToTheStarboardHalf) {
   m.routeing.push_back(routeing(world::RouteingKind::fairway, rect(-1000, 1000, 0, 10000)));
   const Vec west(0, -3000), east(0, 13000);
   for (const bool eastbound : {true, false}) {
-    const GuideResult g =
-        eastbound ? shortest_clear_path(m, west, east, 100.0) : shortest_clear_path(m, east, west, 100.0);
+    const GuideResult g = eastbound ? shortest_clear_path(m, west, east, 100.0)
+                                    : shortest_clear_path(m, east, west, 100.0);
     ASSERT_TRUE(g.found);
     ASSERT_GE(g.waypoints_W.size(), 3u);
     for (std::size_t i = 1; i < g.waypoints_W.size(); ++i) {

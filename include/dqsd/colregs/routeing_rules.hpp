@@ -60,7 +60,7 @@ struct RouteingRate {
 };
 
 RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vector2d& p_W,
-                            double psi_rad, const Eigen::Vector2d& goal_W,
-                            const RouteingWeights& w = {});
+                           double psi_rad, const Eigen::Vector2d& goal_W,
+                           const RouteingWeights& w = {});
 
 }  // namespace dqsd::colregs

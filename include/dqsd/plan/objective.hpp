@@ -30,7 +30,7 @@ struct CostRate {
   double rate = 0.0;  ///< cost per second
   double sum_of_degrees = 0.0;
   double max_degree = 0.0;
-  double rules = 0.0;  ///< the COLREGs terms' share of the rate
+  double rules = 0.0;     ///< the COLREGs terms' share of the rate
   double routeing = 0.0;  ///< the rule 9 and 10 terms' share of the rate
 };
 
