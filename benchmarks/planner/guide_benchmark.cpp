@@ -8,8 +8,10 @@
 #include <random>
 
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/plan/objective.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/units.hpp"
+#include "dqsd/world/world.hpp"
 
 namespace {
 
@@ -70,5 +72,32 @@ void BM_Guide1000kmChart(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Guide1000kmChart)->Unit(benchmark::kMillisecond);
+
+// Rules 9 and 10 (issue #29): the planner's guide and one cost-rate evaluation on the strait cell
+// with its traffic separation scheme and fairway (arg 1) and without (arg 0), the state in the
+// eastbound lane heading 090 (the objective's per-state routeing term: a box test per area).
+std::string strait_cell(bool tss) {
+  return std::string(DQSD_MAPS) +
+         (tss ? "/strait-crossing-tss-s57.yaml" : "/strait-crossing-s57.yaml");
+}
+
+void BM_ChartGuideStraitTss(benchmark::State& state) {
+  const dqsd::world::Scenario sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
+  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::chart_guide(sc).length_m);
+}
+BENCHMARK(BM_ChartGuideStraitTss)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_CostRateStraitTss(benchmark::State& state) {
+  const dqsd::world::Scenario sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
+  const dqsd::world::World w(sc);
+  dqsd::motion::ShipState s;
+  s.x_W_m = -2000.0;  // 1.182 N: in the eastbound lane (1.180-1.1975 N), 103.85 E
+  s.y_W_m = 5560.0;
+  s.psi_rad = dqsd::units::deg(90.0);
+  s.u_mps = sc.own.speed_mps;
+  s.t_s = 600.0;
+  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::cost_rate(w, s).rate);
+}
+BENCHMARK(BM_CostRateStraitTss)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
