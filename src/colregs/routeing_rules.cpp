@@ -90,4 +90,17 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
   return out;
 }
 
+bool against_traffic(const world::RouteingIndex& index, const Eigen::Vector2d& p_W, double psi_rad,
+                     const RouteingWeights& w) {
+  if (index.empty()) return false;
+  const Eigen::Vector2d h(std::cos(psi_rad), std::sin(psi_rad));
+  const double limit = std::cos(0.5 * units::kPi + w.along_tolerance_rad);  // cos 115° < 0
+  bool against = false;
+  index.containing(p_W, [&](const world::IndexedRouteingArea& a) {
+    if (directed_kind(a.area.kind) && a.oriented && !a.area.two_way && h.dot(a.dir_W) < limit)
+      against = true;
+  });
+  return against;
+}
+
 }  // namespace dqsd::colregs

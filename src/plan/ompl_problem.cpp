@@ -8,6 +8,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "dqsd/colregs/routeing_rules.hpp"
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
@@ -262,6 +263,11 @@ bool ShipValidityChecker::isValid(const ob::State* s) const {
   const motion::ShipState ship = to_ship_state(s);
   world::OwnPose pose{{ship.x_W_m, ship.y_W_m}, ship.psi_rad, ship.u_mps, ship.delta_rad, ship.t_s};
   if (!world_.hull_clear(pose)) return false;
+  // Rule 10(b)(i): never against the flow of a lane (colregs/routeing_rules.hpp); the rest of
+  // rules 9 and 10 is priced by the objective.
+  if (!world_.routeing().empty() &&
+      colregs::against_traffic(world_.routeing(), pose.p_W, pose.psi_rad))
+    return false;
   return !domain_hard_ || world_.intrusions(pose).intrusions.empty();
 }
 

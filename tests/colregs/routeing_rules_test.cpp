@@ -97,6 +97,25 @@ TEST(RouteingRules, InshoreZonesUnlessBoundThereAndPrecautionaryAreas) {
   EXPECT_EQ(at(idx, Vec(5500, 500), 33.0).rate, w.precautionary);
 }
 
+// The search's hard constraint: against the flow (more than 115° off the lane's 090) is refused;
+// 110° off (a turn sweeping through the wrong-way band) and crossing are priced, not refused; a
+// two-way fairway and the water outside the lane have no flow to be against.
+TEST(RouteingRules, AgainstTheTrafficOfALaneIsRefused) {
+  const world::RouteingIndex idx(
+      {area(RouteingKind::tss_lane, rect(0, 2000, 0, 10000), 90.0),
+       area(RouteingKind::fairway, rect(5000, 7000, 0, 10000), 90.0, /*two_way=*/true)});
+  const auto against = [&](Vec p, double heading_deg) {
+    return against_traffic(idx, p, units::deg(heading_deg));
+  };
+  EXPECT_TRUE(against(Vec(1000, 5000), 270.0));
+  EXPECT_TRUE(against(Vec(1000, 5000), 210.0));   // 120° off
+  EXPECT_FALSE(against(Vec(1000, 5000), 200.0));  // 110° off
+  EXPECT_FALSE(against(Vec(1000, 5000), 0.0));    // crossing
+  EXPECT_FALSE(against(Vec(1000, 5000), 90.0));
+  EXPECT_FALSE(against(Vec(3000, 5000), 270.0));  // outside
+  EXPECT_FALSE(against(Vec(6000, 5000), 270.0));  // two-way
+}
+
 TEST(RouteingRules, NoAreasNoCost) {
   const world::RouteingIndex idx(std::vector<world::RouteingArea>{});
   EXPECT_TRUE(idx.empty());

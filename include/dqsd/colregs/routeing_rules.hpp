@@ -63,4 +63,13 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
                            double psi_rad, const Eigen::Vector2d& goal_W,
                            const RouteingWeights& w = {});
 
+/// The one part of rule 10(b)(i) the planner's search treats as a hard constraint: inside a lane
+/// with a direction (or a one-way fairway, deep-water route, track), a heading more than 90° plus
+/// the along tolerance (115°) off it, i.e. against the flow rather than across or along it. The
+/// OMPL validity checker rejects such states (src/plan/ompl_problem.cpp); the band between (25° to
+/// 65°, and beyond the crossing band) is priced, not refused, since every turn inside a lane to
+/// cross it or to leave it sweeps through it.
+bool against_traffic(const world::RouteingIndex& index, const Eigen::Vector2d& p_W, double psi_rad,
+                     const RouteingWeights& w = {});
+
 }  // namespace dqsd::colregs
