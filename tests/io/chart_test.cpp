@@ -5,6 +5,7 @@
 #include "dqsd/io/chart.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -25,7 +26,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / "dqsd_chart_test" /
+  // Per process, so that two builds' suites running at once do not share files.
+  const fs::path d = fs::temp_directory_path() / ("dqsd_chart_test_" + std::to_string(getpid())) /
                      ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::remove_all(d);
   fs::create_directories(d);
