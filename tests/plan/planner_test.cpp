@@ -234,12 +234,12 @@ PlanResult expect_compliant_plan(const char* name, int iterations) {
   return r;
 }
 
-// A known shortfall (docs/colregs.md): the ship from port does not give way, and every route
-// the planner finds with this budget fails one check. Measured with the evaluation of issue #28
-// (seed 1): the chosen route slows by 10 % at 4.33 nm, before the own ship is free to act (rule
-// 17(a)(i), early_action; a repair's speed order). Before it, the way back to the goal turned to
-// port while the other ship was still on the port side (rule 17(c)). Kept visible as a disabled
-// test until the planner's stand-on manoeuvre is a round turn or a stop.
+// A known shortfall (docs/colregs.md): the ship from port does not give way, and the lawful
+// routes the planner finds with this budget take longer than the failed check's price. Measured
+// (seed 1, 30 000 iterations, the ranking of issue #28's second stop): the stand-on alterations
+// held until the other ship is past and clear fail no check but take 3 877-3 960 s; the chosen
+// route (2 994 s) alters 10° to port at 5 nm, before the own ship is free to act (early_action).
+// Kept visible as a disabled test until the planner's stand-on manoeuvre is a round turn or a stop.
 TEST(Planner, DISABLED_StandOnRouteKeepsCourseAndSpeed) {
   expect_compliant_plan("open-sea-crossing-port.yaml", 30000);
 }
