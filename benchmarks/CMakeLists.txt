@@ -26,3 +26,6 @@ target_link_libraries(receding_horizon_benchmark PRIVATE dqsd_io benchmark::benc
 target_compile_definitions(receding_horizon_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 add_executable(chart_benchmark io/chart_benchmark.cpp)
 target_link_libraries(chart_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
+add_executable(replan_latency_benchmark planner/replan_latency_benchmark.cpp)
+target_link_libraries(replan_latency_benchmark PRIVATE dqsd_io benchmark::benchmark_main dqsd_warnings)
+target_compile_definitions(replan_latency_benchmark PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

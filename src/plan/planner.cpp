@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -70,6 +71,57 @@ struct Planner::Impl {
   std::vector<Eigen::Vector2d> last_waypoints_W;  // its waypoints (course control)
   std::vector<double> last_leg_speeds_mps;        // its speed orders per leg (empty: service)
   double last_start_t = 0.0;
+  /// The chart's clearance grid (the shortcuts' test), built on the first solve and kept: the map
+  /// does not change between replans.
+  std::unique_ptr<ChartClearance> chart;
+  /// With a deadline: the time kept back for what follows the search (the route's evaluation, and
+  /// in replan the kept route's), the longest of the last calls (decaying, so that one slow call on
+  /// a busy machine does not hold back every later one).
+  double finish_reserve_s = 0.0;
+  /// A replan has a clear route to fall back on (the kept one): a late candidate is dropped
+  /// rather than checked past the deadline.
+  bool fallback = false;
+  /// Time of solve's final evaluation (report), for finish_reserve_s.
+  double last_report_s = 0.0;
+  /// The longest re-check time per second of route of the last calls (decaying): times the
+  /// duration of the guide sailed, the search's first reserve (SearchBudget), so that the seed is
+  /// not begun when its re-check cannot end by the deadline.
+  double check_rate = 0.0;
+  double check_reserve_s = 0.0;  // that first reserve, in the last call
+  double screen_s = 0.0;         // a replan's re-sailing of its kept route: a screening's time
+  /// The last solve's guide, and whether the next solve is a replan with a deadline: then the
+  /// guide is the rest of the last one from the new start, when the leg to it keeps the guide's
+  /// clearance (reused_guide), instead of a new search of the chart.
+  GuideResult last_guide;
+  bool reuse_guide = false;
+  std::unique_ptr<ChartClearance> guide_chart;  // reach: the guide's clearance
+  double guide_chart_reach_m = 0.0;
+
+  /// The rest of last_guide from `start`: the start, then its waypoints after the leg nearest to
+  /// it (skipping the next one when the leg past it is clear too), if the first leg keeps the
+  /// guide's clearance; else nothing.
+  std::optional<GuideResult> reused_guide(const motion::ShipState& start) {
+    const auto& wp = last_guide.waypoints_W;
+    if (!last_guide.found || wp.size() < 2) return std::nullopt;
+    const double c = last_guide.clearance_m;
+    if (!guide_chart || guide_chart_reach_m < c) {
+      guide_chart = std::make_unique<ChartClearance>(world->scenario().map, c);
+      guide_chart_reach_m = c;
+    }
+    const Eigen::Vector2d p(start.x_W_m, start.y_W_m);
+    std::size_t next = nearest_leg(wp, p) + 1;
+    constexpr double kSlack = 1.0 - 1e-6;  // as the guide's own legs
+    if (next + 1 < wp.size() && guide_chart->segment_clear(p, wp[next + 1], c * kSlack)) ++next;
+    else if (!guide_chart->segment_clear(p, wp[next], c * kSlack)) return std::nullopt;
+    GuideResult g = last_guide;
+    g.waypoints_W = {p};
+    g.waypoints_W.insert(g.waypoints_W.end(), wp.begin() + static_cast<long>(next), wp.end());
+    g.length_m = 0.0;
+    for (std::size_t i = 1; i < g.waypoints_W.size(); ++i)
+      g.length_m += (g.waypoints_W[i] - g.waypoints_W[i - 1]).norm();
+    g.edges_tested = 0;
+    return g;
+  }
 
   /// statics: a world whose chart geometry and own model to share, or none to build them.
   Impl(world::Scenario s, const world::World* statics) : scenario(std::move(s)) {
@@ -154,17 +206,23 @@ namespace {
 class Candidates {
  public:
   Candidates(const world::World& world, const motion::ShipState& start, SearchBudget& budget,
-             Clock::time_point t0, PlanResult* out)
-      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out) {}
+             Clock::time_point t0, PlanResult* out, bool fallback)
+      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out), fallback_(fallback) {}
 
   void consider(Route r) {
+    // With a deadline that has no room left for the re-check, a candidate is dropped when there
+    // is a route to return without it (a clear one of this call, or the replan's kept route).
+    if (budget_.no_time_to_check() && (fallback_ || best_.status == PlanStatus::exact)) {
+      ++dropped_;
+      return;
+    }
     const auto check_t0 = Clock::now();
     r.check = verify(world_, start_, r.controls);
-    budget_.checked(seconds_since(check_t0));
     r.status = status_of(r.check);
     r.violations = r.status == PlanStatus::exact
                        ? violations_of(world_.scenario(), r.check, &r.passing_shortfall)
                        : 0;
+    budget_.checked(seconds_since(check_t0), duration_s(r.check.trajectory));
     if (r.status == PlanStatus::failed_check) {
       ++failed_checks_;
       if (best_.status == PlanStatus::no_solution) {
@@ -182,6 +240,8 @@ class Candidates {
 
   const Route& best() const { return best_; }
   int failed_checks() const { return failed_checks_; }
+  int dropped() const { return dropped_; }
+  bool has_fallback() const { return fallback_; }
 
  private:
   const world::World& world_;
@@ -189,8 +249,10 @@ class Candidates {
   SearchBudget& budget_;
   Clock::time_point t0_;
   PlanResult* out_;
+  bool fallback_;
   Route best_;
   int failed_checks_ = 0;
+  int dropped_ = 0;
 };
 
 /// An OMPL path as a route: for course control an exact path is re-sailed along its leg ends
@@ -229,7 +291,18 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   // The seed: the guide sailed with the autopilot.
   const domain::Radii q = world.own_domain(objective_pose(sc, start)).radii();
   const double side = std::max({part.length_m, q.starb_m, q.port_m});
-  if (auto seeded = repaired(world, loop, start, out.guide.waypoints_W, side)) {
+  // With a deadline the repairs stop in time for the re-check of the route in hand (all of the
+  // deadline for the seed, three quarters for the alterations); an iteration budget never stops
+  // them.
+  const std::function<bool()> seed_stop = [&budget] { return budget.stage_done(1, 1); };
+  const std::function<bool()> alteration_stop = [&budget] { return budget.stage_done(3, 4); };
+  // Without a route to fall back on (no kept route), the guide is sailed even when the deadline
+  // is near (a late route rather than none), but not repaired.
+  std::optional<Route> seeded =
+      !candidates.has_fallback() && seed_stop()
+          ? sail_route(world, loop, start, out.guide.waypoints_W)
+          : repaired(world, loop, start, out.guide.waypoints_W, side, seed_stop);
+  if (seeded) {
     bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
     for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
     candidates.consider(*seeded);  // the first solution
@@ -240,9 +313,13 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
                      "traffic, is clear: the first route"
                    : "the guide, sailed by the autopilot, is clear: the first route");
     // Shortened within half the time (or budget), leaving the rest for other routes.
-    const std::function<bool()> half = [&budget] { return budget.shortcuts_done(1, 2); };
+    const std::function<bool()> half = [&budget] {
+      return budget.shortcuts_done(1, 2) || budget.stage_done(1, 1);
+    };
     if (!first_only && shortcut(world, loop, start, &*seeded, chart, half) > 0)
       candidates.consider(std::move(*seeded));
+  } else if (seed_stop()) {
+    out.diagnostics.push_back("the guide's seed and its repairs were stopped by the deadline");
   } else {
     out.diagnostics.push_back(
         "the guide, sailed by the autopilot, is not clear (traffic or a turn too tight): "
@@ -254,14 +331,17 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   if (!sc.colregs.costs) return;
   std::optional<Route> pick;
   for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
-    auto r = repaired(world, loop, start, std::move(wp), side);
+    if (alteration_stop()) break;
+    auto r = repaired(world, loop, start, std::move(wp), side, alteration_stop);
     if (r && (!pick || cheaper(*r, *pick, failed_check_price(sc)))) pick = std::move(r);
   }
   if (pick) {
     out.diagnostics.push_back(
         "a standard alteration for an encounter, sailed by the autopilot, is clear");
     candidates.consider(*pick);
-    const std::function<bool()> share = [&budget] { return budget.shortcuts_done(3, 4); };
+    const std::function<bool()> share = [&budget] {
+      return budget.shortcuts_done(3, 4) || budget.stage_done(1, 1);
+    };
     if (!first_only && shortcut(world, loop, start, &*pick, chart, share) > 0)
       candidates.consider(std::move(*pick));
   }
@@ -297,7 +377,10 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   const auto t0 = Clock::now();
   PlanResult out;
   // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
-  out.guide = find_guide(*world, start);
+  std::optional<GuideResult> reused;
+  if (reuse_guide && world->scenario().planner.iterations <= 0) reused = reused_guide(start);
+  out.guide = reused ? std::move(*reused) : find_guide(*world, start);
+  last_guide = out.guide;
   StageClock stages(t0);
   colregs::Track nominal;
   if (out.guide.found) {
@@ -319,7 +402,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     return out;
   }
   const bool use_guide = sc.planner.guide;
-  const ChartClearance chart(sc.map, part.beam_m);
+  if (!chart) chart = std::make_unique<ChartClearance>(sc.map, part.beam_m);
   auto seeds = std::make_shared<SeedStream>(seed);
   Corridor corridor;
   if (use_guide)
@@ -337,25 +420,33 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   // Anytime by restarts: each pass grows a fresh tree until its first exact solution (or the
   // limit); its route is shortened (course control) and measured with the true objective, and
   // the cheapest clear route is kept. With stop_at_first_solution, the first route found.
-  SearchBudget budget(sc.planner.iterations, deadline_s, t0);
+  // With a deadline, the search stops in time for the evaluation that follows it.
+  check_reserve_s = check_rate * out.guide.length_m / std::max(sc.own.speed_mps, 0.1);
+  SearchBudget budget(sc.planner.iterations, std::max(0.0, deadline_s - finish_reserve_s), t0,
+                      check_reserve_s);
+  budget.expect_screen(screen_s);
   const ob::PlannerTerminationCondition limit([&budget] { return budget.planner_done(); });
-  // Shortcut searches count against the same allowance.
-  const std::function<bool()> stop_shortcuts = [&budget] { return budget.shortcuts_done(1, 1); };
+  // Shortcut searches count against the same allowance; with a deadline each stops in time to
+  // sail, screen and re-check the route in hand.
+  const std::function<bool()> stop_shortcuts = [&budget] {
+    return budget.shortcuts_done(1, 1) || budget.stage_done(1, 1);
+  };
   const bool first_only = sc.planner.stop_at_first_solution;
-  Candidates candidates(*world, start, budget, t0, &out);
+  Candidates candidates(*world, start, budget, t0, &out, fallback);
   if (course && use_guide)
-    seed_routes(*world, start, nominal, loop, chart, budget, stages, candidates, out);
+    seed_routes(*world, start, nominal, loop, *chart, budget, stages, candidates, out);
   search->goal->start_clock();
   int passes = 0;
   while (!limit() && !(first_only && candidates.best().status == PlanStatus::exact)) {
     search_pass(*search, id, *seeds, part.length_m, sc.planner.name, limit,
                 [&](const oc::PathControl& path, bool exact) {
-                  candidates.consider(route_of(path, exact, *world, loop, start, chart, !first_only,
-                                               stop_shortcuts));
+                  candidates.consider(route_of(path, exact, *world, loop, start, *chart,
+                                               !first_only, stop_shortcuts));
                 });
     ++passes;
   }
   stages.done("OMPL passes");
+  const auto report_t0 = Clock::now();
   const Route& best = candidates.best();
   if (report(best, sc, &out)) {
     last_controls = best.controls;
@@ -364,7 +455,15 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     last_start_t = start.t_s;
   }
   stages.done("route evaluation");
+  last_report_s = seconds_since(report_t0);
+  // The latest measure when there is one (a slower one is kept for a while), else the last.
+  if (budget.check_rate() > 0.0) check_rate = std::max(0.8 * check_rate, budget.check_rate());
+  if (reused) out.diagnostics.push_back("the guide: the rest of the last one (deadline replan)");
   out.diagnostics.push_back(stages.text());
+  if (candidates.dropped() > 0)
+    out.diagnostics.push_back(std::to_string(candidates.dropped()) +
+                              " late candidates dropped unchecked (no time left before the "
+                              "deadline for their re-check)");
   out.diagnostics.push_back(
       std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
       world::to_string(sc.planner.control) + " control), " +
@@ -393,7 +492,9 @@ const world::Scenario& Planner::scenario() const {
 }
 
 PlanResult Planner::plan(double deadline_s) {
-  return impl_->solve(start_state(impl_->world->scenario()), deadline_s);
+  PlanResult r = impl_->solve(start_state(impl_->world->scenario()), deadline_s);
+  impl_->finish_reserve_s = std::max(0.9 * impl_->finish_reserve_s, impl_->last_report_s);
+  return r;
 }
 
 namespace {
@@ -468,7 +569,15 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     r.controls = remaining;
     if (r.status == PlanStatus::exact) kept = std::move(r);
   }
-  PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - seconds_since(t0)));
+  const double kept_s = seconds_since(t0);
+  impl_->fallback = kept.has_value();
+  impl_->reuse_guide = true;
+  impl_->screen_s = kept ? kept_s : 0.0;
+  PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - kept_s));
+  impl_->fallback = false;
+  impl_->reuse_guide = false;
+  impl_->screen_s = 0.0;
+  const auto tail_t0 = Clock::now();
   // Decision stability (issue #28 item 7): the remaining route, if still clear and reaching the
   // goal, is kept unless the fresh route is cheaper by the margin (kHoldingMargin while an
   // encounter of the previous plan is not past and clear, else kReplanMargin).
@@ -493,6 +602,17 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     impl_->last_leg_speeds_mps = kept->leg_speeds_mps;
     impl_->last_start_t = own.t_s;
   }
+  // The time after the search (solve's evaluation and the kept route's), held back from the next
+  // calls' searches: the longest seen, decaying by a tenth per call.
+  const double tail_s = seconds_since(tail_t0);
+  impl_->finish_reserve_s = std::max(0.9 * impl_->finish_reserve_s, impl_->last_report_s + tail_s);
+  fresh.diagnostics.push_back("replan time (ms): the previous route re-sailed " +
+                              std::to_string(std::lround(1e3 * kept_s)) + "; after the search " +
+                              std::to_string(std::lround(1e3 * tail_s)) +
+                              "; kept back: re-check " +
+                              std::to_string(std::lround(1e3 * impl_->check_reserve_s)) +
+                              ", evaluation " +
+                              std::to_string(std::lround(1e3 * impl_->finish_reserve_s)));
   fresh.planning_time_s = seconds_since(t0);
   return fresh;
 }

@@ -116,10 +116,14 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 /// latest is repaired again (at most four repairs).
 std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
                               const motion::ShipState& start,
-                              std::vector<Eigen::Vector2d> waypoints, double side_m) {
+                              std::vector<Eigen::Vector2d> waypoints, double side_m,
+                              const std::function<bool()>& stop) {
+  const auto stopped = [&stop] { return stop && stop(); };
+  if (stopped()) return std::nullopt;
   Route r = screen_route(w, loop, start, std::move(waypoints));
   for (int attempt = 0; attempt < 4; ++attempt) {
     if (r.status == PlanStatus::exact) return r;
+    if (stopped()) return std::nullopt;
     if (r.status != PlanStatus::failed_check || r.check.trajectory.empty()) return std::nullopt;
     const auto& c = r.check.trajectory.back().state;
     const Eigen::Vector2d p(c.x_W_m, c.y_W_m);
@@ -128,7 +132,11 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
     const Eigen::Vector2d normal(-d.y(), d.x());
     std::optional<Route> best_clear;
     Route furthest = r;
-    const auto consider_candidate = [&](Route cand) {
+    bool out_of_time = false;
+    const auto consider_candidate = [&](auto&& sail) {
+      if (!out_of_time) out_of_time = stopped();
+      if (out_of_time) return;
+      Route cand = sail();
       if (cand.status == PlanStatus::exact) {
         if (!best_clear || cheaper(cand, *best_clear, failed_check_price(w.scenario())))
           best_clear = std::move(cand);
@@ -156,9 +164,9 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
         wp.insert(wp.begin() + static_cast<long>(leg) + 1, a + along * d);
         std::vector<double> sp = slower;
         sp.insert(sp.begin() + static_cast<long>(leg) + 1, speeds[leg]);
-        consider_candidate(screen_route(w, loop, start, wp, sp));
+        consider_candidate([&] { return screen_route(w, loop, start, wp, sp); });
       }
-      consider_candidate(screen_route(w, loop, start, r.waypoints_W, slower));
+      consider_candidate([&] { return screen_route(w, loop, start, r.waypoints_W, slower); });
     }
     for (double k : {2.0, 4.0, 8.0}) {
       for (double side : {1.0, -1.0}) {
@@ -166,9 +174,9 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
         wp.insert(wp.begin() + static_cast<long>(leg) + 1, p + side * k * side_m * normal);
         std::vector<double> sp = speeds;
         sp.insert(sp.begin() + static_cast<long>(leg) + 1, speeds[leg]);
-        consider_candidate(screen_route(w, loop, start, wp, sp));
+        consider_candidate([&] { return screen_route(w, loop, start, wp, sp); });
       }
-      if (best_clear) return best_clear;
+      if (best_clear || out_of_time) return best_clear;
     }
     if (furthest.check.contact_time_s.value_or(0.0) <= r.check.contact_time_s.value_or(0.0))
       return std::nullopt;  // no progress

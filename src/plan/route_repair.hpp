@@ -71,9 +71,13 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 /// either side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's
 /// side radius out; the cheapest clear one is kept, else the one whose first contact comes
 /// latest is repaired again (at most four repairs).
+/// `stop` (optional): asked before each further candidate is sailed; when it says so the cheapest
+/// clear candidate so far is returned, if any (a deadline; never asked to stop with an iteration
+/// budget, so that the routes stay the budget's).
 std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
                               const motion::ShipState& start,
-                              std::vector<Eigen::Vector2d> waypoints, double side_m);
+                              std::vector<Eigen::Vector2d> waypoints, double side_m,
+                              const std::function<bool()>& stop = {});
 
 /// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
 /// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then

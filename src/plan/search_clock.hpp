@@ -47,8 +47,10 @@ class StageClock {
 /// (receding_horizon_benchmark).
 class SearchBudget {
  public:
-  SearchBudget(int iterations, double deadline_s, Clock::time_point t0)
-      : budget_(iterations), deadline_s_(deadline_s), t0_(t0) {}
+  /// reserve_s: the longest re-check expected before one is seen in this call (e.g. that of the
+  /// previous replan), so that the first stages already stop in time for it.
+  SearchBudget(int iterations, double deadline_s, Clock::time_point t0, double reserve_s = 0.0)
+      : budget_(iterations), deadline_s_(deadline_s), finish_s_(reserve_s), t0_(t0) {}
   /// OMPL's termination test: one iteration counted, or the deadline less twice the reserve.
   bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, 2.0 * finish_s_); }
   /// A shortcut screening (it counts as 200 iterations) within num/den of the budget or deadline.
@@ -59,15 +61,33 @@ class SearchBudget {
     }
     return time_up(static_cast<double>(num) / den, finish_s_);
   }
-  /// A re-check took `seconds`: the reserve is the longest.
-  void checked(double seconds) { finish_s_ = std::max(finish_s_, seconds); }
+  /// A stage that is not counted in iterations (the guide's seed and its repairs, the standard
+  /// alterations) within num/den of the deadline, keeping the reserve for the candidate in hand.
+  /// With an iteration budget it never stops them (the routes stay those of the budget alone).
+  /// Its next step sails and screens a route (screen_s, if known, else as long as a re-check) and
+  /// may then re-check it; both are estimates, so they are kept back with a quarter to spare.
+  bool stage_done(int num, int den) const {
+    const double step = screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_;
+    return budget_ <= 0 && time_up(static_cast<double>(num) / den, 1.25 * step);
+  }
+  /// How long sailing and screening one route is expected to take (e.g. the replan's kept route).
+  void expect_screen(double seconds) { screen_s_ = seconds; }
+  /// Past the deadline less one re-check: a candidate's re-check would end late (deadline only).
+  bool no_time_to_check() const { return budget_ <= 0 && time_up(1.0, finish_s_); }
+  /// The longest re-check time per second of route sailed seen in this call (0: none seen).
+  double check_rate() const { return rate_; }
+  /// A re-check of a route of duration route_s took `seconds`: the reserve is the longest.
+  void checked(double seconds, double route_s = 0.0) {
+    finish_s_ = std::max(finish_s_, seconds);
+    if (route_s > 0.0) rate_ = std::max(rate_, seconds / route_s);
+  }
 
  private:
   bool time_up(double fraction, double reserve_s) const {
     return seconds_since(t0_) + reserve_s > fraction * deadline_s_;
   }
   int budget_, count_ = 0;
-  double deadline_s_, finish_s_ = 0.0;
+  double deadline_s_, finish_s_ = 0.0, rate_ = 0.0, screen_s_ = 0.0;
   Clock::time_point t0_;
 };
 
