@@ -7,8 +7,8 @@
 //   p50_ms, p99_ms, max_ms        wall-clock time of the replan() calls
 //   over_deadline                 replans that took longer than the deadline
 // DQSD_REPLANS=N replans N times instead of 1000 (a quick look). With DQSD_REPLAN_VERBOSE set, each replan over the deadline prints its diagnostics (stage times).
-// BM_ReplanQuality plans afresh from states sampled along one such passage (every 20th replan's
-// state) with 0.25, 0.5 and 2 s, and reports the median and worst cost ratio of 0.25 s against the
+// BM_ReplanQuality plans afresh (a new Planner on the same chart, no route to keep) from 20 states
+// evenly along the route planned with 2 s, with 0.25, 0.5 and 2 s, and reports the median and worst cost ratio of 0.25 s against the
 // others and the mean COLREGs compliance at each deadline (routes without a judged encounter
 // left out of the compliance). A benchmark, never a timed test.
 #include <benchmark/benchmark.h>
@@ -34,7 +34,7 @@ const char* const kMaps[] = {"large.yaml", "strait-crossing.yaml", "open-sea-mul
 constexpr double kDeadline_s = 0.25;
 constexpr double kStep_s = 10.0;
 constexpr int kMinReplans = 1000;
-constexpr int kQualityEvery = 20;
+constexpr int kQualityStates = 20;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -118,15 +118,21 @@ BENCHMARK(BM_ReplanLatency)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kS
 void BM_ReplanQuality(benchmark::State& state) {
   const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
   std::vector<ShipState> samples;
-  int n = 0;
   std::vector<double> ratio_half, ratio_two, comp[3];
   int unrouted[3] = {0, 0, 0};
   for (auto _ : state) {
-    // One passage's states (the replans' own), every kQualityEvery-th.
-    passages(sc, 400, nullptr, nullptr, [&](const ShipState& s) {
-      if (n++ % kQualityEvery == 0) samples.push_back(s);
-    });
-    const dqsd::plan::Planner chart(sc);
+    // kQualityStates states evenly along the route planned with 2 s (its last twentieth left out).
+    dqsd::plan::Planner chart(sc);
+    const dqsd::plan::PlanResult first = chart.plan(2.0);
+    if (!first.has_route()) {
+      state.SkipWithError("the first plan found no route");
+      return;
+    }
+    const double t_end = first.trajectory.back().state.t_s;
+    for (int i = 0; i < kQualityStates; ++i) {
+      if (auto s = state_at(first.trajectory, 0.95 * t_end * i / kQualityStates))
+        samples.push_back(*s);
+    }
     for (const ShipState& s : samples) {
       double cost[3];
       bool ok = true;

@@ -212,7 +212,9 @@ class Candidates {
   void consider(Route r) {
     // With a deadline that has no room left for the re-check, a candidate is dropped when there
     // is a route to return without it (a clear one of this call, or the replan's kept route).
-    if (budget_.no_time_to_check() && (fallback_ || best_.status == PlanStatus::exact)) {
+    double route_s = 0.0;  // the orders' duration: what the re-check sails
+    for (const ControlSegment& c : r.controls) route_s += c.duration_s;
+    if ((fallback_ || best_.status == PlanStatus::exact) && budget_.no_time_to_check(route_s)) {
       ++dropped_;
       return;
     }
@@ -422,9 +424,13 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   // the cheapest clear route is kept. With stop_at_first_solution, the first route found.
   // With a deadline, the search stops in time for the evaluation that follows it.
   check_reserve_s = check_rate * out.guide.length_m / std::max(sc.own.speed_mps, 0.1);
-  SearchBudget budget(sc.planner.iterations, std::max(0.0, deadline_s - finish_reserve_s), t0,
+  // A margin for a busy machine's scheduling (the project's choice: 4 %, at most 20 ms).
+  const double margin_s = std::min(0.04 * deadline_s, 0.02);
+  SearchBudget budget(sc.planner.iterations,
+                      std::max(0.0, deadline_s - finish_reserve_s - margin_s), t0,
                       check_reserve_s);
   budget.expect_screen(screen_s);
+  budget.expect_rate(check_rate);
   const ob::PlannerTerminationCondition limit([&budget] { return budget.planner_done(); });
   // Shortcut searches count against the same allowance; with a deadline each stops in time to
   // sail, screen and re-check the route in hand.

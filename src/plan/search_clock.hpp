@@ -51,8 +51,9 @@ class SearchBudget {
   /// previous replan), so that the first stages already stop in time for it.
   SearchBudget(int iterations, double deadline_s, Clock::time_point t0, double reserve_s = 0.0)
       : budget_(iterations), deadline_s_(deadline_s), finish_s_(reserve_s), t0_(t0) {}
-  /// OMPL's termination test: one iteration counted, or the deadline less twice the reserve.
-  bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, 2.0 * finish_s_); }
+  /// OMPL's termination test: one iteration counted, or the deadline less the time to sail,
+  /// screen and re-check the route of the path in hand (as stage_done).
+  bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, step_s()); }
   /// A shortcut screening (it counts as 200 iterations) within num/den of the budget or deadline.
   bool shortcuts_done(int num, int den) {
     if (budget_ > 0) {
@@ -67,13 +68,18 @@ class SearchBudget {
   /// Its next step sails and screens a route (screen_s, if known, else as long as a re-check) and
   /// may then re-check it; both are estimates, so they are kept back with a quarter to spare.
   bool stage_done(int num, int den) const {
-    const double step = screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_;
-    return budget_ <= 0 && time_up(static_cast<double>(num) / den, 1.25 * step);
+    return budget_ <= 0 && time_up(static_cast<double>(num) / den, step_s());
   }
   /// How long sailing and screening one route is expected to take (e.g. the replan's kept route).
   void expect_screen(double seconds) { screen_s_ = seconds; }
   /// Past the deadline less one re-check: a candidate's re-check would end late (deadline only).
-  bool no_time_to_check() const { return budget_ <= 0 && time_up(1.0, finish_s_); }
+  /// route_s: the candidate's duration, whose re-check is estimated at the longest rate seen (or
+  /// expected, expect_rate) per second of route when that is longer.
+  bool no_time_to_check(double route_s = 0.0) const {
+    return budget_ <= 0 && time_up(1.0, std::max(finish_s_, std::max(rate_, rate0_) * route_s));
+  }
+  /// The re-check time per second of route expected before one is seen (the last calls').
+  void expect_rate(double s_per_s) { rate0_ = s_per_s; }
   /// The longest re-check time per second of route sailed seen in this call (0: none seen).
   double check_rate() const { return rate_; }
   /// A re-check of a route of duration route_s took `seconds`: the reserve is the longest.
@@ -83,11 +89,14 @@ class SearchBudget {
   }
 
  private:
+  double step_s() const {
+    return 1.25 * (screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_);
+  }
   bool time_up(double fraction, double reserve_s) const {
     return seconds_since(t0_) + reserve_s > fraction * deadline_s_;
   }
   int budget_, count_ = 0;
-  double deadline_s_, finish_s_ = 0.0, rate_ = 0.0, screen_s_ = 0.0;
+  double deadline_s_, finish_s_ = 0.0, rate_ = 0.0, rate0_ = 0.0, screen_s_ = 0.0;
   Clock::time_point t0_;
 };
 

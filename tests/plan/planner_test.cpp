@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <set>
 #include <thread>
@@ -14,6 +16,8 @@
 #include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
+#include "route_repair.hpp"
+#include "search_clock.hpp"
 #include "expect_error.hpp"
 #include "route_checks.hpp"
 #include "test_tier.hpp"
@@ -314,6 +318,59 @@ TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
   world::Scenario other = base;
   other.map.polygons.pop_back();
   EXPECT_ERROR(Planner(other, first), std::invalid_argument, "the map differs");
+}
+
+// Issue #31: with a deadline every stage stops in time. A replan whose deadline is already past
+// when it starts still returns a clear route: the remaining part of the previous one (no timing
+// is asserted, only what comes back).
+TEST(Planner, ReplanWithNoTimeLeftReturnsTheKeptRoute) {
+  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 0);  // a deadline, no budget
+  Planner planner(sc);
+  const PlanResult first = planner.plan(2.0);
+  ASSERT_TRUE(first.has_route());
+  const motion::ShipState mid = first.trajectory[first.trajectory.size() / 3].state;
+  const PlanResult again = planner.replan(mid, sc.targets, 1e-6);
+  ASSERT_TRUE(again.has_route()) << to_string(again.status);
+  bool kept = false;
+  for (const auto& d : again.diagnostics) kept = kept || d.find("kept the remaining") == 0;
+  EXPECT_TRUE(kept);
+  EXPECT_NEAR(again.trajectory.front().state.x_W_m, mid.x_W_m, 1e-9);
+  const world::World w(planner.scenario());
+  expect_clear_by_brute_force(w, again.trajectory);
+}
+
+// The stage budget: with an iteration budget a stage is never stopped by the clock (the routes
+// stay the budget's); with a deadline that is past, every stage stops.
+TEST(SearchBudget, StagesStopAtTheDeadlineOnlyWithoutAnIterationBudget) {
+  const auto long_ago = detail::Clock::now() - std::chrono::seconds(10);
+  detail::SearchBudget timed(0, 1.0, long_ago);
+  EXPECT_TRUE(timed.stage_done(1, 1));
+  EXPECT_TRUE(timed.no_time_to_check());
+  detail::SearchBudget counted(3000, 1.0, long_ago);
+  EXPECT_FALSE(counted.stage_done(1, 1));
+  EXPECT_FALSE(counted.no_time_to_check());
+  // A deadline not yet near, but a re-check as long as the time left: the stage stops.
+  detail::SearchBudget fresh(0, 1.0, detail::Clock::now());
+  EXPECT_FALSE(fresh.stage_done(1, 1));
+  fresh.checked(0.9, 100.0);
+  EXPECT_TRUE(fresh.stage_done(1, 1));
+  EXPECT_DOUBLE_EQ(fresh.check_rate(), 0.009);
+}
+
+// The guide's repairs ask the stop before each route they sail: told to stop, nothing is sailed.
+TEST(SearchBudget, RepairsStopWhenTold) {
+  world::Scenario sc = load("open-sea-head-on.yaml", 3000);
+  const world::World w(sc);
+  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  int asked = 0;
+  const std::function<bool()> stop = [&asked] {
+    ++asked;
+    return true;
+  };
+  const auto r =
+      detail::repaired(w, loop, start_state(sc), {sc.own.start_W, sc.goal.p_W}, 300.0, stop);
+  EXPECT_FALSE(r.has_value());
+  EXPECT_EQ(asked, 1);
 }
 
 }  // namespace
