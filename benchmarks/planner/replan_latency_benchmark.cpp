@@ -6,10 +6,11 @@
 //   replans, failed_replans       replan() calls and those that returned no route
 //   p50_ms, p99_ms, max_ms        wall-clock time of the replan() calls
 //   over_deadline                 replans that took longer than the deadline
-// DQSD_REPLANS=N replans N times instead of 1000 (a quick look). With DQSD_REPLAN_VERBOSE set, each replan over the deadline prints its diagnostics (stage times).
-// BM_ReplanQuality plans afresh (a new Planner on the same chart, no route to keep) from 20 states
-// evenly along the route planned with 2 s, with 0.25, 0.5 and 2 s, and reports the median and worst cost ratio of 0.25 s against the
-// others and the mean COLREGs compliance at each deadline (routes without a judged encounter
+// DQSD_REPLANS=N replans N times instead of 1000 (a quick look). With DQSD_REPLAN_VERBOSE set, each
+// replan over the deadline prints its diagnostics (stage times). BM_ReplanQuality plans afresh (a
+// new Planner on the same chart, no route to keep) from 20 states evenly along the route planned
+// with 2 s, with 0.25, 0.5 and 2 s, and reports the median and worst cost ratio of 0.25 s against
+// the others and the mean COLREGs compliance at each deadline (routes without a judged encounter
 // left out of the compliance). A benchmark, never a timed test.
 #include <benchmark/benchmark.h>
 
@@ -83,7 +84,8 @@ void passages(const dqsd::world::Scenario& sc, int replans_wanted, std::vector<d
       dqsd::plan::PlanResult again = planner.replan(own, sc.targets, kDeadline_s);
       const double took = seconds_since(t0);
       if (latency) latency->push_back(took);
-      if (const char* v = std::getenv("DQSD_REPLAN_VERBOSE"); v && (took > kDeadline_s || *v == 'a')) {  // where the time went
+      if (const char* v = std::getenv("DQSD_REPLAN_VERBOSE");
+          v && (took > kDeadline_s || *v == 'a')) {  // where the time went
         std::fprintf(stderr, "replan at t = %.0f s took %.0f ms:", own.t_s, 1e3 * took);
         for (const auto& d : again.diagnostics) std::fprintf(stderr, " | %s", d.c_str());
         std::fprintf(stderr, "\n");

@@ -111,8 +111,10 @@ struct Planner::Impl {
     const Eigen::Vector2d p(start.x_W_m, start.y_W_m);
     std::size_t next = nearest_leg(wp, p) + 1;
     constexpr double kSlack = 1.0 - 1e-6;  // as the guide's own legs
-    if (next + 1 < wp.size() && guide_chart->segment_clear(p, wp[next + 1], c * kSlack)) ++next;
-    else if (!guide_chart->segment_clear(p, wp[next], c * kSlack)) return std::nullopt;
+    if (next + 1 < wp.size() && guide_chart->segment_clear(p, wp[next + 1], c * kSlack))
+      ++next;
+    else if (!guide_chart->segment_clear(p, wp[next], c * kSlack))
+      return std::nullopt;
     GuideResult g = last_guide;
     g.waypoints_W = {p};
     g.waypoints_W.insert(g.waypoints_W.end(), wp.begin() + static_cast<long>(next), wp.end());
@@ -427,8 +429,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   // A margin for a busy machine's scheduling (the project's choice: 4 %, at most 20 ms).
   const double margin_s = std::min(0.04 * deadline_s, 0.02);
   SearchBudget budget(sc.planner.iterations,
-                      std::max(0.0, deadline_s - finish_reserve_s - margin_s), t0,
-                      check_reserve_s);
+                      std::max(0.0, deadline_s - finish_reserve_s - margin_s), t0, check_reserve_s);
   budget.expect_screen(screen_s);
   budget.expect_rate(check_rate);
   const ob::PlannerTerminationCondition limit([&budget] { return budget.planner_done(); });
@@ -614,8 +615,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   impl_->finish_reserve_s = std::max(0.9 * impl_->finish_reserve_s, impl_->last_report_s + tail_s);
   fresh.diagnostics.push_back("replan time (ms): the previous route re-sailed " +
                               std::to_string(std::lround(1e3 * kept_s)) + "; after the search " +
-                              std::to_string(std::lround(1e3 * tail_s)) +
-                              "; kept back: re-check " +
+                              std::to_string(std::lround(1e3 * tail_s)) + "; kept back: re-check " +
                               std::to_string(std::lround(1e3 * impl_->check_reserve_s)) +
                               ", evaluation " +
                               std::to_string(std::lround(1e3 * impl_->finish_reserve_s)));

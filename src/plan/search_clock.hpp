@@ -66,7 +66,8 @@ class SearchBudget {
   /// alterations) within num/den of the deadline, keeping the reserve for the candidate in hand.
   /// With an iteration budget it never stops them (the routes stay those of the budget alone).
   /// Its next step sails and screens a route (screen_s, if known, else as long as a re-check) and
-  /// may then re-check it; both are estimates, so they are kept back with a quarter to spare.
+  /// may then re-check it; both are estimates (on a busy machine a step took up to twice its
+  /// estimate, replan_latency_benchmark), so twice their sum is kept back.
   bool stage_done(int num, int den) const {
     return budget_ <= 0 && time_up(static_cast<double>(num) / den, step_s());
   }
@@ -90,7 +91,7 @@ class SearchBudget {
 
  private:
   double step_s() const {
-    return 1.25 * (screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_);
+    return 2.0 * (screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_);
   }
   bool time_up(double fraction, double reserve_s) const {
     return seconds_since(t0_) + reserve_s > fraction * deadline_s_;

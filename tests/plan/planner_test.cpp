@@ -16,10 +16,10 @@
 #include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/exact_geometry.hpp"
-#include "route_repair.hpp"
-#include "search_clock.hpp"
 #include "expect_error.hpp"
 #include "route_checks.hpp"
+#include "route_repair.hpp"
+#include "search_clock.hpp"
 #include "test_tier.hpp"
 
 namespace dqsd::plan {
