@@ -309,9 +309,13 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   if (seeded) {
     bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
     for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
+    const int dropped = candidates.dropped();
     candidates.consider(*seeded);  // the first solution
     out.diagnostics.push_back(
-        candidates.best().status != PlanStatus::exact
+        candidates.dropped() > dropped
+            ? "the guide, sailed by the autopilot, is clear but was left unchecked (no time for "
+              "its re-check before the deadline)"
+        : candidates.best().status != PlanStatus::exact
             ? "the guide, sailed by the autopilot, failed the dense re-check"
         : detoured ? "the guide, sailed by the autopilot with detours or a slower speed for "
                      "traffic, is clear: the first route"
