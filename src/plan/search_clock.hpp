@@ -47,10 +47,13 @@ class StageClock {
 /// (receding_horizon_benchmark).
 class SearchBudget {
  public:
-  SearchBudget(int iterations, double deadline_s, Clock::time_point t0)
-      : budget_(iterations), deadline_s_(deadline_s), t0_(t0) {}
-  /// OMPL's termination test: one iteration counted, or the deadline less twice the reserve.
-  bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, 2.0 * finish_s_); }
+  /// reserve_s: the longest re-check expected before one is seen in this call (e.g. that of the
+  /// previous replan), so that the first stages already stop in time for it.
+  SearchBudget(int iterations, double deadline_s, Clock::time_point t0, double reserve_s = 0.0)
+      : budget_(iterations), deadline_s_(deadline_s), finish_s_(reserve_s), t0_(t0) {}
+  /// OMPL's termination test: one iteration counted, or the deadline less the time to sail,
+  /// screen and re-check the route of the path in hand (as stage_done).
+  bool planner_done() { return budget_ > 0 ? ++count_ > budget_ : time_up(1.0, step_s()); }
   /// A shortcut screening (it counts as 200 iterations) within num/den of the budget or deadline.
   bool shortcuts_done(int num, int den) {
     if (budget_ > 0) {
@@ -59,15 +62,42 @@ class SearchBudget {
     }
     return time_up(static_cast<double>(num) / den, finish_s_);
   }
-  /// A re-check took `seconds`: the reserve is the longest.
-  void checked(double seconds) { finish_s_ = std::max(finish_s_, seconds); }
+  /// A stage that is not counted in iterations (the guide's seed and its repairs, the standard
+  /// alterations) within num/den of the deadline, keeping the reserve for the candidate in hand.
+  /// With an iteration budget it never stops them (the routes stay those of the budget alone).
+  /// Its next step sails and screens a route (screen_s, if known, else as long as a re-check) and
+  /// may then re-check it; both are estimates (on a busy machine a step took up to twice its
+  /// estimate, replan_latency_benchmark), so twice their sum is kept back.
+  bool stage_done(int num, int den) const {
+    return budget_ <= 0 && time_up(static_cast<double>(num) / den, step_s());
+  }
+  /// How long sailing and screening one route is expected to take (e.g. the replan's kept route).
+  void expect_screen(double seconds) { screen_s_ = seconds; }
+  /// Past the deadline less one re-check: a candidate's re-check would end late (deadline only).
+  /// route_s: the candidate's duration, whose re-check is estimated at the longest rate seen (or
+  /// expected, expect_rate) per second of route when that is longer.
+  bool no_time_to_check(double route_s = 0.0) const {
+    return budget_ <= 0 && time_up(1.0, std::max(finish_s_, std::max(rate_, rate0_) * route_s));
+  }
+  /// The re-check time per second of route expected before one is seen (the last calls').
+  void expect_rate(double s_per_s) { rate0_ = s_per_s; }
+  /// The longest re-check time per second of route sailed seen in this call (0: none seen).
+  double check_rate() const { return rate_; }
+  /// A re-check of a route of duration route_s took `seconds`: the reserve is the longest.
+  void checked(double seconds, double route_s = 0.0) {
+    finish_s_ = std::max(finish_s_, seconds);
+    if (route_s > 0.0) rate_ = std::max(rate_, seconds / route_s);
+  }
 
  private:
+  double step_s() const {
+    return 2.0 * (screen_s_ > 0.0 ? screen_s_ + finish_s_ : 2.0 * finish_s_);
+  }
   bool time_up(double fraction, double reserve_s) const {
     return seconds_since(t0_) + reserve_s > fraction * deadline_s_;
   }
   int budget_, count_ = 0;
-  double deadline_s_, finish_s_ = 0.0;
+  double deadline_s_, finish_s_ = 0.0, rate_ = 0.0, rate0_ = 0.0, screen_s_ = 0.0;
   Clock::time_point t0_;
 };
 
