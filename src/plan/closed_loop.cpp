@@ -53,6 +53,7 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
     const world::Goal& goal, double L, const std::vector<double>& leg_speeds) {
   using Vec = Eigen::Vector2d;
   constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
+  constexpr double kTurnPhase_rad = 5.0 * units::kDegree_rad;
   constexpr double kGoalInside =
       0.99;  // a percent inside the disk, so rounding never leaves it out
   std::vector<ControlSegment> out;
@@ -61,12 +62,18 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
   const double speed = std::max(0.1, start.u_mps);
   const double lookahead = 2.0 * L;
   for (std::size_t leg = 0; leg + 1 < wp.size(); ++leg) {
-    const Vec &a = wp[leg], &b = wp[leg + 1];
-    const Vec d = b - a;
-    const double len = d.norm();
+    Vec a = wp[leg];
+    const Vec& b = wp[leg + 1];
+    double len = (b - a).norm();
     if (len < 1e-6) continue;
-    const Vec t = d / len;
-    const double chi = std::atan2(t.y(), t.x());
+    Vec t = (b - a) / len;
+    double chi = std::atan2(t.y(), t.x());
+    // Turn first, then keep the track (a navigator's "alter to the new course, then steady"):
+    // while the heading is more than kTurnPhase_rad off the leg, the order is the leg's course
+    // itself; the leg's line then starts where the turn ended. Line-of-sight steering from the
+    // leg's start instead would order up to 45° more to bring the ship back to a line it left in
+    // its turn (the swing to 113° on a 60° alteration, docs/design.md §9).
+    bool turning = std::abs(std::remainder(chi - s.psi_rad, 2.0 * units::kPi)) > kTurnPhase_rad;
     const bool last = leg + 2 == wp.size();
     double wheel_over = 0.0;
     if (!last) {
@@ -96,8 +103,18 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
         break;
       }
       if (--budget < 0) return std::nullopt;
+      if (turning &&
+          std::abs(std::remainder(chi - s.psi_rad, 2.0 * units::kPi)) <= kTurnPhase_rad) {
+        turning = false;
+        if ((b - p).norm() > L) {
+          a = p;
+          len = (b - a).norm();
+          t = (b - a) / len;
+          chi = std::atan2(t.y(), t.x());
+        }
+      }
       const double e = t.x() * (p - a).y() - t.y() * (p - a).x();  // + to starboard of the leg
-      const double los = chi + std::atan(-e / lookahead);
+      const double los = turning ? chi : chi + std::atan(-e / lookahead);
       if (out.empty() || !out.back().course_order_rad ||
           out.back().speed_order_mps != speed_order ||
           std::abs(std::remainder(los - *out.back().course_order_rad, 2.0 * units::kPi)) >

@@ -338,7 +338,7 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   // with the fewest failed rule checks, then the least cost.
   if (!sc.colregs.costs) return;
   std::optional<Route> pick;
-  for (auto& wp : rule_manoeuvres(sc, out.guide, nominal)) {
+  for (auto& wp : rule_manoeuvres(sc, out.guide, nominal, loop.turn_radius_m)) {
     if (alteration_stop()) break;
     auto r = repaired(world, loop, start, std::move(wp), side, alteration_stop);
     if (r && (!pick || cheaper(*r, *pick, failed_check_price(sc)))) pick = std::move(r);

@@ -71,14 +71,16 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
 /// Whether the own ship at `s` (heading back) may resume toward every target whose encounter is
 /// open there (a give-way or rule 19 role, within the activation range): with two ships to keep
 /// clear of, the way back must not turn toward, or to port for, the one not yet past (rules 8(d),
-/// 19(d)).
-bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState& s) {
+/// 19(d)). With stand_on, also every stand-on target within the range: the course she holds is
+/// then the one she keeps for it (rule 17(a)(i)), and the turn back waits until it is past too.
+bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState& s,
+                              bool stand_on) {
   const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
   for (const world::Encounter& o : sc.encounters) {
     const world::OwnRole role = world::role_of(o.situation);
-    if ((role != world::OwnRole::give_way && role != world::OwnRole::avoid) ||
-        o.target >= sc.targets.size())
-      continue;
+    const bool judged = role == world::OwnRole::give_way || role == world::OwnRole::avoid ||
+                        (stand_on && role == world::OwnRole::stand_on);
+    if (!judged || o.target >= sc.targets.size()) continue;
     const world::TargetPose tp = sc.targets[o.target].at(s.t_s);
     if ((tp.p_W - p).norm() > sc.colregs.activation_range_m) continue;
     if (!colregs::may_resume(sc.colregs, o, s, tp)) return false;
@@ -88,27 +90,36 @@ bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState
 
 /// How far the own ship sails on `course` from `turn` (at time t_turn_s, service speed) before she
 /// may turn back toward `back_to` (colregs::may_resume: past and clear, or a crossing's stern),
-/// in steps of a tenth of a mile up to max_m; none if not within it. With all_open, also past
-/// every other open encounter (clear_of_open_encounters).
+/// in steps of a tenth of a mile up to max_m; none if not within it. With all_open 1, also past
+/// every other open give-way or rule 19 encounter, with 2 also every stand-on one
+/// (clear_of_open_encounters). The autopilot starts the turn back at
+/// its wheel-over point, R tan(Δχ/2) + L before the waypoint (plan/closed_loop, R the steady
+/// turn's radius): that is where she must be free to turn.
 std::optional<double> hold_until_clear(const world::Scenario& sc, const world::Encounter& e,
                                        const Eigen::Vector2d& turn, double t_turn_s,
                                        double course_rad, const Eigen::Vector2d& back_to,
-                                       double max_m, bool all_open) {
+                                       double max_m, int all_open, double turn_radius_m) {
   const world::TargetShip& t = sc.targets[e.target];
   const Eigen::Vector2d dir(std::cos(course_rad), std::sin(course_rad));
   const double step = 0.1 * units::kNauticalMile_m, v = sc.own.speed_mps;
+  const double L = sc.own.ship.particulars.length_m;
   if (v <= 0.0) return std::nullopt;
   for (double d = step; d <= max_m; d += step) {
-    const Eigen::Vector2d p = turn + d * dir;
+    const Eigen::Vector2d w = turn + d * dir;  // the waypoint
+    const double back = std::atan2((back_to - w).y(), (back_to - w).x());
+    const double turn_back =
+        std::min(std::abs(std::remainder(back - course_rad, 2.0 * units::kPi)), 0.5 * units::kPi);
+    const double wheel_over = std::min(d, turn_radius_m * std::tan(0.5 * turn_back) + L);
+    const Eigen::Vector2d p = turn + (d - wheel_over) * dir;
     const Eigen::Vector2d to = back_to - p;
     motion::ShipState s;  // on the way back: the heading she turns to
-    s.t_s = t_turn_s + d / v;
+    s.t_s = t_turn_s + (d - wheel_over) / v;
     s.x_W_m = p.x();
     s.y_W_m = p.y();
     s.psi_rad = std::atan2(to.y(), to.x());
     s.u_mps = v;
     if (!colregs::may_resume(sc.colregs, e, s, t.at(s.t_s))) continue;
-    if (!all_open || clear_of_open_encounters(sc, s)) return d;
+    if (all_open == 0 || clear_of_open_encounters(sc, s, all_open == 2)) return d;
   }
   return std::nullopt;
 }
@@ -129,7 +140,8 @@ bool in_lane(const world::Map& map, const Eigen::Vector2d& p) {
 
 std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc,
                                                           const GuideResult& guide,
-                                                          const colregs::Track& nominal) {
+                                                          const colregs::Track& nominal,
+                                                          double turn_radius_m) {
   std::vector<std::vector<Eigen::Vector2d>> out;
   const auto& wp = guide.waypoints_W;
   if (wp.size() < 2 || nominal.empty()) return out;
@@ -149,14 +161,14 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
       for (double deg : degrees) {
         const double course = a->course_rad + side * units::deg(deg);
         // Held 1, 2 or 3 nm, and held until the target is past and clear (rule 8(d)) when that
-        // is farther, and until every open encounter's target is: the return to the passage
-        // plan is then one turn.
+        // is farther, and until every open encounter's target is (those the own ship keeps clear
+        // of; and those she stands on for): the return to the passage plan is then one turn.
         std::vector<double> holds_m = {1.0 * units::kNauticalMile_m, 2.0 * units::kNauticalMile_m,
                                        3.0 * units::kNauticalMile_m};
-        for (bool all_open : {false, true}) {
+        for (int all_open : {0, 1, 2}) {
           if (const auto clear =
                   hold_until_clear(sc, e, turn, nominal[a->k].t_s, course, wp[leg + 1],
-                                   kMaxHoldNm * units::kNauticalMile_m, all_open);
+                                   kMaxHoldNm * units::kNauticalMile_m, all_open, turn_radius_m);
               clear && *clear > holds_m.back())
             holds_m.push_back(*clear);
         }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "run_command.hpp"
+#include "test_tier.hpp"
 
 namespace {
 
@@ -327,10 +328,13 @@ namespace {
 
 TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
   const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b");
-  // The RTZ schedule's departure is an input (default: the time of planning), fixed here.
-  const std::string args =
-      "plan " + std::string(DQSD_MAPS) +
-      "/strait-crossing.yaml --seed 7 --iterations 20000 --departure 2026-12-15T21:30:00Z --out ";
+  // The RTZ schedule's departure is an input (default: the time of planning), fixed here. The
+  // fast tier (sanitizers) plans with a quarter of the budget: the same determinism, in a
+  // quarter of the 150 s this test took under AddressSanitizer.
+  const std::string args = "plan " + std::string(DQSD_MAPS) + "/strait-crossing.yaml --seed 7 " +
+                           "--iterations " +
+                           std::to_string(dqsd::testing::tier_iterations(20000, 5000)) +
+                           " --departure 2026-12-15T21:30:00Z --out ";
   ASSERT_EQ(run_dqsd(args + a).code, 0);
   ASSERT_EQ(run_dqsd(args + b).code, 0);
   for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz"}) {

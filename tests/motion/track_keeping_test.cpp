@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/motion/heading_autopilot.hpp"
 #include "dqsd/motion/mmg_model.hpp"
 #include "dqsd/motion/propagate.hpp"
 #include "dqsd/units.hpp"
@@ -45,6 +46,41 @@ TEST(TrackKeeping, ConvergesToAStraightLineFromAnOffset) {
       if (st.x_W_m > 15000.0) late = std::max(late, std::abs(st.y_W_m));
     }
     EXPECT_LT(late, 5.0) << c.ship.particulars.name;
+  }
+}
+
+// A first leg 60° off the heading (a replan's new leg, say): the pilot turns to the leg's course
+// and keeps the line from where the turn ended, so the heading swings past the course by no more
+// than the same autopilot's overshoot on a plain 60° heading order (the second method, below).
+TEST(TrackKeeping, TurnsToANewLegWithoutSwingingBackToItsLine) {
+  for (const Case& c : ships()) {
+    const SwayYawModel m(c.ship, c.speed_mps, SwayYawModel::terms_for(c.ship, c.speed_mps));
+    const StepFunction step = [&m](const ShipState& s, double d, double dt) {
+      return rk4_step(m, s, d, dt);
+    };
+    TrackKeepingOptions o;
+    o.ship_length_m = c.ship.particulars.length_m;
+    const double course = dqsd::units::deg(60.0);
+    ShipState s;
+    s.u_mps = c.speed_mps;
+    HeadingAutopilot pilot = HeadingAutopilot::for_ship(o.ship_length_m, s.u_mps, o.max_rudder_rad);
+    pilot.kp = o.kp;
+    double step_peak = 0.0;
+    for (ShipState x = s; x.t_s < 1800.0;) {
+      x = step(x, pilot.order(x, course), o.step_s);
+      step_peak = std::max(step_peak, x.psi_rad);
+    }
+    const Eigen::Vector2d far = 20000.0 * Eigen::Vector2d(std::cos(course), std::sin(course));
+    const TrackKeepingResult r = keep_track(step, s, {{0, 0}, far}, o);
+    ASSERT_TRUE(r.completed) << c.ship.particulars.name;
+    double peak = 0.0;
+    for (const auto& st : r.track) peak = std::max(peak, st.psi_rad);
+    // Steady on the line from the end of the turn (a little off the course from the start), and
+    // past that heading by at most the step's overshoot and 3° (the line-of-sight correction as
+    // she settles; steering for the line through the start swung a 60° alteration to 113°).
+    const double last = r.track.back().psi_rad;
+    EXPECT_NEAR(last, course, dqsd::units::deg(5.0)) << c.ship.particulars.name;
+    EXPECT_LE(peak - last, step_peak - course + dqsd::units::deg(3.0)) << c.ship.particulars.name;
   }
 }
 

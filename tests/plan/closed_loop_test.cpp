@@ -103,6 +103,45 @@ TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
                    .has_value());
 }
 
+// A first leg 60° off the ship's heading: she turns to the leg's course and then keeps the line
+// from where the turn ended (a navigator's "alter to 060, steady"), so her heading never swings
+// past its steady course by more than the autopilot's overshoot on a plain 60° course order, sailed
+// here by the second method (ClosedLoop::step with the order held). Line-of-sight steering to the
+// line through the start would order up to 45° more to regain a line she left in her turn.
+TEST(ClosedLoop, TurnsToTheFirstLegThenKeepsItsLine) {
+  const world::Scenario sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const double L = sc.own.ship.particulars.length_m;
+  const motion::ShipState start = at_rest_heading(0.0, sc.own.speed_mps);
+  const double course = dqsd::units::deg(60.0);
+  double step_peak = 0.0;
+  motion::ShipState s = start;
+  for (double t = 0.0; t < 1800.0; t += loop.period_s) {
+    s = loop.step(s, course);
+    step_peak = std::max(step_peak, s.psi_rad);
+  }
+  ASSERT_GT(step_peak, course);  // the step response overshoots a little
+  const Eigen::Vector2d far = 20000.0 * Eigen::Vector2d(std::cos(course), std::sin(course));
+  const world::Goal goal{far, 300.0};
+  const auto orders = course_orders_along(loop, start, {{0.0, 0.0}, far}, goal, L);
+  ASSERT_TRUE(orders.has_value());
+  s = start;
+  double peak = 0.0, last_heading = 0.0;
+  for (const auto& c : *orders) {
+    for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i) {
+      s = loop.step(s, *c.course_order_rad);
+      peak = std::max(peak, s.psi_rad);
+    }
+    last_heading = s.psi_rad;
+  }
+  // Steady on the line from the end of the turn to the goal (a little off the course from the
+  // start, as the ship advanced through her turn), and past that heading by at most the step's
+  // overshoot and 3° (the line-of-sight correction as she settles on the new line; steering for
+  // the line through the start swung the fog map's 60° alteration to 113°).
+  EXPECT_NEAR(last_heading, course, dqsd::units::deg(5.0));
+  EXPECT_LE(peak - last_heading, step_peak - course + dqsd::units::deg(3.0));
+}
+
 // A speed order: from full to half speed on a straight course. Sway, yaw and rudder stay zero, so
 // the surge equation is the scalar (m + m_x) u̇ = (1 - t_P) ρ n² D⁴ K_T(J) - R'_0 ½ρLd u² with n
 // the half-speed revolutions: integrated here on its own (dimensional, Euler at 0.01 s), it gives

@@ -47,22 +47,26 @@ class SmoothedMap : public ::testing::TestWithParam<const char*> {};
 /// open-sea-crossing-port in (16374 -> 15984; it was not_better). Ranking the planner's routes by
 /// one total order (issue #28, second stop) moved open-sea-head-on in (8690 -> 8500); on
 /// open-sea-crossing-starboard both of Ipopt's rounds add a COLREGs violation, so it stays out.
-const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-crossing-port.yaml",
-                                             "open-sea-head-on.yaml", "open-sea-overtaking.yaml",
-                                             "open-sea-multi-ship.yaml"};
+/// Sailing legs turn first, then line (issue #28, third stop: no swing back to a line left in the
+/// turn) moved three maps out, all not_better: open-sea-head-on and open-sea-multi-ship, whose
+/// planned routes are now cheaper than the smoothed ones were (8107, 14381), and
+/// open-sea-crossing-port, whose planned route costs 16860 (16374 before).
+const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-overtaking.yaml"};
 /// The same in the fast tier, whose smaller budget (15 000 iterations) plans other routes (the
-/// large map is skipped there): measured, open-sea-crossing-port smooths too (25454 -> 15036), and
-/// since the total order open-sea-crossing-starboard (11186 -> 10255) and -head-on (8690 -> 8500).
+/// large map and the archipelago are skipped there), measured at the third stop:
+/// open-sea-crossing-port smooths there (15590 -> 14842).
 const std::set<std::string> kImprovedMapsFastTier = {
-    "strait-crossing.yaml",  "open-sea-crossing-port.yaml", "open-sea-crossing-starboard.yaml",
-    "open-sea-head-on.yaml", "open-sea-overtaking.yaml",    "open-sea-multi-ship.yaml"};
+    "strait-crossing.yaml", "open-sea-crossing-port.yaml", "open-sea-overtaking.yaml"};
 
 // The planner's routes are legs sailed by the autopilot (course control), often near the cheapest
 // already; the smoother then may find nothing better (not_better), and must then hand back the
 // planner's route unchanged. When it smooths, the route is cheaper, no more weaving, and clear.
 TEST_P(SmoothedMap, CheaperSmootherAndClear) {
-  DQSD_SKIP_IN_FAST_TIER_IF(std::string(GetParam()) == "large.yaml",
-                            "the large map runs in the Release stage");
+  // The large map, and the archipelago (two minutes under AddressSanitizer, the suite's longest
+  // test there; its route is kept, not smoothed), run in the Release stage.
+  DQSD_SKIP_IN_FAST_TIER_IF(
+      std::string(GetParam()) == "large.yaml" || std::string(GetParam()) == "archipelago.yaml",
+      "the large map and the archipelago run in the Release stage");
   world::Scenario sc = load(GetParam());
   // The large map's 1688 knots take about two minutes a round in Release; measured with two
   // rounds, neither was kept (each added course reversals). One round takes the same path.
