@@ -131,12 +131,28 @@ world::Encounter classify(const world::ColregsOptions& o, const world::TargetShi
   return e;
 }
 
+const world::Encounter* held_encounter(const world::Scenario& sc, std::size_t i) {
+  if (i >= sc.targets.size()) return nullptr;
+  for (const world::HeldEncounter& h : sc.held_encounters) {
+    if (h.target_id == sc.targets[i].id) return &h.encounter;
+  }
+  return nullptr;
+}
+
+world::Encounter classify_target(const world::Scenario& sc, std::size_t i, const Track& track) {
+  if (const world::Encounter* h = held_encounter(sc, i)) {
+    world::Encounter e = *h;
+    e.target = i;
+    return e;
+  }
+  world::Encounter e = classify(sc.colregs, sc.targets[i], i, track);
+  apply_restricted_visibility(sc, sc.colregs, &e);
+  return e;
+}
+
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track) {
   std::vector<world::Encounter> out;
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) {
-    out.push_back(classify(sc.colregs, sc.targets[i], i, track));
-    apply_restricted_visibility(sc, sc.colregs, &out.back());
-  }
+  for (std::size_t i = 0; i < sc.targets.size(); ++i) out.push_back(classify_target(sc, i, track));
   return out;
 }
 

@@ -472,8 +472,10 @@ Evaluation evaluate(const world::Scenario& sc, const Track& route) {
     const world::TargetShip& target = sc.targets[i];
     TargetEvaluation te;
     te.target = target.id;
-    te.encounter = classify(o, target, i, route);
-    apply_restricted_visibility(sc, o, &te.encounter);
+    te.encounter = classify_target(sc, i, route);
+    if (held_encounter(sc, i))
+      te.notes.push_back("the encounter as an earlier plan classified it at t = " +
+                         num(te.encounter.t_activation_s) + " s (held until past and clear)");
     const std::size_t k_a =
         te.encounter.in_range ? index_at(route, te.encounter.t_activation_s) : 0;
     const std::size_t k_cpa = cpa_index(target, route, k_a);

@@ -532,6 +532,26 @@ bool open_encounter(const world::Scenario& previous, const std::vector<world::Ta
   return false;
 }
 
+/// The previous plan's encounters that had opened by now (activated at or before the state's
+/// time, with a role for the own ship) and whose target is not past and clear: the next plan
+/// keeps them as they were classified (world::HeldEncounter).
+std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const std::vector<world::TargetShip>& traffic,
+                                                  const motion::ShipState& own) {
+  std::vector<world::HeldEncounter> out;
+  for (const world::Encounter& e : previous.encounters) {
+    if (world::role_of(e.situation) == world::OwnRole::none || !e.in_range ||
+        e.t_activation_s > own.t_s || e.target >= previous.targets.size())
+      continue;
+    const std::string& id = previous.targets[e.target].id;
+    for (const world::TargetShip& t : traffic) {
+      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
+        out.push_back({id, e});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
@@ -551,6 +571,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // The previous plan's encounters that are still open (not past and clear from the state now):
   // their alteration is held (rule 8(d)); a fresh route may not take it back.
   const bool holding = open_encounter(sc, traffic, own);
+  sc.held_encounters = held_encounters(sc, traffic, own);
   sc.targets = std::move(traffic);
   sc.own.start_W = {own.x_W_m, own.y_W_m};
   sc.own.heading_rad = own.psi_rad;

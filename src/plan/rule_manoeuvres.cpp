@@ -155,7 +155,7 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
     // 25°), so that the ranking can weigh a smaller alteration than rule 8(b) asks (a failed
     // check) against leaving the lane's direction (the objective's rule 10 terms). Rule 10(a):
     // the lane does not relieve the ship of rules 13-17, so the larger ones stay on offer.
-    std::vector<double> degrees{30.0, 45.0, 60.0, 90.0};
+    std::vector<double> degrees{35.0, 45.0, 60.0, 90.0};
     if (in_lane(sc.map, turn)) degrees.insert(degrees.begin(), 20.0);
     for (double side : a->sides) {
       for (double deg : degrees) {

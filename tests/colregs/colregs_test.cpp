@@ -339,3 +339,40 @@ TEST(Colregs, InFogAPortTurnForAShipAheadCosts) {
 
 }  // namespace
 }  // namespace dqsd::colregs
+
+namespace dqsd::colregs {
+namespace {
+
+// A replan starts from a state the own ship reached by altering; judged afresh from there, the
+// head-on ship is no longer in risk of collision and turning straight back looks lawful. With the
+// encounter held as first classified (world::HeldEncounter, what Planner::replan carries), the
+// remainder is judged as the whole passage is: the turn back at about 4 nm, before the other ship
+// is past and clear, is resumed_before_clear in both.
+TEST(Colregs, HeldEncounterJudgesARemainderAsTheWholePassage) {
+  // Head-on at 8 nm, reciprocal courses 0.05 nm apart; the own ship alters 40° to starboard at
+  // 300 s and turns back to north at 600 s, when the other ship is still about 4 nm ahead.
+  world::Scenario sc = with({target(8.0, 0.05, 180.0)});
+  const Track whole = sail({{300.0, 40.0}, {600.0, 0.0}});
+  const Evaluation all = evaluate(sc, whole);
+  ASSERT_EQ(all.targets[0].encounter.situation, Situation::head_on);
+  EXPECT_TRUE(has(all.targets[0], "resumed_before_clear")) << checks(all.targets[0]).size();
+  // The remainder from 500 s (on the altered course).
+  Track rest;
+  for (const auto& s : whole)
+    if (s.t_s >= 500.0) rest.push_back(s);
+  const Evaluation fresh = evaluate(sc, rest);
+  EXPECT_NE(fresh.targets[0].encounter.situation, Situation::head_on);
+  EXPECT_FALSE(has(fresh.targets[0], "resumed_before_clear"));
+  sc.held_encounters = {{"t0", all.targets[0].encounter}};
+  const Evaluation held = evaluate(sc, rest);
+  EXPECT_EQ(held.targets[0].encounter.situation, Situation::head_on);
+  EXPECT_EQ(held.targets[0].encounter.reference_course_rad,
+            all.targets[0].encounter.reference_course_rad);
+  EXPECT_TRUE(has(held.targets[0], "resumed_before_clear"));
+  // The held encounter is for that target only (by id): another id is classified afresh.
+  sc.held_encounters = {{"someone-else", all.targets[0].encounter}};
+  EXPECT_NE(evaluate(sc, rest).targets[0].encounter.situation, Situation::head_on);
+}
+
+}  // namespace
+}  // namespace dqsd::colregs

@@ -213,6 +213,41 @@ TEST(Planner, ReplanFromAStateAlongTheRoute) {
   expect_clear_by_brute_force(w, again.trajectory);
 }
 
+// A replan keeps the encounters the previous plan opened until their target is past and clear
+// (world::HeldEncounter): the head-on ship's encounter is the first plan's, with its reference
+// course, when replanning from the altered route before the CPA; after the CPA, with the range
+// opening, it is classified afresh.
+TEST(Planner, ReplanHoldsAnOpenEncounterUntilPastAndClear) {
+  world::Scenario sc = load("open-sea-head-on.yaml", 3000);
+  Planner planner(sc);
+  const PlanResult first = planner.plan(60.0);
+  ASSERT_TRUE(first.has_route());
+  ASSERT_EQ(first.planned_encounters.size(), 1u);
+  const world::Encounter& e = first.planned_encounters[0];
+  ASSERT_EQ(e.situation, world::Situation::head_on);
+  ASSERT_TRUE(e.in_range);
+  // A state after the activation, before the CPA (half way from the one to the other).
+  const double t_mid = 0.5 * (e.t_activation_s + first.colregs.targets[0].tcpa_s);
+  std::size_t k = 0;
+  while (k + 1 < first.trajectory.size() && first.trajectory[k].state.t_s < t_mid) ++k;
+  const PlanResult again = planner.replan(first.trajectory[k].state, sc.targets, 60.0);
+  ASSERT_TRUE(again.has_route());
+  ASSERT_EQ(planner.scenario().held_encounters.size(), 1u);
+  EXPECT_EQ(planner.scenario().held_encounters[0].target_id, "head-on");
+  ASSERT_EQ(again.planned_encounters.size(), 1u);
+  EXPECT_EQ(again.planned_encounters[0].situation, world::Situation::head_on);
+  EXPECT_EQ(again.planned_encounters[0].reference_course_rad, e.reference_course_rad);
+  EXPECT_EQ(again.planned_encounters[0].t_activation_s, e.t_activation_s);
+  // Past the CPA by ten minutes, the range opening: nothing is held.
+  const double t_late = first.colregs.targets[0].tcpa_s + 600.0;
+  while (k + 1 < first.trajectory.size() && first.trajectory[k].state.t_s < t_late) ++k;
+  ASSERT_LT(k + 1, first.trajectory.size());
+  Planner later(sc);
+  ASSERT_TRUE(later.plan(60.0).has_route());
+  later.replan(first.trajectory[k].state, sc.targets, 60.0);
+  EXPECT_TRUE(later.scenario().held_encounters.empty());
+}
+
 void expect_same_route(const PlanResult& a, const PlanResult& b) {
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {

@@ -65,8 +65,15 @@ std::optional<std::size_t> first_early_risk(const world::ColregsOptions& o,
 world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
                           std::size_t index, const Track& track);
 
-/// Every target of the scenario against the track, rule 19 applied where the own ship is in
-/// restricted visibility (restricted_visibility.hpp).
+/// The encounter Scenario::held_encounters holds for target i (by id), if any.
+const world::Encounter* held_encounter(const world::Scenario& sc, std::size_t i);
+
+/// Target i of the scenario against the track: its held encounter if it has one (with `target`
+/// set to i), else classify() with rule 19 applied where the own ship is in restricted visibility
+/// (restricted_visibility.hpp).
+world::Encounter classify_target(const world::Scenario& sc, std::size_t i, const Track& track);
+
+/// Every target of the scenario against the track (classify_target).
 std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track);
 
 /// A nominal track: the waypoints sailed at constant speed with the heading of each leg, a

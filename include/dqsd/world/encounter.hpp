@@ -3,6 +3,7 @@
 // classified. Plain data, so that the scenario can carry both; the classification, the rule
 // costs and the evaluation are in colregs/ (a layer above world/).
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "dqsd/units.hpp"
@@ -101,6 +102,17 @@ struct Encounter {
   /// restricted_visibility: the own ship was coming up on the target as an overtaking ship would
   /// (rule 19(d)(i)'s exception: a port alteration for a ship being overtaken).
   bool own_overtaking = false;
+};
+
+/// An encounter an earlier plan classified that the own ship has not yet passed and cleared
+/// (colregs::past_and_clear). Planner::replan carries it into the next plan, and classification
+/// (colregs::classify_all, the evaluation) keeps it for that target instead of classifying the
+/// target afresh from the new start: the rules refer to the own course at the encounter's
+/// activation, and an alteration is held until the other ship is past and clear (rule 8(d)). A
+/// fresh classification from an altered course would find no risk and let the route turn back.
+struct HeldEncounter {
+  std::string target_id;  ///< TargetShip::id
+  Encounter encounter;    ///< as first classified (its `target` index is reassigned on use)
 };
 
 }  // namespace dqsd::world

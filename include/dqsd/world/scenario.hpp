@@ -106,6 +106,9 @@ struct Scenario {
   /// The encounters the rule costs refer to (one per target), classified by the planner along
   /// its guide (plan/planner); empty: no rule costs.
   std::vector<Encounter> encounters;
+  /// Encounters an earlier plan opened and the own ship has not passed and cleared yet (set by
+  /// Planner::replan; empty for a first plan): classified targets keep them.
+  std::vector<HeldEncounter> held_encounters;
 };
 
 /// Why target t cannot be part of the scenario as it starts: the own hull at the start touches
