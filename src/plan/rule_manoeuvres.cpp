@@ -155,6 +155,8 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
     // 25°), so that the ranking can weigh a smaller alteration than rule 8(b) asks (a failed
     // check) against leaving the lane's direction (the objective's rule 10 terms). Rule 10(a):
     // the lane does not relieve the ship of rules 13-17, so the larger ones stay on offer.
+    // 35° rather than rule 8(b)'s 30°: a 30° order sailed on the MMG model (dqsd simulate) came
+    // out at 29.x°, not readily apparent; a navigator orders beyond the threshold.
     std::vector<double> degrees{35.0, 45.0, 60.0, 90.0};
     if (in_lane(sc.map, turn)) degrees.insert(degrees.begin(), 20.0);
     for (double side : a->sides) {

@@ -11,7 +11,7 @@
 namespace dqsd::plan::detail {
 
 /// The alterations an officer of the watch tries first, for each encounter on the guide that
-/// calls for one (alteration_point): from that point a new course 30°, 45°, 60° or 90° off,
+/// calls for one (alteration_point): from that point a new course 35°, 45°, 60° or 90° off,
 /// held for 1, 2 or 3 nautical miles or until the target is past and clear (may_resume, when
 /// that is farther, up to 8 nm), then on to the guide's next waypoint in one turn. Empty if the
 /// guide meets no such encounter. turn_radius_m is the autopilot's steady turn (ClosedLoop), for
