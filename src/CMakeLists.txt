@@ -41,7 +41,7 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 dqsd_layer(plan
   SOURCES plan/trajectory.cpp plan/objective.cpp plan/closed_loop.cpp plan/verify.cpp plan/guide.cpp
           plan/route_quality.cpp plan/ompl_problem.cpp plan/ompl_search.cpp plan/route_repair.cpp
-          plan/rule_manoeuvres.cpp plan/planner.cpp plan/brief_report.cpp plan/planner_registry.cpp plan/sail.cpp plan/baselines.cpp
+          plan/rule_manoeuvres.cpp plan/replan_memory.cpp plan/planner.cpp plan/brief_report.cpp plan/planner_registry.cpp plan/sail.cpp plan/baselines.cpp
           plan/dubins.cpp
   PUBLIC_DEPS dqsd_world dqsd_colregs
   PRIVATE_DEPS ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)

@@ -9,7 +9,6 @@
 #include <string>
 #include <utility>
 
-#include "dqsd/colregs/decision_points.hpp"
 #include "dqsd/colregs/encounters.hpp"
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/plan/closed_loop.hpp"
@@ -19,6 +18,7 @@
 #include "dqsd/world/validation.hpp"
 #include "ompl_problem.hpp"
 #include "ompl_search.hpp"
+#include "replan_memory.hpp"
 #include "route_repair.hpp"
 #include "rule_manoeuvres.hpp"
 #include "search_clock.hpp"
@@ -508,65 +508,9 @@ PlanResult Planner::plan(double deadline_s) {
   return r;
 }
 
-namespace {
-
-/// How much cheaper a fresh route must be to replace the remaining part of the previous one (the
-/// project's choices: a replan that changes the plan for 5 % is not worth a new order to the helm;
-/// while an encounter of the previous plan is not past and clear, its alteration is held unless
-/// the fresh route is cheaper by a quarter, as when the other ship does something new).
-constexpr double kReplanMargin = 0.05;
-constexpr double kHoldingMargin = 0.25;
-
-/// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
-/// own state `own`: a give-way or stand-on role and not yet past and clear.
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own) {
-  for (const world::Encounter& e : previous.encounters) {
-    if (world::role_of(e.situation) == world::OwnRole::none || e.target >= previous.targets.size())
-      continue;
-    const std::string& id = previous.targets[e.target].id;
-    for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s))) return true;
-    }
-  }
-  return false;
-}
-
-/// The previous plan's encounters that had opened by now (activated at or before the state's
-/// time, with a role for the own ship) and whose target is not past and clear: the next plan
-/// keeps them as they were classified (world::HeldEncounter).
-std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
-                                                  const std::vector<world::TargetShip>& traffic,
-                                                  const motion::ShipState& own) {
-  std::vector<world::HeldEncounter> out;
-  for (const world::Encounter& e : previous.encounters) {
-    if (world::role_of(e.situation) == world::OwnRole::none || !e.in_range ||
-        e.t_activation_s > own.t_s || e.target >= previous.targets.size())
-      continue;
-    const std::string& id = previous.targets[e.target].id;
-    for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
-        out.push_back({id, e});
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
                            double deadline_s) {
   const auto t0 = Clock::now();
-  // The remaining part of the previous route, as orders from the new state's time on.
-  std::vector<ControlSegment> remaining;
-  double t = impl_->last_start_t;
-  for (const ControlSegment& c : impl_->last_controls) {
-    const double end = t + c.duration_s;
-    if (end > own.t_s + 1e-9)
-      remaining.push_back(
-          {c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad, c.speed_order_mps});
-    t = end;
-  }
   world::Scenario sc = impl_->world->scenario();
   // The previous plan's encounters that are still open (not past and clear from the state now):
   // their alteration is held (rule 8(d)); a fresh route may not take it back.
@@ -579,28 +523,11 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // kept (world::World's sharing constructor), the targets' domains rebuilt.
   impl_->world = std::make_unique<world::World>(sc, *impl_->world);
   // The remaining route's re-check comes first and counts against the deadline; the search gets
-  // what is left. With course control the previous waypoints still ahead are sailed again from the
-  // state now (a helm follows waypoints, not the orders' times); else the remaining orders.
-  std::optional<Route> kept;
-  if (impl_->last_waypoints_W.size() >= 2) {
-    const auto& wp = impl_->last_waypoints_W;
-    const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
-    const std::size_t leg = nearest_leg(wp, p);
-    std::vector<Eigen::Vector2d> ahead = {p};
-    ahead.insert(ahead.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
-    std::vector<double> speeds;
-    if (impl_->last_leg_speeds_mps.size() + 1 == wp.size())
-      speeds.assign(impl_->last_leg_speeds_mps.begin() + static_cast<long>(leg),
-                    impl_->last_leg_speeds_mps.end());
-    if (ahead.size() >= 2)
-      kept = sail_route(*impl_->world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
-  } else if (!remaining.empty()) {
-    Route r;
-    r.check = verify(*impl_->world, own, remaining);
-    r.status = status_of(r.check);
-    r.controls = remaining;
-    if (r.status == PlanStatus::exact) kept = std::move(r);
-  }
+  // what is left.
+  const std::optional<Route> kept =
+      kept_route(*impl_->world, closed_loop_for(sc, sc.own.speed_mps), own,
+                 {impl_->last_controls, impl_->last_waypoints_W, impl_->last_leg_speeds_mps,
+                  impl_->last_start_t});
   const double kept_s = seconds_since(t0);
   impl_->fallback = kept.has_value();
   impl_->reuse_guide = true;

@@ -1,0 +1,74 @@
+#include "replan_memory.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "dqsd/colregs/decision_points.hpp"
+
+namespace dqsd::plan::detail {
+
+std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loop,
+                                const motion::ShipState& own, const PreviousRoute& previous) {
+  const auto& wp = previous.waypoints_W;
+  if (wp.size() >= 2) {
+    const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
+    const std::size_t leg = nearest_leg(wp, p);
+    std::vector<Eigen::Vector2d> ahead = {p};
+    ahead.insert(ahead.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
+    std::vector<double> speeds;
+    if (previous.leg_speeds_mps.size() + 1 == wp.size())
+      speeds.assign(previous.leg_speeds_mps.begin() + static_cast<long>(leg),
+                    previous.leg_speeds_mps.end());
+    if (ahead.size() < 2) return std::nullopt;
+    return sail_route(world, loop, own, ahead, speeds);
+  }
+  // The remaining orders, from the new state's time on.
+  std::vector<ControlSegment> remaining;
+  double t = previous.start_t_s;
+  for (const ControlSegment& c : previous.controls) {
+    const double end = t + c.duration_s;
+    if (end > own.t_s + 1e-9)
+      remaining.push_back(
+          {c.rudder_order_rad, end - std::max(t, own.t_s), c.course_order_rad, c.speed_order_mps});
+    t = end;
+  }
+  if (remaining.empty()) return std::nullopt;
+  Route r;
+  r.check = verify(world, own, remaining);
+  r.status = status_of(r.check);
+  r.controls = remaining;
+  if (r.status != PlanStatus::exact) return std::nullopt;
+  return r;
+}
+
+bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
+                    const motion::ShipState& own) {
+  for (const world::Encounter& e : previous.encounters) {
+    if (world::role_of(e.situation) == world::OwnRole::none || e.target >= previous.targets.size())
+      continue;
+    const std::string& id = previous.targets[e.target].id;
+    for (const world::TargetShip& t : traffic) {
+      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s))) return true;
+    }
+  }
+  return false;
+}
+
+std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const std::vector<world::TargetShip>& traffic,
+                                                  const motion::ShipState& own) {
+  std::vector<world::HeldEncounter> out;
+  for (const world::Encounter& e : previous.encounters) {
+    if (world::role_of(e.situation) == world::OwnRole::none || !e.in_range ||
+        e.t_activation_s > own.t_s || e.target >= previous.targets.size())
+      continue;
+    const std::string& id = previous.targets[e.target].id;
+    for (const world::TargetShip& t : traffic) {
+      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
+        out.push_back({id, e});
+    }
+  }
+  return out;
+}
+
+}  // namespace dqsd::plan::detail

@@ -1,0 +1,51 @@
+#pragma once
+// What a replan carries over from the previous plan (internal to src/plan; Planner::replan):
+// the rest of the previous route, re-sailed from the state now; whether an encounter of that
+// plan is still open; and the encounters it opened that are held until past and clear.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "dqsd/plan/closed_loop.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/world/scenario.hpp"
+#include "dqsd/world/world.hpp"
+#include "route_repair.hpp"
+
+namespace dqsd::plan::detail {
+
+/// How much cheaper a fresh route must be to replace the remaining part of the previous one (the
+/// project's choices: a replan that changes the plan for 5 % is not worth a new order to the helm;
+/// while an encounter of the previous plan is not past and clear, its alteration is held unless
+/// the fresh route is cheaper by a quarter, as when the other ship does something new).
+constexpr double kReplanMargin = 0.05;
+constexpr double kHoldingMargin = 0.25;
+
+/// The previous plan's route as the planner handed it out.
+struct PreviousRoute {
+  const std::vector<ControlSegment>& controls;
+  const std::vector<Eigen::Vector2d>& waypoints_W;  // course control; empty otherwise
+  const std::vector<double>& leg_speeds_mps;        // one per leg, or empty (service speed)
+  double start_t_s = 0.0;                           // the time its controls start at
+};
+
+/// The remaining part of the previous route from `own`, clear and reaching the goal, if it still
+/// is: with course control its waypoints still ahead sailed again from the state now (a helm
+/// follows waypoints, not the orders' times), else its remaining orders re-checked. Screened
+/// (FCL) for waypoints, exactly re-checked for orders.
+std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loop,
+                                const motion::ShipState& own, const PreviousRoute& previous);
+
+/// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
+/// own state `own`: a give-way or stand-on role and not yet past and clear.
+bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
+                    const motion::ShipState& own);
+
+/// The previous plan's encounters that had opened by now (activated at or before the state's
+/// time, with a role for the own ship) and whose target is not past and clear: the next plan
+/// keeps them as they were classified (world::HeldEncounter).
+std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const std::vector<world::TargetShip>& traffic,
+                                                  const motion::ShipState& own);
+
+}  // namespace dqsd::plan::detail
