@@ -13,6 +13,7 @@
 // the others and the mean COLREGs compliance at each deadline (routes without a judged encounter
 // left out of the compliance). A benchmark, never a timed test.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -91,10 +92,17 @@ void passages(const dqsd::world::Scenario& sc, int replans_wanted, std::vector<d
         std::fprintf(stderr, "\n");
       }
       ++replans;
-      if (again.has_route())
+      if (again.has_route()) {
         current = std::move(again);
-      else if (failed)
-        ++*failed;
+        continue;
+      }
+      if (failed) ++*failed;
+      if (std::getenv("DQSD_REPLAN_VERBOSE")) {  // why it failed
+        std::fprintf(stderr, "replan at t = %.0f s failed (%s):", own.t_s,
+                     dqsd::plan::to_string(again.status));
+        for (const auto& d : again.diagnostics) std::fprintf(stderr, " | %s", d.c_str());
+        std::fprintf(stderr, "\n");
+      }
     }
   }
 }
@@ -116,6 +124,63 @@ void BM_ReplanLatency(benchmark::State& state) {
   state.SetLabel(kMaps[state.range(0)]);
 }
 BENCHMARK(BM_ReplanLatency)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// Resident memory of this process, MiB (/proc/self/statm's second field, in pages).
+double resident_mib() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return std::numeric_limits<double>::quiet_NaN();
+  long size = 0, resident = 0;
+  const int n = std::fscanf(f, "%ld %ld", &size, &resident);
+  std::fclose(f);
+  if (n != 2) return std::numeric_limits<double>::quiet_NaN();
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
+}
+
+/// The soak (issue #31 item 5, in the library): the large map with 50 targets (its 24, and the
+/// same ships half an hour and an hour behind, i.e. dead-reckoned back along their courses, two
+/// of them twice), replanned every 10 simulated seconds at the 0.25 s deadline for 6 simulated
+/// hours (2160 replans; a passage that reaches the goal starts again with a new Planner).
+/// Counters: the latency percentiles, failed replans, and the resident memory after the first
+/// simulated hour and at the end (rss_growth_after_1h: their ratio less one). DQSD_SOAK_HOURS=H
+/// sails H hours instead.
+void BM_ReplanSoak(benchmark::State& state) {
+  dqsd::world::Scenario sc = read(0);
+  const std::size_t n0 = sc.targets.size();
+  for (std::size_t i = 0; sc.targets.size() < 50; ++i) {
+    dqsd::world::TargetShip t = sc.targets[i % n0];
+    const double back_s = i < n0 ? 1800.0 : 3600.0;
+    t.start_W -=
+        back_s * t.speed_mps * Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    t.id += i < n0 ? "-30min" : "-60min";
+    if (!t.waypoints_W.empty()) continue;  // only ships on a constant course are shifted
+    sc.targets.push_back(std::move(t));
+  }
+  const char* hours = std::getenv("DQSD_SOAK_HOURS");
+  const double sail_h = hours ? std::max(0.1, std::atof(hours)) : 6.0;
+  const int replans = static_cast<int>(std::lround(sail_h * 3600.0 / kStep_s));
+  const int first_hour = static_cast<int>(std::lround(3600.0 / kStep_s));
+  std::vector<double> latency;
+  int failed = 0, seen = 0;
+  double rss_1h = std::numeric_limits<double>::quiet_NaN();
+  for (auto _ : state) {
+    passages(sc, replans, &latency, &failed, [&](const ShipState&) {
+      if (++seen == first_hour) rss_1h = resident_mib();
+    });
+  }
+  const double rss_end = resident_mib();
+  state.counters["targets"] = static_cast<double>(sc.targets.size());
+  state.counters["replans"] = static_cast<double>(latency.size());
+  state.counters["failed_replans"] = failed;
+  state.counters["p50_ms"] = 1e3 * quantile(latency, 0.5);
+  state.counters["p99_ms"] = 1e3 * quantile(latency, 0.99);
+  state.counters["max_ms"] = 1e3 * quantile(latency, 1.0);
+  state.counters["over_deadline"] = static_cast<double>(
+      std::count_if(latency.begin(), latency.end(), [](double t) { return t > kDeadline_s; }));
+  state.counters["rss_1h_mib"] = rss_1h;
+  state.counters["rss_end_mib"] = rss_end;
+  state.counters["rss_growth_after_1h"] = rss_end / rss_1h - 1.0;
+}
+BENCHMARK(BM_ReplanSoak)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_ReplanQuality(benchmark::State& state) {
   const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));

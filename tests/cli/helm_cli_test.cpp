@@ -273,9 +273,10 @@ pid_t spawn(const std::vector<std::string>& args, const std::string& out, const 
 // passage at 40 times real time (38 simulated minutes, about a minute of wall time), the tanker
 // head-on heard only by AIS.
 TEST(CliHelm, TheWholeLoopOverLoopbackSockets) {
-  // Paced at 40x real time: under the sanitizers the helm's plans lag the ship by whole legs
+  // Issue #31 item 3: a 30-minute passage (6 nm at 12 kn) paced at 20x real time, about
+  // 100 s of wall time. Under the sanitizers the helm's plans lag the ship by whole legs
   // (HelmLoop.HeadOnPassageSteeredOverNmea runs the same loop there, unpaced, in one process).
-  DQSD_SKIP_IN_FAST_TIER("paced at 40x real time");
+  DQSD_SKIP_IN_FAST_TIER("paced at 20x real time");
   const fs::path d = fresh_dir("loop");
   const int to_helm = free_port(), from_helm = free_port();
   const std::string a = "127.0.0.1:" + std::to_string(to_helm),
@@ -287,7 +288,7 @@ TEST(CliHelm, TheWholeLoopOverLoopbackSockets) {
   ASSERT_GT(helm, 0);
   // The simulator connects with back-off until the helm listens; nothing here is timed.
   const pid_t ship = spawn({"simulate", kData + "/loop-ship.yaml", "--nmea-in", "tcp://" + b,
-                            "--nmea-out", "tcp://" + a, "--speed", "40", "--json"},
+                            "--nmea-out", "tcp://" + a, "--speed", "20", "--json"},
                            (d / "ship.json").string(), (d / "ship.err").string());
   ASSERT_GT(ship, 0);
   int status = 0;

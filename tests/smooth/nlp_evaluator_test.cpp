@@ -10,6 +10,7 @@
 #include "dqsd/ship/ship.hpp"
 #include "jet.hpp"
 #include "random_problem.hpp"
+#include "test_tier.hpp"
 
 namespace dqsd::smooth {
 namespace {
@@ -83,7 +84,9 @@ TEST_P(NlpDerivatives, MatchFiniteDifferences) {
   for (const motion::SurgeMode surge : {motion::SurgeMode::held, motion::SurgeMode::free}) {
     SCOPED_TRACE(surge == motion::SurgeMode::free ? "surge free" : "surge held");
     const motion::SwayYawModel model(ship, 7.0, GetParam(), surge);
-    for (unsigned seed = 1; seed <= 4; ++seed) {
+    // Four random problems; two in the fast tier (the sanitizers: 2 minutes for four there).
+    const unsigned problems = dqsd::testing::fast_tier() ? 2 : 4;
+    for (unsigned seed = 1; seed <= problems; ++seed) {
       const SmoothingProblem P = testing::random_problem(model, ship.particulars, 3, 2, seed);
       const NlpEvaluator nlp(P);
       std::mt19937 rng(seed);
