@@ -107,13 +107,9 @@ void passages(const dqsd::world::Scenario& sc, int replans_wanted, std::vector<d
   }
 }
 
-void BM_ReplanLatency(benchmark::State& state) {
-  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
-  std::vector<double> latency;
-  int failed = 0;
-  const char* wanted = std::getenv("DQSD_REPLANS");  // fewer for a quick look
-  const int replans = wanted ? std::max(1, std::atoi(wanted)) : kMinReplans;
-  for (auto _ : state) passages(sc, replans, &latency, &failed, [](const ShipState&) {});
+/// The counters of a run of replans: how many, how many failed, the latency percentiles and the
+/// replans over the deadline.
+void latency_counters(const std::vector<double>& latency, int failed, benchmark::State& state) {
   state.counters["replans"] = static_cast<double>(latency.size());
   state.counters["failed_replans"] = failed;
   state.counters["p50_ms"] = 1e3 * quantile(latency, 0.5);
@@ -121,6 +117,16 @@ void BM_ReplanLatency(benchmark::State& state) {
   state.counters["max_ms"] = 1e3 * quantile(latency, 1.0);
   state.counters["over_deadline"] = static_cast<double>(
       std::count_if(latency.begin(), latency.end(), [](double t) { return t > kDeadline_s; }));
+}
+
+void BM_ReplanLatency(benchmark::State& state) {
+  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
+  std::vector<double> latency;
+  int failed = 0;
+  const char* wanted = std::getenv("DQSD_REPLANS");  // fewer for a quick look
+  const int replans = wanted ? std::max(1, std::atoi(wanted)) : kMinReplans;
+  for (auto _ : state) passages(sc, replans, &latency, &failed, [](const ShipState&) {});
+  latency_counters(latency, failed, state);
   state.SetLabel(kMaps[state.range(0)]);
 }
 BENCHMARK(BM_ReplanLatency)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
@@ -169,13 +175,7 @@ void BM_ReplanSoak(benchmark::State& state) {
   }
   const double rss_end = resident_mib();
   state.counters["targets"] = static_cast<double>(sc.targets.size());
-  state.counters["replans"] = static_cast<double>(latency.size());
-  state.counters["failed_replans"] = failed;
-  state.counters["p50_ms"] = 1e3 * quantile(latency, 0.5);
-  state.counters["p99_ms"] = 1e3 * quantile(latency, 0.99);
-  state.counters["max_ms"] = 1e3 * quantile(latency, 1.0);
-  state.counters["over_deadline"] = static_cast<double>(
-      std::count_if(latency.begin(), latency.end(), [](double t) { return t > kDeadline_s; }));
+  latency_counters(latency, failed, state);
   state.counters["rss_1h_mib"] = rss_1h;
   state.counters["rss_end_mib"] = rss_end;
   state.counters["rss_growth_after_1h"] = rss_end / rss_1h - 1.0;

@@ -524,10 +524,9 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   impl_->world = std::make_unique<world::World>(sc, *impl_->world);
   // The remaining route's re-check comes first and counts against the deadline; the search gets
   // what is left.
-  const std::optional<Route> kept =
-      kept_route(*impl_->world, closed_loop_for(sc, sc.own.speed_mps), own,
-                 {impl_->last_controls, impl_->last_waypoints_W, impl_->last_leg_speeds_mps,
-                  impl_->last_start_t});
+  const std::optional<Route> kept = kept_route(*impl_->world, own,
+                                               {impl_->last_controls, impl_->last_waypoints_W,
+                                                impl_->last_leg_speeds_mps, impl_->last_start_t});
   const double kept_s = seconds_since(t0);
   impl_->fallback = kept.has_value();
   impl_->reuse_guide = true;

@@ -7,8 +7,8 @@
 
 namespace dqsd::plan::detail {
 
-std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loop,
-                                const motion::ShipState& own, const PreviousRoute& previous) {
+std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
+                                const PreviousRoute& previous) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
     const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
@@ -20,7 +20,8 @@ std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loo
       speeds.assign(previous.leg_speeds_mps.begin() + static_cast<long>(leg),
                     previous.leg_speeds_mps.end());
     if (ahead.size() < 2) return std::nullopt;
-    return sail_route(world, loop, own, ahead, speeds);
+    const world::Scenario& sc = world.scenario();
+    return sail_route(world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
   }
   // The remaining orders, from the new state's time on.
   std::vector<ControlSegment> remaining;
@@ -41,27 +42,18 @@ std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loo
   return r;
 }
 
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own) {
+namespace {
+
+/// The previous plan's encounters with a role for the own ship whose target (by id, in the
+/// traffic now) is not past and clear at `own`; with opened_only, only those activated by now.
+std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
+                                           const std::vector<world::TargetShip>& traffic,
+                                           const motion::ShipState& own, bool opened_only) {
+  std::vector<world::HeldEncounter> out;
   for (const world::Encounter& e : previous.encounters) {
     if (world::role_of(e.situation) == world::OwnRole::none || e.target >= previous.targets.size())
       continue;
-    const std::string& id = previous.targets[e.target].id;
-    for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s))) return true;
-    }
-  }
-  return false;
-}
-
-std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
-                                                  const std::vector<world::TargetShip>& traffic,
-                                                  const motion::ShipState& own) {
-  std::vector<world::HeldEncounter> out;
-  for (const world::Encounter& e : previous.encounters) {
-    if (world::role_of(e.situation) == world::OwnRole::none || !e.in_range ||
-        e.t_activation_s > own.t_s || e.target >= previous.targets.size())
-      continue;
+    if (opened_only && (!e.in_range || e.t_activation_s > own.t_s)) continue;
     const std::string& id = previous.targets[e.target].id;
     for (const world::TargetShip& t : traffic) {
       if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
@@ -69,6 +61,19 @@ std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previou
     }
   }
   return out;
+}
+
+}  // namespace
+
+bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
+                    const motion::ShipState& own) {
+  return !unpassed(previous, traffic, own, false).empty();
+}
+
+std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const std::vector<world::TargetShip>& traffic,
+                                                  const motion::ShipState& own) {
+  return unpassed(previous, traffic, own, true);
 }
 
 }  // namespace dqsd::plan::detail

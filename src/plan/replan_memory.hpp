@@ -32,9 +32,9 @@ struct PreviousRoute {
 /// The remaining part of the previous route from `own`, clear and reaching the goal, if it still
 /// is: with course control its waypoints still ahead sailed again from the state now (a helm
 /// follows waypoints, not the orders' times), else its remaining orders re-checked. Screened
-/// (FCL) for waypoints, exactly re-checked for orders.
-std::optional<Route> kept_route(const world::World& world, const ClosedLoop& loop,
-                                const motion::ShipState& own, const PreviousRoute& previous);
+/// (FCL) for waypoints, sailed with the scenario's closed loop, exactly re-checked for orders.
+std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
+                                const PreviousRoute& previous);
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
 /// own state `own`: a give-way or stand-on role and not yet past and clear.
