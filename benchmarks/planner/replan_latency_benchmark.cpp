@@ -13,6 +13,7 @@
 // the others and the mean COLREGs compliance at each deadline (routes without a judged encounter
 // left out of the compliance). A benchmark, never a timed test.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +28,8 @@
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "dqsd/world/world.hpp"
 
 namespace {
 
@@ -149,7 +152,8 @@ double resident_mib() {
 /// Counters: the latency percentiles, failed replans, and the resident memory after the first
 /// simulated hour and at the end (rss_growth_after_1h: their ratio less one). DQSD_SOAK_HOURS=H
 /// sails H hours instead.
-void BM_ReplanSoak(benchmark::State& state) {
+/// The soak's traffic: the large map with 50 targets (see BM_ReplanSoak).
+dqsd::world::Scenario soak_scenario() {
   dqsd::world::Scenario sc = read(0);
   const std::size_t n0 = sc.targets.size();
   for (std::size_t i = 0; sc.targets.size() < 50; ++i) {
@@ -161,6 +165,11 @@ void BM_ReplanSoak(benchmark::State& state) {
     if (!t.waypoints_W.empty()) continue;  // only ships on a constant course are shifted
     sc.targets.push_back(std::move(t));
   }
+  return sc;
+}
+
+void BM_ReplanSoak(benchmark::State& state) {
+  const dqsd::world::Scenario sc = soak_scenario();
   const char* hours = std::getenv("DQSD_SOAK_HOURS");
   const double sail_h = hours ? std::max(0.1, std::atof(hours)) : 6.0;
   const int replans = static_cast<int>(std::lround(sail_h * 3600.0 / kStep_s));
@@ -171,6 +180,9 @@ void BM_ReplanSoak(benchmark::State& state) {
   for (auto _ : state) {
     passages(sc, replans, &latency, &failed, [&](const ShipState&) {
       if (++seen == first_hour) rss_1h = resident_mib();
+      if (std::getenv("DQSD_REPLAN_VERBOSE") && seen % (first_hour / 2) == 0)
+        std::fprintf(stderr, "resident after %d replans: %.1f MiB (heap in use %.1f MiB)\n", seen,
+                     resident_mib(), static_cast<double>(mallinfo2().uordblks) / (1 << 20));
     });
   }
   const double rss_end = resident_mib();
@@ -181,6 +193,24 @@ void BM_ReplanSoak(benchmark::State& state) {
   state.counters["rss_growth_after_1h"] = rss_end / rss_1h - 1.0;
 }
 BENCHMARK(BM_ReplanSoak)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// The exact re-check of a whole route on the soak's chart and traffic (the price of reporting a
+/// kept route as exact): plan::measure at the dense spacing on the route planned with 2 s.
+void BM_DenseRecheck(benchmark::State& state) {
+  const dqsd::world::Scenario sc = soak_scenario();
+  dqsd::plan::Planner planner(sc);
+  const dqsd::plan::PlanResult r = planner.plan(2.0);
+  if (!r.has_route()) {
+    state.SkipWithError("no route");
+    return;
+  }
+  const dqsd::world::World world(sc);
+  const double spacing = dqsd::plan::dense_check_spacing_m(sc);
+  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::measure(world, r.trajectory, spacing));
+  state.counters["route_km"] = r.length_m / 1e3;
+  state.counters["knots"] = static_cast<double>(r.trajectory.size());
+}
+BENCHMARK(BM_DenseRecheck)->Unit(benchmark::kMillisecond);
 
 void BM_ReplanQuality(benchmark::State& state) {
   const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));

@@ -11,10 +11,12 @@
 #include <ompl/control/ControlSampler.h>
 #include <ompl/control/DirectedControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
+#include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <chrono>
 #include <random>
+#include <vector>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/world/world.hpp"
@@ -150,6 +152,34 @@ class Seeded : public P {
  public:
   Seeded(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) {
     this->rng_.setLocalSeed(seed);
+  }
+};
+
+/// oc::SST with its witnesses' storage freed. OMPL 1.5.2's SST allocates a state and a control for
+/// every witness (SST::Witness(si) is a Motion(si)) and its freeMemory() deletes the witnesses
+/// without freeing either: two allocations leak per witness, about 80 kB per 0.25 s replan on the
+/// large map (found by the soak's heap growth and valgrind's leak check). Freed here, before
+/// SST's own destructor or clear() deletes the witness objects.
+class WitnessFreeingSst : public Seeded<oc::SST> {
+ public:
+  using Seeded<oc::SST>::Seeded;
+  ~WitnessFreeingSst() override { free_witness_storage(); }
+  void clear() override {
+    free_witness_storage();
+    oc::SST::clear();
+  }
+
+ private:
+  void free_witness_storage() {
+    if (!witnesses_) return;
+    std::vector<Motion*> witnesses;
+    witnesses_->list(witnesses);
+    for (Motion* w : witnesses) {
+      if (w->state_) si_->freeState(w->state_);
+      if (w->control_) siC_->freeControl(w->control_);
+      w->state_ = nullptr;
+      w->control_ = nullptr;
+    }
   }
 };
 

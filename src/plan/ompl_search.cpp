@@ -18,13 +18,15 @@
 namespace dqsd::plan::detail {
 namespace {
 
-detail::SpaceBounds bounds_of(const world::Scenario& sc) {
+/// The state space's bounds. Time is absolute (a replan starts at the state's own t), so its bound
+/// counts from the start: three times the straight run to the goal plus an hour.
+detail::SpaceBounds bounds_of(const world::Scenario& sc, const motion::ShipState& start) {
   detail::SpaceBounds b;
   const world::Extent e = world::planning_extent(sc);
   b.lo_W = e.lo_W;
   b.hi_W = e.hi_W;
-  const double straight = (sc.goal.p_W - sc.own.start_W).norm();
-  b.max_time_s = 3.0 * straight / sc.own.speed_mps + 3600.0;
+  const double straight = (sc.goal.p_W - Eigen::Vector2d(start.x_W_m, start.y_W_m)).norm();
+  b.max_time_s = start.t_s + 3.0 * straight / sc.own.speed_mps + 3600.0;
   b.max_rudder_rad = sc.own.ship.particulars.rudder.max_rad;
   b.max_speed_mps = sc.own.speed_mps;
   return b;
@@ -35,7 +37,7 @@ ob::PlannerPtr make_ompl_planner(PlannerId id, const oc::SpaceInformationPtr& si
                                  double length_m, const std::string& name) {
   switch (id) {
     case PlannerId::sst: {
-      auto sst = std::make_shared<Seeded<oc::SST>>(si, seeds.next());
+      auto sst = std::make_shared<WitnessFreeingSst>(si, seeds.next());
       sst->setSelectionRadius(2.0 * length_m);
       sst->setPruningRadius(0.5 * length_m);
       sst->setGoalBias(0.1);
@@ -83,7 +85,7 @@ std::optional<OmplSearch> make_search(const world::World& world, const motion::S
   const world::Scenario& sc = world.scenario();
   const bool course = sc.planner.control == world::ControlMode::course;
   const double length = sc.own.ship.particulars.length_m, speed = sc.own.speed_mps;
-  auto space = make_state_space(bounds_of(sc), length);
+  auto space = make_state_space(bounds_of(sc, start), length);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, course ? 2 : 1);
   cspace->setBounds(control_bounds(sc, course));
   // Every OMPL generator of this call is seeded from its own stream (thread-independent results).

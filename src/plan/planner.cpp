@@ -524,13 +524,15 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   impl_->world = std::make_unique<world::World>(sc, *impl_->world);
   // The remaining route's re-check comes first and counts against the deadline; the search gets
   // what is left.
+  double screen_s = 0.0;
   const std::optional<Route> kept = kept_route(*impl_->world, own,
                                                {impl_->last_controls, impl_->last_waypoints_W,
-                                                impl_->last_leg_speeds_mps, impl_->last_start_t});
+                                                impl_->last_leg_speeds_mps, impl_->last_start_t},
+                                               &screen_s);
   const double kept_s = seconds_since(t0);
   impl_->fallback = kept.has_value();
   impl_->reuse_guide = true;
-  impl_->screen_s = kept ? kept_s : 0.0;
+  impl_->screen_s = kept ? screen_s : 0.0;
   PlanResult fresh = impl_->solve(own, std::max(0.0, deadline_s - kept_s));
   impl_->fallback = false;
   impl_->reuse_guide = false;
@@ -564,7 +566,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // calls' searches: the longest seen, decaying by a tenth per call.
   const double tail_s = seconds_since(tail_t0);
   impl_->finish_reserve_s = std::max(0.9 * impl_->finish_reserve_s, impl_->last_report_s + tail_s);
-  fresh.diagnostics.push_back("replan time (ms): the previous route re-sailed " +
+  fresh.diagnostics.push_back("replan time (ms): the previous route re-sailed and re-checked " +
                               std::to_string(std::lround(1e3 * kept_s)) + "; after the search " +
                               std::to_string(std::lround(1e3 * tail_s)) + "; kept back: re-check " +
                               std::to_string(std::lround(1e3 * impl_->check_reserve_s)) +

@@ -4,11 +4,12 @@
 #include <string>
 
 #include "dqsd/colregs/decision_points.hpp"
+#include "search_clock.hpp"
 
 namespace dqsd::plan::detail {
 
 std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous) {
+                                const PreviousRoute& previous, double* screen_s) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
     const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
@@ -21,7 +22,16 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
                     previous.leg_speeds_mps.end());
     if (ahead.size() < 2) return std::nullopt;
     const world::Scenario& sc = world.scenario();
-    return sail_route(world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
+    const auto t0 = Clock::now();
+    std::optional<Route> r =
+        sail_route(world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
+    if (screen_s) *screen_s = seconds_since(t0);
+    if (!r) return std::nullopt;
+    r->check = verify(world, own, r->controls);  // what is reported: the exact re-check's figures
+    r->status = status_of(r->check);
+    if (r->status != PlanStatus::exact) return std::nullopt;
+    r->violations = violations_of(sc, r->check, &r->passing_shortfall);
+    return r;
   }
   // The remaining orders, from the new state's time on.
   std::vector<ControlSegment> remaining;
@@ -35,7 +45,9 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
   }
   if (remaining.empty()) return std::nullopt;
   Route r;
+  const auto t0 = Clock::now();
   r.check = verify(world, own, remaining);
+  if (screen_s) *screen_s = seconds_since(t0);
   r.status = status_of(r.check);
   r.controls = remaining;
   if (r.status != PlanStatus::exact) return std::nullopt;

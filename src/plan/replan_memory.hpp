@@ -31,10 +31,13 @@ struct PreviousRoute {
 
 /// The remaining part of the previous route from `own`, clear and reaching the goal, if it still
 /// is: with course control its waypoints still ahead sailed again from the state now (a helm
-/// follows waypoints, not the orders' times), else its remaining orders re-checked. Screened
-/// (FCL) for waypoints, sailed with the scenario's closed loop, exactly re-checked for orders.
+/// follows waypoints, not the orders' times, sailed with the scenario's closed loop), else its
+/// remaining orders. Either way the route is re-checked exactly (plan/verify), as every route the
+/// planner reports is; waypoints are screened (FCL) first, so that a route in contact is dropped
+/// at the screening's price. screen_s (optional): the time of the first check (the waypoints'
+/// sailing and screening, or the orders' re-check), the search's estimate of one such step.
 std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous);
+                                const PreviousRoute& previous, double* screen_s = nullptr);
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
 /// own state `own`: a give-way or stand-on role and not yet past and clear.

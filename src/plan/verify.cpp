@@ -30,7 +30,7 @@ Box box_of(const domain::Polygon& p) {
 double box_gap(const Box& a, const Box& b) {
   const double dx = std::max({0.0, a.lo.x() - b.hi.x(), b.lo.x() - a.hi.x()});
   const double dy = std::max({0.0, a.lo.y() - b.hi.y(), b.lo.y() - a.hi.y()});
-  return std::hypot(dx, dy);
+  return std::sqrt(dx * dx + dy * dy);  // not hypot: no overflow to guard against, and hot
 }
 
 }  // namespace
@@ -49,11 +49,16 @@ motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps) {
 }
 
 /// The exact contact and clearance tests of the re-check, with the areas' bounding boxes computed
-/// once per route rather than at every state.
+/// once per route rather than at every state, the targets' poses once per state, and each
+/// target's exact polygon test only where the hulls' bounding circles (rectangles about midships:
+/// radius half the diagonal) allow contact or a distance below the least so far.
 class ExactChecks {
  public:
   explicit ExactChecks(const world::World& world) : world_(world) {
-    for (const auto& area : world.scenario().map.polygons) boxes_.push_back(box_of(area.outer));
+    const world::Scenario& sc = world.scenario();
+    for (const auto& area : sc.map.polygons) boxes_.push_back(box_of(area.outer));
+    own_radius_m_ =
+        0.5 * std::hypot(sc.own.ship.particulars.length_m, sc.own.ship.particulars.beam_m);
   }
 
   bool contact(const world::OwnPose& pose, std::string* id) const {
@@ -67,10 +72,11 @@ class ExactChecks {
         return true;
       }
     }
-    for (std::size_t i = 0; i < world_.scenario().targets.size(); ++i) {
-      const auto& t = world_.scenario().targets[i];
-      if (world::rings_overlap(hull, world_.target_hull_W(i, t.at(pose.t_s)))) {
-        if (id) *id = t.id;
+    const std::vector<world::TargetPose>& poses = targets_at(pose.t_s);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (circle_gap_m(pose, poses[i], i) > 0.0) continue;
+      if (world::rings_overlap(hull, world_.target_hull_W(i, poses[i]))) {
+        if (id) *id = world_.scenario().targets[i].id;
         return true;
       }
     }
@@ -95,16 +101,35 @@ class ExactChecks {
       if (a == nearest || box_gap(hb, boxes_[a]) >= best) continue;
       best = std::min(best, world::distance(hull, areas[a]));
     }
-    for (std::size_t i = 0; i < world_.scenario().targets.size(); ++i) {
-      const auto& t = world_.scenario().targets[i];
-      best = std::min(best, world::distance(hull, world_.target_hull_W(i, t.at(pose.t_s))));
+    const std::vector<world::TargetPose>& poses = targets_at(pose.t_s);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (circle_gap_m(pose, poses[i], i) >= best) continue;  // a lower bound of the distance
+      best = std::min(best, world::distance(hull, world_.target_hull_W(i, poses[i])));
     }
     return best;
   }
 
  private:
+  /// The gap between the own hull's and target i's bounding circles (negative: they overlap).
+  double circle_gap_m(const world::OwnPose& own, const world::TargetPose& t, std::size_t i) const {
+    return (t.p_W - own.p_W).norm() - own_radius_m_ - world_.target_reach_m(i);
+  }
+
+  /// The targets' poses at t, computed once for the contact and the clearance test of a state.
+  const std::vector<world::TargetPose>& targets_at(double t_s) const {
+    if (!(t_s == poses_t_s_)) {
+      poses_.resize(world_.scenario().targets.size());
+      for (std::size_t i = 0; i < poses_.size(); ++i) poses_[i] = world_.target_pose(i, t_s);
+      poses_t_s_ = t_s;
+    }
+    return poses_;
+  }
+
   const world::World& world_;
   std::vector<Box> boxes_;
+  double own_radius_m_ = 0.0;
+  mutable std::vector<world::TargetPose> poses_;
+  mutable double poses_t_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id) {

@@ -111,7 +111,23 @@ void World::build_traffic() {
       model = m.get();
     }
     target_domains_.emplace_back(t, model, human_, circumstance_.max_C());
+    TrafficCache c;
+    c.constant_course = t.track.empty() && t.waypoints_W.size() < 2;
+    c.dir_W = Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    c.half_diagonal_m = 0.5 * std::hypot(t.length_m, t.beam_m);
+    traffic_.push_back(c);
   }
+}
+
+TargetPose World::target_pose(std::size_t i, double t_s) const {
+  const TargetShip& t = scenario_.targets[i];
+  const TrafficCache& c = traffic_[i];
+  if (!c.constant_course) return t.at(t_s);
+  TargetPose pose;  // TargetShip::at's constant course, with its unit vector kept
+  pose.speed_mps = t.speed_mps;
+  pose.p_W = t.start_W + t.speed_mps * t_s * c.dir_W;
+  pose.psi_rad = t.course_rad;
+  return pose;
 }
 
 World::~World() = default;
@@ -130,8 +146,8 @@ Circumstances World::conditions_at(const Eigen::Vector2d& p_W, double t_s) const
   Circumstances c = scenario_.conditions.at(p_W, t_s);
   if (scenario_.conditions.congestion_auto) {
     int n = 0;
-    for (const TargetShip& t : scenario_.targets) {
-      if ((t.at(t_s).p_W - p_W).norm() <= kCongestionRadius_m) ++n;
+    for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
+      if ((target_pose(i, t_s).p_W - p_W).norm() <= kCongestionRadius_m) ++n;
     }
     c.congestion = std::min(1.0, n / kCongestionSaturation);
   }
@@ -148,7 +164,7 @@ DqsdParameters World::own_domain(const OwnPose& pose) const {
 }
 
 domain::Qsd World::target_domain(std::size_t i, double t_s) const {
-  const TargetPose pose = scenario_.targets[i].at(t_s);
+  const TargetPose pose = target_pose(i, t_s);
   const double C = circumstance_.C(conditions_at(pose.p_W, t_s));
   return target_domains_[i].at_zoom(C);
 }
@@ -167,8 +183,8 @@ bool World::hull_clear(const OwnPose& pose, std::string* contact_id) const {
       0.5 * std::hypot(part.length_m + 2.0 * hull_margin_m_, part.beam_m + 2.0 * hull_margin_m_);
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const TargetShip& t = scenario_.targets[i];
-    const TargetPose tp = t.at(pose.t_s);
-    if ((tp.p_W - pose.p_W).norm() > own_reach + 0.5 * std::hypot(t.length_m, t.beam_m)) continue;
+    const TargetPose tp = target_pose(i, pose.t_s);
+    if ((tp.p_W - pose.p_W).norm() > own_reach + traffic_[i].half_diagonal_m) continue;
     if (rings_overlap(hull, target_hull_W(i, tp))) {
       if (contact_id) *contact_id = t.id;
       return false;
@@ -186,11 +202,9 @@ ClearanceReport World::query(const OwnPose& pose) const {
   const double own_half = 0.5 * std::hypot(scenario_.own.ship.particulars.length_m,
                                            scenario_.own.ship.particulars.beam_m);
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
-    const TargetShip& t = scenario_.targets[i];
-    const TargetPose tp = t.at(pose.t_s);
+    const TargetPose tp = target_pose(i, pose.t_s);
     // Bounding circles give a lower bound; the exact distance only where it could be smaller.
-    const double lower =
-        (tp.p_W - pose.p_W).norm() - own_half - 0.5 * std::hypot(t.length_m, t.beam_m);
+    const double lower = (tp.p_W - pose.p_W).norm() - own_half - traffic_[i].half_diagonal_m;
     if (lower < r.min_clearance_m) {
       r.min_clearance_m = std::min(r.min_clearance_m, distance(hull, target_hull_W(i, tp)));
     }
@@ -233,9 +247,9 @@ IntrusionReport World::intrusions(const OwnPose& pose) const {
   // Targets: bounding-circle culling, then exact tests.
   for (std::size_t i = 0; i < scenario_.targets.size(); ++i) {
     const TargetShip& t = scenario_.targets[i];
-    const TargetPose tp = t.at(pose.t_s);
+    const TargetPose tp = target_pose(i, pose.t_s);
     const double gap = (tp.p_W - pose.p_W).norm();
-    const double target_half = 0.5 * std::hypot(t.length_m, t.beam_m);
+    const double target_half = traffic_[i].half_diagonal_m;
     if (gap <= own_reach + target_half) {
       const double d = intrusion_degree(own, pose.p_W, pose.psi_rad, target_hull_W(i, tp));
       if (d > 0.0) r.intrusions.push_back({IntrusionKind::target_in_own_domain, t.id, d});

@@ -3,6 +3,7 @@
 #include "dqsd/plan/planner.hpp"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <chrono>
 #include <cmath>
@@ -213,6 +214,48 @@ TEST(Planner, ReplanFromAStateAlongTheRoute) {
   expect_clear_by_brute_force(w, again.trajectory);
 }
 
+// Time is absolute: a replan from a state many hours into a passage, near the goal, is a valid
+// start (the state space's time bound counts from the start, not from t = 0; the soak's one
+// failed replan, issue #31).
+TEST(Planner, ReplanLateInALongPassageStartsFromAValidState) {
+  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 40000);
+  sc.planner.stop_at_first_solution = true;
+  Planner chart(sc);
+  const PlanResult first = chart.plan(60.0);
+  ASSERT_TRUE(first.has_route());
+  motion::ShipState late = first.trajectory[first.trajectory.size() * 3 / 4].state;
+  late.t_s += 10.0 * 3600.0;  // the traffic dead-reckoned ten hours on is long gone
+  Planner fresh(sc, chart);   // no previous route to keep: the search must start
+  const PlanResult again = fresh.replan(late, sc.targets, 60.0);
+  ASSERT_TRUE(again.has_route()) << to_string(again.status);
+  for (const auto& d : again.diagnostics)
+    EXPECT_EQ(d.find("the start state is not valid"), std::string::npos) << d;
+  EXPECT_NEAR(again.trajectory.front().state.t_s, late.t_s, 1e-9);
+}
+
+// Plans give back what they allocate: heap in use (glibc's mallinfo2) after ten more SST plans
+// is within 64 kB of what it was after the first (OMPL 1.5.2's SST leaked two allocations per
+// witness, about 14 kB per plan here; plan/ompl_problem.hpp). Not under a sanitizer, whose
+// allocator mallinfo2 does not see (LeakSanitizer checks the same there).
+TEST(Planner, RepeatedPlansReturnTheirMemory) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer's allocator";
+#else
+  world::Scenario sc = load("open-sea-head-on.yaml", 1500);
+  sc.planner.name = "sst";
+  const auto plan_once = [&sc] {
+    Planner p(sc);
+    return p.plan(60.0).status;
+  };
+  plan_once();
+  const std::size_t before = mallinfo2().uordblks;
+  for (int i = 0; i < 10; ++i) plan_once();
+  const std::size_t after = mallinfo2().uordblks;
+  EXPECT_LE(static_cast<double>(after), static_cast<double>(before) + 64.0 * 1024.0)
+      << "heap in use grew from " << before << " to " << after << " bytes";
+#endif
+}
+
 // A replan keeps the encounters the previous plan opened until their target is past and clear
 // (world::HeldEncounter): the head-on ship's encounter is the first plan's, with its reference
 // course, when replanning from the altered route before the CPA; after the CPA, with the range
@@ -372,6 +415,9 @@ TEST(Planner, ReplanWithNoTimeLeftReturnsTheKeptRoute) {
   EXPECT_NEAR(again.trajectory.front().state.x_W_m, mid.x_W_m, 1e-9);
   const world::World w(planner.scenario());
   expect_clear_by_brute_force(w, again.trajectory);
+  // Reported as exact, so re-checked exactly: its least clearance is the polygons' own.
+  EXPECT_NEAR(again.min_clearance_m, testing::least_clearance_by_brute_force(w, again.trajectory),
+              1.0);
 }
 
 // The stage budget: with an iteration budget a stage is never stopped by the clock (the routes

@@ -2,7 +2,9 @@
 // Checks of a route shared by the planner and smoother tests: exact polygon tests, rudder limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -24,6 +26,21 @@ inline void expect_clear_by_brute_force(const world::World& w, const Trajectory&
           << "touches " << sc.targets[i].id << " at t = " << k.state.t_s;
     }
   }
+}
+
+/// The least distance from the own hull to any area or target hull over the trajectory's knots,
+/// by the polygon distances alone (no index, no bounding boxes).
+inline double least_clearance_by_brute_force(const world::World& w, const Trajectory& t) {
+  const auto& sc = w.scenario();
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& k : t) {
+    const domain::Polygon hull = w.own_hull_W({k.state.x_W_m, k.state.y_W_m}, k.state.psi_rad);
+    for (const auto& area : sc.map.polygons) least = std::min(least, world::distance(hull, area));
+    for (std::size_t i = 0; i < sc.targets.size(); ++i)
+      least =
+          std::min(least, world::distance(hull, w.target_hull_W(i, sc.targets[i].at(k.state.t_s))));
+  }
+  return least;
 }
 
 inline void expect_within_rudder_limits(const world::Scenario& sc, const Trajectory& t) {

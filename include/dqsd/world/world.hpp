@@ -79,6 +79,11 @@ class World {
   domain::Polygon own_hull_W(const Eigen::Vector2d& p_W, double psi_rad) const;
   double hull_margin_m() const { return hull_margin_m_; }
   domain::Polygon target_hull_W(std::size_t i, const TargetPose& pose) const;
+  /// Target i's pose at t: the scenario target's TargetShip::at, with a constant course's unit
+  /// vector computed once (the same numbers; the hot loops call it for every target and state).
+  TargetPose target_pose(std::size_t i, double t_s) const;
+  /// Half the diagonal of target i's hull: the radius of the circle about its pose that holds it.
+  double target_reach_m(std::size_t i) const { return traffic_[i].half_diagonal_m; }
 
   /// Ω at a point and time (zones, schedule, automatic congestion).
   Circumstances conditions_at(const Eigen::Vector2d& p_W, double t_s) const;
@@ -104,7 +109,13 @@ class World {
   std::unique_ptr<CollisionWorld::Probe>
       probe_;  ///< this world's own: worlds sharing collision_ may run in parallel
   std::vector<TargetDomain> target_domains_;
-  void build_traffic();  ///< the targets' domains
+  struct TrafficCache {
+    bool constant_course = false;  ///< no track, fewer than two waypoints
+    Eigen::Vector2d dir_W = Eigen::Vector2d::Zero();
+    double half_diagonal_m = 0.0;
+  };
+  std::vector<TrafficCache> traffic_;
+  void build_traffic();  ///< the targets' domains and traffic_
   HumanSubmodel human_;
   CircumstanceSubmodel circumstance_;
 };
