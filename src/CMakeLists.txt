@@ -34,12 +34,12 @@ dqsd_layer(world
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 dqsd_layer(colregs
-  SOURCES colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/restricted_visibility.cpp colregs/route_check.cpp colregs/routeing_rules.cpp
+  SOURCES colregs/options.cpp colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/restricted_visibility.cpp colregs/route_check.cpp colregs/routeing_rules.cpp
   PUBLIC_DEPS dqsd_world)
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 dqsd_layer(plan
-  SOURCES plan/trajectory.cpp plan/objective.cpp plan/closed_loop.cpp plan/verify.cpp plan/guide.cpp
+  SOURCES plan/options.cpp plan/problem.cpp plan/trajectory.cpp plan/objective.cpp plan/closed_loop.cpp plan/verify.cpp plan/guide.cpp
           plan/route_quality.cpp plan/ompl_problem.cpp plan/ompl_search.cpp plan/route_repair.cpp
           plan/rule_manoeuvres.cpp plan/replan_memory.cpp plan/planner.cpp plan/brief_report.cpp plan/planner_registry.cpp plan/sail.cpp plan/baselines.cpp
           plan/dubins.cpp
@@ -48,7 +48,7 @@ dqsd_layer(plan
 target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 dqsd_layer(smooth
-  SOURCES smooth/smoothing_problem.cpp smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
+  SOURCES smooth/options.cpp smooth/problem.cpp smooth/smoothing_problem.cpp smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
           smooth/final_route.cpp
   PUBLIC_DEPS dqsd_plan
   PRIVATE_DEPS PkgConfig::IPOPT)
@@ -61,7 +61,7 @@ dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/target_behaviour.cpp io/route_writer.cpp io/route_reader.cpp
           io/route_picture.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp io/iso8601.cpp io/route_rtz.cpp io/chart.cpp
           io/nmea.cpp io/nmea_transport.cpp io/ais_encoder.cpp
-  PUBLIC_DEPS dqsd_world dqsd_plan
+  PUBLIC_DEPS dqsd_world dqsd_plan dqsd_smooth
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::LIBXML2 GDAL::GDAL)
 dqsd_layer(helm
   SOURCES helm/helm.cpp helm/nmea_ship.cpp

@@ -21,7 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Arguments: map index, deadline in ms.
 void BM_PlanningOverrun(benchmark::State& state) {
-  dqsd::world::Scenario sc =
+  dqsd::smooth::Problem sc =
       dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   const double deadline = static_cast<double>(state.range(1)) / 1000.0;
   double worst = 0.0, sum = 0.0;
@@ -45,13 +45,13 @@ BENCHMARK(BM_PlanningOverrun)
     ->Unit(benchmark::kMillisecond);
 
 void BM_SmoothingOverrun(benchmark::State& state) {
-  dqsd::world::Scenario sc =
+  dqsd::smooth::Problem sc =
       dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   sc.planner.iterations = 60000;
   dqsd::plan::Planner planner(sc);
   const dqsd::plan::PlanResult planned = planner.plan(1e6);
   // The smoother's deadline applies without an iteration budget (with one it runs to its counts).
-  dqsd::world::Scenario timed = planner.scenario();
+  dqsd::smooth::Problem timed{planner.problem(), sc.smoothing};
   timed.planner.iterations = 0;
   timed.smoothing.time_s = static_cast<double>(state.range(1)) / 1000.0;
   const dqsd::world::World world(timed);
@@ -59,7 +59,7 @@ void BM_SmoothingOverrun(benchmark::State& state) {
   int n = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(dqsd::smooth::smooth(world, planned.trajectory));
+    benchmark::DoNotOptimize(dqsd::smooth::smooth(world, timed, planned.trajectory));
     const double over = seconds_since(t0) - timed.smoothing.time_s;
     worst = std::max(worst, over);
     sum += over;

@@ -18,7 +18,7 @@ namespace {
 using dqsd::plan::shortest_clear_path;
 
 void BM_GuideLargeMap(benchmark::State& state) {
-  const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
+  const dqsd::smooth::Problem sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
   for (auto _ : state) {
     const auto g = shortest_clear_path(sc.map, sc.own.start_W, sc.goal.p_W, 507.0);
     benchmark::DoNotOptimize(g.length_m);
@@ -31,7 +31,7 @@ BENCHMARK(BM_GuideLargeMap)->Unit(benchmark::kMillisecond);
 // The planner's own entry: the clearance ladder, from the widest clearance down to one that
 // connects.
 void BM_ChartGuideLargeMap(benchmark::State& state) {
-  const dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
+  const dqsd::smooth::Problem sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/large.yaml");
   for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::chart_guide(sc).length_m);
 }
 BENCHMARK(BM_ChartGuideLargeMap)->Unit(benchmark::kMillisecond);
@@ -82,13 +82,13 @@ std::string strait_cell(bool tss) {
 }
 
 void BM_ChartGuideStraitTss(benchmark::State& state) {
-  const dqsd::world::Scenario sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
+  const dqsd::smooth::Problem sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
   for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::chart_guide(sc).length_m);
 }
 BENCHMARK(BM_ChartGuideStraitTss)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_CostRateStraitTss(benchmark::State& state) {
-  const dqsd::world::Scenario sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
+  const dqsd::smooth::Problem sc = dqsd::io::read_scenario(strait_cell(state.range(0) != 0));
   const dqsd::world::World w(sc);
   dqsd::motion::ShipState s;
   s.x_W_m = -2000.0;  // 1.182 N: in the eastbound lane (1.180-1.1975 N), 103.85 E
@@ -96,7 +96,7 @@ void BM_CostRateStraitTss(benchmark::State& state) {
   s.psi_rad = dqsd::units::deg(90.0);
   s.u_mps = sc.own.speed_mps;
   s.t_s = 600.0;
-  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::cost_rate(w, s).rate);
+  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::cost_rate(w, sc, s).rate);
 }
 BENCHMARK(BM_CostRateStraitTss)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

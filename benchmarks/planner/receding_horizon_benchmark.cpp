@@ -91,7 +91,7 @@ Points legs_of(const dqsd::plan::PlanResult& r, double length_m) {
 }
 
 void BM_RecedingHorizon(benchmark::State& state) {
-  const dqsd::world::Scenario sc =
+  const dqsd::smooth::Problem sc =
       dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[state.range(0)]);
   const double L = sc.own.ship.particulars.length_m;
   const dqsd::world::World world(

@@ -51,7 +51,7 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(i, v.size() - 1)];
 }
 
-dqsd::world::Scenario read(int which) {
+dqsd::smooth::Problem read(int which) {
   return dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[which]);
 }
 
@@ -68,7 +68,7 @@ bool in_goal(const dqsd::world::Scenario& sc, const ShipState& s) {
 
 /// Walks passages of `sc` replanning every kStep_s; calls visit(state) before each replan.
 template <class Visit>
-void passages(const dqsd::world::Scenario& sc, int replans_wanted, std::vector<double>* latency,
+void passages(const dqsd::smooth::Problem& sc, int replans_wanted, std::vector<double>* latency,
               int* failed, Visit visit) {
   int replans = 0;
   while (replans < replans_wanted) {
@@ -120,7 +120,7 @@ void latency_counters(const std::vector<double>& latency, int failed, benchmark:
 }
 
 void BM_ReplanLatency(benchmark::State& state) {
-  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
+  const dqsd::smooth::Problem sc = read(static_cast<int>(state.range(0)));
   std::vector<double> latency;
   int failed = 0;
   const char* wanted = std::getenv("DQSD_REPLANS");  // fewer for a quick look
@@ -150,7 +150,7 @@ double resident_mib() {
 /// simulated hour and at the end (rss_growth_after_1h: their ratio less one). DQSD_SOAK_HOURS=H
 /// sails H hours instead.
 void BM_ReplanSoak(benchmark::State& state) {
-  dqsd::world::Scenario sc = read(0);
+  dqsd::smooth::Problem sc = read(0);
   const std::size_t n0 = sc.targets.size();
   for (std::size_t i = 0; sc.targets.size() < 50; ++i) {
     dqsd::world::TargetShip t = sc.targets[i % n0];
@@ -183,7 +183,7 @@ void BM_ReplanSoak(benchmark::State& state) {
 BENCHMARK(BM_ReplanSoak)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_ReplanQuality(benchmark::State& state) {
-  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
+  const dqsd::smooth::Problem sc = read(static_cast<int>(state.range(0)));
   std::vector<ShipState> samples;
   std::vector<double> ratio_half, ratio_two, comp[3];
   int unrouted[3] = {0, 0, 0};

@@ -17,7 +17,7 @@ const char* const kMaps[] = {
     "open-sea-crossing-port.yaml", "open-sea-head-on.yaml", "open-sea-multi-ship.yaml"};
 
 struct Planned {
-  dqsd::world::Scenario scenario;
+  dqsd::smooth::Problem scenario;
   dqsd::plan::Trajectory route;
 };
 
@@ -25,7 +25,7 @@ const Planned& planned(int i) {
   static std::map<int, Planned> cache;
   auto it = cache.find(i);
   if (it != cache.end()) return it->second;
-  dqsd::world::Scenario sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[i]);
+  dqsd::smooth::Problem sc = dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[i]);
   sc.planner.iterations = 60000;
   sc.smoothing.time_s = 1e6;  // Ipopt's own stopping rules, not the clock
   dqsd::plan::Planner planner(sc);
@@ -38,7 +38,7 @@ void BM_SmoothRoute(benchmark::State& state) {
   const dqsd::world::World world(p.scenario);
   dqsd::smooth::SmoothResult r;
   for (auto _ : state) {
-    r = dqsd::smooth::smooth(world, p.route);
+    r = dqsd::smooth::smooth(world, p.scenario, p.route);
     benchmark::DoNotOptimize(r);
   }
   state.counters["knots"] = r.knots;

@@ -50,10 +50,10 @@ void set_quality(const plan::Trajectory& route, const world::Scenario& sc,
 }
 
 /// The route's COLREGs evaluation (classified on the route itself).
-void set_colregs(const plan::Trajectory& route, const world::Scenario& sc, RunRecord* r) {
+void set_colregs(const plan::Trajectory& route, const plan::Problem& sc, RunRecord* r) {
   r->least_dcpa_m = kNaN;
   if (route.empty()) return;
-  const colregs::Evaluation ev = colregs::evaluate(sc, plan::states_of(route));
+  const colregs::Evaluation ev = colregs::evaluate(sc, sc.colregs, plan::states_of(route));
   for (const auto& t : ev.targets)
     r->colregs_judged += t.verdict != colregs::Verdict::not_applicable ? 1 : 0;
   r->colregs_violations = ev.violations;
@@ -90,9 +90,9 @@ void track(const world::Scenario& sc, const plan::Trajectory& route, RunRecord* 
   r->cross_track_mmg_max_m = mmg.track.empty() ? kNaN : mmg.max_cross_track_m;
 }
 
-RunRecord run_one(const world::Scenario& base, const std::string& planner, int run,
+RunRecord run_one(const smooth::Problem& base, const std::string& planner, int run,
                   const BenchConfig& c) {
-  world::Scenario sc = base;
+  smooth::Problem sc = base;
   sc.planner.seed = c.seed_base + static_cast<unsigned>(run);
   sc.planner.iterations = c.iterations;
   sc.planner.time_s = c.time_s;
@@ -142,7 +142,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
   const bool rudder = strip(&base_name, "-rudder");
   sc.planner.name = base_name;
   if (norules) sc.colregs.costs = false;
-  sc.planner.control = rudder ? world::ControlMode::rudder : world::ControlMode::course;
+  sc.planner.control = rudder ? plan::ControlMode::rudder : plan::ControlMode::course;
   sc.smoothing.enabled = c.smooth;
   // Plan, smooth and pick as dqsd plan does (smooth/final_route.hpp): c.time_s for planning,
   // then smoothing's own time.
@@ -161,7 +161,7 @@ RunRecord run_one(const world::Scenario& base, const std::string& planner, int r
     r.smoothing_time_s = s.time_s;
     r.smoothing_gain = s.cost_before > 0.0 ? 1.0 - s.cost_after / s.cost_before : kNaN;
   }
-  const world::Scenario& planned = fr.world->scenario();
+  const smooth::Problem& planned = *fr.problem;  // with the planner's encounters
   r.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const bool have = !route.empty();
   r.cost = have ? cost : kNaN;
@@ -334,7 +334,7 @@ std::vector<RunRecord> run_benchmark(
           plan::planner_list(plan::PlannerKind::baseline) + ")");
     }
   }
-  std::vector<world::Scenario> scenarios;
+  std::vector<smooth::Problem> scenarios;
   for (const auto& f : c.scenarios)
     scenarios.push_back(io::read_scenario(f));  // bad files fail before any run
   std::size_t total = 0;

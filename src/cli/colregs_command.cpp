@@ -18,10 +18,10 @@ struct ColregsCommandOptions {
 };
 
 int run(const ColregsCommandOptions& o) {
-  const world::Scenario sc = io::read_scenario(o.scenario);
+  const smooth::Problem sc = io::read_scenario(o.scenario);
   const colregs::Track route = io::read_route_geojson(o.route, sc.projection);
   print_map_warnings(sc.map);
-  const colregs::Evaluation ev = colregs::evaluate(sc, route);
+  const colregs::Evaluation ev = colregs::evaluate(sc, sc.colregs, route);
   plan::Trajectory sailed;
   for (const motion::ShipState& st : route) sailed.push_back({st, 0.0});
   const colregs::RouteCheck rc =

@@ -56,7 +56,7 @@ double positive(const char* name, double v, bool zero_ok = false) {
   return v;
 }
 
-helm::HelmOptions helm_options(const HelmCommandOptions& o, const world::Scenario& sc) {
+helm::HelmOptions helm_options(const HelmCommandOptions& o, const plan::Problem& sc) {
   helm::HelmOptions h;
   h.replan_s = positive("--replan-s", o.replan_s);
   h.deadline_s = positive("--deadline-s", o.deadline_s);
@@ -95,7 +95,7 @@ double wall_unix_s() {
 }
 
 int run(const HelmCommandOptions& o) {
-  world::Scenario sc = io::read_scenario(o.scenario);
+  smooth::Problem sc = io::read_scenario(o.scenario);
   if (o.iterations) {
     if (*o.iterations < 1 || *o.iterations > 1000000000LL)
       throw UsageError("--iterations = " + std::to_string(*o.iterations) + ": must be in [1, 1e9]");

@@ -57,8 +57,8 @@ nlohmann::ordered_json report_json(const world::ClearanceReport& r) {
 
 /// `--route FILE`: a route (route.geojson or RTZ) measured against the scenario: contact,
 /// clearance and intrusions at every L/8 of travel (the planner's exact re-check), its shape, and
-/// its COLREGs evaluation.
-int inspect_route(const InspectOptions& o, const world::World& w) {
+/// its COLREGs evaluation, with the problem's options.
+int inspect_route(const InspectOptions& o, const world::World& w, const plan::Problem& options) {
   const world::Scenario& s = w.scenario();
   const double L = s.own.ship.particulars.length_m;
   const double spacing = plan::dense_check_spacing_m(s);
@@ -68,14 +68,14 @@ int inspect_route(const InspectOptions& o, const world::World& w) {
     throw io::InputError(o.route, 0, "", "", "a route needs at least two positions");
   plan::Trajectory t;
   for (const motion::ShipState& st : states) t.push_back({st, 0.0});
-  const plan::VerifyResult m = plan::measure(w, t, spacing);
-  const plan::GuideResult guide = plan::chart_guide(s);
+  const plan::VerifyResult m = plan::measure(w, options, t, spacing);
+  const plan::GuideResult guide = plan::chart_guide(options);
   const Eigen::Vector2d end(states.back().x_W_m, states.back().y_W_m);
   const double to_goal = std::max(0.0, (end - s.goal.p_W).norm() - s.goal.radius_m);
   // The length ratio compares routes to the goal with the shortest clear path there.
   const plan::RouteQuality q = plan::route_quality(
       t, L, to_goal > 0.0 ? std::nullopt : plan::reference_length_m(guide, s.goal));
-  const colregs::Evaluation e = colregs::evaluate(s, states);
+  const colregs::Evaluation e = colregs::evaluate(s, options.colregs, states);
   const colregs::RouteCheck rc = check_sailed_route(s.map, t, L);
   nlohmann::ordered_json j;
   j["route"] = o.route;
@@ -263,15 +263,15 @@ void print_scenario(const world::World& w, const MapSummary& m, const nlohmann::
 }
 
 int run(const InspectOptions& o) {
-  world::Scenario sc = io::read_scenario(o.scenario);
+  const smooth::Problem sc = io::read_scenario(o.scenario);
   print_map_warnings(sc.map);
-  const world::World w(std::move(sc));
+  const world::World w(sc);
   const world::Scenario& s = w.scenario();
-  if (!o.route.empty()) return inspect_route(o, w);
+  if (!o.route.empty()) return inspect_route(o, w, sc);
   if (!o.pose.empty() || o.at_time_s) return inspect_pose(o, w);
   if (!o.out.empty()) {
     io::prepare_output_dir(o.out, o.force);
-    io::write_route_picture(w, {}, o.out, "route", s.name + ": scenario");
+    io::write_route_picture(w, sc.planner, {}, o.out, "route", s.name + ": scenario");
   }
   world::OwnPose start;
   start.p_W = s.own.start_W;

@@ -53,7 +53,7 @@ std::string fresh_output_dir(const std::string& name, unsigned seed) {
 }
 
 /// The command line's planner and smoothing options over the scenario's.
-void apply_options(const PlanOptions& o, world::Scenario& sc) {
+void apply_options(const PlanOptions& o, smooth::Problem& sc) {
   if (!o.planner.empty()) sc.planner.name = o.planner;
   if (o.time_s) {
     if (!(*o.time_s > 0.0) || !std::isfinite(*o.time_s))
@@ -74,7 +74,7 @@ void apply_options(const PlanOptions& o, world::Scenario& sc) {
     if (o.control != "course" && o.control != "rudder")
       throw UsageError("--control = '" + o.control + "': must be course or rudder");
     sc.planner.control =
-        o.control == "course" ? world::ControlMode::course : world::ControlMode::rudder;
+        o.control == "course" ? plan::ControlMode::course : plan::ControlMode::rudder;
   }
   if (o.no_guide) sc.planner.guide = false;
   if (o.no_smooth) sc.smoothing.enabled = false;
@@ -115,13 +115,15 @@ Traffic add_traffic(const PlanOptions& o, world::Scenario& sc) {
 void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
                        double departure_unix_s) {
   const world::World& world = *f.world;
+  const plan::PlannerOptions& planner = f.problem->planner;
   const plan::PlanResult& r = f.plan;
   const plan::Trajectory& route = f.route();
   const std::string& name = world.scenario().name;
   const bool smoothed = f.smoothed();
-  io::write_file_atomically(out_dir, "route.geojson", io::route_geojson(world, route, name));
+  io::write_file_atomically(out_dir, "route.geojson",
+                            io::route_geojson(world, planner, route, name));
   io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
-  io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, route));
+  io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, planner, route));
   io::RtzOptions rtz;
   rtz.route_name = name;
   rtz.vessel_name = world.scenario().own.ship.particulars.name;
@@ -130,13 +132,13 @@ void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
   io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
   if (smoothed) {
     io::write_file_atomically(out_dir, "route-planned.geojson",
-                              io::route_geojson(world, r.trajectory, name + " (planner)"));
+                              io::route_geojson(world, planner, r.trajectory, name + " (planner)"));
     io::write_file_atomically(out_dir, "trajectory-planned.csv",
-                              io::trajectory_csv(world, r.trajectory));
+                              io::trajectory_csv(world, planner, r.trajectory));
   }
   io::PictureOptions po;
   if (smoothed) po.before_smoothing = r.trajectory;
-  io::write_route_picture(world, route, out_dir, "route",
+  io::write_route_picture(world, planner, route, out_dir, "route",
                           name + ": " + plan::to_string(r.status) + (smoothed ? " smoothed" : "") +
                               " route (" + r.planner + ", seed " + std::to_string(r.seed) + ")",
                           po);
@@ -214,7 +216,7 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   j["planner"] = r.planner;
   j["seed"] = r.seed;
   j["planning_time_s"] = r.planning_time_s;
-  j["control"] = world::to_string(world.scenario().planner.control);
+  j["control"] = plan::to_string(f.problem->planner.control);
   j["first_solution_time_s"] =
       r.first_solution_time_s ? nlohmann::json(*r.first_solution_time_s) : nlohmann::json();
   j["cost"] = sm.cost_after;
@@ -231,7 +233,8 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   if (written && !o.no_track) j["tracking"] = tracking_json(f);
   // COLREGs: the evaluation of the route as written (after smoothing), and the encounters the
   // planner's rule costs were classified with (along the guide).
-  j["colregs"] = colregs_json(colregs::evaluate(world.scenario(), plan::states_of(route)));
+  j["colregs"] =
+      colregs_json(colregs::evaluate(world.scenario(), f.problem->colregs, plan::states_of(route)));
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   // The ECDIS route check of the legs written (issue #29): a new member, after the others.
   j["route_check"] =
@@ -262,7 +265,7 @@ void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
 }
 
 int run(const PlanOptions& o) {
-  world::Scenario sc = io::read_scenario(o.scenario);
+  smooth::Problem sc = io::read_scenario(o.scenario);
   print_map_warnings(sc.map);
   apply_options(o, sc);
   const Traffic traffic = add_traffic(o, sc);

@@ -274,7 +274,7 @@ void write_outputs(const std::string& dir, const sim::SimulationResult& r,
   plan::Trajectory sailed;
   for (const motion::ShipState& s : r.own_track) sailed.push_back({s, s.delta_rad});
   const world::World w(r.actual);
-  io::write_route_picture(w, sailed, dir, "route",
+  io::write_route_picture(w, r.actual.planner, sailed, dir, "route",
                           r.actual.name + ": simulated (" + sim::to_string(r.status) + ", " +
                               std::to_string(r.replans) + " replans, seed " +
                               std::to_string(r.seed) + ")");
@@ -291,7 +291,7 @@ int run_nmea(const SimulateCommandOptions& o) {
         "planner's; with --nmea-in the helm at the other end plans");
   if (!(o.speed > 0.0) || !std::isfinite(o.speed) || o.speed > 1000.0)
     throw UsageError("--speed = " + std::to_string(o.speed) + ": must be in (0, 1000]");
-  const world::Scenario sc = io::read_scenario(o.scenario);
+  const smooth::Problem sc = io::read_scenario(o.scenario);
   helm::NmeaShipOptions so;
   if (o.time_limit_s) {
     if (!(*o.time_limit_s > 0.0) || !std::isfinite(*o.time_limit_s))
@@ -375,7 +375,7 @@ int run_nmea(const SimulateCommandOptions& o) {
 
 int run(const SimulateCommandOptions& o) {
   if (!o.nmea_in.empty() || !o.nmea_out.empty()) return run_nmea(o);
-  const world::Scenario sc = io::read_scenario(o.scenario);
+  const smooth::Problem sc = io::read_scenario(o.scenario);
   const sim::SimulationOptions so = simulation_options(o);
   const unsigned seed = so.seed.value_or(sc.planner.seed);
   const std::string out_dir = o.out.empty() ? fresh_output_dir(sc.name, seed) : o.out;

@@ -6,7 +6,7 @@
 
 namespace dqsd::colregs {
 
-bool past_and_clear(const world::ColregsOptions& o, const motion::ShipState& own,
+bool past_and_clear(const ColregsOptions& o, const motion::ShipState& own,
                     const world::TargetPose& target) {
   const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
   const Cpa cpa = closest_approach(p, velocity_W(own), target.p_W, velocity_W(target));
@@ -31,7 +31,7 @@ BowCrossing bow_crossing(const Eigen::Vector2d& r_own_from_target, const Eigen::
   return b;
 }
 
-bool free_to_act(const world::ColregsOptions& o, const world::Encounter& e,
+bool free_to_act(const ColregsOptions& o, const world::Encounter& e,
                  const world::TargetPose& target, double t_s) {
   const Eigen::Vector2d v_kept =
       e.reference_speed_mps *
@@ -43,8 +43,8 @@ bool free_to_act(const world::ColregsOptions& o, const world::Encounter& e,
   return c.tcpa_s > 0.0 && c.dcpa_m < o.safe_passing_m;
 }
 
-bool may_resume(const world::ColregsOptions& o, const world::Encounter& e,
-                const motion::ShipState& own, const world::TargetPose& target) {
+bool may_resume(const ColregsOptions& o, const world::Encounter& e, const motion::ShipState& own,
+                const world::TargetPose& target) {
   if (past_and_clear(o, own, target)) return true;
   if (e.situation != world::Situation::crossing_give_way) return false;
   const Eigen::Vector2d p(own.x_W_m, own.y_W_m);

@@ -37,7 +37,7 @@ double relative_bearing(const Eigen::Vector2d& from, double heading_rad,
   return wrap(std::atan2(d.y(), d.x()) - heading_rad);  // x north, y east: atan2(east, north)
 }
 
-world::Situation situation_at(const world::ColregsOptions& o, const motion::ShipState& own,
+world::Situation situation_at(const ColregsOptions& o, const motion::ShipState& own,
                               const world::TargetPose& target, Cpa* cpa_out) {
   using world::Situation;
   const Eigen::Vector2d p(own.x_W_m, own.y_W_m), v = velocity_W(own);
@@ -63,7 +63,7 @@ world::Situation situation_at(const world::ColregsOptions& o, const motion::Ship
   return beta >= 0.0 ? Situation::crossing_give_way : Situation::crossing_stand_on;
 }
 
-bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target,
+bool early_risk(const ColregsOptions& o, const world::TargetShip& target,
                 const motion::ShipState& s) {
   const world::TargetPose tp = target.at(s.t_s);
   if ((tp.p_W - Eigen::Vector2d(s.x_W_m, s.y_W_m)).norm() > o.observation_range_m) return false;
@@ -71,7 +71,7 @@ bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target,
   return situation_at(o, s, tp, &cpa) != world::Situation::none;
 }
 
-std::optional<std::size_t> first_early_risk(const world::ColregsOptions& o,
+std::optional<std::size_t> first_early_risk(const ColregsOptions& o,
                                             const world::TargetShip& target, const Track& track,
                                             std::size_t end) {
   end = std::min(end, track.size());
@@ -92,7 +92,7 @@ std::optional<std::size_t> first_early_risk(const world::ColregsOptions& o,
   return std::nullopt;  // a run still open at the end of the track is not lasting
 }
 
-world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
+world::Encounter classify(const ColregsOptions& o, const world::TargetShip& target,
                           std::size_t index, const Track& track) {
   world::Encounter e;
   e.target = index;
@@ -139,20 +139,23 @@ const world::Encounter* held_encounter(const world::Scenario& sc, std::size_t i)
   return nullptr;
 }
 
-world::Encounter classify_target(const world::Scenario& sc, std::size_t i, const Track& track) {
+world::Encounter classify_target(const world::Scenario& sc, const ColregsOptions& o, std::size_t i,
+                                 const Track& track) {
   if (const world::Encounter* h = held_encounter(sc, i)) {
     world::Encounter e = *h;
     e.target = i;
     return e;
   }
-  world::Encounter e = classify(sc.colregs, sc.targets[i], i, track);
-  apply_restricted_visibility(sc, sc.colregs, &e);
+  world::Encounter e = classify(o, sc.targets[i], i, track);
+  apply_restricted_visibility(sc, o, &e);
   return e;
 }
 
-std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track) {
+std::vector<world::Encounter> classify_all(const world::Scenario& sc, const ColregsOptions& o,
+                                           const Track& track) {
   std::vector<world::Encounter> out;
-  for (std::size_t i = 0; i < sc.targets.size(); ++i) out.push_back(classify_target(sc, i, track));
+  for (std::size_t i = 0; i < sc.targets.size(); ++i)
+    out.push_back(classify_target(sc, o, i, track));
   return out;
 }
 

@@ -108,7 +108,7 @@ std::vector<Hold> holds(const Track& route, std::size_t from, std::size_t to, do
 /// Rule 8(b): "a succession of small alterations of course should be avoided". Courses held
 /// between the port-turn tolerance and the apparent alteration before the first apparent one (or,
 /// without one, two or more of them) are such a succession.
-std::optional<std::string> succession(const world::ColregsOptions& o, const std::vector<Hold>& h) {
+std::optional<std::string> succession(const ColregsOptions& o, const std::vector<Hold>& h) {
   int small = 0;
   std::string degrees;
   for (const Hold& x : h) {
@@ -128,8 +128,8 @@ std::optional<std::string> succession(const world::ColregsOptions& o, const std:
 
 /// The first sample from `from` on at which the target is past and clear (past_and_clear.hpp);
 /// the route's size if never.
-std::size_t clear_index(const world::ColregsOptions& o, const world::TargetShip& t,
-                        const Track& route, std::size_t from) {
+std::size_t clear_index(const ColregsOptions& o, const world::TargetShip& t, const Track& route,
+                        std::size_t from) {
   for (std::size_t k = from; k < route.size(); ++k)
     if (past_and_clear(o, route[k], t.at(route[k].t_s))) return k;
   return route.size();
@@ -138,7 +138,7 @@ std::size_t clear_index(const world::ColregsOptions& o, const world::TargetShip&
 /// Crossings of the target's fore-and-aft line ahead of it, closer than bow_crossing_range_m,
 /// while it is within the observation range (rule 15 for a crossing; rule 13 with 8(d) for an
 /// overtaking ship that cuts across the bow of the ship she overtakes).
-void check_crossed_ahead(const world::ColregsOptions& o, const world::TargetShip& target,
+void check_crossed_ahead(const ColregsOptions& o, const world::TargetShip& target,
                          const Track& route, std::size_t from, TargetEvaluation* out) {
   double last_c = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = from; k < route.size(); ++k) {
@@ -159,7 +159,7 @@ void check_crossed_ahead(const world::ColregsOptions& o, const world::TargetShip
 }
 
 /// Rules 8(d), 16: a pass at the safe passing distance or more.
-void check_well_clear(const world::ColregsOptions& o, TargetEvaluation* out) {
+void check_well_clear(const ColregsOptions& o, TargetEvaluation* out) {
   if (out->dcpa_m < o.safe_passing_m) {
     out->reasons.push_back(
         {"not_well_clear", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
@@ -171,7 +171,7 @@ void check_well_clear(const world::ColregsOptions& o, TargetEvaluation* out) {
 /// Rule 8(a), (b) for a ship that must act: an apparent action (a course change of the apparent
 /// angle or a speed change of the apparent fraction, an increase as well as a loss: "any
 /// alteration of course and/or speed"), in time, and not a succession of small ones.
-void check_action(const world::ColregsOptions& o, const world::TargetShip& target,
+void check_action(const ColregsOptions& o, const world::TargetShip& target,
                   const world::Encounter& e, const Track& route, Window w, TargetEvaluation* out) {
   std::optional<std::size_t> k_action;
   for (std::size_t k = w.from; k <= w.to; ++k) {
@@ -209,7 +209,7 @@ void check_action(const world::ColregsOptions& o, const world::TargetShip& targe
   }
 }
 
-void check_give_way(const world::ColregsOptions& o, const world::TargetShip& target,
+void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
                     const world::Encounter& e, const Track& route, Window w,
                     TargetEvaluation* out) {
   const bool crossing = e.situation == Situation::crossing_give_way;
@@ -279,7 +279,7 @@ void check_give_way(const world::ColregsOptions& o, const world::TargetShip& tar
 /// overshoot is not one), from the reference course on, judged by the target's bearing when the
 /// course before it was left, as a watch officer judges the order. The way back to the original
 /// course is an alteration too: turning back to port with the ship on the port bow is (i).
-void check_restricted_visibility(const world::ColregsOptions& o, const world::TargetShip& target,
+void check_restricted_visibility(const ColregsOptions& o, const world::TargetShip& target,
                                  const world::Encounter& e, const Track& route, Window w,
                                  TargetEvaluation* out) {
   check_well_clear(o, out);
@@ -356,13 +356,13 @@ const TargetEvaluation* giving_way_at(const std::vector<TargetEvaluation>& all,
 }
 
 /// The first time the target was a lasting early risk (encounters.hpp), else +inf.
-double risk_seen_from(const world::ColregsOptions& o, const world::TargetShip& target,
+double risk_seen_from(const ColregsOptions& o, const world::TargetShip& target,
                       const Track& route) {
   const auto j = first_early_risk(o, target, route, route.size());
   return j ? route[*j].t_s : std::numeric_limits<double>::infinity();
 }
 
-void check_stand_on(const world::ColregsOptions& o, const world::TargetShip& target,
+void check_stand_on(const ColregsOptions& o, const world::TargetShip& target,
                     const world::Encounter& e, const Track& route, Window w,
                     const std::vector<TargetEvaluation>& all,
                     const std::vector<double>& obligations_from_s, std::size_t self,
@@ -463,16 +463,15 @@ const char* to_string(Verdict v) {
   return v == Verdict::compliant ? "compliant" : v == Verdict::violation ? "violation" : "n/a";
 }
 
-Evaluation evaluate(const world::Scenario& sc, const Track& route) {
+Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Track& route) {
   Evaluation ev;
   if (route.empty()) return ev;
-  const world::ColregsOptions& o = sc.colregs;
   std::vector<Window> windows(sc.targets.size());
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
     const world::TargetShip& target = sc.targets[i];
     TargetEvaluation te;
     te.target = target.id;
-    te.encounter = classify_target(sc, i, route);
+    te.encounter = classify_target(sc, o, i, route);
     if (held_encounter(sc, i))
       te.notes.push_back("the encounter as an earlier plan classified it at t = " +
                          num(te.encounter.t_activation_s) + " s (held until past and clear)");

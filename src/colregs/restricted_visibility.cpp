@@ -2,13 +2,13 @@
 
 namespace dqsd::colregs {
 
-bool in_restricted_visibility(const world::Scenario& sc, const world::ColregsOptions& o,
+bool in_restricted_visibility(const world::Scenario& sc, const ColregsOptions& o,
                               const motion::ShipState& own) {
   const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
   return sc.conditions.at(p, own.t_s).visibility < o.restricted_visibility_below;
 }
 
-void apply_restricted_visibility(const world::Scenario& sc, const world::ColregsOptions& o,
+void apply_restricted_visibility(const world::Scenario& sc, const ColregsOptions& o,
                                  world::Encounter* e) {
   if (e->situation == world::Situation::none ||
       e->situation == world::Situation::restricted_visibility)

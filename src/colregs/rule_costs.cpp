@@ -34,7 +34,7 @@ std::optional<double> bow_crossing_range(const Eigen::Vector2d& r_own_from_targe
 
 /// The collision-risk term of a straight-line DCPA: rising below risk_dcpa_m, and three times as
 /// steeply again below safe_passing_m (rule 16's "well clear" is what the evaluation checks).
-double risk_of(double dcpa_m, const world::ColregsOptions& o) {
+double risk_of(double dcpa_m, const ColregsOptions& o) {
   return std::max(0.0, 1.0 - dcpa_m / o.risk_dcpa_m) +
          (o.safe_passing_m > 0.0 ? 3.0 * std::max(0.0, 1.0 - dcpa_m / o.safe_passing_m) : 0.0);
 }
@@ -59,8 +59,7 @@ struct TargetNow {
 
 /// How far the own ship's course and speed are from an apparent change (rule 8(b)): 1 unchanged,
 /// 0 at the apparent course change or speed change.
-double not_apparent(const OwnMotion& own, const world::Encounter& e,
-                    const world::ColregsOptions& o) {
+double not_apparent(const OwnMotion& own, const world::Encounter& e, const ColregsOptions& o) {
   const double dev = std::abs(wrap(own.psi_rad - e.reference_course_rad));
   const double change =
       e.reference_speed_mps > 0.0 ? std::abs(1.0 - own.speed_mps / e.reference_speed_mps) : 0.0;
@@ -70,8 +69,7 @@ double not_apparent(const OwnMotion& own, const world::Encounter& e,
 
 /// The give-way terms of one target: collision risk (rules 8, 16), the turn to port (14, 15),
 /// an alteration that is not apparent (8(b)), crossing ahead (15) and the passing side (14).
-void add_give_way(const OwnMotion& own, const TargetNow& t, const world::ColregsOptions& o,
-                  RuleCost& c) {
+void add_give_way(const OwnMotion& own, const TargetNow& t, const ColregsOptions& o, RuleCost& c) {
   using world::Situation;
   const world::Encounter& e = *t.e;
   const Eigen::Vector2d& p = own.p_W;
@@ -106,8 +104,8 @@ void add_give_way(const OwnMotion& own, const TargetNow& t, const world::Colregs
 /// while the target is forward of the beam, unless the own ship overtakes it (19(d)(i)); an
 /// alteration toward it while it is abeam or abaft the beam (19(d)(ii)). Both are priced with the
 /// port-turn weight, from the same tolerance as the evaluation.
-void add_restricted_visibility(const OwnMotion& own, const TargetNow& t,
-                               const world::ColregsOptions& o, RuleCost& c) {
+void add_restricted_visibility(const OwnMotion& own, const TargetNow& t, const ColregsOptions& o,
+                               RuleCost& c) {
   const world::Encounter& e = *t.e;
   c.collision_risk += risk_of(t.cpa.dcpa_m, o);
   const double dev = wrap(own.psi_rad - e.reference_course_rad);  // + starboard
@@ -124,7 +122,7 @@ void add_restricted_visibility(const OwnMotion& own, const TargetNow& t,
 /// The stand-on terms of one target (rule 17): keep course and speed while it may give way; past
 /// the range at which the stand-on may act, the give-way risk term and no turn to port.
 void add_stand_on(const OwnMotion& own, const TargetNow& t, bool giving_way,
-                  const world::ColregsOptions& o, RuleCost& c) {
+                  const ColregsOptions& o, RuleCost& c) {
   const world::Encounter& e = *t.e;
   const double dev = wrap(own.psi_rad - e.reference_course_rad);
   if (!free_to_act(o, e, t.pose, own.t_s)) {  // rule 17(a)(ii), decision_points.hpp
@@ -151,9 +149,9 @@ void add_stand_on(const OwnMotion& own, const TargetNow& t, bool giving_way,
 
 }  // namespace
 
-RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s) {
+RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
+                        const motion::ShipState& s) {
   RuleCost c;
-  const world::ColregsOptions& o = sc.colregs;
   if (!o.costs || sc.encounters.empty()) return c;
   OwnMotion own;
   own.p_W = Eigen::Vector2d(s.x_W_m, s.y_W_m);

@@ -70,7 +70,7 @@ bool same_route(const std::vector<Eigen::Vector2d>& old_wp,
 
 }  // namespace
 
-Helm::Helm(world::Scenario scenario, HelmOptions options)
+Helm::Helm(plan::Problem scenario, HelmOptions options)
     : scenario_(std::move(scenario)), o_(std::move(options)) {
   check_positive(o_.replan_s, "replan_s", false);
   check_positive(o_.deadline_s, "deadline_s", false);
@@ -217,7 +217,7 @@ bool Helm::new_risk() {
   const double course = cog_rad_ ? *cog_rad_ : heading_rad_.value_or(scenario_.own.heading_rad);
   const Eigen::Vector2d v_own = sog_mps_.value_or(scenario_.own.speed_mps) *
                                 Eigen::Vector2d(std::cos(course), std::sin(course));
-  const world::ColregsOptions& c = scenario_.colregs;
+  const colregs::ColregsOptions& c = scenario_.colregs;
   std::set<std::string> now;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const world::TargetPose pose = targets[i].at(t - t0_unix_s_.value_or(t));
@@ -275,7 +275,7 @@ void Helm::run_plan(double now_unix_s, bool for_risk, HelmOutput* out) {
   if (!planner_) {
     // The first plan: from the fix, on a clock whose t = 0 is the fix's time.
     t0_unix_s_ = t;
-    world::Scenario sc = scenario_;
+    plan::Problem sc = scenario_;
     sc.own.start_W = fix_->p_W;
     sc.own.heading_rad = own_state(t).psi_rad;
     sc.targets = traffic(t, fix_->p_W);

@@ -50,7 +50,7 @@ std::string ais_name(const std::string& id) {
 }  // namespace
 
 struct NmeaShip::Impl {
-  world::Scenario sc;
+  plan::Problem sc;
   NmeaShipOptions o;
   motion::MmgParameters params = motion::MmgParameters::kvlcc2();
   motion::MmgModel mmg;
@@ -65,7 +65,7 @@ struct NmeaShip::Impl {
   int sequence = 0;
   long steps = 0;
 
-  Impl(world::Scenario scenario, NmeaShipOptions options)
+  Impl(plan::Problem scenario, NmeaShipOptions options)
       : sc(std::move(scenario)),
         o(options),
         mmg(params, motion::MmgModel::propeller_for_speed(params, sc.own.speed_mps)),
@@ -185,7 +185,7 @@ struct NmeaShip::Impl {
   }
 };
 
-NmeaShip::NmeaShip(world::Scenario scenario, NmeaShipOptions options)
+NmeaShip::NmeaShip(plan::Problem scenario, NmeaShipOptions options)
     : impl_(std::make_unique<Impl>(std::move(scenario), options)) {}
 
 NmeaShip::~NmeaShip() = default;

@@ -142,7 +142,8 @@ void draw_targets(cairo_t* cr, const View& view, const world::World& w, double t
 
 /// The planner's route before smoothing (dashed), the own DQSD along the route, then the route.
 void draw_routes(cairo_t* cr, const View& view, const world::World& w,
-                 const plan::Trajectory& route, const PictureOptions& o) {
+                 const plan::PlannerOptions& planner, const plan::Trajectory& route,
+                 const PictureOptions& o) {
   if (!o.before_smoothing.empty()) {
     set(cr, kUnsmoothed);
     cairo_set_line_width(cr, 1.5);
@@ -158,7 +159,7 @@ void draw_routes(cairo_t* cr, const View& view, const world::World& w,
       if (k.state.t_s + 1e-9 < next) continue;
       next = k.state.t_s + o.domain_interval_s;
       const world::OwnPose pose =
-          plan::objective_pose(w.scenario(), k.state);  // the domain planned with
+          plan::objective_pose(planner, k.state);  // the domain planned with
       ring_path(cr, view,
                 domain::to_world(w.own_domain(pose).domain().boundary_polygon(64), pose.p_W,
                                  pose.psi_rad));
@@ -266,7 +267,8 @@ void draw_legend(cairo_t* cr, const View& view, double width, const PictureOptio
 }
 
 void draw(cairo_t* cr, const View& view, double width, double height, const world::World& w,
-          const plan::Trajectory& route, const std::string& title, const PictureOptions& o) {
+          const plan::PlannerOptions& planner, const plan::Trajectory& route,
+          const std::string& title, const PictureOptions& o) {
   const world::Scenario& sc = w.scenario();
   set(cr, {1, 1, 1});
   cairo_paint(cr);
@@ -279,7 +281,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   draw_areas(cr, view, sc);
   const double t_end = route.empty() ? 3600.0 : route.back().state.t_s;
   draw_targets(cr, view, w, t_end, o);
-  draw_routes(cr, view, w, route, o);
+  draw_routes(cr, view, w, planner, route, o);
   draw_start_and_goal(cr, view, sc);
   cairo_new_path(cr);
   cairo_restore(cr);  // end of the chart's clip
@@ -291,8 +293,9 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
 
 }  // namespace
 
-void write_route_picture(const world::World& w, const plan::Trajectory& route,
-                         const std::string& dir, const std::string& stem, const std::string& title,
+void write_route_picture(const world::World& w, const plan::PlannerOptions& planner,
+                         const plan::Trajectory& route, const std::string& dir,
+                         const std::string& stem, const std::string& title,
                          const PictureOptions& o) {
   const world::Scenario& sc = w.scenario();
   Eigen::Vector2d lo = sc.own.start_W.cwiseMin(sc.goal.p_W),
@@ -321,7 +324,7 @@ void write_route_picture(const world::World& w, const plan::Trajectory& route,
     cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
                                                     static_cast<int>(height));
     cairo_t* cr = cairo_create(s);
-    draw(cr, view, width, height, w, route, title, o);
+    draw(cr, view, width, height, w, planner, route, title, o);
     cairo_destroy(cr);
     const cairo_status_t st = cairo_surface_write_to_png(s, png_tmp.c_str());
     cairo_surface_destroy(s);
@@ -331,7 +334,7 @@ void write_route_picture(const world::World& w, const plan::Trajectory& route,
   {
     cairo_surface_t* s = cairo_svg_surface_create(svg_tmp.c_str(), width, height);
     cairo_t* cr = cairo_create(s);
-    draw(cr, view, width, height, w, route, title, o);
+    draw(cr, view, width, height, w, planner, route, title, o);
     cairo_destroy(cr);
     cairo_surface_finish(s);
     const cairo_status_t st = cairo_surface_status(s);

@@ -20,8 +20,8 @@ constexpr double kDeg = units::kDegree_rad;
 
 /// The pose of the objective (δ₀ = the evasive rudder): the domains written are the ones planned
 /// with.
-world::OwnPose pose_of(const world::World& w, const plan::TrajectoryPoint& p) {
-  return plan::objective_pose(w.scenario(), p.state);
+world::OwnPose pose_of(const plan::PlannerOptions& planner, const plan::TrajectoryPoint& p) {
+  return plan::objective_pose(planner, p.state);
 }
 
 double heading_deg(double psi) {
@@ -35,7 +35,8 @@ double round_to(double v, double q) {
 
 }  // namespace
 
-std::string route_geojson(const world::World& w, const plan::Trajectory& t, const std::string& name,
+std::string route_geojson(const world::World& w, const plan::PlannerOptions& planner,
+                          const plan::Trajectory& t, const std::string& name,
                           double domain_interval_s) {
   using nlohmann::json;
   const auto& proj = w.scenario().projection;
@@ -51,7 +52,7 @@ std::string route_geojson(const world::World& w, const plan::Trajectory& t, cons
     kn.push_back(round_to(std::hypot(p.state.u_mps, p.state.v_mps) / kKnot, 1e-3));
     rud.push_back(round_to(p.rudder_order_rad / kDeg, 1e-3));
     hdg.push_back(round_to(heading_deg(p.state.psi_rad), 1e-3));
-    const DqsdParameters d = w.own_domain(pose_of(w, p));
+    const DqsdParameters d = w.own_domain(pose_of(planner, p));
     const domain::Radii r = d.radii();
     rf.push_back(round_to(r.fore_m, 1e-2));
     ra.push_back(round_to(r.aft_m, 1e-2));
@@ -139,7 +140,8 @@ std::string route_gpx(const world::World& w, const plan::Trajectory& t, const st
   return o.str();
 }
 
-std::string trajectory_csv(const world::World& w, const plan::Trajectory& t) {
+std::string trajectory_csv(const world::World& w, const plan::PlannerOptions& planner,
+                           const plan::Trajectory& t) {
   const auto& proj = w.scenario().projection;
   std::ostringstream o;
   o << "t_s,lat_deg,lon_deg,x_m,y_m,heading_deg,speed_kn,sway_mps,yaw_rate_deg_s,rudder_deg,"
@@ -147,7 +149,7 @@ std::string trajectory_csv(const world::World& w, const plan::Trajectory& t) {
   o << std::fixed;
   for (const auto& p : t) {
     const world::GeoPoint g = proj.to_geo({p.state.x_W_m, p.state.y_W_m});
-    const DqsdParameters d = w.own_domain(pose_of(w, p));
+    const DqsdParameters d = w.own_domain(pose_of(planner, p));
     const domain::Radii r = d.radii();
     o << std::setprecision(3) << p.state.t_s << ',' << std::setprecision(7) << g.lat_deg << ','
       << g.lon_deg << ',' << std::setprecision(2) << p.state.x_W_m << ',' << p.state.y_W_m << ','

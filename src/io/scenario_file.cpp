@@ -11,7 +11,7 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/ship_file.hpp"
-#include "dqsd/plan/planner_registry.hpp"
+#include "dqsd/smooth/problem.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
 #include "dqsd/world/polygon_ops.hpp"
@@ -106,7 +106,7 @@ ship::Ship ship_from(Mapping& m, const std::filesystem::path& dir,
   }
 }
 
-/// The numeric options of a section, by the table of their keys and ranges (world/validation).
+/// The numeric options of a section, by the table of their keys and ranges (the options' layer).
 template <class T>
 void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& table) {
   for (const world::NumberOption<T>& n : table) {
@@ -114,7 +114,7 @@ void read_numbers(Mapping& m, T* o, const std::vector<world::NumberOption<T>>& t
     const std::optional<double> v = m.finite_number(n.key);
     if (!v) continue;  // reported
     // Checked before it is stored: a whole-number option is cast to its integer type.
-    if (const auto problem = world::range_problem(*v, n.lo, n.hi, n.lo_open, n.whole)) {
+    if (const auto problem = world::range_problem(*v, n.lo, n.hi, n.lo_open, n.whole_number)) {
       m.report(n.key, *problem);
     } else {
       n.set(*o, *v * n.to_si);
@@ -305,11 +305,11 @@ void read_ais(Mapping& top, const std::filesystem::path& dir, world::Scenario& s
   add_ais_targets(&sc, read_ais_file(file), o, replace, file);
 }
 
-void read_planner(Mapping& top, world::PlannerOptions& o) {
+void read_planner(Mapping& top, plan::PlannerOptions& o) {
   if (!top.has("planner")) return;
   Mapping p = top.child("planner");
-  if (p.has("name")) o.name = p.text("name");  // a known one: plan::scenario_problems
-  read_numbers(p, &o, world::planner_number_options());
+  if (p.has("name")) o.name = p.text("name");  // a known one: smooth::scenario_problems
+  read_numbers(p, &o, plan::planner_number_options());
   if (p.has("stop_at_first_solution"))
     o.stop_at_first_solution = p.boolean("stop_at_first_solution");
   if (p.has("domain")) {
@@ -320,26 +320,26 @@ void read_planner(Mapping& top, world::PlannerOptions& o) {
   if (p.has("control")) {
     const std::string c = p.text("control");
     if (c != "course" && c != "rudder") p.report("control", "expected course or rudder");
-    o.control = c == "rudder" ? world::ControlMode::rudder : world::ControlMode::course;
+    o.control = c == "rudder" ? plan::ControlMode::rudder : plan::ControlMode::course;
   }
   if (p.has("guide")) o.guide = p.boolean("guide");
   if (p.has("speed_orders")) o.speed_orders = p.boolean("speed_orders");
   p.finish();
 }
 
-void read_colregs(Mapping& top, world::ColregsOptions& o) {
+void read_colregs(Mapping& top, colregs::ColregsOptions& o) {
   if (!top.has("colregs")) return;
   Mapping c = top.child("colregs");
   if (c.has("costs")) o.costs = c.boolean("costs");
-  read_numbers(c, &o, world::colregs_number_options());  // their relations: world::validate
+  read_numbers(c, &o, colregs::colregs_number_options());  // their relations: colregs::validate
   c.finish();
 }
 
-void read_smoothing(Mapping& top, world::SmoothingOptions& o) {
+void read_smoothing(Mapping& top, smooth::SmoothingOptions& o) {
   if (!top.has("smoothing")) return;
   Mapping s = top.child("smoothing");
   if (s.has("enabled")) o.enabled = s.boolean("enabled");
-  read_numbers(s, &o, world::smoothing_number_options());
+  read_numbers(s, &o, smooth::smoothing_number_options());
   s.finish();
 }
 
@@ -378,9 +378,9 @@ Located locate(const YAML::Node& root, const std::string& key) {
           at.IsScalar() ? std::optional<std::string>(at.Scalar()) : std::nullopt};
 }
 
-/// The problems of world::validate and of the planner's name, with their lines in the file.
-void add_scenario_problems(const YAML::Node& root, const world::Scenario& sc, Problems& problems) {
-  for (const world::OptionProblem& p : plan::scenario_problems(sc)) {
+/// The problems of smooth::validate and of the planner's name, with their lines in the file.
+void add_scenario_problems(const YAML::Node& root, const smooth::Problem& sc, Problems& problems) {
+  for (const world::OptionProblem& p : smooth::scenario_problems(sc)) {
     const Located at = locate(root, p.key);
     problems.add({at.line, p.key, at.text.value_or(p.value), p.problem});
   }
@@ -530,11 +530,11 @@ world::Map load_map(MapSource src, const world::Scenario& sc) {
 
 /// The scenario in a parsed YAML document; `path` names it in messages, `dir` resolves the map
 /// and ship files. Every value's problem is reported at once (by line), before the map is loaded.
-world::Scenario scenario_from(const YAML::Node& root, const std::string& path,
+smooth::Problem scenario_from(const YAML::Node& root, const std::string& path,
                               const std::filesystem::path& dir) {
   Problems problems(path);
   Mapping top(root, path, "", &problems);
-  world::Scenario sc;
+  smooth::Problem sc;
   sc.source = path;
   sc.name = top.text("name");
   read_time(top, sc);
@@ -570,7 +570,7 @@ auto reporting_yaml_errors(const std::string& path, const std::string& what, F&&
 
 }  // namespace
 
-world::Scenario read_scenario(const std::string& path) {
+smooth::Problem read_scenario(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
   const YAML::Node root =
       reporting_yaml_errors(path, "not valid YAML: ", [&] { return YAML::LoadFile(path); });
@@ -580,7 +580,7 @@ world::Scenario read_scenario(const std::string& path) {
   });
 }
 
-world::Scenario read_scenario_text(const std::string& text, const std::string& source,
+smooth::Problem read_scenario_text(const std::string& text, const std::string& source,
                                    const std::string& base_dir) {
   const YAML::Node root =
       reporting_yaml_errors(source, "not valid YAML: ", [&] { return YAML::Load(text); });

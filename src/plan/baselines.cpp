@@ -59,8 +59,8 @@ double point_clearance(const world::World& w, const Eigen::Vector2d& p, double w
 }
 
 /// Sails the waypoints and measures the track like a planned route.
-void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>& wp,
-                      BaselineResult* res) {
+void sail_and_measure(const world::World& w, const Problem& options,
+                      const std::vector<Eigen::Vector2d>& wp, BaselineResult* res) {
   const world::Scenario& sc = w.scenario();
   PlanResult* out = &res->plan;
   res->waypoints_W = wp;
@@ -71,7 +71,7 @@ void sail_and_measure(const world::World& w, const std::vector<Eigen::Vector2d>&
   res->max_cross_track_m = sailed.max_cross_track_m;
   res->rms_cross_track_m = sailed.rms_cross_track_m;
   out->trajectory = to_trajectory(sailed);
-  const VerifyResult m = measure(w, out->trajectory, dense_check_spacing_m(sc));
+  const VerifyResult m = measure(w, options, out->trajectory, dense_check_spacing_m(sc));
   out->cost = out->planner_cost = m.cost;
   out->min_clearance_m = m.min_clearance_m;
   out->max_intrusion_degree = m.max_intrusion_degree;
@@ -179,8 +179,7 @@ double safety_of(const world::Scenario& sc, const BaselineOptions& o) {
 
 }  // namespace
 
-BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
-                                   const BaselineOptions& o) {
+BaselineResult plan_dubins_rrtstar(const Problem& sc, double deadline_s, const BaselineOptions& o) {
   const auto t0 = Clock::now();
   BaselineResult res;
   PlanResult& out = res.plan;
@@ -257,7 +256,7 @@ BaselineResult plan_dubins_rrtstar(const world::Scenario& sc, double deadline_s,
     if (wp.empty() || (p - wp.back()).norm() >= L || i + 1 == path.getStateCount()) wp.push_back(p);
   }
   out.diagnostics.push_back("planned path " + std::to_string(path.length()) + " m");
-  sail_and_measure(w, wp, &res);
+  sail_and_measure(w, sc, wp, &res);
   return res;
 }
 
@@ -384,7 +383,7 @@ std::vector<Eigen::Vector2d> line_of_sight(const Grid& grid,
 
 }  // namespace
 
-BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions& o) {
+BaselineResult plan_grid_astar(const Problem& sc, const BaselineOptions& o) {
   const auto t0 = Clock::now();
   BaselineResult res;
   PlanResult& out = res.plan;
@@ -416,7 +415,7 @@ BaselineResult plan_grid_astar(const world::Scenario& sc, const BaselineOptions&
   for (std::size_t k = 1; k < wp.size(); ++k) planned += (wp[k] - wp[k - 1]).norm();
   out.diagnostics.push_back("planned path " + std::to_string(planned) + " m, " +
                             std::to_string(wp.size()) + " waypoints");
-  sail_and_measure(w, wp, &res);
+  sail_and_measure(w, sc, wp, &res);
   return res;
 }
 

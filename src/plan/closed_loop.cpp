@@ -25,9 +25,10 @@ motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_ord
   return motion::propagate(speed_models[k], s, o, period_s, max_rk4_step_s);
 }
 
-ClosedLoop closed_loop_for(const world::Scenario& sc, double speed_mps) {
+ClosedLoop closed_loop_for(const world::Scenario& sc, const PlannerOptions& planner,
+                           double speed_mps) {
   const auto& part = sc.own.ship.particulars;
-  const double max_rudder = std::min(sc.planner.autopilot_rudder_rad, part.rudder.max_rad);
+  const double max_rudder = std::min(planner.autopilot_rudder_rad, part.rudder.max_rad);
   ClosedLoop loop{own_model(sc, speed_mps),
                   motion::HeadingAutopilot::for_ship(part.length_m, speed_mps, max_rudder),
                   {},

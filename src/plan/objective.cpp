@@ -7,18 +7,18 @@
 
 namespace dqsd::plan {
 
-world::OwnPose objective_pose(const world::Scenario& sc, const motion::ShipState& s) {
-  return {{s.x_W_m, s.y_W_m}, s.psi_rad, s.u_mps, sc.planner.evasive_rudder_rad, s.t_s};
+world::OwnPose objective_pose(const PlannerOptions& planner, const motion::ShipState& s) {
+  return {{s.x_W_m, s.y_W_m}, s.psi_rad, s.u_mps, planner.evasive_rudder_rad, s.t_s};
 }
 
-CostRate cost_rate(const world::World& world, const motion::ShipState& s) {
+CostRate cost_rate(const world::World& world, const Problem& options, const motion::ShipState& s) {
   const world::Scenario& sc = world.scenario();
-  const auto& w = sc.planner;
+  const PlannerOptions& w = options.planner;
   CostRate c;
   c.rate = w.w_time;
-  const colregs::RuleCost rules = colregs::rule_cost_rate(sc, s);
+  const colregs::RuleCost rules = colregs::rule_cost_rate(sc, options.colregs, s);
   if (w.w_domain > 0.0) {
-    const world::IntrusionReport rep = world.intrusions(objective_pose(sc, s));
+    const world::IntrusionReport rep = world.intrusions(objective_pose(w, s));
     c.sum_of_degrees = rep.sum_of_degrees();
     c.max_degree = rep.max_degree();
     double counted = c.sum_of_degrees;

@@ -271,13 +271,14 @@ bool ShipValidityChecker::isValid(const ob::State* s) const {
   return !domain_hard_ || world_.intrusions(pose).intrusions.empty();
 }
 
-DomainObjective::DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w)
-    : ob::OptimizationObjective(si), world_(w) {
+DomainObjective::DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w,
+                                 const Problem& options)
+    : ob::OptimizationObjective(si), world_(w), options_(options) {
   description_ = "time + domain intrusion + rudder effort";
 }
 
 double DomainObjective::rate(const ob::State* s) const {
-  return cost_rate(world_, to_ship_state(s)).rate;
+  return cost_rate(world_, options_, to_ship_state(s)).rate;
 }
 
 ob::Cost DomainObjective::stateCost(const ob::State*) const {
@@ -297,7 +298,7 @@ ob::Cost DomainObjective::motionCostHeuristic(const ob::State* s1, const ob::Sta
   const auto* a = s1->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const auto* b = s2->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(kPosition);
   const double d = std::hypot(a->values[0] - b->values[0], a->values[1] - b->values[1]);
-  return ob::Cost(world_.scenario().planner.w_time * d / world_.scenario().own.speed_mps);
+  return ob::Cost(options_.planner.w_time * d / world_.scenario().own.speed_mps);
 }
 
 GoalDisk::GoalDisk(const ob::SpaceInformationPtr& si, const world::Goal& goal)

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/plan/problem.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::plan::detail {
@@ -60,7 +61,8 @@ class ShipValidityChecker : public ob::StateValidityChecker {
 /// states of a motion (SST's cost sees states only, so time is in the state).
 class DomainObjective : public ob::OptimizationObjective {
  public:
-  DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w);
+  /// The weights are `options`' (held by reference, as the world).
+  DomainObjective(const ob::SpaceInformationPtr& si, const world::World& w, const Problem& options);
   ob::Cost stateCost(const ob::State* s) const override;
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override;
@@ -68,6 +70,7 @@ class DomainObjective : public ob::OptimizationObjective {
  private:
   double rate(const ob::State* s) const;
   const world::World& world_;
+  const Problem& options_;
 };
 
 /// Seeds for one planning call's OMPL random number generators, drawn in order from its own

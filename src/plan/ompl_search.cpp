@@ -60,13 +60,14 @@ ob::PlannerPtr make_ompl_planner(PlannerId id, const oc::SpaceInformationPtr& si
 }
 
 /// The control bounds: the rudder order, or the course order and the speed order.
-ob::RealVectorBounds control_bounds(const world::Scenario& sc, bool course) {
+ob::RealVectorBounds control_bounds(const world::Scenario& sc, const PlannerOptions& o,
+                                    bool course) {
   const auto& part = sc.own.ship.particulars;
   ob::RealVectorBounds cb(course ? 2 : 1);
   cb.setLow(0, course ? -units::kPi : -part.rudder.max_rad);
   cb.setHigh(0, course ? units::kPi : part.rudder.max_rad);
   if (course) {
-    cb.setLow(1, sc.planner.speed_orders
+    cb.setLow(1, o.speed_orders
                      ? kSpeedOrderFractions[std::size(kSpeedOrderFractions) - 1] * sc.own.speed_mps
                      : sc.own.speed_mps);
     cb.setHigh(1, sc.own.speed_mps);
@@ -76,16 +77,16 @@ ob::RealVectorBounds control_bounds(const world::Scenario& sc, bool course) {
 
 }  // namespace
 
-std::optional<OmplSearch> make_search(const world::World& world, const motion::ShipState& start,
-                                      const Corridor& corridor,
+std::optional<OmplSearch> make_search(const world::World& world, const Problem& options,
+                                      const motion::ShipState& start, const Corridor& corridor,
                                       const std::shared_ptr<SeedStream>& seeds,
                                       const ClosedLoop& loop, const motion::SwayYawModel& model) {
   const world::Scenario& sc = world.scenario();
-  const bool course = sc.planner.control == world::ControlMode::course;
+  const bool course = options.planner.control == ControlMode::course;
   const double length = sc.own.ship.particulars.length_m, speed = sc.own.speed_mps;
   auto space = make_state_space(bounds_of(sc), length);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, course ? 2 : 1);
-  cspace->setBounds(control_bounds(sc, course));
+  cspace->setBounds(control_bounds(sc, options.planner, course));
   // Every OMPL generator of this call is seeded from its own stream (thread-independent results).
   space->setStateSamplerAllocator(
       [seeds, length, corridor](const ob::StateSpace* s) -> ob::StateSamplerPtr {
@@ -126,7 +127,7 @@ std::optional<OmplSearch> make_search(const world::World& world, const motion::S
         });
   }
   si->setStateValidityChecker(
-      std::make_shared<ShipValidityChecker>(si, world, sc.planner.domain_hard));
+      std::make_shared<ShipValidityChecker>(si, world, options.planner.domain_hard));
   si->setup();
 
   OmplSearch search{si, std::make_shared<ob::ProblemDefinition>(si), nullptr};
@@ -137,7 +138,7 @@ std::optional<OmplSearch> make_search(const world::World& world, const motion::S
   search.goal = std::make_shared<GoalDisk>(si, sc.goal);
   search.goal->seed(seeds->next());
   search.pdef->setGoal(search.goal);
-  search.pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, world));
+  search.pdef->setOptimizationObjective(std::make_shared<DomainObjective>(si, world, options));
   return search;
 }
 

@@ -32,8 +32,10 @@ struct OmplSearch {
 };
 
 /// The search, or nothing if the start state is not valid.
-std::optional<OmplSearch> make_search(const world::World& world, const motion::ShipState& start,
-                                      const Corridor& corridor,
+/// `options` (the planner's and COLREGs options) is held by reference by the objective: it must
+/// outlive the search.
+std::optional<OmplSearch> make_search(const world::World& world, const Problem& options,
+                                      const motion::ShipState& start, const Corridor& corridor,
                                       const std::shared_ptr<SeedStream>& seeds,
                                       const ClosedLoop& loop, const motion::SwayYawModel& model);
 

@@ -63,10 +63,12 @@ constexpr double kCheckSpacingOverL = 0.25;
 }  // namespace
 
 struct Planner::Impl {
-  world::Scenario scenario;
+  /// The problem, its situation always the world's (rebuilt with it: the classified encounters, a
+  /// replan's traffic and start).
+  Problem problem;
   std::unique_ptr<world::World> world;
   unsigned seed = 1;
-  PlannerId id = PlannerId::rrt;                  // of scenario.planner.name, from the registry
+  PlannerId id = PlannerId::rrt;                  // of problem.planner.name, from the registry
   std::vector<ControlSegment> last_controls;      // of the last reported route
   std::vector<Eigen::Vector2d> last_waypoints_W;  // its waypoints (course control)
   std::vector<double> last_leg_speeds_mps;        // its speed orders per leg (empty: service)
@@ -126,12 +128,12 @@ struct Planner::Impl {
   }
 
   /// statics: a world whose chart geometry and own model to share, or none to build them.
-  Impl(world::Scenario s, const world::World* statics) : scenario(std::move(s)) {
-    require_plannable(scenario);  // an in-memory scenario is refused as its file would be
-    id = find_planner(scenario.planner.name)->id;
+  Impl(Problem p, const world::World* statics) : problem(std::move(p)) {
+    require_plannable(problem);  // an in-memory problem is refused as its file would be
+    id = find_planner(problem.planner.name)->id;
     configure_ompl_once();
-    seed = scenario.planner.seed == 0 ? 1 : scenario.planner.seed;
-    world = statics ? std::make_unique<world::World>(scenario, *statics) : make_world(scenario);
+    seed = problem.planner.seed == 0 ? 1 : problem.planner.seed;
+    world = statics ? std::make_unique<world::World>(problem, *statics) : make_world(problem);
   }
 
   /// The planner checks states a quarter ship length apart; it plans with the hull inflated by
@@ -147,11 +149,9 @@ struct Planner::Impl {
   /// The encounters of the rule costs, classified along the guide sailed at service speed (the
   /// route the ship would take without traffic); the world is rebuilt with them.
   void classify_encounters(const colregs::Track& nominal) {
-    world::Scenario s = world->scenario();
-    if (s.targets.empty() && s.encounters.empty()) return;
-    s.encounters = colregs::classify_all(s, nominal);
-    world =
-        std::make_unique<world::World>(std::move(s), *world);  // the same chart: its geometry kept
+    if (problem.targets.empty() && problem.encounters.empty()) return;
+    problem.encounters = colregs::classify_all(problem, problem.colregs, nominal);
+    world = std::make_unique<world::World>(problem, *world);  // the same chart: its geometry kept
   }
 };
 
@@ -161,9 +161,10 @@ namespace {
 /// land abeam keeps it out of the domain), half of it, two beams, and half a beam, the least any
 /// hull needs: its reference point is the centre of a disk of radius B/2 inside the hull, so if
 /// no path keeps B/2 the hull cannot pass at all.
-std::vector<double> guide_clearances(const world::World& w, const motion::ShipState& start) {
+std::vector<double> guide_clearances(const world::World& w, const PlannerOptions& o,
+                                     const motion::ShipState& start) {
   const auto& part = w.scenario().own.ship.particulars;
-  const domain::Radii q = w.own_domain(objective_pose(w.scenario(), start)).radii();
+  const domain::Radii q = w.own_domain(objective_pose(o, start)).radii();
   const double side = std::max(q.starb_m, q.port_m);
   std::vector<double> out;
   for (double c : {side, 0.5 * side, 2.0 * part.beam_m}) {
@@ -173,10 +174,11 @@ std::vector<double> guide_clearances(const world::World& w, const motion::ShipSt
   return out;
 }
 
-GuideResult find_guide(const world::World& w, const motion::ShipState& start) {
+GuideResult find_guide(const world::World& w, const PlannerOptions& o,
+                       const motion::ShipState& start) {
   const world::Scenario& sc = w.scenario();
   GuideResult g;
-  for (double c : guide_clearances(w, start)) {
+  for (double c : guide_clearances(w, o, start)) {
     g = shortest_clear_path(sc.map, {start.x_W_m, start.y_W_m}, sc.goal.p_W, c);
     if (g.found) return g;
     if (g.reason.find("inside") != std::string::npos)
@@ -196,9 +198,9 @@ bool better(const Route& a, const Route& b, double failed_check_price) {  // a b
 
 }  // namespace
 
-GuideResult chart_guide(const world::Scenario& sc) {
-  const world::World w(sc);
-  return find_guide(w, start_state(sc));
+GuideResult chart_guide(const Problem& problem) {
+  const world::World w(problem);
+  return find_guide(w, problem.planner, start_state(problem));
 }
 
 namespace {
@@ -207,9 +209,15 @@ namespace {
 /// checked) and the best kept (cheaper()).
 class Candidates {
  public:
-  Candidates(const world::World& world, const motion::ShipState& start, SearchBudget& budget,
-             Clock::time_point t0, PlanResult* out, bool fallback)
-      : world_(world), start_(start), budget_(budget), t0_(t0), out_(out), fallback_(fallback) {}
+  Candidates(const world::World& world, const Problem& options, const motion::ShipState& start,
+             SearchBudget& budget, Clock::time_point t0, PlanResult* out, bool fallback)
+      : world_(world),
+        options_(options),
+        start_(start),
+        budget_(budget),
+        t0_(t0),
+        out_(out),
+        fallback_(fallback) {}
 
   void consider(Route r) {
     // With a deadline that has no room left for the re-check, a candidate is dropped when there
@@ -221,11 +229,12 @@ class Candidates {
       return;
     }
     const auto check_t0 = Clock::now();
-    r.check = verify(world_, start_, r.controls);
+    r.check = verify(world_, options_, start_, r.controls);
     r.status = status_of(r.check);
-    r.violations = r.status == PlanStatus::exact
-                       ? violations_of(world_.scenario(), r.check, &r.passing_shortfall)
-                       : 0;
+    r.violations =
+        r.status == PlanStatus::exact
+            ? violations_of(world_.scenario(), options_.colregs, r.check, &r.passing_shortfall)
+            : 0;
     budget_.checked(seconds_since(check_t0), duration_s(r.check.trajectory));
     if (r.status == PlanStatus::failed_check) {
       ++failed_checks_;
@@ -239,7 +248,7 @@ class Candidates {
     }
     if (!out_->first_solution_time_s && r.status == PlanStatus::exact)
       out_->first_solution_time_s = seconds_since(t0_);
-    if (better(r, best_, failed_check_price(world_.scenario()))) best_ = std::move(r);
+    if (better(r, best_, failed_check_price(options_))) best_ = std::move(r);
   }
 
   const Route& best() const { return best_; }
@@ -249,6 +258,7 @@ class Candidates {
 
  private:
   const world::World& world_;
+  const Problem& options_;
   const motion::ShipState& start_;
   SearchBudget& budget_;
   Clock::time_point t0_;
@@ -262,18 +272,19 @@ class Candidates {
 /// An OMPL path as a route: for course control an exact path is re-sailed along its leg ends
 /// (simplified first) and shortened; otherwise, or if that fails, its controls as they are.
 Route route_of(const oc::PathControl& path, bool exact, const world::World& world,
-               const ClosedLoop& loop, const motion::ShipState& start, const ChartClearance& chart,
-               bool shorten, const std::function<bool()>& stop_shortcuts) {
+               const Problem& options, const ClosedLoop& loop, const motion::ShipState& start,
+               const ChartClearance& chart, bool shorten,
+               const std::function<bool()>& stop_shortcuts) {
   const world::Scenario& sc = world.scenario();
-  const bool course = sc.planner.control == world::ControlMode::course;
+  const bool course = options.planner.control == ControlMode::course;
   Route r;
   if (course && exact) {
     const PathLegs legs = legs_of(path, sc.goal);
     const PathLegs simple = simplified(legs, sc.own.ship.particulars.length_m);
-    auto sailed = sail_route(world, loop, start, simple.waypoints, simple.speeds);
-    if (!sailed) sailed = sail_route(world, loop, start, legs.waypoints, legs.speeds);
+    auto sailed = sail_route(world, options, loop, start, simple.waypoints, simple.speeds);
+    if (!sailed) sailed = sail_route(world, options, loop, start, legs.waypoints, legs.speeds);
     if (sailed) {
-      if (shorten) shortcut(world, loop, start, &*sailed, chart, stop_shortcuts);
+      if (shorten) shortcut(world, options, loop, start, &*sailed, chart, stop_shortcuts);
       r = std::move(*sailed);
     }
   }
@@ -285,15 +296,15 @@ Route route_of(const oc::PathControl& path, bool exact, const world::World& worl
 /// the autopilot, repaired where traffic is in the way, and shortened within half the allowance;
 /// then, when the rules are costed, the standard alteration for the encounters that call for one
 /// (rules 8, 13-17) shortened within three quarters.
-void seed_routes(const world::World& world, const motion::ShipState& start,
+void seed_routes(const world::World& world, const Problem& options, const motion::ShipState& start,
                  const colregs::Track& nominal, const ClosedLoop& loop, const ChartClearance& chart,
                  SearchBudget& budget, StageClock& stages, Candidates& candidates,
                  PlanResult& out) {
   const world::Scenario& sc = world.scenario();
   const auto& part = sc.own.ship.particulars;
-  const bool first_only = sc.planner.stop_at_first_solution;
+  const bool first_only = options.planner.stop_at_first_solution;
   // The seed: the guide sailed with the autopilot.
-  const domain::Radii q = world.own_domain(objective_pose(sc, start)).radii();
+  const domain::Radii q = world.own_domain(objective_pose(options.planner, start)).radii();
   const double side = std::max({part.length_m, q.starb_m, q.port_m});
   // With a deadline the repairs stop in time for the re-check of the route in hand (all of the
   // deadline for the seed, three quarters for the alterations); an iteration budget never stops
@@ -304,8 +315,8 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   // is near (a late route rather than none), but not repaired.
   std::optional<Route> seeded =
       !candidates.has_fallback() && seed_stop()
-          ? sail_route(world, loop, start, out.guide.waypoints_W)
-          : repaired(world, loop, start, out.guide.waypoints_W, side, seed_stop);
+          ? sail_route(world, options, loop, start, out.guide.waypoints_W)
+          : repaired(world, options, loop, start, out.guide.waypoints_W, side, seed_stop);
   if (seeded) {
     bool detoured = seeded->waypoints_W.size() > out.guide.waypoints_W.size();
     for (double v : seeded->leg_speeds_mps) detoured = detoured || v < sc.own.speed_mps;
@@ -324,7 +335,7 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
     const std::function<bool()> half = [&budget] {
       return budget.shortcuts_done(1, 2) || budget.stage_done(1, 1);
     };
-    if (!first_only && shortcut(world, loop, start, &*seeded, chart, half) > 0)
+    if (!first_only && shortcut(world, options, loop, start, &*seeded, chart, half) > 0)
       candidates.consider(std::move(*seeded));
   } else if (seed_stop()) {
     out.diagnostics.push_back("the guide's seed and its repairs were stopped by the deadline");
@@ -336,12 +347,12 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
   stages.done("the guide sailed and shortened");
   // The standard alterations for the encounters that call for one (rules 8, 13-17): the clear one
   // with the fewest failed rule checks, then the least cost.
-  if (!sc.colregs.costs) return;
+  if (!options.colregs.costs) return;
   std::optional<Route> pick;
-  for (auto& wp : rule_manoeuvres(sc, out.guide, nominal, loop.turn_radius_m)) {
+  for (auto& wp : rule_manoeuvres(sc, options.colregs, out.guide, nominal, loop.turn_radius_m)) {
     if (alteration_stop()) break;
-    auto r = repaired(world, loop, start, std::move(wp), side, alteration_stop);
-    if (r && (!pick || cheaper(*r, *pick, failed_check_price(sc)))) pick = std::move(r);
+    auto r = repaired(world, options, loop, start, std::move(wp), side, alteration_stop);
+    if (r && (!pick || cheaper(*r, *pick, failed_check_price(options)))) pick = std::move(r);
   }
   if (pick) {
     out.diagnostics.push_back(
@@ -350,7 +361,7 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
     const std::function<bool()> share = [&budget] {
       return budget.shortcuts_done(3, 4) || budget.stage_done(1, 1);
     };
-    if (!first_only && shortcut(world, loop, start, &*pick, chart, share) > 0)
+    if (!first_only && shortcut(world, options, loop, start, &*pick, chart, share) > 0)
       candidates.consider(std::move(*pick));
   }
   stages.done("standard alterations");
@@ -358,7 +369,8 @@ void seed_routes(const world::World& world, const motion::ShipState& start,
 
 /// The result from the best route, with the route-quality and COLREGs figures; true if the best
 /// is a route to report (exact or approximate).
-bool report(const Route& best, const world::Scenario& sc, PlanResult* out) {
+bool report(const Route& best, const world::Scenario& sc, const colregs::ColregsOptions& o,
+            PlanResult* out) {
   const bool routed = best.status == PlanStatus::exact || best.status == PlanStatus::approximate;
   if (routed) {
     out->status = best.status;
@@ -375,7 +387,7 @@ bool report(const Route& best, const world::Scenario& sc, PlanResult* out) {
   }
   out->quality = route_quality(out->trajectory, sc.own.ship.particulars.length_m,
                                reference_length_m(out->guide, sc.goal));
-  out->colregs = colregs::evaluate(sc, states_of(out->trajectory));
+  out->colregs = colregs::evaluate(sc, o, states_of(out->trajectory));
   return routed;
 }
 
@@ -386,8 +398,9 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   PlanResult out;
   // The chart-wide guide; without one at the least clearance a hull needs, there is no route.
   std::optional<GuideResult> reused;
-  if (reuse_guide && world->scenario().planner.iterations <= 0) reused = reused_guide(start);
-  out.guide = reused ? std::move(*reused) : find_guide(*world, start);
+  const PlannerOptions& po = problem.planner;
+  if (reuse_guide && po.iterations <= 0) reused = reused_guide(start);
+  out.guide = reused ? std::move(*reused) : find_guide(*world, po, start);
   last_guide = out.guide;
   StageClock stages(t0);
   colregs::Track nominal;
@@ -399,8 +412,8 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   stages.done("guide and encounters");
   const world::Scenario& sc = world->scenario();
   const auto& part = sc.own.ship.particulars;
-  const bool course = sc.planner.control == world::ControlMode::course;
-  out.planner = sc.planner.name;
+  const bool course = po.control == ControlMode::course;
+  out.planner = po.name;
   out.seed = seed;
   out.planned_encounters = sc.encounters;
   if (!out.guide.found) {
@@ -409,15 +422,15 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     out.planning_time_s = seconds_since(t0);
     return out;
   }
-  const bool use_guide = sc.planner.guide;
+  const bool use_guide = po.guide;
   if (!chart) chart = std::make_unique<ChartClearance>(sc.map, part.beam_m);
   auto seeds = std::make_shared<SeedStream>(seed);
   Corridor corridor;
   if (use_guide)
     corridor = {out.guide.waypoints_W, std::max(out.guide.clearance_m, 2.0 * part.length_m), 0.5};
   const motion::SwayYawModel model = own_model(sc, sc.own.speed_mps);
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
-  std::optional<OmplSearch> search = make_search(*world, start, corridor, seeds, loop, model);
+  const ClosedLoop loop = closed_loop_for(sc, po, sc.own.speed_mps);
+  auto search = make_search(*world, problem, start, corridor, seeds, loop, model);
   if (!search) {
     out.diagnostics.push_back(
         "the start state is not valid (hull contact, or out of the map's bounds)");
@@ -432,8 +445,8 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   check_reserve_s = check_rate * out.guide.length_m / std::max(sc.own.speed_mps, 0.1);
   // A margin for a busy machine's scheduling (the project's choice: 4 %, at most 20 ms).
   const double margin_s = std::min(0.04 * deadline_s, 0.02);
-  SearchBudget budget(sc.planner.iterations,
-                      std::max(0.0, deadline_s - finish_reserve_s - margin_s), t0, check_reserve_s);
+  SearchBudget budget(po.iterations, std::max(0.0, deadline_s - finish_reserve_s - margin_s), t0,
+                      check_reserve_s);
   budget.expect_screen(screen_s);
   budget.expect_rate(check_rate);
   const ob::PlannerTerminationCondition limit([&budget] { return budget.planner_done(); });
@@ -442,16 +455,16 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   const std::function<bool()> stop_shortcuts = [&budget] {
     return budget.shortcuts_done(1, 1) || budget.stage_done(1, 1);
   };
-  const bool first_only = sc.planner.stop_at_first_solution;
-  Candidates candidates(*world, start, budget, t0, &out, fallback);
+  const bool first_only = po.stop_at_first_solution;
+  Candidates candidates(*world, problem, start, budget, t0, &out, fallback);
   if (course && use_guide)
-    seed_routes(*world, start, nominal, loop, *chart, budget, stages, candidates, out);
+    seed_routes(*world, problem, start, nominal, loop, *chart, budget, stages, candidates, out);
   search->goal->start_clock();
   int passes = 0;
   while (!limit() && !(first_only && candidates.best().status == PlanStatus::exact)) {
-    search_pass(*search, id, *seeds, part.length_m, sc.planner.name, limit,
+    search_pass(*search, id, *seeds, part.length_m, po.name, limit,
                 [&](const oc::PathControl& path, bool exact) {
-                  candidates.consider(route_of(path, exact, *world, loop, start, *chart,
+                  candidates.consider(route_of(path, exact, *world, problem, loop, start, *chart,
                                                !first_only, stop_shortcuts));
                 });
     ++passes;
@@ -459,7 +472,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   stages.done("OMPL passes");
   const auto report_t0 = Clock::now();
   const Route& best = candidates.best();
-  if (report(best, sc, &out)) {
+  if (report(best, sc, problem.colregs, &out)) {
     last_controls = best.controls;
     last_waypoints_W = best.waypoints_W;
     last_leg_speeds_mps = best.leg_speeds_mps;
@@ -476,11 +489,10 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
                               " late candidates dropped unchecked (no time left before the "
                               "deadline for their re-check)");
   out.diagnostics.push_back(
-      std::to_string(passes) + " planner passes (" + sc.planner.name + ", " +
-      world::to_string(sc.planner.control) + " control), " +
-      std::to_string(candidates.failed_checks()) + " failed the dense re-check; guide " +
-      std::to_string(static_cast<long>(out.guide.length_m)) + " m at " +
-      std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
+      std::to_string(passes) + " planner passes (" + po.name + ", " + to_string(po.control) +
+      " control), " + std::to_string(candidates.failed_checks()) +
+      " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
+      " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
   if (out.status != PlanStatus::exact) {
     out.diagnostics.push_back(
         out.status == PlanStatus::approximate
@@ -492,11 +504,14 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   return out;
 }
 
-Planner::Planner(world::Scenario scenario)
-    : impl_(std::make_unique<Impl>(std::move(scenario), nullptr)) {}
-Planner::Planner(world::Scenario scenario, const Planner& same_chart)
-    : impl_(std::make_unique<Impl>(std::move(scenario), same_chart.impl_->world.get())) {}
+Planner::Planner(Problem problem) : impl_(std::make_unique<Impl>(std::move(problem), nullptr)) {}
+Planner::Planner(Problem problem, const Planner& same_chart)
+    : impl_(std::make_unique<Impl>(std::move(problem), same_chart.impl_->world.get())) {}
 Planner::~Planner() = default;
+
+const Problem& Planner::problem() const {
+  return impl_->problem;
+}
 
 const world::Scenario& Planner::scenario() const {
   return impl_->world->scenario();
@@ -511,11 +526,11 @@ PlanResult Planner::plan(double deadline_s) {
 PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
                            double deadline_s) {
   const auto t0 = Clock::now();
-  world::Scenario sc = impl_->world->scenario();
+  Problem& sc = impl_->problem;  // the world's situation, updated with it
   // The previous plan's encounters that are still open (not past and clear from the state now):
   // their alteration is held (rule 8(d)); a fresh route may not take it back.
-  const bool holding = open_encounter(sc, traffic, own);
-  sc.held_encounters = held_encounters(sc, traffic, own);
+  const bool holding = open_encounter(sc, sc.colregs, traffic, own);
+  sc.held_encounters = held_encounters(sc, sc.colregs, traffic, own);
   sc.targets = std::move(traffic);
   sc.own.start_W = {own.x_W_m, own.y_W_m};
   sc.own.heading_rad = own.psi_rad;
@@ -524,7 +539,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   impl_->world = std::make_unique<world::World>(sc, *impl_->world);
   // The remaining route's re-check comes first and counts against the deadline; the search gets
   // what is left.
-  const std::optional<Route> kept = kept_route(*impl_->world, own,
+  const std::optional<Route> kept = kept_route(*impl_->world, sc, own,
                                                {impl_->last_controls, impl_->last_waypoints_W,
                                                 impl_->last_leg_speeds_mps, impl_->last_start_t});
   const double kept_s = seconds_since(t0);
@@ -549,7 +564,8 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     fresh.duration_s = duration_s(k.trajectory);
     fresh.length_m = path_length_m(k.trajectory);
     fresh.waypoints_W = kept->waypoints_W;
-    fresh.colregs = colregs::evaluate(impl_->world->scenario(), states_of(k.trajectory));
+    fresh.colregs =
+        colregs::evaluate(impl_->world->scenario(), sc.colregs, states_of(k.trajectory));
     fresh.diagnostics.push_back(holding
                                     ? "kept the remaining part of the previous route (clear, an "
                                       "encounter not past and clear, not 25 % dearer)"

@@ -48,17 +48,21 @@ std::string planner_list(PlannerKind kind) {
   return out;
 }
 
-std::vector<world::OptionProblem> scenario_problems(const world::Scenario& sc) {
-  std::vector<world::OptionProblem> out = world::validate(sc);
-  const PlannerInfo* info = find_planner(sc.planner.name);
-  if (!sc.planner.name.empty() && (info == nullptr || info->kind != PlannerKind::dqsd)) {
-    out.push_back(
-        {"planner.name", sc.planner.name, "is not one of " + planner_list(PlannerKind::dqsd)});
-  }
+std::optional<world::OptionProblem> planner_name_problem(const PlannerOptions& o) {
+  const PlannerInfo* info = find_planner(o.name);
+  if (o.name.empty() || (info != nullptr && info->kind == PlannerKind::dqsd)) return std::nullopt;
+  return world::OptionProblem{"planner.name", o.name,
+                              "is not one of " + planner_list(PlannerKind::dqsd)};
+}
+
+std::vector<world::OptionProblem> scenario_problems(const Problem& sc) {
+  std::vector<world::OptionProblem> out = validate(sc);
+  if (std::optional<world::OptionProblem> name = planner_name_problem(sc.planner))
+    out.push_back(std::move(*name));
   return out;
 }
 
-void require_plannable(const world::Scenario& sc) {
+void require_plannable(const Problem& sc) {
   const std::vector<world::OptionProblem> problems = scenario_problems(sc);
   if (!problems.empty()) throw std::invalid_argument(world::problems_text(sc, problems));
 }

@@ -7,8 +7,8 @@
 
 namespace dqsd::plan::detail {
 
-std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous) {
+std::optional<Route> kept_route(const world::World& world, const Problem& options,
+                                const motion::ShipState& own, const PreviousRoute& previous) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
     const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
@@ -21,7 +21,8 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
                     previous.leg_speeds_mps.end());
     if (ahead.size() < 2) return std::nullopt;
     const world::Scenario& sc = world.scenario();
-    return sail_route(world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
+    return sail_route(world, options, closed_loop_for(sc, options.planner, sc.own.speed_mps), own,
+                      ahead, speeds);
   }
   // The remaining orders, from the new state's time on.
   std::vector<ControlSegment> remaining;
@@ -35,7 +36,7 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
   }
   if (remaining.empty()) return std::nullopt;
   Route r;
-  r.check = verify(world, own, remaining);
+  r.check = verify(world, options, own, remaining);
   r.status = status_of(r.check);
   r.controls = remaining;
   if (r.status != PlanStatus::exact) return std::nullopt;
@@ -47,6 +48,7 @@ namespace {
 /// The previous plan's encounters with a role for the own ship whose target (by id, in the
 /// traffic now) is not past and clear at `own`; with opened_only, only those activated by now.
 std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
+                                           const colregs::ColregsOptions& o,
                                            const std::vector<world::TargetShip>& traffic,
                                            const motion::ShipState& own, bool opened_only) {
   std::vector<world::HeldEncounter> out;
@@ -56,8 +58,7 @@ std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
     if (opened_only && (!e.in_range || e.t_activation_s > own.t_s)) continue;
     const std::string& id = previous.targets[e.target].id;
     for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
-        out.push_back({id, e});
+      if (t.id == id && !colregs::past_and_clear(o, own, t.at(own.t_s))) out.push_back({id, e});
     }
   }
   return out;
@@ -65,15 +66,16 @@ std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
 
 }  // namespace
 
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own) {
-  return !unpassed(previous, traffic, own, false).empty();
+bool open_encounter(const world::Scenario& previous, const colregs::ColregsOptions& o,
+                    const std::vector<world::TargetShip>& traffic, const motion::ShipState& own) {
+  return !unpassed(previous, o, traffic, own, false).empty();
 }
 
 std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const colregs::ColregsOptions& o,
                                                   const std::vector<world::TargetShip>& traffic,
                                                   const motion::ShipState& own) {
-  return unpassed(previous, traffic, own, true);
+  return unpassed(previous, o, traffic, own, true);
 }
 
 }  // namespace dqsd::plan::detail

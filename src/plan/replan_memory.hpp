@@ -33,18 +33,19 @@ struct PreviousRoute {
 /// is: with course control its waypoints still ahead sailed again from the state now (a helm
 /// follows waypoints, not the orders' times), else its remaining orders re-checked. Screened
 /// (FCL) for waypoints, sailed with the scenario's closed loop, exactly re-checked for orders.
-std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous);
+std::optional<Route> kept_route(const world::World& world, const Problem& options,
+                                const motion::ShipState& own, const PreviousRoute& previous);
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
 /// own state `own`: a give-way or stand-on role and not yet past and clear.
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own);
+bool open_encounter(const world::Scenario& previous, const colregs::ColregsOptions& o,
+                    const std::vector<world::TargetShip>& traffic, const motion::ShipState& own);
 
 /// The previous plan's encounters that had opened by now (activated at or before the state's
 /// time, with a role for the own ship) and whose target is not past and clear: the next plan
 /// keeps them as they were classified (world::HeldEncounter).
 std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const colregs::ColregsOptions& o,
                                                   const std::vector<world::TargetShip>& traffic,
                                                   const motion::ShipState& own);
 

@@ -25,12 +25,13 @@ PlanStatus status_of(const VerifyResult& v) {
 
 /// The number of failed COLREGs checks of a route's trajectory, when the scenario costs the rules
 /// (else 0): the officer of the watch's first question of a route, before its cost.
-int violations_of(const world::Scenario& sc, const VerifyResult& check, double* shortfall) {
+int violations_of(const world::Scenario& sc, const colregs::ColregsOptions& o,
+                  const VerifyResult& check, double* shortfall) {
   if (shortfall) *shortfall = 0.0;
-  if (!sc.colregs.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
+  if (!o.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
   int n = 0;
-  const double s = sc.colregs.safe_passing_m;
-  for (const auto& t : colregs::evaluate(sc, states_of(check.trajectory)).targets) {
+  const double s = o.safe_passing_m;
+  for (const auto& t : colregs::evaluate(sc, o, states_of(check.trajectory)).targets) {
     n += static_cast<int>(t.reasons.size());
     if (!shortfall || s <= 0.0) continue;
     *shortfall += std::clamp((1.0 + kPassingMargin - t.dcpa_m / s) / kPassingMargin, 0.0, 1.0);
@@ -58,14 +59,15 @@ bool cheaper(const Route& a, const Route& b, double failed_check_price) {
   return ranked_cost(a, failed_check_price) < ranked_cost(b, failed_check_price);
 }
 
-double failed_check_price(const world::Scenario& sc) {
-  return sc.planner.w_time * sc.colregs.failed_check_s;
+double failed_check_price(const Problem& options) {
+  return options.planner.w_time * options.colregs.failed_check_s;
 }
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
 /// status says how it went (failed_check: a contact, at the end of the screened trajectory).
-Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                   std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds) {
+Route screen_route(const world::World& w, const Problem& options, const ClosedLoop& loop,
+                   const motion::ShipState& start, std::vector<Eigen::Vector2d> waypoints,
+                   std::vector<double> speeds) {
   const world::Scenario& sc = w.scenario();
   Route r;
   const auto controls = course_orders_along(loop, start, waypoints, sc.goal,
@@ -73,21 +75,21 @@ Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::
   if (!controls) return r;
   VerifyOptions screen;
   screen.exact = false;
-  r.check = verify(w, start, *controls, screen);
+  r.check = verify(w, options, start, *controls, screen);
   r.status = status_of(r.check);
   if (r.status == PlanStatus::exact)
-    r.violations = violations_of(sc, r.check, &r.passing_shortfall);
+    r.violations = violations_of(sc, options.colregs, r.check, &r.passing_shortfall);
   r.controls = *controls;
   r.waypoints_W = std::move(waypoints);
   r.leg_speeds_mps = std::move(speeds);
   return r;
 }
 
-std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop,
-                                const motion::ShipState& start,
+std::optional<Route> sail_route(const world::World& w, const Problem& options,
+                                const ClosedLoop& loop, const motion::ShipState& start,
                                 std::vector<Eigen::Vector2d> waypoints,
                                 std::vector<double> speeds) {
-  Route r = screen_route(w, loop, start, std::move(waypoints), std::move(speeds));
+  Route r = screen_route(w, options, loop, start, std::move(waypoints), std::move(speeds));
   if (r.status != PlanStatus::exact) return std::nullopt;
   return r;
 }
@@ -114,13 +116,13 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 /// either side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's
 /// side radius out; the cheapest clear one is kept, else the one whose first contact comes
 /// latest is repaired again (at most four repairs).
-std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
+std::optional<Route> repaired(const world::World& w, const Problem& options, const ClosedLoop& loop,
                               const motion::ShipState& start,
                               std::vector<Eigen::Vector2d> waypoints, double side_m,
                               const std::function<bool()>& stop) {
   const auto stopped = [&stop] { return stop && stop(); };
   if (stopped()) return std::nullopt;
-  Route r = screen_route(w, loop, start, std::move(waypoints));
+  Route r = screen_route(w, options, loop, start, std::move(waypoints));
   for (int attempt = 0; attempt < 4; ++attempt) {
     if (r.status == PlanStatus::exact) return r;
     if (stopped()) return std::nullopt;
@@ -138,7 +140,7 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
       if (out_of_time) return;
       Route cand = sail();
       if (cand.status == PlanStatus::exact) {
-        if (!best_clear || cheaper(cand, *best_clear, failed_check_price(w.scenario())))
+        if (!best_clear || cheaper(cand, *best_clear, failed_check_price(options)))
           best_clear = std::move(cand);
       } else if (cand.status == PlanStatus::failed_check &&
                  cand.check.contact_time_s.value_or(0.0) >
@@ -154,8 +156,7 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
     const double along = std::clamp((p - a).dot(d), 0.0, (b - a).norm());
     const double length = w.scenario().own.ship.particulars.length_m;
     const bool split = along > length && (b - a).norm() - along > length;
-    for (std::size_t k = 1; w.scenario().planner.speed_orders && k < loop.speed_orders_mps.size();
-         ++k) {
+    for (std::size_t k = 1; options.planner.speed_orders && k < loop.speed_orders_mps.size(); ++k) {
       std::vector<double> slower = speeds;
       for (std::size_t i = 0; i <= leg; ++i)
         slower[i] = std::min(slower[i], loop.speed_orders_mps[k]);
@@ -164,9 +165,10 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
         wp.insert(wp.begin() + static_cast<long>(leg) + 1, a + along * d);
         std::vector<double> sp = slower;
         sp.insert(sp.begin() + static_cast<long>(leg) + 1, speeds[leg]);
-        consider_candidate([&] { return screen_route(w, loop, start, wp, sp); });
+        consider_candidate([&] { return screen_route(w, options, loop, start, wp, sp); });
       }
-      consider_candidate([&] { return screen_route(w, loop, start, r.waypoints_W, slower); });
+      consider_candidate(
+          [&] { return screen_route(w, options, loop, start, r.waypoints_W, slower); });
     }
     for (double k : {2.0, 4.0, 8.0}) {
       for (double side : {1.0, -1.0}) {
@@ -174,7 +176,7 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
         wp.insert(wp.begin() + static_cast<long>(leg) + 1, p + side * k * side_m * normal);
         std::vector<double> sp = speeds;
         sp.insert(sp.begin() + static_cast<long>(leg) + 1, speeds[leg]);
-        consider_candidate([&] { return screen_route(w, loop, start, wp, sp); });
+        consider_candidate([&] { return screen_route(w, options, loop, start, wp, sp); });
       }
       if (best_clear || out_of_time) return best_clear;
     }
@@ -188,8 +190,9 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
 /// Shortcuts in control space: replace a run of legs by one leg between its ends (the waypoints
 /// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
 /// single waypoints, until nothing improves or the time is up.
-int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-             Route* best, const ChartClearance& chart, const std::function<bool()>& stop) {
+int shortcut(const world::World& w, const Problem& options, const ClosedLoop& loop,
+             const motion::ShipState& start, Route* best, const ChartClearance& chart,
+             const std::function<bool()>& stop) {
   // A direct leg must keep at least the beam from the chart before it is worth sailing.
   const double need = w.scenario().own.ship.particulars.beam_m;
   int removed = 0;
@@ -212,8 +215,8 @@ int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipSt
           sp.insert(sp.end(), best->leg_speeds_mps.begin() + static_cast<long>(i + span),
                     best->leg_speeds_mps.end());
         }
-        auto r = sail_route(w, loop, start, wp, sp);
-        if (r && cheaper(*r, *best, failed_check_price(w.scenario()))) {
+        auto r = sail_route(w, options, loop, start, wp, sp);
+        if (r && cheaper(*r, *best, failed_check_price(options))) {
           removed += static_cast<int>(span) - 1;
           r->shortcuts = best->shortcuts + static_cast<int>(span) - 1;
           *best = std::move(*r);

@@ -37,12 +37,12 @@ PlanStatus status_of(const VerifyResult& v);
 /// (else 0): the officer of the watch's first question of a route, before its cost.
 /// With `shortfall`, also the sum over the judged encounters of how far each pass falls short of
 /// the safe passing distance plus a margin (0 to 1 each; route_repair.cpp's kPassingMargin).
-int violations_of(const world::Scenario& sc, const VerifyResult& check,
-                  double* shortfall = nullptr);
+int violations_of(const world::Scenario& sc, const colregs::ColregsOptions& o,
+                  const VerifyResult& check, double* shortfall = nullptr);
 
 /// The objective's price of one failed rule check: w_time × failed_check_s (the passage time an
 /// officer gives to pass as the rules ask).
-double failed_check_price(const world::Scenario& sc);
+double failed_check_price(const Problem& options);
 
 /// A route's rank: its cost without the COLREGs rates, plus the price of each failed rule check
 /// and that fraction of it for each pass within the margin beyond the safe passing distance.
@@ -52,13 +52,15 @@ double ranked_cost(const Route& r, double failed_check_price);
 bool cheaper(const Route& a, const Route& b, double failed_check_price);
 
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
-/// status says how it went (failed_check: a contact, at the end of the screened trajectory).
-Route screen_route(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-                   std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds = {});
+/// status says how it went (failed_check: a contact, at the end of the screened trajectory). Here
+/// and below, `options` is the problem whose options the route is sailed and priced with.
+Route screen_route(const world::World& w, const Problem& options, const ClosedLoop& loop,
+                   const motion::ShipState& start, std::vector<Eigen::Vector2d> waypoints,
+                   std::vector<double> speeds = {});
 
 /// screen_route's route if it is clear and reaches the goal (exact), else nothing.
-std::optional<Route> sail_route(const world::World& w, const ClosedLoop& loop,
-                                const motion::ShipState& start,
+std::optional<Route> sail_route(const world::World& w, const Problem& options,
+                                const ClosedLoop& loop, const motion::ShipState& start,
                                 std::vector<Eigen::Vector2d> waypoints,
                                 std::vector<double> speeds = {});
 
@@ -74,7 +76,7 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 /// `stop` (optional): asked before each further candidate is sailed; when it says so the cheapest
 /// clear candidate so far is returned, if any (a deadline; never asked to stop with an iteration
 /// budget, so that the routes stay the budget's).
-std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
+std::optional<Route> repaired(const world::World& w, const Problem& options, const ClosedLoop& loop,
                               const motion::ShipState& start,
                               std::vector<Eigen::Vector2d> waypoints, double side_m,
                               const std::function<bool()>& stop = {});
@@ -83,7 +85,8 @@ std::optional<Route> repaired(const world::World& w, const ClosedLoop& loop,
 /// between them removed), re-sailed and screened; kept if cheaper. Longest runs first, then
 /// single waypoints, until nothing improves or the time is up.
 /// Returns the number of waypoints removed.
-int shortcut(const world::World& w, const ClosedLoop& loop, const motion::ShipState& start,
-             Route* best, const ChartClearance& chart, const std::function<bool()>& stop);
+int shortcut(const world::World& w, const Problem& options, const ClosedLoop& loop,
+             const motion::ShipState& start, Route* best, const ChartClearance& chart,
+             const std::function<bool()>& stop);
 
 }  // namespace dqsd::plan::detail

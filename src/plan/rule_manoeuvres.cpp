@@ -29,6 +29,7 @@ struct AlterationPoint {
 };
 
 std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
+                                                const colregs::ColregsOptions& o,
                                                 const world::Encounter& e,
                                                 const colregs::Track& nominal) {
   const world::OwnRole role = world::role_of(e.situation);
@@ -58,10 +59,10 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
     const motion::ShipState& s = nominal[a.k];
     const world::TargetPose tp = t.at(s.t_s);
     const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
-    if ((tp.p_W - p).norm() > 0.9 * sc.colregs.stand_on_action_range_m) continue;
+    if ((tp.p_W - p).norm() > 0.9 * o.stand_on_action_range_m) continue;
     // Free to act as the evaluation reads it (colregs/decision_points.hpp); else it keeps clear,
     // or has passed.
-    if (!colregs::free_to_act(sc.colregs, e, tp, s.t_s)) return std::nullopt;
+    if (!colregs::free_to_act(o, e, tp, s.t_s)) return std::nullopt;
     a.course_rad = s.psi_rad;
     return a;
   }
@@ -73,8 +74,8 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
 /// clear of, the way back must not turn toward, or to port for, the one not yet past (rules 8(d),
 /// 19(d)). With stand_on, also every stand-on target within the range: the course she holds is
 /// then the one she keeps for it (rule 17(a)(i)), and the turn back waits until it is past too.
-bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState& s,
-                              bool stand_on) {
+bool clear_of_open_encounters(const world::Scenario& sc, const colregs::ColregsOptions& opts,
+                              const motion::ShipState& s, bool stand_on) {
   const Eigen::Vector2d p(s.x_W_m, s.y_W_m);
   for (const world::Encounter& o : sc.encounters) {
     const world::OwnRole role = world::role_of(o.situation);
@@ -82,8 +83,8 @@ bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState
                         (stand_on && role == world::OwnRole::stand_on);
     if (!judged || o.target >= sc.targets.size()) continue;
     const world::TargetPose tp = sc.targets[o.target].at(s.t_s);
-    if ((tp.p_W - p).norm() > sc.colregs.activation_range_m) continue;
-    if (!colregs::may_resume(sc.colregs, o, s, tp)) return false;
+    if ((tp.p_W - p).norm() > opts.activation_range_m) continue;
+    if (!colregs::may_resume(opts, o, s, tp)) return false;
   }
   return true;
 }
@@ -95,10 +96,11 @@ bool clear_of_open_encounters(const world::Scenario& sc, const motion::ShipState
 /// (clear_of_open_encounters). The autopilot starts the turn back at
 /// its wheel-over point, R tan(Δχ/2) + L before the waypoint (plan/closed_loop, R the steady
 /// turn's radius): that is where she must be free to turn.
-std::optional<double> hold_until_clear(const world::Scenario& sc, const world::Encounter& e,
-                                       const Eigen::Vector2d& turn, double t_turn_s,
-                                       double course_rad, const Eigen::Vector2d& back_to,
-                                       double max_m, int all_open, double turn_radius_m) {
+std::optional<double> hold_until_clear(const world::Scenario& sc, const colregs::ColregsOptions& o,
+                                       const world::Encounter& e, const Eigen::Vector2d& turn,
+                                       double t_turn_s, double course_rad,
+                                       const Eigen::Vector2d& back_to, double max_m, int all_open,
+                                       double turn_radius_m) {
   const world::TargetShip& t = sc.targets[e.target];
   const Eigen::Vector2d dir(std::cos(course_rad), std::sin(course_rad));
   const double step = 0.1 * units::kNauticalMile_m, v = sc.own.speed_mps;
@@ -118,8 +120,8 @@ std::optional<double> hold_until_clear(const world::Scenario& sc, const world::E
     s.y_W_m = p.y();
     s.psi_rad = std::atan2(to.y(), to.x());
     s.u_mps = v;
-    if (!colregs::may_resume(sc.colregs, e, s, t.at(s.t_s))) continue;
-    if (all_open == 0 || clear_of_open_encounters(sc, s, all_open == 2)) return d;
+    if (!colregs::may_resume(o, e, s, t.at(s.t_s))) continue;
+    if (all_open == 0 || clear_of_open_encounters(sc, o, s, all_open == 2)) return d;
   }
   return std::nullopt;
 }
@@ -139,6 +141,7 @@ bool in_lane(const world::Map& map, const Eigen::Vector2d& p) {
 }  // namespace
 
 std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc,
+                                                          const colregs::ColregsOptions& o,
                                                           const GuideResult& guide,
                                                           const colregs::Track& nominal,
                                                           double turn_radius_m) {
@@ -147,7 +150,7 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
   if (wp.size() < 2 || nominal.empty()) return out;
   const double length = sc.own.ship.particulars.length_m;
   for (const world::Encounter& e : sc.encounters) {
-    const auto a = alteration_point(sc, e, nominal);
+    const auto a = alteration_point(sc, o, e, nominal);
     if (!a) continue;
     const Eigen::Vector2d turn(nominal[a->k].x_W_m, nominal[a->k].y_W_m);
     const std::size_t leg = nearest_leg(wp, turn);  // the guide leg the turning point is on
@@ -169,7 +172,7 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario&
                                        3.0 * units::kNauticalMile_m};
         for (int all_open : {0, 1, 2}) {
           if (const auto clear =
-                  hold_until_clear(sc, e, turn, nominal[a->k].t_s, course, wp[leg + 1],
+                  hold_until_clear(sc, o, e, turn, nominal[a->k].t_s, course, wp[leg + 1],
                                    kMaxHoldNm * units::kNauticalMile_m, all_open, turn_radius_m);
               clear && *clear > holds_m.back())
             holds_m.push_back(*clear);

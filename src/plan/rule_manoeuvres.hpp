@@ -14,9 +14,11 @@ namespace dqsd::plan::detail {
 /// calls for one (alteration_point): from that point a new course 35°, 45°, 60° or 90° off,
 /// held for 1, 2 or 3 nautical miles or until the target is past and clear (may_resume, when
 /// that is farther, up to 8 nm), then on to the guide's next waypoint in one turn. Empty if the
-/// guide meets no such encounter. turn_radius_m is the autopilot's steady turn (ClosedLoop), for
-/// the wheel-over point of the turn back: she must be past and clear where that turn begins.
+/// guide meets no such encounter; the thresholds are `o`'s. turn_radius_m is the autopilot's steady
+/// turn (ClosedLoop), for the wheel-over point of the turn back: she must be past and clear where
+/// that turn begins.
 std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(const world::Scenario& sc,
+                                                          const colregs::ColregsOptions& o,
                                                           const GuideResult& guide,
                                                           const colregs::Track& nominal,
                                                           double turn_radius_m);

@@ -119,14 +119,15 @@ double dense_check_spacing_m(const world::Scenario& s) {
   return kDenseCheckSpacingOverL * s.own.ship.particulars.length_m;
 }
 
-VerifyResult verify(const world::World& world, const motion::ShipState& start,
-                    const std::vector<ControlSegment>& controls, const VerifyOptions& options) {
+VerifyResult verify(const world::World& world, const Problem& problem,
+                    const motion::ShipState& start, const std::vector<ControlSegment>& controls,
+                    const VerifyOptions& options) {
   const world::Scenario& sc = world.scenario();
   const double speed = start.u_mps;
   const motion::SwayYawModel model =
       own_model(sc, sc.own.speed_mps);  // the engine at the service speed
-  const ClosedLoop loop =
-      closed_loop_for(sc, sc.own.speed_mps);  // speed orders are fractions of the service speed
+  const ClosedLoop loop = closed_loop_for(
+      sc, problem.planner, sc.own.speed_mps);  // speed orders are fractions of the service speed
   const double spacing =
       options.check_spacing_m > 0.0 ? options.check_spacing_m : dense_check_spacing_m(sc);
   // The path speed exceeds the surge speed by the drift: 0.9 u covers drift angles up to 25°.
@@ -140,7 +141,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   bool first = true;
   // Checks a state: contact, clearance, intrusions; returns the objective's rate there.
   const auto visit = [&](const motion::ShipState& st) {
-    const world::OwnPose pose = objective_pose(sc, st);
+    const world::OwnPose pose = objective_pose(problem.planner, st);
     std::string id;
     if (r.clear && (options.exact ? exact.contact(pose, &id) : !world.hull_clear(pose, &id))) {
       r.clear = false;
@@ -148,7 +149,7 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
       r.contact_time_s = st.t_s;
     }
     if (options.exact) r.min_clearance_m = std::min(r.min_clearance_m, exact.clearance_m(pose));
-    const CostRate c = cost_rate(world, st);
+    const CostRate c = cost_rate(world, problem, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     return std::pair{c.rate, c.rules};
   };
@@ -207,7 +208,8 @@ VerifyResult verify(const world::World& world, const motion::ShipState& start,
   return r;
 }
 
-VerifyResult measure(const world::World& world, const Trajectory& states, double check_spacing_m) {
+VerifyResult measure(const world::World& world, const Problem& problem, const Trajectory& states,
+                     double check_spacing_m) {
   const world::Scenario& sc = world.scenario();
   VerifyResult r;
   r.min_clearance_m = std::numeric_limits<double>::infinity();
@@ -217,7 +219,7 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
   Eigen::Vector2d last_p(INFINITY, INFINITY);
   for (std::size_t i = 0; i < states.size(); ++i) {
     const motion::ShipState& st = states[i].state;
-    const world::OwnPose pose = objective_pose(sc, st);
+    const world::OwnPose pose = objective_pose(problem.planner, st);
     std::string id;
     if (r.clear && exact.contact(pose, &id)) {
       r.clear = false;
@@ -226,7 +228,7 @@ VerifyResult measure(const world::World& world, const Trajectory& states, double
     }
     if (i + 1 < states.size() && i > 0 && (pose.p_W - last_p).norm() < check_spacing_m) continue;
     r.min_clearance_m = std::min(r.min_clearance_m, exact.clearance_m(pose));
-    const CostRate c = cost_rate(world, st);
+    const CostRate c = cost_rate(world, problem, st);
     r.max_intrusion_degree = std::max(r.max_intrusion_degree, c.max_degree);
     const double rate = c.rate;
     if (std::isfinite(last_p.x())) {

@@ -72,14 +72,23 @@ py::tuple xy(const Eigen::Vector2d& p) {
 }
 
 /// The scenario's options checked as the file reader checks them (ValueError naming every key).
-world::Scenario checked(world::Scenario sc) {
-  plan::require_plannable(sc);
+smooth::Problem checked(smooth::Problem sc) {
+  const std::vector<world::OptionProblem> problems = smooth::scenario_problems(sc);
+  if (!problems.empty()) throw std::invalid_argument(world::problems_text(sc, problems));
   return sc;
 }
 
+/// Python's Planner: the planner and the smoothing options of the scenario it was given, so that
+/// its `scenario` is the whole scenario (smooth::Problem), as Python knows it.
+struct PyPlanner {
+  explicit PyPlanner(const smooth::Problem& s) : planner(s), smoothing(s.smoothing) {}
+  plan::Planner planner;
+  smooth::SmoothingOptions smoothing;
+};
+
 /// A scenario from a dict with the YAML file's keys: written as JSON, which is YAML, and read by
 /// the same reader (the same checks and messages; the map and ship files relative to base_dir).
-world::Scenario scenario_from_dict(const py::dict& d, const std::string& base_dir) {
+smooth::Problem scenario_from_dict(const py::dict& d, const std::string& base_dir) {
   const std::string text = py::module_::import("json").attr("dumps")(d).cast<std::string>();
   return io::read_scenario_text(text, "<dict>", base_dir);
 }
@@ -137,23 +146,23 @@ py::dict domain_at(double speed_kn, double rudder_deg, const std::vector<double>
 }
 
 void bind_scenario(py::module_& m) {
-  py::class_<world::PlannerOptions>(m, "PlannerOptions",
-                                    "The scenario's `planner:` section (SI units)")
-      .def_readwrite("name", &world::PlannerOptions::name)
-      .def_readwrite("time_s", &world::PlannerOptions::time_s)
-      .def_readwrite("seed", &world::PlannerOptions::seed)
-      .def_readwrite("iterations", &world::PlannerOptions::iterations)
-      .def_readwrite("w_time", &world::PlannerOptions::w_time)
-      .def_readwrite("w_domain", &world::PlannerOptions::w_domain)
-      .def_readwrite("w_rudder", &world::PlannerOptions::w_rudder)
-      .def_readwrite("guide", &world::PlannerOptions::guide)
-      .def_readwrite("speed_orders", &world::PlannerOptions::speed_orders)
-      .def_readwrite("stop_at_first_solution", &world::PlannerOptions::stop_at_first_solution);
-  py::class_<world::SmoothingOptions>(m, "SmoothingOptions", "The scenario's `smoothing:` section")
-      .def_readwrite("enabled", &world::SmoothingOptions::enabled)
-      .def_readwrite("time_s", &world::SmoothingOptions::time_s)
-      .def_readwrite("max_iterations", &world::SmoothingOptions::max_iterations)
-      .def_readwrite("rounds", &world::SmoothingOptions::rounds);
+  py::class_<plan::PlannerOptions>(m, "PlannerOptions",
+                                   "The scenario's `planner:` section (SI units)")
+      .def_readwrite("name", &plan::PlannerOptions::name)
+      .def_readwrite("time_s", &plan::PlannerOptions::time_s)
+      .def_readwrite("seed", &plan::PlannerOptions::seed)
+      .def_readwrite("iterations", &plan::PlannerOptions::iterations)
+      .def_readwrite("w_time", &plan::PlannerOptions::w_time)
+      .def_readwrite("w_domain", &plan::PlannerOptions::w_domain)
+      .def_readwrite("w_rudder", &plan::PlannerOptions::w_rudder)
+      .def_readwrite("guide", &plan::PlannerOptions::guide)
+      .def_readwrite("speed_orders", &plan::PlannerOptions::speed_orders)
+      .def_readwrite("stop_at_first_solution", &plan::PlannerOptions::stop_at_first_solution);
+  py::class_<smooth::SmoothingOptions>(m, "SmoothingOptions", "The scenario's `smoothing:` section")
+      .def_readwrite("enabled", &smooth::SmoothingOptions::enabled)
+      .def_readwrite("time_s", &smooth::SmoothingOptions::time_s)
+      .def_readwrite("max_iterations", &smooth::SmoothingOptions::max_iterations)
+      .def_readwrite("rounds", &smooth::SmoothingOptions::rounds);
 
   py::class_<world::TargetShip>(m, "Target", "A target ship on a constant course (world frame, SI)")
       .def(py::init([](std::string id, double x_m, double y_m, double course_rad, double speed_mps,
@@ -190,25 +199,26 @@ void bind_scenario(py::module_& m) {
           },
           py::arg("t_s"), "(x_m, y_m, course_rad) at time t_s");
 
-  py::class_<world::Scenario>(m, "Scenario", "A planning problem, as read from a scenario file")
-      .def_readonly("name", &world::Scenario::name)
-      .def_readonly("source", &world::Scenario::source)
-      .def_property_readonly("start", [](const world::Scenario& s) { return xy(s.own.start_W); })
+  py::class_<smooth::Problem>(m, "Scenario",
+                              "A planning problem, as read from a scenario file (smooth::Problem)")
+      .def_readonly("name", &smooth::Problem::name)
+      .def_readonly("source", &smooth::Problem::source)
+      .def_property_readonly("start", [](const smooth::Problem& s) { return xy(s.own.start_W); })
       .def_property_readonly("heading_rad",
-                             [](const world::Scenario& s) { return s.own.heading_rad; })
-      .def_property_readonly("speed_mps", [](const world::Scenario& s) { return s.own.speed_mps; })
-      .def_property_readonly("goal", [](const world::Scenario& s) { return xy(s.goal.p_W); })
+                             [](const smooth::Problem& s) { return s.own.heading_rad; })
+      .def_property_readonly("speed_mps", [](const smooth::Problem& s) { return s.own.speed_mps; })
+      .def_property_readonly("goal", [](const smooth::Problem& s) { return xy(s.goal.p_W); })
       .def_property_readonly("goal_radius_m",
-                             [](const world::Scenario& s) { return s.goal.radius_m; })
+                             [](const smooth::Problem& s) { return s.goal.radius_m; })
       .def_property_readonly(
-          "ship_length_m", [](const world::Scenario& s) { return s.own.ship.particulars.length_m; })
+          "ship_length_m", [](const smooth::Problem& s) { return s.own.ship.particulars.length_m; })
       .def_property_readonly("ship_beam_m",
-                             [](const world::Scenario& s) { return s.own.ship.particulars.beam_m; })
-      .def_readwrite("targets", &world::Scenario::targets)
-      .def_readwrite("planner", &world::Scenario::planner)
-      .def_readwrite("smoothing", &world::Scenario::smoothing)
-      .def("copy", [](const world::Scenario& s) { return world::Scenario(s); })
-      .def("__repr__", [](const world::Scenario& s) {
+                             [](const smooth::Problem& s) { return s.own.ship.particulars.beam_m; })
+      .def_readwrite("targets", &smooth::Problem::targets)
+      .def_readwrite("planner", &smooth::Problem::planner)
+      .def_readwrite("smoothing", &smooth::Problem::smoothing)
+      .def("copy", [](const smooth::Problem& s) { return smooth::Problem(s); })
+      .def("__repr__", [](const smooth::Problem& s) {
         return "<dqsd.Scenario '" + s.name + "' with " + std::to_string(s.targets.size()) +
                " targets>";
       });
@@ -325,30 +335,36 @@ void bind_results(py::module_& m) {
 }
 
 void bind_planning(py::module_& m) {
-  py::class_<plan::Planner>(m, "Planner",
-                            "One planning problem and its state between calls (plan/planner.hpp)")
-      .def(py::init([](const world::Scenario& s) {
-             return std::make_unique<plan::Planner>(checked(s));
-           }),
+  py::class_<PyPlanner>(m, "Planner",
+                        "One planning problem and its state between calls (plan/planner.hpp)")
+      .def(py::init(
+               [](const smooth::Problem& s) { return std::make_unique<PyPlanner>(checked(s)); }),
            py::arg("scenario"))
       .def(py::init([](const std::string& path) {
-             return std::make_unique<plan::Planner>(io::read_scenario(path));
+             return std::make_unique<PyPlanner>(io::read_scenario(path));
            }),
            py::arg("path"))
-      .def("plan", &plan::Planner::plan, py::arg("deadline_s"),
-           py::call_guard<py::gil_scoped_release>(),
-           "Plans from the scenario's start within deadline_s of wall-clock time (anytime)")
-      .def("replan", &plan::Planner::replan, py::arg("own"), py::arg("traffic"),
-           py::arg("deadline_s"), py::call_guard<py::gil_scoped_release>(),
-           "Plans again from a new own state (ShipState, t_s on the first plan's clock) with the "
-           "traffic "
-           "(list of Target, each placed where it was at t = 0 on that clock: Target.at(own.t_s) "
-           "is now)")
-      .def_property_readonly("scenario", &plan::Planner::scenario, py::return_value_policy::copy);
+      .def(
+          "plan", [](PyPlanner& p, double deadline_s) { return p.planner.plan(deadline_s); },
+          py::arg("deadline_s"), py::call_guard<py::gil_scoped_release>(),
+          "Plans from the scenario's start within deadline_s of wall-clock time (anytime)")
+      .def(
+          "replan",
+          [](PyPlanner& p, const motion::ShipState& own, std::vector<world::TargetShip> traffic,
+             double deadline_s) { return p.planner.replan(own, std::move(traffic), deadline_s); },
+          py::arg("own"), py::arg("traffic"), py::arg("deadline_s"),
+          py::call_guard<py::gil_scoped_release>(),
+          "Plans again from a new own state (ShipState, t_s on the first plan's clock) with the "
+          "traffic "
+          "(list of Target, each placed where it was at t = 0 on that clock: Target.at(own.t_s) "
+          "is now)")
+      .def_property_readonly("scenario", [](const PyPlanner& p) {
+        return smooth::Problem{p.planner.problem(), p.smoothing};
+      });
   m.def(
       "plan_route",
-      [](const world::Scenario& s, double deadline_s) {
-        world::Scenario sc = s;
+      [](const smooth::Problem& s, double deadline_s) {
+        smooth::Problem sc = s;
         py::gil_scoped_release release;
         return smooth::plan_final_route(std::move(sc), deadline_s);
       },
@@ -417,7 +433,7 @@ void bind_simulation(py::module_& m) {
       "simulate",
       [](const std::string& path, double replan_s, int iterations, std::optional<double> deadline_s,
          std::optional<unsigned> seed, std::optional<double> time_limit_s) {
-        const world::Scenario sc = io::read_scenario(path);
+        const smooth::Problem sc = io::read_scenario(path);
         sim::SimulationOptions o;
         o.replan_interval_s = replan_s;
         o.iterations = iterations;

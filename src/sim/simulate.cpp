@@ -21,7 +21,7 @@ struct Budget {
   double deadline_s = 0.0;
 };
 
-Budget budget(const world::Scenario& sc, const SimulationOptions& o) {
+Budget budget(const plan::Problem& sc, const SimulationOptions& o) {
   Budget b;
   b.deadline_s = o.deadline_s.value_or(sc.planner.time_s);
   if (o.iterations > 0) {
@@ -72,7 +72,7 @@ std::vector<Eigen::Vector2d> plan_waypoints(const plan::PlanResult& r, double le
 /// The loop's state between plans.
 class Loop {
  public:
-  Loop(const world::Scenario& sc, const SimulationOptions& o, SimulationResult& out)
+  Loop(const plan::Problem& sc, const SimulationOptions& o, SimulationResult& out)
       : sc_(sc),
         o_(o),
         out_(out),
@@ -194,7 +194,7 @@ class Loop {
   const std::vector<std::pair<double, double>>& least() const { return least_; }
 
  private:
-  const world::Scenario& sc_;
+  const plan::Problem& sc_;
   const SimulationOptions& o_;
   SimulationResult& out_;
   motion::MmgParameters mmg_params_;
@@ -222,10 +222,10 @@ const char* to_string(SimulationStatus s) {
   return "?";
 }
 
-SimulationResult simulate(const world::Scenario& scenario, const SimulationOptions& o) {
+SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions& o) {
   check_options(o);
   const auto wall_start = std::chrono::steady_clock::now();
-  world::Scenario sc = scenario;
+  plan::Problem sc = scenario;
   if (o.seed) sc.planner.seed = *o.seed;
   const Budget b = budget(sc, o);
   sc.planner.iterations = b.iterations;
@@ -248,7 +248,7 @@ SimulationResult simulate(const world::Scenario& scenario, const SimulationOptio
   loop.add(s);
 
   // The planner sees the targets as observed (course and speed now), never their behaviours.
-  world::Scenario planning = sc;
+  plan::Problem planning = sc;
   planning.targets = loop.observed();
   plan::Planner planner(planning);
   loop.adopt(planner.plan(b.deadline_s), planning.targets, 0.0, s);
@@ -283,7 +283,7 @@ SimulationResult simulate(const world::Scenario& scenario, const SimulationOptio
       out.least_distance_m = rep.least_distance_m;
     out.targets.push_back(rep);
   }
-  out.evaluation = colregs::evaluate(out.actual, out.own_track);
+  out.evaluation = colregs::evaluate(out.actual, out.actual.colregs, out.own_track);
   out.replans = static_cast<int>(out.plans.size()) - 1;
   out.passage_time_s = out.own_track.back().t_s - out.own_track.front().t_s;
   out.passage_ratio = out.straight_time_s > 0.0 ? out.passage_time_s / out.straight_time_s : 0.0;

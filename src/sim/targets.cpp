@@ -54,7 +54,7 @@ motion::ShipState as_ship_state(const TargetState& s) {
   return o;
 }
 
-TargetMover::TargetMover(world::TargetShip target, world::ColregsOptions colregs)
+TargetMover::TargetMover(world::TargetShip target, colregs::ColregsOptions colregs)
     : target_(std::move(target)), colregs_(colregs) {
   const world::TargetPose p0 = target_.at(0.0);
   state_.t_s = 0.0;

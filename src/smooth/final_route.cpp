@@ -6,12 +6,12 @@
 #include <stdexcept>
 
 #include "dqsd/colregs/evaluation.hpp"
-#include "dqsd/world/validation.hpp"
+#include "dqsd/smooth/problem.hpp"
 
 namespace dqsd::smooth {
 
 const char* smoothing_status(const FinalRoute& f) {
-  if (!f.world->scenario().smoothing.enabled || !f.plan.has_route()) return "skipped";
+  if (!f.problem->smoothing.enabled || !f.plan.has_route()) return "skipped";
   return to_string(f.smoothing.status);
 }
 
@@ -30,33 +30,36 @@ std::string brief_report(const FinalRoute& f) {
       << sm.cost_after << ", rudder reversals " << sm.rudder_reversals_before << " -> "
       << sm.rudder_reversals_after << ", " << sm.time_s << " s)\n";
     o << "  COLREGs: "
-      << plan::colregs_brief(colregs::evaluate(f.world->scenario(), plan::states_of(route)))
+      << plan::colregs_brief(
+             colregs::evaluate(f.world->scenario(), f.problem->colregs, plan::states_of(route)))
       << "\n";
   }
   return o.str();
 }
 
-double deadline_for(const world::Scenario& sc, double planning_s) {
+double deadline_for(const Problem& sc, double planning_s) {
   return planning_s + (sc.smoothing.enabled ? sc.smoothing.time_s : 0.0);
 }
 
-FinalRoute plan_final_route(world::Scenario scenario, double deadline_s) {
+FinalRoute plan_final_route(Problem problem, double deadline_s) {
   if (!(deadline_s > 0.0))
     throw std::invalid_argument("plan_final_route: the deadline must be > 0 s");
-  world::require_valid(scenario);
+  require_valid(problem);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
-  const bool smoothing_on = scenario.smoothing.enabled;
-  const double reserve = smoothing_on ? std::min(scenario.smoothing.time_s, 0.5 * deadline_s) : 0.0;
+  SmoothingOptions smoothing = problem.smoothing;
+  const bool smoothing_on = smoothing.enabled;
+  const double reserve = smoothing_on ? std::min(smoothing.time_s, 0.5 * deadline_s) : 0.0;
   FinalRoute out;
-  plan::Planner planner(std::move(scenario));
+  plan::Planner planner(std::move(problem));  // the planner's part of the problem
   out.plan = planner.plan(deadline_s - reserve);
-  world::Scenario checked = planner.scenario();  // with the encounters the planner classified
   const double left = deadline_s - std::chrono::duration<double>(Clock::now() - t0).count();
-  checked.smoothing.time_s = std::max(1e-3, std::min(checked.smoothing.time_s, left));
-  out.world = std::make_shared<const world::World>(std::move(checked));
+  smoothing.time_s = std::max(1e-3, std::min(smoothing.time_s, left));
+  // With the encounters the planner classified.
+  out.problem = std::make_shared<const Problem>(Problem{planner.problem(), smoothing});
+  out.world = std::make_shared<const world::World>(*out.problem);
   if (out.plan.has_route() && smoothing_on) {
-    out.smoothing = smooth(*out.world, out.plan.trajectory);
+    out.smoothing = smooth(*out.world, *out.problem, out.plan.trajectory);
     if (out.smoothing.status == SmoothStatus::skipped)
       out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
   } else {

@@ -49,8 +49,9 @@ constexpr double kMinTrustOverL = 0.1;
 
 /// Why a route is returned unsmoothed before any round, if it is: smoothing disabled, no route,
 /// or speed orders (the NLP's propeller turns at the service revolutions only).
-std::optional<std::string> why_skipped(const world::Scenario& sc, const plan::Trajectory& route) {
-  if (!sc.smoothing.enabled) return "smoothing disabled";
+std::optional<std::string> why_skipped(const world::Scenario& sc, const SmoothingOptions& o,
+                                       const plan::Trajectory& route) {
+  if (!o.enabled) return "smoothing disabled";
   if (route.size() < 2 || plan::duration_s(route) <= 0.0) return "no route to smooth";
   for (const auto& k : route) {
     if (k.speed_order_mps &&
@@ -64,7 +65,7 @@ std::optional<std::string> why_skipped(const world::Scenario& sc, const plan::Tr
 
 /// The first round's trust radius, clearance margin and integration substep (0 in the options:
 /// derived from the ship's length).
-RoundSettings first_round_settings(const world::SmoothingOptions& o, double length_m) {
+RoundSettings first_round_settings(const SmoothingOptions& o, double length_m) {
   RoundSettings st;
   st.trust_m = o.trust_radius_m > 0.0 ? o.trust_radius_m : length_m;
   st.margin_m = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * length_m);
@@ -75,13 +76,13 @@ RoundSettings first_round_settings(const world::SmoothingOptions& o, double leng
 /// Ipopt's limits. With an iteration budget for the planner, smoothing too stops on its own
 /// counts only, so that the same seed and budget give the same route on any machine
 /// (docs/design.md, determinism); else at the smoothing deadline from `t_start`.
-IpoptSettings ipopt_settings(const world::Scenario& sc, Clock::time_point t_start) {
+IpoptSettings ipopt_settings(const Problem& options, Clock::time_point t_start) {
   IpoptSettings ipopt;
-  ipopt.max_iterations = sc.smoothing.max_iterations;
-  ipopt.tolerance = sc.smoothing.tolerance;
-  if (sc.planner.iterations <= 0) {
+  ipopt.max_iterations = options.smoothing.max_iterations;
+  ipopt.tolerance = options.smoothing.tolerance;
+  if (options.planner.iterations <= 0) {
     ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(sc.smoothing.time_s));
+                                   std::chrono::duration<double>(options.smoothing.time_s));
   }
   return ipopt;
 }
@@ -140,9 +141,9 @@ struct Judgement {
   std::string why_not_kept;
 };
 
-Judgement judge_round(const world::Scenario& sc, const IpoptOutcome& out,
-                      const plan::VerifyResult& check, double dev_m, double max_dev_m,
-                      const InputRoute& input, double best_cost) {
+Judgement judge_round(const world::Scenario& sc, const colregs::ColregsOptions& rules,
+                      const IpoptOutcome& out, const plan::VerifyResult& check, double dev_m,
+                      double max_dev_m, const InputRoute& input, double best_cost) {
   if (!out.converged && out.status != SolverStatus::stopped_at_deadline &&
       out.status != SolverStatus::maximum_iterations_exceeded)
     return {Verdict::solver_failed, ""};
@@ -154,7 +155,7 @@ Judgement judge_round(const world::Scenario& sc, const IpoptOutcome& out,
     return {Verdict::not_kept, std::to_string(reversals) + " course reversals, the route had " +
                                    std::to_string(input.reversals)};
   }
-  const int violations = colregs::evaluate(sc, plan::states_of(check.trajectory)).violations;
+  const int violations = colregs::evaluate(sc, rules, plan::states_of(check.trajectory)).violations;
   if (violations > input.violations) {
     return {Verdict::not_kept, std::to_string(violations) + " COLREGs violations, the route had " +
                                    std::to_string(input.violations)};
@@ -172,7 +173,7 @@ struct RoundClock {
 
 /// The number of intervals N: the knot spacing of the options (0: half a ship length of travel),
 /// at least 4 and at most max_knots.
-int knot_count(const world::SmoothingOptions& o, const plan::Trajectory& route, double length_m,
+int knot_count(const SmoothingOptions& o, const plan::Trajectory& route, double length_m,
                double speed_mps) {
   const double T = plan::duration_s(route);
   const double h_pref = o.knot_spacing_s > 0.0 ? o.knot_spacing_s : 0.5 * length_m / speed_mps;
@@ -202,10 +203,11 @@ void take_round(const plan::VerifyResult& check, double dev_m, SmoothResult* r) 
 
 }  // namespace
 
-SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
+SmoothResult smooth(const world::World& world, const Problem& options,
+                    const plan::Trajectory& route) {
   const auto t_start = Clock::now();
   const world::Scenario& sc = world.scenario();
-  const world::SmoothingOptions& o = sc.smoothing;
+  const SmoothingOptions& o = options.smoothing;
   const auto& part = sc.own.ship.particulars;
   SmoothResult r;
   r.trajectory = route;
@@ -214,16 +216,16 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
     r.time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
     return r;
   };
-  if (const std::optional<std::string> why = why_skipped(sc, route)) {
+  if (const std::optional<std::string> why = why_skipped(sc, o, route)) {
     r.diagnostics.push_back(*why);
     return finish();
   }
   const motion::ShipState start = route.front().state;
   const motion::SwayYawModel model = plan::own_model(sc, sc.own.speed_mps);
-  const plan::VerifyResult before = plan::verify(world, start, controls_of(route));
+  const plan::VerifyResult before = plan::verify(world, options, start, controls_of(route));
   r.cost_before = r.cost_after = before.cost;
   const InputRoute input{plan::route_quality(route, part.length_m).course_reversals,
-                         colregs::evaluate(sc, plan::states_of(route)).violations};
+                         colregs::evaluate(sc, options.colregs, plan::states_of(route)).violations};
   r.min_clearance_m = before.min_clearance_m;
   r.max_intrusion_degree = before.max_intrusion_degree;
   if (!before.clear || before.goal_distance_m > 0.0) {
@@ -234,7 +236,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
   Reference ref = resample(route, knot_count(o, route, part.length_m, start.u_mps));
   RoundSettings st = first_round_settings(o, part.length_m);
   const double max_dev = o.max_deviation_m > 0.0 ? o.max_deviation_m : 0.1 * part.length_m;
-  const IpoptSettings ipopt = ipopt_settings(sc, t_start);
+  const IpoptSettings ipopt = ipopt_settings(options, t_start);
   const double min_trust_m = kMinTrustOverL * part.length_m;
 
   double best_cost = before.cost;
@@ -247,7 +249,7 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
                       Clock::now() + (round > 0 ? last_round : Clock::duration{0}) < ipopt.deadline;
        ++round) {
     const RoundClock round_clock{Clock::now(), &last_round};
-    const SmoothingProblem P = build_problem(world, model, start, ref, st);
+    const SmoothingProblem P = build_problem(world, options, model, start, ref, st);
     const NlpEvaluator nlp(P);
     const IpoptOutcome out = solve_nlp(nlp, ipopt);
     ++r.rounds;
@@ -259,10 +261,11 @@ SmoothResult smooth(const world::World& world, const plan::Trajectory& route) {
       break;
     }
     Reference sol = unpacked(nlp, out.x);
-    const plan::VerifyResult check = plan::verify(world, start, controls_of(sol));
+    const plan::VerifyResult check = plan::verify(world, options, start, controls_of(sol));
     const double dev = knot_deviation_m(check, sol, start.t_s);
     const std::string round_text = round_summary(round, out, P.intervals);
-    const Judgement j = judge_round(sc, out, check, dev, max_dev, input, best_cost);
+    const Judgement j =
+        judge_round(sc, options.colregs, out, check, dev, max_dev, input, best_cost);
     if (j.verdict == Verdict::solver_failed) {
       r.diagnostics.push_back(round_text);
       failure = SmoothStatus::solver_failed;

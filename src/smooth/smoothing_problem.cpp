@@ -51,13 +51,13 @@ HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacl
 struct RudderFit {
   domain::Radii base, slope;
 };
-RudderFit fit_rudder(const world::World& w, const world::OwnPose& pose, double small_rudder,
-                     double max_rudder) {
+RudderFit fit_rudder(const world::World& w, const plan::PlannerOptions& planner,
+                     const world::OwnPose& pose, double small_rudder, double max_rudder) {
   // The objective's δ₀ is the navigator's evasive rudder (plan/objective.hpp, docs/design.md §5.5),
   // not the order of the moment: both ends of the fit take it, so the slopes come out zero and
   // the NLP's domains are the re-check's. (The fit stays for a δ₀ schedule that may vary.)
   world::OwnPose lo = pose, hi = pose;
-  lo.rudder_order_rad = hi.rudder_order_rad = w.scenario().planner.evasive_rudder_rad;
+  lo.rudder_order_rad = hi.rudder_order_rad = planner.evasive_rudder_rad;
   const domain::Radii a = w.own_domain(lo).radii(), b = w.own_domain(hi).radii();
   const double du = 1.0 / small_rudder - 1.0 / max_rudder;
   const auto one = [&](double ra, double rb, double* base, double* slope) {
@@ -102,9 +102,9 @@ constexpr double kTimeShift = 0.3;
 
 /// The problem's constants and the reference it starts from (knots, orders, trust boxes); the
 /// sub-points are sized, and filled by add_sub_point.
-SmoothingProblem problem_frame(const world::World& world, const motion::SwayYawModel& model,
-                               const motion::ShipState& start, const Reference& ref,
-                               const RoundSettings& st) {
+SmoothingProblem problem_frame(const world::World& world, const Problem& options,
+                               const motion::SwayYawModel& model, const motion::ShipState& start,
+                               const Reference& ref, const RoundSettings& st) {
   const world::Scenario& sc = world.scenario();
   const auto& part = sc.own.ship.particulars;
   SmoothingProblem P;
@@ -122,7 +122,8 @@ SmoothingProblem problem_frame(const world::World& world, const motion::SwayYawM
   P.small_rudder_rad = world.own_model().ship_submodel().options().small_rudder_rad;
   P.goal_W = sc.goal.p_W;
   P.goal_radius_m = 0.95 * sc.goal.radius_m;
-  P.w = {sc.planner.w_time, sc.planner.w_domain, sc.planner.w_rudder, sc.smoothing.w_rate};
+  const plan::PlannerOptions& w = options.planner;
+  P.w = {w.w_time, w.w_domain, w.w_rudder, options.smoothing.w_rate};
   P.h0_s = ref.h_s;
   P.h_lo_s = (1.0 - kTimeShift) * ref.h_s;
   P.h_hi_s = (1.0 + kTimeShift) * ref.h_s;
@@ -237,8 +238,8 @@ void add_areas(const world::World& world, const SubPose& at, const domain::Qsd& 
 
 /// Sub-point i of interval k: the separating planes of the chart pieces and targets that may be
 /// met, and the domain terms (targets, then areas) when the domains are weighted.
-void add_sub_point(const world::World& world, const Reference& ref, const RoundSettings& st, int k,
-                   int i, SmoothingProblem* P) {
+void add_sub_point(const world::World& world, const Problem& options, const Reference& ref,
+                   const RoundSettings& st, int k, int i, SmoothingProblem* P) {
   const auto& part = world.scenario().own.ship.particulars;
   const auto& coll = world.collision();
   const double order = P->orders[static_cast<std::size_t>(k)];
@@ -258,7 +259,7 @@ void add_sub_point(const world::World& world, const Reference& ref, const RoundS
     sp.planes.push_back(separate(at.hull, poly, at.t));
   }
   const world::OwnPose pose{at.p, at.psi, s[kSurge], order, at.t};
-  at.own_fit = fit_rudder(world, pose, P->small_rudder_rad, P->max_rudder_rad);
+  at.own_fit = fit_rudder(world, options.planner, pose, P->small_rudder_rad, P->max_rudder_rad);
   if (P->w.domain <= 0.0) {
     add_targets(world, *P, at, nullptr, st, &sp);
     return;
@@ -301,12 +302,12 @@ Reference resample(const plan::Trajectory& route, int N) {
   return ref;
 }
 /// The round's NLP about the reference: its frame, then every sub-point's planes and terms.
-SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
-                               const motion::ShipState& start, const Reference& ref,
-                               const RoundSettings& st) {
-  SmoothingProblem P = problem_frame(world, model, start, ref, st);
+SmoothingProblem build_problem(const world::World& world, const Problem& options,
+                               const motion::SwayYawModel& model, const motion::ShipState& start,
+                               const Reference& ref, const RoundSettings& st) {
+  SmoothingProblem P = problem_frame(world, options, model, start, ref, st);
   for (int k = 0; k < P.intervals; ++k) {
-    for (int i = 0; i < P.substeps; ++i) add_sub_point(world, ref, st, k, i, &P);
+    for (int i = 0; i < P.substeps; ++i) add_sub_point(world, options, ref, st, k, i, &P);
   }
   return P;
 }

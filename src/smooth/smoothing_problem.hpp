@@ -27,6 +27,7 @@
 
 #include "dqsd/motion/sway_yaw_model.hpp"
 #include "dqsd/plan/trajectory.hpp"
+#include "dqsd/smooth/problem.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/world.hpp"
 #include "jet.hpp"
@@ -336,9 +337,10 @@ std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route);
 /// average of the planner's orders over it.
 Reference resample(const plan::Trajectory& route, int N);
 
-/// The round's NLP about the reference: its frame, then every sub-point's planes and terms.
-SmoothingProblem build_problem(const world::World& world, const motion::SwayYawModel& model,
-                               const motion::ShipState& start, const Reference& ref,
-                               const RoundSettings& st);
+/// The round's NLP about the reference: its frame, then every sub-point's planes and terms; the
+/// weights and the evasive rudder are `options`'.
+SmoothingProblem build_problem(const world::World& world, const Problem& options,
+                               const motion::SwayYawModel& model, const motion::ShipState& start,
+                               const Reference& ref, const RoundSettings& st);
 
 }  // namespace dqsd::smooth

@@ -7,10 +7,6 @@
 
 namespace dqsd::world {
 
-const char* to_string(ControlMode m) {
-  return m == ControlMode::course ? "course" : "rudder";
-}
-
 const char* to_string(Situation s) {
   switch (s) {
     case Situation::head_on:

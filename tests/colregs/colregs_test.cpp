@@ -8,6 +8,7 @@
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/colregs/restricted_visibility.hpp"
 #include "dqsd/colregs/rule_costs.hpp"
+#include "dqsd/plan/problem.hpp"
 
 namespace dqsd::colregs {
 namespace {
@@ -47,8 +48,19 @@ Track sail(std::vector<std::pair<double, double>> changes_deg, double duration_s
   return out;
 }
 
-world::Scenario with(std::vector<world::TargetShip> targets) {
-  world::Scenario sc;
+// The COLREGs functions with the problem's own options (as the planner calls them).
+Evaluation evaluate(const plan::Problem& sc, const Track& route) {
+  return colregs::evaluate(sc, sc.colregs, route);
+}
+RuleCost rule_cost_rate(const plan::Problem& sc, const motion::ShipState& s) {
+  return colregs::rule_cost_rate(sc, sc.colregs, s);
+}
+std::vector<world::Encounter> classify_all(const plan::Problem& sc, const Track& track) {
+  return colregs::classify_all(sc, sc.colregs, track);
+}
+
+plan::Problem with(std::vector<world::TargetShip> targets) {
+  plan::Problem sc;
   sc.targets = std::move(targets);
   for (std::size_t i = 0; i < sc.targets.size(); ++i) sc.targets[i].id = "t" + std::to_string(i);
   return sc;
@@ -88,7 +100,7 @@ TEST(Colregs, RelativeBearingIsClockwiseFromTheBow) {
 
 TEST(Colregs, EachSituationIsClassified) {
   const Track straight = sail({});
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   const auto situation = [&](const world::TargetShip& t) {
     return classify(o, t, 0, straight).situation;
   };
@@ -199,7 +211,7 @@ TEST(Colregs, AStandOnShipThatKeepsItsCourseIsCompliant) {
 // t = 1260 s, once it bears 14° on the starboard bow, turns away from it and is not (30°: free to
 // act, a smaller departure would not be the substantial action rule 8(b) asks for).
 TEST(Colregs, APortTurnCountsForAStandOnShipOnlyWhileTheOtherIsOnThePortSide) {
-  const world::Scenario sc = with({target(5, -5 + 1, 90)});
+  const plan::Problem sc = with({target(5, -5 + 1, 90)});
   const Evaluation before = evaluate(sc, sail({{1080.0, -30.0}}));
   EXPECT_EQ(before.targets[0].encounter.situation, Situation::crossing_stand_on);
   EXPECT_TRUE(has(before.targets[0], "turned_to_port"));
@@ -212,7 +224,7 @@ TEST(Colregs, APortTurnCountsForAStandOnShipOnlyWhileTheOtherIsOnThePortSide) {
 TEST(Colregs, GivingWayToOneShipExcusesAStandOnChange) {
   // Head-on ahead and a ship from port: the starboard turn for the head-on one is not an early
   // action against the other.
-  const world::Scenario sc = with({target(12, 0, 180), target(5, -5 + 1, 90)});
+  const plan::Problem sc = with({target(12, 0, 180), target(5, -5 + 1, 90)});
   const Evaluation ev = evaluate(sc, sail({{60.0, 30.0}}));
   ASSERT_EQ(ev.targets.size(), 2u);
   EXPECT_EQ(ev.targets[0].verdict, Verdict::compliant);
@@ -229,7 +241,7 @@ TEST(Colregs, OvertakingMustPassWellClear) {
 }
 
 TEST(Colregs, RuleCostsPointTheRightWay) {
-  world::Scenario sc = with({target(8, 0, 180)});
+  plan::Problem sc = with({target(8, 0, 180)});
   motion::ShipState s;
   s.u_mps = V;
   EXPECT_EQ(rule_cost_rate(sc, s).rate, 0.0);  // no encounters classified: no rule costs
@@ -250,7 +262,7 @@ TEST(Colregs, RuleCostsPointTheRightWay) {
   EXPECT_EQ(rule_cost_rate(sc, s).rate, 0.0);
 
   // Stand-on: a course change before the rule 17 point costs; none when holding course.
-  world::Scenario so = with({target(5, -5 + 1, 90)});
+  plan::Problem so = with({target(5, -5 + 1, 90)});
   so.encounters = classify_all(so, sail({}));
   motion::ShipState h;
   h.u_mps = V;
@@ -268,7 +280,7 @@ TEST(Colregs, RuleCostsPointTheRightWay) {
 }
 
 TEST(Colregs, CrossingAheadCostsAndPassingAsternDoesNot) {
-  world::Scenario sc = with({target(6, 6, 270)});
+  plan::Problem sc = with({target(6, 6, 270)});
   sc.encounters = classify_all(sc, sail({}));
   ASSERT_EQ(sc.encounters[0].situation, Situation::crossing_give_way);
   motion::ShipState s;
@@ -296,7 +308,7 @@ TEST(Colregs, NominalTrackSailsTheWaypointsAtTheSpeed) {
 // same encounters classified outside the zone, or in clear weather, are left as they are.
 TEST(Colregs, InAFogZoneEncountersAreRestrictedVisibility) {
   const Track straight = sail({});
-  world::Scenario sc =
+  plan::Problem sc =
       with({target(12, 0, 180), target(6, -6, 90), target(1.8, 0, 0, 0.7 * V), target(12, 3, 180)});
   // A fog bank over the first 8 nm of the track (x north, y east), 2 nm either side.
   world::ConditionZone fog;
@@ -325,7 +337,7 @@ TEST(Colregs, InAFogZoneEncountersAreRestrictedVisibility) {
 // Rule 19(d)(i) in the rule costs: with a ship fine on the bow in fog, heading 20° to port of the
 // reference course costs, 20° to starboard does not.
 TEST(Colregs, InFogAPortTurnForAShipAheadCosts) {
-  world::Scenario sc = with({target(8, 0.05, 180)});
+  plan::Problem sc = with({target(8, 0.05, 180)});
   sc.conditions.base.visibility = 0.1;
   sc.encounters = classify_all(sc, sail({}));
   ASSERT_EQ(sc.encounters[0].situation, Situation::restricted_visibility);
@@ -351,7 +363,7 @@ namespace {
 TEST(Colregs, HeldEncounterJudgesARemainderAsTheWholePassage) {
   // Head-on at 8 nm, reciprocal courses 0.05 nm apart; the own ship alters 40° to starboard at
   // 300 s and turns back to north at 600 s, when the other ship is still about 4 nm ahead.
-  world::Scenario sc = with({target(8.0, 0.05, 180.0)});
+  plan::Problem sc = with({target(8.0, 0.05, 180.0)});
   const Track whole = sail({{300.0, 40.0}, {600.0, 0.0}});
   const Evaluation all = evaluate(sc, whole);
   ASSERT_EQ(all.targets[0].encounter.situation, Situation::head_on);

@@ -159,7 +159,7 @@ Outcome judge_corpus(const char* file = kCorpus) {
       sc.conditions.base.visibility = 0.1;
     for (const YAML::Node& t : c["targets"]) sc.targets.push_back(target_of(t));
     const Track route = sail(c["own"], c["duration_s"].as<double>());
-    const Evaluation ev = evaluate(sc, route);
+    const Evaluation ev = evaluate(sc, ColregsOptions{}, route);  // the defaults
     for (const TargetEvaluation& te : ev.targets) {
       const YAML::Node want = c["expected"][te.target];
       if (!want) {

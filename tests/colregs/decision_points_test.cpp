@@ -36,7 +36,7 @@ world::TargetPose pose(double x_nm, double y_nm, double course_deg, double speed
 //   abeam (0, -0.5):       TCPA = 0, not opening           -> not past and clear
 //   0.3 nm astern, port:   opening and abaft the beam      -> past and clear, though 0.58 nm off
 TEST(DecisionPoints, HeadOnIsPastAndClearOnceAbaftTheBeamAndOpening) {
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   EXPECT_FALSE(past_and_clear(o, own_at(0, 0, 0), pose(1.0, -0.5, 180)));
   EXPECT_FALSE(past_and_clear(o, own_at(0, 0, 0), pose(0.0, -0.5, 180)));
   EXPECT_TRUE(past_and_clear(o, own_at(0, 0, 0), pose(-0.3, -0.5, 180)));
@@ -45,10 +45,10 @@ TEST(DecisionPoints, HeadOnIsPastAndClearOnceAbaftTheBeamAndOpening) {
 // Forward of the beam and opening (a faster ship ahead drawing away, TCPA < 0): past and clear at
 // 2.24 nm (beyond safe_passing_m = 1 nm), not at 0.58 nm.
 TEST(DecisionPoints, ForwardOfTheBeamItTakesTheSafePassingDistance) {
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   EXPECT_TRUE(past_and_clear(o, own_at(0, 0, 0), pose(2.0, -1.0, 0, 2.0 * V)));
   EXPECT_FALSE(past_and_clear(o, own_at(0, 0, 0), pose(0.3, -0.5, 0, 2.0 * V)));
-  world::ColregsOptions wide;
+  colregs::ColregsOptions wide;
   wide.safe_passing_m = 3.0 * NM;
   wide.risk_dcpa_m = 3.0 * NM;
   EXPECT_FALSE(past_and_clear(wide, own_at(0, 0, 0), pose(2.0, -1.0, 0, 2.0 * V)));
@@ -82,7 +82,7 @@ TEST(DecisionPoints, BowCrossingMatchesTheClosedForm) {
 // bow: not allowed; 340, V (0.94, 0.16): 0.67 nm astern: allowed. Not while the target is still
 // on the starboard side, and never head-on before past and clear.
 TEST(DecisionPoints, ACrossingMayBeResumedTowardTheSternNeverTheBow) {
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   world::Encounter crossing;
   crossing.situation = Situation::crossing_give_way;
   const world::TargetPose crossed = pose(1.0, -0.5, 270);
@@ -104,7 +104,7 @@ TEST(DecisionPoints, ACrossingMayBeResumedTowardTheSternNeverTheBow) {
 // (5 nm, 0) after 25 min) becomes "evidently not acting" at 3 nm; one that passes 1.5 nm ahead
 // never does. The own ship's own departure does not enter: the function sees only the encounter.
 TEST(DecisionPoints, FreeToActOnTheKeptTrackWithinTheActionRange) {
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   world::Encounter e;
   e.situation = Situation::crossing_stand_on;
   e.reference_course_rad = 0.0;

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    dqsd::world::Scenario sc = dqsd::io::read_scenario(argv[1]);
+    dqsd::smooth::Problem sc = dqsd::io::read_scenario(argv[1]);
     if (argc > 2) {
       const dqsd::io::AisTargetCounts c = dqsd::io::add_ais_targets(
           &sc, dqsd::io::read_ais_file(argv[2]), {}, /*replace=*/true, argv[2]);
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   } catch (const dqsd::io::InputError& e) {  // a bad file
     std::fprintf(stderr, "autopilot: %s\n", e.what());
     return 2;
-  } catch (const std::invalid_argument& e) {  // a bad in-memory value (world::require_valid)
+  } catch (const std::invalid_argument& e) {  // a bad in-memory value (smooth::require_valid)
     std::fprintf(stderr, "autopilot: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -21,7 +21,7 @@ int main() {
   using namespace dqsd;
   constexpr double kKnot = dqsd::units::kKnot_mps;
 
-  world::Scenario s;
+  smooth::Problem s;
   s.name = "autopilot-example";
   s.own.ship = ship::preset("esso-osaka");
   s.own.start_W = {0.0, 0.0};  // local metres: x north, y east

@@ -31,8 +31,8 @@ const double kT0 = *dqsd::io::parse_iso8601_utc("2026-12-17T08:00:00Z");  // the
 constexpr double kKnot = dqsd::units::kKnot_mps;
 constexpr double kNm = dqsd::units::kNauticalMile_m;
 
-dqsd::world::Scenario head_on_scenario() {
-  dqsd::world::Scenario sc = dqsd::io::read_scenario(kData + "/head-on.yaml");
+dqsd::smooth::Problem head_on_scenario() {
+  dqsd::smooth::Problem sc = dqsd::io::read_scenario(kData + "/head-on.yaml");
   sc.planner.iterations = 200;  // repeatable plans
   return sc;
 }
@@ -225,7 +225,7 @@ TEST(Helm, AisThatStopsIsAnAlarm) {
 
 TEST(Helm, AnUnreachableGoalIsAnAlarm) {
   // The goal lies in water enclosed by land (tests/data/closed-bay.yaml).
-  dqsd::world::Scenario sc =
+  dqsd::smooth::Problem sc =
       dqsd::io::read_scenario(std::string(DQSD_TEST_DATA) + "/closed-bay.yaml");
   sc.planner.iterations = 200;
   HelmOptions o;
@@ -289,10 +289,10 @@ namespace {
 // (helm/nmea_ship.hpp) through the APBs it writes, and hears it and its traffic through the RMC,
 // HDT, ROT and AIS sentences the ship writes (the AIS encoded apart from the decoder).
 TEST(HelmLoop, HeadOnPassageSteeredOverNmea) {
-  dqsd::world::Scenario sc =
+  dqsd::smooth::Problem sc =
       dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
   sc.planner.iterations = 200;
-  dqsd::world::Scenario helm_view = sc;
+  dqsd::smooth::Problem helm_view = sc;
   helm_view.targets.clear();  // the helm knows the traffic only by AIS
   HelmOptions ho;
   ho.ais_lost_s = 0.0;
@@ -337,7 +337,7 @@ TEST(HelmLoop, HeadOnPassageSteeredOverNmea) {
 namespace {
 
 TEST(HelmLoop, TheShipNeverTrustsTheWire) {
-  dqsd::world::Scenario sc = head_on_scenario();
+  dqsd::smooth::Problem sc = head_on_scenario();
   dqsd::helm::NmeaShipOptions so;
   so.start_unix_s = kT0;
   dqsd::helm::NmeaShip ship(sc, so);

@@ -17,7 +17,8 @@ namespace dqsd::io {
 namespace {
 
 TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
-  const world::World w(read_scenario(std::string(DQSD_MAPS) + "/strait-crossing.yaml"));
+  const smooth::Problem sc = read_scenario(std::string(DQSD_MAPS) + "/strait-crossing.yaml");
+  const world::World w(sc);
   // A short straight trajectory from the start (the picture does not judge it).
   plan::Trajectory route;
   motion::ShipState s;
@@ -34,7 +35,7 @@ TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
   std::filesystem::create_directories(dir);
   PictureOptions po;
   po.width_px = 600;
-  write_route_picture(w, route, dir.string(), "route", "test", po);
+  write_route_picture(w, sc.planner, route, dir.string(), "route", "test", po);
 
   cairo_surface_t* png = cairo_image_surface_create_from_png((dir / "route.png").c_str());
   ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);

@@ -82,7 +82,7 @@ void expect_rejected(const std::string& scenario, std::initializer_list<const ch
 
 TEST(Scenario, ReadsEveryDocumentedKey) {
   write("island.geojson", kIsland);
-  const world::Scenario s = read_scenario(write("ok.yaml", kScenario));
+  const smooth::Problem s = read_scenario(write("ok.yaml", kScenario));
   EXPECT_EQ(s.name, "test");
   EXPECT_EQ(s.map.polygons.size(), 1u);
   EXPECT_NEAR(s.own.start_W.norm(), 0.0, 1e-9);  // origin defaults to the start
@@ -103,14 +103,14 @@ TEST(Scenario, ReadsEveryDocumentedKey) {
 
 TEST(Scenario, ReadsTheSmoothingOptions) {
   write("island.geojson", kIsland);
-  const world::Scenario s = read_scenario(write(
+  const smooth::Problem s = read_scenario(write(
       "smooth.yaml",
       replace(
           kScenario, "smoothing: {enabled: false}",
           "smoothing: {enabled: true, time_s: 2, max_knots: 50, knot_spacing_s: 15, substep_s: 2, "
           "w_rate: 0.5, trust_radius_m: 200, clearance_margin_m: 5, rounds: 2, max_iterations: 80, "
           "tolerance: 1e-5, max_deviation_m: 20}")));
-  const world::SmoothingOptions& o = s.smoothing;
+  const smooth::SmoothingOptions& o = s.smoothing;
   EXPECT_TRUE(o.enabled);
   EXPECT_EQ(o.time_s, 2.0);
   EXPECT_EQ(o.max_knots, 50);
@@ -131,14 +131,14 @@ TEST(Scenario, ReadsTheSmoothingOptions) {
 
 TEST(Scenario, ReadsTheColregsSection) {
   write("island.geojson", kIsland);
-  const world::Scenario s = read_scenario(write(
+  const smooth::Problem s = read_scenario(write(
       "colregs.yaml",
       kScenario +
           std::string("colregs: {costs: false, activation_range_nm: 6, observation_range_nm: 10, "
                       "head_on_sector_deg: 6, risk_dcpa_nm: 1.5, risk_tcpa_min: 40, "
                       "safe_passing_nm: 0.8, apparent_course_change_deg: 20, "
                       "stand_on_action_range_nm: 3, w_port_turn: 50}\n")));
-  const world::ColregsOptions& o = s.colregs;
+  const colregs::ColregsOptions& o = s.colregs;
   EXPECT_FALSE(o.costs);
   EXPECT_DOUBLE_EQ(o.activation_range_m, 6 * dqsd::units::kNauticalMile_m);
   EXPECT_DOUBLE_EQ(o.observation_range_m, 10 * dqsd::units::kNauticalMile_m);
@@ -149,7 +149,7 @@ TEST(Scenario, ReadsTheColregsSection) {
   EXPECT_NEAR(o.apparent_course_change_rad, dqsd::units::deg(20), 1e-12);
   EXPECT_DOUBLE_EQ(o.stand_on_action_range_m, 3 * dqsd::units::kNauticalMile_m);
   EXPECT_EQ(o.w_port_turn, 50.0);
-  EXPECT_EQ(o.w_stand_on, world::ColregsOptions{}.w_stand_on);
+  EXPECT_EQ(o.w_stand_on, colregs::ColregsOptions{}.w_stand_on);
   expect_rejected(kScenario + std::string("colregs: {head_on_sector: 10}\n"),
                   {"colregs.head_on_sector", "unknown key"});
   expect_rejected(kScenario + std::string("colregs: {risk_dcpa_nm: -1}\n"),
@@ -166,7 +166,7 @@ TEST(Scenario, ImazuProblemsMeetAtTheOrigin) {
   for (int n = 1; n <= 22; ++n) {
     char name[32];
     std::snprintf(name, sizeof name, "/imazu/imazu-%02d.yaml", n);
-    const world::Scenario s = read_scenario(std::string(DQSD_MAPS) + name);
+    const smooth::Problem s = read_scenario(std::string(DQSD_MAPS) + name);
     ASSERT_GE(s.targets.size(), 1u) << name;
     ASSERT_LE(s.targets.size(), 3u) << name;
     EXPECT_EQ(s.targets.size(), n <= 4 ? 1u : n <= 11 ? 2u : 3u) << name;
@@ -234,7 +234,7 @@ TEST(Scenario, ReadsTheTargetsBehaviours) {
       "  - {id: ais, length_m: 100, beam_m: 18, behaviour: {kind: route, route: ["
       "{position: {lat: 1.25, lon: 103.84}, speed_kn: 10}, "
       "{position: {lat: 1.24, lon: 103.84}, speed_kn: 6}]}}\n";
-  const world::Scenario sc =
+  const smooth::Problem sc =
       read_scenario(write("r.yaml", replace(kScenario, "targets:\n", "targets:\n" + route_target)));
   const world::TargetShip& r = sc.targets[0];
   EXPECT_EQ(r.behaviour.kind, world::BehaviourKind::route);
@@ -283,15 +283,15 @@ TEST(Scenario, BadBehavioursNameTheFileLineKeyAndValue) {
 TEST(Scenario, TextInMemoryReadsAsTheFileAndNamesItsSource) {
   const std::string dir = temp_dir().string();
   write("island.geojson", kIsland);
-  const world::Scenario from_file = read_scenario(write("ok.yaml", kScenario));
-  const world::Scenario from_text = read_scenario_text(kScenario, "<dict>", dir);
+  const smooth::Problem from_file = read_scenario(write("ok.yaml", kScenario));
+  const smooth::Problem from_text = read_scenario_text(kScenario, "<dict>", dir);
   EXPECT_EQ(from_text.source, "<dict>");
   EXPECT_EQ(from_text.goal.p_W, from_file.goal.p_W);
   EXPECT_EQ(from_text.map.polygons.size(), from_file.map.polygons.size());
   ASSERT_EQ(from_text.targets.size(), 2u);
   EXPECT_EQ(from_text.targets[1].waypoints_W, from_file.targets[1].waypoints_W);
   // JSON is YAML: the Python binding's dicts arrive this way.
-  const world::Scenario json = read_scenario_text(
+  const smooth::Problem json = read_scenario_text(
       R"({"name": "j", "own_ship": {"start": {"lat": 1.2, "lon": 103.8, "heading_deg": 0, "speed_kn": 10}},
           "goal": {"lat": 1.25, "lon": 103.8, "radius_m": 400}})",
       "<dict>", dir);
@@ -309,7 +309,7 @@ TEST(Scenario, TextInMemoryReadsAsTheFileAndNamesItsSource) {
 
 TEST(Scenario, OwnShipMmsiIsRead) {
   write("island.geojson", kIsland);
-  const world::Scenario s =
+  const smooth::Problem s =
       read_scenario(write("ok.yaml", replace(kScenario, "  preset: esso-osaka\n  start",
                                              "  preset: esso-osaka\n  mmsi: 563000100\n  start")));
   ASSERT_TRUE(s.own.mmsi);
@@ -319,7 +319,7 @@ TEST(Scenario, OwnShipMmsiIsRead) {
 // The shipped real-coast scenario: Natural Earth land through GDAL's layers: mapping, and its
 // traffic from the AIS file it names, dead-reckoned to its time:.
 TEST(Scenario, TimeAndAisKeysGiveTheTrafficAtThatTime) {
-  const world::Scenario s = read_scenario(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml");
+  const smooth::Problem s = read_scenario(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml");
   ASSERT_TRUE(s.time_unix_s);
   EXPECT_EQ(*s.time_unix_s, 1797494400.0);  // 2026-12-17T08:00:00Z
   ASSERT_TRUE(s.map.chart);
@@ -359,11 +359,11 @@ TEST(Scenario, BadTimeAndAisKeysNameTheKey) {
                   {"junk.nmea", "no usable AIS position report"});
   // replace: true leaves only the AIS targets (the sample's three, its own ship's !AIVDO aside).
   write("island.geojson", kIsland);
-  const world::Scenario added = read_scenario(
+  const smooth::Problem added = read_scenario(
       write("added.yaml", replace(kScenario, "name: test",
                                   "name: test\ntime: 2026-12-15T21:30:00Z\nais: {file: " + sample +
                                       ", range_nm: 30}")));
-  const world::Scenario replaced = read_scenario(write(
+  const smooth::Problem replaced = read_scenario(write(
       "replaced.yaml", replace(kScenario, "name: test",
                                "name: test\ntime: 2026-12-15T21:30:00Z\nais: {file: " + sample +
                                    ", range_nm: 30, replace: true}")));
@@ -545,19 +545,19 @@ TEST(FuzzRegression, YamlMappingAsAKeyIsAnInputError) {
 namespace dqsd::io {
 namespace {
 
-// The ranges have one home (world/validation): a scenario built in memory is refused with the
-// same key as its file would be.
+// The ranges have one home (each options struct's layer): a scenario built in memory is refused
+// with the same key as its file would be.
 TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
   expect_rejected(
       replace(kScenario, "{name: sst, time_s: 5, seed: 3}", "{name: sst, w_domain: -1}"),
       {"planner.w_domain", "-1", "must be in ["});
   write("island.geojson", kIsland);
-  world::Scenario sc = read_scenario(write("ok.yaml", kScenario));
-  EXPECT_TRUE(world::validate(sc).empty());
+  smooth::Problem sc = read_scenario(write("ok.yaml", kScenario));
+  EXPECT_TRUE(smooth::validate(sc).empty());
   sc.planner.w_domain = -1.0;
   sc.colregs.safe_passing_m = 2.0 * sc.colregs.risk_dcpa_m;
   sc.targets[0].length_m = 0.0;
-  const std::vector<world::OptionProblem> problems = world::validate(sc);
+  const std::vector<world::OptionProblem> problems = smooth::validate(sc);
   ASSERT_EQ(problems.size(), 3u);  // in the file's order: targets, planner, colregs, smoothing
   EXPECT_EQ(problems[0].key, "targets[0].length_m");
   EXPECT_EQ(problems[0].value, "0");
@@ -576,34 +576,34 @@ TEST(OptionRanges, AnInMemoryScenarioIsRefusedAsItsFileWouldBe) {
 
 // Each options struct validates itself, keyed as its section in a file.
 TEST(OptionRanges, EachOptionsStructReportsEveryProblemOfItsSection) {
-  EXPECT_TRUE(world::validate(world::PlannerOptions{}).empty());
-  EXPECT_TRUE(world::validate(world::SmoothingOptions{}).empty());
-  EXPECT_TRUE(world::validate(world::ColregsOptions{}).empty());
+  EXPECT_TRUE(plan::validate(plan::PlannerOptions{}).empty());
+  EXPECT_TRUE(smooth::validate(smooth::SmoothingOptions{}).empty());
+  EXPECT_TRUE(colregs::validate(colregs::ColregsOptions{}).empty());
 
-  world::PlannerOptions p;
+  plan::PlannerOptions p;
   p.name.clear();
   p.time_s = 0.0;
   p.autopilot_rudder_rad = 60.0 * units::kDegree_rad;
-  const std::vector<world::OptionProblem> pp = world::validate(p);
+  const std::vector<world::OptionProblem> pp = plan::validate(p);
   ASSERT_EQ(pp.size(), 3u);
   EXPECT_EQ(pp[0].key, "planner.name");
   EXPECT_EQ(world::to_string(pp[1]), "planner.time_s = 0: must be > 0");
   EXPECT_EQ(pp[2].key, "planner.autopilot_rudder_deg");
   EXPECT_EQ(pp[2].value, "60");  // in the file's unit
 
-  world::SmoothingOptions s;
+  smooth::SmoothingOptions s;
   s.rounds = 0;
   s.max_knots = 3;
   s.knot_spacing_s = 0.0;  // 0 means "derived from the ship": not a problem
-  const std::vector<world::OptionProblem> sp = world::validate(s);
+  const std::vector<world::OptionProblem> sp = smooth::validate(s);
   ASSERT_EQ(sp.size(), 2u);
   EXPECT_EQ(sp[0].key, "smoothing.max_knots");
   EXPECT_EQ(sp[1].key, "smoothing.rounds");
 
-  world::ColregsOptions c;
+  colregs::ColregsOptions c;
   c.risk_tcpa_s = -60.0;
   c.observation_range_m = 0.5 * c.activation_range_m;  // in range, below the activation range
-  const std::vector<world::OptionProblem> cp = world::validate(c);
+  const std::vector<world::OptionProblem> cp = colregs::validate(c);
   ASSERT_EQ(cp.size(), 2u);
   EXPECT_EQ(world::to_string(cp[0]),
             "colregs.risk_tcpa_min = -1: must be in [0.100000, 1440.000000]");
@@ -612,7 +612,7 @@ TEST(OptionRanges, EachOptionsStructReportsEveryProblemOfItsSection) {
 
   // The planner's name is checked where the planners are known.
   write("island.geojson", kIsland);
-  world::Scenario sc = read_scenario(write("ok.yaml", kScenario));
+  smooth::Problem sc = read_scenario(write("ok.yaml", kScenario));
   EXPECT_TRUE(plan::scenario_problems(sc).empty());
   sc.planner.name = "rrt-connect";
   const std::vector<world::OptionProblem> np = plan::scenario_problems(sc);
@@ -622,7 +622,7 @@ TEST(OptionRanges, EachOptionsStructReportsEveryProblemOfItsSection) {
 }
 
 // The reader reports every value's problem of a file at once, each with its line, in the file's
-// order: its own range checks, world::validate's and the planner's name alike.
+// order: its own range checks, smooth::validate's and the planner's name alike.
 TEST(Scenario, EveryValueProblemIsReportedAtOnceWithItsLine) {
   std::string text = replace(kScenario, "speed_kn: 12", "speed_kn: -3");              // line 5
   text = replace(text, "skill: -0.2", "skill: 0.5");                                  // line 6
@@ -688,22 +688,22 @@ TEST(OptionRanges, EveryShippedScenarioAndTheDefaultsAreValid) {
   for (const fs::path& path : files) {
     if (path.extension() != ".yaml") continue;
     const auto entry = fs::directory_entry(path);
-    const world::Scenario sc = read_scenario(entry.path().string());
-    for (const auto& p : world::validate(sc))
+    const smooth::Problem sc = read_scenario(entry.path().string());
+    for (const auto& p : smooth::validate(sc))
       ADD_FAILURE() << entry.path() << ": " << world::to_string(p);
   }
   // A unit that does not divide exactly (degrees) is not refused at its bound.
-  world::Scenario sc;
+  smooth::Problem sc;
   sc.own.speed_mps = 6.0;
   sc.goal.radius_m = 500.0;
   sc.own.ship.particulars.length_m = 100.0;
   sc.own.ship.particulars.beam_m = 16.0;
   sc.planner.evasive_rudder_rad = dqsd::units::deg(45.0);
   sc.colregs.overtaking_sector_rad = dqsd::units::kPi;
-  EXPECT_TRUE(world::validate(sc).empty());
+  EXPECT_TRUE(smooth::validate(sc).empty());
   sc.planner.evasive_rudder_rad = dqsd::units::deg(46.0);
-  ASSERT_EQ(world::validate(sc).size(), 1u);
-  EXPECT_EQ(world::validate(sc)[0].key, "planner.evasive_rudder_deg");
+  ASSERT_EQ(smooth::validate(sc).size(), 1u);
+  EXPECT_EQ(smooth::validate(sc)[0].key, "planner.evasive_rudder_deg");
 }
 
 }  // namespace

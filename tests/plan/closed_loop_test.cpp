@@ -14,7 +14,7 @@
 namespace dqsd::plan {
 namespace {
 
-world::Scenario open_sea() {
+smooth::Problem open_sea() {
   return io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
 }
 
@@ -26,8 +26,8 @@ motion::ShipState at_rest_heading(double psi, double u) {
 }
 
 TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
-  const world::Scenario sc = open_sea();
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   EXPECT_GT(loop.period_s, 0.0);
   EXPECT_GT(loop.turn_radius_m, sc.own.ship.particulars.length_m);
   for (double order_deg : {60.0, -120.0, 10.0}) {
@@ -50,9 +50,9 @@ TEST(ClosedLoop, SettlesOnTheOrderedCourseWithinTheRudderLimit) {
 // verify() re-runs course segments with the same autopilot, period and integrator as the
 // planner's propagator (ClosedLoop::step): the same state at the end, bit for bit.
 TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
-  const world::Scenario sc = open_sea();
+  const smooth::Problem sc = open_sea();
   const world::World w(sc);
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   const motion::ShipState start = at_rest_heading(sc.own.heading_rad, sc.own.speed_mps);
   const std::vector<ControlSegment> legs = {{0.0, 40 * loop.period_s, 0.5, std::nullopt},
                                             {0.0, 60 * loop.period_s, -0.3, std::nullopt}};
@@ -61,7 +61,7 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
     for (int i = 0; i < static_cast<int>(std::lround(c.duration_s / loop.period_s)); ++i)
       s = loop.step(s, *c.course_order_rad);
   }
-  const VerifyResult r = verify(w, start, legs);
+  const VerifyResult r = verify(w, sc, start, legs);
   ASSERT_EQ(r.trajectory.size(), 101u);
   EXPECT_EQ(r.trajectory.back().state.x_W_m, s.x_W_m);
   EXPECT_EQ(r.trajectory.back().state.psi_rad, s.psi_rad);
@@ -73,14 +73,14 @@ TEST(ClosedLoop, DenseRecheckReproducesThePropagatorsLoop) {
                          r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
                          std::nullopt});
   }
-  const VerifyResult again = verify(w, start, open_loop);
+  const VerifyResult again = verify(w, sc, start, open_loop);
   EXPECT_NEAR(again.trajectory.back().state.x_W_m, s.x_W_m, 1e-6);
   EXPECT_NEAR(again.cost, r.cost, 1e-9 * r.cost);
 }
 
 TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
-  const world::Scenario sc = open_sea();
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   const motion::ShipState start = at_rest_heading(0.0, sc.own.speed_mps);
   world::Goal goal{{8000.0, 6000.0}, 300.0};
   const std::vector<Eigen::Vector2d> wp = {{0.0, 0.0}, {8000.0, 0.0}, goal.p_W};
@@ -109,8 +109,8 @@ TEST(ClosedLoop, SailsWaypointsIntoTheGoalDisk) {
 // here by the second method (ClosedLoop::step with the order held). Line-of-sight steering to the
 // line through the start would order up to 45° more to regain a line she left in her turn.
 TEST(ClosedLoop, TurnsToTheFirstLegThenKeepsItsLine) {
-  const world::Scenario sc = open_sea();
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   const double L = sc.own.ship.particulars.length_m;
   const motion::ShipState start = at_rest_heading(0.0, sc.own.speed_mps);
   const double course = dqsd::units::deg(60.0);
@@ -147,8 +147,8 @@ TEST(ClosedLoop, TurnsToTheFirstLegThenKeepsItsLine) {
 // the half-speed revolutions: integrated here on its own (dimensional, Euler at 0.01 s), it gives
 // the closed loop's speed within 0.1 %, and the speed falls monotonically to the order.
 TEST(ClosedLoop, SpeedOrderActsThroughTheSurgeEquation) {
-  const world::Scenario sc = open_sea();
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   ASSERT_EQ(loop.speed_orders_mps.size(), 3u);
   const double u0 = sc.own.speed_mps, uc = loop.speed_orders_mps[2];
   EXPECT_NEAR(uc, 0.5 * u0, 1e-12);

@@ -19,7 +19,7 @@
 namespace dqsd::plan {
 namespace {
 
-world::Scenario head_on() {
+smooth::Problem head_on() {
   return io::read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
 }
 
@@ -55,20 +55,20 @@ world::Encounter head_on_encounter(const world::Scenario& sc) {
 // Far from every ship and area the rate is w_time plus the rudder term, exactly; at δ = 0 it is
 // w_time; the rudder term is even in δ and grows with |δ| (documented: (δ/δ_max)²).
 TEST(CostRate, AloneItIsTimePlusTheRudderSquare) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   sc.targets.clear();
   const world::World w(sc);
   const auto& p = sc.planner;
   const double dmax = sc.own.ship.particulars.rudder.max_rad;
-  const CostRate at_zero = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, 0.0));
+  const CostRate at_zero = cost_rate(w, sc, own_at(sc, sc.own.start_W, 0.0, 0.0));
   EXPECT_EQ(at_zero.rate, p.w_time);
   EXPECT_EQ(at_zero.sum_of_degrees, 0.0);
   EXPECT_EQ(at_zero.max_degree, 0.0);
   EXPECT_EQ(at_zero.rules, 0.0);  // no encounters: no COLREGs terms
   double last = at_zero.rate;
   for (double f : {0.1, 0.25, 0.5, 0.75, 1.0}) {
-    const CostRate c = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, f * dmax));
-    const CostRate mirrored = cost_rate(w, own_at(sc, sc.own.start_W, 0.0, -f * dmax));
+    const CostRate c = cost_rate(w, sc, own_at(sc, sc.own.start_W, 0.0, f * dmax));
+    const CostRate mirrored = cost_rate(w, sc, own_at(sc, sc.own.start_W, 0.0, -f * dmax));
     EXPECT_DOUBLE_EQ(c.rate, p.w_time + p.w_rudder * f * f) << f;
     EXPECT_EQ(c.rate, mirrored.rate) << f;
     EXPECT_GT(c.rate, last) << f;
@@ -80,7 +80,7 @@ TEST(CostRate, AloneItIsTimePlusTheRudderSquare) {
 // rate (colregs/routeing_rules.hpp: 100 per second against w_time = 1); the right way, nothing
 // more than time and rudder.
 TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   sc.targets.clear();
   world::RouteingArea lane;
   lane.id = "lane";
@@ -92,22 +92,22 @@ TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
   sc.map.routeing.push_back(lane);
   const world::World w(sc);
   const double east = units::deg(90.0), west = units::deg(270.0);
-  const CostRate right = cost_rate(w, own_at(sc, c, east, 0.0));
-  const CostRate wrong = cost_rate(w, own_at(sc, c, west, 0.0));
+  const CostRate right = cost_rate(w, sc, own_at(sc, c, east, 0.0));
+  const CostRate wrong = cost_rate(w, sc, own_at(sc, c, west, 0.0));
   EXPECT_EQ(right.routeing, 0.0);
   EXPECT_EQ(right.rate, sc.planner.w_time);
   EXPECT_EQ(wrong.routeing, 100.0 * sc.planner.w_time);
   EXPECT_EQ(wrong.rate, sc.planner.w_time + 100.0 * sc.planner.w_time);
   // Outside the lane the heading does not matter.
   const Eigen::Vector2d out = c + Eigen::Vector2d(3000, 0);
-  EXPECT_EQ(cost_rate(w, own_at(sc, out, west, 0.0)).rate, sc.planner.w_time);
+  EXPECT_EQ(cost_rate(w, sc, own_at(sc, out, west, 0.0)).rate, sc.planner.w_time);
 }
 
 // Near the target the terms add up: the rate is w_time + w_domain · Σ degrees (the world's own
 // intrusion report at the objective's pose) + w_rudder (δ/δ_max)² + the rule costs
 // (colregs::rule_cost_rate), each computed here independently of cost_rate.
 TEST(CostRate, TheTermsAddUpAsDocumented) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   sc.encounters = {head_on_encounter(sc)};
   const world::World w(sc);
   const auto& p = sc.planner;
@@ -119,9 +119,9 @@ TEST(CostRate, TheTermsAddUpAsDocumented) {
       for (double f : {0.0, 0.4, -0.7}) {
         const motion::ShipState s = own_at(sc, target_W - Eigen::Vector2d(ahead_m, 150.0),
                                            units::deg(psi_deg), f * dmax, 600.0);
-        const CostRate c = cost_rate(w, s);
-        const world::IntrusionReport rep = w.intrusions(objective_pose(sc, s));
-        const colregs::RuleCost rules = colregs::rule_cost_rate(sc, s);
+        const CostRate c = cost_rate(w, sc, s);
+        const world::IntrusionReport rep = w.intrusions(objective_pose(sc.planner, s));
+        const colregs::RuleCost rules = colregs::rule_cost_rate(sc, sc.colregs, s);
         ASSERT_EQ(rules.standing_on, 0u);  // give-way: every intrusion counts
         const double expected =
             p.w_time + p.w_domain * rep.sum_of_degrees() + p.w_rudder * f * f + rules.rate;
@@ -143,23 +143,24 @@ TEST(CostRate, TheTermsAddUpAsDocumented) {
 // the rudder term changes with the state's δ. With w_domain = 0 the domain term is zero (and not
 // evaluated); the rate grows with w_domain, linearly.
 TEST(CostRate, TheDomainTermIgnoresTheRudderOfTheMomentAndScalesWithItsWeight) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   const double dmax = sc.own.ship.particulars.rudder.max_rad;
   const Eigen::Vector2d target_W = sc.targets[0].at(600.0).p_W;
   const Eigen::Vector2d p_W = target_W - Eigen::Vector2d(800.0, 150.0);
   const world::World w(sc);
-  const CostRate straight = cost_rate(w, own_at(sc, p_W, 0.0, 0.0, 600.0));
+  const CostRate straight = cost_rate(w, sc, own_at(sc, p_W, 0.0, 0.0, 600.0));
   ASSERT_GT(straight.sum_of_degrees, 0.0) << "the test's pose must be inside a domain";
   for (double f : {0.2, 0.6, 1.0}) {
-    const CostRate c = cost_rate(w, own_at(sc, p_W, 0.0, f * dmax, 600.0));
+    const CostRate c = cost_rate(w, sc, own_at(sc, p_W, 0.0, f * dmax, 600.0));
     EXPECT_EQ(c.sum_of_degrees, straight.sum_of_degrees) << f;
     EXPECT_NEAR(c.rate - straight.rate, sc.planner.w_rudder * f * f, 1e-9) << f;
   }
   double last = -1.0;
   for (double wd : {0.0, 300.0, 600.0, 1200.0}) {
-    world::Scenario weighted = sc;
+    smooth::Problem weighted = sc;
     weighted.planner.w_domain = wd;
-    const CostRate c = cost_rate(world::World(weighted), own_at(sc, p_W, 0.0, 0.0, 600.0));
+    const CostRate c =
+        cost_rate(world::World(weighted), weighted, own_at(sc, p_W, 0.0, 0.0, 600.0));
     if (wd == 0.0) {
       EXPECT_EQ(c.rate, sc.planner.w_time);
       EXPECT_EQ(c.sum_of_degrees, 0.0);
@@ -175,8 +176,8 @@ TEST(CostRate, TheDomainTermIgnoresTheRudderOfTheMomentAndScalesWithItsWeight) {
 
 /// Open sea with one square island east of the track x ≥ 0, y = 0 (heading north): its west face
 /// at y = west_m, from x = south_m to x = south_m + side_m; the goal far to the north.
-world::Scenario past_an_island(double west_m, double south_m, double side_m) {
-  world::Scenario sc = head_on();
+smooth::Problem past_an_island(double west_m, double south_m, double side_m) {
+  smooth::Problem sc = head_on();
   sc.targets.clear();
   sc.own.start_W = {0.0, 0.0};
   sc.own.heading_rad = 0.0;
@@ -194,9 +195,9 @@ world::Scenario past_an_island(double west_m, double south_m, double side_m) {
 }
 
 /// Sails the scenario's start straight ahead (rudder amidships) for duration_s.
-VerifyResult straight_ahead(const world::Scenario& sc, double duration_s) {
+VerifyResult straight_ahead(const smooth::Problem& sc, double duration_s) {
   const world::World w(sc);
-  return verify(w, start_state(sc), {{0.0, duration_s, std::nullopt, std::nullopt}});
+  return verify(w, sc, start_state(sc), {{0.0, duration_s, std::nullopt, std::nullopt}});
 }
 
 double max_abs_y(const Trajectory& t) {
@@ -209,7 +210,7 @@ double max_abs_y(const Trajectory& t) {
 // B/2 from the track: the least clearance is west_m - B/2, to the metre's millionth.
 TEST(VerifyClosedForm, PassingASquareIslandAlongsideClearsByItsDistanceLessHalfTheBeam) {
   const double west_m = 400.0;
-  const world::Scenario sc = past_an_island(west_m, 3000.0, 1000.0);
+  const smooth::Problem sc = past_an_island(west_m, 3000.0, 1000.0);
   const double B = sc.own.ship.particulars.beam_m;
   const VerifyResult r = straight_ahead(sc, 1200.0);  // about 7.4 km at 12 kn: past the island
   ASSERT_GT(r.trajectory.back().state.x_W_m, 4000.0 + sc.own.ship.particulars.length_m);
@@ -222,7 +223,7 @@ TEST(VerifyClosedForm, PassingASquareIslandAlongsideClearsByItsDistanceLessHalfT
 // island's south-west corner, hypot(south - (x_end + L/2), west - B/2) apart.
 TEST(VerifyClosedForm, StoppingShortClearsByTheCornerToCornerDistance) {
   const double west_m = 300.0, south_m = 6000.0;
-  const world::Scenario sc = past_an_island(west_m, south_m, 1000.0);
+  const smooth::Problem sc = past_an_island(west_m, south_m, 1000.0);
   const double L = sc.own.ship.particulars.length_m, B = sc.own.ship.particulars.beam_m;
   const VerifyResult r = straight_ahead(sc, 600.0);
   const double x_end = r.trajectory.back().state.x_W_m;
@@ -236,7 +237,7 @@ TEST(VerifyClosedForm, StoppingShortClearsByTheCornerToCornerDistance) {
 // its south face (x = south - L/2), to within one check's travel.
 TEST(VerifyClosedForm, AnIslandAcrossTheTrackIsAContactWhereTheBowReachesIt) {
   const double south_m = 3000.0;
-  const world::Scenario sc = past_an_island(-500.0, south_m, 1000.0);
+  const smooth::Problem sc = past_an_island(-500.0, south_m, 1000.0);
   const double L = sc.own.ship.particulars.length_m;
   const VerifyResult r = straight_ahead(sc, 1200.0);
   EXPECT_FALSE(r.clear);
@@ -347,17 +348,17 @@ TEST(RouteRanking, IsATotalOrderOnTheObjectiveWithoutRulesPlusAPricePerFailedChe
 // without it is the objective of time, domains and rudder. On the head-on scenario sailed
 // straight at the target the rule rates are positive; without encounters they are zero.
 TEST(VerifyRuleCost, IsTheRuleRatesShareOfTheCost) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   sc.encounters = {head_on_encounter(sc)};
   const std::vector<ControlSegment> straight = {{0.0, 600.0, 0.0, std::nullopt}};
   const motion::ShipState s0 = own_at(sc, sc.own.start_W, sc.own.heading_rad, 0.0);
   const world::World with(sc);
-  const VerifyResult r = verify(with, s0, straight);
+  const VerifyResult r = verify(with, sc, s0, straight);
   EXPECT_GT(r.rule_cost, 0.0);
   EXPECT_LT(r.rule_cost, r.cost);
   sc.encounters.clear();
   const world::World without(sc);
-  const VerifyResult q = verify(without, s0, straight);
+  const VerifyResult q = verify(without, sc, s0, straight);
   EXPECT_EQ(q.rule_cost, 0.0);
   // Same trajectory, same checks: the costs differ by the rule share only.
   EXPECT_NEAR(r.cost - r.rule_cost, q.cost, 1e-6 * q.cost);
@@ -369,7 +370,7 @@ TEST(VerifyRuleCost, IsTheRuleRatesShareOfTheCost) {
 // 1 at s. The least distance d is measured here from the trajectory and the target's straight
 // track, apart from the evaluation.
 TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
-  world::Scenario sc = head_on();
+  smooth::Problem sc = head_on();
   sc.encounters = {head_on_encounter(sc)};
   const double s = sc.colregs.safe_passing_m;
   const Eigen::Vector2d ahead(std::cos(sc.own.heading_rad), std::sin(sc.own.heading_rad));
@@ -378,14 +379,14 @@ TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
     const Eigen::Vector2d p0 = sc.own.start_W + offset_nm * units::kNauticalMile_m * starboard;
     const std::vector<ControlSegment> straight = {{0.0, 3600.0, sc.own.heading_rad, std::nullopt}};
     const world::World w(sc);
-    const VerifyResult r = verify(w, own_at(sc, p0, sc.own.heading_rad, 0.0), straight);
+    const VerifyResult r = verify(w, sc, own_at(sc, p0, sc.own.heading_rad, 0.0), straight);
     double d = INFINITY;
     for (const auto& k : r.trajectory) {
       const world::TargetPose tp = sc.targets[0].at(k.state.t_s);
       d = std::min(d, (tp.p_W - Eigen::Vector2d(k.state.x_W_m, k.state.y_W_m)).norm());
     }
     double shortfall = -1.0;
-    detail::violations_of(sc, r, &shortfall);
+    detail::violations_of(sc, sc.colregs, r, &shortfall);
     EXPECT_NEAR(shortfall, std::clamp((1.25 - d / s) / 0.25, 0.0, 1.0), 0.05)
         << offset_nm << " nm offset, least distance " << d << " m";
   }

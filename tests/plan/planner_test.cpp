@@ -28,8 +28,8 @@ namespace {
 using testing::expect_clear_by_brute_force;
 using testing::expect_within_rudder_limits;
 
-world::Scenario load(const std::string& name, int iterations) {
-  world::Scenario s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
+smooth::Problem load(const std::string& name, int iterations) {
+  smooth::Problem s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
   s.planner.iterations = iterations;
   return s;
 }
@@ -47,7 +47,7 @@ void expect_dense_knots(const world::Scenario& sc, const Trajectory& t) {
 class ShippedMap : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShippedMap, RouteIsFoundClearAndWithinTheRuddersLimits) {
-  world::Scenario sc = load(GetParam(), dqsd::testing::tier_iterations(60000, 15000));
+  smooth::Problem sc = load(GetParam(), dqsd::testing::tier_iterations(60000, 15000));
   sc.planner.stop_at_first_solution = true;
   Planner planner(sc);
   const PlanResult r = planner.plan(60.0);
@@ -69,11 +69,11 @@ INSTANTIATE_TEST_SUITE_P(Maps, ShippedMap,
                                            "archipelago.yaml"));
 
 // ∫ Σ intrusion degrees dt along a trajectory (trapezoid over the knots).
-double domain_exposure(const world::World& w, const Trajectory& t) {
+double domain_exposure(const world::World& w, const PlannerOptions& o, const Trajectory& t) {
   double e = 0.0, last = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const auto& k = t[i];
-    const double now = w.intrusions(objective_pose(w.scenario(), k.state)).sum_of_degrees();
+    const double now = w.intrusions(objective_pose(o, k.state)).sum_of_degrees();
     if (i > 0) e += 0.5 * (now + last) * (k.state.t_s - t[i - 1].state.t_s);
     last = now;
   }
@@ -88,17 +88,17 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
   // passes then trade clearance for time. (The fast tier runs a quarter of the budget.)
   // The rule terms and the ranking by failed rule checks are left out of both, so that only the
   // domain weight differs (with them, both routes avoid every domain here for the rules' sake).
-  world::Scenario on = load("strait-crossing.yaml", dqsd::testing::tier_iterations(200000, 50000));
+  smooth::Problem on = load("strait-crossing.yaml", dqsd::testing::tier_iterations(200000, 50000));
   on.colregs.costs = false;
-  world::Scenario off = on;
+  smooth::Problem off = on;
   off.planner.w_domain = 0.0;
   Planner p_on(on), p_off(off);
   const PlanResult r_on = p_on.plan(60.0), r_off = p_off.plan(60.0);
   ASSERT_TRUE(r_on.has_route());
   ASSERT_TRUE(r_off.has_route());
   const world::World w(on);
-  const double e_on = domain_exposure(w, r_on.trajectory),
-               e_off = domain_exposure(w, r_off.trajectory);
+  const double e_on = domain_exposure(w, on.planner, r_on.trajectory),
+               e_off = domain_exposure(w, on.planner, r_off.trajectory);
   RecordProperty("exposure_on", std::to_string(e_on));
   RecordProperty("exposure_off", std::to_string(e_off));
   EXPECT_LT(e_on, 0.5 * e_off) << "on " << e_on << " s, off " << e_off << " s";
@@ -109,8 +109,8 @@ TEST(Planner, DomainTermsKeepMoreRoomFromTrafficAndLand) {
 // The goal lies in a lake inside a ring of land: the guide finds no water path even at half a
 // beam of clearance, and the planner says so at once (no sampling), in both control modes.
 TEST(Planner, UnreachableGoalIsReportedAsUnreachable) {
-  for (auto mode : {world::ControlMode::course, world::ControlMode::rudder}) {
-    world::Scenario sc = io::read_scenario(DQSD_TEST_DATA "/closed-bay.yaml");
+  for (auto mode : {plan::ControlMode::course, plan::ControlMode::rudder}) {
+    smooth::Problem sc = io::read_scenario(DQSD_TEST_DATA "/closed-bay.yaml");
     sc.planner.iterations = 5000;
     sc.planner.control = mode;
     Planner planner(sc);
@@ -127,8 +127,8 @@ TEST(Planner, UnreachableGoalIsReportedAsUnreachable) {
 // Course control: the route is the guide's legs, sailed by the autopilot; its figures are a
 // navigator's (no loops, mostly straight), and re-checking its orders gives the same route.
 TEST(Planner, CourseControlRoutesAreLegs) {
-  world::Scenario sc = load("strait-crossing.yaml", dqsd::testing::tier_iterations(20000, 5000));
-  sc.planner.control = world::ControlMode::course;
+  smooth::Problem sc = load("strait-crossing.yaml", dqsd::testing::tier_iterations(20000, 5000));
+  sc.planner.control = plan::ControlMode::course;
   Planner planner(sc);
   const PlanResult r = planner.plan(60.0);
   ASSERT_EQ(r.status, PlanStatus::exact);
@@ -149,7 +149,7 @@ TEST(Planner, CourseControlRoutesAreLegs) {
 }
 
 TEST(Planner, UnknownPlannerNameIsRejected) {
-  world::Scenario sc = load("open-sea-head-on.yaml", 10);
+  smooth::Problem sc = load("open-sea-head-on.yaml", 10);
   sc.planner.name = "astar";
   EXPECT_ERROR(Planner{sc}, std::invalid_argument, "planner.name = astar: is not one of",
                "sst, rrt, kpiece, est, pdst");
@@ -170,7 +170,7 @@ TEST(PlannerRegistry, OneEntryPerNameAndTheKindsTheirLists) {
   EXPECT_EQ(planner_list(PlannerKind::dqsd), "sst, rrt, kpiece, est, pdst");
   EXPECT_EQ(planner_list(PlannerKind::baseline), "rrtstar-dubins, grid-astar");
   EXPECT_EQ(Planner::planner_names(), planner_names(PlannerKind::dqsd));
-  world::Scenario sc = load("open-sea-head-on.yaml", 10);
+  smooth::Problem sc = load("open-sea-head-on.yaml", 10);
   sc.planner.name = "grid-astar";
   try {
     Planner planner(sc);
@@ -185,7 +185,7 @@ TEST(PlannerRegistry, OneEntryPerNameAndTheKindsTheirLists) {
 
 TEST(Planner, EveryNamedPlannerRuns) {
   for (const auto& name : Planner::planner_names()) {
-    world::Scenario sc = load("open-sea-crossing-port.yaml", 3000);
+    smooth::Problem sc = load("open-sea-crossing-port.yaml", 3000);
     sc.planner.name = name;
     Planner planner(sc);
     const PlanResult r = planner.plan(30.0);
@@ -198,7 +198,7 @@ TEST(Planner, EveryNamedPlannerRuns) {
 }
 
 TEST(Planner, ReplanFromAStateAlongTheRoute) {
-  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 40000);
+  smooth::Problem sc = load("open-sea-crossing-starboard.yaml", 40000);
   sc.planner.stop_at_first_solution = true;
   Planner planner(sc);
   const PlanResult first = planner.plan(60.0);
@@ -218,7 +218,7 @@ TEST(Planner, ReplanFromAStateAlongTheRoute) {
 // course, when replanning from the altered route before the CPA; after the CPA, with the range
 // opening, it is classified afresh.
 TEST(Planner, ReplanHoldsAnOpenEncounterUntilPastAndClear) {
-  world::Scenario sc = load("open-sea-head-on.yaml", 3000);
+  smooth::Problem sc = load("open-sea-head-on.yaml", 3000);
   Planner planner(sc);
   const PlanResult first = planner.plan(60.0);
   ASSERT_TRUE(first.has_route());
@@ -261,7 +261,7 @@ void expect_same_route(const PlanResult& a, const PlanResult& b) {
 /// Plans a shipped COLREGs scenario with a fixed iteration budget (the same plan on every
 /// machine) and expects its one target's encounter to be judged compliant.
 PlanResult expect_compliant_plan(const char* name, int iterations) {
-  world::Scenario sc = load(name, iterations);
+  smooth::Problem sc = load(name, iterations);
   PlanResult r = Planner(sc).plan(60.0);
   EXPECT_TRUE(r.has_route()) << name;
   EXPECT_EQ(r.colregs.targets.size(), 1u) << name;
@@ -291,7 +291,7 @@ TEST(Planner, RoutesFollowTheRulesOfTheRoad) {
     ASSERT_EQ(r.planned_encounters.size(), 1u);
     EXPECT_NE(r.planned_encounters[0].situation, world::Situation::none) << name;
   }
-  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 30000);
+  smooth::Problem sc = load("open-sea-crossing-starboard.yaml", 30000);
   sc.colregs.costs = false;
   const PlanResult plain = Planner(sc).plan(60.0);
   ASSERT_TRUE(plain.has_route());
@@ -302,7 +302,7 @@ TEST(Planner, RoutesFollowTheRulesOfTheRoad) {
 // with the same seed agree (every OMPL generator is seeded per Planner, not per process). Run
 // under ThreadSanitizer in CI as well.
 TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
-  std::vector<world::Scenario> sc = {load("open-sea-head-on.yaml", 8000),
+  std::vector<smooth::Problem> sc = {load("open-sea-head-on.yaml", 8000),
                                      load("open-sea-crossing-port.yaml", 8000),
                                      load("open-sea-head-on.yaml", 8000)};
   // The seed check needs routes that only the OMPL search finds (without the guide: no seed route
@@ -331,8 +331,8 @@ TEST(Planner, ThreadsGiveTheSameRoutesAsOneAfterAnother) {
 // Several planners on one chart share its geometry (Planner(scenario, same_chart)) and plan from
 // separate threads: the routes are those of planners that built their own.
 TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
-  const world::Scenario base = load("archipelago.yaml", dqsd::testing::tier_iterations(6000, 2000));
-  std::vector<world::Scenario> sc(3, base);
+  const smooth::Problem base = load("archipelago.yaml", dqsd::testing::tier_iterations(6000, 2000));
+  std::vector<smooth::Problem> sc(3, base);
   sc[1].planner.seed = 5;
   sc[2].targets.clear();  // other traffic on the same chart
   std::vector<PlanResult> separate;
@@ -350,7 +350,7 @@ TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
     expect_same_route(separate[i], parallel[i]);
   }
   // Another chart is refused.
-  world::Scenario other = base;
+  smooth::Problem other = base;
   other.map.polygons.pop_back();
   EXPECT_ERROR(Planner(other, first), std::invalid_argument, "the map differs");
 }
@@ -359,7 +359,7 @@ TEST(Planner, ThreadsSharingOneChartGiveTheRoutesOfSeparatePlanners) {
 // when it starts still returns a clear route: the remaining part of the previous one (no timing
 // is asserted, only what comes back).
 TEST(Planner, ReplanWithNoTimeLeftReturnsTheKeptRoute) {
-  world::Scenario sc = load("open-sea-crossing-starboard.yaml", 0);  // a deadline, no budget
+  smooth::Problem sc = load("open-sea-crossing-starboard.yaml", 0);  // a deadline, no budget
   Planner planner(sc);
   const PlanResult first = planner.plan(2.0);
   ASSERT_TRUE(first.has_route());
@@ -394,16 +394,16 @@ TEST(SearchBudget, StagesStopAtTheDeadlineOnlyWithoutAnIterationBudget) {
 
 // The guide's repairs ask the stop before each route they sail: told to stop, nothing is sailed.
 TEST(SearchBudget, RepairsStopWhenTold) {
-  world::Scenario sc = load("open-sea-head-on.yaml", 3000);
+  smooth::Problem sc = load("open-sea-head-on.yaml", 3000);
   const world::World w(sc);
-  const ClosedLoop loop = closed_loop_for(sc, sc.own.speed_mps);
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
   int asked = 0;
   const std::function<bool()> stop = [&asked] {
     ++asked;
     return true;
   };
   const auto r =
-      detail::repaired(w, loop, start_state(sc), {sc.own.start_W, sc.goal.p_W}, 300.0, stop);
+      detail::repaired(w, sc, loop, start_state(sc), {sc.own.start_W, sc.goal.p_W}, 300.0, stop);
   EXPECT_FALSE(r.has_value());
   EXPECT_EQ(asked, 1);
 }

@@ -114,7 +114,7 @@ world::TargetPose pose_of(const motion::ShipState& s) {
 // the give-way vessel. It alters 40° to starboard, holds until past and clear (from its side, by
 // colregs::past_and_clear), then returns to 090° in one turn.
 TEST(TargetBehaviour, GiveWayAltersToStarboardAndReturnsWhenPastAndClear) {
-  const world::ColregsOptions o;
+  const colregs::ColregsOptions o;
   world::TargetShip t = target({3.0 * kNm, -3.0 * kNm}, 90.0, 12.0);
   t.behaviour.kind = world::BehaviourKind::give_way;
   const Eigen::Vector2d own0(0.0, 0.0);
@@ -309,7 +309,7 @@ TEST(Metrics, SideChangesCountChangesBetweenPlansSkippingNone) {
 // iteration budget. It reaches the goal without contact, the target's actual track is the one
 // evaluated, and the run repeats itself exactly.
 TEST(Simulate, SmallClosedLoopReachesTheGoalWithoutContact) {
-  world::Scenario sc =
+  smooth::Problem sc =
       io::read_scenario(std::string(DQSD_MAPS) + "/simulate/crossing-port-give-way.yaml");
   SimulationOptions o;
   o.replan_interval_s = 300.0;
@@ -345,7 +345,7 @@ TEST(Simulate, SmallClosedLoopReachesTheGoalWithoutContact) {
 }
 
 TEST(Simulate, BadOptionsAreRefused) {
-  world::Scenario sc =
+  smooth::Problem sc =
       io::read_scenario(std::string(DQSD_MAPS) + "/simulate/crossing-port-give-way.yaml");
   SimulationOptions o;
   o.replan_interval_s = 0.0;

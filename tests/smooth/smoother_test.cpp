@@ -21,8 +21,8 @@
 namespace dqsd::smooth {
 namespace {
 
-world::Scenario load(const std::string& name) {
-  world::Scenario s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
+smooth::Problem load(const std::string& name) {
+  smooth::Problem s = io::read_scenario(std::string(DQSD_MAPS) + "/" + name);
   s.planner.iterations = dqsd::testing::tier_iterations(60000, 15000);
   s.planner.seed = 1;
   // No wall-clock limit in tests: Ipopt stops on its own criteria, so results do not depend on
@@ -67,7 +67,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   DQSD_SKIP_IN_FAST_TIER_IF(
       std::string(GetParam()) == "large.yaml" || std::string(GetParam()) == "archipelago.yaml",
       "the large map and the archipelago run in the Release stage");
-  world::Scenario sc = load(GetParam());
+  smooth::Problem sc = load(GetParam());
   // The large map's 1688 knots take about two minutes a round in Release; measured with two
   // rounds, neither was kept (each added course reversals). One round takes the same path.
   if (std::string(GetParam()) == "large.yaml") sc.smoothing.rounds = 1;
@@ -75,7 +75,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route()) << GetParam();
   const world::World world(planner.scenario());
-  const SmoothResult r = smooth(world, planned.trajectory);
+  const SmoothResult r = smooth(world, sc, planned.trajectory);
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
   const double L = world.scenario().own.ship.particulars.length_m;
   std::cout << "  status: " << to_string(r.status) << ", cost " << r.cost_before << " -> "
@@ -110,7 +110,7 @@ TEST_P(SmoothedMap, CheaperSmootherAndClear) {
                         r.trajectory[i + 1].state.t_s - r.trajectory[i].state.t_s, std::nullopt,
                         std::nullopt});
   }
-  const plan::VerifyResult again = plan::verify(world, r.trajectory.front().state, controls);
+  const plan::VerifyResult again = plan::verify(world, sc, r.trajectory.front().state, controls);
   EXPECT_TRUE(again.clear);
   EXPECT_EQ(again.goal_distance_m, 0.0);
   EXPECT_NEAR(again.cost, r.cost_after, 1e-6 * r.cost_after);
@@ -133,13 +133,13 @@ INSTANTIATE_TEST_SUITE_P(ShippedMaps, SmoothedMap,
 // A re-simulation can never match the NLP's knots to a nanometre: every round fails the re-check,
 // and the planner's route must come back exactly, with a status that says why.
 TEST(Smoother, FailureReturnsThePlannersRoute) {
-  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  smooth::Problem sc = load("open-sea-crossing-port.yaml");
   sc.smoothing.max_deviation_m = 1e-9;
   sc.smoothing.rounds = 1;
   plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());
-  const SmoothResult r = smooth(world::World(planner.scenario()), planned.trajectory);
+  const SmoothResult r = smooth(world::World(planner.scenario()), sc, planned.trajectory);
   EXPECT_EQ(r.status, SmoothStatus::check_failed);
   // Ipopt itself ended well: the round failed on the re-check, and the diagnostics say both.
   EXPECT_TRUE(r.solver_status == SolverStatus::solve_succeeded ||
@@ -162,16 +162,16 @@ TEST(Smoother, FailureReturnsThePlannersRoute) {
 // Smoothers in two threads give what one gives alone: their Ipopt solves are serialised (MUMPS is
 // not thread-safe), everything else is per call.
 TEST(Smoother, ThreadsGiveTheSameResultAsOneAfterAnother) {
-  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  smooth::Problem sc = load("open-sea-crossing-port.yaml");
   sc.smoothing.rounds = 1;  // three smoothings: the longest test under ThreadSanitizer (171 s)
   plan::Planner planner(sc);
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());
   const world::World w(planner.scenario());
-  const SmoothResult alone = smooth(w, planned.trajectory);
+  const SmoothResult alone = smooth(w, sc, planned.trajectory);
   SmoothResult a, b;
-  std::thread ta([&] { a = smooth(world::World(planner.scenario()), planned.trajectory); });
-  std::thread tb([&] { b = smooth(world::World(planner.scenario()), planned.trajectory); });
+  std::thread ta([&] { a = smooth(world::World(planner.scenario()), sc, planned.trajectory); });
+  std::thread tb([&] { b = smooth(world::World(planner.scenario()), sc, planned.trajectory); });
   ta.join();
   tb.join();
   for (const SmoothResult* r : {&a, &b}) {
@@ -187,8 +187,8 @@ TEST(Smoother, ThreadsGiveTheSameResultAsOneAfterAnother) {
 // What the smoother is for: a route of the first design (rudder orders held for random times)
 // weaves; smoothing it must give a cheaper route that weaves no more.
 TEST(Smoother, StraightensARudderControlRoute) {
-  world::Scenario sc = load("open-sea-head-on.yaml");
-  sc.planner.control = world::ControlMode::rudder;
+  smooth::Problem sc = load("open-sea-head-on.yaml");
+  sc.planner.control = plan::ControlMode::rudder;
   sc.planner.iterations = dqsd::testing::tier_iterations(20000, 10000);
   // The NLP does not model the rule terms (smoother.hpp). With them on, the smoothed route of this
   // seed costs more than the planner's (30 412 against 28 022, measured with the surge model), so
@@ -198,7 +198,7 @@ TEST(Smoother, StraightensARudderControlRoute) {
   const plan::PlanResult planned = planner.plan(1e6);
   ASSERT_TRUE(planned.has_route());
   const world::World w(planner.scenario());
-  const SmoothResult r = smooth(w, planned.trajectory);
+  const SmoothResult r = smooth(w, sc, planned.trajectory);
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
   ASSERT_EQ(r.status, SmoothStatus::smoothed) << to_string(r.solver_status);
   EXPECT_LT(r.cost_after, r.cost_before);
@@ -213,35 +213,35 @@ TEST(Smoother, StraightensARudderControlRoute) {
 // ten minutes, then full ahead, as the closed loop sails it (whether a planner slows down depends
 // on its costs, which are not what this tests).
 TEST(Smoother, RouteWithSpeedOrdersIsKeptAsPlanned) {
-  world::Scenario sc = load("open-sea-crossing-starboard.yaml");
+  smooth::Problem sc = load("open-sea-crossing-starboard.yaml");
   const world::World w(sc);
   const motion::ShipState start = plan::start_state(sc);
   const std::vector<plan::ControlSegment> controls = {
       {0.0, 600.0, sc.own.heading_rad, 0.5 * sc.own.speed_mps},
       {0.0, 600.0, sc.own.heading_rad, std::nullopt}};
-  const plan::Trajectory route = plan::verify(w, start, controls).trajectory;
+  const plan::Trajectory route = plan::verify(w, sc, start, controls).trajectory;
   double lo = INFINITY, hi = 0.0;
   for (const auto& k : route) {
     lo = std::min(lo, k.state.u_mps);
     hi = std::max(hi, k.state.u_mps);
   }
   ASSERT_GT(hi - lo, 0.1);
-  const SmoothResult r = smooth(w, route);
+  const SmoothResult r = smooth(w, sc, route);
   EXPECT_EQ(r.status, SmoothStatus::skipped);
   ASSERT_EQ(r.trajectory.size(), route.size());
   EXPECT_EQ(r.trajectory.back().state.x_W_m, route.back().state.x_W_m);
 }
 
 TEST(Smoother, DisabledOrEmptyIsSkipped) {
-  world::Scenario sc = load("open-sea-head-on.yaml");
+  smooth::Problem sc = load("open-sea-head-on.yaml");
   sc.smoothing.enabled = false;
   const world::World w(sc);
-  EXPECT_EQ(smooth(w, {}).status, SmoothStatus::skipped);
-  EXPECT_EQ(smooth(w, {}).solver_status, SolverStatus::not_run);
+  EXPECT_EQ(smooth(w, sc, {}).status, SmoothStatus::skipped);
+  EXPECT_EQ(smooth(w, sc, {}).solver_status, SolverStatus::not_run);
   EXPECT_STREQ(to_string(SolverStatus::not_run), "not_run");
   sc.smoothing.enabled = true;
   const world::World w2(sc);
-  EXPECT_EQ(smooth(w2, {}).status, SmoothStatus::skipped);
+  EXPECT_EQ(smooth(w2, sc, {}).status, SmoothStatus::skipped);
 }
 
 }  // namespace
@@ -253,13 +253,13 @@ namespace {
 // The facade gives what composing the planner and the smoother by hand gives (what dqsd plan did
 // before it), picks the smoothed route only when smoothing won, and refuses a bad scenario.
 TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
-  world::Scenario sc = load("open-sea-crossing-port.yaml");
+  smooth::Problem sc = load("open-sea-crossing-port.yaml");
   const FinalRoute fr = plan_final_route(sc, 60.0);
   ASSERT_TRUE(fr.has_route());
   plan::Planner planner(sc);
   const plan::PlanResult by_hand = planner.plan(60.0 - std::min(sc.smoothing.time_s, 30.0));
   const world::World w(planner.scenario());
-  const SmoothResult s = smooth(w, by_hand.trajectory);
+  const SmoothResult s = smooth(w, sc, by_hand.trajectory);
   ASSERT_EQ(by_hand.trajectory.size(), fr.plan.trajectory.size());
   for (std::size_t i = 0; i < by_hand.trajectory.size(); ++i) {
     EXPECT_EQ(by_hand.trajectory[i].state.x_W_m, fr.plan.trajectory[i].state.x_W_m);

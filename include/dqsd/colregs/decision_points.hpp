@@ -5,6 +5,7 @@
 //   other vessel is finally past and clear"; rules 13(d) and 16 hold the give-way duty that long;
 // - free to act: rule 17(a)(ii), the stand-on ship may act "as soon as it becomes apparent to her
 //   that the vessel required to keep out of the way is not taking appropriate action".
+#include "dqsd/colregs/options.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/world/encounter.hpp"
 #include "dqsd/world/traffic.hpp"
@@ -17,7 +18,7 @@ namespace dqsd::colregs {
 /// situation: once a ship is past her CPA and drawing away at a safe distance, or has gone abaft
 /// the beam and is drawing away, no alteration back toward the passage plan can bring her into a
 /// new risk of collision while both keep course and speed.
-bool past_and_clear(const world::ColregsOptions& o, const motion::ShipState& own,
+bool past_and_clear(const ColregsOptions& o, const motion::ShipState& own,
                     const world::TargetPose& target);
 
 /// Whether the own ship may turn back toward her passage plan at this state (the heading of the
@@ -26,15 +27,15 @@ bool past_and_clear(const world::ColregsOptions& o, const motion::ShipState& own
 /// of the own reference course (the course the encounter began on) and the own ship's motion
 /// relative to her does not cross her bow line ahead of her (the turn heads for her stern, never
 /// for her bow). Never for other situations before past and clear.
-bool may_resume(const world::ColregsOptions& o, const world::Encounter& e,
-                const motion::ShipState& own, const world::TargetPose& target);
+bool may_resume(const ColregsOptions& o, const world::Encounter& e, const motion::ShipState& own,
+                const world::TargetPose& target);
 
 /// Rule 17(a)(ii) for a stand-on encounter at time t: the target within stand_on_action_range_m
 /// of where the own ship would be had she kept the encounter's reference course and speed (from
 /// its reference position and time), with the straight-line CPA from there ahead and below
 /// safe_passing_m: the give-way ship is evidently not keeping clear. Measured on the kept track,
 /// so that the own ship's departure neither makes her free to act nor takes it back.
-bool free_to_act(const world::ColregsOptions& o, const world::Encounter& e,
+bool free_to_act(const ColregsOptions& o, const world::Encounter& e,
                  const world::TargetPose& target, double t_s);
 
 /// Where the own ship's motion relative to the target crosses the target's fore-and-aft line,

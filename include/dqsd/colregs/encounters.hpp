@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "dqsd/colregs/options.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/world/scenario.hpp"
 
@@ -39,13 +40,13 @@ double relative_bearing(const Eigen::Vector2d& from, double heading_rad, const E
 /// then rule 14 (the target within the head-on sector of the bow on a nearly reciprocal course),
 /// then rule 15 by the side the target is on. None when the straight-line CPA is not a risk:
 /// opening (TCPA < 0), TCPA beyond risk_tcpa_s, or DCPA beyond risk_dcpa_m.
-world::Situation situation_at(const world::ColregsOptions& o, const motion::ShipState& own,
+world::Situation situation_at(const ColregsOptions& o, const motion::ShipState& own,
                               const world::TargetPose& target, Cpa* cpa = nullptr);
 
 /// A risk seen before the activation range that the rules would have had the own ship act on:
 /// within the observation range, a situation other than none (a straight-line CPA within the risk
 /// limits).
-bool early_risk(const world::ColregsOptions& o, const world::TargetShip& target,
+bool early_risk(const ColregsOptions& o, const world::TargetShip& target,
                 const motion::ShipState& s);
 
 /// How long an early risk must last to count: a turn sweeping the bow past a distant ship shows a
@@ -55,14 +56,14 @@ constexpr double kRiskLasting_s = 60.0;
 
 /// The first state before `end` (an index) from which early_risk holds for kRiskLasting_s, or holds
 /// from the track's first state on (the ship's present course), if any.
-std::optional<std::size_t> first_early_risk(const world::ColregsOptions& o,
+std::optional<std::size_t> first_early_risk(const ColregsOptions& o,
                                             const world::TargetShip& target, const Track& track,
                                             std::size_t end);
 
 /// One target's encounter along a track: classified at the first state within the activation
 /// range (the first state if already inside); if that is none, at the first earlier state with a
 /// lasting early risk (first_early_risk), if any; not in range at all: situation none.
-world::Encounter classify(const world::ColregsOptions& o, const world::TargetShip& target,
+world::Encounter classify(const ColregsOptions& o, const world::TargetShip& target,
                           std::size_t index, const Track& track);
 
 /// The encounter Scenario::held_encounters holds for target i (by id), if any.
@@ -71,10 +72,12 @@ const world::Encounter* held_encounter(const world::Scenario& sc, std::size_t i)
 /// Target i of the scenario against the track: its held encounter if it has one (with `target`
 /// set to i), else classify() with rule 19 applied where the own ship is in restricted visibility
 /// (restricted_visibility.hpp).
-world::Encounter classify_target(const world::Scenario& sc, std::size_t i, const Track& track);
+world::Encounter classify_target(const world::Scenario& sc, const ColregsOptions& o, std::size_t i,
+                                 const Track& track);
 
 /// Every target of the scenario against the track (classify_target).
-std::vector<world::Encounter> classify_all(const world::Scenario& sc, const Track& track);
+std::vector<world::Encounter> classify_all(const world::Scenario& sc, const ColregsOptions& o,
+                                           const Track& track);
 
 /// A nominal track: the waypoints sailed at constant speed with the heading of each leg, a
 /// state every step_s (the route a ship would sail without traffic; the planner's guide).

@@ -75,7 +75,8 @@ struct Evaluation {
   int violations = 0;
 };
 
-/// Evaluates a route (states at increasing times) against the scenario's targets and thresholds.
-Evaluation evaluate(const world::Scenario& sc, const Track& route);
+/// Evaluates a route (states at increasing times) against the scenario's targets, with the
+/// thresholds of `o`.
+Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Track& route);
 
 }  // namespace dqsd::colregs

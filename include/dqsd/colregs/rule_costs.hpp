@@ -31,6 +31,7 @@
 //                    crossing target is on the own port side, the port-turn term (rule 17(c)).
 #include <cstdint>
 
+#include "dqsd/colregs/options.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/world/scenario.hpp"
 
@@ -52,7 +53,9 @@ struct RuleCost {
   std::uint64_t standing_on = 0;
 };
 
-/// Zero when the scenario has no encounters or its colregs.costs is off.
-RuleCost rule_cost_rate(const world::Scenario& sc, const motion::ShipState& s);
+/// The rule costs of the scenario's encounters, with the weights of `o`; zero when the scenario
+/// has no encounters or o.costs is off.
+RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
+                        const motion::ShipState& s);
 
 }  // namespace dqsd::colregs

@@ -18,7 +18,7 @@
 #include "dqsd/io/ais.hpp"
 #include "dqsd/io/nmea.hpp"
 #include "dqsd/plan/planner.hpp"
-#include "dqsd/world/scenario.hpp"
+#include "dqsd/plan/problem.hpp"
 
 namespace dqsd::world {
 class World;
@@ -85,7 +85,7 @@ class Helm {
   /// The scenario gives the chart, the own ship, the goal and the options; its targets (if any)
   /// are taken at its `time:` (else at the first fix) and dead-reckoned; AIS adds to them.
   /// Invalid options: std::invalid_argument naming them.
-  Helm(world::Scenario scenario, HelmOptions options);
+  Helm(plan::Problem scenario, HelmOptions options);
   ~Helm();
   Helm(const Helm&) = delete;
   Helm& operator=(const Helm&) = delete;
@@ -137,7 +137,7 @@ class Helm {
                  HelmOutput* out);
   double time_of_day(double unix_s) const;
 
-  world::Scenario scenario_;
+  plan::Problem scenario_;
   HelmOptions o_;
   io::AisTraffic ais_;
   std::unique_ptr<plan::Planner> planner_;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "dqsd/motion/ship_state.hpp"
-#include "dqsd/world/scenario.hpp"
+#include "dqsd/plan/problem.hpp"
 
 namespace dqsd::helm {
 
@@ -44,7 +44,7 @@ struct NmeaShipResult {
 
 class NmeaShip {
  public:
-  NmeaShip(world::Scenario scenario, NmeaShipOptions options);
+  NmeaShip(plan::Problem scenario, NmeaShipOptions options);
   ~NmeaShip();
   NmeaShip(const NmeaShip&) = delete;
   NmeaShip& operator=(const NmeaShip&) = delete;

@@ -2,6 +2,7 @@
 // Pictures of a scenario and its route (Cairo in src/io/route_picture.cpp only): PNG and SVG.
 #include <string>
 
+#include "dqsd/plan/options.hpp"
 #include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/world.hpp"
 
@@ -16,9 +17,11 @@ struct PictureOptions {
 /// Draws land, shoals, restricted areas, condition zones, target ships with their predicted tracks
 /// and domains, the route (may be empty) with the own DQSD at regular intervals, start and goal, a
 /// scale bar in nautical miles, a north arrow, a legend and a title. Writes `path_stem`.png and
-/// `path_stem`.svg, each through a temporary file.
-void write_route_picture(const world::World& w, const plan::Trajectory& route,
-                         const std::string& dir, const std::string& stem, const std::string& title,
+/// `path_stem`.svg, each through a temporary file. The own DQSD is the objective's, with the
+/// evasive rudder of `planner` (the options the route was planned with).
+void write_route_picture(const world::World& w, const plan::PlannerOptions& planner,
+                         const plan::Trajectory& route, const std::string& dir,
+                         const std::string& stem, const std::string& title,
                          const PictureOptions& options = {});
 
 }  // namespace dqsd::io

@@ -2,19 +2,20 @@
 // Scenario files (YAML, docs/design.md §6 and the world issue): strict, projected to local metres.
 #include <string>
 
-#include "dqsd/world/scenario.hpp"
+#include "dqsd/smooth/problem.hpp"
 
 namespace dqsd::io {
 
-/// Reads a scenario and its map (relative to the scenario file). Unknown keys, wrong types,
+/// Reads a scenario and its map (relative to the scenario file): the situation and the options of
+/// every solving layer (smooth::Problem). Unknown keys, wrong types,
 /// out-of-range or non-finite values, a missing map, a start whose hull touches land, shoal or a
 /// restricted area, or a goal inside one, throw InputError naming the file, line, key and value.
-world::Scenario read_scenario(const std::string& path);
+smooth::Problem read_scenario(const std::string& path);
 
 /// The same from YAML text held in memory (a JSON document is YAML too: the Python binding's
 /// dicts arrive this way). `source` names it in messages; `base_dir` resolves the map and ship
 /// files the text names.
-world::Scenario read_scenario_text(const std::string& text, const std::string& source,
+smooth::Problem read_scenario_text(const std::string& text, const std::string& source,
                                    const std::string& base_dir);
 
 }  // namespace dqsd::io

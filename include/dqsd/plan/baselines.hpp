@@ -26,11 +26,10 @@ struct BaselineResult {
 
 /// RRT* (Karaman & Frazzoli 2011) on Dubins curves (Dubins 1957); the turning radius is the own
 /// ship's steady turn at full rudder. Uses the scenario's seed and iteration budget or deadline.
-BaselineResult plan_dubins_rrtstar(const world::Scenario& scenario, double deadline_s,
+BaselineResult plan_dubins_rrtstar(const Problem& scenario, double deadline_s,
                                    const BaselineOptions& options = {});
 
 /// A* (Hart, Nilsson & Raphael 1968) on an 8-connected grid, then line-of-sight shortcuts.
-BaselineResult plan_grid_astar(const world::Scenario& scenario,
-                               const BaselineOptions& options = {});
+BaselineResult plan_grid_astar(const Problem& scenario, const BaselineOptions& options = {});
 
 }  // namespace dqsd::plan

@@ -15,6 +15,7 @@
 
 #include "dqsd/motion/heading_autopilot.hpp"
 #include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/plan/options.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/world/scenario.hpp"
 
@@ -44,7 +45,8 @@ struct ClosedLoop {
 /// spacing (kDenseCheckSpacingOverL · L at 0.9 V, i.e. drift angles up to 25°), which is about a
 /// tenth of the yaw time constant; the autopilot's rudder limit is
 /// PlannerOptions::autopilot_rudder_rad.
-ClosedLoop closed_loop_for(const world::Scenario& scenario, double speed_mps);
+ClosedLoop closed_loop_for(const world::Scenario& scenario, const PlannerOptions& planner,
+                           double speed_mps);
 
 /// Course orders that sail from `start` along the legs between waypoints_W (the first is the
 /// start's position, the last the goal's centre): on each leg, the line-of-sight course

@@ -19,12 +19,13 @@
 // evasive rudder (PlannerOptions::evasive_rudder_rad, docs/design.md §5.5), never the rudder of the
 // moment: a domain that shrank as 1/δ whenever the ship turned would make snakes cheap.
 #include "dqsd/motion/ship_state.hpp"
+#include "dqsd/plan/problem.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::plan {
 
 /// The pose at which the objective evaluates the domains: δ₀ is the evasive rudder.
-world::OwnPose objective_pose(const world::Scenario& scenario, const motion::ShipState& s);
+world::OwnPose objective_pose(const PlannerOptions& planner, const motion::ShipState& s);
 
 struct CostRate {
   double rate = 0.0;  ///< cost per second
@@ -34,7 +35,8 @@ struct CostRate {
   double routeing = 0.0;  ///< the rule 9 and 10 terms' share of the rate
 };
 
-/// The cost rate at a state (per second of the route).
-CostRate cost_rate(const world::World& world, const motion::ShipState& s);
+/// The cost rate at a state (per second of the route), with the weights of `options` (its
+/// planner's and COLREGs options) in the world's situation.
+CostRate cost_rate(const world::World& world, const Problem& options, const motion::ShipState& s);
 
 }  // namespace dqsd::plan

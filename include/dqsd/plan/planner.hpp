@@ -8,6 +8,7 @@
 
 #include "dqsd/colregs/evaluation.hpp"
 #include "dqsd/plan/guide.hpp"
+#include "dqsd/plan/problem.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/scenario.hpp"
@@ -25,7 +26,7 @@ const char* to_string(PlanStatus s);
 /// The status whose to_string is `text`, if any (for reading the benchmark's run files back).
 std::optional<PlanStatus> plan_status_from_string(std::string_view text);
 
-/// What was planned and how it measures up. Costs use the scenario's weights (PlannerOptions).
+/// What was planned and how it measures up. Costs use the problem's weights (PlannerOptions).
 struct PlanResult {
   PlanStatus status = PlanStatus::no_solution;
   std::string planner;
@@ -74,17 +75,17 @@ std::string colregs_brief(const colregs::Evaluation& evaluation);
 /// The chart-wide guide the planner uses for a scenario's start: the shortest clear path at the
 /// widest of its clearances (own domain's side radius, half of it, two beams, half a beam) that
 /// connects. Not found: the goal cannot be reached on the chart.
-GuideResult chart_guide(const world::Scenario& scenario);
+GuideResult chart_guide(const Problem& problem);
 
 class Planner {
  public:
-  explicit Planner(world::Scenario scenario);
+  explicit Planner(Problem problem);
   /// A planner on the same chart and own ship as `same_chart` (its own traffic, conditions, goal,
   /// options), sharing that planner's chart geometry (convex decomposition, FCL tree) and own ship
   /// model instead of building them again. The two may then plan from separate threads.
   /// Construct it while `same_chart` is not planning. A different map or own ship:
   /// std::invalid_argument.
-  Planner(world::Scenario scenario, const Planner& same_chart);
+  Planner(Problem problem, const Planner& same_chart);
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
@@ -103,6 +104,10 @@ class Planner {
   PlanResult replan(const motion::ShipState& own, std::vector<world::TargetShip> traffic,
                     double deadline_s);
 
+  /// The problem as planned last: the situation with the encounters the last plan classified (and
+  /// a replan's traffic, start and held encounters), and the options.
+  const Problem& problem() const;
+  /// The problem's situation (the planner's world's scenario).
   const world::Scenario& scenario() const;
 
   /// The names accepted in PlannerOptions::name.

@@ -3,10 +3,12 @@
 // CLI's --planner and the benchmark's --planners. Two kinds: the DQSD planners (an OMPL control
 // planner with the Nomoto propagator, the closed loop of orders and the DQSD objective; run by
 // plan::Planner, which makes each from its id) and the benchmark's baselines (plan/baselines.hpp).
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "dqsd/plan/problem.hpp"
 #include "dqsd/world/validation.hpp"
 
 namespace dqsd::plan {
@@ -39,12 +41,15 @@ std::vector<std::string> planner_names(PlannerKind kind);
 /// The names of one kind for a message: "sst, rrt, kpiece, est, pdst".
 std::string planner_list(PlannerKind kind);
 
-/// Every problem of a scenario for plan::Planner: world::validate's, and a planner.name that is
-/// not one of the DQSD planners. The scenario reader reports them with their lines; the Planner
-/// refuses an in-memory scenario with them.
-std::vector<world::OptionProblem> scenario_problems(const world::Scenario& sc);
+/// A planner.name that is not one of the DQSD planners (an empty one is validate's problem).
+std::optional<world::OptionProblem> planner_name_problem(const PlannerOptions& o);
+
+/// Every problem of a problem for plan::Planner: plan::validate's, and planner_name_problem. The
+/// Planner refuses an in-memory problem with them; the scenario reader reports them (and the
+/// smoother's, smooth::scenario_problems) with their lines.
+std::vector<world::OptionProblem> scenario_problems(const Problem& sc);
 
 /// Throws std::invalid_argument listing every problem of scenario_problems(sc), if any.
-void require_plannable(const world::Scenario& sc);
+void require_plannable(const Problem& sc);
 
 }  // namespace dqsd::plan

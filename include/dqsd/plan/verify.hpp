@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
+#include "dqsd/plan/problem.hpp"
 #include "dqsd/plan/trajectory.hpp"
 #include "dqsd/world/world.hpp"
 
@@ -72,13 +73,16 @@ motion::ShipState start_state(const world::Scenario& s);
 motion::SwayYawModel own_model(const world::Scenario& s, double speed_mps);
 
 /// Course segments are checked at every autopilot period (the closed loop's knots).
-VerifyResult verify(const world::World& world, const motion::ShipState& start,
-                    const std::vector<ControlSegment>& controls, const VerifyOptions& options = {});
+/// The objective is the one of `problem`'s options (cost_rate).
+VerifyResult verify(const world::World& world, const Problem& problem,
+                    const motion::ShipState& start, const std::vector<ControlSegment>& controls,
+                    const VerifyOptions& options = {});
 
 /// The same measures for given states (no propagation), e.g. a track sailed by an autopilot:
 /// every knot closer than check_spacing_m of travel to the last measured one is skipped, but the
 /// contact test runs at every knot. The cost integrates between measured knots (trapezoid).
-VerifyResult measure(const world::World& world, const Trajectory& states, double check_spacing_m);
+VerifyResult measure(const world::World& world, const Problem& problem, const Trajectory& states,
+                     double check_spacing_m);
 
 /// Exact hull contact with the map areas and target hulls at a pose (brute force).
 bool exact_contact(const world::World& world, const world::OwnPose& pose, std::string* id);

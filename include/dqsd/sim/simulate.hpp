@@ -81,8 +81,8 @@ struct SimulationResult {
   colregs::Track own_track;  ///< sailed, on the MMG reference model
   /// The scenario with every target's actual track (TargetShip::track): what the evaluation and
   /// the pictures read.
-  world::Scenario actual;
-  colregs::Evaluation evaluation;  ///< colregs::evaluate(actual, own_track)
+  plan::Problem actual;
+  colregs::Evaluation evaluation;  ///< colregs::evaluate(actual, actual.colregs, own_track)
   std::vector<PlanRecord> plans;   ///< the first plan, then every replan
   int replans = 0;                 ///< plans.size() - 1
   std::vector<TargetReport> targets;
@@ -101,6 +101,6 @@ struct SimulationResult {
 };
 
 /// Runs the loop. Bad options (a non-positive interval, step or limit): std::invalid_argument.
-SimulationResult simulate(const world::Scenario& scenario, const SimulationOptions& options = {});
+SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions& options = {});
 
 }  // namespace dqsd::sim

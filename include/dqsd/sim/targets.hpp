@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dqsd/colregs/options.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/encounter.hpp"
@@ -44,7 +45,7 @@ struct TargetState {
 /// give_way target looks at.
 class TargetMover {
  public:
-  TargetMover(world::TargetShip target, world::ColregsOptions colregs);
+  TargetMover(world::TargetShip target, colregs::ColregsOptions colregs);
 
   /// Advances by dt_s; `own` is the own ship's state at the present time.
   void step(const motion::ShipState& own, double dt_s);
@@ -70,7 +71,7 @@ class TargetMover {
   void follow(const std::vector<Eigen::Vector2d>& points);
 
   world::TargetShip target_;
-  world::ColregsOptions colregs_;
+  colregs::ColregsOptions colregs_;
   TargetState state_;
   double ordered_course_rad_ = 0.0;
   double ordered_speed_mps_ = 0.0;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dqsd/plan/planner.hpp"
+#include "dqsd/smooth/problem.hpp"
 #include "dqsd/smooth/smoother.hpp"
 #include "dqsd/world/world.hpp"
 
@@ -13,7 +14,10 @@ namespace dqsd::smooth {
 struct FinalRoute {
   plan::PlanResult plan;   ///< the planner's result: its route, guide, diagnostics
   SmoothResult smoothing;  ///< status skipped when smoothing is off or there is no route
-  /// The world the route was planned and checked in (the scenario with the planner's encounters).
+  /// The problem as planned (the scenario with the planner's encounters) and smoothed (its
+  /// smoothing time what the deadline left), and the world built from it, in which the route was
+  /// planned and checked.
+  std::shared_ptr<const Problem> problem;
   std::shared_ptr<const world::World> world;
 
   bool has_route() const { return plan.has_route(); }
@@ -50,11 +54,11 @@ std::string brief_report(const FinalRoute& route);
 /// reserve, min(smoothing.time_s, deadline_s / 2); smoothing what is left of the deadline, at most
 /// smoothing.time_s. With a planner iteration budget both stages stop on their own counts (the
 /// same route on any machine) and the deadline only bounds the planner. The scenario is
-/// validated first (world::require_valid: std::invalid_argument naming every bad key).
-FinalRoute plan_final_route(world::Scenario scenario, double deadline_s);
+/// validated first (smooth::require_valid: std::invalid_argument naming every bad key).
+FinalRoute plan_final_route(Problem problem, double deadline_s);
 
 /// The deadline that gives planning `planning_s` and smoothing its own time_s (what `dqsd plan
 /// --time T` means: T for planning, then smoothing's time_s).
-double deadline_for(const world::Scenario& scenario, double planning_s);
+double deadline_for(const Problem& problem, double planning_s);
 
 }  // namespace dqsd::smooth

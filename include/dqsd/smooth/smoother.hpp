@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dqsd/plan/trajectory.hpp"
+#include "dqsd/smooth/problem.hpp"
 #include "dqsd/world/world.hpp"
 
 namespace dqsd::smooth {
@@ -63,9 +64,11 @@ struct SmoothResult {
   std::vector<std::string> diagnostics;
 };
 
-/// Smooths `route` (knots with the order held to the next knot, from plan::Planner) for the
-/// world's scenario with its smoothing options. The world's hull margin is not used: the checks
+/// Smooths `route` (knots with the order held to the next knot, from plan::Planner) in the world's
+/// situation with the options of `options` (its smoothing options, and the planner's and COLREGs
+/// options the route is priced and judged with). The world's hull margin is not used: the checks
 /// are exact. Thread-safe for separate worlds; the Ipopt solves of all threads are serialised.
-SmoothResult smooth(const world::World& world, const plan::Trajectory& route);
+SmoothResult smooth(const world::World& world, const Problem& options,
+                    const plan::Trajectory& route);
 
 }  // namespace dqsd::smooth

@@ -1,5 +1,8 @@
 #pragma once
-// A planning problem in local metres, as read from a scenario file (io/) or built in memory.
+// The situation of a planning problem in local metres: the map, the own ship, the goal, the
+// conditions, the traffic and its encounters. How to solve it (the planner's, the COLREGs' and the
+// smoother's options) is added by the layers that use it: plan::Problem and smooth::Problem (what a
+// scenario file holds, io/scenario_file.hpp).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,56 +41,6 @@ struct Goal {
   double radius_m = 0.0;
 };
 
-/// Weights of the planner's objective (per second of the route): cost = ∫ (w_time + w_domain ·
-/// Σ intrusion degrees + w_rudder · (δ/δ_max)²) dt. Defaults: a second of full intrusion (degree 1,
-/// the other ship at the own ship's position) costs as much as 10 minutes of sailing; a second at
-/// full rudder as much as 0.1 s of sailing.
-/// What one planner control is (docs/design.md §9): a course order that the heading autopilot holds
-/// for a leg (closed loop, Kuwata et al. 2009), or a rudder order held for a time (open loop).
-enum class ControlMode { course, rudder };
-const char* to_string(ControlMode m);
-
-struct PlannerOptions {
-  std::string name = "rrt";
-  ControlMode control = ControlMode::course;
-  double time_s = 5.0;
-  unsigned seed = 1;  ///< 0 is taken as 1
-  double w_time = 1.0;
-  double w_domain = 600.0;
-  double w_rudder = 0.1;
-  bool domain_hard = false;  ///< any domain intrusion makes a state invalid
-  int iterations = 0;        ///< > 0: an iteration budget instead of the wall-clock limit
-  bool stop_at_first_solution = false;  ///< stop when the goal is first reached (not anytime)
-  /// δ₀ of the own DQSD when planning (docs/design.md §5.5): the rudder the navigator would put on
-  /// to avoid, independent of the rudder of the moment, so that the objective never rewards
-  /// turning.
-  double evasive_rudder_rad = units::deg(20.0);
-  /// The autopilot's rudder limit for course changes (course control); a navigator turns a
-  /// laden ship with 10-20° of rudder and keeps hard over for emergencies.
-  double autopilot_rudder_rad = units::deg(20.0);
-  bool guide = true;  ///< seed, bias and reference length from the chart-wide guide (plan/guide)
-  bool speed_orders = true;  ///< course control may order 3/4 and 1/2 speed (plan/closed_loop)
-};
-
-/// The trajectory smoother (src/smooth, docs/design.md §3): an Ipopt NLP over knots of the
-/// planner's route, then a re-simulation and the dense re-check. Zeros mean "derived from the
-/// ship".
-struct SmoothingOptions {
-  bool enabled = true;
-  double time_s = 5.0;          ///< wall-clock limit (not used with a planner iteration budget), s
-  int max_knots = 2000;         ///< shooting intervals at most
-  double knot_spacing_s = 0.0;  ///< wanted interval; 0: the time to sail half a ship length
-  double substep_s = 1.0;       ///< RK4 step inside an interval, at most (the propagator's: the NLP
-                                ///< integrates what the re-check re-simulates)
-  double w_rate = 0.1;          ///< cost of a second at the full rudder rate (as w_rudder)
-  double trust_radius_m = 0.0;  ///< knots stay this close to the route they start from; 0: L
-  double clearance_margin_m = 0.0;  ///< extra clearance asked of the NLP; 0: max(2 m, L/100)
-  int rounds = 4;                   ///< linearise, solve, re-check: at most this many times
-  int max_iterations = 300;         ///< Ipopt iterations per round
-  double tolerance = 1e-6;          ///< Ipopt's tol
-  double max_deviation_m = 0.0;     ///< largest accepted re-simulation deviation; 0: L/10
-};
-
 struct Scenario {
   std::string name;
   std::string source;  ///< the scenario file, for messages
@@ -97,9 +50,6 @@ struct Scenario {
   Goal goal;
   ConditionField conditions;
   std::vector<TargetShip> targets;
-  PlannerOptions planner;
-  SmoothingOptions smoothing;
-  ColregsOptions colregs;
   /// The UTC time of t = 0, Unix s, when the scenario names one (`time:`): the planning time its
   /// AIS traffic is dead-reckoned to, and the default departure of route.rtz's schedule.
   std::optional<double> time_unix_s;
