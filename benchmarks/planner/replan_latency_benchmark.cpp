@@ -54,7 +54,7 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(i, v.size() - 1)];
 }
 
-dqsd::world::Scenario read(int which) {
+dqsd::smooth::Problem read(int which) {
   return dqsd::io::read_scenario(std::string(DQSD_MAPS) + "/" + kMaps[which]);
 }
 
@@ -71,7 +71,7 @@ bool in_goal(const dqsd::world::Scenario& sc, const ShipState& s) {
 
 /// Walks passages of `sc` replanning every kStep_s; calls visit(state) before each replan.
 template <class Visit>
-void passages(const dqsd::world::Scenario& sc, int replans_wanted, std::vector<double>* latency,
+void passages(const dqsd::smooth::Problem& sc, int replans_wanted, std::vector<double>* latency,
               int* failed, Visit visit) {
   int replans = 0;
   while (replans < replans_wanted) {
@@ -123,7 +123,7 @@ void latency_counters(const std::vector<double>& latency, int failed, benchmark:
 }
 
 void BM_ReplanLatency(benchmark::State& state) {
-  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
+  const dqsd::smooth::Problem sc = read(static_cast<int>(state.range(0)));
   std::vector<double> latency;
   int failed = 0;
   const char* wanted = std::getenv("DQSD_REPLANS");  // fewer for a quick look
@@ -153,8 +153,8 @@ double resident_mib() {
 /// simulated hour and at the end (rss_growth_after_1h: their ratio less one). DQSD_SOAK_HOURS=H
 /// sails H hours instead.
 /// The soak's traffic: the large map with 50 targets (see BM_ReplanSoak).
-dqsd::world::Scenario soak_scenario() {
-  dqsd::world::Scenario sc = read(0);
+dqsd::smooth::Problem soak_scenario() {
+  dqsd::smooth::Problem sc = read(0);
   const std::size_t n0 = sc.targets.size();
   for (std::size_t i = 0; sc.targets.size() < 50; ++i) {
     dqsd::world::TargetShip t = sc.targets[i % n0];
@@ -169,7 +169,7 @@ dqsd::world::Scenario soak_scenario() {
 }
 
 void BM_ReplanSoak(benchmark::State& state) {
-  const dqsd::world::Scenario sc = soak_scenario();
+  const dqsd::smooth::Problem sc = soak_scenario();
   const char* hours = std::getenv("DQSD_SOAK_HOURS");
   const double sail_h = hours ? std::max(0.1, std::atof(hours)) : 6.0;
   const int replans = static_cast<int>(std::lround(sail_h * 3600.0 / kStep_s));
@@ -197,7 +197,7 @@ BENCHMARK(BM_ReplanSoak)->Iterations(1)->Unit(benchmark::kSecond);
 /// The exact re-check of a whole route on the soak's chart and traffic (the price of reporting a
 /// kept route as exact): plan::measure at the dense spacing on the route planned with 2 s.
 void BM_DenseRecheck(benchmark::State& state) {
-  const dqsd::world::Scenario sc = soak_scenario();
+  const dqsd::smooth::Problem sc = soak_scenario();
   dqsd::plan::Planner planner(sc);
   const dqsd::plan::PlanResult r = planner.plan(2.0);
   if (!r.has_route()) {
@@ -206,14 +206,15 @@ void BM_DenseRecheck(benchmark::State& state) {
   }
   const dqsd::world::World world(sc);
   const double spacing = dqsd::plan::dense_check_spacing_m(sc);
-  for (auto _ : state) benchmark::DoNotOptimize(dqsd::plan::measure(world, r.trajectory, spacing));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dqsd::plan::measure(world, sc, r.trajectory, spacing));
   state.counters["route_km"] = r.length_m / 1e3;
   state.counters["knots"] = static_cast<double>(r.trajectory.size());
 }
 BENCHMARK(BM_DenseRecheck)->Unit(benchmark::kMillisecond);
 
 void BM_ReplanQuality(benchmark::State& state) {
-  const dqsd::world::Scenario sc = read(static_cast<int>(state.range(0)));
+  const dqsd::smooth::Problem sc = read(static_cast<int>(state.range(0)));
   std::vector<ShipState> samples;
   std::vector<double> ratio_half, ratio_two, comp[3];
   int unrouted[3] = {0, 0, 0};

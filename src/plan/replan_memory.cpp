@@ -8,8 +8,9 @@
 
 namespace dqsd::plan::detail {
 
-std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous, double* screen_s) {
+std::optional<Route> kept_route(const world::World& world, const Problem& options,
+                                const motion::ShipState& own, const PreviousRoute& previous,
+                                double* screen_s) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
     const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
@@ -23,14 +24,15 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
     if (ahead.size() < 2) return std::nullopt;
     const world::Scenario& sc = world.scenario();
     const auto t0 = Clock::now();
-    std::optional<Route> r =
-        sail_route(world, closed_loop_for(sc, sc.own.speed_mps), own, ahead, speeds);
+    std::optional<Route> r = sail_route(
+        world, options, closed_loop_for(sc, options.planner, sc.own.speed_mps), own, ahead, speeds);
     if (screen_s) *screen_s = seconds_since(t0);
     if (!r) return std::nullopt;
-    r->check = verify(world, own, r->controls);  // what is reported: the exact re-check's figures
+    // What is reported: the exact re-check's figures.
+    r->check = verify(world, options, own, r->controls);
     r->status = status_of(r->check);
     if (r->status != PlanStatus::exact) return std::nullopt;
-    r->violations = violations_of(sc, r->check, &r->passing_shortfall);
+    r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
     return r;
   }
   // The remaining orders, from the new state's time on.
@@ -46,7 +48,7 @@ std::optional<Route> kept_route(const world::World& world, const motion::ShipSta
   if (remaining.empty()) return std::nullopt;
   Route r;
   const auto t0 = Clock::now();
-  r.check = verify(world, own, remaining);
+  r.check = verify(world, options, own, remaining);
   if (screen_s) *screen_s = seconds_since(t0);
   r.status = status_of(r.check);
   r.controls = remaining;
@@ -59,6 +61,7 @@ namespace {
 /// The previous plan's encounters with a role for the own ship whose target (by id, in the
 /// traffic now) is not past and clear at `own`; with opened_only, only those activated by now.
 std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
+                                           const colregs::ColregsOptions& o,
                                            const std::vector<world::TargetShip>& traffic,
                                            const motion::ShipState& own, bool opened_only) {
   std::vector<world::HeldEncounter> out;
@@ -68,8 +71,7 @@ std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
     if (opened_only && (!e.in_range || e.t_activation_s > own.t_s)) continue;
     const std::string& id = previous.targets[e.target].id;
     for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(previous.colregs, own, t.at(own.t_s)))
-        out.push_back({id, e});
+      if (t.id == id && !colregs::past_and_clear(o, own, t.at(own.t_s))) out.push_back({id, e});
     }
   }
   return out;
@@ -77,15 +79,16 @@ std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
 
 }  // namespace
 
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own) {
-  return !unpassed(previous, traffic, own, false).empty();
+bool open_encounter(const world::Scenario& previous, const colregs::ColregsOptions& o,
+                    const std::vector<world::TargetShip>& traffic, const motion::ShipState& own) {
+  return !unpassed(previous, o, traffic, own, false).empty();
 }
 
 std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const colregs::ColregsOptions& o,
                                                   const std::vector<world::TargetShip>& traffic,
                                                   const motion::ShipState& own) {
-  return unpassed(previous, traffic, own, true);
+  return unpassed(previous, o, traffic, own, true);
 }
 
 }  // namespace dqsd::plan::detail

@@ -36,18 +36,20 @@ struct PreviousRoute {
 /// planner reports is; waypoints are screened (FCL) first, so that a route in contact is dropped
 /// at the screening's price. screen_s (optional): the time of the first check (the waypoints'
 /// sailing and screening, or the orders' re-check), the search's estimate of one such step.
-std::optional<Route> kept_route(const world::World& world, const motion::ShipState& own,
-                                const PreviousRoute& previous, double* screen_s = nullptr);
+std::optional<Route> kept_route(const world::World& world, const Problem& options,
+                                const motion::ShipState& own, const PreviousRoute& previous,
+                                double* screen_s = nullptr);
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
 /// own state `own`: a give-way or stand-on role and not yet past and clear.
-bool open_encounter(const world::Scenario& previous, const std::vector<world::TargetShip>& traffic,
-                    const motion::ShipState& own);
+bool open_encounter(const world::Scenario& previous, const colregs::ColregsOptions& o,
+                    const std::vector<world::TargetShip>& traffic, const motion::ShipState& own);
 
 /// The previous plan's encounters that had opened by now (activated at or before the state's
 /// time, with a role for the own ship) and whose target is not past and clear: the next plan
 /// keeps them as they were classified (world::HeldEncounter).
 std::vector<world::HeldEncounter> held_encounters(const world::Scenario& previous,
+                                                  const colregs::ColregsOptions& o,
                                                   const std::vector<world::TargetShip>& traffic,
                                                   const motion::ShipState& own);
 
