@@ -8,6 +8,7 @@
 // RTZ writes (geometryType Loxodrome) on the few-nm legs the planner makes.
 #include "dqsd/helm/helm.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -314,7 +315,28 @@ void Helm::run_plan(double now_unix_s, bool for_risk, HelmOutput* out) {
   }
 }
 
+void ReplanTimes::add(double seconds) {
+  const double ms = std::max(0.0, seconds * 1e3);
+  // Bin b holds (b - 1, b] ms; a nanosecond's slack keeps 0.051 s (not exact in binary) in 51.
+  const int bin = ms >= kBins - 1 ? kBins - 1 : static_cast<int>(std::ceil(ms - 1e-6));
+  ++per_ms[static_cast<std::size_t>(bin)];
+  ++count;
+  max_s = std::max(max_s, seconds);
+}
+
+double ReplanTimes::quantile_s(double q) const {
+  if (count == 0) return 0.0;
+  const long rank = std::max(1L, static_cast<long>(std::ceil(q * static_cast<double>(count))));
+  long seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += per_ms[static_cast<std::size_t>(b)];
+    if (seen >= rank) return b == kBins - 1 ? max_s : std::min(1e-3 * b, max_s);
+  }
+  return max_s;
+}
+
 void Helm::finish_plan(Outcome o, double now_unix_s, HelmOutput* out) {
+  if (planner_ && !o.refused) counts_.replan_times.add(o.result.planning_time_s);
   if (o.planner) planner_ = std::move(o.planner);
   if (o.world) rtz_world_ = std::move(o.world);
   if (!planner_) t0_unix_s_.reset();  // the first plan was refused: the next fix starts again
@@ -532,6 +554,11 @@ std::string Helm::status_text() const {
     << ", unknown " << c.unknown << ", AIS beyond limits " << c.ais_dropped << "; plans " << c.plans
     << " (risk " << c.risk_replans << ", failed " << c.failed_plans << "), routes "
     << c.route_changes << ", alarms " << c.alarms_raised;
+  const ReplanTimes& rt = c.replan_times;
+  if (rt.count > 0) {
+    o << "; replan time (ms) p50 " << std::lround(1e3 * rt.quantile_s(0.5)) << ", p99 "
+      << std::lround(1e3 * rt.quantile_s(0.99)) << ", max " << std::lround(1e3 * rt.max_s);
+  }
   return o.str();
 }
 

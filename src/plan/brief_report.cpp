@@ -1,8 +1,34 @@
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 #include "dqsd/plan/planner.hpp"
 
 namespace dqsd::plan {
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::exact:
+      return "exact";
+    case PlanStatus::approximate:
+      return "approximate";
+    case PlanStatus::no_solution:
+      return "no_solution";
+    case PlanStatus::unreachable:
+      return "unreachable";
+    case PlanStatus::failed_check:
+      return "failed_check";
+  }
+  return "unknown";
+}
+
+std::optional<PlanStatus> plan_status_from_string(std::string_view text) {
+  for (const PlanStatus s : {PlanStatus::exact, PlanStatus::approximate, PlanStatus::no_solution,
+                             PlanStatus::unreachable, PlanStatus::failed_check}) {
+    if (text == to_string(s)) return s;
+  }
+  return std::nullopt;
+}
 
 std::string colregs_brief(const colregs::Evaluation& ev) {
   std::ostringstream o;

@@ -25,30 +25,6 @@
 
 namespace dqsd::plan {
 
-const char* to_string(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::exact:
-      return "exact";
-    case PlanStatus::approximate:
-      return "approximate";
-    case PlanStatus::no_solution:
-      return "no_solution";
-    case PlanStatus::unreachable:
-      return "unreachable";
-    case PlanStatus::failed_check:
-      return "failed_check";
-  }
-  return "unknown";
-}
-
-std::optional<PlanStatus> plan_status_from_string(std::string_view text) {
-  for (const PlanStatus s : {PlanStatus::exact, PlanStatus::approximate, PlanStatus::no_solution,
-                             PlanStatus::unreachable, PlanStatus::failed_check}) {
-    if (text == to_string(s)) return s;
-  }
-  return std::nullopt;
-}
-
 std::vector<std::string> Planner::planner_names() {
   return plan::planner_names(PlannerKind::dqsd);
 }
@@ -391,6 +367,29 @@ bool report(const Route& best, const world::Scenario& sc, const colregs::Colregs
   return routed;
 }
 
+/// What the search did (passes, dropped and failed candidates, the guide) and, without an exact
+/// route, why not.
+void add_search_diagnostics(const Candidates& candidates, int passes, const PlannerOptions& po,
+                            PlanResult* out) {
+  if (candidates.dropped() > 0)
+    out->diagnostics.push_back(std::to_string(candidates.dropped()) +
+                               " late candidates dropped unchecked (no time left before the "
+                               "deadline for their re-check)");
+  out->diagnostics.push_back(
+      std::to_string(passes) + " planner passes (" + po.name + ", " + to_string(po.control) +
+      " control), " + std::to_string(candidates.failed_checks()) +
+      " failed the dense re-check; guide " +
+      std::to_string(static_cast<long>(out->guide.length_m)) + " m at " +
+      std::to_string(static_cast<long>(out->guide.clearance_m)) + " m clearance");
+  if (out->status != PlanStatus::exact) {
+    out->diagnostics.push_back(
+        out->status == PlanStatus::approximate
+            ? "no route reaches the goal disk in the time; the closest ends " +
+                  std::to_string(static_cast<long>(out->goal_distance_m)) + " m from it"
+            : "no clear route was found in the time (traffic or narrow water); try a longer time");
+  }
+}
+
 }  // namespace
 
 PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_s) {
@@ -484,22 +483,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   if (budget.check_rate() > 0.0) check_rate = std::max(0.8 * check_rate, budget.check_rate());
   if (reused) out.diagnostics.push_back("the guide: the rest of the last one (deadline replan)");
   out.diagnostics.push_back(stages.text());
-  if (candidates.dropped() > 0)
-    out.diagnostics.push_back(std::to_string(candidates.dropped()) +
-                              " late candidates dropped unchecked (no time left before the "
-                              "deadline for their re-check)");
-  out.diagnostics.push_back(
-      std::to_string(passes) + " planner passes (" + po.name + ", " + to_string(po.control) +
-      " control), " + std::to_string(candidates.failed_checks()) +
-      " failed the dense re-check; guide " + std::to_string(static_cast<long>(out.guide.length_m)) +
-      " m at " + std::to_string(static_cast<long>(out.guide.clearance_m)) + " m clearance");
-  if (out.status != PlanStatus::exact) {
-    out.diagnostics.push_back(
-        out.status == PlanStatus::approximate
-            ? "no route reaches the goal disk in the time; the closest ends " +
-                  std::to_string(static_cast<long>(out.goal_distance_m)) + " m from it"
-            : "no clear route was found in the time (traffic or narrow water); try a longer time");
-  }
+  add_search_diagnostics(candidates, passes, po, &out);
   out.planning_time_s = seconds_since(t0);
   return out;
 }

@@ -231,7 +231,7 @@ void bind_scenario(py::module_& m) {
         "base_dir");
 }
 
-void bind_results(py::module_& m) {
+void bind_state(py::module_& m) {
   py::class_<motion::ShipState>(m, "ShipState",
                                 "The own ship's state (world frame: x north, y east, SI)")
       .def(py::init([](double t_s, double x_m, double y_m, double psi_rad, double u_mps,
@@ -248,7 +248,9 @@ void bind_results(py::module_& m) {
       .def_readwrite("v_mps", &motion::ShipState::v_mps)
       .def_readwrite("r_radps", &motion::ShipState::r_radps)
       .def_readwrite("delta_rad", &motion::ShipState::delta_rad);
+}
 
+void bind_results(py::module_& m) {
   py::class_<plan::RouteQuality>(
       m, "RouteQuality", "How a navigator would judge the route's shape (docs/design.md §9)")
       .def_readonly("length_m", &plan::RouteQuality::length_m)
@@ -467,6 +469,7 @@ PYBIND11_MODULE(dqsd, m) {
   std::vector<std::string> columns(std::begin(kTrackColumns), std::end(kTrackColumns));
   m.attr("TRACK_COLUMNS") = py::tuple(py::cast(columns));
   bind_scenario(m);
+  bind_state(m);
   bind_results(m);
   bind_planning(m);
   bind_simulation(m);

@@ -117,6 +117,9 @@ TEST(Helm, HeadOnStreamAltersToStarboardInTime) {
   }
   EXPECT_DOUBLE_EQ(route2_t, 60.0);
   EXPECT_GE(w.rtz.size(), 2u);
+  // Every plan after the first is a replan whose time is kept (the status text reports them).
+  EXPECT_EQ(h.counts().replan_times.count, h.counts().plans - 1);
+  EXPECT_NE(h.status_text().find("replan time (ms) p50 "), std::string::npos) << h.status_text();
 
   // The heading to steer (APB field 13) alters to starboard of the 000° course before the CPA
   // (t = 1200 s), at a range where the rules expect it: with at least the scenario's
@@ -142,6 +145,22 @@ TEST(Helm, HeadOnStreamAltersToStarboardInTime) {
     const double diff = std::remainder(chi - std::stod(f[12]), 360.0);
     ASSERT_NEAR(diff, 0.0, 0.2) << "t = " << t - kT0;
   }
+}
+
+// The replan-time histogram against the times sorted by hand: 1 ... 100 ms give p50 = 50 ms and
+// p99 = 99 ms (nearest rank); a time beyond the last bin counts there and is the maximum.
+TEST(ReplanTimes, QuantilesAreTheNearestRankOfTheTimes) {
+  dqsd::helm::ReplanTimes rt;
+  EXPECT_EQ(rt.quantile_s(0.5), 0.0);
+  for (int ms = 100; ms >= 1; --ms) rt.add(1e-3 * ms);
+  EXPECT_NEAR(rt.quantile_s(0.5), 0.050, 1e-12);
+  EXPECT_NEAR(rt.quantile_s(0.99), 0.099, 1e-12);
+  EXPECT_NEAR(rt.quantile_s(1.0), 0.100, 1e-12);
+  rt.add(3.5);
+  EXPECT_EQ(rt.count, 101);
+  EXPECT_DOUBLE_EQ(rt.max_s, 3.5);
+  EXPECT_DOUBLE_EQ(rt.quantile_s(1.0), 3.5);
+  EXPECT_NEAR(rt.quantile_s(0.5), 0.051, 1e-12);  // rank 51 of 101
 }
 
 TEST(Helm, StaleFixHoldsTheRouteAndRaisesAnAlarm) {

@@ -7,6 +7,7 @@
 // what time it is (docs/cli.md, `dqsd helm`), so the whole helm runs in tests on recorded lines.
 // Plans run in step() or, with HelmOptions::background_plans, in a thread of their own that only
 // the planner is shared with; the Helm itself is used from one thread.
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -49,6 +50,18 @@ struct HelmOptions {
 enum class Alarm { no_route = 1, goal_unreachable = 2, stale_fix = 3, ais_lost = 4 };
 const char* to_string(Alarm a);
 
+/// Wall-clock times of the replans (the first plan left out), in 1 ms bins up to 2 s and the
+/// largest exactly: fixed memory however long the helm runs.
+struct ReplanTimes {
+  static constexpr int kBins = 2001;  ///< 0 ... 2000 ms; the last bin also holds longer ones
+  std::array<long, kBins> per_ms{};
+  long count = 0;
+  double max_s = 0.0;
+  void add(double seconds);
+  /// The nearest-rank quantile q of the times, s (to the bin's upper edge); 0 without any.
+  double quantile_s(double q) const;
+};
+
 /// What the helm has seen and done, counted.
 struct HelmCounts {
   long lines = 0;          ///< non-empty lines fed
@@ -65,6 +78,7 @@ struct HelmCounts {
   long alarms_raised = 0;  ///< alarm activations
   long sentences_written = 0;
   long ais_dropped = 0;  ///< AIS reports beyond physical limits (too fast, position jumps)
+  ReplanTimes replan_times;
 };
 
 /// What one step writes.
