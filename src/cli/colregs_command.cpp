@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "colregs_json.hpp"
 #include "commands.hpp"
+#include "dqsd/io/colregs_json.hpp"
 #include "dqsd/io/route_reader.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "route_check_json.hpp"
@@ -27,7 +27,7 @@ int run(const ColregsCommandOptions& o) {
   const colregs::RouteCheck rc =
       check_sailed_route(sc.map, sailed, sc.own.ship.particulars.length_m);
   if (o.json) {
-    nlohmann::ordered_json j = colregs_json(ev);
+    nlohmann::ordered_json j = io::colregs_json(ev);
     j["route_check"] = route_check_json(rc, sc.projection);  // issue #29: a new member, last
     std::cout << j.dump(2) << "\n";
     return kDone;

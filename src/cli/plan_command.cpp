@@ -8,9 +8,9 @@
 #include <optional>
 
 #include "ais_options.hpp"
-#include "colregs_json.hpp"
 #include "commands.hpp"
 #include "dqsd/io/ais.hpp"
+#include "dqsd/io/colregs_json.hpp"
 #include "dqsd/io/route_picture.hpp"
 #include "dqsd/io/route_replay.hpp"
 #include "dqsd/io/route_rtz.hpp"
@@ -245,7 +245,7 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
   if (written && !o.no_track) j["tracking"] = tracking_json(f);
   // COLREGs: the evaluation of the route as written (after smoothing), and the encounters the
   // planner's rule costs were classified with (along the guide).
-  j["colregs"] = colregs_json(evaluation);
+  j["colregs"] = io::colregs_json(evaluation);
   j["colregs_compliance"] = j["colregs"]["colregs_compliance"];
   // The ECDIS route check of the legs written (issue #29): a new member, after the others.
   j["route_check"] =

@@ -15,9 +15,9 @@
 #include <sstream>
 #include <thread>
 
-#include "colregs_json.hpp"
 #include "commands.hpp"
 #include "dqsd/helm/nmea_ship.hpp"
+#include "dqsd/io/colregs_json.hpp"
 #include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/nmea_transport.hpp"
 #include "dqsd/io/route_picture.hpp"
@@ -179,7 +179,7 @@ nlohmann::ordered_json summary_json(const world::Scenario& sc, const sim::Simula
                      {"waypoints", p.waypoints_W.size()}});
   }
   j["plans"] = plans;
-  j["colregs"] = colregs_json(r.evaluation);
+  j["colregs"] = io::colregs_json(r.evaluation);
   j["wall_time_s"] = r.wall_time_s;
   j["output_dir"] = out_dir;
   j["diagnostics"] = r.diagnostics;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "dqsd/io/colregs_json.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
 
@@ -127,21 +128,8 @@ Json view_box(const world::Scenario& sc, const std::vector<Eigen::Vector2d>& own
 Json encounters_json(const colregs::Evaluation& ev) {
   Json out = Json::array();
   for (const colregs::TargetEvaluation& t : ev.targets) {
-    Json reasons = Json::array();
-    for (const colregs::Check& c : t.reasons)
-      reasons.push_back({{"check", c.check}, {"detail", c.detail}});
-    const world::Encounter& e = t.encounter;
-    Json j;
-    j["target"] = t.target;
-    j["situation"] = world::to_string(e.situation);
-    j["own_role"] = world::to_string(world::role_of(e.situation));
-    j["rules"] = t.rules;
-    j["dcpa_m"] = t.dcpa_m;
-    j["tcpa_s"] = t.tcpa_s;
-    j["verdict"] = colregs::to_string(t.verdict);
-    j["reasons"] = reasons;
-    j["notes"] = t.notes;
-    j["activation_time_s"] = e.in_range ? Json(e.t_activation_s) : Json();
+    Json j = target_evaluation_json(t);
+    if (!t.encounter.in_range) j["activation_time_s"] = nullptr;  // the page reads null as "never"
     out.push_back(j);
   }
   return out;
