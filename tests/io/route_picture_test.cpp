@@ -11,8 +11,7 @@
 #include <sstream>
 
 #include "dqsd/io/scenario_file.hpp"
-#include "dqsd/motion/propagate.hpp"
-#include "dqsd/plan/verify.hpp"
+#include "straight_route.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -20,18 +19,7 @@ namespace {
 TEST(RoutePicture, PngAndSvgAreWrittenAndShowTheScene) {
   const smooth::Problem sc = read_scenario(std::string(DQSD_MAPS) + "/strait-crossing.yaml");
   const world::World w(sc);
-  // A short straight trajectory from the start (the picture does not judge it).
-  plan::Trajectory route;
-  motion::ShipState s;
-  s.x_W_m = w.scenario().own.start_W.x();
-  s.y_W_m = w.scenario().own.start_W.y();
-  s.psi_rad = w.scenario().own.heading_rad;
-  s.u_mps = w.scenario().own.speed_mps;
-  const motion::SwayYawModel model = plan::own_model(w.scenario(), s.u_mps);
-  for (int i = 0; i < 100; ++i) {
-    route.push_back({s, 0.0});
-    s = motion::propagate(model, s, 0.0, 20.0, 1.0);
-  }
+  const plan::Trajectory route = testing::straight_route(w, 100);  // the picture does not judge it
   const auto dir = std::filesystem::temp_directory_path() / "dqsd_picture_test";
   std::filesystem::create_directories(dir);
   PictureOptions po;

@@ -8,27 +8,12 @@
 #include <stdexcept>
 
 #include "dqsd/io/scenario_file.hpp"
-#include "dqsd/motion/propagate.hpp"
-#include "dqsd/plan/verify.hpp"
+#include "straight_route.hpp"
 
 namespace dqsd::io {
 namespace {
 
-/// A short straight trajectory from the start (the page does not judge it).
-plan::Trajectory straight_route(const world::World& w, int knots) {
-  plan::Trajectory route;
-  motion::ShipState s;
-  s.x_W_m = w.scenario().own.start_W.x();
-  s.y_W_m = w.scenario().own.start_W.y();
-  s.psi_rad = w.scenario().own.heading_rad;
-  s.u_mps = w.scenario().own.speed_mps;
-  const motion::SwayYawModel model = plan::own_model(w.scenario(), s.u_mps);
-  for (int i = 0; i < knots; ++i) {
-    route.push_back({s, 0.0});
-    s = motion::propagate(model, s, 0.0, 20.0, 1.0);
-  }
-  return route;
-}
+using testing::straight_route;
 
 nlohmann::json embedded_data(const std::string& html) {
   const std::string open = "<script type=\"application/json\" id=\"replay-data\">";
