@@ -1,6 +1,8 @@
 #include "dqsd/colregs/decision_points.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dqsd/colregs/encounters.hpp"
 
@@ -52,6 +54,54 @@ bool may_resume(const ColregsOptions& o, const world::Encounter& e, const motion
   const BowCrossing b =
       bow_crossing(p - target.p_W, velocity_W(own) - velocity_W(target), target.psi_rad);
   return crossed && !(b.crosses && b.range_ahead_m > 0.0);
+}
+
+double best_attainable_pass_m(const ColregsOptions& o, const world::TargetShip& target,
+                              const motion::ShipState& own) {
+  constexpr double kHorizon_s = 1800.0, kStep_s = 5.0;
+  const double v = velocity_W(own).norm();
+  double best = 0.0;
+  // The largest alterations first: they are the ones that usually reach the distance.
+  for (double deg : {90.0, -90.0, 60.0, -60.0, 120.0, -120.0, 45.0, -45.0, 30.0, -30.0, 150.0,
+                     -150.0, 180.0, -180.0, 0.0}) {
+    const double to = own.psi_rad + units::deg(deg);
+    Eigen::Vector2d p(own.x_W_m, own.y_W_m);
+    double psi = own.psi_rad, least = std::numeric_limits<double>::infinity();
+    for (double t = 0.0; t <= kHorizon_s; t += kStep_s) {
+      least = std::min(least, (target.at(own.t_s + t).p_W - p).norm());
+      if (t >= o.prompt_action_s) {
+        const double left = to - psi;
+        psi += std::clamp(left, -o.best_action_turn_rate_radps * kStep_s,
+                          o.best_action_turn_rate_radps * kStep_s);
+      }
+      p += v * kStep_s * Eigen::Vector2d(std::cos(psi), std::sin(psi));
+    }
+    best = std::max(best, least);
+    if (best >= o.safe_passing_m) break;
+  }
+  return best;
+}
+
+double safe_distance_m(const ColregsOptions& o, const world::TargetShip& target,
+                       const motion::ShipState& own) {
+  const double best = best_attainable_pass_m(o, target, own);
+  if (best >= o.safe_passing_m) return o.safe_passing_m;
+  return std::min(o.safe_passing_m, std::max(o.close_quarters_m, best - o.attainable_margin_m));
+}
+
+bool port_turn_away(const ColregsOptions& o, const motion::ShipState& own, double course_rad,
+                    double port_heading_rad, const world::TargetPose& target) {
+  const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
+  if (relative_bearing(p, course_rad, target.p_W) >= 0.5 * units::kPi - o.abeam_sector_rad)
+    return true;
+  // Beyond 90° a turn to port is a turn round, not away (the way back crosses her track).
+  if (std::abs(std::remainder(port_heading_rad - course_rad, 2.0 * units::kPi)) > 0.5 * units::kPi)
+    return false;
+  const double v = std::max(velocity_W(own).norm(), 1e-3);
+  const Eigen::Vector2d v_own =
+      v * Eigen::Vector2d(std::cos(port_heading_rad), std::sin(port_heading_rad));
+  const BowCrossing b = bow_crossing(p - target.p_W, v_own - velocity_W(target), target.psi_rad);
+  return !(b.crosses && b.range_ahead_m > 0.0);
 }
 
 }  // namespace dqsd::colregs

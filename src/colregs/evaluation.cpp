@@ -86,6 +86,9 @@ struct Hold {
   std::size_t k_end = 0;  // its last state
 };
 constexpr double kSteadyBand_rad = units::deg(2.0);
+/// A threshold met exactly counts as met (a 30° alteration is apparent): the angles differ from
+/// the threshold by rounding only.
+constexpr double kExact = 1e-9;
 constexpr double kSteadyHold_s = 60.0;
 
 std::vector<Hold> holds(const Track& route, std::size_t from, std::size_t to, double ref_rad) {
@@ -113,7 +116,7 @@ std::optional<std::string> succession(const ColregsOptions& o, const std::vector
   std::string degrees;
   for (const Hold& x : h) {
     const double a = std::abs(x.dev_rad);
-    if (a >= o.apparent_course_change_rad) {
+    if (a >= o.apparent_course_change_rad - kExact) {
       if (small == 0) return std::nullopt;
       return "courses held " + degrees + "° off before the alteration of " +
              num(units::to_deg(x.dev_rad), 0) + "°";
@@ -158,13 +161,17 @@ void check_crossed_ahead(const ColregsOptions& o, const world::TargetShip& targe
   }
 }
 
-/// Rules 8(d), 16: a pass at the safe passing distance or more.
+/// Rules 8(d), 16: a pass at the safe distance or more (safe_passing_m, or the best attainable
+/// for an encounter that began too close for it: TargetEvaluation::safe_distance_m).
 void check_well_clear(const ColregsOptions& o, TargetEvaluation* out) {
-  if (out->dcpa_m < o.safe_passing_m) {
-    out->reasons.push_back(
-        {"not_well_clear", "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
-                               " nm, below " + num(o.safe_passing_m / units::kNauticalMile_m, 2) +
-                               " nm"});
+  if (out->dcpa_m < out->safe_distance_m) {
+    std::string why = "least distance " + num(out->dcpa_m / units::kNauticalMile_m, 2) +
+                      " nm, below " + num(out->safe_distance_m / units::kNauticalMile_m, 2) + " nm";
+    if (out->safe_distance_m < o.safe_passing_m)
+      why += " (the encounter began too close for " +
+             num(o.safe_passing_m / units::kNauticalMile_m, 2) +
+             " nm: the best a prompt alteration gives, less the margin)";
+    out->reasons.push_back({"not_well_clear", why});
   }
 }
 
@@ -174,14 +181,18 @@ void check_well_clear(const ColregsOptions& o, TargetEvaluation* out) {
 void check_action(const ColregsOptions& o, const world::TargetShip& target,
                   const world::Encounter& e, const Track& route, Window w, TargetEvaluation* out) {
   std::optional<std::size_t> k_action;
-  for (std::size_t k = w.from; k <= w.to; ++k) {
+  // Until the CPA, or the CPA predicted at the activation when that is later: an action that
+  // opens the range at once brings the CPA forward while the turn is still developing.
+  const std::size_t k_last = std::max(
+      w.to, std::min(route.size() - 1, index_at(route, e.t_activation_s + e.predicted_tcpa_s)));
+  for (std::size_t k = w.from; k <= k_last; ++k) {
     const motion::ShipState& s = route[k];
     const double dev = wrap(s.psi_rad - e.reference_course_rad);
     const double speed = velocity_W(s).norm();
     const bool apparent =
-        std::abs(dev) >= o.apparent_course_change_rad ||
+        std::abs(dev) >= o.apparent_course_change_rad - kExact ||
         (e.reference_speed_mps > 0.0 &&
-         std::abs(1.0 - speed / e.reference_speed_mps) >= o.apparent_speed_change);
+         std::abs(1.0 - speed / e.reference_speed_mps) >= o.apparent_speed_change - kExact);
     if (apparent) {
       k_action = k;
       break;
@@ -228,12 +239,44 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   // converges on the new leg) is not one.
   double most_port = 0.0, most_starboard = 0.0;
   std::size_t k_port = w.from;
-  std::optional<std::size_t> k_resume;
+  std::optional<std::size_t> k_resume, k_speed_back;
+  // Crossing: a turn to port away from her, not toward her track ahead, is no fault
+  // (decision_points.hpp, port_turn_away), judged at the peak of the first port excursion
+  // (the course turned to); the way back from it, toward her, waits for past and clear.
+  std::optional<bool> away_from_abeam;
+  if (crossing) {
+    std::optional<std::size_t> k_peak;
+    for (std::size_t k = w.from; k < k_clear; ++k) {
+      const double dev = wrap(route[k].psi_rad - e.reference_course_rad);
+      if (-dev > o.port_turn_tolerance_rad) {
+        if (!k_peak || dev < wrap(route[*k_peak].psi_rad - e.reference_course_rad)) k_peak = k;
+      } else if (k_peak) {
+        break;
+      }
+    }
+    if (k_peak) {
+      const motion::ShipState& s = route[*k_peak];
+      away_from_abeam = port_turn_away(o, s, e.reference_course_rad, s.psi_rad, target.at(s.t_s));
+    }
+  }
+  double most_away = 0.0;
+  // Giving way by speed alone (rule 8(e)): the speed cut by the apparent fraction with the course
+  // kept; bringing it back up before past and clear undoes the action like a turn back (8(d)).
+  double least_speed = std::numeric_limits<double>::infinity();
+  bool slowed = false;
   for (std::size_t k = w.from; !overtaking && k < k_clear; ++k) {
     const motion::ShipState& s = route[k];
+    const world::TargetPose tp = target.at(s.t_s);
     const double dev = wrap(s.psi_rad - e.reference_course_rad);
-    const bool allowed = may_resume(o, e, s, target.at(s.t_s));
-    if (!allowed && -dev > most_port) {
+    const bool allowed = may_resume(o, e, s, tp);
+    const bool away = away_from_abeam.value_or(false) && -dev > o.port_turn_tolerance_rad;
+    if (away) {
+      most_away = std::max(most_away, -dev);
+      // Coming back from the port alteration toward her before she is past and clear.
+      if (!allowed && !k_resume && most_away > o.port_turn_tolerance_rad &&
+          dev - (-most_away) > o.resume_tolerance_rad && -dev < o.resume_tolerance_rad)
+        k_resume = k;
+    } else if (!allowed && -dev > most_port) {
       most_port = -dev;
       k_port = k;
     }
@@ -242,6 +285,16 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
     if (!allowed && !k_resume && most_starboard > o.port_turn_tolerance_rad &&
         most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad)
       k_resume = k;
+    if (e.reference_speed_mps > 0.0) {
+      const double ratio = velocity_W(s).norm() / e.reference_speed_mps;
+      if (std::abs(dev) < o.apparent_course_change_rad) {
+        least_speed = std::min(least_speed, ratio);
+        if (least_speed <= 1.0 - o.apparent_speed_change) slowed = true;
+      }
+      if (slowed && !allowed && !k_speed_back &&
+          ratio - least_speed > 0.5 * o.apparent_speed_change)
+        k_speed_back = k;
+    }
   }
   if (most_port > o.port_turn_tolerance_rad) {
     out->reasons.push_back(
@@ -252,12 +305,24 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   }
   if (k_resume) {
     const motion::ShipState& s = route[*k_resume];
+    const double altered = most_away > most_starboard ? -most_away : most_starboard;
     out->reasons.push_back({"resumed_before_clear",
-                            "came back from the alteration of " +
-                                num(units::to_deg(most_starboard), 0) + "° to " +
+                            "came back from the alteration of " + num(units::to_deg(altered), 0) +
+                                "° to " +
                                 num(units::to_deg(wrap(s.psi_rad - e.reference_course_rad)), 0) +
                                 "° off the original course " + at_time(s.t_s, range_to(target, s)) +
                                 ", before the target was past and clear (rule 8(d))"});
+  }
+  if (k_speed_back && !k_resume) {
+    const motion::ShipState& s = route[*k_speed_back];
+    out->reasons.push_back(
+        {"resumed_before_clear", "brought the speed back up from " + num(100.0 * least_speed) +
+                                     " % to " +
+                                     num(100.0 * velocity_W(s).norm() / e.reference_speed_mps) +
+                                     " % of the speed at "
+                                     "activation " +
+                                     at_time(s.t_s, range_to(target, s)) +
+                                     ", before the target was past and clear (rule 8(d))"});
   }
   check_action(o, target, e, route, w, out);
   if (head_on) {
@@ -401,7 +466,17 @@ void check_stand_on(const ColregsOptions& o, const world::TargetShip& target,
       departing = false;
       continue;
     }
-    if (changed && !departing) departure_free = free_to_act(o, e, tp, s.t_s);
+    // After an excused manoeuvre the course and speed kept are those at its end: the own ship is
+    // judged free to act from where she would be had she kept them.
+    world::Encounter kept = e;
+    if (resumed) {
+      kept.reference_course_rad = resumed->psi_rad;
+      kept.reference_speed_mps = velocity_W(*resumed).norm();
+      kept.reference_x_W_m = resumed->x_W_m;
+      kept.reference_y_W_m = resumed->y_W_m;
+      kept.reference_time_s = resumed->t_s;
+    }
+    if (changed && !departing) departure_free = free_to_act(o, kept, tp, s.t_s);
     departing = changed;
     if (!changed) continue;
     if (!departure_free) {
@@ -419,24 +494,26 @@ void check_stand_on(const ColregsOptions& o, const world::TargetShip& target,
       continue;
     }
     departed_free = true;
-    free_dev = std::max(free_dev, std::abs(dev));
-    if (e.reference_speed_mps > 0.0)
-      free_change = std::max(free_change, std::abs(1.0 - speed / e.reference_speed_mps));
+    const double kept_dev = wrap(s.psi_rad - kept.reference_course_rad);
+    free_dev = std::max(free_dev, std::abs(kept_dev));
+    if (kept.reference_speed_mps > 0.0)
+      free_change = std::max(free_change, std::abs(1.0 - speed / kept.reference_speed_mps));
     // Rule 17(c) forbids a turn to port "for a vessel on her own port side": not once the other
     // ship has crossed ahead to the starboard side. The side is taken from the reference course
     // (a port turn swings the bow past a ship on the port bow: the heading would hide the turn).
-    const bool on_port_side = relative_bearing(position(s), e.reference_course_rad, tp.p_W) < 0.0;
+    const bool on_port_side =
+        relative_bearing(position(s), kept.reference_course_rad, tp.p_W) < 0.0;
     if (!port_done && e.situation == Situation::crossing_stand_on && on_port_side &&
-        -dev > o.port_turn_tolerance_rad) {
-      out->reasons.push_back({"turned_to_port", num(units::to_deg(-dev), 1) +
+        -kept_dev > o.port_turn_tolerance_rad) {
+      out->reasons.push_back({"turned_to_port", num(units::to_deg(-kept_dev), 1) +
                                                     "° to port for a target on the port side " +
                                                     at_time(s.t_s, range) + " (rule 17(c))"});
       port_done = true;
     }
   }
   if (!excused.empty()) out->notes.push_back(excused);
-  const bool substantial =
-      free_dev >= o.apparent_course_change_rad || free_change >= o.apparent_speed_change;
+  const bool substantial = free_dev >= o.apparent_course_change_rad - kExact ||
+                           free_change >= o.apparent_speed_change - kExact;
   if (departed_free && !substantial) {
     out->reasons.push_back({"action_not_apparent",
                             "free to act, the own ship altered " + num(units::to_deg(free_dev), 0) +
@@ -519,6 +596,12 @@ Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Tr
     te.notes.push_back("judged from t = " + num(route[k].t_s) +
                        " s, when it was first a risk within " +
                        num(o.observation_range_m / units::kNauticalMile_m, 1) + " nm");
+  }
+  // The passing distance each give-way, overtaking or rule 19 encounter owes, from its first state.
+  for (std::size_t i = 0; i < ev.targets.size(); ++i) {
+    const world::OwnRole role = world::role_of(ev.targets[i].encounter.situation);
+    if (role == world::OwnRole::give_way || role == world::OwnRole::avoid)
+      ev.targets[i].safe_distance_m = safe_distance_m(o, sc.targets[i], route[windows[i].from]);
   }
   // Give-way checks first: the stand-on checks ask whether the own ship was giving way to another.
   for (int pass = 0; pass < 2; ++pass) {

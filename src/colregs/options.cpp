@@ -44,6 +44,12 @@ const std::vector<world::NumberOption<ColregsOptions>>& colregs_number_options()
       number("risk_tcpa_min", &O::risk_tcpa_s).in(0.1, 1440.0).unit(kMin),
       number("safe_passing_nm", &O::safe_passing_m).in(0.0, 20.0).unit(kNm),
       number("close_quarters_nm", &O::close_quarters_m).in(0.0, 20.0).unit(kNm),
+      number("attainable_margin_nm", &O::attainable_margin_m).in(0.0, 20.0).unit(kNm),
+      number("prompt_action_s", &O::prompt_action_s).in(0.0, 3600.0),
+      number("best_action_turn_rate_deg_s", &O::best_action_turn_rate_radps)
+          .in(0.01, 10.0)
+          .unit(kDeg),
+      number("abeam_sector_deg", &O::abeam_sector_rad).in(0.0, 45.0).unit(kDeg),
       number("bow_crossing_range_nm", &O::bow_crossing_range_m).in(0.0, 20.0).unit(kNm),
       number("apparent_course_change_deg", &O::apparent_course_change_rad).in(1.0, 90.0).unit(kDeg),
       number("apparent_speed_change", &O::apparent_speed_change).in(0.01, 1.0),

@@ -79,9 +79,16 @@ void add_give_way(const OwnMotion& own, const TargetNow& t, const ColregsOptions
   const double port = -wrap(own.psi_rad - e.reference_course_rad);  // > 0: to port of the reference
   c.collision_risk += risk_of(cpa.dcpa_m, o);
   const double beta = relative_bearing(p, own.psi_rad, tp.p_W);
-  // Whether or not the turn has already removed the risk (the evaluation counts a turn that did).
+  // Whether or not the turn has already removed the risk (the evaluation counts a turn that did);
+  // not a turn away from a crossing ship abeam or abaft it (decision_points.hpp).
+  motion::ShipState at;
+  at.x_W_m = p.x();
+  at.y_W_m = p.y();
+  at.psi_rad = own.psi_rad;
+  at.u_mps = v.norm();
   if ((e.situation == Situation::head_on && std::abs(beta) < 0.5 * units::kPi) ||
-      (e.situation == Situation::crossing_give_way && beta > 0.0)) {
+      (e.situation == Situation::crossing_give_way && beta > 0.0 &&
+       !port_turn_away(o, at, e.reference_course_rad, own.psi_rad, tp))) {
     c.port_turn += ramp(port, o.port_turn_tolerance_rad, kPortSpan_rad);
   }
   // while the encounter is open, as the evaluation judges (overtaking included, rule 8(b))

@@ -30,15 +30,18 @@ int violations_of(const world::Scenario& sc, const colregs::ColregsOptions& o,
   if (shortfall) *shortfall = 0.0;
   if (!o.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
   int n = 0;
-  const double s = o.safe_passing_m;
   for (const auto& t : colregs::evaluate(sc, o, states_of(check.trajectory)).targets) {
     n += static_cast<int>(t.reasons.size());
+    // The distance the encounter owes (less than safe_passing_m where it began too close for it);
+    // the safe passing distance from the ships the own ship owes none.
+    const double s = t.safe_distance_m > 0.0 ? t.safe_distance_m : o.safe_passing_m;
     if (!shortfall || s <= 0.0) continue;
     *shortfall += std::clamp((1.0 + kPassingMargin - t.dcpa_m / s) / kPassingMargin, 0.0, 1.0);
     // Rule 8(d): a safe distance from every ship, whether or not the rules give the own ship a
     // role toward it (a ship that stopped, or that is not in risk of collision by the
     // classification): passing one closer than the distance is priced as a failed check.
-    if (t.verdict == colregs::Verdict::not_applicable && t.dcpa_m < s) *shortfall += 1.0;
+    if (t.verdict == colregs::Verdict::not_applicable && t.dcpa_m < o.safe_passing_m)
+      *shortfall += 1.0;
   }
   return n;
 }

@@ -18,10 +18,11 @@ constexpr double kMaxHoldNm = 8.0;
 
 /// Where and to which side an alteration for one encounter starts on the nominal track: a give-way
 /// vessel at the activation (rules 8, 14-16: early and substantial, to starboard; either side when
-/// overtaking, rule 13); a stand-on vessel that the other ship is not keeping clear of at the
-/// rule 17(a)(ii) point (nine tenths of its range, so that the turn begins inside it), to
-/// starboard for a crossing target on the port side (rule 17(c)), either side when overtaken; in
-/// restricted visibility as a give-way vessel, to the side rule 19(d) leaves open.
+/// overtaking, rule 13, or away from a crossing ship abeam); a stand-on vessel that the other ship
+/// is not keeping clear of at the rule 17(a)(ii) point (nine tenths of its range, so that the turn
+/// begins inside it), to starboard for a crossing target on the port side (rule 17(c)), either side
+/// when overtaken; in restricted visibility as a give-way vessel, to the side rule 19(d) leaves
+/// open.
 struct AlterationPoint {
   std::size_t k = 0;          // index into the nominal track
   double course_rad = 0.0;    // the course the alteration departs from
@@ -41,6 +42,16 @@ std::optional<AlterationPoint> alteration_point(const world::Scenario& sc,
   a.sides = either ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0};
   if (role == world::OwnRole::give_way || role == world::OwnRole::avoid) {
     while (a.k + 1 < nominal.size() && nominal[a.k].t_s < e.t_activation_s) ++a.k;
+    // A crossing ship abeam or abaft it: away from her to port as well (rules 15, 16 name no
+    // side; to starboard the own ship would cross ahead of her): decision_points.hpp,
+    // port_turn_away, whose other cases (a port course that does not head for her track ahead)
+    // are left to the search.
+    if (e.situation == world::Situation::crossing_give_way) {
+      const motion::ShipState& s = nominal[a.k];
+      const double beta = colregs::relative_bearing({s.x_W_m, s.y_W_m}, e.reference_course_rad,
+                                                    sc.targets[e.target].at(s.t_s).p_W);
+      if (beta >= 0.5 * units::kPi - o.abeam_sector_rad) a.sides = {1.0, -1.0};
+    }
     if (role == world::OwnRole::avoid && e.target < sc.targets.size()) {
       // Rule 19(d): to starboard for a ship forward of the beam (either side when overtaking
       // her), away from a ship abeam or abaft the beam.
@@ -188,6 +199,10 @@ std::vector<std::vector<Eigen::Vector2d>> rule_manoeuvres(
     for (double side : a->sides) {
       for (double deg : degrees) {
         const double course = a->course_rad + side * units::deg(deg);
+        if (side < 0.0 && e.situation == world::Situation::crossing_give_way &&
+            !colregs::port_turn_away(o, nominal[a->k], a->course_rad, course,
+                                     sc.targets[e.target].at(nominal[a->k].t_s)))
+          continue;
         // Held 1, 2 or 3 nm, and held until the target is past and clear (rule 8(d)) when that
         // is farther, and until every open encounter's target is (those the own ship keeps clear
         // of; and those she stands on for): the return to the passage plan is then one turn.

@@ -30,6 +30,9 @@ constexpr double kSample_s = 5.0;  // the evaluation gets a state every 5 s, as 
 const char* const kCorpus = DQSD_TEST_DATA "/colregs_corpus/cases.yaml";
 /// Rule 19's cases (restricted visibility), by a labeller of their own (the corpus README).
 const char* const kFogCorpus = DQSD_TEST_DATA "/colregs_corpus/restricted_visibility.yaml";
+/// Hard cases near the thresholds (a ship abeam at 1 nm, turning back toward the passage plan near
+/// a stand-on ship, the route's first order), by a third labeller (the corpus README).
+const char* const kHardCorpus = DQSD_TEST_DATA "/colregs_corpus/hard_cases.yaml";
 
 struct Order {
   double t_s = 0.0, course_rad = 0.0, speed_mps = 0.0;
@@ -231,6 +234,20 @@ TEST(ColregsCorpus, RestrictedVisibilityEncountersAreJudgedAsLabelled) {
   for (const char* f : {"port_turn", "turned_toward", "not_well_clear", "not_substantial"})
     EXPECT_GE(r.faults[f], 1) << f;
   EXPECT_GE(r.verdicts["compliant"], 4);
+  std::string all;
+  for (const auto& d : r.disagreements) all += "\n  " + d;
+  EXPECT_TRUE(r.disagreements.empty())
+      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
+  RecordProperty("agreed", r.agreed);
+  RecordProperty("judged", r.judged);
+}
+
+TEST(ColregsCorpus, HardEncountersAreJudgedAsLabelled) {
+  const YAML::Node root = YAML::LoadFile(kHardCorpus);
+  EXPECT_GE(root["cases"].size(), 12u);
+  Outcome r = judge_corpus(kHardCorpus);
+  EXPECT_GE(r.verdicts["compliant"], 8);
+  EXPECT_GE(r.verdicts["violation"], 6);
   std::string all;
   for (const auto& d : r.disagreements) all += "\n  " + d;
   EXPECT_TRUE(r.disagreements.empty())

@@ -38,6 +38,29 @@ bool may_resume(const ColregsOptions& o, const world::Encounter& e, const motion
 bool free_to_act(const ColregsOptions& o, const world::Encounter& e,
                  const world::TargetPose& target, double t_s);
 
+/// The best least distance a prompt alteration gives from `own` (held speed): the order given
+/// prompt_action_s later, a turn at best_action_turn_rate_radps to 30°-180° either side (or none),
+/// held for half an hour against the target's own motion. Stops at the first that reaches
+/// safe_passing_m and returns it.
+double best_attainable_pass_m(const ColregsOptions& o, const world::TargetShip& target,
+                              const motion::ShipState& own);
+
+/// Rules 8(d), 16: the safe passing distance for an encounter that begins at `own`:
+/// safe_passing_m when a prompt alteration can give it; otherwise the best attainable pass less
+/// attainable_margin_m, and never below close_quarters_m ("so far as possible").
+double safe_distance_m(const ColregsOptions& o, const world::TargetShip& target,
+                       const motion::ShipState& own);
+
+/// A give-way own ship at `own` (on `course_rad` before the turn) turning to port for a crossing
+/// ship: a turn away from her, not toward her track ahead (rule 15; the labelled corpus: rules 15
+/// and 16 name no side, 17(c) binds the stand-on ship only), when she bears abeam (within
+/// abeam_sector_rad forward of the starboard beam) or abaft it, or when on the port heading
+/// `port_heading_rad` (at the own speed, at most 90° off `course_rad`: more is a turn round) the
+/// own motion relative to her does not cross her bow line ahead of her. Otherwise the port turn
+/// is the fault rules 14-15 are read for.
+bool port_turn_away(const ColregsOptions& o, const motion::ShipState& own, double course_rad,
+                    double port_heading_rad, const world::TargetPose& target);
+
 /// Where the own ship's motion relative to the target crosses the target's fore-and-aft line,
 /// measured ahead of her bow (negative: astern); none if it does not cross it in the future.
 /// r_own_from_target = p_own - p_target, w_rel = v_own - v_target (W frame).

@@ -62,6 +62,10 @@ struct TargetEvaluation {
   std::vector<int> rules;  ///< the COLREGs rules that apply
   double dcpa_m = 0.0;     ///< the least distance on the route (after the activation)
   double tcpa_s = 0.0;     ///< the time of it, from the route's start time
+  /// The passing distance the own ship owed (give-way, overtaking, rule 19): safe_passing_m, or
+  /// less for an encounter that began too close for it (decision_points.hpp, safe_distance_m);
+  /// 0 where she owes none (stand-on, no encounter).
+  double safe_distance_m = 0.0;
   Verdict verdict = Verdict::not_applicable;
   std::vector<Check> reasons;  ///< every violated check
   std::vector<std::string>

@@ -29,6 +29,21 @@ struct ColregsOptions {
   double safe_passing_m = 1.0 * units::kNauticalMile_m;
   /// Closer than this is a close-quarters situation: a stand-on ship must have acted (rule 17(b)).
   double close_quarters_m = 0.5 * units::kNauticalMile_m;
+  /// An encounter that begins too close for any action to give safe_passing_m (a ship met at
+  /// 1 nm on the beam): the safe distance is then the best pass a prompt, large alteration gives
+  /// from the encounter's first state (decision_points.hpp, safe_distance), less this margin, and
+  /// never below close_quarters_m (rules 8(a), 8(d) and 16: "so far as possible", "if the
+  /// circumstances of the case admit"; the labelled corpus's convention, 0.2 nm).
+  double attainable_margin_m = 0.2 * units::kNauticalMile_m;
+  /// The best attainable pass: the order given after this many seconds, the turn at this rate
+  /// (the labelled corpus's motion model; the laden esso-osaka turns at 0.48°/s at 12 kn with the
+  /// autopilot's 20° of rudder, measured from `dqsd plan`'s trajectory.csv).
+  double prompt_action_s = 30.0;
+  double best_action_turn_rate_radps = units::deg(0.5);
+  /// "Practically abeam": a crossing ship bearing within this of the starboard beam or abaft it,
+  /// when a give-way own ship turns to port away from her (the labelled corpus: rules 15 and 16
+  /// name no side, 17(c) binds the stand-on ship only), is not a port turn toward her track ahead.
+  double abeam_sector_rad = units::deg(10.0);
   double bow_crossing_range_m = 2.0 * units::kNauticalMile_m;  ///< crossing ahead closer than this
   double apparent_course_change_rad = units::deg(30.0);        ///< rule 8(b): readily apparent
   double apparent_speed_change = 0.5;  ///< rule 8(b): a fraction of the speed

@@ -22,6 +22,7 @@ inline nlohmann::ordered_json target_evaluation_json(const colregs::TargetEvalua
   j["rules"] = t.rules;
   j["dcpa_m"] = t.dcpa_m;
   j["tcpa_s"] = t.tcpa_s;
+  if (t.safe_distance_m > 0.0) j["safe_distance_m"] = t.safe_distance_m;
   j["verdict"] = colregs::to_string(t.verdict);
   j["reasons"] = reasons;
   j["notes"] = t.notes;
