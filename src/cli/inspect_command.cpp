@@ -307,7 +307,8 @@ Action add_inspect_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Also draw the scenario into DIR/route.png and DIR/route.svg");
   cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
   cmd->add_option("--route", o->route,
-                  "Measure a route (route.geojson of dqsd plan, or RTZ) against the scenario: "
+                  "Measure a route (route.geojson of dqsd plan, RTZ or S-421 GML) against the "
+                  "scenario: "
                   "contact, clearance, intrusions, shape, COLREGs (exit 1 if it touches anything)");
   return [o] { return run(*o); };
 }

@@ -14,6 +14,7 @@
 #include "dqsd/io/route_picture.hpp"
 #include "dqsd/io/route_replay.hpp"
 #include "dqsd/io/route_rtz.hpp"
+#include "dqsd/io/route_s421.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/planner.hpp"
@@ -116,7 +117,7 @@ colregs::Evaluation evaluate_route(const smooth::FinalRoute& f) {
   return colregs::evaluate(f.world->scenario(), f.problem->colregs, plan::states_of(f.route()));
 }
 
-/// route.geojson, .gpx, .rtz, trajectory.csv, the picture and the replay (route.html); with
+/// route.geojson, .gpx, .rtz, .s421.gml, trajectory.csv, the picture and the replay (route.html); with
 /// smoothing, the planner's route as well, for comparison.
 void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
                        double departure_unix_s, const colregs::Evaluation& evaluation) {
@@ -130,12 +131,15 @@ void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
                             io::route_geojson(world, planner, route, name));
   io::write_file_atomically(out_dir, "route.gpx", io::route_gpx(world, route, name));
   io::write_file_atomically(out_dir, "trajectory.csv", io::trajectory_csv(world, planner, route));
-  io::RtzOptions rtz;
-  rtz.route_name = name;
-  rtz.vessel_name = world.scenario().own.ship.particulars.name;
-  rtz.vessel_mmsi = world.scenario().own.mmsi;
-  rtz.departure_unix_s = departure_unix_s;
-  io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(world, route, rtz));
+  io::RoutePlanOptions info;
+  info.route_name = name;
+  info.vessel_name = world.scenario().own.ship.particulars.name;
+  info.vessel_mmsi = world.scenario().own.mmsi;
+  info.departure_unix_s = departure_unix_s;
+  // One route plan, two exchange formats: RTZ 1.2 and IHO S-421 1.0 (GML).
+  const io::RoutePlan exchange = io::route_plan(world, route, info);
+  io::write_file_atomically(out_dir, "route.rtz", io::route_rtz(exchange));
+  io::write_file_atomically(out_dir, "route.s421.gml", io::route_s421(exchange));
   if (smoothed) {
     io::write_file_atomically(out_dir, "route-planned.geojson",
                               io::route_geojson(world, planner, r.trajectory, name + " (planner)"));

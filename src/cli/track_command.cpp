@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "dqsd/io/input_error.hpp"
-#include "dqsd/io/route_rtz.hpp"
+#include "dqsd/io/route_reader.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/io/ship_file.hpp"
 #include "dqsd/motion/mmg_model.hpp"
@@ -43,26 +43,21 @@ int run(const TrackOptions& o) {
   }
 }
 
-/// The route's waypoints, planned duration and first speed, from an RTZ file.
+/// The route's waypoints, planned duration and first speed, from an RTZ or S-421 file.
 struct ReadRoute {
   std::vector<world::GeoPoint> points;
   std::optional<double> planned_s;  ///< none: the route has no times
   std::optional<double> speed_kn;
 };
 
-ReadRoute read_rtz(const std::string& path) {
+ReadRoute read_exchange(const std::string& path) {
   ReadRoute r;
-  const std::vector<io::RouteWaypoint> wps = io::read_route_rtz(path);
+  const std::vector<io::RouteWaypoint> wps = io::read_exchange_route(path);
   for (const auto& w : wps) r.points.push_back(w.position);
   if (wps.front().eta_unix_s && wps.back().eta_unix_s)
     r.planned_s = *wps.back().eta_unix_s - *wps.front().eta_unix_s;
   if (wps.front().speed_kn) r.speed_kn = *wps.front().speed_kn;
   return r;
-}
-
-bool is_rtz(const std::string& path) {
-  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 ||
-                             path.compare(path.size() - 4, 4, ".RTZ") == 0);
 }
 
 ReadRoute read_geojson(const TrackOptions& o) {
@@ -100,7 +95,7 @@ ReadRoute read_geojson(const TrackOptions& o) {
 }
 
 int run_checked(const TrackOptions& o) {
-  const ReadRoute route = is_rtz(o.route) ? read_rtz(o.route) : read_geojson(o);
+  const ReadRoute route = io::is_exchange_route(o.route) ? read_exchange(o.route) : read_geojson(o);
   std::unique_ptr<world::Scenario> sc;
   if (!o.scenario.empty()) sc = std::make_unique<world::Scenario>(io::read_scenario(o.scenario));
   const world::LocalProjection proj =
@@ -188,9 +183,10 @@ int run_checked(const TrackOptions& o) {
 Action add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "track", "Sail a route (route.geojson) with a LOS autopilot and report how well it follows");
+      "track", "Sail a route (route.geojson, .rtz or .s421.gml) with a LOS autopilot and report how well it follows");
   cmd->add_option("route", o->route,
-                  "route.geojson or route.rtz written by dqsd plan (or any RTZ 1.0/1.1 route)")
+                  "route.geojson, route.rtz or route.s421.gml written by dqsd plan (or any RTZ "
+                  "1.0-1.2 route, or S-421 1.0 GML route plan)")
       ->required();
   cmd->add_option("--model", o->model, "nomoto (the planner's model) or reference (MMG KVLCC2)")
       ->check(CLI::IsMember({"nomoto", "reference"}))

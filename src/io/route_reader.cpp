@@ -1,6 +1,7 @@
 #include "dqsd/io/route_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/route_rtz.hpp"
+#include "dqsd/io/route_s421.hpp"
 #include "dqsd/units.hpp"
 
 namespace dqsd::io {
@@ -104,18 +106,34 @@ std::vector<motion::ShipState> read_route_geojson(const std::string& path,
 
 namespace {
 
-bool is_rtz(const std::string& path) {
-  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".rtz") == 0 ||
-                             path.compare(path.size() - 4, 4, ".RTZ") == 0);
+bool ends_with(const std::string& path, const std::string& tail) {
+  if (path.size() <= tail.size()) return false;
+  for (std::size_t i = 0; i < tail.size(); ++i) {
+    const char c = path[path.size() - tail.size() + i];
+    if (std::tolower(static_cast<unsigned char>(c)) != tail[i]) return false;
+  }
+  return true;
+}
+
+bool is_s421(const std::string& path) {
+  return ends_with(path, ".gml") || ends_with(path, ".s421");
 }
 
 }  // namespace
 
+bool is_exchange_route(const std::string& path) {
+  return ends_with(path, ".rtz") || is_s421(path);
+}
+
+std::vector<RouteWaypoint> read_exchange_route(const std::string& path) {
+  return is_s421(path) ? read_route_s421(path) : read_route_rtz(path);
+}
+
 std::vector<motion::ShipState> read_route(const std::string& path,
                                           const world::LocalProjection& projection,
                                           double speed_mps, double spacing_m) {
-  if (!is_rtz(path)) return read_route_geojson(path, projection);
-  const std::vector<RouteWaypoint> wps = read_route_rtz(path);
+  if (!is_exchange_route(path)) return read_route_geojson(path, projection);
+  const std::vector<RouteWaypoint> wps = read_exchange_route(path);
   bool all_etas = true;
   for (const RouteWaypoint& w : wps) all_etas = all_etas && w.eta_unix_s.has_value();
   std::vector<motion::ShipState> out;

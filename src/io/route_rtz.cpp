@@ -1,35 +1,26 @@
-// RTZ 1.1 (IEC 61174:2015 Annex S) through libxml2: xmlTextWriter writes (escaping, well-formed
-// by construction), the tree parser reads. Element order follows the schema: route = routeInfo,
-// waypoints, schedules; waypoints = waypoint{2,}; waypoint = position, leg; schedules = schedule;
-// schedule = calculated = scheduleElement*.
+// RTZ 1.2 (IEC 61174 route exchange; schema revision 1.2 of CIRM, which adds safetyContour,
+// safetyDepth and other leg attributes to 1.1) through libxml2: xmlTextWriter writes, the tree
+// parser reads. Element order follows the schema: route = routeInfo, waypoints, schedules;
+// waypoints = waypoint{2,}; waypoint = position, leg; schedules = schedule; schedule = calculated
+// = scheduleElement*. Units as the schema's annotations: XTD and radius in nm, safety contour and
+// depth in metres, speeds in knots.
 #include "dqsd/io/route_rtz.hpp"
-
-#include <libxml/parser.h>
-#include <libxml/tree.h>
-#include <libxml/xmlwriter.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <iomanip>
-#include <limits>
 #include <map>
-#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "dqsd/io/input_error.hpp"
-#include "dqsd/plan/route_quality.hpp"
 #include "dqsd/units.hpp"
+#include "xml_document.hpp"
 
 namespace dqsd::io {
 namespace {
 
-const char* kNamespace = "http://www.cirm.org/RTZ/1/1";
-
-const xmlChar* X(const char* s) {
-  return reinterpret_cast<const xmlChar*>(s);
-}
+const char* kNamespace = "http://www.cirm.org/RTZ/1/2";
 
 std::string number(double v, int decimals) {
   std::ostringstream o;
@@ -37,108 +28,51 @@ std::string number(double v, int decimals) {
   return o.str();
 }
 
-/// A thin RAII wrapper of xmlTextWriter into a memory buffer; every call checked.
-class Writer {
- public:
-  Writer() : buf_(xmlBufferCreate()), w_(buf_ ? xmlNewTextWriterMemory(buf_, 0) : nullptr) {
-    if (!w_) throw std::runtime_error("libxml2: cannot create an XML writer");
-    xmlTextWriterSetIndent(w_, 1);
-    xmlTextWriterSetIndentString(w_, X("  "));
-    check(xmlTextWriterStartDocument(w_, "1.0", "UTF-8", nullptr));
-  }
-  ~Writer() {
-    if (w_) xmlFreeTextWriter(w_);
-    if (buf_) xmlBufferFree(buf_);
-  }
-  Writer(const Writer&) = delete;
-  Writer& operator=(const Writer&) = delete;
-  void start(const char* element) { check(xmlTextWriterStartElement(w_, X(element))); }
-  void end() { check(xmlTextWriterEndElement(w_)); }
-  void attr(const char* name, const std::string& value) {
-    check(xmlTextWriterWriteAttribute(w_, X(name), X(value.c_str())));
-  }
-  std::string finish() {
-    check(xmlTextWriterEndDocument(w_));
-    xmlFreeTextWriter(w_);  // flushes into the buffer
-    w_ = nullptr;
-    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buf_)),
-                       static_cast<std::size_t>(xmlBufferLength(buf_)));
-  }
-
- private:
-  static void check(int rc) {
-    if (rc < 0) throw std::runtime_error("libxml2: writing the RTZ document failed");
-  }
-  xmlBufferPtr buf_;
-  xmlTextWriterPtr w_;
-};
+/// A depth rounded up to 0.1 m (a safety depth is never written shallower than it is).
+std::string depth_up(double m) {
+  return number(std::ceil(m * 10.0 - 1e-9) / 10.0, 1);
+}
 
 }  // namespace
 
-std::string route_rtz(const world::World& w, const plan::Trajectory& t, const RtzOptions& o) {
-  if (t.size() < 2) throw std::invalid_argument("route_rtz: a route needs at least two knots");
-  const world::Scenario& sc = w.scenario();
-  const double L = sc.own.ship.particulars.length_m;
-  const std::vector<plan::LegWaypoint> wps = plan::leg_waypoints(t, L);
-  // Per leg (from waypoint i-1 to i): the least clearance and the speed range sailed.
-  struct LegFigures {
-    double clearance_m = std::numeric_limits<double>::infinity();
-    double speed_min = std::numeric_limits<double>::infinity(), speed_max = 0.0;
-  };
-  std::vector<LegFigures> legs(wps.size());
-  for (const plan::TrajectoryPoint& k : t) {
-    std::size_t i = 1;
-    while (i + 1 < wps.size() && k.state.t_s > wps[i].t_s) ++i;
-    world::OwnPose pose;
-    pose.p_W = {k.state.x_W_m, k.state.y_W_m};
-    pose.psi_rad = k.state.psi_rad;
-    pose.speed_mps = k.state.u_mps;
-    pose.rudder_order_rad = k.rudder_order_rad;
-    pose.t_s = k.state.t_s;
-    const double c = w.query(pose).min_clearance_m;
-    if (std::isfinite(c)) legs[i].clearance_m = std::min(legs[i].clearance_m, c);
-    legs[i].speed_min = std::min(legs[i].speed_min, k.state.u_mps);
-    legs[i].speed_max = std::max(legs[i].speed_max, k.state.u_mps);
-  }
-
-  Writer x;
+std::string route_rtz(const RoutePlan& p) {
+  if (p.waypoints.size() < 2) throw std::invalid_argument("route_rtz: fewer than two waypoints");
+  xml::Writer x;
   x.start("route");
   x.attr("xmlns", kNamespace);
-  x.attr("version", "1.1");
+  x.attr("version", "1.2");
   x.start("routeInfo");
-  x.attr("routeName", o.route_name);
-  if (!o.vessel_name.empty()) x.attr("vesselName", o.vessel_name);
-  if (o.vessel_mmsi) x.attr("vesselMMSI", std::to_string(*o.vessel_mmsi));
+  x.attr("routeName", p.info.route_name);
+  if (!p.info.vessel_name.empty()) x.attr("vesselName", p.info.vessel_name);
+  if (p.info.vessel_mmsi) x.attr("vesselMMSI", std::to_string(*p.info.vessel_mmsi));
   x.end();
   x.start("waypoints");
-  for (std::size_t i = 0; i < wps.size(); ++i) {
-    const world::GeoPoint g = sc.projection.to_geo(wps[i].p_W);
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+    const RouteWaypoint& r = p.waypoints[i];
     x.start("waypoint");
     x.attr("id", std::to_string(i + 1));
-    std::ostringstream name;
-    name << "WP" << std::setfill('0') << std::setw(3) << i + 1;
-    x.attr("name", name.str());
+    x.attr("name", r.name);
     // The schema's radius is 0-5 nm; a wider turn is written as 5.
-    x.attr("radius", number(std::min(5.0, wps[i].turn_radius_m / units::kNauticalMile_m), 3));
+    if (r.radius_nm) x.attr("radius", number(std::min(5.0, *r.radius_nm), 3));
     x.start("position");
-    x.attr("lat", number(g.lat_deg, 8));
-    x.attr("lon", number(g.lon_deg, 8));
+    x.attr("lat", number(r.position.lat_deg, 8));
+    x.attr("lon", number(r.position.lon_deg, 8));
     x.end();
-    if (i > 0) {
-      const LegFigures& f = legs[i];
-      // Half the least clearance kept on the leg, on either side (the clearance is not split by
-      // side), within the schema's XtdType [0, 10) nm and at least 0.01 nm.
-      const double xtd_nm =
-          std::isfinite(f.clearance_m)
-              ? std::clamp(0.5 * f.clearance_m / units::kNauticalMile_m, 0.01, 9.99)
-              : 9.99;
+    if (r.leg) {
+      const RouteLeg& l = *r.leg;
+      // The schema's XtdType is [0, 10) nm: at least 0.01 nm, at most 9.99 (also when unbounded).
+      const auto xtd = [](const std::optional<double>& m) {
+        return number(m ? std::clamp(*m / units::kNauticalMile_m, 0.01, 9.99) : 9.99, 3);
+      };
       x.start("leg");
-      x.attr("starboardXTD", number(xtd_nm, 3));
-      x.attr("portsideXTD", number(xtd_nm, 3));
-      x.attr("geometryType", "Loxodrome");
-      if (f.speed_max > 0.0) {
-        x.attr("speedMin", number(f.speed_min / units::kKnot_mps, 1));
-        x.attr("speedMax", number(f.speed_max / units::kKnot_mps, 1));
+      x.attr("starboardXTD", xtd(l.starboard_xtd_m));
+      x.attr("portsideXTD", xtd(l.port_xtd_m));
+      if (l.safety_contour_m) x.attr("safetyContour", depth_up(*l.safety_contour_m));
+      if (l.safety_depth_m) x.attr("safetyDepth", depth_up(*l.safety_depth_m));
+      if (!l.geometry.empty()) x.attr("geometryType", l.geometry);
+      if (l.speed_min_kn && l.speed_max_kn) {
+        x.attr("speedMin", number(*l.speed_min_kn, 1));
+        x.attr("speedMax", number(*l.speed_max_kn, 1));
       }
       x.end();
     }
@@ -150,14 +84,12 @@ std::string route_rtz(const world::World& w, const plan::Trajectory& t, const Rt
   x.attr("id", "1");
   x.attr("name", "dqsd plan");
   x.start("calculated");
-  const double t0 = t.front().state.t_s;
-  for (std::size_t i = 0; i < wps.size(); ++i) {
+  for (std::size_t i = 0; i < p.waypoints.size(); ++i) {
+    const RouteWaypoint& r = p.waypoints[i];
     x.start("scheduleElement");
     x.attr("waypointId", std::to_string(i + 1));
-    const std::string when = iso8601_utc(o.departure_unix_s + wps[i].t_s - t0);
-    x.attr(i == 0 ? "etd" : "eta", when);
-    // The planned speed of the leg that starts here (the last waypoint: the arrival speed).
-    x.attr("speed", number(wps[i].speed_mps / units::kKnot_mps, 1));
+    if (r.eta_unix_s) x.attr(i == 0 ? "etd" : "eta", iso8601_utc(*r.eta_unix_s));
+    if (r.speed_kn) x.attr("speed", number(*r.speed_kn, 1));
     x.end();
   }
   x.end();  // calculated
@@ -167,84 +99,77 @@ std::string route_rtz(const world::World& w, const plan::Trajectory& t, const Rt
   return x.finish();
 }
 
-namespace {
-
-std::string name_of(const xmlNode* n) {
-  return reinterpret_cast<const char*>(n->name);
+std::string route_rtz(const world::World& w, const plan::Trajectory& t, const RtzOptions& o) {
+  return route_rtz(route_plan(w, t, o));
 }
-
-std::optional<std::string> attribute(const xmlNode* n, const char* name) {
-  xmlChar* v = xmlGetProp(n, X(name));
-  if (!v) return std::nullopt;
-  std::string s(reinterpret_cast<const char*>(v));
-  xmlFree(v);
-  return s;
-}
-
-std::vector<const xmlNode*> children(const xmlNode* n, const char* name) {
-  std::vector<const xmlNode*> out;
-  for (const xmlNode* c = n->children; c; c = c->next) {
-    if (c->type == XML_ELEMENT_NODE && name_of(c) == name) out.push_back(c);
-  }
-  return out;
-}
-
-}  // namespace
 
 std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
-      xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING),
-      &xmlFreeDoc);
-  if (!doc) {
-    const xmlError* e = xmlGetLastError();
-    throw InputError(path, e ? e->line : 0, "", "",
-                     std::string("not a well-formed XML file") +
-                         (e && e->message ? std::string(": ") + e->message : ""));
-  }
+  using xml::attribute;
+  using xml::children;
+  using xml::line_of;
+  using xml::name_of;
+  const xml::Document doc = xml::parse_file(path);
   const xmlNode* root = xmlDocGetRootElement(doc.get());
-  const auto line = [](const xmlNode* n) { return static_cast<int>(xmlGetLineNo(n)); };
   if (!root || name_of(root) != "route")
-    throw InputError(path, root ? line(root) : 0, "route", "", "the root element is not <route>");
+    throw InputError(path, root ? line_of(root) : 0, "route", "",
+                     "the root element is not <route>");
   const auto number_of = [&](const xmlNode* n, const char* field, const std::string& v) {
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d)) {
-      throw InputError(path, line(n), name_of(n) + "." + field, v, "not a number");
-    }
-    return d;
+    return xml::number(path, n, name_of(n) + "." + field, v);
   };
   const std::vector<const xmlNode*> lists = children(root, "waypoints");
   if (lists.size() != 1)
-    throw InputError(path, line(root), "route.waypoints", "", "expected exactly one <waypoints>");
+    throw InputError(path, line_of(root), "route.waypoints", "", "expected exactly one <waypoints>");
   std::vector<RouteWaypoint> out;
   std::map<long, std::size_t> by_id;
   for (const xmlNode* wp : children(lists[0], "waypoint")) {
     RouteWaypoint r;
     const std::optional<std::string> id = attribute(wp, "id");
     if (!id)
-      throw InputError(path, line(wp), "waypoint.id", "", "missing (required by the schema)");
+      throw InputError(path, line_of(wp), "waypoint.id", "", "missing (required by the schema)");
     const double idv = number_of(wp, "id", *id);
     if (idv < 0 || idv != std::floor(idv))
-      throw InputError(path, line(wp), "waypoint.id", *id, "not a non-negative integer");
+      throw InputError(path, line_of(wp), "waypoint.id", *id, "not a non-negative integer");
     if (!by_id.emplace(static_cast<long>(idv), out.size()).second)
-      throw InputError(path, line(wp), "waypoint.id", *id, "used twice");
+      throw InputError(path, line_of(wp), "waypoint.id", *id, "used twice");
     r.name = attribute(wp, "name").value_or("");
     if (const auto radius = attribute(wp, "radius")) r.radius_nm = number_of(wp, "radius", *radius);
     const std::vector<const xmlNode*> pos = children(wp, "position");
     if (pos.size() != 1)
-      throw InputError(path, line(wp), "waypoint.position", *id, "expected exactly one <position>");
+      throw InputError(path, line_of(wp), "waypoint.position", *id,
+                       "expected exactly one <position>");
     const std::optional<std::string> lat = attribute(pos[0], "lat"), lon = attribute(pos[0], "lon");
-    if (!lat || !lon) throw InputError(path, line(pos[0]), "position", *id, "needs lat and lon");
+    if (!lat || !lon) throw InputError(path, line_of(pos[0]), "position", *id, "needs lat and lon");
     r.position.lat_deg = number_of(pos[0], "lat", *lat);
     r.position.lon_deg = number_of(pos[0], "lon", *lon);
     if (std::abs(r.position.lat_deg) > 90.0)
-      throw InputError(path, line(pos[0]), "position.lat", *lat, "outside [-90, 90]");
+      throw InputError(path, line_of(pos[0]), "position.lat", *lat, "outside [-90, 90]");
     if (std::abs(r.position.lon_deg) > 180.0)
-      throw InputError(path, line(pos[0]), "position.lon", *lon, "outside [-180, 180]");
+      throw InputError(path, line_of(pos[0]), "position.lon", *lon, "outside [-180, 180]");
+    if (const xmlNode* leg = xml::child(wp, "leg")) {
+      RouteLeg l;
+      const auto non_negative = [&](const char* key, double scale) -> std::optional<double> {
+        const std::optional<std::string> v = attribute(leg, key);
+        if (!v) return std::nullopt;
+        const double d = number_of(leg, key, *v);
+        if (d < 0.0) throw InputError(path, line_of(leg), std::string("leg.") + key, *v, "< 0");
+        return d * scale;
+      };
+      l.starboard_xtd_m = non_negative("starboardXTD", units::kNauticalMile_m);
+      l.port_xtd_m = non_negative("portsideXTD", units::kNauticalMile_m);
+      l.safety_contour_m = non_negative("safetyContour", 1.0);
+      l.safety_depth_m = non_negative("safetyDepth", 1.0);
+      l.speed_min_kn = non_negative("speedMin", 1.0);
+      l.speed_max_kn = non_negative("speedMax", 1.0);
+      l.geometry = attribute(leg, "geometryType").value_or("");
+      if (!l.geometry.empty() && l.geometry != "Loxodrome" && l.geometry != "Orthodrome")
+        throw InputError(path, line_of(leg), "leg.geometryType", l.geometry,
+                         "expected Loxodrome or Orthodrome");
+      r.leg = l;
+    }
     out.push_back(r);
   }
   if (out.size() < 2)
-    throw InputError(path, line(lists[0]), "waypoints", std::to_string(out.size()),
+    throw InputError(path, line_of(lists[0]), "waypoints", std::to_string(out.size()),
                      "a route needs at least two waypoints");
   // The first schedule: calculated if present, else manual.
   for (const xmlNode* schedules : children(root, "schedules")) {
@@ -256,11 +181,11 @@ std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
     for (const xmlNode* e : children(parts[0], "scheduleElement")) {
       const std::optional<std::string> wid = attribute(e, "waypointId");
       if (!wid)
-        throw InputError(path, line(e), "scheduleElement.waypointId", "",
+        throw InputError(path, line_of(e), "scheduleElement.waypointId", "",
                          "missing (required by the schema)");
       const auto it = by_id.find(static_cast<long>(number_of(e, "waypointId", *wid)));
       if (it == by_id.end())
-        throw InputError(path, line(e), "scheduleElement.waypointId", *wid,
+        throw InputError(path, line_of(e), "scheduleElement.waypointId", *wid,
                          "no waypoint has this id");
       RouteWaypoint& r = out[it->second];
       for (const char* key : {"eta", "etd"}) {
@@ -268,7 +193,7 @@ std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
         if (!when || r.eta_unix_s) continue;
         r.eta_unix_s = parse_iso8601_utc(*when);
         if (!r.eta_unix_s)
-          throw InputError(path, line(e), std::string("scheduleElement.") + key, *when,
+          throw InputError(path, line_of(e), std::string("scheduleElement.") + key, *when,
                            "not an ISO 8601 date-time");
       }
       if (const auto speed = attribute(e, "speed")) r.speed_kn = number_of(e, "speed", *speed);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dqsd/io/route_plan.hpp"
 #include "dqsd/motion/ship_state.hpp"
 #include "dqsd/world/geo.hpp"
 
@@ -14,7 +15,14 @@ namespace dqsd::io {
 std::vector<motion::ShipState> read_route_geojson(const std::string& path,
                                                   const world::LocalProjection& projection);
 
-/// A route file of either kind as states: a route.geojson as above, or an RTZ file (.rtz) whose
+/// True if the path names a route-exchange file by its extension: RTZ (.rtz) or IHO S-421 GML
+/// (.gml, as route.s421.gml, or .s421), case-insensitive.
+bool is_exchange_route(const std::string& path);
+
+/// The waypoints of a route-exchange file: read_route_rtz or read_route_s421 by the extension.
+std::vector<RouteWaypoint> read_exchange_route(const std::string& path);
+
+/// A route file of any kind as states: a route.geojson as above, or an RTZ or S-421 file whose
 /// legs are sailed straight (rhumb lines are straight in the local frame to well under a metre
 /// over a scenario's extent) with a state every spacing_m, the heading the leg's course and the
 /// times from the schedule's ETAs when every waypoint has one, else from its leg speeds, else
