@@ -15,7 +15,7 @@ dqsd_test(motion_tests motion/turning_test.cpp motion/zigzag_test.cpp motion/mmg
 dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_test.cpp
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
 dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp io/picture_frame_test.cpp
-          io/figures_test.cpp io/ais_test.cpp io/route_rtz_test.cpp io/chart_test.cpp io/route_replay_test.cpp
+          io/figures_test.cpp io/ais_test.cpp io/route_rtz_test.cpp io/route_s421_test.cpp io/chart_test.cpp io/route_replay_test.cpp
           io/nmea_test.cpp io/nmea_transport_test.cpp io/ais_encoder_test.cpp)
 target_link_libraries(io_tests PRIVATE PkgConfig::CAIRO PkgConfig::LIBXML2 nlohmann_json::nlohmann_json)
 add_dependencies(io_tests dqsd)  # the chart test runs `dqsd inspect`

@@ -1,6 +1,7 @@
-// RTZ 1.1 routes: what route_rtz writes has the schema's element names, order, attributes and
+// RTZ routes: what route_rtz writes has the 1.2 schema's element names, order, attributes and
 // ranges (checked here on libxml2's tree, independently of dqsd's reader), reads back to the same
-// waypoints, times and speeds, and a hand-written file in the standard's layout reads.
+// waypoints, legs (XTDs, safety contour and depth, speeds), times and speeds, and hand-written
+// files in the layouts of 1.0 and 1.1 still read.
 #include "dqsd/io/route_rtz.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,9 @@
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/units.hpp"
+#include "dqsd/world/scenario.hpp"
 #include "expect_error.hpp"
+#include "test_routes.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -28,35 +31,6 @@ std::string write_temp(const std::string& name, const std::string& text) {
   fs::create_directories(d);
   std::ofstream(d / name) << text;
   return (d / name).string();
-}
-
-/// An L-shaped route sailed at 6 m/s: 3 km north, a quarter circle of 900 m radius to starboard,
-/// 3 km east; knots every 10 s with heading and speed.
-plan::Trajectory l_shaped_route() {
-  plan::Trajectory t;
-  const double V = 6.0, R = 900.0;
-  double s = 0.0;
-  const double s1 = 3000.0, s2 = s1 + 0.5 * dqsd::units::kPi * R, s3 = s2 + 3000.0;
-  for (double time = 0.0; s <= s3; time += 10.0, s = V * time) {
-    plan::TrajectoryPoint k;
-    k.state.t_s = time;
-    k.state.u_mps = V;
-    if (s <= s1) {
-      k.state.x_W_m = s;
-      k.state.psi_rad = 0.0;
-    } else if (s <= s2) {
-      const double a = (s - s1) / R;
-      k.state.x_W_m = s1 + R * std::sin(a);
-      k.state.y_W_m = R * (1.0 - std::cos(a));
-      k.state.psi_rad = a;
-    } else {
-      k.state.x_W_m = s1 + R;
-      k.state.y_W_m = R + (s - s2);
-      k.state.psi_rad = 0.5 * dqsd::units::kPi;
-    }
-    t.push_back(k);
-  }
-  return t;
 }
 
 std::vector<std::string> element_children(const xmlNode* n) {
@@ -85,7 +59,7 @@ const xmlNode* child(const xmlNode* n, const char* name) {
 
 TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
   const world::World w(read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml"));
-  const plan::Trajectory route = l_shaped_route();
+  const plan::Trajectory route = dqsd::testing::l_shaped_route();
   RtzOptions o;
   o.route_name = "test <route> & co";  // escaped by the writer
   o.vessel_name = "esso-osaka";
@@ -101,8 +75,8 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   EXPECT_STREQ(reinterpret_cast<const char*>(root->name), "route");
   ASSERT_TRUE(root->ns);
-  EXPECT_STREQ(reinterpret_cast<const char*>(root->ns->href), "http://www.cirm.org/RTZ/1/1");
-  EXPECT_EQ(attr(root, "version"), "1.1");
+  EXPECT_STREQ(reinterpret_cast<const char*>(root->ns->href), "http://www.cirm.org/RTZ/1/2");
+  EXPECT_EQ(attr(root, "version"), "1.2");
   EXPECT_EQ(element_children(root),
             (std::vector<std::string>{"routeInfo", "waypoints", "schedules"}));
   const xmlNode* info = child(root, "routeInfo");
@@ -137,6 +111,13 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
         EXPECT_LT(v, 10.0) << xtd;
       }
       EXPECT_NEAR(std::stod(attr(leg, "speedMax")), 6.0 / dqsd::units::kKnot_mps, 0.05);
+      // The 1.2 extensions: the own ship's safety depth (metres), rounded up to 0.1 m.
+      const double sd = world::safety_depth_m(w.scenario().own);
+      for (const char* depth : {"safetyContour", "safetyDepth"}) {
+        const double v = std::stod(attr(leg, depth));
+        EXPECT_GE(v, sd) << depth;
+        EXPECT_LT(v, sd + 0.1 + 1e-9) << depth;
+      }
     }
     ++index;
   }
@@ -151,9 +132,26 @@ TEST(Rtz, WrittenRouteHasTheSchemasElementsInOrderAndReadsBack) {
   ASSERT_TRUE(schedule);
   EXPECT_EQ(element_children(schedule), std::vector<std::string>{"calculated"});
 
-  // Read back by dqsd's reader: the same waypoints, times and speeds.
+  // Read back by dqsd's reader: the same waypoints, legs, times and speeds.
   const std::vector<RouteWaypoint> back = read_route_rtz(path);
   ASSERT_EQ(back.size(), expected.size());
+  const RoutePlan plan = route_plan(w, route, o);
+  ASSERT_EQ(plan.waypoints.size(), back.size());
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_EQ(back[i].leg.has_value(), i > 0);
+    if (i == 0) continue;
+    const RouteLeg &a = *plan.waypoints[i].leg, &b = *back[i].leg;
+    ASSERT_TRUE(a.starboard_xtd_m && b.starboard_xtd_m && b.port_xtd_m);
+    // Written in nm to 3 decimals: 0.0005 nm = 0.93 m.
+    EXPECT_NEAR(*b.starboard_xtd_m, *a.starboard_xtd_m, 0.93);
+    EXPECT_NEAR(*b.port_xtd_m, *a.port_xtd_m, 0.93);
+    EXPECT_NEAR(*b.safety_contour_m, *a.safety_contour_m, 0.1);
+    EXPECT_NEAR(*b.safety_depth_m, *a.safety_depth_m, 0.1);
+    EXPECT_NEAR(*b.speed_min_kn, *a.speed_min_kn, 0.05);
+    EXPECT_NEAR(*b.speed_max_kn, *a.speed_max_kn, 0.05);
+    EXPECT_EQ(b.geometry, "Loxodrome");
+  }
   for (std::size_t i = 0; i < back.size(); ++i) {
     const world::GeoPoint g = w.scenario().projection.to_geo(expected[i].p_W);
     EXPECT_NEAR(back[i].position.lat_deg, g.lat_deg, 1e-8);
@@ -181,6 +179,51 @@ TEST(Rtz, AHandWrittenFileInTheStandardsLayoutReads) {
   EXPECT_DOUBLE_EQ(*r[2].eta_unix_s, *parse_iso8601_utc("2026-12-15T08:56:00Z"));
   EXPECT_DOUBLE_EQ(*r[0].speed_kn, 12.0);
   EXPECT_FALSE(r[2].speed_kn);
+  // The legs as written (the default waypoint's leg is not copied in).
+  EXPECT_FALSE(r[0].leg);
+  ASSERT_TRUE(r[1].leg);
+  EXPECT_NEAR(*r[1].leg->starboard_xtd_m, 0.3 * dqsd::units::kNauticalMile_m, 1e-9);
+  EXPECT_NEAR(*r[1].leg->port_xtd_m, 0.25 * dqsd::units::kNauticalMile_m, 1e-9);
+  EXPECT_DOUBLE_EQ(*r[1].leg->speed_min_kn, 10.0);
+  EXPECT_DOUBLE_EQ(*r[1].leg->speed_max_kn, 12.0);
+  EXPECT_FALSE(r[1].leg->safety_contour_m);  // not in 1.1
+  ASSERT_TRUE(r[2].leg);
+  EXPECT_EQ(r[2].leg->geometry, "Orthodrome");
+  EXPECT_FALSE(r[2].leg->starboard_xtd_m);
+}
+
+TEST(Rtz, Rtz10AndRtz12FilesRead) {
+  // RTZ 1.0 (its namespace, no schedules) and 1.2 with the leg extensions, written by hand.
+  const std::string v10 = write_temp(
+      "v10.rtz",
+      "<?xml version=\"1.0\"?>\n<route xmlns=\"http://www.cirm.org/RTZ/1/0\" version=\"1.0\">\n"
+      "<routeInfo routeName=\"old\"/>\n<waypoints>\n"
+      "<waypoint id=\"1\" name=\"A\"><position lat=\"1.2\" lon=\"103.8\"/></waypoint>\n"
+      "<waypoint id=\"2\" name=\"B\"><position lat=\"1.3\" lon=\"103.8\"/>"
+      "<leg starboardXTD=\"0.1\" portsideXTD=\"0.2\"/></waypoint>\n"
+      "</waypoints></route>\n");
+  const std::vector<RouteWaypoint> a = read_route_rtz(v10);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[1].name, "B");
+  EXPECT_DOUBLE_EQ(a[1].position.lat_deg, 1.3);
+  EXPECT_NEAR(*a[1].leg->port_xtd_m, 0.2 * dqsd::units::kNauticalMile_m, 1e-9);
+  EXPECT_FALSE(a[1].eta_unix_s);
+  const std::string v12 = write_temp(
+      "v12.rtz",
+      "<?xml version=\"1.0\"?>\n<route xmlns=\"http://www.cirm.org/RTZ/1/2\" version=\"1.2\">\n"
+      "<routeInfo routeName=\"new\"/>\n<waypoints>\n"
+      "<waypoint id=\"1\"><position lat=\"1.2\" lon=\"103.8\"/></waypoint>\n"
+      "<waypoint id=\"2\"><position lat=\"1.3\" lon=\"103.8\"/>"
+      "<leg starboardXTD=\"0.2\" portsideXTD=\"0.1\" safetyContour=\"30.0\" safetyDepth=\"35.5\" "
+      "geometryType=\"Orthodrome\" speedMin=\"13\" speedMax=\"15\" draughtForward=\"6.27\" "
+      "staticUKC=\"8.0\"/></waypoint>\n</waypoints></route>\n");
+  const std::vector<RouteWaypoint> b = read_route_rtz(v12);
+  ASSERT_TRUE(b[1].leg);
+  EXPECT_DOUBLE_EQ(*b[1].leg->safety_contour_m, 30.0);
+  EXPECT_DOUBLE_EQ(*b[1].leg->safety_depth_m, 35.5);
+  EXPECT_DOUBLE_EQ(*b[1].leg->speed_min_kn, 13.0);
+  EXPECT_DOUBLE_EQ(*b[1].leg->speed_max_kn, 15.0);
+  EXPECT_EQ(b[1].leg->geometry, "Orthodrome");
 }
 
 TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
@@ -226,6 +269,15 @@ TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
           "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"1\" "
           "eta=\"tomorrow\"/></calculated></schedule></schedules></route>",
       {"scheduleElement.eta", "tomorrow"});
+  const std::string leg_head = head + wp1 + "<waypoint id=\"2\"><position lat=\"1.3\" lon=\"103.8\"/>";
+  rejected("contour.rtz", leg_head + "<leg safetyContour=\"deep\"/></waypoint></waypoints></route>",
+           {"leg.safetyContour", "deep", "not a number"});
+  rejected("nan.rtz", leg_head + "<leg starboardXTD=\"NaN\"/></waypoint></waypoints></route>",
+           {"leg.starboardXTD", "NaN"});
+  rejected("negdepth.rtz", leg_head + "<leg safetyDepth=\"-3\"/></waypoint></waypoints></route>",
+           {"leg.safetyDepth", "-3"});
+  rejected("geom.rtz", leg_head + "<leg geometryType=\"Spiral\"/></waypoint></waypoints></route>",
+           {"leg.geometryType", "Spiral"});
   EXPECT_ERROR(read_route_rtz("/no/such/file.rtz"), InputError, "/no/such/file.rtz");
 }
 
