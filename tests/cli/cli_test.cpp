@@ -1,6 +1,7 @@
 // The dqsd executable: golden keys, exit codes and messages.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "run_command.hpp"
 #include "test_tier.hpp"
@@ -186,10 +188,16 @@ TEST(CliPlan, WritesTheRouteFilesAndAJsonSummary) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t_s,lat_deg,lon_deg", 0), 0u);
   const std::string rtz = slurp(out + "/route.rtz");
-  EXPECT_NE(rtz.find("<route xmlns=\"http://www.cirm.org/RTZ/1/1\" version=\"1.1\">"),
+  EXPECT_NE(rtz.find("<route xmlns=\"http://www.cirm.org/RTZ/1/2\" version=\"1.2\">"),
             std::string::npos)
       << rtz;
   EXPECT_NE(rtz.find("<scheduleElement waypointId=\"1\" etd="), std::string::npos) << rtz;
+  EXPECT_NE(rtz.find(" safetyContour=\""), std::string::npos) << rtz;
+  const std::string s421 = slurp(out + "/route.s421.gml");
+  EXPECT_NE(s421.find("<S421:DataSet xmlns:S421=\"http://www.iho.int/S421/gml/1.0\""),
+            std::string::npos)
+      << s421;
+  EXPECT_NE(s421.find("<routeWaypointLegStarboardXTDL>"), std::string::npos) << s421;
 }
 
 TEST(CliPlan, NeverWritesIntoANonEmptyDirectoryWithoutForce) {
@@ -341,7 +349,8 @@ TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
   ASSERT_EQ(run_dqsd(args + a).code, 0);
   ASSERT_EQ(run_dqsd(args + b).code, 0);
   for (const char* f :
-       {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz", "route.html"}) {
+       {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz", "route.s421.gml",
+        "route.html"}) {
     const std::string x = slurp(a + "/" + f), y = slurp(b + "/" + f);
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == y) << f << " differs between two runs";
@@ -379,7 +388,18 @@ TEST(CliTrack, SailsAPlannedRouteOnBothModels) {
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_TRUE(j["stayed_clear"].get<bool>());
   EXPECT_LT(std::abs(j["time_error_s"].get<double>()), 900.0);
+  // And from its S-421 file: the same waypoints and schedule, so the same sailing (the speeds are
+  // written to 0.1 kn in the RTZ, 0.01 kn in the S-421).
+  const CliRun s421 = run_dqsd("track " + out + "/route.s421.gml --scenario " +
+                               std::string(DQSD_MAPS) + "/open-sea-head-on.yaml --json");
+  ASSERT_EQ(s421.code, 0) << s421.out;
+  const auto g = nlohmann::json::parse(s421.out);
+  EXPECT_TRUE(g["completed"].get<bool>());
+  EXPECT_TRUE(g["stayed_clear"].get<bool>());
+  EXPECT_LT(std::abs(g["time_error_s"].get<double>()), 900.0);
+  EXPECT_NEAR(g["max_cross_track_m"].get<double>(), j["max_cross_track_m"].get<double>(), 20.0);
   EXPECT_EQ(run_dqsd("track /nonexistent/route.geojson").code, 2);
+  EXPECT_EQ(run_dqsd("track /nonexistent/route.s421.gml").code, 2);
   EXPECT_EQ(run_dqsd("track /nonexistent/route.rtz").code, 2);
 }
 
@@ -474,7 +494,7 @@ TEST(CliInspect, ARouteReadBackFromGeoJsonAndRtzMeasuresAsPlanned) {
       run_dqsd("plan " + scenario + " --iterations 3000 --no-smooth --json --out " + out, false);
   ASSERT_EQ(planned.code, 0) << planned.out;
   const auto p = nlohmann::json::parse(planned.out);
-  for (const char* file : {"/route.geojson", "/route.rtz"}) {
+  for (const char* file : {"/route.geojson", "/route.rtz", "/route.s421.gml"}) {
     SCOPED_TRACE(file);
     const CliRun r = run_dqsd("inspect " + scenario + " --route " + out + file + " --json", false);
     ASSERT_EQ(r.code, 0) << r.out;
@@ -498,6 +518,39 @@ TEST(CliInspect, ARouteReadBackFromGeoJsonAndRtzMeasuresAsPlanned) {
   EXPECT_FALSE(a["clear"].get<bool>());
   EXPECT_EQ(a["contact"]["id"], "north-coast");
   EXPECT_TRUE(a["quality"]["length_ratio"].is_null());  // it does not reach the goal
+  // tests/data/s421/hand-written-1.0.s421.gml is the same route as an S-421 route plan.
+  const CliRun s421 = run_dqsd("inspect " + scenario + " --route " + std::string(DQSD_TEST_DATA) +
+                                   "/s421/hand-written-1.0.s421.gml --json",
+                               false);
+  EXPECT_EQ(s421.code, 1) << s421.out;
+  const auto b = nlohmann::json::parse(s421.out);
+  EXPECT_EQ(b["contact"]["id"], "north-coast");
+  EXPECT_NEAR(b["length_m"].get<double>(), a["length_m"].get<double>(), 1e-6);
+  // A hand-written S-421 file sails with `dqsd track` (no scenario: open water).
+  const CliRun sailed = run_dqsd(
+      "track " + std::string(DQSD_TEST_DATA) + "/s421/hand-written-1.0.s421.gml --json", false);
+  ASSERT_EQ(sailed.code, 0) << sailed.out;
+  EXPECT_TRUE(nlohmann::json::parse(sailed.out)["completed"].get<bool>());
+  for (const auto& [name, from, to, says] :
+       std::vector<std::array<std::string, 4>>{
+           {"nopos.s421.gml", "<gml:pos>1.250000 103.810000</gml:pos>", "",
+            "routeWaypoint[R1.WPT.11].geometry"},
+           {"nan.s421.gml", "1.250000 103.810000", "nan 103.81", "nan"},
+           {"ns.s421.gml", "http://www.iho.int/S421/gml/1.0", "http://example.com/S421",
+            "http://example.com/S421"},
+           {"xtd.s421.gml", ">550.0<", ">5x0<", "routeWaypointLegStarboardXTDL"}}) {
+    std::string text = slurp(std::string(DQSD_TEST_DATA) + "/s421/hand-written-1.0.s421.gml");
+    text.replace(text.find(from), from.size(), to);
+    const std::string bad = out + "/" + name;
+    std::ofstream(bad) << text;
+    for (const std::string& cmd :
+         {"inspect " + scenario + " --route " + bad, std::string("track ") + bad}) {
+      const CliRun r = run_dqsd(cmd);
+      EXPECT_EQ(r.code, 2) << cmd << "\n" << r.out;
+      EXPECT_NE(r.out.find(bad), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find(says), std::string::npos) << r.out;
+    }
+  }
   const CliRun missing = run_dqsd("inspect " + scenario + " --route " + out + "/no-such.rtz");
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.out.find("no-such.rtz"), std::string::npos) << missing.out;
