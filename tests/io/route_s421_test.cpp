@@ -1,15 +1,17 @@
 // IHO S-421 1.0 route plans (GML): what route_s421 writes has the layout of the edition's schema
 // and of CIRM's test data (checked on libxml2's tree, independently of dqsd's reader: namespaces,
 // feature types, the order of a leg's properties, every xlink:href resolving); it reads back to
-// the same waypoints, legs and schedule; a hand-written file in the published layout reads; bad
-// files are InputErrors naming the file, the element and the value. Not validated against
-// S421.xsd: the schema imports the S-100 GML profile and GML 3.2, which are not shipped (see
-// docs/route-exchange.md).
+// the same waypoints, legs and schedule; it and a hand-written file in the published layout
+// validate against the edition's schema (tests/data/s421/schema, libxml2's XML Schema validator,
+// no network); the hand-written file reads; bad files are InputErrors naming the file, the element
+// and the value.
 #include "dqsd/io/route_s421.hpp"
 
 #include <gtest/gtest.h>
 #include <libxml/parser.h>
+#include <libxml/parserInternals.h>
 #include <libxml/tree.h>
+#include <libxml/xmlschemas.h>
 
 #include <cmath>
 #include <filesystem>
@@ -81,6 +83,49 @@ void collect(const xmlNode* n, std::set<std::string>* ids, std::vector<std::stri
     if (const std::string h = prop(c, "href", kXlink); !h.empty()) hrefs->push_back(h);
     collect(c->children, ids, hrefs);
   }
+}
+
+/// libxml2's loader for the schema set: W3C's xml.xsd (imported by xlink.xsd) from the local
+/// declaration of the XML namespace's attributes, any other http(s) resource refused.
+xmlParserInputPtr local_only(const char* url, const char* id, xmlParserCtxtPtr ctxt) {
+  const std::string u = url ? url : "";
+  if (u == "http://www.w3.org/2001/xml.xsd") {
+    const std::string stub = std::string(DQSD_TEST_DATA) + "/s421/schema/xml-namespace.xsd";
+    return xmlNewInputFromFile(ctxt, stub.c_str());
+  }
+  if (u.rfind("http:", 0) == 0 || u.rfind("https:", 0) == 0) return nullptr;
+  (void)id;
+  return xmlNewInputFromFile(ctxt, url);
+}
+
+/// The problems XML Schema validation against S421.xsd finds in `text`, one per line; empty: valid.
+std::string schema_problems(const std::string& text) {
+  const xmlExternalEntityLoader previous = xmlGetExternalEntityLoader();
+  xmlSetExternalEntityLoader(local_only);
+  std::string problems;
+  const std::string xsd = std::string(DQSD_TEST_DATA) + "/s421/schema/S421/S421.xsd";
+  xmlSchemaParserCtxtPtr pc = xmlSchemaNewParserCtxt(xsd.c_str());
+  xmlSchemaSetParserStructuredErrors(
+      pc, [](void* out, xmlErrorPtr e) { *static_cast<std::string*>(out) += e->message; }, &problems);
+  xmlSchemaPtr schema = xmlSchemaParse(pc);
+  xmlSchemaFreeParserCtxt(pc);
+  xmlSetExternalEntityLoader(previous);
+  if (!schema) return "the schema did not compile: " + problems;
+  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
+      xmlReadMemory(text.data(), static_cast<int>(text.size()), "x.gml", nullptr, XML_PARSE_NONET),
+      &xmlFreeDoc);
+  xmlSchemaValidCtxtPtr vc = xmlSchemaNewValidCtxt(schema);
+  xmlSchemaSetValidStructuredErrors(
+      vc,
+      [](void* out, xmlErrorPtr e) {
+        *static_cast<std::string*>(out) += std::to_string(e->line) + ": " + e->message;
+      },
+      &problems);
+  const int rc = doc ? xmlSchemaValidateDoc(vc, doc.get()) : -1;
+  xmlSchemaFreeValidCtxt(vc);
+  xmlSchemaFree(schema);
+  if (rc != 0 && problems.empty()) problems = "not valid (rc " + std::to_string(rc) + ")";
+  return problems;
 }
 
 TEST(S421, WrittenRouteHasThePublishedLayoutAndReadsBack) {
@@ -165,6 +210,9 @@ TEST(S421, WrittenRouteHasThePublishedLayoutAndReadsBack) {
   // The route name restricted to the schema's NonEmptyText.
   EXPECT_NE(text.find("<routeID>test.route.co</routeID>"), std::string::npos);
 
+  // Valid against the edition's schema (names, order, types, ranges, references' form).
+  EXPECT_EQ(schema_problems(text), "");
+
   // Read back: positions to 1e-7 degrees, legs, speeds, times.
   const std::vector<RouteWaypoint> back = read_route_s421(path);
   ASSERT_EQ(back.size(), plan.waypoints.size());
@@ -197,6 +245,18 @@ TEST(S421, WrittenRouteHasThePublishedLayoutAndReadsBack) {
 
 TEST(S421, AHandWrittenFileInThePublishedLayoutReads) {
   const std::string path = std::string(DQSD_TEST_DATA) + "/s421/hand-written-1.0.s421.gml";
+  EXPECT_EQ(schema_problems(slurp(path)), "");
+  // The validator does reject: a turn radius beyond the schema's [0, 5.01) nm, a leg property out
+  // of the schema's sequence.
+  std::string wide = slurp(path);
+  wide.replace(wide.find("<routeWaypointTurnRadius>0.8<"), 29, "<routeWaypointTurnRadius>6.8<");
+  EXPECT_NE(schema_problems(wide).find("routeWaypointTurnRadius"), std::string::npos);
+  std::string order = slurp(path);
+  const std::string note = "<routeWaypointLegNote>hand-written</routeWaypointLegNote>";
+  order.erase(order.find(note), note.size());
+  order.insert(order.find("<routeWaypointLegStarboardXTDL>"), note);
+  EXPECT_NE(schema_problems(order).find("routeWaypointLeg"), std::string::npos);
+
   EXPECT_TRUE(is_exchange_route(path));
   const std::vector<RouteWaypoint> r = read_exchange_route(path);
   ASSERT_EQ(r.size(), 3u);
