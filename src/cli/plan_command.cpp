@@ -117,8 +117,8 @@ colregs::Evaluation evaluate_route(const smooth::FinalRoute& f) {
   return colregs::evaluate(f.world->scenario(), f.problem->colregs, plan::states_of(f.route()));
 }
 
-/// route.geojson, .gpx, .rtz, .s421.gml, trajectory.csv, the picture and the replay (route.html); with
-/// smoothing, the planner's route as well, for comparison.
+/// route.geojson, .gpx, .rtz, .s421.gml, trajectory.csv, the picture and the replay (route.html);
+/// with smoothing, the planner's route as well, for comparison.
 void write_route_files(const std::string& out_dir, const smooth::FinalRoute& f,
                        double departure_unix_s, const colregs::Evaluation& evaluation) {
   const world::World& world = *f.world;

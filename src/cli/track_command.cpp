@@ -182,8 +182,9 @@ int run_checked(const TrackOptions& o) {
 
 Action add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "track", "Sail a route (route.geojson, .rtz or .s421.gml) with a LOS autopilot and report how well it follows");
+  CLI::App* cmd = app.add_subcommand("track",
+                                     "Sail a route (route.geojson, .rtz or .s421.gml) with a LOS "
+                                     "autopilot and report how well it follows");
   cmd->add_option("route", o->route,
                   "route.geojson, route.rtz or route.s421.gml written by dqsd plan (or any RTZ "
                   "1.0-1.2 route, or S-421 1.0 GML route plan)")

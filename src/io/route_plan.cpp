@@ -17,7 +17,8 @@ RoutePlan route_plan(const world::World& w, const plan::Trajectory& t,
                      const RoutePlanOptions& options) {
   if (t.size() < 2) throw std::invalid_argument("route_plan: a route needs at least two knots");
   const world::Scenario& sc = w.scenario();
-  const std::vector<plan::LegWaypoint> wps = plan::leg_waypoints(t, sc.own.ship.particulars.length_m);
+  const std::vector<plan::LegWaypoint> wps =
+      plan::leg_waypoints(t, sc.own.ship.particulars.length_m);
   // Per leg (from waypoint i-1 to i): the least clearance and the speed range sailed.
   struct LegFigures {
     double clearance_m = std::numeric_limits<double>::infinity();

@@ -118,7 +118,8 @@ std::vector<RouteWaypoint> read_route_rtz(const std::string& path) {
   };
   const std::vector<const xmlNode*> lists = children(root, "waypoints");
   if (lists.size() != 1)
-    throw InputError(path, line_of(root), "route.waypoints", "", "expected exactly one <waypoints>");
+    throw InputError(path, line_of(root), "route.waypoints", "",
+                     "expected exactly one <waypoints>");
   std::vector<RouteWaypoint> out;
   std::map<long, std::size_t> by_id;
   for (const xmlNode* wp : children(lists[0], "waypoint")) {

@@ -76,7 +76,9 @@ std::string route_s421(const RoutePlan& p) {
   const std::size_t n = p.waypoints.size();
   const auto wp_id = [](std::size_t i) { return "RTE.WPT." + std::to_string(i + 1); };
   const auto leg_id = [](std::size_t i) { return "RTE.WPT.LEG." + std::to_string(i); };
-  const auto element_id = [](std::size_t i) { return "RTE.SCHED.1.CAL.ELEMENT." + std::to_string(i + 1); };
+  const auto element_id = [](std::size_t i) {
+    return "RTE.SCHED.1.CAL.ELEMENT." + std::to_string(i + 1);
+  };
   xml::Writer x;
   x.start("S421:DataSet");
   x.attr("xmlns:S421", kS421Namespace);
@@ -339,7 +341,8 @@ world::GeoPoint position_of(const Dataset& d, const xmlNode* wp) {
   if (!pos)
     throw InputError(d.path(), line_of(geometry ? geometry : wp), where, "",
                      "missing coordinates (geometry/S100:pointProperty/S100:Point/gml:pos)");
-  if (const auto srs = xml::attribute(point, "srsName"); srs && srs->find("4326") == std::string::npos)
+  if (const auto srs = xml::attribute(point, "srsName");
+      srs && srs->find("4326") == std::string::npos)
     throw InputError(d.path(), line_of(point), where + ".srsName", *srs,
                      "only EPSG:4326 positions are read");
   std::istringstream in(xml::text_of(pos));

@@ -348,9 +348,8 @@ TEST(CliPlan, SameSeedAndBudgetGiveByteIdenticalFiles) {
                            " --departure 2026-12-15T21:30:00Z --out ";
   ASSERT_EQ(run_dqsd(args + a).code, 0);
   ASSERT_EQ(run_dqsd(args + b).code, 0);
-  for (const char* f :
-       {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz", "route.s421.gml",
-        "route.html"}) {
+  for (const char* f : {"route.geojson", "route.gpx", "trajectory.csv", "route.svg", "route.rtz",
+                        "route.s421.gml", "route.html"}) {
     const std::string x = slurp(a + "/" + f), y = slurp(b + "/" + f);
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == y) << f << " differs between two runs";
@@ -531,8 +530,7 @@ TEST(CliInspect, ARouteReadBackFromGeoJsonAndRtzMeasuresAsPlanned) {
       "track " + std::string(DQSD_TEST_DATA) + "/s421/hand-written-1.0.s421.gml --json", false);
   ASSERT_EQ(sailed.code, 0) << sailed.out;
   EXPECT_TRUE(nlohmann::json::parse(sailed.out)["completed"].get<bool>());
-  for (const auto& [name, from, to, says] :
-       std::vector<std::array<std::string, 4>>{
+  for (const auto& [name, from, to, says] : std::vector<std::array<std::string, 4>>{
            {"nopos.s421.gml", "<gml:pos>1.250000 103.810000</gml:pos>", "",
             "routeWaypoint[R1.WPT.11].geometry"},
            {"nan.s421.gml", "1.250000 103.810000", "nan 103.81", "nan"},

@@ -269,7 +269,8 @@ TEST(Rtz, BadFilesAreInputErrorsNamingTheElement) {
           "</waypoints><schedules><schedule id=\"1\"><calculated><scheduleElement waypointId=\"1\" "
           "eta=\"tomorrow\"/></calculated></schedule></schedules></route>",
       {"scheduleElement.eta", "tomorrow"});
-  const std::string leg_head = head + wp1 + "<waypoint id=\"2\"><position lat=\"1.3\" lon=\"103.8\"/>";
+  const std::string leg_head =
+      head + wp1 + "<waypoint id=\"2\"><position lat=\"1.3\" lon=\"103.8\"/>";
   rejected("contour.rtz", leg_head + "<leg safetyContour=\"deep\"/></waypoint></waypoints></route>",
            {"leg.safetyContour", "deep", "not a number"});
   rejected("nan.rtz", leg_head + "<leg starboardXTD=\"NaN\"/></waypoint></waypoints></route>",

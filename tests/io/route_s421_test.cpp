@@ -106,7 +106,8 @@ std::string schema_problems(const std::string& text) {
   const std::string xsd = std::string(DQSD_TEST_DATA) + "/s421/schema/S421/S421.xsd";
   xmlSchemaParserCtxtPtr pc = xmlSchemaNewParserCtxt(xsd.c_str());
   xmlSchemaSetParserStructuredErrors(
-      pc, [](void* out, xmlErrorPtr e) { *static_cast<std::string*>(out) += e->message; }, &problems);
+      pc, [](void* out, xmlErrorPtr e) { *static_cast<std::string*>(out) += e->message; },
+      &problems);
   xmlSchemaPtr schema = xmlSchemaParse(pc);
   xmlSchemaFreeParserCtxt(pc);
   xmlSetExternalEntityLoader(previous);
@@ -290,8 +291,9 @@ TEST(S421, AHandWrittenFileInThePublishedLayoutReads) {
   // waypoints in the file's order.
   std::string text = slurp(path);
   for (const char* id : {"10", "11", "12"}) {
-    const std::string from = std::string("#R1.WPT.") + id + "\" xlink:arcrole=\"http://www.iho.int/"
-                                                            "S-421/gml/1.0/roles/consistsOf";
+    const std::string from = std::string("#R1.WPT.") + id +
+                             "\" xlink:arcrole=\"http://www.iho.int/"
+                             "S-421/gml/1.0/roles/consistsOf";
     const std::size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << id;
     text.replace(at, 8, "#R1.WPTS.WP.");
@@ -354,9 +356,10 @@ TEST(S421, BadFilesAreInputErrorsNamingTheElementAndValue) {
   rejected("dupid.gml",
            edited("<routeWaypointID>11</routeWaypointID>", "<routeWaypointID>10</routeWaypointID>"),
            {"routeWaypointID", "10", "used twice"});
-  rejected("id.gml",
-           edited("<routeWaypointID>11</routeWaypointID>", "<routeWaypointID>1.5</routeWaypointID>"),
-           {"routeWaypoint[R1.WPT.11].routeWaypointID", "1.5", "positive integer"});
+  rejected(
+      "id.gml",
+      edited("<routeWaypointID>11</routeWaypointID>", "<routeWaypointID>1.5</routeWaypointID>"),
+      {"routeWaypoint[R1.WPT.11].routeWaypointID", "1.5", "positive integer"});
   rejected("eta.gml", edited("2026-12-15T08:28:00Z", "half past eight"),
            {"routeScheduleElementETA", "half past eight", "ISO 8601"});
   rejected("schedwp.gml",
