@@ -60,7 +60,7 @@ dqsd_layer(sim
 dqsd_layer(io
   SOURCES io/ship_file.cpp io/input_error.cpp io/geojson.cpp io/scenario_file.cpp io/target_behaviour.cpp io/route_writer.cpp io/route_reader.cpp
           io/route_picture.cpp io/picture_frame.cpp io/route_replay.cpp io/plot.cpp io/figures.cpp io/ais.cpp io/ais_traffic.cpp io/iso8601.cpp io/route_rtz.cpp io/chart.cpp
-          io/nmea.cpp io/nmea_transport.cpp io/ais_encoder.cpp
+          io/nmea.cpp io/nmea_transport.cpp io/ais_encoder.cpp io/traffic_situation.cpp
   PUBLIC_DEPS dqsd_world dqsd_plan dqsd_smooth
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO PkgConfig::LIBXML2 GDAL::GDAL)
 dqsd_layer(helm

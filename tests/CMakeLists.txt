@@ -16,12 +16,12 @@ dqsd_test(core_tests core/human_submodel_test.cpp core/circumstance_submodel_tes
           core/ship_submodel_test.cpp core/dqsd_test.cpp)
 dqsd_test(io_tests io/ship_file_test.cpp io/scenario_file_test.cpp io/route_picture_test.cpp io/picture_frame_test.cpp
           io/figures_test.cpp io/ais_test.cpp io/route_rtz_test.cpp io/chart_test.cpp io/route_replay_test.cpp
-          io/nmea_test.cpp io/nmea_transport_test.cpp io/ais_encoder_test.cpp)
+          io/nmea_test.cpp io/nmea_transport_test.cpp io/ais_encoder_test.cpp io/traffic_situation_test.cpp)
 target_link_libraries(io_tests PRIVATE PkgConfig::CAIRO PkgConfig::LIBXML2 nlohmann_json::nlohmann_json)
 add_dependencies(io_tests dqsd)  # the chart test runs `dqsd inspect`
 target_compile_definitions(io_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(cli_tests cli/cli_test.cpp cli/bad_input_test.cpp cli/ais_cli_test.cpp cli/simulate_cli_test.cpp
-          cli/route_check_cli_test.cpp cli/helm_cli_test.cpp)
+          cli/route_check_cli_test.cpp cli/helm_cli_test.cpp cli/situation_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json dqsd_world)
 add_dependencies(cli_tests dqsd)
 target_compile_definitions(cli_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")

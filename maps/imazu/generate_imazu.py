@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Writes the 22 Imazu encounter problems as dqsd scenarios (maps/imazu/imazu-NN.yaml).
+"""Writes the 22 Imazu encounter problems as dqsd scenarios (maps/imazu/imazu-NN.yaml) and as
+DNV maritime-schema 0.2.0 traffic situations (maps/imazu/imazu-NN.json, docs/scenarios.md): the
+same ships, the targets' straight courses as two waypoints each (the start, and where they are
+after twice the own ship's time to the origin).
 
 Geometry (Imazu 1987, as transcribed in Sawada, Sato & Majima, J. Mar. Sci. Technol. 26 (2021)
 509-524, and in the TUD-RL environments of Hart et al. that cite it): the own ship sails from
@@ -10,6 +13,7 @@ transcriptions differ, the choice is noted below.
 
 Run from the repository root: python3 maps/imazu/generate_imazu.py
 """
+import json
 import math
 import os
 
@@ -87,11 +91,55 @@ def scenario(n, targets):
     return "\n".join(lines)
 
 
+def position(lat, lon):
+    return {"lat": round(lat, 7), "lon": round(lon, 7)}
+
+
+def situation(n, targets):
+    """The problem in maritime-schema 0.2.0's TrafficSituation layout (speeds in knots, angles in
+    degrees); the own ship names no dimensions, so dqsd takes its default preset (esso-osaka), as
+    the YAML does."""
+    lat0, lon0 = geo(-6 * NM, 0.0)
+    lat1, lon1 = geo(6 * NM, 0.0)
+    own = {
+        "static": {"id": 1, "name": "own ship"},
+        "initial": {"position": position(lat0, lon0), "sog": OWN_KN, "cog": 0.0, "heading": 0.0},
+        "waypoints": [{"position": position(lat0, lon0)},
+                      {"position": position(lat1, lon1), "leg": {"sog": OWN_KN}}],
+    }
+    ships = []
+    for i, (course, frac) in enumerate(targets, 1):
+        v = OWN_KN * frac * 1852.0 / 3600.0
+        c = math.radians(course)
+        x, y = -v * T_S * math.cos(c), -v * T_S * math.sin(c)
+        start = position(*geo(x, y))
+        end = position(*geo(-x, -y))  # through the origin, as far beyond it
+        kn = float(f"{OWN_KN * frac:.4g}")
+        ships.append({
+            "static": {"id": i + 1, "name": f"ts{i}", "dimensions": {"length": 200.0, "width": 32.0}},
+            "initial": {"position": start, "sog": kn, "cog": float(course % 360),
+                        "heading": float(course % 360)},
+            "waypoints": [{"position": start}, {"position": end, "leg": {"sog": kn}}],
+        })
+    doc = {
+        "version": "0.2.0",
+        "title": f"imazu-{n:02d}",
+        "description": f"Imazu problem {n} (maps/imazu/generate_imazu.py): own ship (-6, 0) -> (6, 0) nm, "
+                       f"course 000 at {OWN_KN:g} kn; every target passes the origin when the own ship would. "
+                       "Written by the generator: edit it, not this file.",
+        "ownShip": own,
+        "targetShips": ships,
+    }
+    return json.dumps(doc, indent=4) + "\n"
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     for n, targets in PROBLEMS.items():
         with open(os.path.join(here, f"imazu-{n:02d}.yaml"), "w") as f:
             f.write(scenario(n, targets))
+        with open(os.path.join(here, f"imazu-{n:02d}.json"), "w") as f:
+            f.write(situation(n, targets))
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@
 #include "dqsd/io/route_rtz.hpp"
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
+#include "dqsd/io/traffic_situation.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/smooth/final_route.hpp"
@@ -42,8 +43,36 @@ struct PlanOptions {
       ais;  ///< an NMEA file of AIS sentences: targets added to (or replacing) the scenario's
   bool ais_replace = false;
   AisCliOptions ais_targets;
-  std::string departure;  ///< ISO 8601 ETD for route.rtz; default --ais-time, time:, now
+  std::string departure;      ///< ISO 8601 ETD for route.rtz; default --ais-time, time:, now
+  std::string situation_out;  ///< the own route as a maritime-schema SituationOutput file
 };
+
+/// --situation-out must not name an existing file (unless --force) nor a missing directory:
+/// checked before planning, so that nothing is planned for an output that cannot be written.
+void check_situation_out(const PlanOptions& o) {
+  if (o.situation_out.empty()) return;
+  const std::filesystem::path p(o.situation_out);
+  if (std::filesystem::is_directory(p))
+    throw UsageError("--situation-out " + o.situation_out + ": is a directory");
+  if (std::filesystem::exists(p) && !o.force)
+    throw UsageError("--situation-out " + o.situation_out +
+                     ": the file exists (--force overwrites it)");
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
+  if (!std::filesystem::is_directory(dir))
+    throw UsageError("--situation-out " + o.situation_out + ": no directory " + dir.string());
+}
+
+/// The own route in the situation output layout (io/traffic_situation.hpp), through a temporary
+/// file and a rename.
+void write_situation_out(const PlanOptions& o, const smooth::FinalRoute& f) {
+  const std::filesystem::path p(o.situation_out);
+  io::SituationOutputOptions so;
+  so.system_version = "0.1.0";  // as `dqsd --version`
+  so.start_time_unix_s = f.world->scenario().time_unix_s;
+  io::write_file_atomically(p.has_parent_path() ? p.parent_path().string() : ".",
+                            p.filename().string(),
+                            io::situation_output_json(*f.world, f.route(), so));
+}
 
 std::string fresh_output_dir(const std::string& name, unsigned seed) {
   // A new directory next to the working directory: never one that exists already.
@@ -260,9 +289,10 @@ nlohmann::ordered_json result_json(const PlanOptions& o, const smooth::FinalRout
 
 /// The few lines `dqsd plan` prints without --json: the scenario's name before the route's brief
 /// report (smooth::brief_report), where the files went, the AIS counts and the notes.
-void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
-                   const std::string& out_dir) {
+void print_summary(const smooth::FinalRoute& f, const Traffic& traffic, const std::string& out_dir,
+                   const std::vector<std::string>& scenario_notes) {
   std::cout << "scenario '" << f.world->scenario().name << "': " << smooth::brief_report(f);
+  for (const auto& n : scenario_notes) std::cout << "  situation: " << n << "\n";
   if (!f.route().empty()) std::cout << "  written to " << out_dir << "/\n";
   if (const auto& a = traffic.ais) {
     std::cout << "  AIS: " << a->targets << " targets of " << a->vessels << " vessels (" << a->own
@@ -276,7 +306,9 @@ void print_summary(const smooth::FinalRoute& f, const Traffic& traffic,
 }
 
 int run(const PlanOptions& o) {
-  smooth::Problem sc = io::read_scenario(o.scenario);
+  check_situation_out(o);
+  std::vector<std::string> notes;  // what a traffic situation's reader assumed
+  smooth::Problem sc = io::read_scenario(o.scenario, &notes);
   print_map_warnings(sc.map);
   apply_options(o, sc);
   const Traffic traffic = add_traffic(o, sc);
@@ -290,11 +322,18 @@ int run(const PlanOptions& o) {
   const colregs::Evaluation evaluation = evaluate_route(final_route);
   if (!final_route.route().empty())
     write_route_files(out_dir, final_route, traffic.departure_unix_s, evaluation);
-  const nlohmann::ordered_json j = result_json(o, final_route, traffic, out_dir, evaluation);
+  if (!final_route.route().empty() && !o.situation_out.empty()) write_situation_out(o, final_route);
+  nlohmann::ordered_json j = result_json(o, final_route, traffic, out_dir, evaluation);
+  if (!notes.empty()) j["situation_notes"] = notes;
+  if (!o.situation_out.empty())
+    j["situation_out"] =
+        final_route.route().empty() ? nlohmann::json() : nlohmann::json(o.situation_out);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    print_summary(final_route, traffic, out_dir);
+    print_summary(final_route, traffic, out_dir, notes);
+    if (!final_route.route().empty() && !o.situation_out.empty())
+      std::cout << "  own route (maritime-schema situation output): " << o.situation_out << "\n";
   }
   const plan::PlanResult& r = final_route.plan;
   if (!r.has_route()) {
@@ -312,7 +351,9 @@ Action add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* cmd =
       app.add_subcommand("plan", "Plan a route for a scenario (default: the shipped default)");
-  cmd->add_option("scenario", o->scenario, "Scenario file (YAML)")->capture_default_str();
+  cmd->add_option("scenario", o->scenario,
+                  "Scenario file (YAML), or a maritime-schema traffic situation (.json)")
+      ->capture_default_str();
   cmd->add_option("--planner", o->planner, "rrt (default), sst, kpiece, est or pdst");
   cmd->add_option("--control", o->control,
                   "course (default: course orders held by the autopilot) or rudder");
@@ -323,7 +364,10 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations,
                   "Iteration budget instead of the deadline (repeatable)");
   cmd->add_option("--out", o->out, "Output directory (default: a new dqsd-out/NAME-seedN)");
-  cmd->add_flag("--force", o->force, "Write into an existing non-empty --out directory");
+  cmd->add_flag("--force", o->force,
+                "Write into an existing non-empty --out directory (and over --situation-out)");
+  cmd->add_option("--situation-out", o->situation_out,
+                  "Also write the own route as a maritime-schema (0.2.0) situation output JSON");
   cmd->add_flag("--no-smooth", o->no_smooth, "Skip trajectory smoothing");
   cmd->add_flag("--no-track", o->no_track,
                 "Skip sailing the route with the autopilot (tracking in the JSON)");

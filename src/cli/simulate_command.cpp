@@ -384,7 +384,9 @@ int run_nmea(const SimulateCommandOptions& o) {
 
 int run(const SimulateCommandOptions& o) {
   if (!o.nmea_in.empty() || !o.nmea_out.empty()) return run_nmea(o);
-  const smooth::Problem sc = io::read_scenario(o.scenario);
+  std::vector<std::string> notes;  // what a traffic situation's reader assumed
+  const smooth::Problem sc = io::read_scenario(o.scenario, &notes);
+  for (const auto& n : notes) std::cerr << "dqsd simulate: situation: " << n << "\n";
   const sim::SimulationOptions so = simulation_options(o);
   const unsigned seed = so.seed.value_or(sc.planner.seed);
   const std::string out_dir = o.out.empty() ? fresh_output_dir(sc.name, seed) : o.out;

@@ -11,6 +11,7 @@
 #include "dqsd/io/input_error.hpp"
 #include "dqsd/io/iso8601.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/io/traffic_situation.hpp"
 #include "dqsd/smooth/problem.hpp"
 #include "dqsd/units.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -571,6 +572,15 @@ auto reporting_yaml_errors(const std::string& path, const std::string& what, F&&
 }  // namespace
 
 smooth::Problem read_scenario(const std::string& path) {
+  return read_scenario(path, nullptr);
+}
+
+smooth::Problem read_scenario(const std::string& path, std::vector<std::string>* notes) {
+  if (is_traffic_situation_file(path)) {
+    TrafficSituation s = read_traffic_situation(path);
+    if (notes) *notes = std::move(s.notes);
+    return std::move(s.problem);
+  }
   if (!std::filesystem::exists(path)) throw InputError(path, 0, "", "", "scenario file not found");
   const YAML::Node root =
       reporting_yaml_errors(path, "not valid YAML: ", [&] { return YAML::LoadFile(path); });

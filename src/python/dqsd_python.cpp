@@ -250,9 +250,11 @@ void bind_scenario(py::module_& m) {
                " targets>";
       });
 
-  m.def("read_scenario", &io::read_scenario, py::arg("path"),
-        "Reads a scenario file (YAML); bad input raises ValueError naming the file, line, key and "
-        "value");
+  m.def(
+      "read_scenario", [](const std::string& path) { return io::read_scenario(path); },
+      py::arg("path"),
+      "Reads a scenario file: YAML, or a DNV maritime-schema traffic situation (.json); bad input "
+      "raises ValueError naming the file, line (YAML) or JSON pointer, key and value");
   m.def("scenario_from_dict", &scenario_from_dict, py::arg("scenario"), py::arg("base_dir") = ".",
         "A scenario from a dict with the scenario file's keys; map and ship files relative to "
         "base_dir");

@@ -283,3 +283,21 @@ def test_a_bench_run_and_its_config_survive_pickling():
         dqsd.BenchConfig([head_on], runs=0)
     with pytest.raises(ValueError, match="the run list has 4 runs"):
         dqsd.bench_run(config, 4)
+
+
+def test_a_traffic_situation_reads_as_its_yaml(tmp_path):
+    """maps/imazu/imazu-05.json (DNV maritime-schema 0.2.0) against its YAML: the same ships."""
+    y = dqsd.read_scenario(os.path.join(MAPS, "imazu", "imazu-05.yaml"))
+    j = dqsd.read_scenario(os.path.join(MAPS, "imazu", "imazu-05.json"))
+    assert j.name == y.name == "imazu-05"
+    assert j.start == pytest.approx(y.start, abs=0.05)
+    assert j.goal == pytest.approx(y.goal, abs=0.05)
+    assert j.heading_rad == pytest.approx(y.heading_rad)
+    assert j.speed_mps == pytest.approx(y.speed_mps)
+    assert len(j.targets) == len(y.targets) == 2
+    for a, b in zip(j.targets, y.targets):
+        assert a.position == pytest.approx(b.position, abs=0.05)
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"version": "0.2.0", "ownShip": {"static": {"id": 1}, "waypoints": "none"}}')
+    with pytest.raises(ValueError, match=r"/ownShip/waypoints.*expected an array"):
+        dqsd.read_scenario(str(bad))
