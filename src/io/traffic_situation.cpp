@@ -55,6 +55,11 @@ class Reader {
   void report(const std::string& pointer, const Json* value, const std::string& problem) {
     problems_.push_back({0, pointer.empty() ? "/" : pointer, value ? value->dump() : "", problem});
   }
+  /// The same with the value as text (dqsd's own checks give it so).
+  void report_text(const std::string& pointer, const std::string& value,
+                   const std::string& problem) {
+    problems_.push_back({0, pointer.empty() ? "/" : pointer, value, problem});
+  }
   void throw_if_any() const {
     if (!problems_.empty()) throw InputError(file_, problems_);
   }
@@ -427,6 +432,10 @@ smooth::Problem build(const Ship& own, const std::vector<Ship>& targets, Reader&
       ++k0;
     // A route point's speed holds from there to the next (docs/simulate.md): the planned speed
     // of the leg that leaves it, else the initial sog (at the start) or the speed before.
+    if (t.sog_kn && *t.sog_kn * kKnot > world::kMaxTargetSpeed_mps) {
+      const Json value = *t.sog_kn;
+      r.report(t.ptr + "/initial/sog", &value, "above 50 kn (world::kMaxTargetSpeed_mps)");
+    }
     for (const Waypoint& w : t.waypoints) {
       if (w.leg_sog_kn && *w.leg_sog_kn * kKnot > world::kMaxTargetSpeed_mps) {
         const Json value = *w.leg_sog_kn;
@@ -471,9 +480,7 @@ smooth::Problem build(const Ship& own, const std::vector<Ship>& targets, Reader&
   r.throw_if_any();
   // dqsd's own checks of the scenario's values (the YAML reader's), by the situation's pointers.
   for (const world::OptionProblem& p : smooth::scenario_problems(sc)) {
-    Json value = p.value;
-    r.report(pointer_of(p.key, wps.size()), p.value.empty() ? nullptr : &value,
-             p.problem + " (dqsd's " + p.key + ")");
+    r.report_text(pointer_of(p.key, wps.size()), p.value, p.problem + " (dqsd's " + p.key + ")");
   }
   r.throw_if_any();
   for (std::size_t i = 0; i < sc.targets.size(); ++i) {
