@@ -305,7 +305,7 @@ std::string pointer_of(const std::string& key, std::size_t own_waypoints) {
   if (key.rfind("goal", 0) == 0) return "/ownShip/waypoints/" + std::to_string(own_waypoints - 1);
   if (key.rfind("targets[", 0) == 0) {
     const std::size_t close = key.find(']');
-    const std::string base = "/targetShips/" + key.substr(8, close - 8);
+    std::string base = "/targetShips/" + key.substr(8, close - 8);
     const std::string rest = key.substr(close + 1);
     if (rest == ".speed_kn") return base + "/initial/sog";
     if (rest == ".length_m") return base + "/static/dimensions/length";

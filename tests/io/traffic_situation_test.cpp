@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -251,6 +252,46 @@ TEST(TrafficSituation, ImazuJsonGivesTheShipsOfItsYaml) {
       EXPECT_NEAR((a.at(1800.0).p_W - b.at(1800.0).p_W).norm(), 0.0, 1.0) << i;
     }
   }
+}
+
+/// Every node of a situation replaced by a value of each JSON type, or removed: the reader either
+/// reads it or throws InputError, never anything else (a cheap, deterministic cousin of the
+/// libFuzzer targets in tests/fuzz).
+TEST(TrafficSituation, AnyNodeOfAnyTypeGivesAnInputErrorOrAScenario) {
+  const json base = situation();
+  const json flat = base.flatten();  // leaves by pointer
+  std::vector<json::json_pointer> nodes;
+  for (auto it = flat.begin(); it != flat.end(); ++it) {
+    json::json_pointer p(it.key());
+    while (!p.empty()) {  // each leaf and every object or array above it
+      if (std::find(nodes.begin(), nodes.end(), p) == nodes.end()) nodes.push_back(p);
+      p = p.parent_pointer();
+    }
+  }
+  const std::vector<json> values = {nullptr, "x",   json::array(), json::object(), -1, 0,
+                                    1.5,     1e308, true};
+  int read_ok = 0, refused = 0;
+  for (const auto& p : nodes) {
+    for (std::size_t v = 0; v <= values.size(); ++v) {
+      json j = base;
+      if (v == values.size())
+        j[p.parent_pointer()].is_object() ? (void)j[p.parent_pointer()].erase(p.back())
+                                          : (void)(j[p] = nullptr);
+      else
+        j[p] = values[v];
+      try {
+        read(j);
+        ++read_ok;
+      } catch (const InputError&) {
+        ++refused;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << p.to_string() << " = "
+                      << (v < values.size() ? values[v].dump() : "removed") << ": " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(read_ok, 100);
 }
 
 TEST(TrafficSituation, DispatchIsByTheFileName) {
