@@ -315,6 +315,25 @@ std::string pointer_of(const std::string& key, std::size_t own_waypoints) {
   return "/";
 }
 
+/// A route as a timed track (world::TargetShip::track), for the planner's prediction: each point
+/// reached after the legs before it at their speeds, with two poses there (the course of the leg
+/// before, then of the leg after) so that the heading turns at the point. A leg at speed 0 ends it
+/// (the ship stays there); after the end, at() dead-reckons at the last leg's course and speed.
+std::vector<world::TimedPose> timed_route(const std::vector<world::RoutePoint>& route) {
+  std::vector<world::TimedPose> track;
+  double t = 0.0;
+  for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+    const Eigen::Vector2d leg = route[k + 1].p_W - route[k].p_W;
+    if (leg.norm() < kSamePoint_m) continue;  // a repeated waypoint: no course of its own
+    const double course = std::atan2(leg.y(), leg.x()), v = route[k].speed_mps;
+    track.push_back({t, {route[k].p_W, course, v}});
+    if (v <= 0.0) return track;
+    t += leg.norm() / v;
+    track.push_back({t, {route[k + 1].p_W, course, v}});
+  }
+  return track;
+}
+
 std::string fixed(double v, int decimals) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -469,6 +488,9 @@ smooth::Problem build(const Ship& own, const std::vector<Ship>& targets, Reader&
       target.behaviour.route = route;
       const Eigen::Vector2d d = route[1].p_W - route[0].p_W;
       target.course_rad = std::atan2(d.y(), d.x());
+      // Unlike a YAML route target (predicted on its first course), the planner predicts it
+      // along its legs at their speeds; dqsd simulate sails the route itself (sim/targets).
+      target.track = timed_route(route);
     } else if (t.cog_deg || t.heading_deg) {
       target.course_rad = (t.cog_deg ? *t.cog_deg : *t.heading_deg) * kDeg;
     } else {

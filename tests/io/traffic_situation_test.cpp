@@ -98,6 +98,15 @@ TEST(TrafficSituation, BuildsTheOwnShipGoalAndTargetRoutes) {
   EXPECT_NEAR((t.behaviour.route[0].p_W - t.start_W).norm(), 0.0, 1e-9);
   const Eigen::Vector2d d = t.behaviour.route[1].p_W - t.behaviour.route[0].p_W;
   EXPECT_NEAR(t.course_rad, std::atan2(d.y(), d.x()), 1e-12);
+  // The planner's prediction follows the legs at their speeds: at waypoint 1 after the first leg
+  // at 14 kn, then 10 minutes along the second leg at 8 kn.
+  const double t1 = d.norm() / (14.0 * kKnot);
+  EXPECT_NEAR((t.at(t1).p_W - t.behaviour.route[1].p_W).norm(), 0.0, 1e-6);
+  const Eigen::Vector2d leg2 = t.behaviour.route[2].p_W - t.behaviour.route[1].p_W;
+  const dqsd::world::TargetPose later = t.at(t1 + 600.0);
+  EXPECT_NEAR((later.p_W - t.behaviour.route[1].p_W).norm(), 8.0 * kKnot * 600.0, 1e-6);
+  EXPECT_NEAR(later.psi_rad, std::atan2(leg2.y(), leg2.x()), 1e-9);
+  EXPECT_NEAR(later.speed_mps, 8.0 * kKnot, 1e-12);
   const auto& k = sc.targets[1];  // one waypoint: constant course and speed, the default size
   EXPECT_EQ(k.behaviour.kind, dqsd::world::BehaviourKind::keep);
   EXPECT_NEAR(k.course_rad, dqsd::units::deg(45.0), 1e-12);
