@@ -22,6 +22,7 @@
 #include "dqsd/io/route_writer.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/io/ship_file.hpp"
+#include "dqsd/io/traffic_situation.hpp"
 #include "dqsd/plan/planner.hpp"
 #include "dqsd/plan/planner_registry.hpp"
 #include "dqsd/sim/simulate.hpp"
@@ -255,6 +256,15 @@ void bind_scenario(py::module_& m) {
       py::arg("path"),
       "Reads a scenario file: YAML, or a DNV maritime-schema traffic situation (.json); bad input "
       "raises ValueError naming the file, line (YAML) or JSON pointer, key and value");
+  m.def(
+      "read_traffic_situation",
+      [](const std::string& path) {
+        io::TrafficSituation s = io::read_traffic_situation(path);
+        return py::make_tuple(std::move(s.problem), s.notes);
+      },
+      py::arg("path"),
+      "Reads a DNV maritime-schema 0.2.0 traffic situation (JSON): (Scenario, notes), the notes "
+      "saying what the reader assumed (the own ship's preset, the goal radius, keys not used)");
   m.def("scenario_from_dict", &scenario_from_dict, py::arg("scenario"), py::arg("base_dir") = ".",
         "A scenario from a dict with the scenario file's keys; map and ship files relative to "
         "base_dir");

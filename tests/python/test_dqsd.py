@@ -297,6 +297,9 @@ def test_a_traffic_situation_reads_as_its_yaml(tmp_path):
     assert len(j.targets) == len(y.targets) == 2
     for a, b in zip(j.targets, y.targets):
         assert a.position == pytest.approx(b.position, abs=0.05)
+    s, notes = dqsd.read_traffic_situation(os.path.join(MAPS, "imazu", "imazu-05.json"))
+    assert s.goal == pytest.approx(j.goal)
+    assert any("preset 'esso-osaka'" in n for n in notes), notes
     bad = tmp_path / "bad.json"
     bad.write_text('{"version": "0.2.0", "ownShip": {"static": {"id": 1}, "waypoints": "none"}}')
     with pytest.raises(ValueError, match=r"/ownShip/waypoints.*expected an array"):
