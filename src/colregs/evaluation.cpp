@@ -79,7 +79,11 @@ struct Window {
 };
 
 /// A course held steady (within kSteadyBand_rad of its first heading) for at least kSteadyHold_s:
-/// its deviation from the reference course at its start, + starboard.
+/// its deviation from the reference course at its start, + starboard. Two minutes: the other
+/// ship's radar shows a course once it has been tracked steady for 1-3 min (IMO MSC.192(79),
+/// target tracking: the motion trend within 1 min, the prediction within 3 min), so the peaks of
+/// an autopilot's slow swing about an ordered course (a laden tanker's: about 400 s from peak to
+/// peak, each within 2° for about 60-100 s) are not courses she sees held.
 struct Hold {
   double t_start_s = 0.0;
   double dev_rad = 0.0;
@@ -89,7 +93,7 @@ constexpr double kSteadyBand_rad = units::deg(2.0);
 /// A threshold met exactly counts as met (a 30° alteration is apparent): the angles differ from
 /// the threshold by rounding only.
 constexpr double kExact = 1e-9;
-constexpr double kSteadyHold_s = 60.0;
+constexpr double kSteadyHold_s = 120.0;
 
 std::vector<Hold> holds(const Track& route, std::size_t from, std::size_t to, double ref_rad) {
   std::vector<Hold> out;
