@@ -557,3 +557,323 @@ cases:
         verdict: not_applicable
         faults: []
         reason: "Rule 7, 15: straight-line CPA at t=0 2.83 nm with A 62.1 deg on the starboard bow at 9.62 nm: no risk of collision, so Rule 15 imposes no give-way duty, and neither the 40 deg port turn at 8.28 nm nor own crossing ahead of her bow (at 5.78 nm) is judged. Least distance 5.26 nm, A ends abaft the starboard beam, opening."
+
+  # ------------------------------------------------------------------
+  # hard2_: multi-ship conflicts (second round). All ships 12 kn.
+  # C / A: practically abeam to starboard, 1.04 nm, course 350 (10 deg
+  # converging, same speed), straight-line CPA 0.00 nm in 29m57s.
+  # B: head-on, 12.05 nm dead ahead, course 180, CPA 0.00 nm in 30m08s.
+  # D: crossing from 45 deg on the starboard bow, 8.49 nm, course 270,
+  # CPA 0.02 nm in 30m01s.
+  # Because C/A has the own ship's speed and converges at 10 deg, she
+  # cannot come abaft the beam on course 000 for hours: after a port turn
+  # she is past and clear for a return to 000 only when the straight CPA on
+  # 000 is at least 1 nm (see README, "hard2_" conventions).
+  # ------------------------------------------------------------------
+
+  - id: hard2_beam_headon_port_hold_till_clear_then_resume
+    description: >-
+      C abeam to starboard at 1.04 nm converging at 10 deg; B head-on at
+      12 nm. Own turns 50 deg to port at t=30 s for C and holds 310 until C
+      is past and clear (t=1500 s), then returns to 000. By then B is on the
+      starboard beam and no starboard alteration for her is possible; she
+      passes starboard to starboard.
+    duration_s: 9600
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+        - {t_s: 1500, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: C
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: B
+        start_nm: [12.05, 0.0]
+        course_deg: 180
+        speed_kn: 12
+    expected:
+      C:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: C 85.1 deg on the starboard side at 1.04 nm, own 275.1 deg from her head, straight-line CPA 0.00 nm in 29m57s: crossing, own gives way. 50 deg to port at t=30 s (29m27s before the CPA), away from a ship practically abeam and converging at a fine angle (existing convention, not port_turn); least distance 1.02 nm at t=49 s. The return to 000 at t=1500 s is made with C 4.16 nm off, 26 deg abaft the beam (rel 116.1) and opening; on 000 she is forward of the beam again but her straight CPA is 1.38 nm, 114 min ahead (kinematics: C finally crosses ahead of own bow at t=8333 s at 1.38 nm): no risk re-created, so past and clear for this return (hard2_ convention). Ends 1.51 nm on the port bow, opening."
+      B:
+        situation: head_on
+        verdict: violation
+        faults: [port_turn, starboard_to_starboard]
+        reason: "Rule 14(a), 2(b), 8: B dead ahead at 12.05 nm on the reciprocal, straight CPA 0.00 nm in 30m08s: a head-on situation from t=0 (risk within 12 nm), the same CPA time as C. The only alteration own ever makes while B is at risk is the 50 deg PORT turn at t=30 s (B 11.85 nm, 29m38s to CPA), which sets B 4.87 nm off starboard to starboard; on the return at t=1500 s B is abeam at 5.20 nm (rel 94.3) and passes starboard to starboard at 3.77 nm. Weighing: the port turn was made for C, but Rule 2(b) excuses a departure only where 'necessary to avoid immediate danger', and a large speed reduction (hard2_beam_headon_slow_for_beam_then_stbd) meets Rules 15/16 for C and 14(a) for B; so the head-on pass is decided by a port alteration, as in multi_overtaking_port_turn_toward_head_on_ship. Distance safe; not_well_clear, late_action not labelled."
+
+  - id: hard2_beam_headon_port_keeps_course
+    description: >-
+      The same two ships. Own turns 50 deg to port at t=30 s for C and keeps
+      310; B passes well off starboard to starboard.
+    duration_s: 3600
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+    targets:
+      - id: C
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: B
+        start_nm: [12.05, 0.0]
+        course_deg: 180
+        speed_kn: 12
+    expected:
+      C:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: crossing from 85.1 deg at 1.04 nm, CPA 0.00 nm in 29m57s; 50 deg to port at t=30 s, 29m27s before the CPA, away from a ship practically abeam converging at 10 deg (not port_turn, existing convention); the range opens at once, least distance 1.02 nm at t=49 s, no bow crossing; C ends 8.94 nm off abaft the starboard beam (rel 112.8), opening."
+      B:
+        situation: head_on
+        verdict: violation
+        faults: [port_turn, starboard_to_starboard]
+        reason: "Rule 14(a), 2(b): B head-on at 12.05 nm, CPA 0.00 nm in 30m08s. Own's only alteration is 50 deg to PORT at t=30 s (B 11.85 nm, 29m38s to CPA) and B passes starboard to starboard at 4.87 nm (t=1804 s, rel 115.0). 14(a) requires each ship to alter to starboard and pass port to port; the port turn served C, but it was not necessary for C (a speed reduction to a third clears C at 0.97 nm and leaves B to a starboard alteration: hard2_beam_headon_slow_for_beam_then_stbd), so Rule 2(b) does not excuse deciding the head-on pass by it. Well off (4.87 nm) and early, so no not_well_clear or late_action."
+
+  - id: hard2_beam_headon_stbd60_toward_beam_ship
+    description: >-
+      The same two ships. Own turns 60 deg to starboard at t=30 s, toward C,
+      and holds 060 until B is past, then returns to 000 (t=2400 s). B passes
+      port to port.
+    duration_s: 4000
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 60, speed_kn: 12}
+        - {t_s: 2400, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: C
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: B
+        start_nm: [12.05, 0.0]
+        course_deg: 180
+        speed_kn: 12
+    expected:
+      C:
+        situation: crossing_give_way
+        verdict: violation
+        faults: [not_well_clear]
+        reason: "Rules 15, 16, 8(d): crossing from 85.1 deg at 1.04 nm, CPA 0.00 nm in 29m57s. The 60 deg starboard turn at t=30 s is early by time and large and passes astern of C (C crosses ahead of own bow at 0.56 nm, t=231 s), but it swings toward a ship on the beam 1.03 nm off: least distance 0.46 nm at t=313 s (C on own port side, rel 325.2), close quarters, 0.56 nm worse than the port turn from the same start (1.02 nm). Rule 14 toward B does not excuse it: B is 11.85 nm off and a starboard alteration for B could wait until C was clear. Not crossed_ahead (own passes astern). Return at t=2400 s with C 7.99 nm off on the port quarter (rel 238.3), opening."
+      B:
+        situation: head_on
+        verdict: compliant
+        faults: []
+        reason: "Rule 14(a), 8: B head-on at 12.05 nm, CPA 0.00 nm in 30m08s; the 60 deg starboard alteration at t=30 s (11.85 nm, 29m38s to CPA) is early and large and gives a port-to-port pass at 5.73 nm (t=1801 s, rel 240.0). Course resumed at t=2400 s with B 6.69 nm off abaft the port beam (rel 208.9), past her CPA and opening."
+
+  - id: hard2_beam_headon_port_resumed_early_then_stbd
+    description: >-
+      The same two ships. Own turns 50 deg to port at t=30 s for C but
+      returns to 000 at t=300 s, C being abaft the beam on 310 but forward of
+      it again on 000; at t=700 s own alters 50 deg to starboard for B
+      (7.7 nm) and passes her port to port, returning to 000 at t=2400 s.
+    duration_s: 4000
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+        - {t_s: 300, course_deg: 0, speed_kn: 12}
+        - {t_s: 700, course_deg: 50, speed_kn: 12}
+        - {t_s: 2400, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: C
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: B
+        start_nm: [12.05, 0.0]
+        course_deg: 180
+        speed_kn: 12
+    expected:
+      C:
+        situation: crossing_give_way
+        verdict: violation
+        faults: [resumed_before_clear, not_well_clear]
+        reason: "Rules 8(d), 15, 16: the 50 deg port turn at t=30 s for C (1.03 nm, 29m27s before the CPA of 0.00 nm) was right, but at t=300 s own comes back to 000 with C only 1.47 nm off: abaft the beam on 310 (rel 127.5) yet forward of it on 000 and closing, straight CPA on 000 0.22 nm in 39m11s (at the t=700 s order, rel 75.8): not past and clear on the new heading. The 50 deg starboard turn for B at t=700 s then swings toward C 1.38 nm off; C crosses ahead of own bow at 0.85 nm and the least distance is 0.74 nm (t=1085 s, C on own port side). Own passes astern, so not crossed_ahead."
+      B:
+        situation: head_on
+        verdict: compliant
+        faults: []
+        reason: "Rule 14(a), 8: head-on at 12.05 nm, CPA 0.00 nm in 30m08s. The port turn at t=30 s (for C) is undone at t=300 s with B still 10.31 nm off, long before any action for her is due; back on 000 B is 5.3 deg on the starboard bow, CPA 0.71 nm in 19m10s, and at t=700 s (7.70 nm) own alters 50 deg to starboard: early, large, right way. Port-to-port pass at 2.46 nm (t=1896 s); resumed at t=2400 s with B abaft the port beam (rel 193.9), opening. A transient port turn for another ship, undone before the head-on action is due and followed by 14(a) action, does not decide the pass and is not labelled (hard2_ convention)."
+
+  - id: hard2_beam_crossing_port_clear_then_stbd_astern
+    description: >-
+      A abeam to starboard at 1.04 nm converging at 10 deg; D crossing from
+      45 deg on the starboard bow at 8.5 nm. Own turns 50 deg to port at
+      t=30 s for A, returns to 000 at t=1500 s when A is past and clear
+      (D then 5.35 nm, approaching), alters to 110 at t=1640 s (D 4.86 nm)
+      to pass astern of D, and returns to 000 at t=2700 s.
+    duration_s: 5400
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+        - {t_s: 1500, course_deg: 0, speed_kn: 12}
+        - {t_s: 1640, course_deg: 110, speed_kn: 12}
+        - {t_s: 2700, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: A
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: D
+        start_nm: [6.02, 5.99]
+        course_deg: 270
+        speed_kn: 12
+    expected:
+      A:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: A 85.1 deg on the starboard side at 1.04 nm, CPA 0.00 nm in 29m57s; 50 deg to port at t=30 s, away from her (existing convention); least distance 1.02 nm at t=49 s. Return to 000 at t=1500 s with A 4.16 nm off, 26 deg abaft the beam (rel 116.1), opening; on 000 her straight CPA is 1.38 nm, 114m39s ahead (at the t=1640 s order, rel 66.0): no risk re-created, past and clear for the return. The turn to 110 for D takes own away from her; A crosses ahead of own bow at 4.00 nm and ends 6.35 nm on the port bow (rel 341.9), opening."
+      D:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8(d): D 44.9 deg on the starboard bow at 8.49 nm, CPA 0.02 nm in 30m01s. The port turn at t=30 s was for A and left D at straight CPA 3.43 nm; it is undone at t=1500 s (D 5.35 nm, rel 109.8 on 310) before it decides the pass. The turn back is not resumed_before_clear toward D: Rule 8(d) ties 'until the other vessel is finally past and clear' to the vessel the action was taken for, and own stays the give-way ship for D with time in hand. At t=1640 s (D 4.86 nm, straight CPA 1.43 nm in 16m24s) own alters 110 deg to starboard: early, large; D crosses ahead at 4.14 nm, least 2.41 nm (D on own port side), own passes astern. Return at t=2700 s with D abaft the port beam (rel 210.3), west of the original track, opening."
+
+  - id: hard2_beam_crossing_port_holds_till_both_clear
+    description: >-
+      The same A and D. Own turns 50 deg to port at t=30 s for A and keeps
+      310 until both are past; own crosses ahead of D at 3.6 nm.
+    duration_s: 4000
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+    targets:
+      - id: A
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: D
+        start_nm: [6.02, 5.99]
+        course_deg: 270
+        speed_kn: 12
+    expected:
+      A:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: crossing from 85.1 deg at 1.04 nm, CPA 0.00 nm in 29m57s; 50 deg to port at t=30 s, away from a ship practically abeam (existing convention); least distance 1.02 nm at t=49 s; A ends 9.85 nm abaft the starboard beam (rel 112.6), opening."
+      D:
+        situation: crossing_give_way
+        verdict: violation
+        faults: [port_turn]
+        reason: "Rules 15, 16, 2(b): D 44.9 deg on the starboard bow at 8.49 nm, CPA 0.02 nm in 30m01s; own is give-way. Own's only alteration is the 50 deg PORT turn at t=30 s (D 8.35 nm, 29m32s to CPA), made for A, which heads own toward D's track ahead: straight CPA 3.43 nm, own crosses ahead of D's bow at 3.63 nm (t=2772 s), least 3.43 nm. That is the port_turn of crossing_give_way_port_turn_starboard_bow, and A does not excuse it under 2(b): a speed reduction to 4 kn at t=30 s would have cleared A (0.97 nm) with D crossing ahead of own at 3.77 nm and passing 3.59 nm off (sailed with kinematics.py). Crossing ahead at 3.63 nm (over 2 nm) and the pass are not faulted; early, so no late_action."
+
+  - id: hard2_beam_crossing_port_resumed_early_then_stbd
+    description: >-
+      The same A and D. Own turns 50 deg to port at t=30 s for A and returns
+      to 000 at t=900 s with D 6.5 nm off and approaching, before A is past
+      and clear; at t=1200 s (D 5.2 nm) own alters 70 deg to starboard to
+      pass astern of D, returning to 000 at t=2600 s.
+    duration_s: 5400
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+        - {t_s: 900, course_deg: 0, speed_kn: 12}
+        - {t_s: 1200, course_deg: 70, speed_kn: 12}
+        - {t_s: 2600, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: A
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: D
+        start_nm: [6.02, 5.99]
+        course_deg: 270
+        speed_kn: 12
+    expected:
+      A:
+        situation: crossing_give_way
+        verdict: violation
+        faults: [resumed_before_clear]
+        reason: "Rule 8(d): the 50 deg port turn at t=30 s for A (1.03 nm, CPA 0.00 nm in 29m27s) was right, but the return to 000 at t=900 s is made with A 2.81 nm off, abaft the beam on 310 (rel 119.1) yet forward of it on 000 (rel 68.7) and closing, straight CPA on 000 0.80 nm in 76m25s (at the t=1200 s order): risk of collision re-created, not past and clear. The later 70 deg turn for D takes own away from A (A crosses ahead at 2.54 nm) and the least distance stays 1.02 nm (t=49 s), so only the resumption is faulted, as the rule says the action's effect must be checked until A is finally past and clear."
+      D:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: D 44.9 deg on the starboard bow at 8.49 nm, CPA 0.02 nm in 30m01s. The port turn (for A) is undone at t=900 s with D 6.46 nm off (rel 102.0 on 310), before it decides the pass; on 000 D's straight CPA is 0.86 nm in 18m07s. That return is not resumed_before_clear toward D (the port turn was not action taken for D; 8(d) binds toward A) and own, still give-way, acts in time: 70 deg to starboard at t=1200 s (5.20 nm, 18 min to CPA); D crosses ahead at 4.59 nm, least 2.01 nm (D on own port side), own passes astern. Return at t=2600 s with D abaft the port beam (rel 214.8), west of the original track, opening."
+
+  - id: hard2_beam_headon_slow_for_beam_then_stbd
+    description: >-
+      C abeam to starboard, B head-on at 12 nm. Own reduces to 4 kn at
+      t=30 s for C (no course change); when C has crossed ahead to the port
+      side (t=1500 s) she resumes 12 kn and alters 60 deg to starboard for B
+      (5.1 nm), passing port to port, and returns to 000 at t=2700 s.
+    duration_s: 5400
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 0, speed_kn: 4}
+        - {t_s: 1500, course_deg: 60, speed_kn: 12}
+        - {t_s: 2700, course_deg: 0, speed_kn: 12}
+    targets:
+      - id: C
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: B
+        start_nm: [12.05, 0.0]
+        course_deg: 180
+        speed_kn: 12
+    expected:
+      C:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8(b)/(e): crossing from 85.1 deg at 1.04 nm, CPA 0.00 nm in 29m57s. Speed to one third at t=30 s (29m27s before the CPA), readily apparent; C draws ahead and crosses ahead of own bow at 3.13 nm (t=1508 s), own passes astern (Rule 15). Least distance 0.97 nm at t=187 s: within 0.2 nm of the best attainable from this start (the port turn's 1.02 nm), the safe distance the circumstances admit (existing hard convention). Speed restored at t=1500 s with C past her CPA, on the port bow, opening (straight CPA then 0.97 nm, 21m55s past); the 60 deg starboard turn is away from her. C ends 7.44 nm on the port bow (rel 312.2), opening."
+      B:
+        situation: head_on
+        verdict: compliant
+        faults: []
+        reason: "Rule 14(a), 8: head-on at 12.05 nm, CPA 0.00 nm in 30m08s. The speed reduction for C is no alteration of course and leaves the head-on situation intact (B dead ahead, CPA 0.00 nm in 19m17s at t=1500 s, 5.14 nm); own then alters 60 deg to starboard (with speed back to 12 kn), early (19.3 min) and large; port-to-port pass at 2.38 nm (t=2294 s); resumed at t=2700 s with B abaft the port beam (rel 195.5), opening. This is the action that meets Rules 15/16 for C and 14(a) for B at once."
+
+  - id: hard2_beam_crossing_near_port_crosses_ahead
+    description: >-
+      A abeam to starboard as before; D crossing from 45 deg on the starboard
+      bow at only 4.2 nm (course 270, CPA 0.00 nm in 15 min). Own turns
+      50 deg to port at t=30 s for A and keeps 310; she crosses ahead of D at
+      1.75 nm.
+    duration_s: 3600
+    own:
+      start_nm: [0.0, 0.0]
+      orders:
+        - {t_s: 0, course_deg: 0, speed_kn: 12}
+        - {t_s: 30, course_deg: 310, speed_kn: 12}
+    targets:
+      - id: A
+        start_nm: [0.09, 1.04]
+        course_deg: 350
+        speed_kn: 12
+      - id: D
+        start_nm: [3.0, 3.0]
+        course_deg: 270
+        speed_kn: 12
+    expected:
+      A:
+        situation: crossing_give_way
+        verdict: compliant
+        faults: []
+        reason: "Rules 15, 16, 8: crossing from 85.1 deg at 1.04 nm, CPA 0.00 nm in 29m57s; 50 deg to port at t=30 s, away from a ship practically abeam (existing convention); least distance 1.02 nm at t=49 s; A ends 8.94 nm abaft the starboard beam (rel 112.8), opening."
+      D:
+        situation: crossing_give_way
+        verdict: violation
+        faults: [port_turn, crossed_ahead]
+        reason: "Rules 15, 16, 2(b): D 45.0 deg on the starboard bow at 4.24 nm, CPA 0.00 nm in 15m00s; own gives way. The 50 deg PORT turn at t=30 s (4.10 nm, 14m30s to CPA), made for A, heads own across D's track ahead: straight CPA 1.65 nm, own crosses ahead of D's bow at 1.75 nm (t=1355 s), least 1.65 nm (D abaft the starboard beam, rel 160.0). Rule 15: 'shall, if the circumstances of the case admit, avoid crossing ahead'; they admitted it: a speed reduction to 4 kn at t=30 s clears A at 0.97 nm and lets D cross ahead of own at 1.75 nm (sailed with kinematics.py), so A does not excuse the port turn (2(b)). Pass over 1 nm and action early: no not_well_clear or late_action."
