@@ -77,7 +77,7 @@ double best_attainable_pass_m(const ColregsOptions& o, const world::TargetShip& 
       p += v * kStep_s * Eigen::Vector2d(std::cos(psi), std::sin(psi));
     }
     best = std::max(best, least);
-    if (best >= o.safe_passing_m) break;
+    if (best >= o.safe_passing_m + o.attainable_margin_m) break;
   }
   return best;
 }
@@ -85,7 +85,6 @@ double best_attainable_pass_m(const ColregsOptions& o, const world::TargetShip& 
 double safe_distance_m(const ColregsOptions& o, const world::TargetShip& target,
                        const motion::ShipState& own) {
   const double best = best_attainable_pass_m(o, target, own);
-  if (best >= o.safe_passing_m) return o.safe_passing_m;
   return std::min(o.safe_passing_m, std::max(o.close_quarters_m, best - o.attainable_margin_m));
 }
 

@@ -71,11 +71,29 @@ bool early_risk(const ColregsOptions& o, const world::TargetShip& target,
   return situation_at(o, s, tp, &cpa) != world::Situation::none;
 }
 
+namespace {
+
+/// The first index at which the own ship has left the course and speed of the route's first state
+/// (beyond the port-turn tolerance or a tenth of the speed); the track's size if never.
+std::size_t initial_course_end(const ColregsOptions& o, const Track& track) {
+  const double psi0 = track.front().psi_rad, u0 = velocity_W(track.front()).norm();
+  for (std::size_t j = 1; j < track.size(); ++j) {
+    if (std::abs(std::remainder(track[j].psi_rad - psi0, 2.0 * units::kPi)) >
+            o.port_turn_tolerance_rad ||
+        std::abs(velocity_W(track[j]).norm() - u0) > 0.1 * u0)
+      return j;
+  }
+  return track.size();
+}
+
+}  // namespace
+
 std::optional<std::size_t> first_early_risk(const ColregsOptions& o,
                                             const world::TargetShip& target, const Track& track,
                                             std::size_t end) {
   end = std::min(end, track.size());
   std::optional<std::size_t> run;  // the first state of the present run of risk states
+  const std::size_t initial_end = track.empty() ? 0 : initial_course_end(o, track);
   for (std::size_t i = 0; i < track.size(); ++i) {
     if (!early_risk(o, target, track[i])) {
       run.reset();
@@ -86,8 +104,11 @@ std::optional<std::size_t> first_early_risk(const ColregsOptions& o,
       if (i >= end) return std::nullopt;
       run = i;
     }
-    // A risk at the route's first state is the ship's present course: real, however short.
-    if (*run == 0 || track[i].t_s - track[*run].t_s >= kRiskLasting_s) return run;
+    // A risk at the route's first state, or on the course and speed held from it, is the ship's
+    // present course, the one the other ship has been watching: real, however short (the
+    // labelled hard cases). A risk that appears while she turns must last.
+    if (*run == 0 || *run < initial_end || track[i].t_s - track[*run].t_s >= kRiskLasting_s)
+      return run;
   }
   return std::nullopt;  // a run still open at the end of the track is not lasting
 }
@@ -117,7 +138,16 @@ world::Encounter classify(const ColregsOptions& o, const world::TargetShip& targ
   };
   std::size_t k = 0;
   while (k < track.size() && range_at(track[k]) > o.activation_range_m) ++k;
-  if (k == track.size()) return e;
+  if (k == track.size()) {
+    // Never within the activation range, but a lasting risk within the observation range on the
+    // way: an own action that removed it early is judged like any other (the labelled hard
+    // cases: a head-on ship met at 12 nm and passed at 5.7 nm after an early alteration).
+    if (const auto j = first_early_risk(o, target, track, track.size())) {
+      set(track[*j]);
+      e.before_activation = true;
+    }
+    return e;
+  }
   e.in_range = true;
   // A lasting risk seen earlier within the observation range: the encounter is what it was then
   // (rule 14(c): in doubt, a head-on situation is assumed to exist; an own alteration made before

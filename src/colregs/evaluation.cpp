@@ -235,15 +235,42 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   const bool overtaking = !crossing && !head_on;
   // Until the target is past and clear (rule 8(d)), no turn to port of the reference course and no
   // turning back from the alteration, except, crossing, toward the stern of a target that has
-  // crossed ahead (may_resume).
-  const std::size_t k_clear = clear_index(o, target, route, w.from);
+  // crossed ahead (may_resume). Past and clear for the way back: on the heading she holds, and
+  // with the straight-line CPA on the reference course she would return to opening or at least the
+  // safe distance (the labelled corpus: "judged when the order is given, on the current and on
+  // the new heading").
+  std::size_t k_clear = route.size();
+  for (std::size_t k = w.from; k < route.size(); ++k) {
+    const world::TargetPose tp = target.at(route[k].t_s);
+    if (!past_and_clear(o, route[k], tp)) continue;
+    const Eigen::Vector2d v_back =
+        velocity_W(route[k]).norm() *
+        Eigen::Vector2d(std::cos(e.reference_course_rad), std::sin(e.reference_course_rad));
+    const Cpa back = closest_approach(position(route[k]), v_back, tp.p_W, velocity_W(tp));
+    if (back.tcpa_s <= 0.0 || back.dcpa_m >= out->safe_distance_m) {
+      k_clear = k;
+      break;
+    }
+  }
   // A resume comes back from a starboard alteration to within resume_tolerance of the reference
   // course, or beyond it to port: a turn back to the original course. An autopilot's overshoot
   // that settles on the ordered course (a laden tanker's 30° alteration peaks at up to 60° while it
   // converges on the new leg) is not one.
+  // An alteration undone while the target is still beyond the activation range was not made for
+  // her and has not decided her pass: neither its side nor its undoing is judged toward her (the
+  // labelled hard cases; she is judged on the action that follows).
+  const auto undone_before_encounter = [&](std::size_t k) {
+    return range_to(target, route[k]) > o.activation_range_m;
+  };
   double most_port = 0.0, most_starboard = 0.0;
   std::size_t k_port = w.from;
-  std::optional<std::size_t> k_resume, k_speed_back;
+  double excursion_port = 0.0;  // the present port excursion's largest deviation
+  std::size_t excursion_k = w.from;
+  double undone_port = 0.0;  // the largest port excursion undone before the encounter began
+  std::size_t undone_k = w.from;
+  std::optional<std::size_t> k_resume;
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::size_t k_speed_back = kNone;
   // Crossing: a turn to port away from her, not toward her track ahead, is no fault
   // (decision_points.hpp, port_turn_away), judged at the peak of the first port excursion
   // (the course turned to); the way back from it, toward her, waits for past and clear.
@@ -278,16 +305,30 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
       most_away = std::max(most_away, -dev);
       // Coming back from the port alteration toward her before she is past and clear.
       if (!allowed && !k_resume && most_away > o.port_turn_tolerance_rad &&
-          dev - (-most_away) > o.resume_tolerance_rad && -dev < o.resume_tolerance_rad)
+          dev - (-most_away) > o.resume_tolerance_rad && -dev < o.resume_tolerance_rad &&
+          !undone_before_encounter(k))
         k_resume = k;
-    } else if (!allowed && -dev > most_port) {
-      most_port = -dev;
-      k_port = k;
+    } else if (!allowed && -dev > o.port_turn_tolerance_rad) {
+      if (-dev > excursion_port) {
+        excursion_port = -dev;
+        excursion_k = k;
+      }
+    } else if (excursion_port > 0.0) {
+      // The port excursion is over: a fault unless undone before the encounter began.
+      if (!undone_before_encounter(k) && excursion_port > most_port) {
+        most_port = excursion_port;
+        k_port = excursion_k;
+      } else if (undone_before_encounter(k) && excursion_port > undone_port) {
+        undone_port = excursion_port;
+        undone_k = excursion_k;
+      }
+      excursion_port = 0.0;
     }
     most_starboard = std::max(most_starboard, dev);
     // Coming back from a starboard alteration (not from a course the passage plan was on).
     if (!allowed && !k_resume && most_starboard > o.port_turn_tolerance_rad &&
-        most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad)
+        most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad &&
+        !undone_before_encounter(k))
       k_resume = k;
     if (e.reference_speed_mps > 0.0) {
       const double ratio = velocity_W(s).norm() / e.reference_speed_mps;
@@ -295,9 +336,25 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
         least_speed = std::min(least_speed, ratio);
         if (least_speed <= 1.0 - o.apparent_speed_change) slowed = true;
       }
-      if (slowed && !allowed && !k_speed_back &&
+      if (slowed && !allowed && k_speed_back == kNone &&
           ratio - least_speed > 0.5 * o.apparent_speed_change)
         k_speed_back = k;
+    }
+  }
+  if (excursion_port > most_port) {  // held until past and clear (or the route's end)
+    most_port = excursion_port;
+    k_port = excursion_k;
+  }
+  // Speed brought back up with an apparent alteration of course begun with it is a new action
+  // (a turn for the target instead of the speed), not the old one undone.
+  if (k_speed_back != kNone) {
+    const double t_back = route[k_speed_back].t_s;
+    for (std::size_t k = k_speed_back; k < route.size() && route[k].t_s <= t_back + 120.0; ++k) {
+      if (std::abs(wrap(route[k].psi_rad - e.reference_course_rad)) >=
+          o.apparent_course_change_rad - kExact) {
+        k_speed_back = kNone;
+        break;
+      }
     }
   }
   if (most_port > o.port_turn_tolerance_rad) {
@@ -317,8 +374,8 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
                                 "° off the original course " + at_time(s.t_s, range_to(target, s)) +
                                 ", before the target was past and clear (rule 8(d))"});
   }
-  if (k_speed_back && !k_resume) {
-    const motion::ShipState& s = route[*k_speed_back];
+  if (k_speed_back != kNone && !k_resume) {
+    const motion::ShipState& s = route[k_speed_back];
     out->reasons.push_back(
         {"resumed_before_clear", "brought the speed back up from " + num(100.0 * least_speed) +
                                      " % to " +
@@ -329,6 +386,7 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
                                      ", before the target was past and clear (rule 8(d))"});
   }
   check_action(o, target, e, route, w, out);
+  const std::size_t before = out->reasons.size();
   if (head_on) {
     const motion::ShipState& s = route[w.to];
     if (relative_bearing(position(s), s.psi_rad, target.at(s.t_s).p_W) > 0.0) {
@@ -337,6 +395,16 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
     }
   }
   if (crossing || overtaking) check_crossed_ahead(o, target, route, w.from, out);
+  // A port turn undone before the encounter began is judged after all when it decided the pass
+  // (starboard to starboard, or across her bow): the labelled hard cases.
+  if (most_port <= o.port_turn_tolerance_rad && undone_port > o.port_turn_tolerance_rad &&
+      out->reasons.size() > before) {
+    out->reasons.push_back(
+        {"turned_to_port", num(units::to_deg(undone_port), 1) +
+                               "° to port of the course at activation " +
+                               at_time(route[undone_k].t_s, range_to(target, route[undone_k])) +
+                               ", undone before the encounter began but deciding the pass"});
+  }
 }
 
 /// Rule 19(d) for a target of the own ship in restricted visibility (not in sight of one another):

@@ -13,8 +13,12 @@ namespace {
 /// (the project's choice): the route is sailed by an autopilot on another model, replanned from
 /// sailed states and met by ships that do not keep course exactly, so a plan that passes at the
 /// distance itself is sailed short of it (dqsd simulate, issue #28: 0.92 nm for a 1 nm plan). The
-/// fraction falls linearly from 1 at the distance to 0 at (1 + kPassingMargin) times it.
+/// fraction falls linearly from kPassingBand at the distance to 0 at (1 + kPassingMargin) times
+/// it; a pass closer than the distance pays the full price (and its failed check). Half a price at
+/// the distance: at a full one a lawful pass at 1.01 nm was priced nearly like a pass at 0.64 nm
+/// with its failed check, and lost to it for 16 minutes of passage (imazu-19, stop 39).
 constexpr double kPassingMargin = 0.25;
+constexpr double kPassingBand = 0.5;
 
 }  // namespace
 
@@ -36,7 +40,11 @@ int violations_of(const world::Scenario& sc, const colregs::ColregsOptions& o,
     // the safe passing distance from the ships the own ship owes none.
     const double s = t.safe_distance_m > 0.0 ? t.safe_distance_m : o.safe_passing_m;
     if (!shortfall || s <= 0.0) continue;
-    *shortfall += std::clamp((1.0 + kPassingMargin - t.dcpa_m / s) / kPassingMargin, 0.0, 1.0);
+    *shortfall +=
+        t.dcpa_m < s
+            ? 1.0
+            : kPassingBand *
+                  std::clamp((1.0 + kPassingMargin - t.dcpa_m / s) / kPassingMargin, 0.0, 1.0);
     // Rule 8(d): a safe distance from every ship, whether or not the rules give the own ship a
     // role toward it (a ship that stopped, or that is not in risk of collision by the
     // classification): passing one closer than the distance is priced as a failed check.

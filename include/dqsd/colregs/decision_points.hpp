@@ -41,13 +41,14 @@ bool free_to_act(const ColregsOptions& o, const world::Encounter& e,
 /// The best least distance a prompt alteration gives from `own` (held speed): the order given
 /// prompt_action_s later, a turn at best_action_turn_rate_radps to 30°-180° either side (or none),
 /// held for half an hour against the target's own motion. Stops at the first that reaches
-/// safe_passing_m and returns it.
+/// safe_passing_m + attainable_margin_m and returns it.
 double best_attainable_pass_m(const ColregsOptions& o, const world::TargetShip& target,
                               const motion::ShipState& own);
 
 /// Rules 8(d), 16: the safe passing distance for an encounter that begins at `own`:
-/// safe_passing_m when a prompt alteration can give it; otherwise the best attainable pass less
-/// attainable_margin_m, and never below close_quarters_m ("so far as possible").
+/// safe_passing_m, or the best attainable pass less attainable_margin_m when that is less (an
+/// encounter that begins too close for a margin over it), and never below close_quarters_m ("so
+/// far as possible").
 double safe_distance_m(const ColregsOptions& o, const world::TargetShip& target,
                        const motion::ShipState& own);
 
