@@ -49,7 +49,7 @@ target_include_directories(dqsd_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 dqsd_layer(smooth
   SOURCES smooth/options.cpp smooth/problem.cpp smooth/smoothing_problem.cpp smooth/nlp_evaluator.cpp smooth/ipopt_adapter.cpp smooth/smoother.cpp
-          smooth/final_route.cpp
+          smooth/leg_nlp.cpp smooth/leg_optimiser.cpp smooth/final_route.cpp
   PUBLIC_DEPS dqsd_plan
   PRIVATE_DEPS PkgConfig::IPOPT)
 pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET GLOBAL libxml-2.0)

@@ -355,6 +355,7 @@ bool report(const Route& best, const world::Scenario& sc, const colregs::Colregs
     take_check(best.check, out);
     out->goal_distance_m = best.check.goal_distance_m;
     out->waypoints_W = best.waypoints_W;
+    out->leg_speeds_mps = best.leg_speeds_mps;
     out->shortcuts = best.shortcuts;
     out->duration_s = duration_s(out->trajectory);
     out->length_m = path_length_m(out->trajectory);
@@ -555,6 +556,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     fresh.duration_s = duration_s(k.trajectory);
     fresh.length_m = path_length_m(k.trajectory);
     fresh.waypoints_W = kept->waypoints_W;
+    fresh.leg_speeds_mps = kept->leg_speeds_mps;
     fresh.colregs =
         colregs::evaluate(impl_->world->scenario(), sc.colregs, states_of(k.trajectory));
     fresh.diagnostics.push_back(holding

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dqsd/colregs/evaluation.hpp"
+#include "dqsd/smooth/leg_optimiser.hpp"
 #include "dqsd/smooth/problem.hpp"
 
 namespace dqsd::smooth {
@@ -59,9 +60,21 @@ FinalRoute plan_final_route(Problem problem, double deadline_s) {
   out.problem = std::make_shared<const Problem>(Problem{planner.problem(), smoothing});
   out.world = std::make_shared<const world::World>(*out.problem);
   if (out.plan.has_route() && smoothing_on) {
-    out.smoothing = smooth(*out.world, *out.problem, out.plan.trajectory);
-    if (out.smoothing.status == SmoothStatus::skipped)
+    // Course control (the planner's legs): the leg optimiser; rudder control: the smoother.
+    out.smoothing = out.plan.waypoints_W.empty()
+                        ? smooth(*out.world, *out.problem, out.plan.trajectory)
+                        : optimise_legs(*out.world, *out.problem, out.plan.trajectory.front().state,
+                                        out.plan.waypoints_W, out.plan.leg_speeds_mps);
+    if (out.smoothing.status == SmoothStatus::smoothed &&
+        !(out.smoothing.cost_after < out.plan.cost)) {
+      // Never a costlier route than the planner's, whatever the stage measured against.
+      out.smoothing.diagnostics.push_back("not cheaper than the planner's route: kept it");
+      out.smoothing.status = SmoothStatus::not_better;
+    }
+    if (out.smoothing.status != SmoothStatus::smoothed) {
+      out.smoothing.trajectory = out.plan.trajectory;
       out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;
+    }
   } else {
     out.smoothing.trajectory = out.plan.trajectory;
     out.smoothing.cost_before = out.smoothing.cost_after = out.plan.cost;

@@ -10,10 +10,11 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-/// Ipopt's view of an NlpEvaluator: every call is delegated.
+/// Ipopt's view of an NLP (NlpEvaluator or LegNlp): every call is delegated.
+template <class Nlp>
 class Adapter : public Ipopt::TNLP {
  public:
-  Adapter(const NlpEvaluator& nlp, const IpoptSettings& s) : nlp_(nlp), settings_(s) {}
+  Adapter(const Nlp& nlp, const IpoptSettings& s) : nlp_(nlp), settings_(s) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -104,7 +105,7 @@ class Adapter : public Ipopt::TNLP {
   int iterations_ = 0;
 
  private:
-  const NlpEvaluator& nlp_;
+  const Nlp& nlp_;
   const IpoptSettings& settings_;
 };
 
@@ -195,9 +196,12 @@ const char* to_string(SolverStatus s) {
   return "unknown";
 }
 
-IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
+namespace {
+
+template <class Nlp>
+IpoptOutcome solve_any(const Nlp& nlp, const IpoptSettings& settings) {
   std::lock_guard<std::mutex> lock(mumps_mutex());
-  Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, settings);
+  Ipopt::SmartPtr<Adapter<Nlp>> adapter = new Adapter<Nlp>(nlp, settings);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");  // no banner: the library never prints
@@ -205,7 +209,9 @@ IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
   app->Options()->SetNumericValue("tol", settings.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetStringValue("hessian_approximation", "exact");
+  // The leg NLP gives first derivatives only (hessian_nonzeros() == 0): Ipopt's L-BFGS then.
+  app->Options()->SetStringValue("hessian_approximation",
+                                 nlp.hessian_nonzeros() > 0 ? "exact" : "limited-memory");
   // Variables and constraints scaled by their typical sizes (NlpEvaluator::scaling): about 40 %
   // fewer iterations on the shipped maps than Ipopt's gradient-based scaling.
   app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
@@ -227,6 +233,16 @@ IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
   out.objective = adapter->objective_;
   out.x = adapter->x_;
   return out;
+}
+
+}  // namespace
+
+IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings) {
+  return solve_any(nlp, settings);
+}
+
+IpoptOutcome solve_nlp(const LegNlp& nlp, const IpoptSettings& settings) {
+  return solve_any(nlp, settings);
 }
 
 }  // namespace dqsd::smooth

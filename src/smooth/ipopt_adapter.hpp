@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dqsd/smooth/smoother.hpp"
+#include "leg_nlp.hpp"
 #include "nlp_evaluator.hpp"
 
 namespace dqsd::smooth {
@@ -25,5 +26,6 @@ struct IpoptOutcome {
 };
 
 IpoptOutcome solve_nlp(const NlpEvaluator& nlp, const IpoptSettings& settings);
+IpoptOutcome solve_nlp(const LegNlp& nlp, const IpoptSettings& settings);
 
 }  // namespace dqsd::smooth

@@ -14,6 +14,7 @@
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/verify.hpp"
 #include "dqsd/smooth/final_route.hpp"
+#include "dqsd/smooth/leg_optimiser.hpp"
 #include "expect_error.hpp"
 #include "route_checks.hpp"
 #include "test_tier.hpp"
@@ -253,7 +254,7 @@ TEST(Smoother, DisabledOrEmptyIsSkipped) {
 namespace dqsd::smooth {
 namespace {
 
-// The facade gives what composing the planner and the smoother by hand gives (what dqsd plan did
+// The facade gives what composing the planner and the leg optimiser by hand gives (what dqsd plan did
 // before it), picks the smoothed route only when smoothing won, and refuses a bad scenario.
 TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
   smooth::Problem sc = load("open-sea-crossing-port.yaml");
@@ -262,7 +263,10 @@ TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
   plan::Planner planner(sc);
   const plan::PlanResult by_hand = planner.plan(60.0 - std::min(sc.smoothing.time_s, 30.0));
   const world::World w(planner.scenario());
-  const SmoothResult s = smooth(w, sc, by_hand.trajectory);
+  // Course control: the facade's second stage is the leg optimiser (leg_optimiser.hpp).
+  ASSERT_FALSE(by_hand.waypoints_W.empty());
+  const SmoothResult s = optimise_legs(w, sc, by_hand.trajectory.front().state,
+                                       by_hand.waypoints_W, by_hand.leg_speeds_mps);
   ASSERT_EQ(by_hand.trajectory.size(), fr.plan.trajectory.size());
   for (std::size_t i = 0; i < by_hand.trajectory.size(); ++i) {
     EXPECT_EQ(by_hand.trajectory[i].state.x_W_m, fr.plan.trajectory[i].state.x_W_m);

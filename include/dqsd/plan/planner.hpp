@@ -44,6 +44,9 @@ struct PlanResult {
   /// The waypoints the route was sailed along (course control): the start, the turning points and
   /// the end; empty for rudder control.
   std::vector<Eigen::Vector2d> waypoints_W;
+  /// The speed order of each leg between waypoints_W (course control); empty: the service speed
+  /// throughout.
+  std::vector<double> leg_speeds_mps;
   GuideResult guide;     ///< the chart-wide guide (found = false if not used)
   RouteQuality quality;  ///< the route's shape, length_ratio against the guide
   int shortcuts = 0;     ///< waypoints removed by the shortcut search

@@ -3,6 +3,7 @@
 // ship can sail, by a nonlinear program solved with Ipopt (src/smooth only), then re-simulated
 // through the propagator and put through the same dense re-check as planning. Never returns a
 // worse or unsafe route: if anything fails, the planner's route comes back with a status saying so.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct SmoothResult {
   double min_clearance_m = 0.0;                        ///< of the returned trajectory
   double max_intrusion_degree = 0.0;                   ///< of the returned trajectory
   plan::Trajectory trajectory;  ///< smoothed if status == smoothed, else the input route
+  /// The legs of the returned route (the leg optimiser, leg_optimiser.hpp): its waypoints and a
+  /// speed order per leg (empty: the service speed throughout). Empty for the rudder smoother.
+  std::vector<Eigen::Vector2d> waypoints_W;
+  std::vector<double> leg_speeds_mps;
   std::vector<std::string> diagnostics;
 };
 

@@ -1,0 +1,196 @@
+#include "dqsd/smooth/leg_optimiser.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "dqsd/colregs/evaluation.hpp"
+#include "dqsd/plan/closed_loop.hpp"
+#include "dqsd/plan/verify.hpp"
+#include "ipopt_adapter.hpp"
+#include "leg_nlp.hpp"
+
+namespace dqsd::smooth {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Rounds stop when the trust radius falls below this many ship lengths.
+constexpr double kMinTrustOverL = 0.1;
+/// The first round's trust radius when the options leave it to the ship: two ship lengths, the
+/// scale of a turn's wheel-over (R tan(Δχ/2) + L) that moving a turning point changes.
+constexpr double kTrustOverL = 2.0;
+/// After a failed re-check the next round's margin is twice the last plus this many ship lengths.
+constexpr double kRetryMarginOverL = 0.25;
+
+/// Each speed as the nearest of the engine's orders; none at all (the service speed throughout,
+/// as the planner writes it) when every leg is at the first order, the service speed.
+std::vector<double> as_orders(const std::vector<double>& speeds, const plan::ClosedLoop& loop) {
+  std::vector<double> out;
+  bool all_service = true;
+  for (double v : speeds) {
+    double best = loop.speed_orders_mps.front();
+    for (double o : loop.speed_orders_mps)
+      if (std::abs(o - v) < std::abs(best - v)) best = o;
+    all_service = all_service && best == loop.speed_orders_mps.front();
+    out.push_back(best);
+  }
+  if (all_service) out.clear();
+  return out;
+}
+
+/// The legs sailed by the autopilot and re-checked; none when the autopilot cannot follow them.
+std::optional<plan::VerifyResult> sail_legs(const world::World& world, const Problem& options,
+                                            const plan::ClosedLoop& loop,
+                                            const motion::ShipState& start,
+                                            const std::vector<Eigen::Vector2d>& wp,
+                                            const std::vector<double>& speeds) {
+  const world::Scenario& sc = world.scenario();
+  const auto controls = plan::course_orders_along(loop, start, wp, sc.goal,
+                                                  sc.own.ship.particulars.length_m, speeds);
+  if (!controls) return std::nullopt;
+  return plan::verify(world, options, start, *controls);
+}
+
+int violations_of(const world::Scenario& sc, const Problem& options, const plan::Trajectory& t) {
+  return colregs::evaluate(sc, options.colregs, plan::states_of(t)).violations;
+}
+
+/// As the smoother's: with a planner iteration budget Ipopt stops on its own counts only (the same
+/// route on any machine), else at the smoothing deadline.
+IpoptSettings ipopt_settings(const Problem& options, Clock::time_point t_start) {
+  IpoptSettings ipopt;
+  ipopt.max_iterations = options.smoothing.max_iterations;
+  ipopt.tolerance = options.smoothing.tolerance;
+  if (options.planner.iterations <= 0) {
+    ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(options.smoothing.time_s));
+  }
+  return ipopt;
+}
+
+void take(const plan::VerifyResult& check, const std::vector<Eigen::Vector2d>& wp,
+          const std::vector<double>& speeds, SmoothResult* r) {
+  r->cost_after = check.cost;
+  plan::take_check(check, r);
+  r->rudder_reversals_after = plan::rudder_reversals(r->trajectory);
+  r->waypoints_W = wp;
+  r->leg_speeds_mps = speeds;
+}
+
+}  // namespace
+
+SmoothResult optimise_legs(const world::World& world, const Problem& options,
+                           const motion::ShipState& start,
+                           const std::vector<Eigen::Vector2d>& waypoints_W,
+                           const std::vector<double>& leg_speeds_mps) {
+  const auto t_start = Clock::now();
+  const world::Scenario& sc = world.scenario();
+  const SmoothingOptions& o = options.smoothing;
+  const double L = sc.own.ship.particulars.length_m;
+  SmoothResult r;
+  const auto finish = [&] {
+    r.time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    return r;
+  };
+  if (!o.enabled) {
+    r.diagnostics.push_back("smoothing disabled");
+    return finish();
+  }
+  if (waypoints_W.size() < 2 ||
+      (!leg_speeds_mps.empty() && leg_speeds_mps.size() + 1 != waypoints_W.size())) {
+    r.diagnostics.push_back("no legs to optimise (" + std::to_string(waypoints_W.size()) +
+                            " waypoints, " + std::to_string(leg_speeds_mps.size()) +
+                            " leg speeds)");
+    return finish();
+  }
+  const plan::ClosedLoop loop = plan::closed_loop_for(sc, options.planner, sc.own.speed_mps);
+  const std::optional<plan::VerifyResult> before =
+      sail_legs(world, options, loop, start, waypoints_W, leg_speeds_mps);
+  if (!before || !before->clear || before->goal_distance_m > 0.0) {
+    r.diagnostics.push_back("the legs to optimise, re-sailed, are not a clear route to the goal");
+    return finish();
+  }
+  take(*before, waypoints_W, leg_speeds_mps, &r);
+  r.cost_before = before->cost;
+  r.rudder_reversals_before = r.rudder_reversals_after;
+  const int violations_before = violations_of(sc, options, before->trajectory);
+
+  std::vector<Eigen::Vector2d> wp = waypoints_W;
+  std::vector<double> speeds = leg_speeds_mps;
+  if (speeds.empty()) speeds.assign(wp.size() - 1, sc.own.speed_mps);
+  double trust = o.trust_radius_m > 0.0 ? o.trust_radius_m : kTrustOverL * L;
+  double margin = o.clearance_margin_m > 0.0 ? o.clearance_margin_m : std::max(2.0, 0.01 * L);
+  const IpoptSettings ipopt = ipopt_settings(options, t_start);
+  double best_cost = before->cost;
+  bool any_accepted = false;
+  SmoothStatus failure = SmoothStatus::not_better;
+  for (int round = 0; round < o.rounds && Clock::now() < ipopt.deadline; ++round) {
+    const LegProblem P =
+        build_leg_problem(world, options, start.t_s, loop.turn_radius_m, wp, speeds, trust, margin);
+    const LegNlp nlp(P);
+    const IpoptOutcome out = solve_nlp(nlp, ipopt);
+    ++r.rounds;
+    r.knots = P.legs();
+    r.solver_iterations += out.iterations;
+    r.solver_status = out.status;
+    std::string text = "round " + std::to_string(round + 1) + ": Ipopt " + to_string(out.status) +
+                       " after " + std::to_string(out.iterations) + " iterations, " +
+                       std::to_string(P.legs()) + " legs";
+    if (out.x.empty() || (!out.converged && out.status != SolverStatus::stopped_at_deadline &&
+                          out.status != SolverStatus::maximum_iterations_exceeded)) {
+      r.diagnostics.push_back(text);
+      if (!any_accepted) failure = SmoothStatus::solver_failed;
+      trust *= 0.5;
+      if (out.x.empty()) break;
+      continue;
+    }
+    std::vector<Eigen::Vector2d> new_wp;
+    std::vector<double> new_speeds;
+    unpack_legs(P, out.x.data(), &new_wp, &new_speeds);
+    const std::vector<double> orders = as_orders(new_speeds, loop);
+    const std::optional<plan::VerifyResult> check =
+        sail_legs(world, options, loop, start, new_wp, orders);
+    if (!check || !check->clear || check->goal_distance_m > 0.0) {
+      text += !check             ? "; the autopilot cannot sail the legs"
+              : !check->clear    ? "; re-check failed (touches '" + check->contact_id + "' at t = " +
+                                       std::to_string(check->contact_time_s.value_or(0.0)) + " s)"
+                                 : "; re-check failed (misses the goal)";
+      r.diagnostics.push_back(text);
+      if (!any_accepted) failure = SmoothStatus::check_failed;
+      // The surrogate's track differs from the sailed one most after a turn (the autopilot's
+      // steadying, and the leg's line from where the turn ended): of the order of a quarter of a
+      // ship length on the shipped maps, hence the margin grows by that much, not just doubles.
+      trust *= 0.5;
+      margin = 2.0 * margin + kRetryMarginOverL * L;
+      continue;
+    }
+    text += "; cost " + std::to_string(check->cost);
+    const int violations = violations_of(sc, options, check->trajectory);
+    if (violations > violations_before || !(check->cost < best_cost)) {
+      if (violations > violations_before) {
+        text += "; not kept: " + std::to_string(violations) + " COLREGs violations, the route had " +
+                std::to_string(violations_before);
+      }
+      r.diagnostics.push_back(text);
+      if (!any_accepted) failure = SmoothStatus::not_better;
+      trust *= 0.5;
+      if (trust < kMinTrustOverL * L) break;
+      continue;
+    }
+    r.diagnostics.push_back(text);
+    const bool small_gain = check->cost > best_cost * (1.0 - 1e-3);
+    any_accepted = true;
+    best_cost = check->cost;
+    take(*check, new_wp, orders, &r);
+    wp = new_wp;
+    speeds = orders.empty() ? std::vector<double>(wp.size() - 1, sc.own.speed_mps) : orders;
+    if (small_gain) break;
+  }
+  r.status = any_accepted ? SmoothStatus::smoothed : failure;
+  return finish();
+}
+
+}  // namespace dqsd::smooth
