@@ -6,6 +6,7 @@
 #include <map>
 #include <utility>
 
+#include "dqsd/colregs/rule_costs.hpp"
 #include "dqsd/domain/qsd_polygon.hpp"
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -98,6 +99,34 @@ LegDual degrees(const LegSample& sp, const LegDual& x, const LegDual& y, const L
   return out;
 }
 
+/// The central differences' steps of the COLREGs rate in (x, y, ψ, u, t): 1 m, 1 mrad, 1 mm/s,
+/// 0.1 s (small beside the terms' ramps: hundreds of metres, degrees, knots, minutes).
+constexpr double kRuleSteps[5] = {1.0, 1.0, 1e-3, 1e-3, 0.1};
+
+double rules(const LegProblem& P, double x, double y, double c, double s, double u, double t) {
+  return P.rule_rate(x, y, std::atan2(s, c), u, t);
+}
+/// The same for duals: the rate's central differences in (x, y, ψ, u, t), ψ = atan2(s, c).
+LegDual rules(const LegProblem& P, const LegDual& x, const LegDual& y, const LegDual& c,
+              const LegDual& s, const LegDual& u, const LegDual& t) {
+  const LegDual psi = atan2(s, c);
+  const double q[5] = {x.v, y.v, psi.v, u.v, t.v};
+  const LegDual* inner[5] = {&x, &y, &psi, &u, &t};
+  LegDual out(P.rule_rate(q[0], q[1], q[2], q[3], q[4]), x.g.size());
+  for (int k = 0; k < 5; ++k) {
+    double hi[5], lo[5];
+    std::copy(q, q + 5, hi);
+    std::copy(q, q + 5, lo);
+    hi[k] += kRuleSteps[k];
+    lo[k] -= kRuleSteps[k];
+    const double d = (P.rule_rate(hi[0], hi[1], hi[2], hi[3], hi[4]) -
+                      P.rule_rate(lo[0], lo[1], lo[2], lo[3], lo[4])) /
+                     (2.0 * kRuleSteps[k]);
+    out.g += d * inner[k]->g;
+  }
+  return out;
+}
+
 /// The hull rectangle's support along n at heading (c, s), |·| smoothed (hull_support's value).
 template <class T>
 T support(const Eigen::Vector2d& n, const T& c, const T& s, double L2, double B2) {
@@ -178,8 +207,13 @@ void evaluate_legs(const LegProblem& P, const std::vector<T>& x, T* objective, s
       g->push_back(hp.n_W.x() * px + hp.n_W.y() * py - support(hp.n_W, c, sn, L2, B2) -
                    (hp.b_m + hp.b_rate_mps * (t - hp.t_ref_s)));
     }
+    if (objective == nullptr) continue;
     if (P.w_domain > 0.0 && !sp.terms.empty() && sp.corner == 0)
       f = f + (P.w_domain * sp.share) * s.time[i] * degrees(sp, px, py, c, sn, t);
+    if (P.rule_rate && sp.corner == 0) {
+      const T& u = x[static_cast<std::size_t>(P.speed_index(sp.leg))];
+      f = f + sp.share * s.time[i] * rules(P, px, py, c, sn, u, t);
+    }
   }
   for (int i = 1; i + 1 < W; ++i) {
     const auto ui = static_cast<std::size_t>(i);
@@ -187,7 +221,7 @@ void evaluate_legs(const LegProblem& P, const std::vector<T>& x, T* objective, s
     g->push_back(0.5 * s.len[ui - 1] - wheel_over);
     g->push_back(0.5 * s.len[ui] - wheel_over);
   }
-  *objective = f;
+  if (objective) *objective = f;
 }
 
 template void evaluate_legs<double>(const LegProblem&, const std::vector<double>&, double*,
@@ -361,6 +395,17 @@ LegProblem build_leg_problem(const world::World& world, const Problem& options, 
   const double ap = std::min(po.autopilot_rudder_rad, part.rudder.max_rad) / part.rudder.max_rad;
   P.w_turn = po.w_rudder * ap * ap;
 
+  if (options.colregs.costs && !sc.encounters.empty()) {
+    P.rule_rate = [&sc, &options](double x, double y, double psi, double u, double t) {
+      motion::ShipState s;
+      s.x_W_m = x;
+      s.y_W_m = y;
+      s.psi_rad = psi;
+      s.u_mps = u;
+      s.t_s = t;
+      return colregs::rule_cost_rate(sc, options.colregs, s).rate;
+    };
+  }
   const std::vector<double> x0 = reference_point(P);
   const Legs<double> ref = legs_of(P, x0);
   const double own_half = 0.5 * std::hypot(part.length_m, part.beam_m);
@@ -409,9 +454,8 @@ LegProblem build_leg_problem(const world::World& world, const Problem& options, 
   }
   // The bounds: the margin for the half-planes, 0 for the wheel-over fits; the reference's own
   // value where it does not meet them.
-  double f0 = 0.0;
   std::vector<double> g0;
-  evaluate_legs(P, x0, &f0, &g0);
+  evaluate_legs<double>(P, x0, nullptr, &g0);
   std::size_t row = 0;
   for (const LegSample& sp : P.samples) {
     for (std::size_t q = 0; q < sp.land.size() + sp.targets.size(); ++q, ++row)
@@ -482,36 +526,33 @@ double LegNlp::objective(const double* x) const {
   return f;
 }
 
-void LegNlp::duals(const double* x, LegDual* f, std::vector<LegDual>* g) const {
+void LegNlp::duals(const double* x) const {
+  if (!dual_x_.empty() && std::equal(dual_x_.begin(), dual_x_.end(), x)) return;
   std::vector<LegDual> xd;
   for (int i = 0; i < n_; ++i) {
     LegDual d(x[i], n_);
     d.g[i] = 1.0;
     xd.push_back(std::move(d));
   }
-  evaluate_legs(P_, xd, f, g);
+  evaluate_legs(P_, xd, &dual_f_, &dual_g_);
+  dual_x_.assign(x, x + n_);
 }
 
 void LegNlp::objective_gradient(const double* x, double* grad) const {
-  LegDual f;
-  std::vector<LegDual> g;
-  duals(x, &f, &g);
-  for (int i = 0; i < n_; ++i) grad[i] = f.g[i];
+  duals(x);
+  for (int i = 0; i < n_; ++i) grad[i] = dual_f_.g[i];
 }
 
 void LegNlp::constraint_values(const double* x, double* g) const {
-  double f = 0.0;
   std::vector<double> gv;
-  evaluate_legs(P_, std::vector<double>(x, x + n_), &f, &gv);
+  evaluate_legs<double>(P_, std::vector<double>(x, x + n_), nullptr, &gv);
   std::copy(gv.begin(), gv.end(), g);
 }
 
 void LegNlp::jacobian_values(const double* x, double* values) const {
-  LegDual f;
-  std::vector<LegDual> g;
-  duals(x, &f, &g);
+  duals(x);
   for (std::size_t e = 0; e < jac_row_.size(); ++e)
-    values[e] = g[static_cast<std::size_t>(jac_row_[e])].g[jac_col_[e]];
+    values[e] = dual_g_[static_cast<std::size_t>(jac_row_[e])].g[jac_col_[e]];
 }
 
 void LegNlp::scaling(double* objective, std::vector<double>* x_scale,

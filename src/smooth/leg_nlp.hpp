@@ -17,10 +17,13 @@
 // Objective: the one objective (plan/objective.hpp) on that surrogate:
 //   w_time Σ T_i + w_rudder (δ_ap/δ_max)² Σ RΔχ_i / v_{i-1}
 //   + w_domain Σ_samples (T_i / K_i) Σ intrusion degrees,
+//   + Σ_samples (T_i / K_i) COLREGs rate(x, y, ψ, v_i, t),
 // the turns at the autopilot's rudder limit δ_ap, the degrees those of smoothing_problem.hpp's
 // DomainTerm with the intruding point frozen (the intruder's centre for targets, the nearest point
-// of each area in the gauge at the reference); the COLREGs and routeing rates are left to the
-// re-check, which prices the re-sailed route with the real objective.
+// of each area in the gauge at the reference), the COLREGs rate colregs::rule_cost_rate's with its
+// derivatives by central differences (the one inexact part); the routeing rates and the domain
+// exemption of a stand-on target are left to the re-check, which prices the re-sailed route with
+// the real objective.
 //
 // Constraints (>= their lower bound):
 //   per sample (on the legs, and at the middle of each turn's arc) and chart piece or target near
@@ -36,6 +39,7 @@
 // Bounds: each waypoint within a trust box of the reference, each speed in [v_min, V].
 #include <Eigen/Core>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "dqsd/smooth/problem.hpp"
@@ -109,6 +113,11 @@ struct LegProblem {
   double v_min_mps = 0.0, v_max_mps = 0.0;
   double w_time = 1.0, w_domain = 0.0, w_turn = 0.0;  ///< w_turn = w_rudder (δ_ap/δ_max)²
   std::vector<LegSample> samples;
+  /// The COLREGs terms' rate (colregs/rule_costs.hpp) for the own ship at (x, y), heading ψ, speed
+  /// u, time t; none: no rule costs. Not templated (the terms are ramps and clamps of the
+  /// encounter geometry): its derivatives are central differences (kRuleSteps), chained into the
+  /// duals like the degrees.
+  std::function<double(double x, double y, double psi, double u, double t)> rule_rate;
   /// Lower bounds of the constraints (set by build_leg_problem from the reference).
   std::vector<double> g_lo;
 
@@ -125,6 +134,8 @@ struct LegProblem {
 /// The surrogate's figures at a point x: the objective and the constraint values in their order
 /// (per sample: land planes, then target planes; then per interior waypoint the two wheel-over
 /// fits), the model written once for double and LegDual.
+/// objective may be null: the constraints alone (the COLREGs rate, the costliest part, is then not
+/// evaluated).
 template <class T>
 void evaluate_legs(const LegProblem& P, const std::vector<T>& x, T* objective, std::vector<T>* g);
 
@@ -171,7 +182,12 @@ class LegNlp {
   const LegProblem& P_;
   int n_ = 0, m_ = 0;
   std::vector<int> jac_row_, jac_col_, empty_;
-  void duals(const double* x, LegDual* f, std::vector<LegDual>* g) const;
+  /// The objective and constraints in duals at x, cached by x (Ipopt asks for the gradient and the
+  /// Jacobian at one x).
+  void duals(const double* x) const;
+  mutable std::vector<double> dual_x_;
+  mutable LegDual dual_f_;
+  mutable std::vector<LegDual> dual_g_;
 };
 
 }  // namespace dqsd::smooth

@@ -22,6 +22,11 @@ constexpr double kMinTrustOverL = 0.1;
 /// The first round's trust radius when the options leave it to the ship: two ship lengths, the
 /// scale of a turn's wheel-over (R tan(Δχ/2) + L) that moving a turning point changes.
 constexpr double kTrustOverL = 2.0;
+/// Ipopt's iterations per round at most (smoothing.max_iterations if fewer): the NLP has a few
+/// tens of variables, and its quasi-Newton iterations on the COLREGs terms' ramps (differenced,
+/// not smooth) crawl on for hundreds of iterations for little; 50 keeps a 20-leg route's four
+/// rounds near the half-second floor (docs/benchmarks.md).
+constexpr int kMaxLegIterations = 50;
 /// After a failed re-check the next round's margin is twice the last plus this many ship lengths.
 constexpr double kRetryMarginOverL = 0.25;
 
@@ -58,11 +63,11 @@ int violations_of(const world::Scenario& sc, const Problem& options, const plan:
   return colregs::evaluate(sc, options.colregs, plan::states_of(t)).violations;
 }
 
-/// As the smoother's: with a planner iteration budget Ipopt stops on its own counts only (the same
+/// As the smoother's (its iterations at most kMaxLegIterations): with a planner iteration budget Ipopt stops on its own counts only (the same
 /// route on any machine), else at the smoothing deadline.
 IpoptSettings ipopt_settings(const Problem& options, Clock::time_point t_start) {
   IpoptSettings ipopt;
-  ipopt.max_iterations = options.smoothing.max_iterations;
+  ipopt.max_iterations = std::min(options.smoothing.max_iterations, kMaxLegIterations);
   ipopt.tolerance = options.smoothing.tolerance;
   if (options.planner.iterations <= 0) {
     ipopt.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
