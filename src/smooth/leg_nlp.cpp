@@ -15,8 +15,12 @@ namespace dqsd::smooth {
 namespace {
 
 /// A constant in the scalar of `like` (a LegDual's gradient has the NLP's size).
-double constant_like(double v, const double& /*like*/) { return v; }
-LegDual constant_like(double v, const LegDual& like) { return LegDual(v, like.g.size()); }
+double constant_like(double v, const double& /*like*/) {
+  return v;
+}
+LegDual constant_like(double v, const LegDual& like) {
+  return LegDual(v, like.g.size());
+}
 
 /// The surrogate's legs at x (leg_nlp.hpp): waypoints, lengths, courses, turns and times.
 template <class T>
@@ -68,8 +72,7 @@ Legs<T> legs_of(const LegProblem& P, const std::vector<T>& x) {
     T sailed = s.len[uk];
     const double R = P.turn_radius_m;
     if (k >= 1) sailed = sailed - 0.5 * (2.0 * R * s.tan_half[uk] - R * s.dchi[uk]);
-    if (k + 1 <= W - 2)
-      sailed = sailed - 0.5 * (2.0 * R * s.tan_half[uk + 1] - R * s.dchi[uk + 1]);
+    if (k + 1 <= W - 2) sailed = sailed - 0.5 * (2.0 * R * s.tan_half[uk + 1] - R * s.dchi[uk + 1]);
     if (k == K - 1) sailed = sailed - P.goal_inside_m;
     const T Tk = sailed / x[static_cast<std::size_t>(P.speed_index(k))];
     s.start.push_back(t);
@@ -329,9 +332,9 @@ void add_targets(const world::World& world, const LegProblem& P, const SamplePos
     if (gap > kTermGauge * std::max(largest_radius(theirs), largest_radius(*own)) + P.trust_m)
       continue;
     // The own ship's centre in the target's domain, the target's centre in the own domain.
-    for (const auto& [kind, q] : {std::pair<TermKind, const domain::Qsd*>{TermKind::own_in_target,
-                                                                           &theirs},
-                                  {TermKind::target_in_own, own}}) {
+    for (const auto& [kind, q] :
+         {std::pair<TermKind, const domain::Qsd*>{TermKind::own_in_target, &theirs},
+          {TermKind::target_in_own, own}}) {
       DomainTerm d = term_of(kind, *q);
       d.target_p_W = tp.p_W;
       d.target_v_W = v_T;
@@ -437,19 +440,19 @@ LegProblem build_leg_problem(const world::World& world, const Problem& options, 
   }
   for (int i = 1; i + 1 < P.waypoints(); ++i) {  // the turns' arcs
     for (int which = 1; which <= 2; ++which) {
-    LegSample sp;
-    sp.leg = i;
-    sp.corner = which;
-    sp.share = 0.0;
-    const Corner<double> k = corner_of(P, ref, i, which);
-    SamplePose at;
-    at.p = {k.x, k.y};
-    at.psi = std::atan2(k.s, k.c);
-    at.t = t0_s + ref.start[static_cast<std::size_t>(i)];
-    at.hull = world.own_hull_W(at.p, at.psi);
-    add_land(world, at, reach, own_half, &sp);
-    add_targets(world, P, at, reach, own_half, nullptr, &sp);
-    P.samples.push_back(std::move(sp));
+      LegSample sp;
+      sp.leg = i;
+      sp.corner = which;
+      sp.share = 0.0;
+      const Corner<double> k = corner_of(P, ref, i, which);
+      SamplePose at;
+      at.p = {k.x, k.y};
+      at.psi = std::atan2(k.s, k.c);
+      at.t = t0_s + ref.start[static_cast<std::size_t>(i)];
+      at.hull = world.own_hull_W(at.p, at.psi);
+      add_land(world, at, reach, own_half, &sp);
+      add_targets(world, P, at, reach, own_half, nullptr, &sp);
+      P.samples.push_back(std::move(sp));
     }
   }
   // The bounds: the margin for the half-planes, 0 for the wheel-over fits; the reference's own
@@ -502,8 +505,8 @@ LegNlp::LegNlp(const LegProblem& problem) : P_(problem) {
   }
 }
 
-void LegNlp::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi,
-                    std::vector<double>* g_lo, std::vector<double>* g_hi) const {
+void LegNlp::bounds(std::vector<double>* x_lo, std::vector<double>* x_hi, std::vector<double>* g_lo,
+                    std::vector<double>* g_hi) const {
   const std::vector<double> x0 = reference_point(P_);
   x_lo->assign(static_cast<std::size_t>(n_), 0.0);
   x_hi->assign(static_cast<std::size_t>(n_), 0.0);

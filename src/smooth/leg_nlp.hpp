@@ -58,22 +58,42 @@ struct LegDual {
   LegDual(double value, Eigen::Index n) : v(value), g(Eigen::VectorXd::Zero(n)) {}
   LegDual(double value, Eigen::VectorXd grad) : v(value), g(std::move(grad)) {}
 };
-inline LegDual operator+(const LegDual& a, const LegDual& b) { return {a.v + b.v, a.g + b.g}; }
-inline LegDual operator-(const LegDual& a, const LegDual& b) { return {a.v - b.v, a.g - b.g}; }
+inline LegDual operator+(const LegDual& a, const LegDual& b) {
+  return {a.v + b.v, a.g + b.g};
+}
+inline LegDual operator-(const LegDual& a, const LegDual& b) {
+  return {a.v - b.v, a.g - b.g};
+}
 inline LegDual operator*(const LegDual& a, const LegDual& b) {
   return {a.v * b.v, b.v * a.g + a.v * b.g};
 }
 inline LegDual operator/(const LegDual& a, const LegDual& b) {
   return {a.v / b.v, (a.g - (a.v / b.v) * b.g) / b.v};
 }
-inline LegDual operator+(const LegDual& a, double s) { return {a.v + s, a.g}; }
-inline LegDual operator+(double s, const LegDual& a) { return {a.v + s, a.g}; }
-inline LegDual operator-(const LegDual& a, double s) { return {a.v - s, a.g}; }
-inline LegDual operator-(double s, const LegDual& a) { return {s - a.v, -a.g}; }
-inline LegDual operator-(const LegDual& a) { return {-a.v, -a.g}; }
-inline LegDual operator*(const LegDual& a, double s) { return {a.v * s, s * a.g}; }
-inline LegDual operator*(double s, const LegDual& a) { return {a.v * s, s * a.g}; }
-inline LegDual operator/(const LegDual& a, double s) { return {a.v / s, a.g / s}; }
+inline LegDual operator+(const LegDual& a, double s) {
+  return {a.v + s, a.g};
+}
+inline LegDual operator+(double s, const LegDual& a) {
+  return {a.v + s, a.g};
+}
+inline LegDual operator-(const LegDual& a, double s) {
+  return {a.v - s, a.g};
+}
+inline LegDual operator-(double s, const LegDual& a) {
+  return {s - a.v, -a.g};
+}
+inline LegDual operator-(const LegDual& a) {
+  return {-a.v, -a.g};
+}
+inline LegDual operator*(const LegDual& a, double s) {
+  return {a.v * s, s * a.g};
+}
+inline LegDual operator*(double s, const LegDual& a) {
+  return {a.v * s, s * a.g};
+}
+inline LegDual operator/(const LegDual& a, double s) {
+  return {a.v / s, a.g / s};
+}
 inline LegDual sqrt(const LegDual& a) {
   const double r = std::sqrt(a.v);
   return {r, (0.5 / r) * a.g};
@@ -83,22 +103,24 @@ inline LegDual atan2(const LegDual& y, const LegDual& x) {
   const double q = x.v * x.v + y.v * y.v;
   return {std::atan2(y.v, x.v), (x.v * y.g - y.v * x.g) / q};
 }
-inline double value_of(const LegDual& a) { return a.v; }
+inline double value_of(const LegDual& a) {
+  return a.v;
+}
 
 /// A sample of a leg: where it is on the leg, and what is near it at the reference.
 struct LegSample {
   int leg = 0;
-  double f = 0.5;                       ///< fraction of the leg
-  double share = 1.0;                   ///< 1 / the leg's number of samples (of its time)
+  double f = 0.5;      ///< fraction of the leg
+  double share = 1.0;  ///< 1 / the leg's number of samples (of its time)
   /// A turn's sample instead, at waypoint `leg` (a turn cuts the corner): the autopilot puts the
   /// wheel over R tan(Δχ/2) + L before the waypoint, so its arc is the tangent arc moved back by L
   /// along the leg before; sampled at the arc's middle (corner 1: inside the corner by
   /// R (1/cos(Δχ/2) - 1), heading the legs' mean) and at its end (corner 2: heading the next
   /// leg's), time the start of leg `leg`.
   int corner = 0;
-  std::vector<HalfPlane> land;          ///< chart pieces (b_rate 0)
-  std::vector<HalfPlane> targets;       ///< target hulls (moving)
-  std::vector<DomainTerm> terms;        ///< intrusion terms (smoothing_problem.hpp)
+  std::vector<HalfPlane> land;     ///< chart pieces (b_rate 0)
+  std::vector<HalfPlane> targets;  ///< target hulls (moving)
+  std::vector<DomainTerm> terms;   ///< intrusion terms (smoothing_problem.hpp)
 };
 
 struct LegProblem {

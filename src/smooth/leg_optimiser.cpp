@@ -53,8 +53,8 @@ std::optional<plan::VerifyResult> sail_legs(const world::World& world, const Pro
                                             const std::vector<Eigen::Vector2d>& wp,
                                             const std::vector<double>& speeds) {
   const world::Scenario& sc = world.scenario();
-  const auto controls = plan::course_orders_along(loop, start, wp, sc.goal,
-                                                  sc.own.ship.particulars.length_m, speeds);
+  const auto controls =
+      plan::course_orders_along(loop, start, wp, sc.goal, sc.own.ship.particulars.length_m, speeds);
   if (!controls) return std::nullopt;
   return plan::verify(world, options, start, *controls);
 }
@@ -63,8 +63,9 @@ int violations_of(const world::Scenario& sc, const Problem& options, const plan:
   return colregs::evaluate(sc, options.colregs, plan::states_of(t)).violations;
 }
 
-/// As the smoother's (its iterations at most kMaxLegIterations): with a planner iteration budget Ipopt stops on its own counts only (the same
-/// route on any machine), else at the smoothing deadline.
+/// As the smoother's (its iterations at most kMaxLegIterations): with a planner iteration budget
+/// Ipopt stops on its own counts only (the same route on any machine), else at the smoothing
+/// deadline.
 IpoptSettings ipopt_settings(const Problem& options, Clock::time_point t_start) {
   IpoptSettings ipopt;
   ipopt.max_iterations = std::min(options.smoothing.max_iterations, kMaxLegIterations);
@@ -159,10 +160,11 @@ SmoothResult optimise_legs(const world::World& world, const Problem& options,
     const std::optional<plan::VerifyResult> check =
         sail_legs(world, options, loop, start, new_wp, orders);
     if (!check || !check->clear || check->goal_distance_m > 0.0) {
-      text += !check             ? "; the autopilot cannot sail the legs"
-              : !check->clear    ? "; re-check failed (touches '" + check->contact_id + "' at t = " +
-                                       std::to_string(check->contact_time_s.value_or(0.0)) + " s)"
-                                 : "; re-check failed (misses the goal)";
+      text += !check ? "; the autopilot cannot sail the legs"
+              : !check->clear
+                  ? "; re-check failed (touches '" + check->contact_id +
+                        "' at t = " + std::to_string(check->contact_time_s.value_or(0.0)) + " s)"
+                  : "; re-check failed (misses the goal)";
       r.diagnostics.push_back(text);
       if (!any_accepted) failure = SmoothStatus::check_failed;
       // The surrogate's track differs from the sailed one most after a turn (the autopilot's
@@ -176,8 +178,8 @@ SmoothResult optimise_legs(const world::World& world, const Problem& options,
     const int violations = violations_of(sc, options, check->trajectory);
     if (violations > violations_before || !(check->cost < best_cost)) {
       if (violations > violations_before) {
-        text += "; not kept: " + std::to_string(violations) + " COLREGs violations, the route had " +
-                std::to_string(violations_before);
+        text += "; not kept: " + std::to_string(violations) +
+                " COLREGs violations, the route had " + std::to_string(violations_before);
       }
       r.diagnostics.push_back(text);
       if (!any_accepted) failure = SmoothStatus::not_better;

@@ -105,7 +105,8 @@ TEST(LegNlp, DerivativesMatchFiniteDifferences) {
     std::vector<double> x = nlp.starting_point();
     std::mt19937 rng(seed + 10);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int i = 0; i < 6; ++i) x[static_cast<std::size_t>(i)] += 200.0 * u(rng);  // off the reference
+    for (int i = 0; i < 6; ++i)
+      x[static_cast<std::size_t>(i)] += 200.0 * u(rng);  // off the reference
     std::vector<double> grad(static_cast<std::size_t>(n));
     nlp.objective_gradient(x.data(), grad.data());
     std::vector<double> jac(static_cast<std::size_t>(nlp.jacobian_nonzeros()));
@@ -158,7 +159,9 @@ smoothing: {enabled: true, rounds: 4}
   return p;
 }
 
-double length_of(const Problem& p) { return p.own.ship.particulars.length_m; }
+double length_of(const Problem& p) {
+  return p.own.ship.particulars.length_m;
+}
 
 /// A slack route: a turning point eight ship lengths east of the straight line to the goal.
 TEST(LegOptimiser, ShortensASlackRoute) {
@@ -192,8 +195,10 @@ TEST(LegOptimiser, ShortensRoundAnIslandWithoutCrossingIt) {
   island.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};  // counter-clockwise in (x, y)
   p.map.polygons.push_back(island);
   const world::World w(p);
-  const std::vector<Eigen::Vector2d> wp = {
-      Eigen::Vector2d::Zero(), {x0 - 1000.0, y1 + 3.0 * L}, {x1 + 1000.0, y1 + 3.0 * L}, p.goal.p_W};
+  const std::vector<Eigen::Vector2d> wp = {Eigen::Vector2d::Zero(),
+                                           {x0 - 1000.0, y1 + 3.0 * L},
+                                           {x1 + 1000.0, y1 + 3.0 * L},
+                                           p.goal.p_W};
   const SmoothResult r = optimise_legs(w, p, plan::start_state(p), wp, {});
   for (const auto& d : r.diagnostics) std::cout << "  " << d << "\n";
   ASSERT_EQ(r.status, SmoothStatus::smoothed) << to_string(r.solver_status);

@@ -254,8 +254,8 @@ TEST(Smoother, DisabledOrEmptyIsSkipped) {
 namespace dqsd::smooth {
 namespace {
 
-// The facade gives what composing the planner and the leg optimiser by hand gives (what dqsd plan did
-// before it), picks the smoothed route only when smoothing won, and refuses a bad scenario.
+// The facade gives what composing the planner and the leg optimiser by hand gives (what dqsd plan
+// did before it), picks the smoothed route only when smoothing won, and refuses a bad scenario.
 TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
   smooth::Problem sc = load("open-sea-crossing-port.yaml");
   const FinalRoute fr = plan_final_route(sc, 60.0);
@@ -265,8 +265,8 @@ TEST(FinalRoute, IsThePlannerThenTheSmootherAndPicksTheWinner) {
   const world::World w(planner.scenario());
   // Course control: the facade's second stage is the leg optimiser (leg_optimiser.hpp).
   ASSERT_FALSE(by_hand.waypoints_W.empty());
-  const SmoothResult s = optimise_legs(w, sc, by_hand.trajectory.front().state,
-                                       by_hand.waypoints_W, by_hand.leg_speeds_mps);
+  const SmoothResult s = optimise_legs(w, sc, by_hand.trajectory.front().state, by_hand.waypoints_W,
+                                       by_hand.leg_speeds_mps);
   ASSERT_EQ(by_hand.trajectory.size(), fr.plan.trajectory.size());
   for (std::size_t i = 0; i < by_hand.trajectory.size(); ++i) {
     EXPECT_EQ(by_hand.trajectory[i].state.x_W_m, fr.plan.trajectory[i].state.x_W_m);

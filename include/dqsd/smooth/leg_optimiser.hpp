@@ -21,12 +21,13 @@
 namespace dqsd::smooth {
 
 /// Optimises the legs between waypoints_W (the start's position, the turning points, the goal's
-/// centre: plan::PlanResult::waypoints_W) sailed from `start` at leg_speeds_mps (one per leg; empty:
-/// the service speed throughout), with `options`' smoothing options (rounds, Ipopt's iterations
-/// and tolerance, time, trust radius, clearance margin) and its planner's and COLREGs options (the
-/// objective and the rules the route is judged by). cost_before is the planner's legs re-sailed
-/// and re-checked; the result's trajectory, waypoints_W and leg_speeds_mps are the optimised
-/// route's when status is smoothed, else the planner's legs re-sailed. Thread-safe as smooth().
+/// centre: plan::PlanResult::waypoints_W) sailed from `start` at leg_speeds_mps (one per leg;
+/// empty: the service speed throughout), with `options`' smoothing options (rounds, Ipopt's
+/// iterations and tolerance, time, trust radius, clearance margin) and its planner's and COLREGs
+/// options (the objective and the rules the route is judged by). cost_before is the planner's legs
+/// re-sailed and re-checked; the result's trajectory, waypoints_W and leg_speeds_mps are the
+/// optimised route's when status is smoothed, else the planner's legs re-sailed. Thread-safe as
+/// smooth().
 SmoothResult optimise_legs(const world::World& world, const Problem& options,
                            const motion::ShipState& start,
                            const std::vector<Eigen::Vector2d>& waypoints_W,
