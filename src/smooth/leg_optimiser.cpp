@@ -77,6 +77,54 @@ IpoptSettings ipopt_settings(const Problem& options, Clock::time_point t_start) 
   return ipopt;
 }
 
+/// The steps tried along a round's solution, as fractions of it.
+constexpr double kSteps[] = {1.0, 0.5, 0.25};
+
+/// How a candidate route of legs fared: the autopilot could not sail it or the re-check failed;
+/// it adds COLREGs violations; it is not cheaper; or it is kept.
+enum class Verdict { check_failed, not_kept, not_cheaper, accepted };
+
+struct Trial {
+  Verdict verdict = Verdict::check_failed;
+  plan::VerifyResult check;
+  std::vector<Eigen::Vector2d> wp;
+  std::vector<double> orders;
+  std::string words;
+};
+
+Trial judge(const world::World& world, const Problem& options, const plan::ClosedLoop& loop,
+            const motion::ShipState& start, std::vector<Eigen::Vector2d> wp,
+            std::vector<double> orders, int violations_before, double best_cost) {
+  Trial t;
+  std::optional<plan::VerifyResult> check = sail_legs(world, options, loop, start, wp, orders);
+  t.wp = std::move(wp);
+  t.orders = std::move(orders);
+  if (!check) {
+    t.words = "the autopilot cannot sail the legs";
+    return t;
+  }
+  if (!check->clear) {
+    t.words = "re-check failed (touches '" + check->contact_id +
+              "' at t = " + std::to_string(check->contact_time_s.value_or(0.0)) + " s)";
+    return t;
+  }
+  if (check->goal_distance_m > 0.0) {
+    t.words = "re-check failed (misses the goal)";
+    return t;
+  }
+  t.words = "cost " + std::to_string(check->cost);
+  const int violations = violations_of(world.scenario(), options, check->trajectory);
+  if (violations > violations_before) {
+    t.verdict = Verdict::not_kept;
+    t.words += ", not kept: " + std::to_string(violations) + " COLREGs violations, the route had " +
+               std::to_string(violations_before);
+  } else {
+    t.verdict = check->cost < best_cost ? Verdict::accepted : Verdict::not_cheaper;
+  }
+  t.check = std::move(*check);
+  return t;
+}
+
 void take(const plan::VerifyResult& check, const std::vector<Eigen::Vector2d>& wp,
           const std::vector<double>& speeds, SmoothResult* r) {
   r->cost_after = check.cost;
@@ -153,19 +201,30 @@ SmoothResult optimise_legs(const world::World& world, const Problem& options,
       if (out.x.empty()) break;
       continue;
     }
-    std::vector<Eigen::Vector2d> new_wp;
-    std::vector<double> new_speeds;
-    unpack_legs(P, out.x.data(), &new_wp, &new_speeds);
-    const std::vector<double> orders = as_orders(new_speeds, loop);
-    const std::optional<plan::VerifyResult> check =
-        sail_legs(world, options, loop, start, new_wp, orders);
-    if (!check || !check->clear || check->goal_distance_m > 0.0) {
-      text += !check ? "; the autopilot cannot sail the legs"
-              : !check->clear
-                  ? "; re-check failed (touches '" + check->contact_id +
-                        "' at t = " + std::to_string(check->contact_time_s.value_or(0.0)) + " s)"
-                  : "; re-check failed (misses the goal)";
-      r.diagnostics.push_back(text);
+    std::vector<Eigen::Vector2d> sol_wp;
+    std::vector<double> sol_speeds;
+    unpack_legs(P, out.x.data(), &sol_wp, &sol_speeds);
+    // The solution is judged by the real autopilot and objective; where the surrogate misled, a
+    // shorter step along the same direction often still gains (a backtracking line search on the
+    // re-sailed cost: the full step, then half and a quarter of it).
+    Trial kept;
+    for (double alpha : kSteps) {
+      std::vector<Eigen::Vector2d> step_wp = wp;
+      std::vector<double> step_speeds = speeds;
+      for (std::size_t i = 0; i < wp.size(); ++i) step_wp[i] = wp[i] + alpha * (sol_wp[i] - wp[i]);
+      for (std::size_t k = 0; k < speeds.size(); ++k)
+        step_speeds[k] = speeds[k] + alpha * (sol_speeds[k] - speeds[k]);
+      Trial t = judge(world, options, loop, start, step_wp, as_orders(step_speeds, loop),
+                      violations_before, best_cost);
+      text += "; step " + std::to_string(alpha).substr(0, 4) + ": " + t.words;
+      if (t.verdict == Verdict::accepted) {
+        kept = std::move(t);
+        break;
+      }
+      if (alpha == kSteps[0]) kept = std::move(t);  // the full step's verdict steers the next round
+    }
+    r.diagnostics.push_back(text);
+    if (kept.verdict == Verdict::check_failed) {
       if (!any_accepted) failure = SmoothStatus::check_failed;
       // The surrogate's track differs from the sailed one most after a turn (the autopilot's
       // steadying, and the leg's line from where the turn ended): of the order of a quarter of a
@@ -174,26 +233,19 @@ SmoothResult optimise_legs(const world::World& world, const Problem& options,
       margin = 2.0 * margin + kRetryMarginOverL * L;
       continue;
     }
-    text += "; cost " + std::to_string(check->cost);
-    const int violations = violations_of(sc, options, check->trajectory);
-    if (violations > violations_before || !(check->cost < best_cost)) {
-      if (violations > violations_before) {
-        text += "; not kept: " + std::to_string(violations) +
-                " COLREGs violations, the route had " + std::to_string(violations_before);
-      }
-      r.diagnostics.push_back(text);
+    if (kept.verdict != Verdict::accepted) {
       if (!any_accepted) failure = SmoothStatus::not_better;
       trust *= 0.5;
       if (trust < kMinTrustOverL * L) break;
       continue;
     }
-    r.diagnostics.push_back(text);
-    const bool small_gain = check->cost > best_cost * (1.0 - 1e-3);
+    const bool small_gain = kept.check.cost > best_cost * (1.0 - 1e-3);
     any_accepted = true;
-    best_cost = check->cost;
-    take(*check, new_wp, orders, &r);
-    wp = new_wp;
-    speeds = orders.empty() ? std::vector<double>(wp.size() - 1, sc.own.speed_mps) : orders;
+    best_cost = kept.check.cost;
+    take(kept.check, kept.wp, kept.orders, &r);
+    wp = kept.wp;
+    speeds =
+        kept.orders.empty() ? std::vector<double>(wp.size() - 1, sc.own.speed_mps) : kept.orders;
     if (small_gain) break;
   }
   r.status = any_accepted ? SmoothStatus::smoothed : failure;
