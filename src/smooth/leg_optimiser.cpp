@@ -24,9 +24,10 @@ constexpr double kMinTrustOverL = 0.1;
 constexpr double kTrustOverL = 2.0;
 /// Ipopt's iterations per round at most (smoothing.max_iterations if fewer): the NLP has a few
 /// tens of variables, and its quasi-Newton iterations on the COLREGs terms' ramps (differenced,
-/// not smooth) crawl on for hundreds of iterations for little; 50 keeps a 20-leg route's four
-/// rounds near the half-second floor (docs/benchmarks.md).
-constexpr int kMaxLegIterations = 50;
+/// not smooth) crawl on for hundreds of iterations for little. Chosen for the time floor on the
+/// benchmark's routes (docs/benchmarks.md): with 50 a round, 10 of the 34 routes of at most 20 legs
+/// took more than 0.5 s and the median reduction was the same 6.3 %; with 30, one did.
+constexpr int kMaxLegIterations = 30;
 /// After a failed re-check the next round's margin is twice the last plus this many ship lengths.
 constexpr double kRetryMarginOverL = 0.25;
 
