@@ -365,10 +365,10 @@ TEST(VerifyRuleCost, IsTheRuleRatesShareOfTheCost) {
 }
 
 // The passing shortfall (route_repair.cpp): sailing the head-on scenario straight, offset to
-// starboard so that the target passes at d, prices each judged pass at
-// clamp((1.25 - d / s) / 0.25, 0, 1) with s the safe passing distance: 0 at 1.25 s and beyond,
-// 1 at s. The least distance d is measured here from the trajectory and the target's straight
-// track, apart from the evaluation.
+// starboard so that the target passes at d, prices each judged pass at 1 below the safe passing
+// distance s and at 0.5 clamp((1.25 - d / s) / 0.25, 0, 1) from it on: half a price at s, 0 at
+// 1.25 s and beyond. The least distance d is measured here from the trajectory and the target's
+// straight track, apart from the evaluation.
 TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
   smooth::Problem sc = head_on();
   sc.encounters = {head_on_encounter(sc)};
@@ -387,7 +387,8 @@ TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
     }
     double shortfall = -1.0;
     detail::violations_of(sc, sc.colregs, r, &shortfall);
-    EXPECT_NEAR(shortfall, std::clamp((1.25 - d / s) / 0.25, 0.0, 1.0), 0.05)
+    const double want = d < s ? 1.0 : 0.5 * std::clamp((1.25 - d / s) / 0.25, 0.0, 1.0);
+    EXPECT_NEAR(shortfall, want, 0.05)
         << offset_nm << " nm offset, least distance " << d << " m";
   }
 }
