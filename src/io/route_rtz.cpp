@@ -22,16 +22,8 @@ namespace {
 
 const char* kNamespace = "http://www.cirm.org/RTZ/1/2";
 
-std::string number(double v, int decimals) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
-
-/// A depth rounded up to 0.1 m (a safety depth is never written shallower than it is).
-std::string depth_up(double m) {
-  return number(std::ceil(m * 10.0 - 1e-9) / 10.0, 1);
-}
+using xml::depth_up;
+using xml::number;
 
 }  // namespace
 

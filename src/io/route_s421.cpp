@@ -31,17 +31,8 @@ const char* kS100 = "http://www.iho.int/s100gml/1.0";
 const char* kXlink = "http://www.w3.org/1999/xlink";
 const std::string kRoles = "http://www.iho.int/S-421/gml/1.0/roles/";
 
-std::string number(double v, int decimals) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(decimals) << v;
-  return o.str();
-}
-
-/// A depth rounded up to 0.1 m (the schema's NonNegativeRealWith1DecimalPlace; a safety depth is
-/// never written shallower than it is).
-std::string depth_up(double m) {
-  return number(std::ceil(m * 10.0 - 1e-9) / 10.0, 1);
-}
+using xml::depth_up;
+using xml::number;
 
 /// The schema's NonEmptyText (routeID, routeInfoName): letters, digits and dots, starting and
 /// ending with a letter or digit, at least three characters.

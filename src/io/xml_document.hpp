@@ -8,8 +8,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -149,6 +151,19 @@ inline double number(const std::string& path, const xmlNode* n, const std::strin
     throw InputError(path, line_of(n), field, v, "not a number");
   }
   return d;
+}
+
+/// A number written with a fixed count of decimals (the route files' attribute and element text).
+inline std::string number(double v, int decimals) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(decimals) << v;
+  return o.str();
+}
+
+/// A depth rounded up to 0.1 m (one decimal, as RTZ's and S-421's depths are written): a safety
+/// depth is never written shallower than it is.
+inline std::string depth_up(double m) {
+  return number(std::ceil(m * 10.0 - 1e-9) / 10.0, 1);
 }
 
 }  // namespace dqsd::io::xml

@@ -272,24 +272,11 @@ HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacl
   return hp;
 }
 
-DomainTerm term_of(TermKind kind, const domain::Qsd& q) {
-  DomainTerm d;
-  d.kind = kind;
-  d.fore_m = q.radii().fore_m;
-  d.aft_m = q.radii().aft_m;
-  d.starb_m = q.radii().starb_m;
-  d.port_m = q.radii().port_m;
-  d.k = q.k();
-  return d;
-}
-
 double largest_radius(const domain::Qsd& q) {
   const auto& r = q.radii();
   return std::max({r.fore_m, r.aft_m, r.starb_m, r.port_m});
 }
 
-/// Intruders within this many domain radii (plus the trust radius) are modelled (as the smoother).
-constexpr double kTermGauge = 1.5;
 /// A target is near a sample if it comes near within this fraction of the sample's time either
 /// way (the speeds and the legs' lengths move the time at which the ship is there).
 constexpr double kTimeShift = 0.3;
@@ -335,7 +322,7 @@ void add_targets(const world::World& world, const LegProblem& P, const SamplePos
     for (const auto& [kind, q] :
          {std::pair<TermKind, const domain::Qsd*>{TermKind::own_in_target, &theirs},
           {TermKind::target_in_own, own}}) {
-      DomainTerm d = term_of(kind, *q);
+      DomainTerm d = domain_term(kind, *q);
       d.target_p_W = tp.p_W;
       d.target_v_W = v_T;
       d.target_psi_rad = tp.psi_rad;
@@ -348,24 +335,9 @@ void add_targets(const world::World& world, const LegProblem& P, const SamplePos
 /// Areas in the own domain: per area, the point of the piece nearest in the gauge.
 void add_areas(const world::World& world, const SamplePose& at, const domain::Qsd& own,
                double trust_m, LegSample* sp) {
-  const auto& coll = world.collision();
-  const double far = kTermGauge * largest_radius(own) + trust_m;
-  std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
-  for (std::size_t piece :
-       coll.pieces_near(at.p - Eigen::Vector2d(far, far), at.p + Eigen::Vector2d(far, far))) {
-    domain::Polygon poly_B;
-    for (const auto& c : coll.piece(piece))
-      poly_B.push_back(domain::point_to_body(c, at.p, at.psi));
-    Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-    const double gauge = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
-    if (!(gauge < kTermGauge)) continue;
-    auto it = nearest.find(coll.area_of_piece(piece));
-    if (it == nearest.end() || gauge < it->second.first)
-      nearest[coll.area_of_piece(piece)] = {gauge, domain::point_to_world(arg, at.p, at.psi)};
-  }
-  for (const auto& [area, gp] : nearest) {
-    DomainTerm d = term_of(TermKind::area_in_own, own);
-    d.point = gp.second;
+  for (const auto& [area, point] : nearest_area_points(world, at.p, at.psi, own, trust_m)) {
+    DomainTerm d = domain_term(TermKind::area_in_own, own);
+    d.point = point;
     d.t_ref_s = at.t;
     sp->terms.push_back(d);
   }

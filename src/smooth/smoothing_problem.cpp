@@ -83,19 +83,6 @@ void set_rudder_radii(DomainTerm* d, const RudderFit& f) {
   d->port_slope = f.slope.port_m;
 }
 
-DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
-  DomainTerm d;
-  d.kind = kind;
-  d.fore_m = q.radii().fore_m;
-  d.aft_m = q.radii().aft_m;
-  d.starb_m = q.radii().starb_m;
-  d.port_m = q.radii().port_m;
-  d.k = q.k();
-  return d;
-}
-
-/// Intruders within this many domain radii (plus the trust radius) of the reference are modelled.
-constexpr double kTermGauge = 1.5;
 /// Rounds stop when the trust radius falls below this many ship lengths.
 /// h may change by this fraction either way: knot k's time moves by at most this times k h.
 constexpr double kTimeShift = 0.3;
@@ -211,26 +198,10 @@ void add_targets(const world::World& world, const SmoothingProblem& P, const Sub
 /// Areas in the own domain: per area, the piece nearest in the gauge.
 void add_areas(const world::World& world, const SubPose& at, const domain::Qsd& own,
                const RoundSettings& st, SubPoint* sp) {
-  const auto& coll = world.collision();
-  const auto& R = own.radii();
-  const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + st.trust_m;
-  std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
-  for (std::size_t piece :
-       coll.pieces_near(at.p - Eigen::Vector2d(far, far), at.p + Eigen::Vector2d(far, far))) {
-    domain::Polygon poly_B;
-    for (const auto& c : coll.piece(piece))
-      poly_B.push_back(domain::point_to_body(c, at.p, at.psi));
-    Eigen::Vector2d arg = Eigen::Vector2d::Zero();
-    const double g = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
-    if (!(g < kTermGauge)) continue;
-    auto it = nearest.find(coll.area_of_piece(piece));
-    if (it == nearest.end() || g < it->second.first)
-      nearest[coll.area_of_piece(piece)] = {g, domain::point_to_world(arg, at.p, at.psi)};
-  }
-  for (const auto& [area, gp] : nearest) {
+  for (const auto& [area, point] : nearest_area_points(world, at.p, at.psi, own, st.trust_m)) {
     DomainTerm d = domain_term(TermKind::area_in_own, own);
     set_rudder_radii(&d, at.own_fit);
-    d.point = gp.second;
+    d.point = point;
     d.t_ref_s = at.t;
     sp->terms.push_back(d);
   }
@@ -310,6 +281,40 @@ SmoothingProblem build_problem(const world::World& world, const Problem& options
     for (int i = 0; i < P.substeps; ++i) add_sub_point(world, options, ref, st, k, i, &P);
   }
   return P;
+}
+
+DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
+  DomainTerm d;
+  d.kind = kind;
+  d.fore_m = q.radii().fore_m;
+  d.aft_m = q.radii().aft_m;
+  d.starb_m = q.radii().starb_m;
+  d.port_m = q.radii().port_m;
+  d.k = q.k();
+  return d;
+}
+
+std::map<std::size_t, Eigen::Vector2d> nearest_area_points(const world::World& world,
+                                                           const Eigen::Vector2d& p_W, double psi,
+                                                           const domain::Qsd& own, double trust_m) {
+  const auto& coll = world.collision();
+  const auto& R = own.radii();
+  const double far = kTermGauge * std::max({R.fore_m, R.aft_m, R.starb_m, R.port_m}) + trust_m;
+  std::map<std::size_t, std::pair<double, Eigen::Vector2d>> nearest;  // area -> (gauge, point W)
+  for (std::size_t piece :
+       coll.pieces_near(p_W - Eigen::Vector2d(far, far), p_W + Eigen::Vector2d(far, far))) {
+    domain::Polygon poly_B;
+    for (const auto& c : coll.piece(piece)) poly_B.push_back(domain::point_to_body(c, p_W, psi));
+    Eigen::Vector2d arg = Eigen::Vector2d::Zero();
+    const double g = std::pow(domain::min_f_over_polygon(own, poly_B, &arg), 1.0 / own.k());
+    if (!(g < kTermGauge)) continue;
+    auto it = nearest.find(coll.area_of_piece(piece));
+    if (it == nearest.end() || g < it->second.first)
+      nearest[coll.area_of_piece(piece)] = {g, domain::point_to_world(arg, p_W, psi)};
+  }
+  std::map<std::size_t, Eigen::Vector2d> out;
+  for (const auto& [area, gp] : nearest) out[area] = gp.second;
+  return out;
 }
 
 }  // namespace dqsd::smooth

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "dqsd/motion/sway_yaw_model.hpp"
@@ -331,6 +332,20 @@ struct RoundSettings {
 };
 
 /// A route's states with the heading unwrapped (continuous across ±π).
+/// The domain term of `kind` for the domain q: its radii and shape index.
+DomainTerm domain_term(TermKind kind, const domain::Qsd& q);
+
+/// Intruders within this many domain radii (plus the trust radius) are modelled (the smoother and
+/// the leg optimiser alike).
+constexpr double kTermGauge = 1.5;
+
+/// The chart areas in the own domain `own` at (p_W, psi) within kTermGauge of it: per area, the
+/// point (W) of its piece nearest in the gauge, looked for within the largest radius times
+/// kTermGauge plus trust_m.
+std::map<std::size_t, Eigen::Vector2d> nearest_area_points(const world::World& world,
+                                                           const Eigen::Vector2d& p_W, double psi,
+                                                           const domain::Qsd& own, double trust_m);
+
 std::vector<motion::ShipState> unwrapped_states(const plan::Trajectory& route);
 
 /// The planner's route resampled at N + 1 equally spaced times, each interval's order the time
