@@ -388,8 +388,7 @@ TEST(PassingShortfall, RampsFromTheSafePassingDistanceToAQuarterBeyond) {
     double shortfall = -1.0;
     detail::violations_of(sc, sc.colregs, r, &shortfall);
     const double want = d < s ? 1.0 : 0.5 * std::clamp((1.25 - d / s) / 0.25, 0.0, 1.0);
-    EXPECT_NEAR(shortfall, want, 0.05)
-        << offset_nm << " nm offset, least distance " << d << " m";
+    EXPECT_NEAR(shortfall, want, 0.05) << offset_nm << " nm offset, least distance " << d << " m";
   }
 }
 
