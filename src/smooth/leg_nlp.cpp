@@ -256,22 +256,6 @@ void unpack_legs(const LegProblem& P, const double* x, std::vector<Eigen::Vector
 
 namespace {
 
-/// The half-plane keeping the hull (at the reference) away from an obstacle polygon: the line
-/// through the obstacle's support along the closest points' direction (as smoothing_problem.cpp).
-HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
-  const world::ClosestPoints c = world::closest_points(hull_W, obstacle_W);
-  HalfPlane hp;
-  const Eigen::Vector2d n =
-      c.distance_m > 1e-6
-          ? Eigen::Vector2d(c.on_a - c.on_b)
-          : Eigen::Vector2d(world::vertex_centroid(hull_W) - world::vertex_centroid(obstacle_W));
-  hp.n_W = n.normalized();
-  hp.b_m = -std::numeric_limits<double>::infinity();
-  for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
-  hp.t_ref_s = t_ref;
-  return hp;
-}
-
 double largest_radius(const domain::Qsd& q) {
   const auto& r = q.radii();
   return std::max({r.fore_m, r.aft_m, r.starb_m, r.port_m});

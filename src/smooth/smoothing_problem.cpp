@@ -31,21 +31,6 @@ State7 state_at(const std::vector<motion::ShipState>& s, double t) {
   return x;
 }
 
-/// The half-plane keeping the hull (at the reference) away from an obstacle polygon.
-HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
-  const world::ClosestPoints c = world::closest_points(hull_W, obstacle_W);
-  HalfPlane hp;
-  Eigen::Vector2d n =
-      c.distance_m > 1e-6
-          ? Eigen::Vector2d(c.on_a - c.on_b)
-          : Eigen::Vector2d(world::vertex_centroid(hull_W) - world::vertex_centroid(obstacle_W));
-  hp.n_W = n.normalized();
-  hp.b_m = -std::numeric_limits<double>::infinity();
-  for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
-  hp.t_ref_s = t_ref;
-  return hp;
-}
-
 /// The own domain's radii as base + slope / δ_eff (smoothing_problem.hpp): fitted through the
 /// world's own domain at the pose with the order at Δ and at the rudder limit.
 struct RudderFit {
@@ -292,6 +277,20 @@ DomainTerm domain_term(TermKind kind, const domain::Qsd& q) {
   d.port_m = q.radii().port_m;
   d.k = q.k();
   return d;
+}
+
+HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref) {
+  const world::ClosestPoints c = world::closest_points(hull_W, obstacle_W);
+  HalfPlane hp;
+  const Eigen::Vector2d n =
+      c.distance_m > 1e-6
+          ? Eigen::Vector2d(c.on_a - c.on_b)
+          : Eigen::Vector2d(world::vertex_centroid(hull_W) - world::vertex_centroid(obstacle_W));
+  hp.n_W = n.normalized();
+  hp.b_m = -std::numeric_limits<double>::infinity();
+  for (const auto& q : obstacle_W) hp.b_m = std::max(hp.b_m, hp.n_W.dot(q));
+  hp.t_ref_s = t_ref;
+  return hp;
 }
 
 std::map<std::size_t, Eigen::Vector2d> nearest_area_points(const world::World& world,

@@ -332,6 +332,11 @@ struct RoundSettings {
 };
 
 /// A route's states with the heading unwrapped (continuous across ±π).
+/// The half-plane keeping the hull (at the reference, t_ref) away from an obstacle polygon: the
+/// line through the obstacle's support along the closest points' direction (the smoother and the
+/// leg optimiser alike).
+HalfPlane separate(const domain::Polygon& hull_W, const domain::Polygon& obstacle_W, double t_ref);
+
 /// The domain term of `kind` for the domain q: its radii and shape index.
 DomainTerm domain_term(TermKind kind, const domain::Qsd& q);
 

@@ -205,6 +205,16 @@ Outcome judge_corpus(const char* file = kCorpus) {
   return r;
 }
 
+/// Every labelled encounter agrees; the disagreements listed with the evaluation's reasons.
+void expect_all_agree(const Outcome& r) {
+  std::string all;
+  for (const auto& d : r.disagreements) all += "\n  " + d;
+  EXPECT_TRUE(r.disagreements.empty())
+      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
+  ::testing::Test::RecordProperty("agreed", r.agreed);
+  ::testing::Test::RecordProperty("judged", r.judged);
+}
+
 TEST(ColregsCorpus, HoldsAtLeastFortyCasesWithTheIssuesFaults) {
   const YAML::Node root = YAML::LoadFile(kCorpus);
   EXPECT_GE(root["cases"].size(), 40u);
@@ -219,12 +229,7 @@ TEST(ColregsCorpus, HoldsAtLeastFortyCasesWithTheIssuesFaults) {
 
 TEST(ColregsCorpus, EveryEncounterIsJudgedAsTheWatchOfficerLabelledIt) {
   const Outcome r = judge_corpus();
-  std::string all;
-  for (const auto& d : r.disagreements) all += "\n  " + d;
-  EXPECT_TRUE(r.disagreements.empty())
-      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
-  RecordProperty("agreed", r.agreed);
-  RecordProperty("judged", r.judged);
+  expect_all_agree(r);
 }
 
 TEST(ColregsCorpus, RestrictedVisibilityEncountersAreJudgedAsLabelled) {
@@ -234,12 +239,7 @@ TEST(ColregsCorpus, RestrictedVisibilityEncountersAreJudgedAsLabelled) {
   for (const char* f : {"port_turn", "turned_toward", "not_well_clear", "not_substantial"})
     EXPECT_GE(r.faults[f], 1) << f;
   EXPECT_GE(r.verdicts["compliant"], 4);
-  std::string all;
-  for (const auto& d : r.disagreements) all += "\n  " + d;
-  EXPECT_TRUE(r.disagreements.empty())
-      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
-  RecordProperty("agreed", r.agreed);
-  RecordProperty("judged", r.judged);
+  expect_all_agree(r);
 }
 
 TEST(ColregsCorpus, HardEncountersAreJudgedAsLabelled) {
@@ -248,12 +248,7 @@ TEST(ColregsCorpus, HardEncountersAreJudgedAsLabelled) {
   Outcome r = judge_corpus(kHardCorpus);
   EXPECT_GE(r.verdicts["compliant"], 8);
   EXPECT_GE(r.verdicts["violation"], 6);
-  std::string all;
-  for (const auto& d : r.disagreements) all += "\n  " + d;
-  EXPECT_TRUE(r.disagreements.empty())
-      << r.agreed << " of " << r.judged << " encounters agree; disagreements:" << all;
-  RecordProperty("agreed", r.agreed);
-  RecordProperty("judged", r.judged);
+  expect_all_agree(r);
 }
 
 }  // namespace
