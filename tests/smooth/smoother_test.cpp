@@ -58,9 +58,13 @@ const std::set<std::string> kImprovedMaps = {"strait-crossing.yaml", "open-sea-c
                                              "open-sea-overtaking.yaml"};
 /// The same in the fast tier, whose smaller budget (15 000 iterations) plans other routes (the
 /// large map and the archipelago are skipped there), measured at the third stop:
-/// open-sea-crossing-port smooths there (15590 -> 14842).
-const std::set<std::string> kImprovedMapsFastTier = {
-    "strait-crossing.yaml", "open-sea-crossing-port.yaml", "open-sea-overtaking.yaml"};
+/// open-sea-crossing-port smooths there (15590 -> 14842). The evaluation of the hard labelled
+/// cases and the half price of a pass at the safe distance (issue #28, stop 39) moved
+/// open-sea-overtaking out of this tier's list: its planned route there costs 11083, and the
+/// smoother's rounds give 11399 (a COLREGs violation added) and 11286, not_better; in the full
+/// tier it still smooths.
+const std::set<std::string> kImprovedMapsFastTier = {"strait-crossing.yaml",
+                                                     "open-sea-crossing-port.yaml"};
 
 // The planner's routes are legs sailed by the autopilot (course control), often near the cheapest
 // already; the smoother then may find nothing better (not_better), and must then hand back the
