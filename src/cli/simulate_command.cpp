@@ -40,6 +40,7 @@ struct SimulateCommandOptions {
   std::optional<long long> iterations;
   std::optional<long long> seed;
   std::optional<double> time_limit_s;
+  std::string planner_ship = "sailed";
   std::string out;
   bool json = false;
   // The NMEA loop (issue #31, item 3): the other end of `dqsd helm`.
@@ -74,6 +75,8 @@ sim::SimulationOptions simulation_options(const SimulateCommandOptions& o) {
       throw UsageError("--seed = " + std::to_string(*o.seed) + ": must be in [0, 4294967295]");
     s.seed = static_cast<unsigned>(*o.seed);
   }
+  s.planner_ship =
+      o.planner_ship == "scenario" ? sim::PlannerShip::scenario : sim::PlannerShip::sailed;
   if (s.step_s > s.replan_interval_s)
     throw UsageError("--replan-s = " + std::to_string(s.replan_interval_s) +
                      ": must be at least the step of " + std::to_string(s.step_s) + " s");
@@ -129,6 +132,8 @@ nlohmann::ordered_json summary_json(const world::Scenario& sc, const sim::Simula
   j["iterations_per_plan"] = r.iterations > 0 ? nlohmann::json(r.iterations) : nlohmann::json();
   j["deadline_per_plan_s"] = optional_json(r.deadline_s);
   j["replan_interval_s"] = r.replan_interval_s;
+  j["planner_ship"] = sim::to_string(r.planner_ship);
+  j["own_ship"] = r.actual.own.ship.particulars.name;
   j["time_limit_s"] = r.time_limit_s;
   j["passage_time_s"] = r.passage_time_s;
   j["straight_time_s"] = r.straight_time_s;
@@ -294,9 +299,11 @@ void write_outputs(const std::string& dir, const sim::SimulationResult& r,
 int run_nmea(const SimulateCommandOptions& o) {
   if (o.nmea_in.empty() || o.nmea_out.empty())
     throw UsageError("--nmea-in and --nmea-out go together (the helm's output and input)");
-  if (o.replan_s || o.deadline_s || o.iterations || o.seed || !o.out.empty())
+  if (o.replan_s || o.deadline_s || o.iterations || o.seed || !o.out.empty() ||
+      o.planner_ship != "sailed")
     throw UsageError(
-        "--replan-s, --deadline-s, --iterations, --seed and --out are the simulator's own "
+        "--replan-s, --deadline-s, --iterations, --seed, --planner-ship and --out are the "
+        "simulator's own "
         "planner's; with --nmea-in the helm at the other end plans");
   if (!(o.speed > 0.0) || !std::isfinite(o.speed) || o.speed > 1000.0)
     throw UsageError("--speed = " + std::to_string(o.speed) + ": must be in (0, 1000]");
@@ -403,6 +410,12 @@ int run(const SimulateCommandOptions& o) {
             << " replans, least distance " << (r.least_distance_m ? *r.least_distance_m / kNm : 0.0)
             << " nm, " << r.course_reversals << " course reversals, " << r.passing_side_changes
             << " passing-side changes\n";
+  std::cout << "  sailed on the MMG KVLCC2; planned for "
+            << (r.planner_ship == sim::PlannerShip::sailed
+                    ? "it (" + r.actual.own.ship.particulars.name + ")"
+                    : "the scenario's own ship (" + r.actual.own.ship.particulars.name +
+                          ", another hull: --planner-ship scenario)")
+            << "\n";
   for (std::size_t i = 0; i < r.targets.size(); ++i) {
     const colregs::TargetEvaluation& ev = r.evaluation.targets[i];
     std::cout << "  " << r.targets[i].id << " (" << world::to_string(r.targets[i].behaviour)
@@ -437,6 +450,11 @@ Action add_simulate_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Random seed (default: the scenario's; echoed)");
   cmd->add_option("--time-limit-s", o->time_limit_s,
                   "Stop after this much simulated time (default: 3 x the straight passage)");
+  cmd->add_option("--planner-ship", o->planner_ship,
+                  "The own ship the plans are made for: sailed (the MMG KVLCC2 that sails them, "
+                  "as its linearised model) or scenario (the scenario's own ship: another hull)")
+      ->check(CLI::IsMember({"sailed", "scenario"}))
+      ->capture_default_str();
   cmd->add_option("--out", o->out,
                   "Output directory, new or empty (default: a new dqsd-out/NAME-simulate-seedN)");
   cmd->add_flag("--json", o->json, "Print simulation.json to stdout");

@@ -13,6 +13,7 @@ motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_ord
                                    double* order, std::optional<double> speed_order_mps) const {
   const double o = pilot.order(s, course_order_rad);
   if (order) *order = o;
+  if (plant) return plant(s, o, speed_order_mps, period_s);
   if (!speed_order_mps) return motion::propagate(model, s, o, period_s, max_rk4_step_s);
   // The speed order's model (the nearest of the orders): the propeller at the revolutions that
   // hold that speed on a straight course; the surge equation takes the ship there.
@@ -35,7 +36,8 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, const PlannerOptions& plan
                   {},
                   dense_check_spacing_m(sc) / (speed_mps / 0.9),
                   1.0,
-                  0.0};
+                  0.0,
+                  {}};
   // The steady turn: the rudder limit held for 40 minutes (far beyond the yaw time constant).
   motion::ShipState s;
   s.u_mps = speed_mps;
@@ -52,7 +54,7 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, const PlannerOptions& plan
 std::optional<std::vector<ControlSegment>> course_orders_along(
     const ClosedLoop& loop, const motion::ShipState& start, const std::vector<Eigen::Vector2d>& wp,
     const world::Goal& goal, double L, const std::vector<double>& leg_speeds,
-    const std::vector<double>& turn_radii) {
+    const std::vector<double>& turn_radii, double stop_at_s) {
   using Vec = Eigen::Vector2d;
   constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
   constexpr double kTurnPhase_rad = 5.0 * units::kDegree_rad;
@@ -116,6 +118,7 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
       } else if (along >= len - wheel_over) {
         break;
       }
+      if (s.t_s >= stop_at_s) return out;
       if (--budget < 0) return std::nullopt;
       if (turning &&
           std::abs(std::remainder(chi - s.psi_rad, 2.0 * units::kPi)) <= kTurnPhase_rad) {
@@ -144,6 +147,34 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
     chi_before = chi;
   }
   return out;
+}
+
+std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vector2d& p) {
+  std::size_t leg = 0;
+  double nearest = INFINITY;
+  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
+    const Eigen::Vector2d& a = wp[i];
+    const Eigen::Vector2d d = wp[i + 1] - a;
+    const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
+    const double dist = (a + t * d - p).norm();
+    if (dist < nearest) {
+      nearest = dist;
+      leg = i;
+    }
+  }
+  return leg;
+}
+
+RemainingLegs remaining_legs(const std::vector<Eigen::Vector2d>& wp,
+                             const std::vector<double>& speeds, const Eigen::Vector2d& p) {
+  RemainingLegs r;
+  if (wp.size() < 2) return r;
+  const std::size_t leg = nearest_leg(wp, p);
+  r.waypoints_W = {p};
+  r.waypoints_W.insert(r.waypoints_W.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
+  if (speeds.size() + 1 == wp.size())
+    r.leg_speeds_mps.assign(speeds.begin() + static_cast<long>(leg), speeds.end());
+  return r;
 }
 
 }  // namespace dqsd::plan

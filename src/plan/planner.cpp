@@ -49,6 +49,9 @@ struct Planner::Impl {
   std::vector<Eigen::Vector2d> last_waypoints_W;  // its waypoints (course control)
   std::vector<double> last_leg_speeds_mps;        // its speed orders per leg (empty: service)
   double last_start_t = 0.0;
+  /// The last solve's best route's rank (route_repair.hpp, ranked_cost): what a replan's kept route
+  /// is weighed against, by the same measure the candidates were ranked with.
+  double last_ranked_cost = 0.0;
   /// The chart's clearance grid (the shortcuts' test), built on the first solve and kept: the map
   /// does not change between replans.
   std::unique_ptr<ChartClearance> chart;
@@ -486,6 +489,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
   const auto report_t0 = Clock::now();
   const Route& best = candidates.best();
   if (report(best, sc, problem.colregs, &out)) {
+    last_ranked_cost = ranked_cost(best, failed_check_price(problem));
     last_controls = best.controls;
     last_waypoints_W = best.waypoints_W;
     last_leg_speeds_mps = best.leg_speeds_mps;
@@ -557,9 +561,15 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   const auto tail_t0 = Clock::now();
   // Decision stability (issue #28 item 7): the remaining route, if still clear and reaching the
   // goal, is kept unless the fresh route is cheaper by the margin (kHoldingMargin while an
-  // encounter of the previous plan is not past and clear, else kReplanMargin).
+  // encounter of the previous plan is not past and clear, else kReplanMargin). Cheaper by the
+  // measure the candidates were ranked with (ranked_cost: the objective without its rule rates,
+  // plus the price of each failed check): weighed by the whole objective instead, a lawful
+  // alteration already under way lost to a fresh route with lower rule rates, and the first
+  // replan turned the other way (imazu-14, -20, -21 in the loop: `resumed_before_clear`).
   const double margin = holding ? kHoldingMargin : kReplanMargin;
-  if (kept && (!fresh.has_route() || kept->check.cost <= (1.0 + margin) * fresh.cost)) {
+  const double price = failed_check_price(sc);
+  if (kept && (!fresh.has_route() ||
+               ranked_cost(*kept, price) <= (1.0 + margin) * impl_->last_ranked_cost)) {
     const VerifyResult& k = kept->check;
     fresh.status = PlanStatus::exact;
     fresh.cost = k.cost;
@@ -580,6 +590,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     impl_->last_waypoints_W = kept->waypoints_W;
     impl_->last_leg_speeds_mps = kept->leg_speeds_mps;
     impl_->last_start_t = own.t_s;
+    impl_->last_ranked_cost = ranked_cost(*kept, price);
   }
   // The time after the search (solve's evaluation and the kept route's), held back from the next
   // calls' searches: the longest seen, decaying by a tenth per call.

@@ -13,14 +13,10 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
                                 double* screen_s) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
-    const Eigen::Vector2d p(own.x_W_m, own.y_W_m);
-    const std::size_t leg = nearest_leg(wp, p);
-    std::vector<Eigen::Vector2d> ahead = {p};
-    ahead.insert(ahead.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
-    std::vector<double> speeds;
-    if (previous.leg_speeds_mps.size() + 1 == wp.size())
-      speeds.assign(previous.leg_speeds_mps.begin() + static_cast<long>(leg),
-                    previous.leg_speeds_mps.end());
+    RemainingLegs left =
+        remaining_legs(wp, previous.leg_speeds_mps, Eigen::Vector2d(own.x_W_m, own.y_W_m));
+    std::vector<Eigen::Vector2d>& ahead = left.waypoints_W;
+    std::vector<double>& speeds = left.leg_speeds_mps;
     if (ahead.size() < 2) return std::nullopt;
     const world::Scenario& sc = world.scenario();
     const auto t0 = Clock::now();

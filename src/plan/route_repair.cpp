@@ -105,23 +105,6 @@ std::optional<Route> sail_route(const world::World& w, const Problem& options,
   return r;
 }
 
-/// The leg (index of its first waypoint) of a polyline nearest to p.
-std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vector2d& p) {
-  std::size_t leg = 0;
-  double nearest = INFINITY;
-  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
-    const Eigen::Vector2d& a = wp[i];
-    const Eigen::Vector2d d = wp[i + 1] - a;
-    const double t = std::clamp((p - a).dot(d) / std::max(1e-9, d.squaredNorm()), 0.0, 1.0);
-    const double dist = (a + t * d - p).norm();
-    if (dist < nearest) {
-      nearest = dist;
-      leg = i;
-    }
-  }
-  return leg;
-}
-
 /// Repairs a route that meets traffic: slowing to 3/4 or 1/2 speed on every leg up to the
 /// contact (to let the other ship pass), or a detour waypoint abeam of the first contact, on
 /// either side of the leg, 2, 4 or 8 times the larger of the ship length and the own domain's

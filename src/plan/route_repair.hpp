@@ -64,9 +64,6 @@ std::optional<Route> sail_route(const world::World& w, const Problem& options,
                                 std::vector<Eigen::Vector2d> waypoints,
                                 std::vector<double> leg_speeds = {});
 
-/// The leg (index of its first waypoint) of a polyline nearest to p.
-std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vector2d& p);
-
 /// Repairs a route that meets traffic: slowing to 3/4 or 1/2 speed on every leg up to the
 /// contact (to let the other ship pass), also with the speed resumed from the contact's point on
 /// its leg (a waypoint there, no turn), or a detour waypoint abeam of the first contact, on

@@ -259,17 +259,21 @@ std::vector<Manoeuvre> rule_manoeuvres(const world::Scenario& sc, const colregs:
             !colregs::port_turn_away(o, nominal[a->k], a->course_rad, course,
                                      sc.targets[e.target].at(nominal[a->k].t_s)))
           continue;
-        // Held 1, 2 or 3 nm, and held until the target is past and clear (rule 8(d)) when that
-        // is farther, and until every open encounter's target is (those the own ship keeps clear
-        // of; and those she stands on for): the return to the passage plan is then one turn.
+        // Held 1, 2 or 3 nm, and held just until the target is past and clear (rule 8(d)), and
+        // until every open encounter's target is (those the own ship keeps clear of; and those
+        // she stands on for): the return to the passage plan is then one turn, and no longer out
+        // than the rule asks (a hold between the round miles would otherwise be sailed to the
+        // next one).
         std::vector<double> holds_m = {1.0 * units::kNauticalMile_m, 2.0 * units::kNauticalMile_m,
                                        3.0 * units::kNauticalMile_m};
         for (int all_open : {0, 1, 2}) {
-          if (const auto clear = hold_until_clear(sc, o, e, turn, nominal[a->k].t_s, course,
-                                                  wp[leg + 1], kMaxHoldNm * units::kNauticalMile_m,
-                                                  all_open, turn_radius_m, sc.own.speed_mps);
-              clear && *clear > holds_m.back())
-            holds_m.push_back(*clear);
+          const auto clear = hold_until_clear(sc, o, e, turn, nominal[a->k].t_s, course,
+                                              wp[leg + 1], kMaxHoldNm * units::kNauticalMile_m,
+                                              all_open, turn_radius_m, sc.own.speed_mps);
+          if (!clear) continue;
+          bool known = false;
+          for (double h : holds_m) known = known || std::abs(h - *clear) < 1.0;
+          if (!known) holds_m.push_back(*clear);
         }
         for (double hold_m : holds_m) {
           std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);

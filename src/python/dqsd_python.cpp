@@ -483,6 +483,12 @@ void bind_simulation(py::module_& m) {
       .def_readonly("targets", &sim::SimulationResult::targets)
       .def_readonly("evaluation", &sim::SimulationResult::evaluation)
       .def_readonly("diagnostics", &sim::SimulationResult::diagnostics)
+      .def_property_readonly(
+          "planner_ship",
+          [](const sim::SimulationResult& r) { return sim::to_string(r.planner_ship); })
+      .def_property_readonly(
+          "own_ship",
+          [](const sim::SimulationResult& r) { return r.actual.own.ship.particulars.name; })
       .def_property_readonly("contact",
                              [](const sim::SimulationResult& r) -> py::object {
                                if (!r.contact) return py::none();
@@ -504,9 +510,15 @@ void bind_simulation(py::module_& m) {
   m.def(
       "simulate",
       [](const std::string& path, double replan_s, int iterations, std::optional<double> deadline_s,
-         std::optional<unsigned> seed, std::optional<double> time_limit_s) {
+         std::optional<unsigned> seed, std::optional<double> time_limit_s,
+         const std::string& planner_ship) {
         const smooth::Problem sc = io::read_scenario(path);
         sim::SimulationOptions o;
+        if (planner_ship != "sailed" && planner_ship != "scenario")
+          throw py::value_error("planner_ship = '" + planner_ship +
+                                "': must be 'sailed' or 'scenario'");
+        o.planner_ship =
+            planner_ship == "sailed" ? sim::PlannerShip::sailed : sim::PlannerShip::scenario;
         o.replan_interval_s = replan_s;
         o.iterations = iterations;
         o.deadline_s = deadline_s;
@@ -517,9 +529,11 @@ void bind_simulation(py::module_& m) {
       },
       py::arg("scenario_path"), py::arg("replan_s") = 60.0, py::arg("iterations") = 0,
       py::arg("deadline_s") = py::none(), py::arg("seed") = py::none(),
-      py::arg("time_limit_s") = py::none(),
+      py::arg("time_limit_s") = py::none(), py::arg("planner_ship") = "sailed",
       "Plans, sails on the MMG reference and replans every replan_s among targets that act "
-      "(what `dqsd simulate` does; own_track has the columns of TRACK_COLUMNS, target_tracks "
+      "(what `dqsd simulate` does; planner_ship 'sailed' plans for the MMG KVLCC2 sailed, "
+      "'scenario' for the scenario's own ship; own_track has the columns of TRACK_COLUMNS, "
+      "target_tracks "
       "t_s, x_m, y_m, psi_rad, speed_mps)");
 }
 

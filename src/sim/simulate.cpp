@@ -7,7 +7,7 @@
 
 #include "dqsd/domain/polygon.hpp"
 #include "dqsd/motion/mmg_model.hpp"
-#include "dqsd/motion/track_keeping.hpp"
+#include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/route_quality.hpp"
 #include "dqsd/plan/sail.hpp"
 #include "dqsd/world/exact_geometry.hpp"
@@ -77,7 +77,15 @@ class Loop {
         o_(o),
         out_(out),
         mmg_params_(motion::MmgParameters::kvlcc2()),
-        mmg_(mmg_params_, motion::MmgModel::propeller_for_speed(mmg_params_, sc.own.speed_mps)) {
+        mmg_(mmg_params_, motion::MmgModel::propeller_for_speed(mmg_params_, sc.own.speed_mps)),
+        loop_(plan::closed_loop_for(sc, sc.planner, sc.own.speed_mps)) {
+    // The engine orders the plans may give (plan/closed_loop: full, 3/4, 1/2 ahead): the MMG
+    // propeller at the revolutions that hold each speed on a straight course.
+    for (double u : loop_.speed_orders_mps)
+      mmg_at_speed_.emplace_back(mmg_params_,
+                                 motion::MmgModel::propeller_for_speed(mmg_params_, u));
+    loop_.plant = [this](const motion::ShipState& x, double order, std::optional<double> speed,
+                         double period_s) { return sail_period(x, order, speed, period_s); };
     for (const world::TargetShip& t : sc.targets) movers_.emplace_back(t, sc.colregs);
     least_.assign(sc.targets.size(), {std::numeric_limits<double>::infinity(), 0.0});
     const auto& part = sc.own.ship.particulars;
@@ -110,41 +118,74 @@ class Loop {
     }
     if (rec.adopted) {
       waypoints_ = wp;
+      leg_speeds_ =
+          wp.size() == r.leg_speeds_mps.size() + 1 ? r.leg_speeds_mps : std::vector<double>{};
     } else {
       out_.diagnostics.push_back("t = " + std::to_string(t_s) + " s: " + plan::to_string(r.status) +
                                  (waypoints_.empty() ? ", steering straight for the goal"
                                                      : ", keeping the previous waypoints"));
-      if (waypoints_.empty()) waypoints_ = {position(now), sc_.goal.p_W};
+      if (waypoints_.empty()) {
+        waypoints_ = {position(now), sc_.goal.p_W};
+        leg_speeds_.clear();
+      } else {
+        plan::RemainingLegs left = plan::remaining_legs(waypoints_, leg_speeds_, position(now));
+        waypoints_ = std::move(left.waypoints_W);
+        leg_speeds_ = std::move(left.leg_speeds_mps);
+      }
     }
     out_.plans.push_back(std::move(rec));
   }
 
   /// Sails from `s` until t_end (or the goal, a contact, the end of the waypoints); returns the
-  /// last state. The targets move along.
-  motion::ShipState sail(const motion::ShipState& s, double t_end, bool* waypoints_done) {
-    motion::TrackKeepingOptions opt;
-    opt.ship_length_m = mmg_params_.L;
-    opt.max_rudder_rad = sc_.own.ship.particulars.rudder.max_rad;
-    opt.step_s = o_.step_s;
-    opt.max_time_s = t_end + 0.5 * o_.step_s;  // the state at t_end is the segment's last
-    const motion::StepFunction step = [this](const motion::ShipState& x, double d, double dt) {
-      return mmg_.rk4_step(x, d, dt);
-    };
-    motion::TrackKeepingResult seg = motion::keep_track(step, s, waypoints_, opt);
-    if (seg.track.size() < 2) {
-      // Past the end of the waypoints: straight for the goal until the next plan.
-      waypoints_ = {position(s), sc_.goal.p_W};
-      seg = motion::keep_track(step, s, waypoints_, opt);
+  /// last state. The plan's legs and speed orders are sailed as the planner sails them (the
+  /// line-of-sight course orders and wheel-over points of plan::course_orders_along, the heading
+  /// autopilot), but the orders drive the MMG ship (sail_period). The targets move along.
+  motion::ShipState sail(const motion::ShipState& s, double t_end) {
+    last_ = s;
+    t_end_ = t_end;
+    if (waypoints_.size() < 2) waypoints_ = {position(s), sc_.goal.p_W};
+    const double L = sc_.own.ship.particulars.length_m;
+    const double stop = t_end - 1e-9;
+    plan::course_orders_along(loop_, s, waypoints_, sc_.goal, L, leg_speeds_, {}, stop);
+    if (!finished_ && last_.t_s < stop) {
+      // The legs ended, or could not be followed, before t_end: straight for the goal.
+      waypoints_ = {position(last_), sc_.goal.p_W};
+      leg_speeds_.clear();
+      plan::course_orders_along(loop_, last_, waypoints_, sc_.goal, L, {}, {}, stop);
+      if (!finished_ && last_.t_s < stop) finished_ = true;  // cannot move on
     }
-    *waypoints_done = seg.completed;
-    motion::ShipState last = s;
-    for (std::size_t i = 1; i < seg.track.size(); ++i) {
-      add(seg.track[i]);
-      last = seg.track[i];
-      if (finished_) break;
+    return last_;
+  }
+
+  /// One autopilot period on the MMG ship (the engine at the speed order's revolutions), in the
+  /// simulator's integration steps; each step's state is added (the targets move with it). After
+  /// the run has finished the ship is held where it is, so the orders stop; a period is cut at
+  /// the end of the present sail().
+  motion::ShipState sail_period(const motion::ShipState& x, double order,
+                                std::optional<double> speed, double period_s) {
+    if (finished_) {
+      motion::ShipState held = x;
+      held.t_s = std::numeric_limits<double>::infinity();  // ends course_orders_along at once
+      return held;
     }
-    if (seg.track.size() < 2) finished_ = true;  // cannot move on (degenerate waypoints)
-    return last;
+    const motion::MmgModel* m = &mmg_;
+    if (speed) {
+      std::size_t k = 0;
+      for (std::size_t i = 1; i < loop_.speed_orders_mps.size(); ++i) {
+        if (std::abs(loop_.speed_orders_mps[i] - *speed) <
+            std::abs(loop_.speed_orders_mps[k] - *speed))
+          k = i;
+      }
+      m = &mmg_at_speed_[k];
+    }
+    motion::ShipState st = x;
+    const double t_end = std::min(x.t_s + period_s, t_end_);  // a period cut at the replan
+    while (st.t_s < t_end - 1e-9 && !finished_) {
+      st = m->rk4_step(st, order, std::min(o_.step_s, t_end - st.t_s));
+      add(st);
+      last_ = st;
+    }
+    return st;
   }
 
   /// One sailed state: the targets move to its time (seeing the own ship's previous state), then
@@ -199,11 +240,16 @@ class Loop {
   SimulationResult& out_;
   motion::MmgParameters mmg_params_;
   motion::MmgModel mmg_;
+  std::vector<motion::MmgModel> mmg_at_speed_;  ///< one per loop_.speed_orders_mps
+  plan::ClosedLoop loop_;  ///< the planner's autopilot and wheel-over, driving the MMG ship
+  motion::ShipState last_;
+  double t_end_ = 0.0;  ///< where the present sail() ends
   std::vector<TargetMover> movers_;
   std::vector<std::pair<double, double>> least_;  ///< per target: distance, time
   domain::Polygon own_hull_B_;
   std::vector<domain::Polygon> target_hulls_B_;
   std::vector<Eigen::Vector2d> waypoints_;
+  std::vector<double> leg_speeds_;  ///< one per leg of waypoints_, or none (the service speed)
   int since_chart_check_ = 0;
   bool finished_ = false;
 };
@@ -222,11 +268,21 @@ const char* to_string(SimulationStatus s) {
   return "?";
 }
 
+const char* to_string(PlannerShip s) {
+  return s == PlannerShip::sailed ? "sailed" : "scenario";
+}
+
 SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions& o) {
   check_options(o);
   const auto wall_start = std::chrono::steady_clock::now();
   plan::Problem sc = scenario;
   if (o.seed) sc.planner.seed = *o.seed;
+  if (o.planner_ship == PlannerShip::sailed) {
+    // The hull sailed (Loop's MMG model) at the scenario's speed, as the planner's own ship.
+    const motion::MmgParameters p = motion::MmgParameters::kvlcc2();
+    sc.own.ship = motion::MmgModel(p, motion::MmgModel::propeller_for_speed(p, sc.own.speed_mps))
+                      .linearised_ship(sc.own.speed_mps);
+  }
   const Budget b = budget(sc, o);
   sc.planner.iterations = b.iterations;
 
@@ -235,6 +291,7 @@ SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions
   out.iterations = b.iterations;
   if (b.iterations == 0) out.deadline_s = b.deadline_s;
   out.replan_interval_s = o.replan_interval_s;
+  out.planner_ship = o.planner_ship;
   const double straight_m = std::max((sc.goal.p_W - sc.own.start_W).norm() - sc.goal.radius_m, 0.0);
   out.straight_time_s = straight_m / sc.own.speed_mps;
   out.time_limit_s = o.time_limit_s.value_or(3.0 * std::max(out.straight_time_s, o.step_s));
@@ -254,8 +311,7 @@ SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions
   loop.adopt(planner.plan(b.deadline_s), planning.targets, 0.0, s);
   while (!loop.finished() && s.t_s < out.time_limit_s - 1e-9) {
     const double t_end = std::min(s.t_s + o.replan_interval_s, out.time_limit_s);
-    bool waypoints_done = false;
-    s = loop.sail(s, t_end, &waypoints_done);
+    s = loop.sail(s, t_end);
     if (loop.finished() || s.t_s >= out.time_limit_s - 1e-9) break;
     const std::vector<world::TargetShip> traffic = loop.observed();
     loop.adopt(planner.replan(s, traffic, b.deadline_s), traffic, s.t_s, s);
@@ -263,6 +319,7 @@ SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions
 
   // What really happened: the targets' actual tracks, and the evaluation against them.
   out.actual = scenario;
+  out.actual.own.ship = sc.own.ship;
   out.actual.planner.seed = sc.planner.seed;
   for (std::size_t i = 0; i < loop.movers().size(); ++i) {
     const TargetMover& m = loop.movers()[i];

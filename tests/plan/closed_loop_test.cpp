@@ -245,5 +245,76 @@ TEST(ClosedLoop, SailsAGivenTurnRadius) {
   }
 }
 
+// A plant (ClosedLoop::plant, the simulator's way to have the orders drive another ship) that is
+// the loop's own model, stepped by the second method (motion::propagate, as ClosedLoop::step does
+// without a plant), gives the orders of the loop without one to the last digit, and is called once
+// per autopilot period with the speed order of each leg; stop_at_s ends the orders at that time,
+// as the first part of the whole run's.
+TEST(ClosedLoop, APlantDrivesTheOrdersAndStopAtEndsThem) {
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
+  const motion::ShipState start = at_rest_heading(0.0, sc.own.speed_mps);
+  const world::Goal goal{{8000.0, 6000.0}, 300.0};
+  const std::vector<Eigen::Vector2d> wp = {{0.0, 0.0}, {8000.0, 0.0}, goal.p_W};
+  const std::vector<double> speeds = {loop.speed_orders_mps[2], loop.speed_orders_mps[0]};
+  const double L = sc.own.ship.particulars.length_m;
+  const auto plain = course_orders_along(loop, start, wp, goal, L, speeds);
+  ASSERT_TRUE(plain.has_value());
+
+  ClosedLoop driven = loop;
+  int calls = 0, slow_calls = 0;
+  driven.plant = [&](const motion::ShipState& s, double order, std::optional<double> speed,
+                     double period_s) {
+    ++calls;
+    EXPECT_EQ(period_s, loop.period_s);
+    EXPECT_TRUE(speed.has_value());
+    const bool slow = speed && *speed == loop.speed_orders_mps[2];
+    if (slow) ++slow_calls;
+    return motion::propagate(slow ? loop.speed_models[2] : loop.speed_models[0], s, order, period_s,
+                             loop.max_rk4_step_s);
+  };
+  const auto same = course_orders_along(driven, start, wp, goal, L, speeds);
+  ASSERT_TRUE(same.has_value());
+  ASSERT_EQ(same->size(), plain->size());
+  double total_s = 0.0;
+  for (std::size_t i = 0; i < plain->size(); ++i) {
+    EXPECT_EQ(*(*same)[i].course_order_rad, *(*plain)[i].course_order_rad);
+    EXPECT_EQ((*same)[i].duration_s, (*plain)[i].duration_s);
+    total_s += (*plain)[i].duration_s;
+  }
+  EXPECT_EQ(calls, static_cast<int>(std::lround(total_s / loop.period_s)));
+  EXPECT_GT(slow_calls, 0);
+  EXPECT_LT(slow_calls, calls);
+
+  // Stopped at 600 s: the orders of the first 600 s of the whole run (the last one cut short).
+  const auto part = course_orders_along(loop, start, wp, goal, L, speeds, {}, 600.0);
+  ASSERT_TRUE(part.has_value());
+  double part_s = 0.0;
+  for (std::size_t i = 0; i < part->size(); ++i) {
+    EXPECT_EQ(*(*part)[i].course_order_rad, *(*plain)[i].course_order_rad);
+    part_s += (*part)[i].duration_s;
+  }
+  EXPECT_GE(part_s, 600.0 - 1e-9);
+  EXPECT_LT(part_s, 600.0 + loop.period_s + 1e-9);
+  EXPECT_LT(part_s, total_s);
+}
+
+// What is left of a route for a ship on its second leg: her position, then the second leg's end
+// and the rest; the speed orders from the second leg on. Speed orders that do not match the legs
+// are dropped (the service speed), a one-point route leaves nothing.
+TEST(ClosedLoop, RemainingLegsStartAtTheShipOnTheNearestLeg) {
+  const std::vector<Eigen::Vector2d> wp = {
+      {0.0, 0.0}, {1000.0, 0.0}, {1000.0, 1000.0}, {2000.0, 1000.0}};
+  const RemainingLegs left = remaining_legs(wp, {3.0, 4.0, 5.0}, {1010.0, 400.0});
+  ASSERT_EQ(left.waypoints_W.size(), 3u);
+  EXPECT_EQ(left.waypoints_W[0], Eigen::Vector2d(1010.0, 400.0));
+  EXPECT_EQ(left.waypoints_W[1], wp[2]);
+  EXPECT_EQ(left.waypoints_W[2], wp[3]);
+  EXPECT_EQ(left.leg_speeds_mps, (std::vector<double>{4.0, 5.0}));
+  EXPECT_EQ(nearest_leg(wp, {1010.0, 400.0}), 1u);
+  EXPECT_TRUE(remaining_legs(wp, {3.0}, {1010.0, 400.0}).leg_speeds_mps.empty());
+  EXPECT_TRUE(remaining_legs({{0.0, 0.0}}, {}, {1.0, 1.0}).waypoints_W.empty());
+}
+
 }  // namespace
 }  // namespace dqsd::plan

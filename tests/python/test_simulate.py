@@ -32,3 +32,20 @@ def test_simulate_reaches_the_goal_and_its_figures_match_the_tracks():
     assert abs(np.degrees(tt[t80, 3]) - 130.0) < 0.5
     assert r.passage_ratio == r.passage_time_s / r.straight_time_s
     assert r.replans >= 2
+
+
+def test_simulate_plans_for_the_ship_it_sails_unless_asked():
+    path = os.path.join(MAPS, "simulate", "crossing-port-give-way.yaml")
+    r = dqsd.simulate(path, replan_s=600.0, iterations=50, time_limit_s=120.0)
+    assert r.planner_ship == "sailed"
+    assert r.own_ship == "kvlcc2-linearised"
+    other = dqsd.simulate(path, replan_s=600.0, iterations=50, time_limit_s=120.0,
+                          planner_ship="scenario")
+    assert other.planner_ship == "scenario"
+    assert other.own_ship == "esso-osaka"  # the scenario's preset
+    try:
+        dqsd.simulate(path, planner_ship="bogus")
+    except ValueError as e:
+        assert "planner_ship" in str(e)
+    else:
+        raise AssertionError("an unknown planner_ship was accepted")

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "dqsd/colregs/decision_points.hpp"
 #include "dqsd/colregs/encounters.hpp"
@@ -342,6 +344,59 @@ TEST(Simulate, SmallClosedLoopReachesTheGoalWithoutContact) {
   ASSERT_EQ(again.own_track.size(), r.own_track.size());
   EXPECT_EQ(again.own_track.back().x_W_m, last.x_W_m);
   EXPECT_EQ(again.own_track.back().y_W_m, last.y_W_m);
+}
+
+/// The farthest the sailed track strays from a plan's predicted trajectory over [0, until_s].
+double strayed_m(const SimulationResult& r, std::size_t plan, double until_s) {
+  double worst = 0.0;
+  const plan::Trajectory& predicted = r.plans[plan].trajectory;
+  for (const motion::ShipState& s : r.own_track) {
+    if (s.t_s > until_s) break;
+    // The predicted state at the same time (knots a propagation step apart), interpolated.
+    std::size_t k = 1;
+    while (k + 1 < predicted.size() && predicted[k].state.t_s < s.t_s) ++k;
+    const motion::ShipState& a = predicted[k - 1].state;
+    const motion::ShipState& b = predicted[k].state;
+    const double w = std::clamp((s.t_s - a.t_s) / std::max(1e-9, b.t_s - a.t_s), 0.0, 1.0);
+    const Eigen::Vector2d p((1 - w) * a.x_W_m + w * b.x_W_m, (1 - w) * a.y_W_m + w * b.y_W_m);
+    worst = std::max(worst, (p - Eigen::Vector2d(s.x_W_m, s.y_W_m)).norm());
+  }
+  return worst;
+}
+
+// Plans are made for the ship that sails them (PlannerShip::sailed, the default): the MMG KVLCC2's
+// linearised model, particulars and hull, which the result's scenario carries; with
+// PlannerShip::scenario, for the scenario's own ship (another hull). The plan's legs are sailed as
+// the planner sails them (its autopilot and wheel-over points, plan::course_orders_along): with the
+// planner given the sailed ship, the first plan's predicted trajectory (its own model) and the
+// track the MMG model sails along it part by less than a ship length in the first ten minutes of a
+// 35° alteration, and by less than with the planner given the other hull.
+TEST(Simulate, PlansAreMadeForTheShipThatSailsThem) {
+  const smooth::Problem sc =
+      io::read_scenario(std::string(DQSD_MAPS) + "/simulate/head-on-ignore.yaml");
+  SimulationOptions o;
+  o.replan_interval_s = 600.0;
+  o.iterations = 100;
+  o.time_limit_s = 700.0;
+  const SimulationResult sailed = simulate(sc, o);
+  EXPECT_EQ(sailed.planner_ship, PlannerShip::sailed);
+  EXPECT_EQ(sailed.actual.own.ship.particulars.name, "kvlcc2-linearised");
+  EXPECT_NEAR(sailed.actual.own.ship.particulars.length_m, 320.0, 1e-9);
+  o.planner_ship = PlannerShip::scenario;
+  const SimulationResult other = simulate(sc, o);
+  EXPECT_EQ(other.actual.own.ship.particulars.name, sc.own.ship.particulars.name);
+  ASSERT_FALSE(sailed.plans.empty());
+  ASSERT_FALSE(other.plans.empty());
+  ASSERT_TRUE(sailed.plans[0].adopted);
+  // The first plan turns (the standard alteration for the head-on ship): the comparison is of a
+  // turn.
+  ASSERT_GE(sailed.plans[0].waypoints_W.size(), 3u);
+  const double L = sailed.actual.own.ship.particulars.length_m;
+  const double d_sailed = strayed_m(sailed, 0, 600.0), d_other = strayed_m(other, 0, 600.0);
+  std::cout << "strayed from the first plan in 600 s: " << d_sailed << " m (planned for the ship "
+            << "sailed), " << d_other << " m (for the scenario's)\n";
+  EXPECT_LT(d_sailed, L);
+  EXPECT_LT(d_sailed, d_other);
 }
 
 TEST(Simulate, BadOptionsAreRefused) {

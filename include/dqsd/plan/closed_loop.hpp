@@ -10,6 +10,8 @@
 // engine orders: the propeller goes to the revolutions that hold the ordered speed on a straight
 // course, and the surge equation (motion/sway_yaw_model.hpp, SurgeMode::free) takes the ship there
 // and loses speed in every turn, as a real one does.
+#include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -24,6 +26,13 @@ namespace dqsd::plan {
 /// The speed orders a route may give, as fractions of the scenario's speed (full, 3/4, 1/2 ahead).
 inline constexpr double kSpeedOrderFractions[] = {1.0, 0.75, 0.5};
 
+/// The ship the autopilot's orders drive when it is not the loop's own model (the simulator's MMG
+/// own ship, sim/simulate): the state one period later from `s` under a rudder order held for the
+/// period and a speed order (none: the service speed).
+using Plant =
+    std::function<motion::ShipState(const motion::ShipState& s, double rudder_order_rad,
+                                    std::optional<double> speed_order_mps, double period_s)>;
+
 struct ClosedLoop {
   motion::SwayYawModel model;  ///< the propeller at the service speed (the scenario's), surge free
   motion::HeadingAutopilot pilot;
@@ -33,6 +42,9 @@ struct ClosedLoop {
   double max_rk4_step_s = 1.0;
   double turn_radius_m =
       0.0;  ///< steady turn at the autopilot's rudder limit (for wheel-over points)
+  /// Set: the orders drive this ship instead of `model` and speed_models (the wheel-over points
+  /// still come from turn_radius_m, the planner's own reading of the ship).
+  Plant plant;
 
   /// One autopilot period from s under a course order (and a speed order, one of
   /// speed_orders_mps; none: the service speed); *order gets the rudder order it held.
@@ -61,9 +73,24 @@ ClosedLoop closed_loop_for(const world::Scenario& scenario, const PlannerOptions
 /// distance sailed since the wheel-over, so the order sweeps the arc of radius ρ tangent to both
 /// legs, in steps of at most 0.5° as every order) instead of ordering the next course at once; a
 /// radius of at most R (0, say) is the turn at the autopilot's rudder limit, as without radii.
+/// stop_at_s: the orders end (returned as they are) once the ship's clock reaches it, so that a
+/// simulator can sail a plan one replan interval at a time.
 std::optional<std::vector<ControlSegment>> course_orders_along(
     const ClosedLoop& loop, const motion::ShipState& start,
     const std::vector<Eigen::Vector2d>& waypoints_W, const world::Goal& goal, double ship_length_m,
-    const std::vector<double>& leg_speeds_mps = {}, const std::vector<double>& turn_radii_m = {});
+    const std::vector<double>& leg_speeds_mps = {}, const std::vector<double>& turn_radii_m = {},
+    double stop_at_s = std::numeric_limits<double>::infinity());
+
+/// The leg (index of its first waypoint) of a polyline nearest to p.
+std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& waypoints_W, const Eigen::Vector2d& p);
+
+/// What is left of a route of legs for a ship at p: p, then the waypoints after the nearest leg's
+/// start; the speed orders (one per leg, or none) from that leg on.
+struct RemainingLegs {
+  std::vector<Eigen::Vector2d> waypoints_W;
+  std::vector<double> leg_speeds_mps;
+};
+RemainingLegs remaining_legs(const std::vector<Eigen::Vector2d>& waypoints_W,
+                             const std::vector<double>& leg_speeds_mps, const Eigen::Vector2d& p);
 
 }  // namespace dqsd::plan

@@ -1,10 +1,11 @@
 #pragma once
 // Ships that act, in the loop (issue #28, item 6; docs/design.md §10, docs/simulate.md): the own
-// ship plans (plan::Planner::plan), sails the plan on the MMG reference model with the
-// track-keeping autopilot, and replans (Planner::replan) every replan_interval_s from the sailed
-// state with the targets' present courses and speeds; the targets act by their behaviours
-// (sim/targets.hpp). The result is judged against what really happened: the COLREGs evaluation of
-// the sailed track against the targets' actual tracks.
+// ship plans (plan::Planner::plan), sails the plan on the MMG reference model (KVLCC2) with the
+// planner's own autopilot and wheel-over points (plan::course_orders_along), and replans
+// (Planner::replan) every replan_interval_s from the sailed state with the targets' present courses
+// and speeds; the targets act by their behaviours (sim/targets.hpp). The result is judged against
+// what really happened: the COLREGs evaluation of the sailed track against the targets' actual
+// tracks.
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,18 @@ namespace dqsd::sim {
 /// short enough that the shipped simulations run in well under a minute on 2 cores).
 inline constexpr int kDefaultIterations = 200;
 
+/// Which own ship the plans of the loop are made for.
+enum class PlannerShip {
+  /// The ship that is sailed: the MMG reference's KVLCC2 as the planner's model (its derivatives
+  /// linearised from the MMG forces, motion::MmgModel::linearised_ship), particulars and hull, as a
+  /// navigator's planner is given the manoeuvring data of the ship it steers.
+  sailed,
+  /// The scenario's own ship, which is not the hull sailed: how plans made for one ship fare when
+  /// another sails them (the model mismatch).
+  scenario,
+};
+const char* to_string(PlannerShip s);
+
 struct SimulationOptions {
   double replan_interval_s = 60.0;  ///< replan every this many seconds of simulated time
   /// Wall-clock limit of each plan and replan; used only when iterations is 0 and the scenario
@@ -32,6 +45,7 @@ struct SimulationOptions {
   std::optional<unsigned> seed;        ///< none: the scenario's planner seed
   std::optional<double> time_limit_s;  ///< none: 3 × the straight passage time at full speed
   double step_s = 0.5;                 ///< the own ship's and the targets' integration step
+  PlannerShip planner_ship = PlannerShip::sailed;
 };
 
 enum class SimulationStatus {
@@ -78,9 +92,10 @@ struct SimulationResult {
   std::optional<double> deadline_s;  ///< per plan, when no budget
   double replan_interval_s = 0.0;
   double time_limit_s = 0.0;
+  PlannerShip planner_ship = PlannerShip::sailed;
   colregs::Track own_track;  ///< sailed, on the MMG reference model
   /// The scenario with every target's actual track (TargetShip::track): what the evaluation and
-  /// the pictures read.
+  /// the pictures read. Its own ship is the one the plans were made for (planner_ship).
   plan::Problem actual;
   colregs::Evaluation evaluation;  ///< colregs::evaluate(actual, actual.colregs, own_track)
   std::vector<PlanRecord> plans;   ///< the first plan, then every replan
