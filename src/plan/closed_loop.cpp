@@ -54,7 +54,7 @@ ClosedLoop closed_loop_for(const world::Scenario& sc, const PlannerOptions& plan
 std::optional<std::vector<ControlSegment>> course_orders_along(
     const ClosedLoop& loop, const motion::ShipState& start, const std::vector<Eigen::Vector2d>& wp,
     const world::Goal& goal, double L, const std::vector<double>& leg_speeds,
-    const std::vector<double>& turn_radii, double stop_at_s) {
+    const std::vector<double>& turn_radii, double stop_at_s, double first_leg_m) {
   using Vec = Eigen::Vector2d;
   constexpr double kOrderStep_rad = 0.5 * units::kDegree_rad;
   constexpr double kTurnPhase_rad = 5.0 * units::kDegree_rad;
@@ -96,7 +96,8 @@ std::optional<std::vector<ControlSegment>> course_orders_along(
       const Vec dn = wp[leg + 2] - b;
       const double turn =
           std::abs(std::remainder(std::atan2(dn.y(), dn.x()) - chi, 2.0 * units::kPi));
-      const double cap = 0.5 * std::min(len, dn.norm());
+      const double whole = leg == 0 ? std::max(len, first_leg_m) : len;
+      const double cap = std::min(len, 0.5 * std::min(whole, dn.norm()));
       wheel_over = turn < 0.5 * units::kPi
                        ? std::min(cap, radius_at(leg + 1) * std::tan(0.5 * turn) + L)
                        : cap;
@@ -166,10 +167,13 @@ std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& wp, const Eigen::Vec
 }
 
 RemainingLegs remaining_legs(const std::vector<Eigen::Vector2d>& wp,
-                             const std::vector<double>& speeds, const Eigen::Vector2d& p) {
+                             const std::vector<double>& speeds, const Eigen::Vector2d& p,
+                             double first_leg_m) {
   RemainingLegs r;
   if (wp.size() < 2) return r;
   const std::size_t leg = nearest_leg(wp, p);
+  r.first_leg_m = (wp[leg + 1] - wp[leg]).norm();
+  if (leg == 0) r.first_leg_m = std::max(r.first_leg_m, first_leg_m);
   r.waypoints_W = {p};
   r.waypoints_W.insert(r.waypoints_W.end(), wp.begin() + static_cast<long>(leg) + 1, wp.end());
   if (speeds.size() + 1 == wp.size())

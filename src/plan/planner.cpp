@@ -49,6 +49,7 @@ struct Planner::Impl {
   std::vector<Eigen::Vector2d> last_waypoints_W;  // its waypoints (course control)
   std::vector<double> last_leg_speeds_mps;        // its speed orders per leg (empty: service)
   double last_start_t = 0.0;
+  double last_first_leg_m = 0.0;  // its first_leg_m (course_orders_along)
   /// The last solve's best route's rank (route_repair.hpp, ranked_cost): what a replan's kept route
   /// is weighed against, by the same measure the candidates were ranked with.
   double last_ranked_cost = 0.0;
@@ -371,6 +372,7 @@ bool report(const Route& best, const world::Scenario& sc, const colregs::Colregs
     out->goal_distance_m = best.check.goal_distance_m;
     out->waypoints_W = best.waypoints_W;
     out->leg_speeds_mps = best.leg_speeds_mps;
+    out->first_leg_m = best.first_leg_m;
     out->shortcuts = best.shortcuts;
     out->duration_s = duration_s(out->trajectory);
     out->length_m = path_length_m(out->trajectory);
@@ -493,6 +495,7 @@ PlanResult Planner::Impl::solve(const motion::ShipState& start, double deadline_
     last_controls = best.controls;
     last_waypoints_W = best.waypoints_W;
     last_leg_speeds_mps = best.leg_speeds_mps;
+    last_first_leg_m = best.first_leg_m;
     last_start_t = start.t_s;
   }
   stages.done("route evaluation");
@@ -546,10 +549,11 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
   // The remaining route's re-check comes first and counts against the deadline; the search gets
   // what is left.
   double screen_s = 0.0;
-  const std::optional<Route> kept = kept_route(*impl_->world, sc, own,
-                                               {impl_->last_controls, impl_->last_waypoints_W,
-                                                impl_->last_leg_speeds_mps, impl_->last_start_t},
-                                               &screen_s);
+  const std::optional<Route> kept =
+      kept_route(*impl_->world, sc, own,
+                 {impl_->last_controls, impl_->last_waypoints_W, impl_->last_leg_speeds_mps,
+                  impl_->last_start_t, impl_->last_first_leg_m},
+                 &screen_s);
   const double kept_s = seconds_since(t0);
   impl_->fallback = kept.has_value();
   impl_->reuse_guide = true;
@@ -579,6 +583,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     fresh.length_m = path_length_m(k.trajectory);
     fresh.waypoints_W = kept->waypoints_W;
     fresh.leg_speeds_mps = kept->leg_speeds_mps;
+    fresh.first_leg_m = kept->first_leg_m;
     fresh.colregs =
         colregs::evaluate(impl_->world->scenario(), sc.colregs, states_of(k.trajectory));
     fresh.diagnostics.push_back(holding
@@ -589,6 +594,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
     impl_->last_controls = kept->controls;
     impl_->last_waypoints_W = kept->waypoints_W;
     impl_->last_leg_speeds_mps = kept->leg_speeds_mps;
+    impl_->last_first_leg_m = kept->first_leg_m;
     impl_->last_start_t = own.t_s;
     impl_->last_ranked_cost = ranked_cost(*kept, price);
   }

@@ -13,15 +13,16 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
                                 double* screen_s) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
-    RemainingLegs left =
-        remaining_legs(wp, previous.leg_speeds_mps, Eigen::Vector2d(own.x_W_m, own.y_W_m));
+    RemainingLegs left = remaining_legs(
+        wp, previous.leg_speeds_mps, Eigen::Vector2d(own.x_W_m, own.y_W_m), previous.first_leg_m);
     std::vector<Eigen::Vector2d>& ahead = left.waypoints_W;
     std::vector<double>& speeds = left.leg_speeds_mps;
     if (ahead.size() < 2) return std::nullopt;
     const world::Scenario& sc = world.scenario();
     const auto t0 = Clock::now();
-    std::optional<Route> r = sail_route(
-        world, options, closed_loop_for(sc, options.planner, sc.own.speed_mps), own, ahead, speeds);
+    std::optional<Route> r =
+        sail_route(world, options, closed_loop_for(sc, options.planner, sc.own.speed_mps), own,
+                   ahead, speeds, left.first_leg_m);
     if (screen_s) *screen_s = seconds_since(t0);
     if (!r) return std::nullopt;
     // What is reported: the exact re-check's figures.

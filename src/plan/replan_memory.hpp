@@ -27,6 +27,7 @@ struct PreviousRoute {
   const std::vector<Eigen::Vector2d>& waypoints_W;  // course control; empty otherwise
   const std::vector<double>& leg_speeds_mps;        // one per leg, or empty (service speed)
   double start_t_s = 0.0;                           // the time its controls start at
+  double first_leg_m = 0.0;  // its first leg is the rest of one this long (0: the whole)
 };
 
 /// The remaining part of the previous route from `own`, clear and reaching the goal, if it still

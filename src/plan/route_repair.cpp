@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "dqsd/colregs/evaluation.hpp"
@@ -78,11 +79,12 @@ double failed_check_price(const Problem& options) {
 /// status says how it went (failed_check: a contact, at the end of the screened trajectory).
 Route screen_route(const world::World& w, const Problem& options, const ClosedLoop& loop,
                    const motion::ShipState& start, std::vector<Eigen::Vector2d> waypoints,
-                   std::vector<double> speeds) {
+                   std::vector<double> speeds, double first_leg_m) {
   const world::Scenario& sc = w.scenario();
   Route r;
-  const auto controls = course_orders_along(loop, start, waypoints, sc.goal,
-                                            sc.own.ship.particulars.length_m, speeds);
+  const auto controls =
+      course_orders_along(loop, start, waypoints, sc.goal, sc.own.ship.particulars.length_m, speeds,
+                          {}, std::numeric_limits<double>::infinity(), first_leg_m);
   if (!controls) return r;
   VerifyOptions screen;
   screen.exact = false;
@@ -93,14 +95,16 @@ Route screen_route(const world::World& w, const Problem& options, const ClosedLo
   r.controls = *controls;
   r.waypoints_W = std::move(waypoints);
   r.leg_speeds_mps = std::move(speeds);
+  r.first_leg_m = first_leg_m;
   return r;
 }
 
 std::optional<Route> sail_route(const world::World& w, const Problem& options,
                                 const ClosedLoop& loop, const motion::ShipState& start,
-                                std::vector<Eigen::Vector2d> waypoints,
-                                std::vector<double> speeds) {
-  Route r = screen_route(w, options, loop, start, std::move(waypoints), std::move(speeds));
+                                std::vector<Eigen::Vector2d> waypoints, std::vector<double> speeds,
+                                double first_leg_m) {
+  Route r =
+      screen_route(w, options, loop, start, std::move(waypoints), std::move(speeds), first_leg_m);
   if (r.status != PlanStatus::exact) return std::nullopt;
   return r;
 }

@@ -27,6 +27,7 @@ struct Route {
   int violations =
       0;  // COLREGs checks the route fails (colregs/evaluation.hpp), when the rules are costed
   double passing_shortfall = 0.0;  // violations_of's margin shortfall, priced as a fraction
+  double first_leg_m = 0.0;  // course_orders_along's: the first leg is the rest of one this long
 };
 
 /// A re-check's status: failed_check if not clear, else exact if it reaches the goal disk, else
@@ -54,15 +55,16 @@ bool cheaper(const Route& a, const Route& b, double failed_check_price);
 /// Sails waypoints with course orders and screens the result (FCL on the planner's world); the
 /// status says how it went (failed_check: a contact, at the end of the screened trajectory). Here
 /// and below, `options` is the problem whose options the route is sailed and priced with.
+/// first_leg_m: as course_orders_along's (the rest of a route, remaining_legs).
 Route screen_route(const world::World& w, const Problem& options, const ClosedLoop& loop,
                    const motion::ShipState& start, std::vector<Eigen::Vector2d> waypoints,
-                   std::vector<double> leg_speeds = {});
+                   std::vector<double> leg_speeds = {}, double first_leg_m = 0.0);
 
 /// screen_route's route if it is clear and reaches the goal (exact), else nothing.
 std::optional<Route> sail_route(const world::World& w, const Problem& options,
                                 const ClosedLoop& loop, const motion::ShipState& start,
                                 std::vector<Eigen::Vector2d> waypoints,
-                                std::vector<double> leg_speeds = {});
+                                std::vector<double> leg_speeds = {}, double first_leg_m = 0.0);
 
 /// Repairs a route that meets traffic: slowing to 3/4 or 1/2 speed on every leg up to the
 /// contact (to let the other ship pass), also with the speed resumed from the contact's point on

@@ -120,6 +120,7 @@ class Loop {
       waypoints_ = wp;
       leg_speeds_ =
           wp.size() == r.leg_speeds_mps.size() + 1 ? r.leg_speeds_mps : std::vector<double>{};
+      first_leg_m_ = r.waypoints_W.size() >= 2 ? r.first_leg_m : 0.0;
     } else {
       out_.diagnostics.push_back("t = " + std::to_string(t_s) + " s: " + plan::to_string(r.status) +
                                  (waypoints_.empty() ? ", steering straight for the goal"
@@ -127,10 +128,13 @@ class Loop {
       if (waypoints_.empty()) {
         waypoints_ = {position(now), sc_.goal.p_W};
         leg_speeds_.clear();
+        first_leg_m_ = 0.0;
       } else {
-        plan::RemainingLegs left = plan::remaining_legs(waypoints_, leg_speeds_, position(now));
+        plan::RemainingLegs left =
+            plan::remaining_legs(waypoints_, leg_speeds_, position(now), first_leg_m_);
         waypoints_ = std::move(left.waypoints_W);
         leg_speeds_ = std::move(left.leg_speeds_mps);
+        first_leg_m_ = left.first_leg_m;
       }
     }
     out_.plans.push_back(std::move(rec));
@@ -146,11 +150,13 @@ class Loop {
     if (waypoints_.size() < 2) waypoints_ = {position(s), sc_.goal.p_W};
     const double L = sc_.own.ship.particulars.length_m;
     const double stop = t_end - 1e-9;
-    plan::course_orders_along(loop_, s, waypoints_, sc_.goal, L, leg_speeds_, {}, stop);
+    plan::course_orders_along(loop_, s, waypoints_, sc_.goal, L, leg_speeds_, {}, stop,
+                              first_leg_m_);
     if (!finished_ && last_.t_s < stop) {
       // The legs ended, or could not be followed, before t_end: straight for the goal.
       waypoints_ = {position(last_), sc_.goal.p_W};
       leg_speeds_.clear();
+      first_leg_m_ = 0.0;
       plan::course_orders_along(loop_, last_, waypoints_, sc_.goal, L, {}, {}, stop);
       if (!finished_ && last_.t_s < stop) finished_ = true;  // cannot move on
     }
@@ -250,6 +256,7 @@ class Loop {
   std::vector<domain::Polygon> target_hulls_B_;
   std::vector<Eigen::Vector2d> waypoints_;
   std::vector<double> leg_speeds_;  ///< one per leg of waypoints_, or none (the service speed)
+  double first_leg_m_ = 0.0;        ///< plan::PlanResult::first_leg_m of waypoints_
   int since_chart_check_ = 0;
   bool finished_ = false;
 };

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/motion/propagate.hpp"
@@ -314,6 +315,53 @@ TEST(ClosedLoop, RemainingLegsStartAtTheShipOnTheNearestLeg) {
   EXPECT_EQ(nearest_leg(wp, {1010.0, 400.0}), 1u);
   EXPECT_TRUE(remaining_legs(wp, {3.0}, {1010.0, 400.0}).leg_speeds_mps.empty());
   EXPECT_TRUE(remaining_legs({{0.0, 0.0}}, {}, {1.0, 1.0}).waypoints_W.empty());
+}
+
+// The rest of a route turns where the whole of it did: the ship is sailed along a 3 km leg and a
+// 60° turn, stopped 2.3 km along (before the wheel-over, R tan 30° + L ≈ 530 m before the corner),
+// and the rest (remaining_legs: from her, 700 m left on the leg) sailed from there. With the
+// whole leg's length (first_leg_m) the wheel goes over where it did for the whole route (within an
+// autopilot period's run); halved from the 700 m left instead, 350 m before the corner: 180 m
+// later.
+TEST(ClosedLoop, TheRestOfARouteTurnsWhereTheWholeDid) {
+  const smooth::Problem sc = open_sea();
+  const ClosedLoop loop = closed_loop_for(sc, sc.planner, sc.own.speed_mps);
+  const double L = sc.own.ship.particulars.length_m;
+  const motion::ShipState start = at_rest_heading(0.0, sc.own.speed_mps);
+  const Eigen::Vector2d corner(3000.0, 0.0);
+  const Eigen::Vector2d end =
+      corner + 4000.0 * Eigen::Vector2d(std::cos(units::deg(60.0)), std::sin(units::deg(60.0)));
+  const world::Goal goal{end, 300.0};
+  const std::vector<Eigen::Vector2d> wp = {{0.0, 0.0}, corner, end};
+  // Where the first order off the first leg's course is given, sailing `orders` from `from`.
+  const auto wheel_over_x = [&](motion::ShipState s, const std::vector<ControlSegment>& orders) {
+    for (const ControlSegment& c : orders) {
+      if (std::abs(*c.course_order_rad) > units::deg(1.0)) return s.x_W_m;
+      for (long i = 0; i < std::lround(c.duration_s / loop.period_s); ++i)
+        s = loop.step(s, *c.course_order_rad);
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const auto whole = course_orders_along(loop, start, wp, goal, L);
+  ASSERT_TRUE(whole.has_value());
+  const double x_whole = wheel_over_x(start, *whole);
+  const double expected = corner.x() - (loop.turn_radius_m * std::tan(units::deg(30.0)) + L);
+  EXPECT_NEAR(x_whole, expected, sc.own.speed_mps * loop.period_s);
+  // The ship 2.3 km along (the orders of the whole route up to then).
+  motion::ShipState mid = start;
+  while (mid.x_W_m < 2300.0) mid = loop.step(mid, 0.0);
+  const RemainingLegs left = remaining_legs(wp, {}, {mid.x_W_m, mid.y_W_m});
+  EXPECT_NEAR(left.first_leg_m, 3000.0, 1e-9);
+  const auto rest = course_orders_along(loop, mid, left.waypoints_W, goal, L, {}, {},
+                                        std::numeric_limits<double>::infinity(), left.first_leg_m);
+  ASSERT_TRUE(rest.has_value());
+  EXPECT_NEAR(wheel_over_x(mid, *rest), x_whole, sc.own.speed_mps * loop.period_s);
+  const auto halved = course_orders_along(loop, mid, left.waypoints_W, goal, L);
+  ASSERT_TRUE(halved.has_value());
+  const double x_halved = wheel_over_x(mid, *halved);
+  EXPECT_NEAR(x_halved, corner.x() - 0.5 * (corner.x() - mid.x_W_m),
+              sc.own.speed_mps * loop.period_s);
+  EXPECT_GT(x_halved - x_whole, 150.0);
 }
 
 }  // namespace

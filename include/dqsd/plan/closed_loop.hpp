@@ -75,22 +75,30 @@ ClosedLoop closed_loop_for(const world::Scenario& scenario, const PlannerOptions
 /// radius of at most R (0, say) is the turn at the autopilot's rudder limit, as without radii.
 /// stop_at_s: the orders end (returned as they are) once the ship's clock reaches it, so that a
 /// simulator can sail a plan one replan interval at a time.
+/// A leg's wheel-over is at most half of it from its end (the other half is the turn into it),
+/// the first leg's too unless first_leg_m says that it is the rest of a leg that long (what is
+/// left of a route for a ship on it, remaining_legs): then half of that, so that the rest of a
+/// route turns where the whole of it did.
 std::optional<std::vector<ControlSegment>> course_orders_along(
     const ClosedLoop& loop, const motion::ShipState& start,
     const std::vector<Eigen::Vector2d>& waypoints_W, const world::Goal& goal, double ship_length_m,
     const std::vector<double>& leg_speeds_mps = {}, const std::vector<double>& turn_radii_m = {},
-    double stop_at_s = std::numeric_limits<double>::infinity());
+    double stop_at_s = std::numeric_limits<double>::infinity(), double first_leg_m = 0.0);
 
 /// The leg (index of its first waypoint) of a polyline nearest to p.
 std::size_t nearest_leg(const std::vector<Eigen::Vector2d>& waypoints_W, const Eigen::Vector2d& p);
 
 /// What is left of a route of legs for a ship at p: p, then the waypoints after the nearest leg's
-/// start; the speed orders (one per leg, or none) from that leg on.
+/// start; the speed orders (one per leg, or none) from that leg on; and the length of the leg the
+/// ship is on (course_orders_along's first_leg_m; first_leg_m of the route itself if that leg is
+/// its first, which was the rest of a leg already).
 struct RemainingLegs {
   std::vector<Eigen::Vector2d> waypoints_W;
   std::vector<double> leg_speeds_mps;
+  double first_leg_m = 0.0;
 };
 RemainingLegs remaining_legs(const std::vector<Eigen::Vector2d>& waypoints_W,
-                             const std::vector<double>& leg_speeds_mps, const Eigen::Vector2d& p);
+                             const std::vector<double>& leg_speeds_mps, const Eigen::Vector2d& p,
+                             double first_leg_m = 0.0);
 
 }  // namespace dqsd::plan

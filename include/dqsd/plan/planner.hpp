@@ -47,6 +47,10 @@ struct PlanResult {
   /// The speed order of each leg between waypoints_W (course control); empty: the service speed
   /// throughout.
   std::vector<double> leg_speeds_mps;
+  /// The first leg of waypoints_W is the rest of a leg this long (a replan's remaining route, plan/
+  /// closed_loop.hpp's remaining_legs): the wheel-over before its end is where the whole leg had
+  /// it. 0: the first leg is a whole one.
+  double first_leg_m = 0.0;
   GuideResult guide;     ///< the chart-wide guide (found = false if not used)
   RouteQuality quality;  ///< the route's shape, length_ratio against the guide
   int shortcuts = 0;     ///< waypoints removed by the shortcut search
