@@ -263,7 +263,11 @@ std::vector<Manoeuvre> rule_manoeuvres(const world::Scenario& sc, const colregs:
         // until every open encounter's target is (those the own ship keeps clear of; and those
         // she stands on for): the return to the passage plan is then one turn, and no longer out
         // than the rule asks (a hold between the round miles would otherwise be sailed to the
-        // next one).
+        // next one). hold_until_clear times the hold at the service speed from the turning point
+        // (no turn, no speed lost in it), so the ship comes later than it reckons and the target
+        // is further past: 0.9 and 0.8 of its hold are offered as well, and the evaluation of the
+        // route sailed decides (head-on-ignore in the loop: 1.26 -> 1.23 times the straight
+        // passage, three-ships 1.34 -> 1.23, Gibraltar 1.28 -> 1.15).
         std::vector<double> holds_m = {1.0 * units::kNauticalMile_m, 2.0 * units::kNauticalMile_m,
                                        3.0 * units::kNauticalMile_m};
         for (int all_open : {0, 1, 2}) {
@@ -271,9 +275,11 @@ std::vector<Manoeuvre> rule_manoeuvres(const world::Scenario& sc, const colregs:
                                               wp[leg + 1], kMaxHoldNm * units::kNauticalMile_m,
                                               all_open, turn_radius_m, sc.own.speed_mps);
           if (!clear) continue;
-          bool known = false;
-          for (double h : holds_m) known = known || std::abs(h - *clear) < 1.0;
-          if (!known) holds_m.push_back(*clear);
+          for (double f : {1.0, 0.9, 0.8}) {
+            bool known = false;
+            for (double h : holds_m) known = known || std::abs(h - f * *clear) < 1.0;
+            if (!known) holds_m.push_back(f * *clear);
+          }
         }
         for (double hold_m : holds_m) {
           std::vector<Eigen::Vector2d> w(wp.begin(), wp.begin() + static_cast<long>(leg) + 1);
