@@ -1,9 +1,12 @@
 #include "replan_memory.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "dqsd/colregs/decision_points.hpp"
+#include "dqsd/colregs/encounters.hpp"
+#include "dqsd/units.hpp"
 #include "search_clock.hpp"
 
 namespace dqsd::plan::detail {
@@ -55,8 +58,31 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
 
 namespace {
 
+/// Whether a target has manoeuvred against the own ship since the previous plan: her course now
+/// more than kManoeuvreCourse_rad off the one that plan predicted for now, or her speed more than
+/// kManoeuvreSpeed off it (and 0.5 m/s), and the straight-line CPA from the own state closer by
+/// kManoeuvreCloser_m than with her as predicted. The decision held for her was made for a ship
+/// that is no longer doing what she did; one that manoeuvres away (a ship giving way as the rules
+/// ask) leaves the decision held.
+bool manoeuvred(const world::TargetShip& before, const world::TargetShip& now,
+                const motion::ShipState& own) {
+  const world::TargetPose predicted = before.at(own.t_s), seen = now.at(own.t_s);
+  const double dpsi = std::abs(std::remainder(seen.psi_rad - predicted.psi_rad, 2.0 * units::kPi));
+  const double dv = std::abs(seen.speed_mps - predicted.speed_mps);
+  const bool changed =
+      dpsi > kManoeuvreCourse_rad ||
+      dv > std::max(0.5, kManoeuvreSpeed * std::max(predicted.speed_mps, seen.speed_mps));
+  if (!changed) return false;
+  const Eigen::Vector2d p(own.x_W_m, own.y_W_m), v = colregs::velocity_W(own);
+  const colregs::Cpa was =
+      colregs::closest_approach(p, v, predicted.p_W, colregs::velocity_W(predicted));
+  const colregs::Cpa is = colregs::closest_approach(p, v, seen.p_W, colregs::velocity_W(seen));
+  return is.dcpa_m < was.dcpa_m - kManoeuvreCloser_m;
+}
+
 /// The previous plan's encounters with a role for the own ship whose target (by id, in the
-/// traffic now) is not past and clear at `own`; with opened_only, only those activated by now.
+/// traffic now) is not past and clear at `own` and has not manoeuvred since (manoeuvred()); with
+/// opened_only, only those activated by now.
 std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
                                            const colregs::ColregsOptions& o,
                                            const std::vector<world::TargetShip>& traffic,
@@ -68,7 +94,9 @@ std::vector<world::HeldEncounter> unpassed(const world::Scenario& previous,
     if (opened_only && (!e.in_range || e.t_activation_s > own.t_s)) continue;
     const std::string& id = previous.targets[e.target].id;
     for (const world::TargetShip& t : traffic) {
-      if (t.id == id && !colregs::past_and_clear(o, own, t.at(own.t_s))) out.push_back({id, e});
+      if (t.id == id && !colregs::past_and_clear(o, own, t.at(own.t_s)) &&
+          !manoeuvred(previous.targets[e.target], t, own))
+        out.push_back({id, e});
     }
   }
   return out;

@@ -21,6 +21,15 @@ namespace dqsd::plan::detail {
 constexpr double kReplanMargin = 0.05;
 constexpr double kHoldingMargin = 0.25;
 
+/// A target whose course or speed now is this far off what the previous plan predicted for now,
+/// and whose CPA with the own ship came this much closer by it, has manoeuvred against her (the
+/// project's choices: 10°, a quarter of her speed, 0.1 nm): her encounter is no longer held as
+/// first classified, and the alteration made for it not held at kHoldingMargin (turn-toward: the
+/// straight route was held while the target turned onto the own track).
+constexpr double kManoeuvreCourse_rad = 10.0 * 3.14159265358979323846 / 180.0;
+constexpr double kManoeuvreSpeed = 0.25;
+constexpr double kManoeuvreCloser_m = 185.2;
+
 /// The previous plan's route as the planner handed it out.
 struct PreviousRoute {
   const std::vector<ControlSegment>& controls;
@@ -42,7 +51,8 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
                                 double* screen_s = nullptr);
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
-/// own state `own`: a give-way or stand-on role and not yet past and clear.
+/// own state `own`: a give-way or stand-on role, not yet past and clear, and the target doing what
+/// the previous plan predicted (within kManoeuvreCourse_rad and kManoeuvreSpeed).
 bool open_encounter(const world::Scenario& previous, const colregs::ColregsOptions& o,
                     const std::vector<world::TargetShip>& traffic, const motion::ShipState& own);
 

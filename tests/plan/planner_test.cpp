@@ -292,6 +292,38 @@ TEST(Planner, ReplanHoldsAnOpenEncounterUntilPastAndClear) {
   EXPECT_TRUE(later.scenario().held_encounters.empty());
 }
 
+// A target that manoeuvres against the own ship releases what was held for her
+// (replan_memory.hpp, kManoeuvreCourse_rad): the head-on ship seen, half way to the CPA, 20° off
+// the course the first plan took her to keep, toward the own ship's altered track (the CPA
+// closer) is no longer held; 20° the other way (a ship giving way, the CPA wider) she is, as
+// before.
+TEST(Planner, ReplanReleasesAHeldEncounterWhenTheTargetTurnsTowardTheOwnShip) {
+  smooth::Problem sc = load("open-sea-head-on.yaml", 3000);
+  const auto replanned_with = [&sc](double turn_deg) {
+    Planner planner(sc);
+    const PlanResult first = planner.plan(60.0);
+    EXPECT_TRUE(first.has_route());
+    const world::Encounter& e = first.planned_encounters.at(0);
+    const double t_mid = 0.5 * (e.t_activation_s + first.colregs.targets.at(0).tcpa_s);
+    std::size_t k = 0;
+    while (k + 1 < first.trajectory.size() && first.trajectory[k].state.t_s < t_mid) ++k;
+    const motion::ShipState& own = first.trajectory[k].state;
+    std::vector<world::TargetShip> traffic = sc.targets;
+    world::TargetShip& t = traffic.at(0);
+    const world::TargetPose now = t.at(own.t_s);
+    t.course_rad += units::deg(turn_deg);
+    t.start_W = now.p_W - own.t_s * t.speed_mps *
+                              Eigen::Vector2d(std::cos(t.course_rad), std::sin(t.course_rad));
+    planner.replan(own, traffic, 60.0);
+    return planner.scenario().held_encounters.size();
+  };
+  // The own ship altered to starboard (east, +y): the head-on ship coming south turns toward her
+  // by turning to port (her port: east, a larger course), away by turning to starboard.
+  EXPECT_EQ(replanned_with(-20.0), 0u);  // course 160°: toward the own ship's track
+  EXPECT_EQ(replanned_with(20.0), 1u);   // course 200°: away
+  EXPECT_EQ(replanned_with(5.0), 1u);    // under the 10° of a manoeuvre
+}
+
 void expect_same_route(const PlanResult& a, const PlanResult& b) {
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
