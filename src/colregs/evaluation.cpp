@@ -210,7 +210,11 @@ void check_action(const ColregsOptions& o, const world::TargetShip& target,
              "° or speed change of " + num(100.0 * o.apparent_speed_change) + " % before the CPA"});
   } else {
     const double left = e.t_activation_s + e.predicted_tcpa_s - route[*k_action].t_s;
-    if (left < o.late_action_tcpa_s) {
+    // A route that begins after the activation already apparently off the reference course (the
+    // rest of a passage, a replan's: world::HeldEncounter) acted before it began: when, it
+    // cannot tell, and the rest is not late for an action already taken.
+    const bool acted_before = *k_action == 0 && route.front().t_s > e.t_activation_s;
+    if (left < o.late_action_tcpa_s && !acted_before) {
       out->reasons.push_back(
           {"late_action", "first apparent action " +
                               at_time(route[*k_action].t_s, range_to(target, route[*k_action])) +

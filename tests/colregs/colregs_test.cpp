@@ -389,6 +389,32 @@ TEST(Colregs, HeldEncounterJudgesARemainderAsTheWholePassage) {
   EXPECT_NE(evaluate(sc, rest).targets[0].encounter.situation, Situation::head_on);
 }
 
+// The rest of a passage that begins already altered (a replan's, the encounter held) acted before
+// it began, and is not late for that action: head-on at 8 nm, the own ship altering 40° to
+// starboard at 300 s and holding it, in time for the whole passage. Its rest from half of
+// late_action_tcpa_s before the CPA predicted at activation is the same action: no late_action.
+// The rest of a passage that keeps the original course until then and alters there is late.
+TEST(Colregs, HeldRemainderThatBeginsAlteredIsNotLate) {
+  plan::Problem sc = with({target(8.0, 0.05, 180.0)});
+  const Track whole = sail({{300.0, 40.0}});
+  const Evaluation all = evaluate(sc, whole);
+  ASSERT_EQ(all.targets[0].encounter.situation, Situation::head_on);
+  EXPECT_FALSE(has(all.targets[0], "late_action"));
+  const double t_cpa =
+      all.targets[0].encounter.t_activation_s + all.targets[0].encounter.predicted_tcpa_s;
+  const double t_rest = 5.0 * std::floor((t_cpa - 0.5 * sc.colregs.late_action_tcpa_s) / 5.0);
+  ASSERT_GT(t_rest, 310.0);
+  sc.held_encounters = {{"t0", all.targets[0].encounter}};
+  Track rest;
+  for (const auto& s : whole)
+    if (s.t_s >= t_rest) rest.push_back(s);
+  EXPECT_FALSE(has(evaluate(sc, rest).targets[0], "late_action"));
+  Track late_rest;
+  for (const auto& s : sail({{t_rest + 5.0, 40.0}}))
+    if (s.t_s >= t_rest) late_rest.push_back(s);
+  EXPECT_TRUE(has(evaluate(sc, late_rest).targets[0], "late_action"));
+}
+
 // The place in a channel (narrow_channel.hpp) against the rectangle's closed form: a channel 1 nm
 // wide along 030°, a ship 0.2 nm to the east-south-east of its centreline (perpendicular to it, on
 // the starboard side for a ship heading 030°): offset +0.2 nm heading 030°, −0.2 nm heading 210°,
