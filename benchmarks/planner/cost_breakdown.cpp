@@ -68,18 +68,11 @@ Terms integrate(const world::World& w, const plan::Problem& p, const plan::Traje
   for (std::size_t k = 1; k < tr.size(); ++k) {
     one(tr[k].state, &b);
     const double dt = tr[k].state.t_s - tr[k - 1].state.t_s, h = 0.5 * dt;
-    T.time += h * (a.time + b.time);
-    T.domain += h * (a.domain + b.domain);
-    T.rudder += h * (a.rudder + b.rudder);
-    T.rules += h * (a.rules + b.rules);
-    T.routeing += h * (a.routeing + b.routeing);
-    T.total += h * (a.total + b.total);
-    T.cr += h * (a.cr + b.cr);
-    T.na += h * (a.na + b.na);
-    T.pt += h * (a.pt + b.pt);
-    T.ca += h * (a.ca + b.ca);
-    T.ps += h * (a.ps + b.ps);
-    T.so += h * (a.so + b.so);
+    // The trapezoid rule, term by term.
+    for (double Terms::*f :
+         {&Terms::time, &Terms::domain, &Terms::rudder, &Terms::rules, &Terms::routeing,
+          &Terms::total, &Terms::cr, &Terms::na, &Terms::pt, &Terms::ca, &Terms::ps, &Terms::so})
+      T.*f += h * (a.*f + b.*f);
     for (std::size_t i = 0; i < T.per_target.size(); ++i)
       T.per_target[i] += h * (a.per_target[i] + b.per_target[i]);
     a = b;
