@@ -17,13 +17,19 @@ motion::ShipState ClosedLoop::step(const motion::ShipState& s, double course_ord
   if (!speed_order_mps) return motion::propagate(model, s, o, period_s, max_rk4_step_s);
   // The speed order's model (the nearest of the orders): the propeller at the revolutions that
   // hold that speed on a straight course; the surge equation takes the ship there.
+  return motion::propagate(speed_models[speed_order_index(speed_order_mps)], s, o, period_s,
+                           max_rk4_step_s);
+}
+
+std::size_t ClosedLoop::speed_order_index(std::optional<double> speed_order_mps) const {
   std::size_t k = 0;
+  if (!speed_order_mps) return k;
   for (std::size_t i = 1; i < speed_orders_mps.size(); ++i) {
     if (std::abs(speed_orders_mps[i] - *speed_order_mps) <
         std::abs(speed_orders_mps[k] - *speed_order_mps))
       k = i;
   }
-  return motion::propagate(speed_models[k], s, o, period_s, max_rk4_step_s);
+  return k;
 }
 
 ClosedLoop closed_loop_for(const world::Scenario& sc, const PlannerOptions& planner,

@@ -8,6 +8,7 @@
 
 #include "dqsd/plan/closed_loop.hpp"
 #include "dqsd/plan/verify.hpp"
+#include "dqsd/units.hpp"
 #include "dqsd/world/scenario.hpp"
 #include "dqsd/world/world.hpp"
 #include "route_repair.hpp"
@@ -26,7 +27,7 @@ constexpr double kHoldingMargin = 0.25;
 /// project's choices: 10°, a quarter of her speed, 0.1 nm): her encounter is no longer held as
 /// first classified, and the alteration made for it not held at kHoldingMargin (turn-toward: the
 /// straight route was held while the target turned onto the own track).
-constexpr double kManoeuvreCourse_rad = 10.0 * 3.14159265358979323846 / 180.0;
+constexpr double kManoeuvreCourse_rad = units::deg(10.0);
 constexpr double kManoeuvreSpeed = 0.25;
 constexpr double kManoeuvreCloser_m = 185.2;
 

@@ -77,10 +77,10 @@ class Loop {
         o_(o),
         out_(out),
         mmg_params_(motion::MmgParameters::kvlcc2()),
-        mmg_(mmg_params_, motion::MmgModel::propeller_for_speed(mmg_params_, sc.own.speed_mps)),
         loop_(plan::closed_loop_for(sc, sc.planner, sc.own.speed_mps)) {
-    // The engine orders the plans may give (plan/closed_loop: full, 3/4, 1/2 ahead): the MMG
-    // propeller at the revolutions that hold each speed on a straight course.
+    // The engine orders the plans may give (plan/closed_loop: full, 3/4, 1/2 ahead; the first is
+    // the service speed): the MMG propeller at the revolutions that hold each speed on a straight
+    // course.
     for (double u : loop_.speed_orders_mps)
       mmg_at_speed_.emplace_back(mmg_params_,
                                  motion::MmgModel::propeller_for_speed(mmg_params_, u));
@@ -174,16 +174,7 @@ class Loop {
       held.t_s = std::numeric_limits<double>::infinity();  // ends course_orders_along at once
       return held;
     }
-    const motion::MmgModel* m = &mmg_;
-    if (speed) {
-      std::size_t k = 0;
-      for (std::size_t i = 1; i < loop_.speed_orders_mps.size(); ++i) {
-        if (std::abs(loop_.speed_orders_mps[i] - *speed) <
-            std::abs(loop_.speed_orders_mps[k] - *speed))
-          k = i;
-      }
-      m = &mmg_at_speed_[k];
-    }
+    const motion::MmgModel* m = &mmg_at_speed_[loop_.speed_order_index(speed)];
     motion::ShipState st = x;
     const double t_end = std::min(x.t_s + period_s, t_end_);  // a period cut at the replan
     while (st.t_s < t_end - 1e-9 && !finished_) {
@@ -245,7 +236,6 @@ class Loop {
   const SimulationOptions& o_;
   SimulationResult& out_;
   motion::MmgParameters mmg_params_;
-  motion::MmgModel mmg_;
   std::vector<motion::MmgModel> mmg_at_speed_;  ///< one per loop_.speed_orders_mps
   plan::ClosedLoop loop_;  ///< the planner's autopilot and wheel-over, driving the MMG ship
   motion::ShipState last_;

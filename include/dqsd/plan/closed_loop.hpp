@@ -51,6 +51,9 @@ struct ClosedLoop {
   motion::ShipState step(const motion::ShipState& s, double course_order_rad,
                          double* order = nullptr,
                          std::optional<double> speed_order_mps = std::nullopt) const;
+
+  /// The index into speed_orders_mps of the order nearest to a speed (none: the service speed, 0).
+  std::size_t speed_order_index(std::optional<double> speed_order_mps) const;
 };
 
 /// The loop for a scenario at its speed: the period is the time to sail the dense re-check's
