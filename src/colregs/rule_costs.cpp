@@ -205,6 +205,7 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
       add_give_way(own, t, o, c);
   }
   for (const TargetNow& t : stand_on) add_stand_on(own, t, giving_way, o, c);
+  c.giving_way = giving_way;
   c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent +
            o.w_port_turn * c.port_turn + o.w_crossing_ahead * c.crossing_ahead +
            o.w_passing_side * c.passing_side + o.w_stand_on * c.stand_on;

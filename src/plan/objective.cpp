@@ -37,9 +37,15 @@ CostRate cost_rate(const world::World& world, const Problem& options, const moti
   c.rules = rules.rate;
   c.rate += c.rules;
   if (!world.routeing().empty()) {
-    c.routeing =
-        w.w_time *
-        colregs::routeing_rate(world.routeing(), {s.x_W_m, s.y_W_m}, s.psi_rad, sc.goal.p_W).rate;
+    const colregs::RouteingRate r =
+        colregs::routeing_rate(world.routeing(), {s.x_W_m, s.y_W_m}, s.psi_rad, sc.goal.p_W);
+    // Rule 10(a): the lane's general direction gives way to the action rules 8 and 13-19 demand
+    // while a give-way encounter is open (RuleCost::giving_way). Against the traffic
+    // (routeing_rules.hpp, against_traffic: refused by the search) and in a separation zone the
+    // rates stay.
+    const bool excused = rules.giving_way && r.wrong_way > 0.0 &&
+                         !colregs::against_traffic(world.routeing(), {s.x_W_m, s.y_W_m}, s.psi_rad);
+    c.routeing = w.w_time * (excused ? r.rate - r.wrong_way : r.rate);
     c.rate += c.routeing;
   }
   return c;

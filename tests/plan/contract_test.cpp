@@ -105,6 +105,36 @@ TEST(CostRate, InALaneTheWrongWayCostsAndTheRightWayDoesNot) {
   EXPECT_EQ(cost_rate(w, sc, own_at(sc, out, west, 0.0)).rate, sc.planner.w_time);
 }
 
+// Rule 10(a): a scheme "does not relieve any vessel of her obligation under any other rule". While
+// a give-way encounter is open (the head-on ship 3 km ahead, before her CPA) a heading 45° off the
+// eastbound lane, a substantial alteration under rule 8(b), pays no rule 10(b)(i) rate; the same
+// state without the encounter pays the 100 per second, and against the lane's traffic (270°) it
+// pays them with the encounter too.
+TEST(CostRate, GivingWayInALaneExcusesTheLanesDirectionButNotSailingAgainstIt) {
+  smooth::Problem sc = head_on();
+  sc.encounters = {head_on_encounter(sc)};
+  const Eigen::Vector2d p = sc.targets[0].at(600.0).p_W - Eigen::Vector2d(3000.0, 0.0);
+  world::RouteingArea lane;
+  lane.id = "lane";
+  lane.kind = world::RouteingKind::tss_lane;
+  lane.orientation_rad = units::deg(90.0);  // eastbound
+  lane.outer = {p + Eigen::Vector2d(-1000, -5000), p + Eigen::Vector2d(1000, -5000),
+                p + Eigen::Vector2d(1000, 5000), p + Eigen::Vector2d(-1000, 5000)};
+  sc.map.routeing.push_back(lane);
+  const double w_time = sc.planner.w_time;
+  const motion::ShipState oblique = own_at(sc, p, units::deg(45.0), 0.0, 600.0);
+  ASSERT_TRUE(colregs::rule_cost_rate(sc, sc.colregs, oblique).giving_way);
+  const world::World with(sc);
+  EXPECT_EQ(cost_rate(with, sc, oblique).routeing, 0.0);
+  EXPECT_EQ(cost_rate(with, sc, own_at(sc, p, units::deg(270.0), 0.0, 600.0)).routeing,
+            100.0 * w_time);
+  smooth::Problem alone = sc;
+  alone.encounters.clear();
+  const world::World without(alone);
+  EXPECT_FALSE(colregs::rule_cost_rate(alone, alone.colregs, oblique).giving_way);
+  EXPECT_EQ(cost_rate(without, alone, oblique).routeing, 100.0 * w_time);
+}
+
 // Near the target the terms add up: the rate is w_time + w_domain · Σ degrees (the world's own
 // intrusion report at the objective's pose) + w_rudder (δ/δ_max)² + the rule costs
 // (colregs::rule_cost_rate), each computed here independently of cost_rate.

@@ -51,6 +51,12 @@ struct RuleCost {
   /// count their domain intrusions, so that it does not buy a departure from rule 17(a)(i) with
   /// domain clearance; past the point they count again.
   std::uint64_t standing_on = 0;
+  /// A give-way or rule 19 encounter is open at the state (its target within the observation
+  /// range, before its CPA): the own ship is bound to act by rules 8 and 13-19. Rule 10(a) says
+  /// that a traffic separation scheme "does not relieve any vessel of her obligation under any
+  /// other rule", so the objective does not price leaving the lane's general direction
+  /// (rule 10(b)(i), RouteingRate::wrong_way) while one is (plan/objective.hpp).
+  bool giving_way = false;
 };
 
 /// Whether the own ship shall not impede `target` at `pose` (rules 9(b), 9(d), 8(f)): a ship that
