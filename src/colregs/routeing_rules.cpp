@@ -16,6 +16,11 @@ bool directed_kind(RouteingKind k) {
          k == RouteingKind::two_way_route;
 }
 
+/// The parts of a traffic separation scheme (rule 10(h)): its lanes and separation zones.
+bool is_scheme(RouteingKind k) {
+  return k == RouteingKind::tss_lane || k == RouteingKind::separation_zone;
+}
+
 }  // namespace
 
 RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vector2d& p_W,
@@ -85,8 +90,23 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
     const Eigen::Vector2d starboard(-u.y(), u.x());
     if (starboard.dot(p_W - a.centroid_W) < 0.0) out.port_half += w.port_half;
   });
+  // Rule 10(h): beside a scheme, not in it, sailing along it.
+  bool in_scheme = false;
+  index.containing(p_W, [&](const world::IndexedRouteingArea& a) {
+    in_scheme = in_scheme || is_scheme(a.area.kind);
+  });
+  if (!in_scheme && w.near_scheme > 0.0) {
+    index.near(p_W, w.scheme_margin_m, [&](const world::IndexedRouteingArea& a) {
+      if (!is_scheme(a.area.kind) || out.near_scheme > 0.0) return;
+      const double along = p_W.dot(a.dir_W);
+      if (along < a.along_lo_m || along > a.along_hi_m) return;  // beyond its ends
+      const double to_dir = std::acos(std::clamp(h.dot(a.dir_W), -1.0, 1.0));
+      if (std::min(to_dir, units::kPi - to_dir) <= w.along_tolerance_rad)
+        out.near_scheme = w.near_scheme;
+    });
+  }
   out.rate = out.wrong_way + out.separation_zone + out.crossing_angle + out.inshore_zone +
-             out.precautionary + out.port_half + out.oblique;
+             out.precautionary + out.port_half + out.oblique + out.near_scheme;
   return out;
 }
 

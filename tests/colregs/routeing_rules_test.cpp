@@ -49,8 +49,9 @@ TEST(RouteingRules, ALaneCostsTheWrongWayAndNotTheRightWay) {
   EXPECT_EQ(at(idx, mid, 0.0).rate, 0.0);
   EXPECT_NEAR(at(idx, mid, 20.0).crossing_angle, w.crossing_angle * 0.64, 1e-12);
   EXPECT_NEAR(at(idx, mid, 20.0).rate, w.crossing_angle * 0.64, 1e-12);
-  // Outside the lane nothing, whatever the heading.
-  EXPECT_EQ(at(idx, Vec(3000, 5000), 270.0).rate, 0.0);
+  // Outside the lane and more than the rule 10(h) margin (1 852 m) from it nothing, whatever the
+  // heading; beyond its ends nothing either (a ship that leaves at the termination, 10(b)(iii)).
+  EXPECT_EQ(at(idx, Vec(4000, 5000), 270.0).rate, 0.0);
   EXPECT_EQ(at(idx, Vec(1000, -10), 270.0).rate, 0.0);
 }
 
@@ -63,7 +64,39 @@ TEST(RouteingRules, ASeparationZoneMayOnlyBeCrossed) {
   EXPECT_EQ(at(idx, in, 45.0).rate, w.separation_zone);  // 45° off the right angle
   EXPECT_EQ(at(idx, in, 0.0).rate, 0.0);                 // crossing north at right angles
   EXPECT_EQ(at(idx, in, 180.0).rate, 0.0);               // and south
-  EXPECT_EQ(at(idx, Vec(1990, 5000), 90.0).rate, 0.0);   // beside it
+  // Beside it, out of the scheme and along it: rule 10(h) (the next test), nothing else.
+  EXPECT_EQ(at(idx, Vec(1990, 5000), 90.0).rate, w.near_scheme);
+  EXPECT_EQ(at(idx, Vec(1990, 5000), 0.0).rate, 0.0);
+}
+
+// Rule 10(h): a vessel not using a scheme avoids it "by as wide a margin as is practicable". The
+// eastbound lane (north 0..2000 m, east 0..10 km) with a separation zone north of it (2000..2500):
+// outside both, within 1 852 m of either and beside it (east 0..10 km), on a heading within 25° of
+// the axis either way, `near_scheme`; across it, farther off, beyond its ends, or inside it
+// (using the scheme) not. A fairway is no scheme.
+TEST(RouteingRules, BesideASchemeAndNotInItCostsUnlessAcrossOrFarOff) {
+  const world::RouteingIndex idx(
+      {area(RouteingKind::tss_lane, rect(0, 2000, 0, 10000), 90.0),
+       area(RouteingKind::separation_zone, rect(2000, 2500, 0, 10000)),
+       area(RouteingKind::fairway, rect(-9000, -8000, 0, 10000), 90.0, /*two_way=*/true)});
+  const RouteingWeights w;
+  const Vec south(-1000, 5000);  // 1 000 m south of the lane
+  EXPECT_EQ(at(idx, south, 90.0).near_scheme, w.near_scheme);
+  EXPECT_EQ(at(idx, south, 90.0).rate, w.near_scheme);
+  EXPECT_EQ(at(idx, south, 270.0).rate, w.near_scheme);  // the other way along it
+  EXPECT_EQ(at(idx, south, 110.0).rate, w.near_scheme);  // 20° off the axis
+  EXPECT_EQ(at(idx, south, 135.0).rate, 0.0);            // leaving it at 45°
+  EXPECT_EQ(at(idx, south, 0.0).rate, 0.0);              // heading to cross it
+  EXPECT_EQ(at(idx, Vec(-1800, 5000), 90.0).rate, w.near_scheme);  // inside the margin
+  EXPECT_EQ(at(idx, Vec(-1900, 5000), 90.0).rate, 0.0);            // outside it
+  EXPECT_EQ(at(idx, Vec(4000, 5000), 90.0).rate, w.near_scheme);   // 1 500 m north of the zone
+  EXPECT_EQ(at(idx, Vec(-1000, 10500), 90.0).rate, 0.0);           // beyond the lane's end
+  EXPECT_EQ(at(idx, Vec(1000, 5000), 90.0).rate, 0.0);             // in the lane: using it
+  EXPECT_EQ(at(idx, Vec(-7000, 5000), 90.0).rate, 0.0);  // 1 000 m from the fairway only
+  // The margin is the weights': at 500 m, the point 1 000 m off pays nothing.
+  RouteingWeights narrow;
+  narrow.scheme_margin_m = 500.0;
+  EXPECT_EQ(routeing_rate(idx, south, units::deg(90.0), kFarGoal, narrow).rate, 0.0);
 }
 
 TEST(RouteingRules, ALaneWithoutOrientationMayOnlyBeCrossed) {

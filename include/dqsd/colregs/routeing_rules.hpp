@@ -22,6 +22,12 @@
 // - rule 9(a), keep as near the starboard outer limit of a fairway as is safe: in a two-way
 //   fairway, along its axis (either way), `port_half` while on the half to port of the centreline
 //   for the direction sailed; a heading neither along nor crossing costs `oblique`.
+// - rule 10(h), a vessel not using a traffic separation scheme shall avoid it by as wide a margin
+//   as is practicable: outside every lane and separation zone, within `scheme_margin_m` of one
+//   and beside it (not beyond its ends), on a heading along its axis either way, `near_scheme`.
+//   A ship that leaves a lane to give way (rule 10(a)) and sails on beside it pays it, one that
+//   comes back into the lane or keeps the margin does not; crossing toward a scheme, or leaving
+//   or joining it at its ends, does not.
 //
 // The geometry (the along and crossing tolerances of 25°, the axis of an area without an
 // orientation, the centreline through the centroid) is that of the route check
@@ -48,6 +54,10 @@ struct RouteingWeights {
   double precautionary = 0.25;
   double port_half = 3.0;
   double oblique = 3.0;
+  double near_scheme = 3.0;
+  /// Rule 10(h)'s "as wide a margin as is practicable", the project's choice: one nautical mile,
+  /// the open sea's safe passing distance (colregs/options.hpp), from the lanes' traffic.
+  double scheme_margin_m = units::kNauticalMile_m;
   double along_tolerance_rad = units::deg(25.0);
   double crossing_tolerance_rad = units::deg(25.0);
 };
@@ -56,7 +66,7 @@ struct RouteingWeights {
 struct RouteingRate {
   double rate = 0.0;  ///< the sum, per second
   double wrong_way = 0.0, separation_zone = 0.0, crossing_angle = 0.0, inshore_zone = 0.0,
-         precautionary = 0.0, port_half = 0.0, oblique = 0.0;
+         precautionary = 0.0, port_half = 0.0, oblique = 0.0, near_scheme = 0.0;
 };
 
 RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vector2d& p_W,

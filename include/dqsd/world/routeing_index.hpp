@@ -19,7 +19,13 @@ struct IndexedRouteingArea {
   Eigen::Vector2d dir_W = Eigen::Vector2d::UnitX();
   bool oriented = false;  ///< dir_W is an orientation from the chart
   Eigen::Vector2d centroid_W = Eigen::Vector2d::Zero();
+  /// The extent of the outer ring along dir_W (min and max of vertex · dir_W): a point whose own
+  /// projection falls between lies beside the area, not beyond its ends.
+  double along_lo_m = 0.0, along_hi_m = 0.0;
 };
+
+/// The distance from p_W to the area's outer ring (0 on it; the same inside and outside).
+double distance_to_ring(const RouteingArea& area, const Eigen::Vector2d& p_W);
 
 class RouteingIndex {
  public:
@@ -37,6 +43,17 @@ class RouteingIndex {
           p_W.y() > a.hi_W.y())
         continue;
       if (contains(a.area, p_W)) fn(a);
+    }
+  }
+
+  /// Calls fn(area) for every area that does not contain p_W but lies within margin_m of it.
+  template <class F>
+  void near(const Eigen::Vector2d& p_W, double margin_m, F&& fn) const {
+    for (const IndexedRouteingArea& a : areas_) {
+      if (p_W.x() < a.lo_W.x() - margin_m || p_W.y() < a.lo_W.y() - margin_m ||
+          p_W.x() > a.hi_W.x() + margin_m || p_W.y() > a.hi_W.y() + margin_m)
+        continue;
+      if (!contains(a.area, p_W) && distance_to_ring(a.area, p_W) <= margin_m) fn(a);
     }
   }
 
