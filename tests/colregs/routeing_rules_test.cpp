@@ -83,16 +83,16 @@ TEST(RouteingRules, BesideASchemeAndNotInItCostsUnlessAcrossOrFarOff) {
   const Vec south(-1000, 5000);  // 1 000 m south of the lane
   EXPECT_EQ(at(idx, south, 90.0).near_scheme, w.near_scheme);
   EXPECT_EQ(at(idx, south, 90.0).rate, w.near_scheme);
-  EXPECT_EQ(at(idx, south, 270.0).rate, w.near_scheme);  // the other way along it
-  EXPECT_EQ(at(idx, south, 110.0).rate, w.near_scheme);  // 20° off the axis
-  EXPECT_EQ(at(idx, south, 135.0).rate, 0.0);            // leaving it at 45°
-  EXPECT_EQ(at(idx, south, 0.0).rate, 0.0);              // heading to cross it
+  EXPECT_EQ(at(idx, south, 270.0).rate, w.near_scheme);            // the other way along it
+  EXPECT_EQ(at(idx, south, 110.0).rate, w.near_scheme);            // 20° off the axis
+  EXPECT_EQ(at(idx, south, 135.0).rate, 0.0);                      // leaving it at 45°
+  EXPECT_EQ(at(idx, south, 0.0).rate, 0.0);                        // heading to cross it
   EXPECT_EQ(at(idx, Vec(-1800, 5000), 90.0).rate, w.near_scheme);  // inside the margin
   EXPECT_EQ(at(idx, Vec(-1900, 5000), 90.0).rate, 0.0);            // outside it
   EXPECT_EQ(at(idx, Vec(4000, 5000), 90.0).rate, w.near_scheme);   // 1 500 m north of the zone
   EXPECT_EQ(at(idx, Vec(-1000, 10500), 90.0).rate, 0.0);           // beyond the lane's end
   EXPECT_EQ(at(idx, Vec(1000, 5000), 90.0).rate, 0.0);             // in the lane: using it
-  EXPECT_EQ(at(idx, Vec(-7000, 5000), 90.0).rate, 0.0);  // 1 000 m from the fairway only
+  EXPECT_EQ(at(idx, Vec(-7000, 5000), 90.0).rate, 0.0);            // 1 000 m from the fairway only
   // The margin is the weights': at 500 m, the point 1 000 m off pays nothing.
   RouteingWeights narrow;
   narrow.scheme_margin_m = 500.0;

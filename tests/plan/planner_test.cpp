@@ -13,6 +13,7 @@
 #include <set>
 #include <thread>
 
+#include "dqsd/colregs/routeing_rules.hpp"
 #include "dqsd/io/scenario_file.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/plan/planner_registry.hpp"
@@ -394,6 +395,41 @@ TEST(Planner, DoesNotImpedeAShipThatCanNavigateOnlyInsideTheFairway) {
   for (const auto& c : ev.targets[0].reasons)
     impeded = impeded || c.check == "impeded_channel_ship";
   EXPECT_TRUE(impeded) << "the planner that does not know the flag stands on and impedes her";
+}
+
+// Rules 10(a) and 10(h) in the planner, on gibraltar-strait (the own ship in the eastbound lane
+// overtakes the MED CARRIER and gives way to the ferry ESTRECHO EXPRESS crossing from starboard):
+// a substantial alteration out of the lane's direction is lawful while it gives way (10(a)); after
+// it the route does not sail on along the scheme just outside it (10(h)); both encounters are
+// compliant and the passage is at most 1.15 times the guide's at full speed (issue #28's floor).
+// Before rule 10(a) was read so, the route ranked first cut its speed by half for two hours
+// (1.34 times, two `action_not_apparent`).
+TEST(Planner, InTheGibraltarLaneItAltersSubstantiallyAndKeepsClearOfTheScheme) {
+  const smooth::Problem sc = load("gibraltar-strait.yaml", 5000);
+  const PlanResult r = Planner(sc).plan(60.0);
+  ASSERT_TRUE(r.has_route());
+  int judged = 0;
+  for (const auto& t : r.colregs.targets) {
+    if (t.encounter.situation == world::Situation::none) continue;
+    ++judged;
+    EXPECT_EQ(t.verdict, colregs::Verdict::compliant)
+        << t.target << ": "
+        << (t.reasons.empty() ? "" : t.reasons[0].check + " " + t.reasons[0].detail);
+  }
+  EXPECT_EQ(judged, 2);
+  ASSERT_TRUE(r.guide.found);
+  EXPECT_LE(r.duration_s, 1.15 * r.guide.length_m / sc.own.speed_mps);
+  const world::World w(sc);
+  colregs::RouteingWeights beside;  // the geometry of rule 10(h), whatever the objective's weight
+  beside.near_scheme = 1.0;
+  double beside_s = 0.0;
+  for (std::size_t i = 1; i < r.trajectory.size(); ++i) {
+    const motion::ShipState& s = r.trajectory[i - 1].state;
+    if (colregs::routeing_rate(w.routeing(), {s.x_W_m, s.y_W_m}, s.psi_rad, sc.goal.p_W, beside)
+            .near_scheme > 0.0)
+      beside_s += r.trajectory[i].state.t_s - s.t_s;
+  }
+  EXPECT_LT(beside_s, 60.0) << "sailed along beside the scheme for " << beside_s << " s";
 }
 
 // Planners in several threads at once give what they give one after another, and two instances
