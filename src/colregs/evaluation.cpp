@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "dqsd/colregs/decision_points.hpp"
 #include "dqsd/colregs/narrow_channel.hpp"
@@ -14,6 +16,30 @@ namespace dqsd::colregs {
 namespace {
 
 using world::Situation;
+
+/// How long a course must be held to count as the course altered to, when a return from it is
+/// judged (rule 8(d)): the project's choice, one minute, longer than an autopilot's overshoot past
+/// a new leg (the tanker's swing past a 57° turn lasts 30-50 s on the MMG model) and shorter than
+/// any alteration held for a target.
+constexpr double kHeldCourse_s = 60.0;
+
+/// The least of a sequence over its trailing window of kHeldCourse_s: the deviation held for that
+/// long (a monotonic queue, O(1) amortised a sample).
+class HeldDeviation {
+ public:
+  double push(double t_s, double value) {
+    while (!q_.empty() && q_.back().second >= value) q_.pop_back();
+    q_.emplace_back(t_s, value);
+    if (first_t_ < 0.0) first_t_ = t_s;
+    while (q_.front().first < t_s - kHeldCourse_s) q_.pop_front();
+    // Until a whole window has passed, nothing has been held that long.
+    return t_s - first_t_ >= kHeldCourse_s ? q_.front().second : 0.0;
+  }
+
+ private:
+  std::deque<std::pair<double, double>> q_;
+  double first_t_ = -1.0;
+};
 
 std::string num(double v, int digits = 0) {
   std::ostringstream o;
@@ -300,14 +326,20 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   // kept; bringing it back up before past and clear undoes the action like a turn back (8(d)).
   double least_speed = std::numeric_limits<double>::infinity();
   bool slowed = false;
+  // The alteration a return is judged from is the course held (kHeldCourse_s), not the peak of
+  // the swing past a new leg: a port alteration's leg back to starboard that overshoots to 21°
+  // and settles at 12° has not "come back from 21°" (imazu-21 in the loop).
+  HeldDeviation held_starboard, held_port;
   for (std::size_t k = w.from; !overtaking && k < k_clear; ++k) {
     const motion::ShipState& s = route[k];
     const world::TargetPose tp = target.at(s.t_s);
     const double dev = wrap(s.psi_rad - e.reference_course_rad);
+    const double starboard_held = held_starboard.push(s.t_s, dev);
+    const double port_held = held_port.push(s.t_s, -dev);
     const bool allowed = may_resume(o, e, s, tp);
     const bool away = away_from_abeam.value_or(false) && -dev > o.port_turn_tolerance_rad;
     if (away) {
-      most_away = std::max(most_away, -dev);
+      most_away = std::max(most_away, port_held);
       // Coming back from the port alteration toward her before she is past and clear.
       if (!allowed && !k_resume && most_away > o.port_turn_tolerance_rad &&
           dev - (-most_away) > o.resume_tolerance_rad && -dev < o.resume_tolerance_rad &&
@@ -329,7 +361,7 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
       }
       excursion_port = 0.0;
     }
-    most_starboard = std::max(most_starboard, dev);
+    most_starboard = std::max(most_starboard, starboard_held);
     // Coming back from a starboard alteration (not from a course the passage plan was on).
     if (!allowed && !k_resume && most_starboard > o.port_turn_tolerance_rad &&
         most_starboard - dev > o.resume_tolerance_rad && dev < o.resume_tolerance_rad &&

@@ -11,6 +11,50 @@
 
 namespace dqsd::plan::detail {
 
+namespace {
+
+/// The hold lengthenings tried on a remaining route that fails a check (a tenth and a quarter of a
+/// mile: the project's choice, the spread of the standard alterations' 0.8-1.0 holds).
+constexpr double kLongerHolds_m[] = {0.1 * units::kNauticalMile_m, 0.25 * units::kNauticalMile_m};
+/// The turning points ahead that are tried (the next few: the alteration's hold and its return).
+constexpr std::size_t kLongerHoldPoints = 3;
+
+/// The remaining route with one of its next turning points moved on along its incoming leg
+/// (kLongerHolds_m): sailed from the state now (the planner's model), the previous plan's hold can
+/// end a few seconds early against the target and its return turn fail rule 8(d) by a hair, where
+/// the plan as made did not. The navigator holds on a little longer rather than turn the other
+/// way (imazu-21 in the loop: the first replans found `resumed_before_clear` toward ts3 28 min
+/// ahead, and the third turned to starboard instead of the port alteration under way). `*best`
+/// becomes the variant with the lowest ranked_cost if it ranks below it.
+void held_longer(const world::World& world, const Problem& options, const motion::ShipState& own,
+                 const std::vector<Eigen::Vector2d>& ahead, const std::vector<double>& speeds,
+                 double first_leg_m, Route* best) {
+  const world::Scenario& sc = world.scenario();
+  const double price = failed_check_price(options);
+  const ClosedLoop loop = closed_loop_for(sc, options.planner, sc.own.speed_mps);
+  for (std::size_t j = 1; j + 1 < ahead.size() && j <= kLongerHoldPoints; ++j) {
+    const Eigen::Vector2d in = ahead[j] - ahead[j - 1];
+    if (in.norm() <= 0.0) continue;
+    for (double d : kLongerHolds_m) {
+      std::vector<Eigen::Vector2d> w = ahead;
+      w[j] += d * in.normalized();
+      if ((ahead[j + 1] - w[j]).norm() < sc.own.ship.particulars.length_m) continue;
+      std::optional<Route> r =
+          sail_route(world, options, loop, own, w, speeds,
+                     j == 1 && first_leg_m > 0.0 ? first_leg_m + d : first_leg_m);
+      if (!r) continue;
+      r->check = verify(world, options, own, r->controls);
+      r->status = status_of(r->check);
+      if (r->status != PlanStatus::exact) continue;
+      r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
+      if (r->violations < best->violations && ranked_cost(*r, price) < ranked_cost(*best, price))
+        *best = std::move(*r);
+    }
+  }
+}
+
+}  // namespace
+
 std::optional<Route> kept_route(const world::World& world, const Problem& options,
                                 const motion::ShipState& own, const PreviousRoute& previous,
                                 double* screen_s) {
@@ -33,6 +77,7 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
     r->status = status_of(r->check);
     if (r->status != PlanStatus::exact) return std::nullopt;
     r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
+    if (r->violations > 0) held_longer(world, options, own, ahead, speeds, left.first_leg_m, &*r);
     return r;
   }
   // The remaining orders, from the new state's time on.

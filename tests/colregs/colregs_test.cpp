@@ -389,6 +389,19 @@ TEST(Colregs, HeldEncounterJudgesARemainderAsTheWholePassage) {
   EXPECT_NE(evaluate(sc, rest).targets[0].encounter.situation, Situation::head_on);
 }
 
+// Rule 8(d)'s return is judged from the course held, not from a swing past it: head-on at 8 nm,
+// the own ship swinging to 25° for 30 s (an autopilot's overshoot past a new leg) and settling on
+// 8° has not come back from an alteration of 25° (kHeldCourse_s, one minute); holding the 25° for
+// two minutes and then steering 8° has, before the other ship is past and clear.
+TEST(Colregs, AReturnIsJudgedFromTheCourseHeldNotFromAnOvershoot) {
+  const plan::Problem sc = with({target(8.0, 0.05, 180.0)});
+  const Evaluation swing = evaluate(sc, sail({{300.0, 25.0}, {330.0, 8.0}}));
+  ASSERT_EQ(swing.targets[0].encounter.situation, Situation::head_on);
+  EXPECT_FALSE(has(swing.targets[0], "resumed_before_clear"));
+  const Evaluation held = evaluate(sc, sail({{300.0, 25.0}, {420.0, 8.0}}));
+  EXPECT_TRUE(has(held.targets[0], "resumed_before_clear"));
+}
+
 // The rest of a passage that begins already altered (a replan's, the encounter held) acted before
 // it began, and is not late for that action: head-on at 8 nm, the own ship altering 40° to
 // starboard at 300 s and holding it, in time for the whole passage. Its rest from half of

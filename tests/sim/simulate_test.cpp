@@ -399,6 +399,21 @@ TEST(Simulate, PlansAreMadeForTheShipThatSailsThem) {
   EXPECT_LT(d_sailed, d_other);
 }
 
+// Decision stability (issue #28 item 7) where the remaining route fails a check by a hair: on
+// imazu-21 in the loop (defaults: 60 s replans, 200 iterations) the first plan's port alteration
+// at 3/4 speed, re-sailed from the states reached, turned back toward ts3 a few seconds before she
+// was past and clear, 28 min ahead, and the third replan took a starboard route instead: three
+// passing-side changes. The remaining route with its hold a tenth or a quarter of a mile longer
+// (replan_memory.cpp, held_longer) is kept instead: at most one.
+TEST(Simulate, AReplanHoldsOnALittleLongerRatherThanTurnTheOtherWay) {
+  const smooth::Problem sc = io::read_scenario(std::string(DQSD_MAPS) + "/imazu/imazu-21.yaml");
+  SimulationOptions o;
+  o.time_limit_s = 900.0;  // the decisions of the first quarter hour
+  const SimulationResult r = simulate(sc, o);
+  EXPECT_FALSE(r.contact);
+  EXPECT_LE(r.passing_side_changes, 1);
+}
+
 TEST(Simulate, BadOptionsAreRefused) {
   smooth::Problem sc =
       io::read_scenario(std::string(DQSD_MAPS) + "/simulate/crossing-port-give-way.yaml");
