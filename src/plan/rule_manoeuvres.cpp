@@ -245,9 +245,10 @@ std::vector<Manoeuvre> rule_manoeuvres(const world::Scenario& sc, const colregs:
     const Eigen::Vector2d turn(nominal[a->k].x_W_m, nominal[a->k].y_W_m);
     const std::size_t leg = nearest_leg(wp, turn);  // the guide leg the turning point is on
     // In a lane, also 20°: inside the lane's general direction (rule 10(b)(i), the route check's
-    // 25°), so that the ranking can weigh a smaller alteration than rule 8(b) asks (a failed
-    // check) against leaving the lane's direction (the objective's rule 10 terms). Rule 10(a):
-    // the lane does not relieve the ship of rules 13-17, so the larger ones stay on offer.
+    // 25°), for a lane the ship cannot leave (land or a separation zone beside it), where the
+    // ranking weighs a smaller alteration than rule 8(b) asks (a failed check) against the time.
+    // Rule 10(a): the lane does not relieve the ship of rules 13-17, and the objective does not
+    // price the larger ones' heading while she gives way (plan/objective.hpp).
     // 35° rather than rule 8(b)'s 30°: a 30° order sailed on the MMG model (dqsd simulate) came
     // out at 29.x°, not readily apparent; a navigator orders beyond the threshold.
     std::vector<double> degrees{35.0, 45.0, 60.0, 90.0};
