@@ -35,6 +35,9 @@ using namespace detail;
 
 // The planner's validity checks are at most this many ship lengths of travel apart.
 constexpr double kCheckSpacingOverL = 0.25;
+/// The share of a replan's deadline the remaining route's longer holds may take (replan_memory.hpp,
+/// kept_route): the project's choice, so that the search keeps most of it.
+constexpr double kHeldLongerShare = 0.1;
 
 }  // namespace
 
@@ -553,7 +556,7 @@ PlanResult Planner::replan(const motion::ShipState& own, std::vector<world::Targ
       kept_route(*impl_->world, sc, own,
                  {impl_->last_controls, impl_->last_waypoints_W, impl_->last_leg_speeds_mps,
                   impl_->last_start_t, impl_->last_first_leg_m},
-                 &screen_s);
+                 &screen_s, kHeldLongerShare * deadline_s);
   const double kept_s = seconds_since(t0);
   impl_->fallback = kept.has_value();
   impl_->reuse_guide = true;

@@ -25,39 +25,46 @@ constexpr std::size_t kLongerHoldPoints = 3;
 /// the plan as made did not. The navigator holds on a little longer rather than turn the other
 /// way (imazu-21 in the loop: the first replans found `resumed_before_clear` toward ts3 28 min
 /// ahead, and the third turned to starboard instead of the port alteration under way). `*best`
-/// becomes the variant with the lowest ranked_cost if it ranks below it.
+/// becomes the variant that fails fewer checks than it and ranks lowest, if one does. The variants
+/// are ranked on their screening (sail_route); only the one chosen is re-checked exactly (and kept
+/// if it still fails fewer). Within budget_s (a replan's deadline matters; none: no limit).
 void held_longer(const world::World& world, const Problem& options, const motion::ShipState& own,
                  const std::vector<Eigen::Vector2d>& ahead, const std::vector<double>& speeds,
-                 double first_leg_m, Route* best) {
+                 double first_leg_m, double budget_s, Route* best) {
   const world::Scenario& sc = world.scenario();
   const double price = failed_check_price(options);
   const ClosedLoop loop = closed_loop_for(sc, options.planner, sc.own.speed_mps);
+  const auto t0 = Clock::now();
+  std::optional<Route> pick;
   for (std::size_t j = 1; j + 1 < ahead.size() && j <= kLongerHoldPoints; ++j) {
     const Eigen::Vector2d in = ahead[j] - ahead[j - 1];
     if (in.norm() <= 0.0) continue;
     for (double d : kLongerHolds_m) {
+      if (seconds_since(t0) > budget_s) break;
       std::vector<Eigen::Vector2d> w = ahead;
       w[j] += d * in.normalized();
       if ((ahead[j + 1] - w[j]).norm() < sc.own.ship.particulars.length_m) continue;
       std::optional<Route> r =
           sail_route(world, options, loop, own, w, speeds,
                      j == 1 && first_leg_m > 0.0 ? first_leg_m + d : first_leg_m);
-      if (!r) continue;
-      r->check = verify(world, options, own, r->controls);
-      r->status = status_of(r->check);
-      if (r->status != PlanStatus::exact) continue;
-      r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
-      if (r->violations < best->violations && ranked_cost(*r, price) < ranked_cost(*best, price))
-        *best = std::move(*r);
+      if (!r || r->violations >= best->violations) continue;
+      if (!pick || ranked_cost(*r, price) < ranked_cost(*pick, price)) pick = std::move(r);
     }
   }
+  if (!pick) return;
+  pick->check = verify(world, options, own, pick->controls);
+  pick->status = status_of(pick->check);
+  if (pick->status != PlanStatus::exact) return;
+  pick->violations = violations_of(sc, options.colregs, pick->check, &pick->passing_shortfall);
+  if (pick->violations < best->violations && ranked_cost(*pick, price) < ranked_cost(*best, price))
+    *best = std::move(*pick);
 }
 
 }  // namespace
 
 std::optional<Route> kept_route(const world::World& world, const Problem& options,
                                 const motion::ShipState& own, const PreviousRoute& previous,
-                                double* screen_s) {
+                                double* screen_s, double budget_s) {
   const auto& wp = previous.waypoints_W;
   if (wp.size() >= 2) {
     RemainingLegs left = remaining_legs(
@@ -77,7 +84,8 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
     r->status = status_of(r->check);
     if (r->status != PlanStatus::exact) return std::nullopt;
     r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
-    if (r->violations > 0) held_longer(world, options, own, ahead, speeds, left.first_leg_m, &*r);
+    if (r->violations > 0)
+      held_longer(world, options, own, ahead, speeds, left.first_leg_m, budget_s, &*r);
     return r;
   }
   // The remaining orders, from the new state's time on.

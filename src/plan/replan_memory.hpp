@@ -3,6 +3,7 @@
 // the rest of the previous route, re-sailed from the state now; whether an encounter of that
 // plan is still open; and the encounters it opened that are held until past and clear.
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -47,9 +48,13 @@ struct PreviousRoute {
 /// planner reports is; waypoints are screened (FCL) first, so that a route in contact is dropped
 /// at the screening's price. screen_s (optional): the time of the first check (the waypoints'
 /// sailing and screening, or the orders' re-check), the search's estimate of one such step.
+/// A rest that fails a check is also tried with one of its next turning points a little further
+/// on (a longer hold; replan_memory.cpp, held_longer), within budget_s, and returned so if that
+/// fails fewer checks and ranks lower.
 std::optional<Route> kept_route(const world::World& world, const Problem& options,
                                 const motion::ShipState& own, const PreviousRoute& previous,
-                                double* screen_s = nullptr);
+                                double* screen_s = nullptr,
+                                double budget_s = std::numeric_limits<double>::infinity());
 
 /// Whether a target of the previous plan's encounters (by id) still has its encounter open at the
 /// own state `own`: a give-way or stand-on role, not yet past and clear, and the target doing what
