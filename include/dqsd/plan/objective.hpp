@@ -13,10 +13,10 @@
 // The routeing terms (colregs/routeing_rules.hpp: rules 9 and 10 in lanes, separation zones,
 // fairways) are seconds of passage per second, hence scaled by w_time; a map without routeing
 // objects has none. Unlike the COLREGs terms they stay in the planner's ranking of routes (they
-// are part of the passage's price, not rates that a snaking route could undercut). Rule 10(a): while
-// a give-way encounter is open (colregs::RuleCost::giving_way), a heading out of a lane's general
-// direction (but not against its traffic) pays no rule 10(b)(i) rate: the scheme does not relieve
-// the ship of the substantial alteration rules 8 and 13-19 ask.
+// are part of the passage's price, not rates that a snaking route could undercut). Rule 10(a):
+// while a give-way encounter is open (colregs::RuleCost::giving_way), a heading out of a lane's
+// general direction (but not against its traffic) pays no rule 10(b)(i) rate: the scheme does not
+// relieve the ship of the substantial alteration rules 8 and 13-19 ask.
 //
 // δ is the actual rudder angle (the state's). The own DQSD is evaluated with δ₀ = the navigator's
 // evasive rudder (PlannerOptions::evasive_rudder_rad, docs/design.md §5.5), never the rudder of the
