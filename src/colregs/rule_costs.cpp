@@ -185,6 +185,10 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
       continue;  // as the evaluation looks back (encounter.hpp)
     t.v_W = velocity_W(t.pose);
     t.cpa = closest_approach(own.p_W, own.v_W, t.pose.p_W, t.v_W);
+    // The give-way duty lasts until the target is past and clear (rule 8(d), decision_points.hpp),
+    // also after the CPA: the alteration held until then is the rules' (RuleCost::giving_way).
+    if (world::role_of(e.situation) != world::OwnRole::stand_on && !past_and_clear(o, s, t.pose))
+      c.giving_way = true;
     if (t.cpa.tcpa_s <= 0.0) continue;  // passed
     if (world::role_of(e.situation) == world::OwnRole::stand_on) {
       if (must_not_impede(sc, o, sc.targets[e.target], t.pose)) {
@@ -205,7 +209,7 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
       add_give_way(own, t, o, c);
   }
   for (const TargetNow& t : stand_on) add_stand_on(own, t, giving_way, o, c);
-  c.giving_way = giving_way;
+  c.giving_way = c.giving_way || giving_way;
   c.rate = o.w_collision_risk * c.collision_risk + o.w_not_apparent * c.not_apparent +
            o.w_port_turn * c.port_turn + o.w_crossing_ahead * c.crossing_ahead +
            o.w_passing_side * c.passing_side + o.w_stand_on * c.stand_on;

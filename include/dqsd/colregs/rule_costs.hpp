@@ -52,7 +52,8 @@ struct RuleCost {
   /// domain clearance; past the point they count again.
   std::uint64_t standing_on = 0;
   /// A give-way or rule 19 encounter is open at the state (its target within the observation
-  /// range, before its CPA): the own ship is bound to act by rules 8 and 13-19. Rule 10(a) says
+  /// range and not yet past and clear, colregs/decision_points.hpp): the own ship is bound to act
+  /// by rules 8 and 13-19 and to hold the action until then (8(d)). Rule 10(a) says
   /// that a traffic separation scheme "does not relieve any vessel of her obligation under any
   /// other rule", so the objective does not price leaving the lane's general direction
   /// (rule 10(b)(i), RouteingRate::wrong_way) while one is (plan/objective.hpp).
