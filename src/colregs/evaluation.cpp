@@ -18,9 +18,9 @@ namespace {
 using world::Situation;
 
 /// How long a course must be held to count as the course altered to, when a return from it is
-/// judged (rule 8(d)): the project's choice, one minute, longer than an autopilot's overshoot past
-/// a new leg (the tanker's swing past a 57° turn lasts 30-50 s on the MMG model) and shorter than
-/// any alteration held for a target.
+/// judged (rule 8(d)): the project's choice, one minute, meant to be longer than a brief swing
+/// past a new leg and shorter than any alteration held for a target (not measured against the
+/// autopilot's overshoots; on the Imazu problems in the loop it changed no verdict).
 constexpr double kHeldCourse_s = 60.0;
 
 /// The least of a sequence over its trailing window of kHeldCourse_s: the deviation held for that
@@ -327,8 +327,8 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   double least_speed = std::numeric_limits<double>::infinity();
   bool slowed = false;
   // The alteration a return is judged from is the course held (kHeldCourse_s), not the peak of
-  // the swing past a new leg: a port alteration's leg back to starboard that overshoots to 21°
-  // and settles at 12° has not "come back from 21°" (imazu-21 in the loop).
+  // a brief swing past a new leg: a swing to 25° for 30 s that settles at 8° has not "come back
+  // from 25°" (Colregs.AReturnIsJudgedFromTheCourseHeldNotFromAnOvershoot).
   HeldDeviation held_starboard, held_port;
   for (std::size_t k = w.from; !overtaking && k < k_clear; ++k) {
     const motion::ShipState& s = route[k];
