@@ -29,8 +29,10 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
   RouteingRate out;
   if (index.empty()) return out;
   const Eigen::Vector2d h(std::cos(psi_rad), std::sin(psi_rad));
+  bool in_scheme = false;  // rule 10(h) below
   index.containing(p_W, [&](const world::IndexedRouteingArea& a) {
     const world::RouteingArea& r = a.area;
+    in_scheme = in_scheme || is_scheme(r.kind);
     const double to_dir = std::acos(std::clamp(h.dot(a.dir_W), -1.0, 1.0));  // [0, π]
     const double to_axis = std::min(to_dir, units::kPi - to_dir);            // [0, π/2]
     const double off_right = std::abs(to_axis - 0.5 * units::kPi);
@@ -91,10 +93,6 @@ RouteingRate routeing_rate(const world::RouteingIndex& index, const Eigen::Vecto
     if (starboard.dot(p_W - a.centroid_W) < 0.0) out.port_half += w.port_half;
   });
   // Rule 10(h): beside a scheme, not in it, sailing along it.
-  bool in_scheme = false;
-  index.containing(p_W, [&](const world::IndexedRouteingArea& a) {
-    in_scheme = in_scheme || is_scheme(a.area.kind);
-  });
   if (!in_scheme && w.near_scheme > 0.0) {
     index.near(p_W, w.scheme_margin_m, [&](const world::IndexedRouteingArea& a) {
       if (!is_scheme(a.area.kind) || out.near_scheme > 0.0) return;

@@ -187,7 +187,9 @@ RuleCost rule_cost_rate(const world::Scenario& sc, const ColregsOptions& o,
     t.cpa = closest_approach(own.p_W, own.v_W, t.pose.p_W, t.v_W);
     // The give-way duty lasts until the target is past and clear (rule 8(d), decision_points.hpp),
     // also after the CPA: the alteration held until then is the rules' (RuleCost::giving_way).
-    if (world::role_of(e.situation) != world::OwnRole::stand_on && !past_and_clear(o, s, t.pose))
+    // Before her CPA she is not past and clear (decision_points.hpp), so the test is needed after.
+    if (!c.giving_way && world::role_of(e.situation) != world::OwnRole::stand_on &&
+        (t.cpa.tcpa_s > 0.0 || !past_and_clear(o, s, t.pose)))
       c.giving_way = true;
     if (t.cpa.tcpa_s <= 0.0) continue;  // passed
     if (world::role_of(e.situation) == world::OwnRole::stand_on) {
