@@ -19,6 +19,17 @@ constexpr double kLongerHolds_m[] = {0.1 * units::kNauticalMile_m, 0.25 * units:
 /// The turning points ahead that are tried (the next few: the alteration's hold and its return).
 constexpr std::size_t kLongerHoldPoints = 3;
 
+/// A screened route re-checked exactly (what is reported) and its failed checks counted from that;
+/// false if it does not reach the goal clear.
+bool checked_exactly(const world::World& world, const Problem& options,
+                     const motion::ShipState& own, Route* r) {
+  r->check = verify(world, options, own, r->controls);
+  r->status = status_of(r->check);
+  if (r->status != PlanStatus::exact) return false;
+  r->violations = violations_of(world.scenario(), options.colregs, r->check, &r->passing_shortfall);
+  return true;
+}
+
 /// The remaining route with one of its next turning points moved on along its incoming leg
 /// (kLongerHolds_m): sailed from the state now (the planner's model), the previous plan's hold can
 /// end a few seconds early against the target and its return turn fail rule 8(d) by a hair, where
@@ -52,10 +63,7 @@ void held_longer(const world::World& world, const Problem& options, const motion
     }
   }
   if (!pick) return;
-  pick->check = verify(world, options, own, pick->controls);
-  pick->status = status_of(pick->check);
-  if (pick->status != PlanStatus::exact) return;
-  pick->violations = violations_of(sc, options.colregs, pick->check, &pick->passing_shortfall);
+  if (!checked_exactly(world, options, own, &*pick)) return;
   if (pick->violations < best->violations && ranked_cost(*pick, price) < ranked_cost(*best, price))
     *best = std::move(*pick);
 }
@@ -80,10 +88,7 @@ std::optional<Route> kept_route(const world::World& world, const Problem& option
     if (screen_s) *screen_s = seconds_since(t0);
     if (!r) return std::nullopt;
     // What is reported: the exact re-check's figures.
-    r->check = verify(world, options, own, r->controls);
-    r->status = status_of(r->check);
-    if (r->status != PlanStatus::exact) return std::nullopt;
-    r->violations = violations_of(sc, options.colregs, r->check, &r->passing_shortfall);
+    if (!checked_exactly(world, options, own, &*r)) return std::nullopt;
     if (r->violations > 0)
       held_longer(world, options, own, ahead, speeds, left.first_leg_m, budget_s, &*r);
     return r;
