@@ -34,7 +34,7 @@ dqsd_layer(world
   PUBLIC_DEPS dqsd_core
   PRIVATE_DEPS fcl GEOS::geos_c ${GEOGRAPHICLIB_LIBRARY})
 dqsd_layer(colregs
-  SOURCES colregs/options.cpp colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/restricted_visibility.cpp colregs/route_check.cpp colregs/routeing_rules.cpp colregs/narrow_channel.cpp
+  SOURCES colregs/options.cpp colregs/encounters.cpp colregs/decision_points.cpp colregs/rule_costs.cpp colregs/evaluation.cpp colregs/restricted_visibility.cpp colregs/route_check.cpp colregs/routeing_rules.cpp colregs/narrow_channel.cpp colregs/traffic_separation.cpp
   PUBLIC_DEPS dqsd_world)
 find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)

@@ -29,7 +29,7 @@ dqsd_test(world_tests world/geo_test.cpp world/polygon_ops_test.cpp world/collis
           world/world_test.cpp world/target_domain_test.cpp)
 target_compile_definitions(world_tests PRIVATE DQSD_MAPS="${PROJECT_SOURCE_DIR}/maps")
 dqsd_test(colregs_tests colregs/colregs_test.cpp colregs/decision_points_test.cpp colregs/corpus_test.cpp
-           colregs/route_check_test.cpp colregs/routeing_rules_test.cpp)
+           colregs/route_check_test.cpp colregs/routeing_rules_test.cpp colregs/traffic_separation_test.cpp)
 target_link_libraries(colregs_tests PRIVATE yaml-cpp)
 dqsd_test(plan_tests plan/planner_test.cpp plan/trajectory_test.cpp plan/dubins_test.cpp plan/guide_test.cpp
           plan/route_quality_test.cpp plan/closed_loop_test.cpp plan/contract_test.cpp)

@@ -1027,6 +1027,27 @@ Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Tr
       if (ev.targets[i].encounter.situation != Situation::none)
         judge_rule9(sc, *opts[i], channel_o, i, route, windows[i], ev.targets, &ev.targets[i]);
   }
+  if (!sc.map.routeing.empty()) {
+    // Rule 10(a): while the own ship keeps out of a ship's way, from the encounter's first judged
+    // state until after_clear_s past the moment that ship is past and clear.
+    const TrafficSeparationLimits limits;
+    for (std::size_t i = 0; i < ev.targets.size(); ++i) {
+      const world::OwnRole role = world::role_of(ev.targets[i].encounter.situation);
+      if (role != world::OwnRole::give_way && role != world::OwnRole::avoid) continue;
+      ExcusedInterval x;
+      x.target = ev.targets[i].target;
+      x.from_s = route[windows[i].from].t_s;
+      x.to_s = std::numeric_limits<double>::infinity();
+      for (std::size_t k = windows[i].from; k < route.size(); ++k) {
+        if (past_and_clear(o, route[k], sc.targets[i].at(route[k].t_s))) {
+          x.to_s = route[k].t_s + limits.after_clear_s;
+          break;
+        }
+      }
+      ev.rule_10a.push_back(x);
+    }
+    ev.traffic_separation = judge_traffic_separation(sc.map, route, ev.rule_10a, limits);
+  }
   int compliant = 0;
   for (TargetEvaluation& te : ev.targets) {
     if (te.encounter.situation == Situation::none) continue;

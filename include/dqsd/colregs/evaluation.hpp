@@ -52,6 +52,7 @@
 #include <vector>
 
 #include "dqsd/colregs/encounters.hpp"
+#include "dqsd/colregs/traffic_separation.hpp"
 
 namespace dqsd::colregs {
 
@@ -83,7 +84,12 @@ struct Evaluation {
   std::vector<TargetEvaluation> targets;
   std::optional<double> compliance;    ///< compliant / (compliant + violation); none without either
   std::optional<double> least_dcpa_m;  ///< the least distance to any target on the whole route
-  int violations = 0;
+  int violations = 0;  ///< targets whose verdict is a violation
+  /// Rule 10 on the route itself (colregs/traffic_separation.hpp), on the map's schemes: not a
+  /// target's verdict, so neither in `violations` nor in `compliance`.
+  std::vector<TrafficSeparationFault> traffic_separation;
+  /// The intervals in which rule 10(a) applied (the ships kept out of the way of).
+  std::vector<ExcusedInterval> rule_10a;
 };
 
 /// Evaluates a route (states at increasing times) against the scenario's targets, with the

@@ -3,6 +3,7 @@
 // --json` and the browser replay (io/route_replay): one entry per target and the compliance
 // summary. The one place these field names are spelled (docs/colregs.md lists them). Header-only on
 // nlohmann_json, which the installed package already requires.
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "dqsd/colregs/evaluation.hpp"
@@ -36,7 +37,8 @@ inline nlohmann::ordered_json target_evaluation_json(const colregs::TargetEvalua
   return j;
 }
 
-/// The whole evaluation: {"targets": [...], "colregs_compliance", "violations", "least_dcpa_m"}.
+/// The whole evaluation: {"targets": [...], "colregs_compliance", "violations", "least_dcpa_m",
+/// "traffic_separation": [rule 10 faults of the route], "rule_10a": [its intervals]}.
 inline nlohmann::ordered_json colregs_json(const colregs::Evaluation& ev) {
   nlohmann::ordered_json targets = nlohmann::ordered_json::array();
   for (const colregs::TargetEvaluation& t : ev.targets)
@@ -46,6 +48,23 @@ inline nlohmann::ordered_json colregs_json(const colregs::Evaluation& ev) {
   out["colregs_compliance"] = ev.compliance ? nlohmann::json(*ev.compliance) : nlohmann::json();
   out["violations"] = ev.violations;
   out["least_dcpa_m"] = ev.least_dcpa_m ? nlohmann::json(*ev.least_dcpa_m) : nlohmann::json();
+  nlohmann::ordered_json tss = nlohmann::ordered_json::array();
+  for (const colregs::TrafficSeparationFault& f : ev.traffic_separation) {
+    tss.push_back({{"check", f.check},
+                   {"rule", f.rule},
+                   {"area", f.area_id},
+                   {"t_s", f.t_s},
+                   {"duration_s", f.duration_s},
+                   {"detail", f.detail}});
+  }
+  out["traffic_separation"] = tss;
+  nlohmann::ordered_json excused = nlohmann::ordered_json::array();
+  for (const colregs::ExcusedInterval& x : ev.rule_10a) {
+    excused.push_back({{"target", x.target},
+                       {"from_s", x.from_s},
+                       {"to_s", std::isfinite(x.to_s) ? nlohmann::json(x.to_s) : nlohmann::json()}});
+  }
+  out["rule_10a"] = excused;
   return out;
 }
 
