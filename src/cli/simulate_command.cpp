@@ -425,6 +425,10 @@ int run(const SimulateCommandOptions& o) {
     for (const colregs::Check& c : ev.reasons)
       std::cout << "    " << c.check << ": " << c.detail << "\n";
   }
+  for (const colregs::TrafficSeparationFault& f : r.evaluation.traffic_separation) {
+    std::cout << "  rule " << f.rule << " " << f.check << " in '" << f.area_id
+              << "' at t = " << f.t_s << " s: " << f.detail << "\n";
+  }
   std::cout << "  written to " << out_dir << "/\n";
   return kDone;
 }

@@ -42,6 +42,10 @@ std::string colregs_brief(const colregs::Evaluation& ev) {
       << " violations)";
   }
   if (ev.least_dcpa_m) o << ", least DCPA " << *ev.least_dcpa_m << " m";
+  if (!ev.traffic_separation.empty()) {
+    o << "; rule 10:";
+    for (const auto& f : ev.traffic_separation) o << " " << f.check << " (" << f.area_id << ")";
+  }
   return o.str();
 }
 

@@ -39,6 +39,9 @@ const char* const kMultiCorpus = DQSD_TEST_DATA "/colregs_corpus/multi_ship.yaml
 /// Rule 9 in narrow channels (a chart with channels, ships that can navigate only inside them), by
 /// a fifth labeller (the corpus README).
 const char* const kChannelCorpus = DQSD_TEST_DATA "/colregs_corpus/narrow_channel.yaml";
+/// Rule 10 in traffic separation schemes (lanes, separation and inshore zones; the route's own
+/// conduct labelled as `route`), by a sixth labeller (the corpus README).
+const char* const kSchemeCorpus = DQSD_TEST_DATA "/colregs_corpus/traffic_separation.yaml";
 
 struct Order {
   double t_s = 0.0, course_rad = 0.0, speed_mps = 0.0;
@@ -111,9 +114,29 @@ world::TargetShip target_of(const YAML::Node& t) {
   return x;
 }
 
-/// A case's `chart: channels:` as two-way fairways (or one-way along orientation_deg).
+world::RouteingArea area_of(const YAML::Node& c, world::RouteingKind kind) {
+  world::RouteingArea a;
+  a.id = c["id"].as<std::string>();
+  a.kind = kind;
+  for (const YAML::Node& p : c["polygon_nm"]) a.outer.push_back(point_nm(p));
+  if (domain::signed_area(a.outer) < 0.0) std::reverse(a.outer.begin(), a.outer.end());
+  return a;
+}
+
+/// A case's `chart: channels:` as two-way fairways (or one-way along orientation_deg); its
+/// `lanes:` (with direction_deg), `separation_zones:` and `inshore_zones:` as a scheme's parts.
 void read_chart(const YAML::Node& chart, world::Scenario* sc) {
-  if (!chart || !chart["channels"]) return;
+  if (!chart) return;
+  for (const YAML::Node& c : chart["lanes"]) {
+    world::RouteingArea a = area_of(c, world::RouteingKind::tss_lane);
+    a.orientation_rad = units::deg(c["direction_deg"].as<double>());
+    sc->map.routeing.push_back(std::move(a));
+  }
+  for (const YAML::Node& c : chart["separation_zones"])
+    sc->map.routeing.push_back(area_of(c, world::RouteingKind::separation_zone));
+  for (const YAML::Node& c : chart["inshore_zones"])
+    sc->map.routeing.push_back(area_of(c, world::RouteingKind::inshore_zone));
+  if (!chart["channels"]) return;
   for (const YAML::Node& c : chart["channels"]) {
     world::RouteingArea a;
     a.id = c["id"].as<std::string>();
@@ -174,6 +197,7 @@ struct Outcome {
   int judged = 0, agreed = 0;
   std::vector<std::string> disagreements;
   std::map<std::string, int> verdicts, faults;  // labelled counts
+  std::map<std::string, int> route_verdicts;    // labelled counts of the route-level verdicts
 };
 
 std::string join(const std::set<std::string>& s) {
@@ -198,6 +222,28 @@ Outcome judge_corpus(const char* file = kCorpus) {
     if (c["own"]["length_m"]) sc.own.ship.particulars.length_m = c["own"]["length_m"].as<double>();
     const Track route = sail(c["own"], c["duration_s"].as<double>());
     const Evaluation ev = evaluate(sc, ColregsOptions{}, route);  // the defaults
+    if (const YAML::Node want = c["expected"]["route"]) {
+      // Rule 10 on the route itself (traffic_separation.hpp): the same fault names.
+      ++r.judged;
+      const std::string verdict = want["verdict"].as<std::string>();
+      ++r.route_verdicts[verdict];
+      std::set<std::string> labelled, found;
+      for (const YAML::Node& f : want["faults"]) labelled.insert(f.as<std::string>());
+      for (const auto& f : labelled) ++r.faults[f];
+      for (const TrafficSeparationFault& f : ev.traffic_separation) found.insert(f.check);
+      if (found == labelled && (verdict == "violation") == !found.empty()) {
+        ++r.agreed;
+      } else {
+        std::ostringstream d;
+        d << id << "/route: found " << join(found) << "; labelled " << join(labelled) << " ("
+          << verdict << ")";
+        for (const TrafficSeparationFault& f : ev.traffic_separation)
+          d << "\n    " << f.check << " in " << f.area_id << " at t = " << f.t_s << " s: " << f.detail;
+        for (const ExcusedInterval& x : ev.rule_10a)
+          d << "\n    rule 10(a) for " << x.target << ": " << x.from_s << "-" << x.to_s << " s";
+        r.disagreements.push_back(d.str());
+      }
+    }
     for (const TargetEvaluation& te : ev.targets) {
       const YAML::Node want = c["expected"][te.target];
       if (!want) {
@@ -323,6 +369,18 @@ TEST(ColregsCorpus, NarrowChannelEncountersAreJudgedAsLabelled) {
 
 TEST(ColregsCorpus, MultiShipEncountersAreJudgedAsLabelled) {
   expect_file_agrees(kMultiCorpus, 12);
+}
+
+TEST(ColregsCorpus, TrafficSeparationSchemesAreJudgedAsLabelled) {
+  const YAML::Node root = YAML::LoadFile(kSchemeCorpus);
+  EXPECT_GE(root["cases"].size(), 36u);
+  Outcome r = judge_corpus(kSchemeCorpus);
+  for (const char* f : {"wrong_way_in_lane", "side_join_angle", "crossing_angle",
+                        "in_separation_zone", "inshore_zone", "near_scheme"})
+    EXPECT_GE(r.faults[f], 1) << f;
+  EXPECT_GE(r.route_verdicts["compliant"], 10);
+  EXPECT_GE(r.route_verdicts["violation"], 10);
+  expect_all_agree(r);
 }
 
 }  // namespace

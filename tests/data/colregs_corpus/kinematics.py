@@ -25,6 +25,7 @@ Usage:  python3 kinematics.py [cases.yaml] [--case ID] [--summary]
         python3 kinematics.py --file restricted_visibility.yaml [--case ID] [--summary]
         python3 kinematics.py --file narrow_channel.yaml [--case ID] [--summary]
         python3 kinematics.py --file multi_ship.yaml [--case ID] --detail
+        python3 kinematics.py --file traffic_separation.yaml [--case ID] [--summary]
         (the file's format and label vocabulary are checked on every run;
         --summary prints one line per case and target; --file NAME reads
         NAME from this folder unless it is a path that exists)
@@ -47,6 +48,15 @@ sailed); each crossing of a channel boundary with its angle to the axis
 (90 = right angle); a table every 120 s of the channel each ship is in,
 its signed offset and its angle to the axis; and, per target, both ships'
 offsets at the least distance. The summary adds one line per case.
+Cases whose chart has 'lanes' (traffic_separation.yaml) get a "Rule 10
+view" instead: each lane, separation zone and inshore zone; the 10(a)
+windows per target; every transit of each area (entry/exit through a side,
+an end, the start or the finish; CROSSING or USES), per lane transit the
+theta range, the longest run and total of not-along, oblique, against and
+outside-crossing-band time and the counted time; the near_scheme time per
+lane/zone; the route faults derived by the project's readings, with a
+LABEL MISMATCH line when they differ from expected.route, and a MARGIN line
+when a window 120 s narrower or wider would change them.
 --detail (used for multi_ship.yaml; off by default, so the output for the
 other files is unchanged) adds, for every case, the same per-order block
 ("order view") and, per target, the first time the range is within 5, 3, 2
@@ -923,6 +933,497 @@ def channel_summary(case, res):
         or "none"))
 
 
+# --------------------------------------------------------------------------
+# Traffic separation schemes (traffic_separation.yaml: charts with 'lanes')
+# --------------------------------------------------------------------------
+
+TSS_FAULTS = {"wrong_way_in_lane", "side_join_angle", "crossing_angle",
+              "in_separation_zone", "inshore_zone", "near_scheme"}
+TSS_ACTING = {"crossing_give_way", "head_on", "overtaking"}
+ALONG_DEG, BAND_LO, BAND_HI, AGAINST_DEG = 25.0, 65.0, 115.0, 115.0
+RUN_S, SIDE_DEG, BAND_TOTAL_S, AREA_S = 180, 45.0, 180, 60
+NEAR_NM, NEAR_HDG_DEG, NEAR_S, WINDOW_AFTER_S = 1.0, 25.0, 300, 300
+WINDOW_SLACK_S = 120
+
+
+def is_tss(case):
+    ch = case.get("chart")
+    return isinstance(ch, dict) and "lanes" in ch
+
+
+class Area:
+    """A lane, separation zone or inshore zone: a convex polygon
+    [[n, e], ...]. For a quadrilateral the two shorter opposite edges (by
+    summed length) are its ends, the other two its sides, and its axis
+    joins the midpoints of the ends. Other polygons have sides only."""
+
+    def __init__(self, spec, kind):
+        self.id = str(spec["id"])
+        self.kind = kind
+        self.poly = [(float(p[0]), float(p[1])) for p in spec["polygon_nm"]]
+        p, m = self.poly, len(self.poly)
+        self.edges = [(p[i], p[(i + 1) % m]) for i in range(m)]
+        self.ends = set()
+        self.direction = spec.get("direction_deg")
+        if m == 4:
+            L = [math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in self.edges]
+            k = 0 if L[0] + L[2] <= L[1] + L[3] else 1
+            self.ends = {k, k + 2}
+            a0, a1 = self.edges[k]
+            b0, b1 = self.edges[k + 2]
+            self.m0 = ((a0[0] + a1[0]) / 2.0, (a0[1] + a1[1]) / 2.0)
+            self.m1 = ((b0[0] + b1[0]) / 2.0, (b0[1] + b1[1]) / 2.0)
+            dn, de = self.m1[0] - self.m0[0], self.m1[1] - self.m0[1]
+            self.length = math.hypot(dn, de)
+            self.axis = norm360(math.degrees(math.atan2(de, dn)))
+            self.end_lines = (self.edges[k], self.edges[k + 2])
+            self.width = min(self._dist_line(q, self.m0, self.m1) for q in p) * 2.0
+        else:
+            self.length = self.width = None
+            self.axis = None
+            self.end_lines = None
+        self.flow = (float(self.direction) if self.direction is not None
+                     else self.axis)
+
+    @staticmethod
+    def _dist_line(q, a, b):
+        dn, de = b[0] - a[0], b[1] - a[1]
+        L = math.hypot(dn, de)
+        return abs((q[1] - a[1]) * dn - (q[0] - a[0]) * de) / L
+
+    def convex(self):
+        p, m, sgn = self.poly, len(self.poly), 0
+        if m < 3:
+            return False
+        for i in range(m):
+            a, b, c = p[i], p[(i + 1) % m], p[(i + 2) % m]
+            z = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0])
+            s = 1 if z > 0 else -1 if z < 0 else 0
+            if s == 0:
+                return False
+            if sgn == 0:
+                sgn = s
+            elif s != sgn:
+                return False
+        return True
+
+    def contains(self, n, e):
+        sgn = 0
+        for a, b in self.edges:
+            c = (b[0] - a[0]) * (e - a[1]) - (b[1] - a[1]) * (n - a[0])
+            s = 1 if c > 1e-12 else -1 if c < -1e-12 else 0
+            if s == 0:
+                continue
+            if sgn == 0:
+                sgn = s
+            elif s != sgn:
+                return False
+        return True
+
+    def distance(self, n, e):
+        if self.contains(n, e):
+            return 0.0
+        best = float("inf")
+        for a, b in self.edges:
+            dn, de = b[0] - a[0], b[1] - a[1]
+            L2 = dn * dn + de * de
+            u = max(0.0, min(1.0, ((n - a[0]) * dn + (e - a[1]) * de) / L2))
+            best = min(best, math.hypot(n - a[0] - u * dn, e - a[1] - u * de))
+        return best
+
+    def abreast(self, n, e):
+        """Between the lines through the two ends (quadrilaterals only)."""
+        if self.end_lines is None:
+            return False
+        sides = []
+        for (a, b) in self.end_lines:
+            sides.append((b[0] - a[0]) * (e - a[1]) - (b[1] - a[1]) * (n - a[0]))
+        # the two end edges run in opposite senses around the polygon, so a
+        # point between them is on the inner side of both: same sign
+        return sides[0] * sides[1] > 0
+
+    def edge_crossed(self, p_out, p_in):
+        """Index of the edge crossed by the segment p_out -> p_in."""
+        best, bu = None, None
+        for i, (a, b) in enumerate(self.edges):
+            r = (p_in[0] - p_out[0], p_in[1] - p_out[1])
+            s = (b[0] - a[0], b[1] - a[1])
+            den = r[0] * s[1] - r[1] * s[0]
+            if abs(den) < 1e-15:
+                continue
+            qp = (a[0] - p_out[0], a[1] - p_out[1])
+            u = (qp[0] * s[1] - qp[1] * s[0]) / den
+            v = (qp[0] * r[1] - qp[1] * r[0]) / den
+            if -1e-9 <= u <= 1 + 1e-9 and -1e-9 <= v <= 1 + 1e-9:
+                if bu is None or u < bu:
+                    best, bu = i, u
+        if best is None:  # fallback: nearest edge to p_in
+            best = min(range(len(self.edges)), key=lambda i: self._seg_d(i, p_in))
+        return best
+
+    def _seg_d(self, i, q):
+        a, b = self.edges[i]
+        dn, de = b[0] - a[0], b[1] - a[1]
+        L2 = dn * dn + de * de
+        u = max(0.0, min(1.0, ((q[0] - a[0]) * dn + (q[1] - a[1]) * de) / L2))
+        return math.hypot(q[0] - a[0] - u * dn, q[1] - a[1] - u * de)
+
+    def edge_kind(self, i):
+        return "end" if i in self.ends else "side"
+
+
+def theta_of(heading, flow):
+    return abs(norm180(heading - flow))
+
+
+def tss_areas(case):
+    ch = case["chart"]
+    return ([Area(s, "lane") for s in ch.get("lanes") or []],
+            [Area(s, "zone") for s in ch.get("separation_zones") or []],
+            [Area(s, "inshore") for s in ch.get("inshore_zones") or []])
+
+
+def check_tss_chart(c):
+    bad = []
+    cid = c.get("id")
+    ch = c.get("chart")
+    if not ch.get("lanes"):
+        return ["%s: chart without lanes" % cid]
+    allowed = {"lanes", "separation_zones", "inshore_zones"}
+    for k in ch:
+        if k not in allowed:
+            bad.append("%s: unknown chart key %s" % (cid, k))
+    ids = []
+    for key, kind in (("lanes", "lane"), ("separation_zones", "zone"),
+                      ("inshore_zones", "inshore")):
+        for spec in ch.get(key) or []:
+            ids.append(spec.get("id"))
+            poly = spec.get("polygon_nm")
+            if not isinstance(poly, list) or len(poly) < 3 or any(
+                    not isinstance(q, list) or len(q) != 2 for q in poly):
+                bad.append("%s/%s: bad polygon_nm" % (cid, spec.get("id")))
+                continue
+            if kind != "inshore" and len(poly) != 4:
+                bad.append("%s/%s: %s must be a quadrilateral" % (cid, spec.get("id"), kind))
+                continue
+            a = Area(spec, kind)
+            if not a.convex():
+                bad.append("%s/%s: not convex" % (cid, a.id))
+            if kind == "lane":
+                d = spec.get("direction_deg")
+                if not isinstance(d, (int, float)):
+                    bad.append("%s/%s: lane without direction_deg" % (cid, a.id))
+                elif theta_of(float(d), a.axis) > 10.0 and theta_of(float(d), a.axis) < 170.0:
+                    bad.append("%s/%s: direction_deg not along the lane" % (cid, a.id))
+                if a.width < 1.0 - 1e-9:
+                    bad.append("%s/%s: lane narrower than 1 nm (%.2f)" % (cid, a.id, a.width))
+            elif spec.get("direction_deg") is not None:
+                bad.append("%s/%s: direction_deg only on lanes" % (cid, a.id))
+    if len(set(ids)) != len(ids):
+        bad.append("%s: duplicate area id" % cid)
+    ex = c.get("expected", {})
+    r = ex.get("route")
+    if not isinstance(r, dict):
+        bad.append("%s: no expected.route" % cid)
+    else:
+        if r.get("verdict") not in ("compliant", "violation"):
+            bad.append("%s/route: bad verdict" % cid)
+        f = r.get("faults")
+        if not isinstance(f, list) or any(x not in TSS_FAULTS for x in f):
+            bad.append("%s/route: bad faults %r" % (cid, f))
+        elif (r.get("verdict") == "violation") != bool(f):
+            bad.append("%s/route: verdict/faults mismatch" % cid)
+        elif len(set(f)) != len(f):
+            bad.append("%s/route: duplicate fault" % cid)
+        if not r.get("reason"):
+            bad.append("%s/route: no reason" % cid)
+        extra = set(r) - {"verdict", "faults", "reason"}
+        if extra:
+            bad.append("%s/route: unknown keys %s" % (cid, sorted(extra)))
+    if any(str(t.get("id")) == "route" for t in c.get("targets", [])):
+        bad.append("%s: a target may not be called route" % cid)
+    sp = [float(o["speed_kn"]) for o in c["own"]["orders"]]
+    if min(sp) < 10.0 - 1e-9 or max(sp) > 16.0 + 1e-9:
+        bad.append("%s: own speed outside 10-16 kn" % cid)
+    return bad
+
+
+def _windows(case, res):
+    """10(a) windows: {tid: dict} for targets toward which own must act."""
+    out = {}
+    own = res["own"]
+    specs = {str(t["id"]): t for t in case.get("targets", [])}
+    for tid, m in res["targets"].items():
+        sit = case["expected"].get(tid, {}).get("situation")
+        if sit not in TSS_ACTING:
+            continue
+        tg = Target(specs[tid])
+        rows = m["rows"]
+        s12 = s5 = None
+        for i, r in enumerate(rows):
+            if s5 is None and r[1] <= 5.0:
+                s5 = i
+            if s12 is None and r[1] <= 12.0:
+                (_, n, e, h, sp) = own[i]
+                d, tc = straight_cpa(n, e, h, sp, r[4], r[5], r[6], tg.speed)
+                if d < 1.0 and 0.0 < tc <= 3600.0:
+                    s12 = i
+            if s5 is not None and s12 is not None:
+                break
+        cands = [x for x in (s5, s12) if x is not None]
+        if not cands:
+            continue
+        start = min(cands)
+        pac = next((i for i in range(max(1, start), len(rows))
+                    if abs(norm180(rows[i][2])) >= 90.0
+                    and rows[i][1] > rows[i - 1][1]), None)
+        end = (len(own) - 1) if pac is None else min(len(own) - 1, pac + WINDOW_AFTER_S)
+        out[tid] = {"situation": sit, "s5": s5, "s12": s12, "start": start,
+                    "pac": pac, "end": end,
+                    "late_start": max(cands)}
+    return out
+
+
+def _in_windows(wins, t, variant="nominal"):
+    for w in wins.values():
+        if variant == "nominal":
+            a, b = w["start"], w["end"]
+        elif variant == "narrow":
+            a, b = w["late_start"] + WINDOW_SLACK_S, w["end"] - WINDOW_SLACK_S
+        else:
+            a, b = w["start"] - WINDOW_SLACK_S, w["end"] + WINDOW_SLACK_S
+        if a <= t <= b:
+            return True
+    return False
+
+
+def _transits(area, own):
+    inside = [area.contains(n, e) for (_, n, e, _, _) in own]
+    out, i, N = [], 0, len(own)
+    while i < N:
+        if not inside[i]:
+            i += 1
+            continue
+        j = i
+        while j + 1 < N and inside[j + 1]:
+            j += 1
+        if i == 0:
+            ek, ei = "start", None
+        else:
+            ei = area.edge_crossed((own[i - 1][1], own[i - 1][2]), (own[i][1], own[i][2]))
+            ek = area.edge_kind(ei)
+        if j == N - 1:
+            xk, xi = "finish", None
+        else:
+            xi = area.edge_crossed((own[j + 1][1], own[j + 1][2]), (own[j][1], own[j][2]))
+            xk = area.edge_kind(xi)
+        crossing = (ek == "side" and xk == "side" and ei != xi)
+        out.append({"t_in": i, "t_out": j, "entry": ek, "entry_edge": ei,
+                    "exit": xk, "exit_edge": xi, "crossing": crossing,
+                    "dur": j - i + 1})
+        i = j + 1
+    return out
+
+
+def _run_stats(flags):
+    """Longest run of True in a row, and the total."""
+    best = cur = tot = 0
+    for f in flags:
+        if f:
+            cur += 1
+            tot += 1
+            best = max(best, cur)
+        else:
+            cur = 0
+    return best, tot
+
+
+def tss_analyse(case, res):
+    own = res["own"]
+    lanes, zones, inshore = tss_areas(case)
+    wins = _windows(case, res)
+    N = len(own)
+    variants = ("nominal", "narrow", "wide")
+    inwin = {v: [_in_windows(wins, t, v) for t in range(N)] for v in variants}
+    info = {"lanes": [], "zones": [], "inshore": [], "near": [],
+            "windows": wins, "faults": {}, "evidence": {v: {} for v in variants}}
+    found = {v: set() for v in variants}
+
+    def note(v, fault, text):
+        found[v].add(fault)
+        info["evidence"][v].setdefault(fault, []).append(text)
+
+    for ln in lanes:
+        for tr in _transits(ln, own):
+            ts = range(tr["t_in"], tr["t_out"] + 1)
+            th = [theta_of(own[t][3], ln.flow) for t in ts]
+            st = {"tr": tr, "theta_in": th[0], "theta_out": th[-1]}
+            st["not_along"] = _run_stats([x > ALONG_DEG for x in th])
+            st["oblique"] = _run_stats([ALONG_DEG < x <= AGAINST_DEG and not
+                                        (BAND_LO <= x <= BAND_HI) for x in th])
+            st["band"] = _run_stats([x >= BAND_LO and x <= BAND_HI for x in th])
+            st["against"] = _run_stats([x > AGAINST_DEG for x in th])
+            st["outside_band"] = _run_stats([not (BAND_LO <= x <= BAND_HI) for x in th])
+            st["hdg_in"], st["hdg_out"] = own[tr["t_in"]][3], own[tr["t_out"]][3]
+            st["min_theta"], st["max_theta"] = min(th), max(th)
+            st["win"] = {}
+            for v in variants:
+                w = [inwin[v][t] for t in ts]
+                st["win"][v] = sum(w)
+                if not tr["crossing"]:
+                    flags = [x > ALONG_DEG and (not wi or x > AGAINST_DEG)
+                             for x, wi in zip(th, w)]
+                    run, tot = _run_stats(flags)
+                    st.setdefault("counted_run", {})[v] = (run, tot)
+                    if run >= RUN_S:
+                        note(v, "wrong_way_in_lane", "%s run %d s" % (ln.id, run))
+                    if tr["entry"] == "side" and th[0] > SIDE_DEG and not w[0]:
+                        note(v, "side_join_angle", "%s entry %.1f" % (ln.id, th[0]))
+                    if tr["exit"] == "side" and th[-1] > SIDE_DEG and not w[-1]:
+                        note(v, "side_join_angle", "%s exit %.1f" % (ln.id, th[-1]))
+                else:
+                    tot = sum(1 for x, wi in zip(th, w)
+                              if not (BAND_LO <= x <= BAND_HI) and not wi)
+                    st.setdefault("counted_band", {})[v] = tot
+                    if tot >= BAND_TOTAL_S:
+                        note(v, "crossing_angle", "%s %d s" % (ln.id, tot))
+            info["lanes"].append((ln, st))
+    for group, key, fault in ((zones, "zones", "in_separation_zone"),
+                              (inshore, "inshore", "inshore_zone")):
+        for z in group:
+            for tr in _transits(z, own):
+                info[key].append((z, tr))
+                if tr["crossing"] or tr["dur"] < AREA_S:
+                    continue
+                if fault == "inshore_zone" and tr["exit"] == "finish":
+                    continue
+                for v in variants:
+                    note(v, fault, "%s %d s" % (z.id, tr["dur"]))
+    scheme = lanes + zones
+    for a in scheme:
+        tot = {"all": 0}
+        for v in variants:
+            tot[v] = 0
+        closest = None
+        for t in range(N):
+            (_, n, e, h, _) = own[t]
+            if any(x.contains(n, e) for x in scheme):
+                continue
+            d = a.distance(n, e)
+            if d > NEAR_NM or not a.abreast(n, e):
+                continue
+            th = theta_of(h, a.flow)
+            if min(th, 180.0 - th) > NEAR_HDG_DEG:
+                continue
+            tot["all"] += 1
+            closest = d if closest is None else min(closest, d)
+            for v in variants:
+                if not inwin[v][t]:
+                    tot[v] += 1
+        # beside distances (any heading, abreast, outside the scheme)
+        info["near"].append((a, tot, closest))
+        for v in variants:
+            if tot[v] >= NEAR_S:
+                note(v, "near_scheme", "%s %d s" % (a.id, tot[v]))
+    info["faults"] = {v: sorted(found[v]) for v in variants}
+    return info
+
+
+def _fmt_edge(kind, t):
+    return "%s (t=%d s)" % (kind, t)
+
+
+def tss_report(case, res, out=sys.stdout):
+    w = out.write
+    info = tss_analyse(case, res)
+    own = res["own"]
+    w("  Rule 10 view (theta = angle between own heading and the lane's "
+      "direction, 0..180; along <= 25, crossing band 65-115, against > 115):\n")
+    for kind, key in (("lane", "lanes"), ("zone", "separation_zones"),
+                      ("inshore", "inshore_zones")):
+        for spec in case["chart"].get(key) or []:
+            a = Area(spec, kind)
+            w("    %s %s: %s%s\n" % (
+                kind, a.id,
+                ("direction %05.1f, " % a.flow) if kind == "lane" else "",
+                ("axis %05.1f, width %.2f nm, length %.2f nm" % (a.axis, a.width, a.length))
+                if a.axis is not None else "%d-sided polygon" % len(a.poly)))
+    for tid, wd in info["windows"].items():
+        def tt(x):
+            return "never" if x is None else "t=%d s" % x
+        w("    10(a) window for %s (%s): from t=%d s (within 5 nm %s; risk "
+          "within 12 nm %s) to t=%d s (past and clear %s + 5 min)\n"
+          % (tid, wd["situation"], wd["start"], tt(wd["s5"]), tt(wd["s12"]),
+             wd["end"], tt(wd["pac"])))
+    if not info["windows"]:
+        w("    no 10(a) window (no target toward which own must act)\n")
+    for ln, st in info["lanes"]:
+        tr = st["tr"]
+        w("    lane %s transit t=%d..%d s (%.1f min): in via %s, out via %s: %s\n"
+          % (ln.id, tr["t_in"], tr["t_out"], tr["dur"] / 60.0, tr["entry"],
+             tr["exit"], "CROSSING" if tr["crossing"] else "USES the lane"))
+        w("      theta min %.1f max %.1f; at entry hdg %05.1f theta %.1f; at exit "
+          "hdg %05.1f theta %.1f\n" % (st["min_theta"], st["max_theta"],
+                                        st["hdg_in"], st["theta_in"],
+                                        st["hdg_out"], st["theta_out"]))
+        for lab in ("not_along", "oblique", "against", "outside_band"):
+            run, tot = st[lab]
+            w("      %-12s longest run %5.1f min, total %5.1f min\n"
+              % (lab.replace("_", "-"), run / 60.0, tot / 60.0))
+        w("      inside 10(a) windows: %.1f min of the transit\n" % (st["win"]["nominal"] / 60.0))
+        if "counted_run" in st:
+            run, tot = st["counted_run"]["nominal"]
+            w("      counted toward wrong_way_in_lane (outside windows, or against): "
+              "longest run %.1f min, total %.1f min\n" % (run / 60.0, tot / 60.0))
+        if "counted_band" in st:
+            w("      counted toward crossing_angle (outside band, outside windows): "
+              "%.1f min\n" % (st["counted_band"]["nominal"] / 60.0))
+    for key, kind in (("zones", "separation zone"), ("inshore", "inshore zone")):
+        for z, tr in info[key]:
+            w("    %s %s transit t=%d..%d s (%.1f min): in via %s, out via %s: %s\n"
+              % (kind, z.id, tr["t_in"], tr["t_out"], tr["dur"] / 60.0,
+                 tr["entry"], tr["exit"], "CROSSING" if tr["crossing"] else "uses it"))
+    for a, tot, closest in info["near"]:
+        w("    near_scheme %s: %.1f min in total (of which %.1f min inside 10(a) "
+          "windows)%s\n" % (a.id, tot["all"] / 60.0,
+                            (tot["all"] - tot["nominal"]) / 60.0,
+                            "" if closest is None else ", closest %.2f nm" % closest))
+    lab = case["expected"]["route"]
+    derived = info["faults"]["nominal"]
+    w("    derived route faults: %s; label: %s %s\n"
+      % (derived or "none", lab.get("verdict"), lab.get("faults")))
+    for f, ev in info["evidence"]["nominal"].items():
+        w("      %s: %s\n" % (f, "; ".join(ev)))
+    _tss_mismatch(case, info, out)
+
+
+def _tss_mismatch(case, info, out):
+    lab = sorted(case["expected"]["route"].get("faults") or [])
+    if info["faults"]["nominal"] != lab:
+        out.write("    LABEL MISMATCH %s: derived %s, label %s\n"
+                  % (case["id"], info["faults"]["nominal"], lab))
+    for v in ("narrow", "wide"):
+        if info["faults"][v] != info["faults"]["nominal"]:
+            out.write("    MARGIN %s: with the %s window (+-%d s) the faults "
+                      "would be %s\n" % (case["id"], v, WINDOW_SLACK_S,
+                                         info["faults"][v]))
+
+
+def tss_summary(case, res):
+    info = tss_analyse(case, res)
+    lab = case["expected"]["route"]
+    parts = []
+    for ln, st in info["lanes"]:
+        tr = st["tr"]
+        parts.append("%s %s %s->%s" % (ln.id, "X" if tr["crossing"] else "U",
+                                       tr["entry"], tr["exit"]))
+    print("%-44s %-5s derived %s | label %s %s | %s" % (
+        case["id"], "route", ",".join(info["faults"]["nominal"]) or "-", lab["verdict"],
+        ",".join(lab["faults"]) or "-", "; ".join(parts) or "no lane transit"))
+    _tss_mismatch(case, info, sys.stdout)
+
+
+
 def check_format(cases):
     """Return a list of format problems (empty when the file is sound)."""
     bad = []
@@ -945,19 +1446,26 @@ def check_format(cases):
             if o.get("turn") not in (None, "port", "starboard"):
                 bad.append("%s: bad turn %r" % (cid, o.get("turn")))
         tids = [str(t["id"]) for t in c["targets"]]
-        if sorted(tids) != sorted(str(k) for k in c["expected"]):
+        tss = is_tss(c)
+        if sorted(tids) != sorted(str(k) for k in c["expected"]
+                                  if not (tss and k == "route")):
             bad.append("%s: expected keys %s != targets %s"
                        % (cid, sorted(c["expected"]), tids))
-        if c.get("chart") is not None:
+        if tss:
+            bad.extend(check_tss_chart(c))
+        elif c.get("chart") is not None:
             bad.extend(check_chart(c))
         vis = c.get("visibility")
         if vis not in (None, "restricted"):
             bad.append("%s: bad visibility %r" % (cid, vis))
         sits, faults = ((RV_SITUATIONS, RV_FAULTS) if vis == "restricted"
+                        else (SITUATIONS, FAULTS) if tss
                         else (SITUATIONS, FAULTS | CHANNEL_FAULTS)
                         if c.get("chart") is not None
                         else (SITUATIONS, FAULTS))
         for tid, e in c["expected"].items():
+            if tss and tid == "route":
+                continue
             if e.get("situation") not in sits:
                 bad.append("%s/%s: bad situation" % (cid, tid))
             if e.get("verdict") not in VERDICTS:
@@ -1008,7 +1516,9 @@ def main(argv):
                 print("%-44s %-3s %6.2f %6.2f %-9s %s %s %s" % (
                     c["id"], tid, m["cpa0"], m["min_d"], m["side"],
                     e["situation"], e["verdict"], ",".join(e["faults"])))
-            if c.get("chart"):
+            if is_tss(c):
+                tss_summary(c, res)
+            elif c.get("chart"):
                 channel_summary(c, res)
         else:
             report(c, res)
@@ -1018,7 +1528,9 @@ def main(argv):
                 rv_report(c, res, title="order view")
             if detail:
                 milestones(c, res)
-            if c.get("chart"):
+            if is_tss(c):
+                tss_report(c, res)
+            elif c.get("chart"):
                 channel_report(c, res)
     return 0
 
