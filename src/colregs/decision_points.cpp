@@ -18,6 +18,16 @@ bool past_and_clear(const ColregsOptions& o, const motion::ShipState& own,
   return abaft_beam || (target.p_W - p).norm() >= o.safe_passing_m;
 }
 
+bool clear_of_course(const ColregsOptions& o, const motion::ShipState& own,
+                     const world::TargetPose& target, double course_rad, double safe_m) {
+  if (!past_and_clear(o, own, target)) return false;
+  const Eigen::Vector2d v_back =
+      velocity_W(own).norm() * Eigen::Vector2d(std::cos(course_rad), std::sin(course_rad));
+  const Cpa back =
+      closest_approach(Eigen::Vector2d(own.x_W_m, own.y_W_m), v_back, target.p_W, velocity_W(target));
+  return back.tcpa_s <= 0.0 || back.dcpa_m >= safe_m;
+}
+
 BowCrossing bow_crossing(const Eigen::Vector2d& r_own_from_target, const Eigen::Vector2d& w_rel,
                          double target_psi_rad) {
   const Eigen::Vector2d h(std::cos(target_psi_rad), std::sin(target_psi_rad));

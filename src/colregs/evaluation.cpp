@@ -272,13 +272,8 @@ void check_give_way(const ColregsOptions& o, const world::TargetShip& target,
   // the new heading").
   std::size_t k_clear = route.size();
   for (std::size_t k = w.from; k < route.size(); ++k) {
-    const world::TargetPose tp = target.at(route[k].t_s);
-    if (!past_and_clear(o, route[k], tp)) continue;
-    const Eigen::Vector2d v_back =
-        velocity_W(route[k]).norm() *
-        Eigen::Vector2d(std::cos(e.reference_course_rad), std::sin(e.reference_course_rad));
-    const Cpa back = closest_approach(position(route[k]), v_back, tp.p_W, velocity_W(tp));
-    if (back.tcpa_s <= 0.0 || back.dcpa_m >= out->safe_distance_m) {
+    if (clear_of_course(o, route[k], target.at(route[k].t_s), e.reference_course_rad,
+                        out->safe_distance_m)) {
       k_clear = k;
       break;
     }
@@ -1029,7 +1024,7 @@ Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Tr
   }
   if (!sc.map.routeing.empty()) {
     // Rule 10(a): while the own ship keeps out of a ship's way, from the encounter's first judged
-    // state until after_clear_s past the moment that ship is past and clear.
+    // state until after_clear_s past the moment that ship is past and clear of her course.
     const TrafficSeparationLimits limits;
     for (std::size_t i = 0; i < ev.targets.size(); ++i) {
       const world::OwnRole role = world::role_of(ev.targets[i].encounter.situation);
@@ -1038,8 +1033,12 @@ Evaluation evaluate(const world::Scenario& sc, const ColregsOptions& o, const Tr
       x.target = ev.targets[i].target;
       x.from_s = route[windows[i].from].t_s;
       x.to_s = std::numeric_limits<double>::infinity();
+      // Past and clear for the way back (clear_of_course, as check_give_way's resumption): not
+      // on the alteration alone, whose own heading opens the range while the other ship may
+      // still be ahead (an overtaking ship turned 35° away).
       for (std::size_t k = windows[i].from; k < route.size(); ++k) {
-        if (past_and_clear(o, route[k], sc.targets[i].at(route[k].t_s))) {
+        if (clear_of_course(o, route[k], sc.targets[i].at(route[k].t_s),
+                            judged[i].reference_course_rad, ev.targets[i].safe_distance_m)) {
           x.to_s = route[k].t_s + limits.after_clear_s;
           break;
         }

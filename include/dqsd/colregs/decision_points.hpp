@@ -21,6 +21,15 @@ namespace dqsd::colregs {
 bool past_and_clear(const ColregsOptions& o, const motion::ShipState& own,
                     const world::TargetPose& target);
 
+/// Past and clear for the way back to the passage plan (rule 8(d); the labelled corpus: "judged
+/// when the order is given, on the current and on the new heading"): past_and_clear on the
+/// heading she holds, and on `course_rad` (the course she would return to, at her present speed)
+/// the straight-line CPA behind her or at least safe_m. During an alteration the alteration's own
+/// heading opens the range while the other ship may still be ahead: an overtaking ship turned 35°
+/// away has her "opening" on the bow once the lateral offset is a quarter of the range.
+bool clear_of_course(const ColregsOptions& o, const motion::ShipState& own,
+                     const world::TargetPose& target, double course_rad, double safe_m);
+
 /// Whether the own ship may turn back toward her passage plan at this state (the heading of the
 /// state is the one she is turning to, or has turned to). Past and clear always; before that,
 /// in a crossing where the own ship gives way, once the target has crossed ahead to the port side
