@@ -27,7 +27,10 @@ struct Rgb {
 const Rgb kWater{0.86, 0.93, 0.98}, kLand{0.87, 0.80, 0.62}, kShoal{0.70, 0.85, 0.90},
     kRestricted{0.75, 0.20, 0.60}, kFog{0.55, 0.55, 0.60}, kRoute{0.85, 0.10, 0.10},
     kUnsmoothed{0.35, 0.35, 0.35}, kOwnDomain{0.10, 0.30, 0.80}, kTarget{0.15, 0.15, 0.15},
-    kTargetDomain{0.95, 0.55, 0.05}, kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20};
+    kTargetDomain{0.95, 0.55, 0.05}, kStart{0.10, 0.60, 0.20}, kGoal{0.10, 0.60, 0.20},
+    // Ships' routeing in violet, as ECDIS draws it (IHO S-52's traffic-routeing magenta-violet),
+    // a bluer tone than the restricted areas'.
+    kRouteing{0.50, 0.25, 0.70};
 
 /// World (x north, y east) to picture pixels (u right = east, v down = south).
 struct View {
@@ -104,6 +107,70 @@ void draw_areas(cairo_t* cr, const View& view, const world::Scenario& sc) {
     set(cr, kFog);
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
+  }
+}
+
+/// An arrowhead-tipped line from a to b (world frame), in the current source.
+void arrow(cairo_t* cr, const View& view, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double ua = view.u(a), va = view.v(a), ub = view.u(b), vb = view.v(b);
+  const double ang = std::atan2(vb - va, ub - ua), head = 9.0;
+  cairo_move_to(cr, ua, va);
+  cairo_line_to(cr, ub, vb);
+  cairo_stroke(cr);
+  cairo_move_to(cr, ub, vb);
+  cairo_line_to(cr, ub - head * std::cos(ang - 0.45), vb - head * std::sin(ang - 0.45));
+  cairo_line_to(cr, ub - head * std::cos(ang + 0.45), vb - head * std::sin(ang + 0.45));
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+/// The chart's routeing objects (world/routeing.hpp), under the land: traffic lanes outlined with
+/// arrows along their direction of traffic (both ways for two-way ones), separation zones and
+/// inshore traffic zones filled, fairways and other areas outlined, boundaries and tracks as
+/// dashed lines. None on a map without them.
+void draw_routeing(cairo_t* cr, const View& view, const world::World& w) {
+  using world::RouteingKind;
+  for (const world::RouteingArea& a : w.scenario().map.routeing) {
+    const double dash[] = {8.0, 4.0};
+    if (!a.is_area()) {
+      set(cr, kRouteing, 0.9);
+      cairo_set_line_width(cr, 1.5);
+      cairo_set_dash(cr, dash, 2, 0.0);
+      polyline_path(cr, view, a.line);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+      continue;
+    }
+    ring_path(cr, view, a.outer);
+    for (const auto& h : a.holes) ring_path(cr, view, h);
+    const bool zone =
+        a.kind == RouteingKind::separation_zone || a.kind == RouteingKind::inshore_zone;
+    set(cr, kRouteing, zone ? 0.28 : 0.07);
+    cairo_fill_preserve(cr);
+    set(cr, kRouteing, 0.8);
+    cairo_set_line_width(cr, zone ? 1.0 : 1.2);
+    if (a.kind != RouteingKind::tss_lane && !zone) cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+  // Direction arrows, at three points along each directed area's axis that lie inside it.
+  set(cr, kRouteing, 0.9);
+  cairo_set_line_width(cr, 2.0);
+  for (const world::IndexedRouteingArea& a : w.routeing().areas()) {
+    if (!a.oriented) continue;
+    const double extent = a.along_hi_m - a.along_lo_m;
+    const double half = std::min(0.08 * extent, 60.0 / view.scale);  // an arrow of ≤ 120 px
+    const double mid = 0.5 * (a.along_lo_m + a.along_hi_m) - a.centroid_W.dot(a.dir_W);
+    for (double f : {-0.3, 0.0, 0.3}) {
+      const Eigen::Vector2d c = a.centroid_W + (mid + f * extent) * a.dir_W;
+      if (!world::contains(a.area, c)) continue;
+      if (a.area.two_way) {
+        arrow(cr, view, c, c + half * a.dir_W);
+        arrow(cr, view, c, c - half * a.dir_W);
+      } else {
+        arrow(cr, view, c - half * a.dir_W, c + half * a.dir_W);
+      }
+    }
   }
 }
 
@@ -248,8 +315,10 @@ void draw_legend(cairo_t* cr, const View& view, double width, double height,
       {kLand, "land", false},
       {kShoal, "shoal", false},
       {kRestricted, "restricted area", false},
-      {kFog, "condition zone (fog)", false},
-      {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true}};
+      {kFog, "condition zone (fog)", false}};
+  if (!sc.map.routeing.empty()) entries.push_back({kRouteing, "routeing (lane, zone)", false});
+  entries.push_back(
+      {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true});
   if (!o.before_smoothing.empty())
     entries.push_back({kUnsmoothed, "planner's route (dashed)", true});
   entries.insert(entries.end(), {{kOwnDomain, "own DQSD", true},
@@ -302,6 +371,7 @@ void draw(cairo_t* cr, const View& view, double width, double height, const worl
   cairo_fill_preserve(cr);
   cairo_save(cr);
   cairo_clip(cr);  // everything of the chart stays inside its frame
+  draw_routeing(cr, view, w);
   draw_areas(cr, view, sc);
   const double t_end = route.empty() ? 3600.0 : route.back().state.t_s;
   draw_targets(cr, view, w, t_end, o);
