@@ -12,6 +12,7 @@
 #include "dqsd/io/colregs_json.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
+#include "dqsd/world/routeing_index.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -145,7 +146,39 @@ Json chart_json(const world::Scenario& sc) {
   Json zones = Json::array();
   for (const auto& z : sc.conditions.zones)
     zones.push_back({{"name", z.name}, {"ring", ring_json(z.polygon_W)}});
-  return {{"areas", areas}, {"zones", zones}};
+  // Ships' routeing (world/routeing.hpp), drawn as the route picture draws it: areas with their
+  // kind, lines, and arrows along each directed area's axis at three points inside it.
+  Json routeing = Json::array();
+  for (const world::RouteingArea& a : sc.map.routeing) {
+    Json r = {{"kind", world::to_string(a.kind)}};
+    if (a.is_area()) {
+      Json rings = Json::array({ring_json(a.outer)});
+      for (const auto& h : a.holes) rings.push_back(ring_json(h));
+      r["rings"] = rings;
+    } else {
+      r["line"] = ring_json(a.line);
+    }
+    routeing.push_back(r);
+  }
+  Json arrows = Json::array();
+  const world::RouteingIndex index(sc.map.routeing);
+  for (const world::IndexedRouteingArea& a : index.areas()) {
+    if (!a.oriented) continue;
+    const double extent = a.along_hi_m - a.along_lo_m;
+    const double half = std::min(0.08 * extent, units::kNauticalMile_m);
+    const double mid = 0.5 * (a.along_lo_m + a.along_hi_m) - a.centroid_W.dot(a.dir_W);
+    for (double f : {-0.3, 0.0, 0.3}) {
+      const Eigen::Vector2d c = a.centroid_W + (mid + f * extent) * a.dir_W;
+      if (!world::contains(a.area, c)) continue;
+      if (a.area.two_way) {
+        arrows.push_back(Json::array({en(c), en(c + half * a.dir_W)}));
+        arrows.push_back(Json::array({en(c), en(c - half * a.dir_W)}));
+      } else {
+        arrows.push_back(Json::array({en(c - half * a.dir_W), en(c + half * a.dir_W)}));
+      }
+    }
+  }
+  return {{"areas", areas}, {"zones", zones}, {"routeing", routeing}, {"arrows", arrows}};
 }
 
 /// The page's data: the chart, the frames of every ship and the encounters.
@@ -313,6 +346,7 @@ constexpr const char* kScript = R"PAGE(</script>
   var times = data.times;
   var t0 = times[0], t1 = times[times.length - 1];
   var colours = { land: "#ddcc9e", shoal: "#b3d9e6", restricted: "#bf3399", fog: "#8c8c99",
+                  routeing: "#8040b3",
                   route: "#d91a1a", own: "#1a4dcc", target: "#262626", targetDomain: "#f28c0d",
                   start: "#1a9933" };
 
@@ -352,6 +386,31 @@ constexpr const char* kScript = R"PAGE(</script>
 
   // The static layer: chart areas, condition zones, tracks, the route, start and goal.
   var chart = el("g", {}, svg);
+  // Ships' routeing under the land, violet as an ECDIS draws it (the route picture's colours).
+  data.chart.routeing.forEach(function (r) {
+    if (r.line) {
+      el("polyline", attrs({ points: pts(r.line), fill: "none", stroke: colours.routeing,
+        "stroke-width": 1.5, "stroke-dasharray": "8 4" }), chart);
+      return;
+    }
+    var zone = r.kind === "separation_zone" || r.kind === "inshore_zone";
+    var a = { d: r.rings.map(ringPath).join(" "), fill: colours.routeing,
+      "fill-opacity": zone ? 0.28 : 0.07, "fill-rule": "evenodd", stroke: colours.routeing,
+      "stroke-opacity": 0.8, "stroke-width": zone ? 1 : 1.2 };
+    if (r.kind !== "tss_lane" && !zone) a["stroke-dasharray"] = "8 4";
+    el("path", attrs(a), chart);
+  });
+  data.chart.arrows.forEach(function (ab) {
+    var a = ab[0], b = ab[1];
+    var dx = b[0] - a[0], dy = b[1] - a[1], len = Math.sqrt(dx * dx + dy * dy) || 1;
+    var ux = dx / len, uy = dy / len, h = 0.3 * len, w = 0.15 * len;
+    el("line", attrs({ x1: a[0], y1: -a[1], x2: b[0], y2: -b[1], stroke: colours.routeing,
+      "stroke-width": 2 }), chart);
+    el("polygon", { points: [b[0] + "," + (-b[1]),
+      (b[0] - h * ux + w * uy) + "," + (-(b[1] - h * uy - w * ux)),
+      (b[0] - h * ux - w * uy) + "," + (-(b[1] - h * uy + w * ux))].join(" "),
+      fill: colours.routeing }, chart);
+  });
   data.chart.areas.forEach(function (a) {
     var d = a.rings.map(ringPath).join(" ");
     if (a.kind === "restricted") {
@@ -502,9 +561,11 @@ constexpr const char* kScriptEnd = R"PAGE(    northText.setAttribute("font-size"
   // The legend and the encounter list.
   var legend = document.getElementById("legend");
   [[colours.land, "land"], [colours.shoal, "shoal"], [colours.restricted, "restricted area"],
-   [colours.fog, "condition zone (fog)"], [colours.route, "own route (sailed so far: solid)"],
+   [colours.fog, "condition zone (fog)"]].concat(data.chart.routeing.length ?
+   [[colours.routeing, "routeing (lane, zone)"]] : []).concat([
+   [colours.route, "own route (sailed so far: solid)"],
    [colours.own, "own DQSD"], [colours.targetDomain, "target domain"],
-   [colours.target, "target track (" + data.target_tracks + ", dashed)"]].forEach(function (x) {
+   [colours.target, "target track (" + data.target_tracks + ", dashed)"]]).forEach(function (x) {
     var div = document.createElement("div");
     var sw = document.createElement("span");
     sw.className = "sw"; sw.style.background = x[0];
