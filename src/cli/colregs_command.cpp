@@ -52,8 +52,8 @@ int run(const ColregsCommandOptions& o) {
     for (const std::string& n : t.notes) std::cout << "    note: " << n << "\n";
   }
   for (const colregs::TrafficSeparationFault& f : ev.traffic_separation) {
-    std::cout << "  rule " << f.rule << " " << f.check << " in '" << f.area_id << "' at t = " << f.t_s
-              << " s: " << f.detail << "\n";
+    std::cout << "  rule " << f.rule << " " << f.check << " in '" << f.area_id
+              << "' at t = " << f.t_s << " s: " << f.detail << "\n";
   }
   if (!sc.map.routeing.empty() || rc.failed_legs > 0) print_route_check(rc, std::cout);
   return kDone;

@@ -23,8 +23,8 @@ bool clear_of_course(const ColregsOptions& o, const motion::ShipState& own,
   if (!past_and_clear(o, own, target)) return false;
   const Eigen::Vector2d v_back =
       velocity_W(own).norm() * Eigen::Vector2d(std::cos(course_rad), std::sin(course_rad));
-  const Cpa back =
-      closest_approach(Eigen::Vector2d(own.x_W_m, own.y_W_m), v_back, target.p_W, velocity_W(target));
+  const Cpa back = closest_approach(Eigen::Vector2d(own.x_W_m, own.y_W_m), v_back, target.p_W,
+                                    velocity_W(target));
   return back.tcpa_s <= 0.0 || back.dcpa_m >= safe_m;
 }
 

@@ -31,7 +31,9 @@ bool scheme_part(RouteingKind k) {
   return k == RouteingKind::tss_lane || k == RouteingKind::separation_zone;
 }
 
-Eigen::Vector2d position(const motion::ShipState& s) { return {s.x_W_m, s.y_W_m}; }
+Eigen::Vector2d position(const motion::ShipState& s) {
+  return {s.x_W_m, s.y_W_m};
+}
 
 /// θ: the angle of the heading to the area's direction, [0, π].
 double to_direction(const IndexedRouteingArea& a, double psi_rad) {
@@ -71,7 +73,9 @@ const char* to_string(Edge e) {
   return "?";
 }
 
-bool is_side(Edge e) { return e == Edge::side_port || e == Edge::side_starboard; }
+bool is_side(Edge e) {
+  return e == Edge::side_port || e == Edge::side_starboard;
+}
 
 /// The edge of the area's outer ring that the step from `outside` to `inside` goes through (the
 /// one cut nearest `outside`; the nearest edge to the step's middle if rounding finds none), as a
@@ -113,7 +117,7 @@ Edge edge_through(const IndexedRouteingArea& a, const Eigen::Vector2d& outside,
   if (std::abs(e.dot(a.dir_W)) < std::cos(units::deg(45.0))) return Edge::end;
   const Eigen::Vector2d starboard(-a.dir_W.y(), a.dir_W.x());  // x north, y east
   return (0.5 * (q0 + q1) - a.centroid_W).dot(starboard) >= 0.0 ? Edge::side_starboard
-                                                                 : Edge::side_port;
+                                                                : Edge::side_port;
 }
 
 /// A stretch of the route inside one area: states k0..k1, and how it came in and went out.
@@ -204,12 +208,12 @@ class Judge {
     if (longest >= l_.wrong_way_run_s) {
       add("wrong_way_in_lane", "10(b)(i)", a, longest_from, longest,
           "in the lane " + minutes(longest) + " in a row on a heading up to " + deg(worst) +
-              " off its direction of traffic (more than " + deg(l_.along_tolerance_rad) +
-              " for " + minutes(l_.wrong_way_run_s) + " or more)");
+              " off its direction of traffic (more than " + deg(l_.along_tolerance_rad) + " for " +
+              minutes(l_.wrong_way_run_s) + " or more)");
     }
     // 10(b)(iii): joining or leaving from the side at as small an angle as practicable.
-    for (const auto& [edge, k, what] : {std::tuple{tr.entry, tr.k0, "joined"},
-                                        std::tuple{tr.exit, tr.k1, "left"}}) {
+    for (const auto& [edge, k, what] :
+         {std::tuple{tr.entry, tr.k0, "joined"}, std::tuple{tr.exit, tr.k1, "left"}}) {
       if (!is_side(edge) || excused(route_[k].t_s)) continue;
       const double th = to_direction(a, route_[k].psi_rad);
       if (th > l_.side_join_rad) {
@@ -250,8 +254,7 @@ class Judge {
         if (k == 0 || k + 1 == route_.size()) break;
       }
     };
-    if (is_side(tr.entry) && tr.k0 > 0)
-      mark(tr.k0 - 1, [](std::size_t k) { return k - 1; });
+    if (is_side(tr.entry) && tr.k0 > 0) mark(tr.k0 - 1, [](std::size_t k) { return k - 1; });
     if (is_side(tr.exit) && tr.k1 + 1 < route_.size())
       mark(tr.k1 + 1, [](std::size_t k) { return k + 1; });
   }
@@ -299,8 +302,9 @@ class Judge {
   }
 
   bool excused(double t_s) const {
-    return std::any_of(excused_.begin(), excused_.end(),
-                       [t_s](const ExcusedInterval& e) { return t_s >= e.from_s && t_s <= e.to_s; });
+    return std::any_of(excused_.begin(), excused_.end(), [t_s](const ExcusedInterval& e) {
+      return t_s >= e.from_s && t_s <= e.to_s;
+    });
   }
 
   void add(const char* check, const char* rule, const IndexedRouteingArea& a, std::size_t k,

@@ -311,11 +311,10 @@ void draw_legend(cairo_t* cr, const View& view, double width, double height,
     const char* name;
     bool line;
   };
-  std::vector<Entry> entries = {
-      {kLand, "land", false},
-      {kShoal, "shoal", false},
-      {kRestricted, "restricted area", false},
-      {kFog, "condition zone (fog)", false}};
+  std::vector<Entry> entries = {{kLand, "land", false},
+                                {kShoal, "shoal", false},
+                                {kRestricted, "restricted area", false},
+                                {kFog, "condition zone (fog)", false}};
   if (!sc.map.routeing.empty()) entries.push_back({kRouteing, "routeing (lane, zone)", false});
   entries.push_back(
       {kRoute, o.before_smoothing.empty() ? "planned route" : "smoothed route", true});

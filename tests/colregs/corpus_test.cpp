@@ -238,7 +238,8 @@ Outcome judge_corpus(const char* file = kCorpus) {
         d << id << "/route: found " << join(found) << "; labelled " << join(labelled) << " ("
           << verdict << ")";
         for (const TrafficSeparationFault& f : ev.traffic_separation)
-          d << "\n    " << f.check << " in " << f.area_id << " at t = " << f.t_s << " s: " << f.detail;
+          d << "\n    " << f.check << " in " << f.area_id << " at t = " << f.t_s
+            << " s: " << f.detail;
         for (const ExcusedInterval& x : ev.rule_10a)
           d << "\n    rule 10(a) for " << x.target << ": " << x.from_s << "-" << x.to_s << " s";
         r.disagreements.push_back(d.str());

@@ -77,24 +77,23 @@ using Names = std::vector<std::string>;
 
 TEST(TrafficSeparation, FollowingTheLaneAndCrossingAtRightAnglesAreLawful) {
   // Up the middle of the northbound lane, in at its southern end and out at its northern one.
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 1500), Vec(23000, 1500)}),
-                                            {})),
-            Names{});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 1500), Vec(23000, 1500)}), {})),
+      Names{});
   // Across the whole scheme from east to west, at 270° (right angles to both lanes and the zone).
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(10000, 6000), Vec(10000, -6000)}),
-                                            {})),
-            Names{});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), sail({Vec(10000, 6000), Vec(10000, -6000)}), {})),
+      Names{});
 }
 
 TEST(TrafficSeparation, AgainstTheFlowAndAlongTheZoneAreFaults) {
   // Southbound up the northbound lane: 20 km at 6 m/s, 55 min against the flow.
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(23000, 1500), Vec(-3000, 1500)}),
-                                            {})),
-            Names{"wrong_way_in_lane@north"});
-  // Along the separation zone's middle: a transit in at one end and out at the other.
   EXPECT_EQ(
-      checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 0), Vec(23000, 0)}), {})),
-      Names{"in_separation_zone@zone"});
+      checks(judge_traffic_separation(scheme(), sail({Vec(23000, 1500), Vec(-3000, 1500)}), {})),
+      Names{"wrong_way_in_lane@north"});
+  // Along the separation zone's middle: a transit in at one end and out at the other.
+  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 0), Vec(23000, 0)}), {})),
+            Names{"in_separation_zone@zone"});
 }
 
 TEST(TrafficSeparation, AnObliqueCrossingAndASteepJoinAreFaults) {
@@ -109,8 +108,8 @@ TEST(TrafficSeparation, AnObliqueCrossingAndASteepJoinAreFaults) {
   const Track steep = sail({Vec(5000, 4000), Vec(5000, 2000), Vec(20000 + 3000, 2000)});
   EXPECT_EQ(checks(judge_traffic_separation(scheme(), steep, {})), Names{"side_join_angle@north"});
   // The same at 20° (heading 340°) is lawful: along the flow within 25°. The approach runs 12.2
-  // min (1 500 m / sin 20° at 6 m/s) within 1 nm of the lane's side on a heading 20° off its axis, closing it to join: that
-  // is using the scheme, not 10(h)'s running beside it.
+  // min (1 500 m / sin 20° at 6 m/s) within 1 nm of the lane's side on a heading 20° off its axis,
+  // closing it to join: that is using the scheme, not 10(h)'s running beside it.
   const double dy = 2500.0, dx = dy / std::tan(units::deg(20.0));
   const Track gentle = sail({Vec(5000, 1500 + dy), Vec(5000 + dx, 1500), Vec(23000, 1500)});
   EXPECT_EQ(checks(judge_traffic_separation(scheme(), gentle, {})), Names{});
@@ -119,33 +118,35 @@ TEST(TrafficSeparation, AnObliqueCrossingAndASteepJoinAreFaults) {
 TEST(TrafficSeparation, RunningBesideTheSchemeIsAFaultWithinTheMargin) {
   // Northbound 1 000 m east of the lane's east side (2 500 m): within 1 nm for the 20 km abreast
   // of it (55 min). At 3 000 m off: outside the margin.
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 3500), Vec(23000, 3500)}),
-                                            {})),
-            Names{"near_scheme@north"});
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 5500), Vec(23000, 5500)}),
-                                            {})),
-            Names{});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 3500), Vec(23000, 3500)}), {})),
+      Names{"near_scheme@north"});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), sail({Vec(-3000, 5500), Vec(23000, 5500)}), {})),
+      Names{});
   // Beyond the scheme's northern end, along its extension: not abreast of it.
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), sail({Vec(21000, 3500), Vec(40000, 3500)}),
-                                            {})),
-            Names{});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), sail({Vec(21000, 3500), Vec(40000, 3500)}), {})),
+      Names{});
 }
 
 TEST(TrafficSeparation, Rule10aExcusesAnAlterationButNotHeadingAgainstTheFlow) {
   // In the northbound lane, a 45° alteration to starboard (heading 045°) for 1 400 m (3.9 min,
   // over the 3 min): a fault on its own, none while a give-way encounter is open.
-  const Track altered = sail({Vec(-3000, 1000), Vec(5000, 1000), Vec(6000, 2000), Vec(23000, 2000)});
+  const Track altered =
+      sail({Vec(-3000, 1000), Vec(5000, 1000), Vec(6000, 2000), Vec(23000, 2000)});
   EXPECT_EQ(checks(judge_traffic_separation(scheme(), altered, {})),
             Names{"wrong_way_in_lane@north"});
   const double turn_s = 8000.0 / 6.0;
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), altered,
-                                            {{turn_s - 60.0, turn_s + 600.0, "B"}})),
-            Names{});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), altered, {{turn_s - 60.0, turn_s + 600.0, "B"}})),
+      Names{});
   // Heading 160° in the lane for 1 700 m (4.7 min): against the flow, excused or not.
   const Track back = sail({Vec(-3000, 1000), Vec(10000, 1000), Vec(8400, 1600), Vec(23000, 2000)});
   const double back_s = 13000.0 / 6.0;
-  EXPECT_EQ(checks(judge_traffic_separation(scheme(), back, {{back_s - 60.0, back_s + 900.0, "B"}})),
-            Names{"wrong_way_in_lane@north"});
+  EXPECT_EQ(
+      checks(judge_traffic_separation(scheme(), back, {{back_s - 60.0, back_s + 900.0, "B"}})),
+      Names{"wrong_way_in_lane@north"});
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ uint32_t pixel_at(const std::filesystem::path& png_file, double u_px, double v_p
   const int stride = cairo_image_surface_get_stride(png);
   const unsigned char* data = cairo_image_surface_get_data(png);
   const uint32_t c = *reinterpret_cast<const uint32_t*>(data + static_cast<int>(v_px) * stride +
-                                                         4 * static_cast<int>(u_px));
+                                                        4 * static_cast<int>(u_px));
   cairo_surface_destroy(png);
   return c;
 }

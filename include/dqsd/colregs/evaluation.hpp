@@ -84,7 +84,7 @@ struct Evaluation {
   std::vector<TargetEvaluation> targets;
   std::optional<double> compliance;    ///< compliant / (compliant + violation); none without either
   std::optional<double> least_dcpa_m;  ///< the least distance to any target on the whole route
-  int violations = 0;  ///< targets whose verdict is a violation
+  int violations = 0;                  ///< targets whose verdict is a violation
   /// Rule 10 on the route itself (colregs/traffic_separation.hpp), on the map's schemes: not a
   /// target's verdict, so neither in `violations` nor in `compliance`.
   std::vector<TrafficSeparationFault> traffic_separation;

@@ -60,9 +60,10 @@ inline nlohmann::ordered_json colregs_json(const colregs::Evaluation& ev) {
   out["traffic_separation"] = tss;
   nlohmann::ordered_json excused = nlohmann::ordered_json::array();
   for (const colregs::ExcusedInterval& x : ev.rule_10a) {
-    excused.push_back({{"target", x.target},
-                       {"from_s", x.from_s},
-                       {"to_s", std::isfinite(x.to_s) ? nlohmann::json(x.to_s) : nlohmann::json()}});
+    excused.push_back(
+        {{"target", x.target},
+         {"from_s", x.from_s},
+         {"to_s", std::isfinite(x.to_s) ? nlohmann::json(x.to_s) : nlohmann::json()}});
   }
   out["rule_10a"] = excused;
   return out;
