@@ -43,6 +43,7 @@ struct SimulateCommandOptions {
   std::string planner_ship = "sailed";
   std::string out;
   bool json = false;
+  bool replan_on_manoeuvre = false;
   // The NMEA loop (issue #31, item 3): the other end of `dqsd helm`.
   std::string nmea_in, nmea_out;
   double speed = 1.0;
@@ -77,6 +78,7 @@ sim::SimulationOptions simulation_options(const SimulateCommandOptions& o) {
   }
   s.planner_ship =
       o.planner_ship == "scenario" ? sim::PlannerShip::scenario : sim::PlannerShip::sailed;
+  s.replan_on_manoeuvre = o.replan_on_manoeuvre;
   if (s.step_s > s.replan_interval_s)
     throw UsageError("--replan-s = " + std::to_string(s.replan_interval_s) +
                      ": must be at least the step of " + std::to_string(s.step_s) + " s");
@@ -132,6 +134,7 @@ nlohmann::ordered_json summary_json(const world::Scenario& sc, const sim::Simula
   j["iterations_per_plan"] = r.iterations > 0 ? nlohmann::json(r.iterations) : nlohmann::json();
   j["deadline_per_plan_s"] = optional_json(r.deadline_s);
   j["replan_interval_s"] = r.replan_interval_s;
+  j["manoeuvre_replans"] = r.manoeuvre_replans;
   j["planner_ship"] = sim::to_string(r.planner_ship);
   j["own_ship"] = r.actual.own.ship.particulars.name;
   j["time_limit_s"] = r.time_limit_s;
@@ -443,6 +446,8 @@ Action add_simulate_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--replan-s", o->replan_s, "Replan every this many simulated seconds (60)");
+  cmd->add_flag("--replan-on-manoeuvre", o->replan_on_manoeuvre,
+                "Also replan at once when a target alters 10° or changes speed a quarter");
   CLI::Option* deadline =
       cmd->add_option("--deadline-s", o->deadline_s,
                       "Wall-clock limit of each plan and replan, s (not reproducible)");

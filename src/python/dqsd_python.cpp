@@ -473,6 +473,7 @@ void bind_simulation(py::module_& m) {
           "status", [](const sim::SimulationResult& r) { return sim::to_string(r.status); })
       .def_readonly("seed", &sim::SimulationResult::seed)
       .def_readonly("replans", &sim::SimulationResult::replans)
+      .def_readonly("manoeuvre_replans", &sim::SimulationResult::manoeuvre_replans)
       .def_readonly("least_distance_m", &sim::SimulationResult::least_distance_m)
       .def_readonly("passage_time_s", &sim::SimulationResult::passage_time_s)
       .def_readonly("straight_time_s", &sim::SimulationResult::straight_time_s)
@@ -511,9 +512,10 @@ void bind_simulation(py::module_& m) {
       "simulate",
       [](const std::string& path, double replan_s, int iterations, std::optional<double> deadline_s,
          std::optional<unsigned> seed, std::optional<double> time_limit_s,
-         const std::string& planner_ship) {
+         const std::string& planner_ship, bool replan_on_manoeuvre) {
         const smooth::Problem sc = io::read_scenario(path);
         sim::SimulationOptions o;
+        o.replan_on_manoeuvre = replan_on_manoeuvre;
         if (planner_ship != "sailed" && planner_ship != "scenario")
           throw py::value_error("planner_ship = '" + planner_ship +
                                 "': must be 'sailed' or 'scenario'");
@@ -530,7 +532,9 @@ void bind_simulation(py::module_& m) {
       py::arg("scenario_path"), py::arg("replan_s") = 60.0, py::arg("iterations") = 0,
       py::arg("deadline_s") = py::none(), py::arg("seed") = py::none(),
       py::arg("time_limit_s") = py::none(), py::arg("planner_ship") = "sailed",
-      "Plans, sails on the MMG reference and replans every replan_s among targets that act "
+      py::arg("replan_on_manoeuvre") = false,
+      "Plans, sails on the MMG reference and replans every replan_s (and, with "
+      "replan_on_manoeuvre, at once when a target alters) among targets that act "
       "(what `dqsd simulate` does; planner_ship 'sailed' plans for the MMG KVLCC2 sailed, "
       "'scenario' for the scenario's own ship; own_track has the columns of TRACK_COLUMNS, "
       "target_tracks "

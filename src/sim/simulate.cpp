@@ -147,12 +147,13 @@ class Loop {
   motion::ShipState sail(const motion::ShipState& s, double t_end) {
     last_ = s;
     t_end_ = t_end;
+    interrupted_ = false;
     if (waypoints_.size() < 2) waypoints_ = {position(s), sc_.goal.p_W};
     const double L = sc_.own.ship.particulars.length_m;
     const double stop = t_end - 1e-9;
     plan::course_orders_along(loop_, s, waypoints_, sc_.goal, L, leg_speeds_, {}, stop,
                               first_leg_m_);
-    if (!finished_ && last_.t_s < stop) {
+    if (!finished_ && !interrupted_ && last_.t_s < stop) {
       // The legs ended, or could not be followed, before t_end: straight for the goal.
       waypoints_ = {position(last_), sc_.goal.p_W};
       leg_speeds_.clear();
@@ -169,7 +170,7 @@ class Loop {
   /// the end of the present sail().
   motion::ShipState sail_period(const motion::ShipState& x, double order,
                                 std::optional<double> speed, double period_s) {
-    if (finished_) {
+    if (finished_ || interrupted_) {
       motion::ShipState held = x;
       held.t_s = std::numeric_limits<double>::infinity();  // ends course_orders_along at once
       return held;
@@ -181,9 +182,36 @@ class Loop {
       st = m->rk4_step(st, order, std::min(o_.step_s, t_end - st.t_s));
       add(st);
       last_ = st;
+      if (target_manoeuvred()) {
+        interrupted_ = true;  // replan from here (SimulationOptions::replan_on_manoeuvre)
+        break;
+      }
     }
     return st;
   }
+
+  /// Whether a target's course or speed now is off the ones seen at the last plan by more than
+  /// the options' manoeuvre thresholds.
+  bool target_manoeuvred() const {
+    if (!o_.replan_on_manoeuvre) return false;
+    for (std::size_t i = 0; i < movers_.size() && i < seen_at_plan_.size(); ++i) {
+      const world::TargetPose now = movers_[i].pose(), then = seen_at_plan_[i];
+      const double dpsi = std::abs(std::remainder(now.psi_rad - then.psi_rad, 2.0 * units::kPi));
+      const double dv = std::abs(now.speed_mps - then.speed_mps);
+      if (dpsi > o_.manoeuvre_course_rad ||
+          dv > std::max(0.5, o_.manoeuvre_speed * std::max(now.speed_mps, then.speed_mps)))
+        return true;
+    }
+    return false;
+  }
+
+  /// The targets' poses as the last plan saw them.
+  void remember_targets() {
+    seen_at_plan_.clear();
+    for (const TargetMover& m : movers_) seen_at_plan_.push_back(m.pose());
+  }
+
+  bool interrupted() const { return interrupted_; }
 
   /// One sailed state: the targets move to its time (seeing the own ship's previous state), then
   /// the distances, contacts and the goal are checked.
@@ -242,6 +270,8 @@ class Loop {
   double t_end_ = 0.0;  ///< where the present sail() ends
   std::vector<TargetMover> movers_;
   std::vector<std::pair<double, double>> least_;  ///< per target: distance, time
+  std::vector<world::TargetPose> seen_at_plan_;   ///< remember_targets()
+  bool interrupted_ = false;  ///< the present sail() stopped for a target's manoeuvre
   domain::Polygon own_hull_B_;
   std::vector<domain::Polygon> target_hulls_B_;
   std::vector<Eigen::Vector2d> waypoints_;
@@ -306,12 +336,15 @@ SimulationResult simulate(const plan::Problem& scenario, const SimulationOptions
   planning.targets = loop.observed();
   plan::Planner planner(planning);
   loop.adopt(planner.plan(b.deadline_s), planning.targets, 0.0, s);
+  loop.remember_targets();
   while (!loop.finished() && s.t_s < out.time_limit_s - 1e-9) {
     const double t_end = std::min(s.t_s + o.replan_interval_s, out.time_limit_s);
     s = loop.sail(s, t_end);
     if (loop.finished() || s.t_s >= out.time_limit_s - 1e-9) break;
+    if (loop.interrupted()) ++out.manoeuvre_replans;
     const std::vector<world::TargetShip> traffic = loop.observed();
     loop.adopt(planner.replan(s, traffic, b.deadline_s), traffic, s.t_s, s);
+    loop.remember_targets();
   }
 
   // What really happened: the targets' actual tracks, and the evaluation against them.

@@ -414,6 +414,33 @@ TEST(Simulate, AReplanHoldsOnALittleLongerRatherThanTurnTheOtherWay) {
   EXPECT_LE(r.passing_side_changes, 1);
 }
 
+// turn-toward: the target's course order changes at 420 s and she turns at 0.5°/s, so her course
+// is 10° off the one seen at the 420 s plan 20 s later. With replan_on_manoeuvre a replan comes
+// then, between the interval's plans at 420 and 480 s; without, every plan is on the minute.
+TEST(Simulate, ATargetsTurnTriggersAReplanAtOnceWhenAsked) {
+  const smooth::Problem sc =
+      io::read_scenario(std::string(DQSD_MAPS) + "/simulate/turn-toward.yaml");
+  SimulationOptions o;
+  o.time_limit_s = 600.0;
+  o.iterations = 500;
+  const auto off_the_minute = [](const SimulationResult& r) {
+    std::vector<double> t;
+    for (const PlanRecord& p : r.plans)
+      if (std::abs(std::remainder(p.t_s, 60.0)) > 1e-6) t.push_back(p.t_s);
+    return t;
+  };
+  const SimulationResult plain = simulate(sc, o);
+  EXPECT_EQ(plain.manoeuvre_replans, 0);
+  EXPECT_TRUE(off_the_minute(plain).empty());
+  o.replan_on_manoeuvre = true;
+  const SimulationResult watched = simulate(sc, o);
+  EXPECT_GE(watched.manoeuvre_replans, 1);
+  const std::vector<double> t = off_the_minute(watched);
+  ASSERT_FALSE(t.empty());
+  EXPECT_GT(t.front(), 420.0);
+  EXPECT_LT(t.front(), 450.0);  // 10° of her turn: 20 s after the order, and a step
+}
+
 TEST(Simulate, BadOptionsAreRefused) {
   smooth::Problem sc =
       io::read_scenario(std::string(DQSD_MAPS) + "/simulate/crossing-port-give-way.yaml");

@@ -46,6 +46,13 @@ struct SimulationOptions {
   std::optional<double> time_limit_s;  ///< none: 3 × the straight passage time at full speed
   double step_s = 0.5;                 ///< the own ship's and the targets' integration step
   PlannerShip planner_ship = PlannerShip::sailed;
+  /// Replan at once, not at the next interval, when a target's course has changed by more than
+  /// manoeuvre_course_rad or her speed by more than manoeuvre_speed (a fraction, at least
+  /// 0.5 m/s) since the last plan: the watch officer who sees the other ship alter. The
+  /// thresholds are the planner's for a target that manoeuvred (plan/replan_memory.hpp).
+  bool replan_on_manoeuvre = false;
+  double manoeuvre_course_rad = units::deg(10.0);
+  double manoeuvre_speed = 0.25;
 };
 
 enum class SimulationStatus {
@@ -91,6 +98,7 @@ struct SimulationResult {
   int iterations = 0;                ///< per plan (0: a deadline)
   std::optional<double> deadline_s;  ///< per plan, when no budget
   double replan_interval_s = 0.0;
+  int manoeuvre_replans = 0;  ///< replans made at once for a target's manoeuvre (of `replans`)
   double time_limit_s = 0.0;
   PlannerShip planner_ship = PlannerShip::sailed;
   colregs::Track own_track;  ///< sailed, on the MMG reference model
