@@ -253,6 +253,16 @@ Json replay_json(const world::World& w, const plan::PlannerOptions& planner,
   j["view"] = view_box(sc, own_positions, target_positions, o.frame_range_m);
   j["encounters"] = encounters_json(evaluation);
   j["colregs_compliance"] = evaluation.compliance ? Json(*evaluation.compliance) : Json();
+  // The route's own rule 10 faults (colregs/traffic_separation.hpp), listed under the encounters.
+  Json rule10 = Json::array();
+  for (const colregs::TrafficSeparationFault& f : evaluation.traffic_separation) {
+    rule10.push_back({{"check", f.check},
+                      {"rule", f.rule},
+                      {"area", f.area_id},
+                      {"t_s", f.t_s},
+                      {"detail", f.detail}});
+  }
+  j["traffic_separation"] = rule10;
   return j;
 }
 
@@ -606,6 +616,19 @@ constexpr const char* kScriptEnd = R"PAGE(    northText.setAttribute("font-size"
     }
     tr.addEventListener("click", function () { stop(); draw(t0 + e.tcpa_s); writeHash(); });
     if (i >= 0) rows.push({ target: i, now: now });
+  });
+  // The route's own rule 10 faults: one row each, a click goes to where it starts.
+  data.traffic_separation.forEach(function (f) {
+    var tr = document.createElement("tr");
+    tr.className = "enc";
+    tr.title = "go to where it starts";
+    var td = document.createElement("td");
+    td.colSpan = 6; td.className = "reasons violation";
+    td.textContent = "rule " + f.rule + " " + f.check.replace(/_/g, " ") + " in " + f.area +
+      " at " + fmtTime(f.t_s) + ": " + f.detail;
+    tr.appendChild(td);
+    tbody.appendChild(tr);
+    tr.addEventListener("click", function () { stop(); draw(t0 + f.t_s); writeHash(); });
   });
 
   // The time: the slider, the URL's hash (#t=SECONDS from the start) and the play button.

@@ -29,13 +29,17 @@ PlanStatus status_of(const VerifyResult& v) {
 }
 
 /// The number of failed COLREGs checks of a route's trajectory, when the scenario costs the rules
-/// (else 0): the officer of the watch's first question of a route, before its cost.
+/// (else 0): the officer of the watch's first question of a route, before its cost. The route's
+/// own rule 10 faults (colregs/traffic_separation.hpp) count as failed checks too.
 int violations_of(const world::Scenario& sc, const colregs::ColregsOptions& o,
                   const VerifyResult& check, double* shortfall) {
   if (shortfall) *shortfall = 0.0;
-  if (!o.costs || sc.encounters.empty() || check.trajectory.empty()) return 0;
-  int n = 0;
-  for (const auto& t : colregs::evaluate(sc, o, states_of(check.trajectory)).targets) {
+  if (!o.costs || (sc.encounters.empty() && sc.map.routeing.empty()) || check.trajectory.empty())
+    return 0;
+  const colregs::Evaluation ev = colregs::evaluate(sc, o, states_of(check.trajectory));
+  int n = static_cast<int>(ev.traffic_separation.size());
+  if (sc.encounters.empty()) return n;
+  for (const auto& t : ev.targets) {
     n += static_cast<int>(t.reasons.size());
     // The distance the encounter owes (less than safe_passing_m where it began too close for it);
     // the safe passing distance from the ships the own ship owes none.

@@ -94,8 +94,11 @@ std::optional<plan::VerifyResult> sail_legs(const world::World& world, const Pro
   return plan::verify(world, options, start, *controls);
 }
 
+/// Violated encounters and the route's own rule 10 faults (colregs/traffic_separation.hpp): an
+/// optimised route adds neither.
 int violations_of(const world::Scenario& sc, const Problem& options, const plan::Trajectory& t) {
-  return colregs::evaluate(sc, options.colregs, plan::states_of(t)).violations;
+  const colregs::Evaluation ev = colregs::evaluate(sc, options.colregs, plan::states_of(t));
+  return ev.violations + static_cast<int>(ev.traffic_separation.size());
 }
 
 /// As the smoother's (its iterations at most kMaxLegIterations): with a planner iteration budget

@@ -63,6 +63,29 @@ TEST(RouteReplay, EmbedsTheChartTheShipsFramesAndTheEncounters) {
   EXPECT_NEAR(f1[1].get<double>(), 0.5 * (route[0].state.x_W_m + route[1].state.x_W_m), 0.1);
 }
 
+// A chart with a traffic separation scheme: its routeing objects, the direction arrows of its
+// lanes and the route's own rule 10 faults are in the page's data.
+TEST(RouteReplay, EmbedsTheSchemeAndTheRoutesRule10Faults) {
+  const smooth::Problem sc = read_scenario(std::string(DQSD_MAPS) + "/gibraltar-strait.yaml");
+  const world::World w(sc);
+  const plan::Trajectory route = straight_route(w, 200);
+  const colregs::Evaluation ev =
+      colregs::evaluate(w.scenario(), sc.colregs, plan::states_of(route));
+  const nlohmann::json d = embedded_data(route_replay_html(w, sc.planner, route, ev, {}));
+  EXPECT_EQ(d["chart"]["routeing"].size(), sc.map.routeing.size());
+  EXPECT_GE(d["chart"]["arrows"].size(), 2u);  // the two lanes, each with one arrow at least
+  EXPECT_EQ(d["traffic_separation"].size(), ev.traffic_separation.size());
+  // A fault is listed with its rule, area, time and detail.
+  colregs::Evaluation with_fault = ev;
+  with_fault.traffic_separation.push_back(
+      {"near_scheme", "10(h)", "lane", 600.0, 900.0, "15.0 min within 1 nm"});
+  const nlohmann::json f = embedded_data(route_replay_html(w, sc.planner, route, with_fault, {}));
+  ASSERT_EQ(f["traffic_separation"].size(), ev.traffic_separation.size() + 1);
+  EXPECT_EQ(f["traffic_separation"].back()["check"], "near_scheme");
+  EXPECT_EQ(f["traffic_separation"].back()["rule"], "10(h)");
+  EXPECT_DOUBLE_EQ(f["traffic_separation"].back()["t_s"].get<double>(), 600.0);
+}
+
 TEST(RouteReplay, AnEmptyRouteGivesOneFrameAndABadIntervalIsRefused) {
   const smooth::Problem sc = read_scenario(std::string(DQSD_MAPS) + "/open-sea-head-on.yaml");
   const world::World w(sc);

@@ -565,5 +565,33 @@ TEST(Planner, StandardAlterationsAmongIslandsCanBeSailed) {
             d.end());
 }
 
+// The planner's ranking counts the route's own rule 10 faults as failed checks (route_repair.hpp,
+// violations_of), on a map without any traffic too: 20 km against a northbound lane's flow
+// (55 min at 6 m/s, over the 3 min of wrong_way_in_lane) is one; the same along it none.
+TEST(RouteRanking, TheRoutesRule10FaultsAreFailedChecks) {
+  world::Scenario sc;
+  world::RouteingArea lane;
+  lane.id = "lane";
+  lane.kind = world::RouteingKind::tss_lane;
+  lane.outer = {{0, -1000}, {20000, -1000}, {20000, 1000}, {0, 1000}};
+  lane.orientation_rad = 0.0;
+  sc.map.routeing.push_back(lane);
+  const auto sailed = [](double psi) {
+    VerifyResult v;
+    for (int k = 0; k <= 2000; ++k) {
+      TrajectoryPoint p;
+      const double along = k * 12.0;
+      p.state.x_W_m = psi == 0.0 ? -2000.0 + along : 22000.0 - along;
+      p.state.psi_rad = psi;
+      p.state.u_mps = 6.0;
+      p.state.t_s = k * 2.0;
+      v.trajectory.push_back(p);
+    }
+    return v;
+  };
+  EXPECT_EQ(detail::violations_of(sc, colregs::ColregsOptions{}, sailed(0.0)), 0);
+  EXPECT_EQ(detail::violations_of(sc, colregs::ColregsOptions{}, sailed(units::kPi)), 1);
+}
+
 }  // namespace
 }  // namespace dqsd::plan
