@@ -136,4 +136,26 @@ PictureFrame picture_frame(const world::Scenario& sc, const plan::Trajectory& ro
   return f;
 }
 
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> routeing_arrows(
+    const world::RouteingIndex& index, double max_half_m) {
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> out;
+  for (const world::IndexedRouteingArea& a : index.areas()) {
+    if (!a.oriented) continue;
+    const double extent = a.along_hi_m - a.along_lo_m;
+    const double half = std::min(0.08 * extent, max_half_m);
+    const double mid = 0.5 * (a.along_lo_m + a.along_hi_m) - a.centroid_W.dot(a.dir_W);
+    for (double f : {-0.3, 0.0, 0.3}) {
+      const Eigen::Vector2d c = a.centroid_W + (mid + f * extent) * a.dir_W;
+      if (!world::contains(a.area, c)) continue;
+      if (a.area.two_way) {
+        out.emplace_back(c, c + half * a.dir_W);
+        out.emplace_back(c, c - half * a.dir_W);
+      } else {
+        out.emplace_back(c - half * a.dir_W, c + half * a.dir_W);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace dqsd::io

@@ -153,25 +153,11 @@ void draw_routeing(cairo_t* cr, const View& view, const world::World& w) {
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
-  // Direction arrows, at three points along each directed area's axis that lie inside it.
+  // Direction arrows of at most 120 px.
   set(cr, kRouteing, 0.9);
   cairo_set_line_width(cr, 2.0);
-  for (const world::IndexedRouteingArea& a : w.routeing().areas()) {
-    if (!a.oriented) continue;
-    const double extent = a.along_hi_m - a.along_lo_m;
-    const double half = std::min(0.08 * extent, 60.0 / view.scale);  // an arrow of ≤ 120 px
-    const double mid = 0.5 * (a.along_lo_m + a.along_hi_m) - a.centroid_W.dot(a.dir_W);
-    for (double f : {-0.3, 0.0, 0.3}) {
-      const Eigen::Vector2d c = a.centroid_W + (mid + f * extent) * a.dir_W;
-      if (!world::contains(a.area, c)) continue;
-      if (a.area.two_way) {
-        arrow(cr, view, c, c + half * a.dir_W);
-        arrow(cr, view, c, c - half * a.dir_W);
-      } else {
-        arrow(cr, view, c - half * a.dir_W, c + half * a.dir_W);
-      }
-    }
-  }
+  for (const auto& [tail, head] : routeing_arrows(w.routeing(), 60.0 / view.scale))
+    arrow(cr, view, tail, head);
 }
 
 /// Targets: predicted tracks over the passage, hulls and domains at the domain instants.

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "dqsd/io/colregs_json.hpp"
+#include "dqsd/io/picture_frame.hpp"
 #include "dqsd/plan/objective.hpp"
 #include "dqsd/units.hpp"
-#include "dqsd/world/routeing_index.hpp"
 
 namespace dqsd::io {
 namespace {
@@ -161,23 +161,9 @@ Json chart_json(const world::Scenario& sc) {
     routeing.push_back(r);
   }
   Json arrows = Json::array();
-  const world::RouteingIndex index(sc.map.routeing);
-  for (const world::IndexedRouteingArea& a : index.areas()) {
-    if (!a.oriented) continue;
-    const double extent = a.along_hi_m - a.along_lo_m;
-    const double half = std::min(0.08 * extent, units::kNauticalMile_m);
-    const double mid = 0.5 * (a.along_lo_m + a.along_hi_m) - a.centroid_W.dot(a.dir_W);
-    for (double f : {-0.3, 0.0, 0.3}) {
-      const Eigen::Vector2d c = a.centroid_W + (mid + f * extent) * a.dir_W;
-      if (!world::contains(a.area, c)) continue;
-      if (a.area.two_way) {
-        arrows.push_back(Json::array({en(c), en(c + half * a.dir_W)}));
-        arrows.push_back(Json::array({en(c), en(c - half * a.dir_W)}));
-      } else {
-        arrows.push_back(Json::array({en(c - half * a.dir_W), en(c + half * a.dir_W)}));
-      }
-    }
-  }
+  for (const auto& [tail, head] :
+       routeing_arrows(world::RouteingIndex(sc.map.routeing), units::kNauticalMile_m))
+    arrows.push_back(Json::array({en(tail), en(head)}));
   return {{"areas", areas}, {"zones", zones}, {"routeing", routeing}, {"arrows", arrows}};
 }
 

@@ -5,8 +5,11 @@
 // kMaxPictureAspect. The chart is drawn over the whole frame but does not set it: an open-sea
 // encounter is framed on the ships meeting, not on a strip along the route.
 #include <Eigen/Core>
+#include <utility>
+#include <vector>
 
 #include "dqsd/plan/trajectory.hpp"
+#include "dqsd/world/routeing_index.hpp"
 #include "dqsd/world/scenario.hpp"
 
 namespace dqsd::io {
@@ -35,5 +38,13 @@ struct PictureFrame {
 /// reach kMaxPictureAspect. observation_range_m not finite or negative: std::invalid_argument.
 PictureFrame picture_frame(const world::Scenario& scenario, const plan::Trajectory& route,
                            double observation_range_m, const plan::Trajectory& also = {});
+
+/// The direction arrows a route picture and the browser replay draw on the chart's directed
+/// routeing areas (lanes, one-way fairways): at three points along each area's axis (its middle
+/// and 30 % of its extent either side) that lie inside it, from tail to head, 8 % of the extent
+/// or max_half_m either side of the point, whichever is less; two arrows from the point, one
+/// each way, for a two-way area.
+std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> routeing_arrows(
+    const world::RouteingIndex& index, double max_half_m);
 
 }  // namespace dqsd::io
